@@ -1,0 +1,40 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Raw motion-capture takes Ringside uses. None is committed here: each is installed by the Debian
+     package named, at the path given, and checked against its sha256 (scripts/check-takes, and the
+     test suite). Schema: annotations/schemas/takes.xsd. What is "known" below was read from the
+     files' headers and confirmed by `ringside ingest` auto-detection (docs/ingest.md). -->
+<takes>
+  <take id="boxing_toes" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
+        path="/usr/share/assimp/models/BVH/Boxing_Toes.bvh"
+        sha256="ad81c1e3bb2349cb8ea5ac5d753b8a199fce9182bf9015bcc45c2f0414bc99af" bytes="2655671">
+    <source>assimp test models (test/models/BVH/Boxing_Toes.bvh), as packaged by Debian</source>
+    <licence spdx="BSD-3-Clause">Debian's copyright file for assimp-testmodels covers it under "Files: *" (ASSIMP Development Team, BSD-3-clause).</licence>
+    <upAxis value="+Y">hierarchy offsets: spine along +Y, legs along -Y</upAxis>
+    <units value="cm">rest pose 173.3 units from toe to head tip</units>
+    <frameRate hz="100" frames="3069">Frame Time 0.010000; the file holds one motion line more than its Frames header (3070), and readers keep the declared 3069</frameRate>
+    <skeleton joints="21" endSites="5" rotationOrder="ZXY"/>
+    <description>A boxer warming up, throwing punches, getting hit, going down and getting up: the default take of the bout.</description>
+  </take>
+  <take id="cmu_01_01" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
+        path="/usr/share/assimp/models/BVH/01_01.bvh"
+        sha256="1d9ee909452ee62784306545cf1fcd634243db1173e0c90cecbed793e50361a8" bytes="2070355">
+    <source>CMU Graphics Lab Motion Capture Database, subject 1 trial 1, BVH conversion by B. Hahne (cgspeed), as shipped in assimp's test models</source>
+    <licence spdx="LicenseRef-CMU-mocap">"free for use in research and commercial projects worldwide" (01_nn.bvh.source.txt beside the file); acknowledgement requested: "The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217."</licence>
+    <upAxis value="+Y">hierarchy offsets</upAxis>
+    <units value="cmu">CMU ASF length units (1/0.45 inch = 0.05644 m): the rest pose is 25.65 units = 1.45 m tall</units>
+    <frameRate hz="120" frames="2752">Frame Time .0083333</frameRate>
+    <skeleton joints="31" endSites="7" rotationOrder="ZYX"/>
+    <description>Playground: climbing, hanging and swinging on bars.</description>
+  </take>
+  <take id="cmu_01_03" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
+        path="/usr/share/assimp/models/BVH/01_03.bvh"
+        sha256="72d3f37de5af9adfc228dda72422cadb8cfc58d1cd8336076241ba115715c87c" bytes="3415609">
+    <source>CMU Graphics Lab Motion Capture Database, subject 1 trial 3, BVH conversion by B. Hahne (cgspeed), as shipped in assimp's test models</source>
+    <licence spdx="LicenseRef-CMU-mocap">as cmu_01_01</licence>
+    <upAxis value="+Y">hierarchy offsets</upAxis>
+    <units value="cmu">as cmu_01_01</units>
+    <frameRate hz="120" frames="4511">Frame Time .0083333</frameRate>
+    <skeleton joints="31" endSites="7" rotationOrder="ZYX"/>
+    <description>Playground: climbing and walking on a jungle gym.</description>
+  </take>
+</takes>

@@ -1,0 +1,14 @@
+# Runtime libraries. None of them links OpenGL; tools may link these, never the other way round.
+
+add_library(ringside_core STATIC core/error.cpp)
+target_include_directories(ringside_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(ringside::core ALIAS ringside_core)
+
+# tinygltf with Draco decoding, compiled once (see tinygltf_impl.cpp for why).
+add_library(ringside_tinygltf STATIC assets/tinygltf_impl.cpp)
+target_compile_options(ringside_tinygltf PRIVATE -w)
+# Ringside assets carry no images (materials are factors only), so stb is not compiled in.
+target_compile_definitions(ringside_tinygltf PUBLIC
+  TINYGLTF_ENABLE_DRACO TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+target_link_libraries(ringside_tinygltf PUBLIC nlohmann_json::nlohmann_json draco::draco_static)
+add_library(ringside::tinygltf ALIAS ringside_tinygltf)
