@@ -1,0 +1,61 @@
+// The pipeline's in-memory model of a glTF animation asset: a node hierarchy with rest transforms
+// and animations made of keyframe tracks. It is what ingest produces, what simplify and segment
+// transform, and what take.glb stores (take_gltf.hpp). glTF conventions: +Y up, metres, +Z forward,
+// quaternions (x, y, z, w), times in seconds, LINEAR interpolation (slerp / lerp).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ringside::pipeline {
+
+using Vec3 = std::array<float, 3>;
+using Quat = std::array<float, 4>;  // x, y, z, w
+
+struct Node {
+  std::string name;
+  int parent = -1;               // parents precede children
+  Vec3 translation{0, 0, 0};     // rest (bind) offset from the parent, metres
+  Quat rotation{0, 0, 0, 1};     // rest rotation
+  bool end_site = false;         // a BVH End Site: a bone tip with no channels of its own
+};
+
+enum class TrackPath { Translation, Rotation };
+
+inline int components(TrackPath p) { return p == TrackPath::Rotation ? 4 : 3; }
+const char* to_string(TrackPath p);
+
+struct Track {
+  int node = 0;
+  TrackPath path = TrackPath::Rotation;
+  std::vector<float> times;      // seconds, strictly increasing
+  std::vector<float> values;     // times.size() * components(path)
+
+  size_t key_count() const { return times.size(); }
+};
+
+struct Animation {
+  std::string name;
+  std::vector<Track> tracks;
+  nlohmann::json extras = nlohmann::json::object();
+
+  double duration() const;       // last key time over all tracks
+  const Track* find(int node, TrackPath path) const;
+};
+
+struct Take {
+  std::vector<Node> nodes;
+  std::vector<Animation> animations;
+  double frame_rate = 0;         // source sampling rate in Hz
+  nlohmann::json extras = nlohmann::json::object();  // stored under the glTF root's extras
+
+  int root() const { return nodes.empty() ? -1 : 0; }
+  int joint_count() const;       // nodes that are not end sites
+  std::vector<int> children(int node) const;
+  int find_node(const std::string& name) const;
+};
+
+}  // namespace ringside::pipeline

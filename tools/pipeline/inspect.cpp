@@ -1,0 +1,223 @@
+#include "ringside/pipeline/inspect.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <set>
+
+#include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/pose.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+
+namespace ringside::pipeline {
+
+namespace {
+
+std::uint32_t le32(const std::string& b, size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(static_cast<unsigned char>(b[at + i])) << (8 * i);
+  return v;
+}
+
+void summarise_take(const Take& take, Summary& s) {
+  // Depth-first listing (nodes are stored parents first).
+  std::vector<int> depth(take.nodes.size(), 0);
+  std::vector<std::vector<int>> kids(take.nodes.size());
+  std::vector<int> roots;
+  for (size_t i = 0; i < take.nodes.size(); ++i) {
+    int p = take.nodes[i].parent;
+    if (p < 0) roots.push_back(static_cast<int>(i));
+    else kids[p].push_back(static_cast<int>(i));
+  }
+  std::vector<int> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    const auto& n = take.nodes[i];
+    if (n.parent >= 0) depth[i] = depth[n.parent] + 1;
+    s.joints.push_back({n.name, n.parent, depth[i], n.end_site, ""});
+    for (auto it = kids[i].rbegin(); it != kids[i].rend(); ++it) stack.push_back(*it);
+  }
+  s.joint_count = take.joint_count();
+  s.end_site_count = static_cast<int>(take.nodes.size()) - s.joint_count;
+  s.frame_rate = take.frame_rate;
+  s.standing_height_m = rest_height(take);
+  for (const auto& a : take.animations) {
+    AnimationSummary as;
+    as.name = a.name;
+    as.tracks = static_cast<int>(a.tracks.size());
+    as.duration = a.duration();
+    std::set<std::vector<float>> times;
+    for (const auto& t : a.tracks) {
+      (t.path == TrackPath::Rotation ? as.rotation_tracks : as.translation_tracks)++;
+      as.keys += static_cast<std::int64_t>(t.key_count());
+      as.frames = std::max(as.frames, static_cast<int>(t.key_count()));
+      as.data_bytes += static_cast<std::int64_t>(t.values.size() * 4);
+      if (times.insert(t.times).second) as.data_bytes += static_cast<std::int64_t>(t.times.size() * 4);
+    }
+    if (const Track* root = a.find(take.root(), TrackPath::Translation); root && !root->values.empty()) {
+      const auto& v = root->values;
+      const size_t n = root->key_count();
+      for (size_t k = 1; k < n; ++k)
+        as.root_path_m += std::hypot(v[k * 3] - v[k * 3 - 3], v[k * 3 + 2] - v[k * 3 - 1]);
+      as.root_net_m = std::hypot(v[(n - 1) * 3] - v[0], v[(n - 1) * 3 + 2] - v[2]);
+    }
+    s.animations.push_back(std::move(as));
+  }
+}
+
+std::string thousands(std::int64_t v) {
+  std::string d = std::to_string(v), out;
+  int n = static_cast<int>(d.size());
+  for (int i = 0; i < n; ++i) {
+    out += d[i];
+    if ((n - i - 1) % 3 == 0 && i != n - 1) out += ',';
+  }
+  return out;
+}
+
+std::string f(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+}  // namespace
+
+Result<Summary> inspect_file(const std::string& path, const InspectOptions& options) {
+  auto bytes = read_file(path);
+  if (!bytes) return bytes.error();
+  Summary s;
+  s.path = path;
+  s.file_bytes = static_cast<std::int64_t>(bytes.value().size());
+  const std::string& b = bytes.value();
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  bool is_glb = b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
+  if (is_glb || ext == "gltf" || ext == ".glb") {
+    s.format = is_glb ? "glb" : "gltf";
+    if (is_glb && b.size() >= 20) {  // chunk lengths from the GLB header
+      s.json_bytes = le32(b, 12);
+      if (static_cast<std::int64_t>(b.size()) >= 28 + s.json_bytes) s.bin_bytes = le32(b, 20 + s.json_bytes);
+    }
+    auto take = read_take_gltf_memory(b, path);
+    if (!take) return take.error();
+    s.extras = take->extras;
+    summarise_take(take.value(), s);
+    return s;
+  }
+  s.format = "bvh";
+  auto bvh = parse_bvh(b, path);
+  if (!bvh) return bvh.error();
+  auto take = ingest_bvh(bvh.value(), options.bvh, &s.ingest);
+  if (!take) return take.error();
+  s.channel_count = bvh->channel_count;
+  summarise_take(take.value(), s);
+  for (auto& j : s.joints) {
+    if (j.end_site) continue;
+    for (const auto& bj : bvh->joints)
+      if (bj.name == j.name) {
+        for (auto c : bj.channels) j.channels += std::string(j.channels.empty() ? "" : " ") + to_string(c);
+        break;
+      }
+  }
+  return s;
+}
+
+std::string to_text(const Summary& s) {
+  std::string o;
+  o += s.path + " (" + s.format + ", " + thousands(s.file_bytes) + " bytes";
+  if (s.format == "glb") o += ": JSON " + thousands(s.json_bytes) + ", BIN " + thousands(s.bin_bytes);
+  o += ")\n";
+  o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
+  if (s.format == "bvh") o += ", " + std::to_string(s.channel_count) + " channels";
+  o += "\n";
+  if (!s.animations.empty()) {
+    const auto& a = s.animations[0];
+    o += "  frames       " + std::to_string(a.frames) + " at " + f("%.6g", s.frame_rate) + " Hz, " +
+         f("%.3f", a.duration) + " s\n";
+  }
+  o += "  height       " + f("%.3f", s.standing_height_m) + " m (rest pose)\n";
+  if (s.format == "bvh") {
+    o += std::string("  up axis      ") + to_string(s.ingest.up) + (s.ingest.up_detected ? " (detected: " : " (") +
+         s.ingest.up_evidence + ")\n";
+    o += "  units        " + s.ingest.unit_name + " = " + f("%.6g", s.ingest.metres_per_unit) + " m" +
+         (s.ingest.units_detected ? " (detected: " : " (") + s.ingest.units_evidence + ")\n";
+    o += "  facing       " + s.ingest.facing_evidence + "\n";
+  }
+  int tracks = 0;
+  for (const auto& a : s.animations) tracks += a.tracks;
+  o += "  animations   " + std::to_string(s.animations.size()) + " (" + std::to_string(tracks) + " tracks)\n";
+  for (const auto& a : s.animations)
+    o += "    " + a.name + ": " + std::to_string(a.tracks) + " tracks (" + std::to_string(a.rotation_tracks) +
+         " rotation, " + std::to_string(a.translation_tracks) + " translation), " + thousands(a.keys) + " keys, " +
+         f("%.3f", a.duration) + " s, root travel " + f("%.2f", a.root_path_m) + " m path / " +
+         f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves\n";
+  o += "  skeleton\n";
+  for (const auto& j : s.joints) {
+    o += std::string(4 + 2 * j.depth, ' ') + j.name;
+    if (j.end_site) o += " (end site)";
+    if (!j.channels.empty()) o += " [" + j.channels + "]";
+    o += "\n";
+  }
+  return o;
+}
+
+nlohmann::json to_json(const Summary& s) {
+  nlohmann::json j;
+  j["path"] = s.path;
+  j["format"] = s.format;
+  j["bytes"] = {{"file", s.file_bytes}};
+  if (s.format == "glb") {
+    j["bytes"]["json"] = s.json_bytes;
+    j["bytes"]["bin"] = s.bin_bytes;
+  }
+  j["jointCount"] = s.joint_count;
+  j["endSiteCount"] = s.end_site_count;
+  j["frameRate"] = s.frame_rate;
+  j["standingHeightMetres"] = s.standing_height_m;
+  if (!s.animations.empty()) {
+    j["frames"] = s.animations[0].frames;
+    j["duration"] = s.animations[0].duration;
+  }
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& x : s.joints) {
+    nlohmann::json e = {{"name", x.name}, {"parent", x.parent}, {"depth", x.depth}, {"endSite", x.end_site}};
+    if (!x.channels.empty()) e["channels"] = x.channels;
+    joints.push_back(std::move(e));
+  }
+  j["joints"] = std::move(joints);
+  nlohmann::json anims = nlohmann::json::array();
+  int tracks = 0;
+  for (const auto& a : s.animations) {
+    tracks += a.tracks;
+    anims.push_back({{"name", a.name},
+                     {"tracks", a.tracks},
+                     {"rotationTracks", a.rotation_tracks},
+                     {"translationTracks", a.translation_tracks},
+                     {"keys", a.keys},
+                     {"frames", a.frames},
+                     {"duration", a.duration},
+                     {"rootPathMetres", a.root_path_m},
+                     {"rootNetMetres", a.root_net_m},
+                     {"dataBytes", a.data_bytes}});
+  }
+  j["animationCount"] = s.animations.size();
+  j["trackCount"] = tracks;
+  j["animations"] = std::move(anims);
+  if (s.format == "bvh") {
+    j["channelCount"] = s.channel_count;
+    j["upAxis"] = {{"axis", to_string(s.ingest.up)}, {"detected", s.ingest.up_detected}, {"evidence", s.ingest.up_evidence}};
+    j["units"] = {{"name", s.ingest.unit_name},
+                  {"metresPerUnit", s.ingest.metres_per_unit},
+                  {"detected", s.ingest.units_detected},
+                  {"standingHeightUnits", s.ingest.standing_height_units},
+                  {"evidence", s.ingest.units_evidence}};
+    j["facing"] = {{"quarterTurns", s.ingest.facing_quarter_turns}, {"evidence", s.ingest.facing_evidence}};
+  }
+  if (!s.extras.empty()) j["extras"] = s.extras;
+  return j;
+}
+
+}  // namespace ringside::pipeline

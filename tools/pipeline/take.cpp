@@ -1,0 +1,39 @@
+#include "ringside/pipeline/take.hpp"
+
+#include <algorithm>
+
+namespace ringside::pipeline {
+
+const char* to_string(TrackPath p) { return p == TrackPath::Rotation ? "rotation" : "translation"; }
+
+double Animation::duration() const {
+  double d = 0;
+  for (const auto& t : tracks)
+    if (!t.times.empty()) d = std::max(d, static_cast<double>(t.times.back()));
+  return d;
+}
+
+const Track* Animation::find(int node, TrackPath path) const {
+  for (const auto& t : tracks)
+    if (t.node == node && t.path == path) return &t;
+  return nullptr;
+}
+
+int Take::joint_count() const {
+  return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const Node& n) { return !n.end_site; }));
+}
+
+std::vector<int> Take::children(int node) const {
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
+    if (nodes[i].parent == node) out.push_back(i);
+  return out;
+}
+
+int Take::find_node(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
+    if (nodes[i].name == name) return i;
+  return -1;
+}
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,253 @@
+#include "ringside/pipeline/take_gltf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <tiny_gltf.h>
+
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/glb_builder.hpp"
+
+namespace ringside::pipeline {
+
+namespace {
+
+void build_take(const Take& take, GlbBuilder& b) {
+  auto& doc = b.doc();
+  nlohmann::json nodes = nlohmann::json::array();
+  std::vector<std::vector<int>> children(take.nodes.size());
+  std::vector<int> roots;
+  for (size_t i = 0; i < take.nodes.size(); ++i) {
+    int p = take.nodes[i].parent;
+    if (p < 0) roots.push_back(static_cast<int>(i));
+    else children[p].push_back(static_cast<int>(i));
+  }
+  for (size_t i = 0; i < take.nodes.size(); ++i) {
+    const auto& n = take.nodes[i];
+    nlohmann::json j = {{"name", n.name}};
+    if (n.translation != Vec3{0, 0, 0}) j["translation"] = n.translation;
+    if (n.rotation != Quat{0, 0, 0, 1}) j["rotation"] = n.rotation;
+    if (!children[i].empty()) j["children"] = children[i];
+    if (n.end_site) j["extras"] = {{"ringside", {{"endSite", true}}}};
+    nodes.push_back(std::move(j));
+  }
+  doc["nodes"] = std::move(nodes);
+  doc["scenes"] = nlohmann::json::array({{{"nodes", roots}}});
+  doc["scene"] = 0;
+
+  std::map<std::vector<float>, int> time_accessors;  // shared key-time arrays
+  nlohmann::json anims = nlohmann::json::array();
+  for (const auto& a : take.animations) {
+    nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array();
+    for (const auto& t : a.tracks) {
+      auto it = time_accessors.find(t.times);
+      int input;
+      if (it != time_accessors.end()) {
+        input = it->second;
+      } else {
+        input = b.add_float_accessor(t.times, "SCALAR", true);
+        time_accessors.emplace(t.times, input);
+      }
+      int output = b.add_float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
+      channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", to_string(t.path)}}}});
+      samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+    }
+    nlohmann::json j = {{"name", a.name}, {"samplers", samplers}, {"channels", channels}};
+    if (!a.extras.empty()) j["extras"] = a.extras;
+    anims.push_back(std::move(j));
+  }
+  if (!anims.empty()) doc["animations"] = std::move(anims);
+  if (!take.extras.empty()) doc["extras"] = take.extras;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> write_take_glb(const Take& take) {
+  GlbBuilder b;
+  build_take(take, b);
+  return b.finish();
+}
+
+Status write_take_glb(const Take& take, const std::string& path) {
+  GlbBuilder b;
+  build_take(take, b);
+  return b.write(path);
+}
+
+namespace {
+
+nlohmann::json parse_extras(const std::string& s) {
+  if (s.empty()) return nlohmann::json::object();
+  auto j = nlohmann::json::parse(s, nullptr, false);
+  return j.is_discarded() ? nlohmann::json::object() : j;
+}
+
+// Reads accessor `index` as floats (normalized integers are mapped to [-1, 1] / [0, 1]).
+bool read_accessor(const tinygltf::Model& m, int index, int want_components, std::vector<float>& out,
+                   std::string& err) {
+  if (index < 0 || index >= static_cast<int>(m.accessors.size())) { err = "accessor index out of range"; return false; }
+  const auto& acc = m.accessors[index];
+  const int nc = tinygltf::GetNumComponentsInType(acc.type);
+  if (nc != want_components) { err = "accessor " + std::to_string(index) + " has the wrong type"; return false; }
+  if (acc.bufferView < 0 || acc.bufferView >= static_cast<int>(m.bufferViews.size())) {
+    err = "accessor " + std::to_string(index) + " has no bufferView";
+    return false;
+  }
+  const auto& view = m.bufferViews[acc.bufferView];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) { err = "bad buffer index"; return false; }
+  const auto& buf = m.buffers[view.buffer].data;
+  const int csize = tinygltf::GetComponentSizeInBytes(acc.componentType);
+  if (csize <= 0) { err = "accessor " + std::to_string(index) + " has an unknown component type"; return false; }
+  const size_t elem = static_cast<size_t>(csize) * nc;
+  const size_t stride = view.byteStride ? view.byteStride : elem;
+  const size_t start = view.byteOffset + acc.byteOffset;
+  if (acc.count > 0 && (start + stride * (acc.count - 1) + elem > buf.size() ||
+                        acc.byteOffset + stride * (acc.count - 1) + elem > view.byteLength)) {
+    err = "accessor " + std::to_string(index) + " reads past its buffer";
+    return false;
+  }
+  out.resize(acc.count * nc);
+  for (size_t i = 0; i < acc.count; ++i) {
+    const unsigned char* p = buf.data() + start + i * stride;
+    for (int c = 0; c < nc; ++c) {
+      const unsigned char* q = p + c * csize;
+      float v = 0;
+      switch (acc.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: { std::memcpy(&v, q, 4); break; }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+          std::int16_t s; std::memcpy(&s, q, 2);
+          v = acc.normalized ? std::max(s / 32767.0f, -1.0f) : s; break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t s; std::memcpy(&s, q, 2);
+          v = acc.normalized ? s / 65535.0f : s; break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+          std::int8_t s; std::memcpy(&s, q, 1);
+          v = acc.normalized ? std::max(s / 127.0f, -1.0f) : s; break;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = acc.normalized ? *q / 255.0f : *q; break;
+        default: err = "accessor " + std::to_string(index) + " has an unsupported component type"; return false;
+      }
+      out[i * nc + c] = v;
+    }
+  }
+  return true;
+}
+
+Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
+  Take take;
+  const int n = static_cast<int>(m.nodes.size());
+  // Parent of each node, then a depth-first order from the roots so that parents precede children.
+  std::vector<int> parent(n, -1);
+  for (int i = 0; i < n; ++i)
+    for (int c : m.nodes[i].children) {
+      if (c < 0 || c >= n || parent[c] >= 0 || c == i)
+        return Error::input(path, 0, 0, "node " + std::to_string(i) + " has an invalid or shared child " + std::to_string(c));
+      parent[c] = i;
+    }
+  std::vector<int> order, remap(n, -1);
+  bool parents_first = true;
+  for (int i = 0; i < n; ++i) parents_first = parents_first && parent[i] < i;
+  if (parents_first) {  // keep the file's order (Ringside writes parents first)
+    for (int i = 0; i < n; ++i) { remap[i] = i; order.push_back(i); }
+  } else {
+    for (int r = 0; r < n; ++r) {
+      if (parent[r] >= 0) continue;
+      std::vector<int> stack{r};
+      while (!stack.empty()) {
+        int i = stack.back();
+        stack.pop_back();
+        remap[i] = static_cast<int>(order.size());
+        order.push_back(i);
+        const auto& ch = m.nodes[i].children;
+        for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
+      }
+    }
+  }
+  if (static_cast<int>(order.size()) != n) return Error::input(path, 0, 0, "the node hierarchy has a cycle");
+  for (int i : order) {
+    const auto& src = m.nodes[i];
+    Node node;
+    node.name = src.name.empty() ? "node" + std::to_string(i) : src.name;
+    node.parent = parent[i] < 0 ? -1 : remap[parent[i]];
+    if (src.translation.size() == 3)
+      node.translation = {static_cast<float>(src.translation[0]), static_cast<float>(src.translation[1]),
+                          static_cast<float>(src.translation[2])};
+    if (src.rotation.size() == 4)
+      node.rotation = {static_cast<float>(src.rotation[0]), static_cast<float>(src.rotation[1]),
+                       static_cast<float>(src.rotation[2]), static_cast<float>(src.rotation[3])};
+    auto extras = parse_extras(src.extras_json_string);
+    node.end_site = extras.contains("ringside") && extras["ringside"].value("endSite", false);
+    take.nodes.push_back(std::move(node));
+  }
+  for (const auto& a : m.animations) {
+    Animation anim;
+    anim.name = a.name;
+    anim.extras = parse_extras(a.extras_json_string);
+    for (const auto& ch : a.channels) {
+      TrackPath path_kind;
+      if (ch.target_path == "rotation") path_kind = TrackPath::Rotation;
+      else if (ch.target_path == "translation") path_kind = TrackPath::Translation;
+      else continue;  // scale and weights are not used by Ringside
+      if (ch.target_node < 0 || ch.target_node >= n || ch.sampler < 0 || ch.sampler >= static_cast<int>(a.samplers.size()))
+        return Error::input(path, 0, 0, "animation '" + a.name + "' has a channel with a bad node or sampler");
+      const auto& smp = a.samplers[ch.sampler];
+      if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
+        return Error::input(path, 0, 0, "animation '" + a.name + "': interpolation " + smp.interpolation +
+                                            " is not supported (LINEAR only)");
+      Track t;
+      t.node = remap[ch.target_node];
+      t.path = path_kind;
+      std::string err;
+      if (!read_accessor(m, smp.input, 1, t.times, err) ||
+          !read_accessor(m, smp.output, components(path_kind), t.values, err))
+        return Error::input(path, 0, 0, "animation '" + a.name + "': " + err);
+      if (t.values.size() != t.times.size() * components(path_kind))
+        return Error::input(path, 0, 0, "animation '" + a.name + "': sampler input and output counts differ");
+      for (size_t k = 1; k < t.times.size(); ++k)
+        if (!(t.times[k] > t.times[k - 1]))
+          return Error::input(path, 0, 0, "animation '" + a.name + "': key times are not increasing");
+      anim.tracks.push_back(std::move(t));
+    }
+    take.animations.push_back(std::move(anim));
+  }
+  take.extras = parse_extras(m.extras_json_string);
+  if (take.extras.contains("ringside") && take.extras["ringside"].contains("frameRate"))
+    take.frame_rate = take.extras["ringside"]["frameRate"].get<double>();
+  else if (!take.animations.empty() && !take.animations[0].tracks.empty() && take.animations[0].tracks[0].times.size() > 1) {
+    const auto& t = take.animations[0].tracks[0].times;
+    take.frame_rate = (t.size() - 1) / (t.back() - t.front());
+  }
+  return take;
+}
+
+}  // namespace
+
+Result<Take> read_take_gltf_memory(std::string_view bytes, const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
+  tinygltf::Model model;
+  std::string err, warn;
+  bool ok;
+  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
+    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                     static_cast<unsigned>(bytes.size()));
+  else
+    ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                    static_cast<unsigned>(bytes.size()), "");
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    return Error::input(path, 0, 0, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("unknown error") : err));
+  }
+  return from_model(model, path);
+}
+
+Result<Take> read_take_gltf(const std::string& path) {
+  auto bytes = read_file(path);
+  if (!bytes) return bytes.error();
+  return read_take_gltf_memory(bytes.value(), path);
+}
+
+}  // namespace ringside::pipeline

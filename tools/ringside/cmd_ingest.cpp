@@ -1,0 +1,113 @@
+// ringside ingest IN.bvh -o take.glb [--up ...] [--units ...] [--name ...]
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "cli.hpp"
+#include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/ingest.hpp"
+#include "ringside/pipeline/inspect.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+
+namespace ringside::cli {
+
+namespace {
+
+struct IngestArgs {
+  std::string input, output, up = "auto", units = "auto", facing = "auto", name;
+  bool json = false, quiet = false, strict = false, timing = false;
+};
+
+int run_ingest(const IngestArgs& a) {
+  using namespace ringside::pipeline;
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  std::string timings;
+  auto lap = [&](const char* stage) {
+    auto t = Clock::now();
+    if (a.timing) timings += std::string(timings.empty() ? "" : ", ") + stage + " " +
+                             std::to_string(std::chrono::duration<double, std::milli>(t - t0).count()).substr(0, 5) + " ms";
+    t0 = t;
+  };
+  auto up = parse_up(a.up);
+  if (!up) return report(up.error());
+  auto units = parse_units(a.units);
+  if (!units) return report(units.error());
+  auto file = MappedFile::open(a.input);
+  if (!file) return report(file.error());
+  const std::string_view text = file->bytes();
+  // Hash on the second core while the first parses: both are about as long.
+  std::string sha;
+  std::thread hasher([&] { sha = sha256_hex(text); });
+  auto bvh = parse_bvh(text, a.input, {.strict = a.strict});
+  lap("parse");
+  hasher.join();
+  lap("hash");
+  if (!bvh) return report(bvh.error());
+  const int frame_count = bvh->frame_count;
+
+  IngestOptions opt;
+  opt.up = up.value();
+  opt.units = units.value();
+  opt.auto_facing = a.facing == "auto";
+  opt.name = a.name;
+  opt.source_sha256 = sha;
+  IngestReport rep;
+  auto take = ingest_bvh(bvh.value(), opt, &rep);
+  if (!take) return report(take.error());
+  lap("convert");
+  bvh = BvhFile{};  // give the motion's memory back
+  for (const auto& w : rep.warnings) report(w);
+
+  if (auto st = write_take_glb(take.value(), a.output); !st) return report(st.error());
+  lap("write");
+  const auto glb_bytes = std::filesystem::file_size(a.output);
+  if (a.timing) std::fprintf(stderr, "timing: %s\n", timings.c_str());
+
+  const auto& anim = take->animations[0];
+  if (a.json) {
+    nlohmann::json j = take->extras["ringside"];
+    j["output"] = {{"path", a.output}, {"bytes", glb_bytes}};
+    j["joints"] = take->joint_count();
+    j["tracks"] = anim.tracks.size();
+    j["warnings"] = nlohmann::json::array();
+    for (const auto& w : rep.warnings) j["warnings"].push_back(w.format());
+    std::printf("%s\n", j.dump(2).c_str());
+  } else if (!a.quiet) {
+    std::printf("%s: up %s (%s: %s)\n", a.input.c_str(), to_string(rep.up), rep.up_detected ? "detected" : "given",
+                rep.up_evidence.c_str());
+    std::printf("%s: units %s = %g m (%s: %s)\n", a.input.c_str(), rep.unit_name.c_str(), rep.metres_per_unit,
+                rep.units_detected ? "detected" : "given", rep.units_evidence.c_str());
+    std::printf("%s: facing: %s\n", a.input.c_str(), rep.facing_evidence.c_str());
+    std::printf("wrote %s: %d joints, %d frames at %g Hz (%.3f s), %zu tracks, height %.3f m, %zu bytes\n",
+                a.output.c_str(), take->joint_count(), frame_count, take->frame_rate, anim.duration(),
+                anim.tracks.size(), rep.standing_height_m, glb_bytes);
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_ingest(CLI::App& app, int& exit) {
+  auto args = std::make_shared<IngestArgs>();
+  auto* cmd = app.add_subcommand("ingest", "Convert a BVH take to a Y-up, metre-scaled glTF take (take.glb)");
+  cmd->add_option("input", args->input, "BVH file to read")->required();
+  cmd->add_option("-o,--output", args->output, "glTF binary to write (written atomically)")->required();
+  cmd->add_option("--up", args->up, "the file's up axis: auto|x|y|z|-x|-y|-z")->capture_default_str();
+  cmd->add_option("--units", args->units, "file units: auto|m|cm|mm|in|ft|cmu|<metres per unit>")->capture_default_str();
+  cmd->add_option("--facing", args->facing, "auto: turn the rest pose to face +Z by quarter turns; keep: leave it")
+      ->check(CLI::IsMember({"auto", "keep"}))
+      ->capture_default_str();
+  cmd->add_option("--name", args->name, "animation name (default: the input's file stem)");
+  cmd->add_flag("--strict", args->strict, "reject motion lines beyond the declared frame count");
+  cmd->add_flag("--json", args->json, "print the conversion report as JSON");
+  cmd->add_flag("--timing", args->timing, "print the time each stage took to stderr");
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");
+  cmd->footer("Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
+              "Example: ringside ingest /usr/share/assimp/models/BVH/Boxing_Toes.bvh -o build/take.glb");
+  cmd->callback([args, &exit] { exit = run_ingest(*args); });
+}
+
+}  // namespace ringside::cli

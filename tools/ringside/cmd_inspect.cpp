@@ -1,0 +1,47 @@
+// ringside inspect FILE [--json]
+#include <cstdio>
+
+#include "cli.hpp"
+#include "ringside/pipeline/inspect.hpp"
+
+namespace ringside::cli {
+
+namespace {
+
+struct InspectArgs {
+  std::string input, up = "auto", units = "auto";
+  bool json = false;
+};
+
+int run_inspect(const InspectArgs& a) {
+  using namespace ringside::pipeline;
+  InspectOptions opt;
+  auto up = parse_up(a.up);
+  if (!up) return report(up.error());
+  auto units = parse_units(a.units);
+  if (!units) return report(units.error());
+  opt.bvh.up = up.value();
+  opt.bvh.units = units.value();
+  auto s = inspect_file(a.input, opt);
+  if (!s) return report(s.error());
+  for (const auto& w : s->ingest.warnings) report(w);
+  if (a.json) std::printf("%s\n", to_json(s.value()).dump(2).c_str());
+  else std::fputs(to_text(s.value()).c_str(), stdout);
+  return kOk;
+}
+
+}  // namespace
+
+void add_inspect(CLI::App& app, int& exit) {
+  auto args = std::make_shared<InspectArgs>();
+  auto* cmd = app.add_subcommand("inspect", "Summarise a .bvh take or a .glb/.gltf asset");
+  cmd->add_option("file", args->input, "file to summarise")->required();
+  cmd->add_flag("--json", args->json, "print the summary as JSON");
+  cmd->add_option("--up", args->up, "BVH only: the file's up axis (auto|x|y|z|-x|-y|-z)")->capture_default_str();
+  cmd->add_option("--units", args->units, "BVH only: file units (auto|m|cm|mm|in|ft|cmu|<metres per unit>)")
+      ->capture_default_str();
+  cmd->footer("Example: ringside inspect build/take.glb --json");
+  cmd->callback([args, &exit] { exit = run_inspect(*args); });
+}
+
+}  // namespace ringside::cli
