@@ -1,0 +1,108 @@
+# CLI tests: plain CTest cases that run build/bin/ringside and check exit code, messages and files.
+set(RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+set(BVH ${CMAKE_SOURCE_DIR}/tests/data/bvh)
+set(OUT ${RINGSIDE_TEST_OUT}/cli)
+file(MAKE_DIRECTORY ${OUT})
+
+# ringside_cli_test(NAME ARGS a|b|c [EXIT n] [STDERR re] [STDOUT re] [NO_FILE p] [FILE p] [FIXTURE f])
+function(ringside_cli_test name)
+  cmake_parse_arguments(T "" "ARGS;EXIT;STDERR;STDOUT;NO_FILE;FILE;FIXTURE" "" ${ARGN})
+  set(defs -DEXE=$<TARGET_FILE:ringside> "-DARGS=${T_ARGS}")
+  if(DEFINED T_EXIT)
+    list(APPEND defs -DEXPECT_EXIT=${T_EXIT})
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+  endif()
+  if(DEFINED T_NO_FILE)
+    list(APPEND defs "-DNO_FILE=${T_NO_FILE}")
+  endif()
+  if(DEFINED T_FILE)
+    list(APPEND defs "-DFILE=${T_FILE}")
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${RUN})
+  if(DEFINED T_FIXTURE)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_FIXTURE})
+  endif()
+endfunction()
+
+# Conventions.
+ringside_cli_test(help ARGS --help STDOUT "ingest.*inspect")
+ringside_cli_test(version ARGS --version STDOUT "^ringside [0-9]+\\.[0-9]+\\.[0-9]+")
+ringside_cli_test(ingest_help ARGS ingest|--help STDOUT "--units.*Exit codes")
+ringside_cli_test(inspect_help ARGS inspect|--help STDOUT "--json")
+ringside_cli_test(no_subcommand ARGS "" EXIT 2 STDERR "subcommand")
+ringside_cli_test(unknown_option ARGS ingest|${BVH}/good.bvh|-o|${OUT}/x.glb|--bogus EXIT 2 NO_FILE ${OUT}/x.glb)
+ringside_cli_test(missing_output ARGS ingest|${BVH}/good.bvh EXIT 2 STDERR "output.*required")
+ringside_cli_test(bad_units ARGS ingest|${BVH}/good.bvh|-o|${OUT}/bad_units.glb|--units|furlong EXIT 2
+                  STDERR "error: --units: 'furlong' is not" NO_FILE ${OUT}/bad_units.glb)
+ringside_cli_test(bad_up ARGS ingest|${BVH}/good.bvh|-o|${OUT}/bad_up.glb|--up|w EXIT 2
+                  STDERR "error: --up: 'w' is not" NO_FILE ${OUT}/bad_up.glb)
+
+# Success on a small file, and what ingest prints about its choices.
+ringside_cli_test(ingest_good ARGS ingest|${BVH}/good.bvh|-o|${OUT}/good.glb
+                  STDOUT "units cm = 0.01 m \\(detected: rest pose 175 units tall.*up \\+Y|up \\+Y.*units cm"
+                  FILE ${OUT}/good.glb FIXTURE cli_glbs)
+ringside_cli_test(ingest_six_channel ARGS ingest|${BVH}/six_channel_joint.bvh|-o|${OUT}/six.glb
+                  STDERR "six_channel_joint.bvh:15: warning: joint 'LeftLeg' has position channels; only its rotations are kept \\(largest deviation from its OFFSET: 5.000 mm at frame 2\\)"
+                  FILE ${OUT}/six.glb FIXTURE cli_glbs)
+ringside_cli_test(ingest_extra_frames ARGS ingest|${BVH}/extra_frames.bvh|-o|${OUT}/extra.glb
+                  STDERR "extra_frames.bvh:40:1: warning: 1 motion line beyond the 3 frames" FILE ${OUT}/extra.glb FIXTURE cli_glbs)
+ringside_cli_test(ingest_json ARGS ingest|${BVH}/good.bvh|-o|${OUT}/good_json.glb|--json
+                  STDOUT "\"metresPerUnit\": 0.01" FILE ${OUT}/good_json.glb FIXTURE cli_glbs)
+
+# Bad input data: path:line[:col]: error: ..., exit 1, no output file.
+foreach(case
+    "truncated|truncated.bvh:2[0-9]:[0-9]+: error: unexpected end of file inside joint 'Hips' \\(opened at line 2\\): truncated file\\?"
+    "truncated_motion|truncated_motion.bvh:39:[0-9]+: error: file ends inside frame 3 \\([0-9]+ of 15 values\\): truncated file\\?"
+    "wrong_value_count|wrong_value_count.bvh:38:[0-9]+: error: frame 2 has 14 values, but the CHANNELS declare 15"
+    "wrong_channel_count|wrong_channel_count.bvh:5:12: error: channel count of joint 'Hips' must be 0..6, found 7"
+    "non_numeric|non_numeric.bvh:38:6: error: frame 2: 'one' is not a number"
+    "nan|nan.bvh:38:8: error: frame 2: value 'NaN' is not finite"
+    "inf|inf.bvh:39:10: error: frame 3: value 'inf' is not finite"
+    "no_motion|no_motion.bvh:34:1: error: unexpected end of file: missing MOTION section"
+    "zero_frames|zero_frames.bvh:35:9: error: the take has zero frames"
+    "unknown_channel|unknown_channel.bvh:9:36: error: unknown channel 'Yrot' in joint 'Spine'"
+    "frame_count_mismatch|frame_count_mismatch.bvh:35:1: error: the header declares 5 frames, but the motion data ends after 3 \\(line 39\\): truncated file\\?")
+  string(FIND "${case}" "|" bar)
+  string(SUBSTRING "${case}" 0 ${bar} name)
+  math(EXPR after "${bar} + 1")
+  string(SUBSTRING "${case}" ${after} -1 regex)
+  ringside_cli_test(error_${name} ARGS ingest|${BVH}/${name}.bvh|-o|${OUT}/${name}.glb EXIT 1
+                    STDERR "${regex}" NO_FILE ${OUT}/${name}.glb)
+endforeach()
+ringside_cli_test(error_extra_frames_strict ARGS ingest|${BVH}/extra_frames.bvh|-o|${OUT}/strict.glb|--strict EXIT 1
+                  STDERR "extra_frames.bvh:40:1: error: more motion lines than the 3 frames" NO_FILE ${OUT}/strict.glb)
+ringside_cli_test(error_units_undetectable ARGS ingest|${BVH}/good.bvh|-o|${OUT}/undetectable.glb|--up|x EXIT 1
+                  STDERR "good.bvh: error: cannot tell the units" NO_FILE ${OUT}/undetectable.glb)
+
+# I/O failures: exit 3, no output file.
+ringside_cli_test(error_unreadable_input ARGS ingest|${BVH}/does_not_exist.bvh|-o|${OUT}/nothing.glb EXIT 3
+                  STDERR "does_not_exist.bvh: error: cannot read: No such file or directory" NO_FILE ${OUT}/nothing.glb)
+ringside_cli_test(error_directory_input ARGS ingest|${BVH}|-o|${OUT}/dir.glb EXIT 3
+                  STDERR "bvh: error: cannot read: Is a directory" NO_FILE ${OUT}/dir.glb)
+ringside_cli_test(error_unwritable_output ARGS ingest|${BVH}/good.bvh|-o|${OUT}/no/such/dir/out.glb EXIT 3
+                  STDERR "out.glb: error: cannot write: No such file or directory" NO_FILE ${OUT}/no/such/dir/out.glb)
+ringside_cli_test(error_inspect_missing ARGS inspect|${OUT}/missing.glb EXIT 3 STDERR "missing.glb: error: cannot read")
+ringside_cli_test(error_inspect_not_gltf ARGS inspect|${BVH}/../bvh/good.bvh.glb EXIT 3 STDERR "cannot read")
+
+# The real takes, through the CLI.
+foreach(take Boxing_Toes 01_01 01_03)
+  ringside_cli_test(ingest_${take} ARGS ingest|${RINGSIDE_TAKES_DIR}/${take}.bvh|-o|${OUT}/${take}.glb
+                    STDOUT "wrote .*${take}.glb" FILE ${OUT}/${take}.glb FIXTURE cli_glbs)
+endforeach()
+ringside_cli_test(ingest_boxing_toes_detects ARGS ingest|${RINGSIDE_TAKES_DIR}/Boxing_Toes.bvh|-o|${OUT}/bt_detect.glb
+                  STDOUT "up \\+Y \\(detected.*units cm = 0.01 m \\(detected: rest pose 173.3 units tall = 1.733 m"
+                  FILE ${OUT}/bt_detect.glb FIXTURE cli_glbs)
+ringside_cli_test(inspect_bvh ARGS inspect|${RINGSIDE_TAKES_DIR}/Boxing_Toes.bvh
+                  STDOUT "joints +21 \\(\\+5 end sites\\), 66 channels.*frames +3069 at 100 Hz, 30.680 s.*height +1.733 m.*units +cm.*Hips \\[Xposition")
+ringside_cli_test(inspect_cmu_bvh ARGS inspect|${RINGSIDE_TAKES_DIR}/01_01.bvh|--json
+                  STDOUT "\"jointCount\": 31.*\"name\": \"cmu\"")
+ringside_cli_test(inspect_glb ARGS inspect|${OUT}/Boxing_Toes.glb
+                  STDOUT "glb, .*joints +21 \\(\\+5 end sites\\).*frames +3069 at 100 Hz.*1 \\(22 tracks\\).*root travel")
+ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
+                  STDOUT "\"animationCount\": 1.*\"frames\": 3069.*\"jointCount\": 21.*\"trackCount\": 22")
+set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED cli_glbs)
