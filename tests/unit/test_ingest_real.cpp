@@ -77,7 +77,7 @@ TEST_P(RealTakes, GlbJointPositionsMatchTheBvhNumbersAtEveryFrame) {
   for (size_t i = 0; i < rb.joints.size(); ++i) node_of[i] = rb.joints[i].end_site ? joint_total + end++ : joint++;
   ASSERT_EQ(glb.node_count(), static_cast<int>(rb.joints.size()));
   for (size_t i = 0; i < rb.joints.size(); ++i) {
-    if (!rb.joints[i].end_site) EXPECT_EQ(glb.node_name(node_of[i]), rb.joints[i].name);
+    if (!rb.joints[i].end_site) { EXPECT_EQ(glb.node_name(node_of[i]), rb.joints[i].name); }
   }
 
   double worst = 0;

@@ -86,6 +86,17 @@ glm::dquat axis_angle(int axis, double radians) {
   return q;
 }
 
+// q * (rotation by `radians` about the X, Y or Z axis), expanded: the axis quaternion has two
+// non-zero components, so this is 8 multiplies instead of 16.
+inline glm::dquat mul_axis(const glm::dquat& q, int axis, double radians) {
+  const double s = std::sin(radians * 0.5), c = std::cos(radians * 0.5);
+  switch (axis) {
+    case 0: return glm::dquat(q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s);
+    case 1: return glm::dquat(q.w * c - q.y * s, q.x * c - q.z * s, q.w * s + q.y * c, q.z * c + q.x * s);
+    default: return glm::dquat(q.w * c - q.z * s, q.x * c + q.y * s, q.y * c - q.x * s, q.w * s + q.z * c);
+  }
+}
+
 // A BVH joint's local rotation at one frame: the product of its rotation channels in file order.
 glm::dquat joint_rotation(const BvhJoint& j, const float* frame) {
   glm::dquat q(1, 0, 0, 0);
@@ -475,20 +486,26 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
     t.node = i;
     t.path = TrackPath::Rotation;
     t.times = times;
-    t.values.resize(static_cast<size_t>(nf) * 4);
+    t.values.reserve(static_cast<size_t>(nf) * 4);
+    // The joint's rotation channels (file order): value index and axis.
+    int idx[6], axis[6], count = 0;
+    for (size_t k = 0; k < j.channels.size(); ++k)
+      if (is_rotation(j.channels[k])) {
+        idx[count] = j.first_channel + static_cast<int>(k);
+        axis[count++] = channel_axis(j.channels[k]);
+      }
     glm::dquat prev(1, 0, 0, 0);
     for (int f = 0; f < nf; ++f) {
-      glm::dquat q = joint_rotation(j, bvh.frame(f));
+      const float* frame = bvh.frame(f);
+      glm::dquat q(1, 0, 0, 0);
+      for (int k = 0; k < count; ++k) q = mul_axis(q, axis[k], frame[idx[k]] * kDegToRad);
       if (!identity) q = Q * q * Qi;
       // One sign per key, continuous along the track (w >= 0 at the first key), so that component-wise
       // consumers and slerp see no spurious flips.
       if (f == 0 ? q.w < 0 : glm::dot(q, prev) < 0) q = -q;
       prev = q;
-      float* v = &t.values[static_cast<size_t>(f) * 4];
-      v[0] = static_cast<float>(q.x);
-      v[1] = static_cast<float>(q.y);
-      v[2] = static_cast<float>(q.z);
-      v[3] = static_cast<float>(q.w);
+      t.values.insert(t.values.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
+                                       static_cast<float>(q.w)});
     }
   });
   // Root's rest translation: its OFFSET (BVH position channels replace it when animated).
