@@ -48,7 +48,7 @@ void expect_error(const std::string& text, int line, int col, const std::string&
   const auto& e = r.error();
   EXPECT_EQ(e.kind, ErrorKind::BadInput);
   EXPECT_EQ(e.where.line, line) << e.format();
-  if (col > 0) EXPECT_EQ(e.where.column, col) << e.format();
+  if (col > 0) { EXPECT_EQ(e.where.column, col) << e.format(); }
   EXPECT_NE(e.where.message.find(needle), std::string::npos) << e.format();
   EXPECT_EQ(e.format().rfind("t.bvh:" + std::to_string(line) + ":", 0), 0u) << e.format();
 }

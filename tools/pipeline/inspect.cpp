@@ -23,13 +23,8 @@ std::uint32_t le32(const std::string& b, size_t at) {
 void summarise_take(const Take& take, Summary& s) {
   // Depth-first listing (nodes are stored parents first).
   std::vector<int> depth(take.nodes.size(), 0);
-  std::vector<std::vector<int>> kids(take.nodes.size());
   std::vector<int> roots;
-  for (size_t i = 0; i < take.nodes.size(); ++i) {
-    int p = take.nodes[i].parent;
-    if (p < 0) roots.push_back(static_cast<int>(i));
-    else kids[p].push_back(static_cast<int>(i));
-  }
+  const auto kids = take.child_lists(&roots);
   std::vector<int> stack(roots.rbegin(), roots.rend());
   while (!stack.empty()) {
     int i = stack.back();

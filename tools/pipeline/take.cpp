@@ -30,6 +30,15 @@ std::vector<int> Take::children(int node) const {
   return out;
 }
 
+std::vector<std::vector<int>> Take::child_lists(std::vector<int>* roots) const {
+  std::vector<std::vector<int>> kids(nodes.size());
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
+    if (nodes[i].parent >= 0) kids[nodes[i].parent].push_back(i);
+    else if (roots) roots->push_back(i);
+  }
+  return kids;
+}
+
 int Take::find_node(const std::string& name) const {
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
     if (nodes[i].name == name) return i;

@@ -16,13 +16,8 @@ namespace {
 void build_take(const Take& take, GlbBuilder& b) {
   auto& doc = b.doc();
   nlohmann::json nodes = nlohmann::json::array();
-  std::vector<std::vector<int>> children(take.nodes.size());
   std::vector<int> roots;
-  for (size_t i = 0; i < take.nodes.size(); ++i) {
-    int p = take.nodes[i].parent;
-    if (p < 0) roots.push_back(static_cast<int>(i));
-    else children[p].push_back(static_cast<int>(i));
-  }
+  const auto children = take.child_lists(&roots);
   for (size_t i = 0; i < take.nodes.size(); ++i) {
     const auto& n = take.nodes[i];
     nlohmann::json j = {{"name", n.name}};

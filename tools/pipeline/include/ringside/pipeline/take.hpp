@@ -55,6 +55,8 @@ struct Take {
   int root() const { return nodes.empty() ? -1 : 0; }
   int joint_count() const;       // nodes that are not end sites
   std::vector<int> children(int node) const;
+  // Children of every node, and the roots (parent -1), in node order.
+  std::vector<std::vector<int>> child_lists(std::vector<int>* roots = nullptr) const;
   int find_node(const std::string& name) const;
 };
 
