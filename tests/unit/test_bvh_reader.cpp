@@ -235,3 +235,50 @@ TEST(BvhReaderErrors, UnreadablePathIsAnIoError) {
   EXPECT_EQ(r.error().kind, ErrorKind::Io);
   EXPECT_EQ(r.error().format(), "/nonexistent/dir/take.bvh: error: cannot read: No such file or directory");
 }
+
+namespace {
+
+// A take large enough (about 2 MB) for the reader to parse it in two halves.
+std::string large_take(int frames) {
+  std::string t = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  for (int i = 1; i < 20; ++i) t += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+  t += "End Site\n{\nOFFSET 0 1 0\n}\n";
+  for (int i = 0; i < 20; ++i) t += "}\n";
+  t += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: 0.01\n";
+  for (int f = 0; f < frames; ++f) {
+    for (int c = 0; c < 63; ++c) t += std::to_string((f * 63 + c) % 1000 - 500) + ".12345 ";
+    t += (f % 3 == 0) ? "\r\n" : "\n";
+    if (f % 97 == 0) t += "\n";  // blank lines between frames
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST(BvhReader, ParallelParseEqualsSerialParse) {
+  const std::string t = large_take(3000);
+  ASSERT_GT(t.size(), 1u << 20);
+  auto serial = parse_bvh(t, "big.bvh", {.threads = 1});
+  auto parallel = parse_bvh(t, "big.bvh", {.threads = 2});
+  ASSERT_TRUE(serial.ok() && parallel.ok());
+  EXPECT_EQ(serial->motion, parallel->motion);
+  EXPECT_EQ(serial->first_frame_line, parallel->first_frame_line);
+  // With an extra line, a short line in either half, or fewer lines than declared, both report the
+  // same diagnostic.
+  auto same = [&](const std::string& text, bool ok) {
+    auto a = parse_bvh(text, "big.bvh", {.threads = 1});
+    auto b = parse_bvh(text, "big.bvh", {.threads = 2});
+    ASSERT_EQ(a.ok(), ok);
+    ASSERT_EQ(b.ok(), ok);
+    if (!ok) EXPECT_EQ(a.error().format(), b.error().format());
+    else EXPECT_EQ(a->warnings.size(), b->warnings.size());
+  };
+  same(t + "1 2 3\n", true);
+  std::string late = t;
+  late.replace(late.rfind("500.12345 "), 10, "");  // drop a value near the end
+  same(late, false);
+  std::string early = t;
+  early.replace(early.find("500.12345 ", early.find("MOTION")), 10, "x ");
+  same(early, false);
+  same(t.substr(0, t.size() * 3 / 4), false);
+}

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/parallel.hpp"
 
 namespace ringside::pipeline {
 
@@ -312,32 +314,11 @@ class Reader {
     }
   }
 
-  void parse_motion(BvhFile& file) {
-    file.channel_count = channel_count_;
-    expect_label({"Frames"}, "Frames:");
-    skip_blanks();
-    const char* s = p_;
-    int frames_line = line_;
-    double frames = number("frame count");
-    if (frames != std::floor(frames) || frames < 0 || frames > 1e8)
-      fail_line_col(frames_line, column_of(s), "frame count must be a whole number, found " + std::string(s, p_));
-    if (frames == 0) fail_line_col(frames_line, column_of(s), "the take has zero frames");
-    expect_label({"Frame", "Time"}, "Frame Time:");
-    skip_blanks();
-    const char* ts = p_;
-    int time_line = line_;
-    double ft = number("frame time");
-    if (ft <= 0) fail_line_col(time_line, column_of(ts), "frame time must be positive, found " + std::string(ts, p_));
-    file.frame_time = ft;
-    const int n = static_cast<int>(frames);
-    const int cc = channel_count_;
-    // Rest of the Frame Time line must be blank.
-    skip_blanks();
-    if (p_ < end_ && *p_ != '\n' && *p_ != '\r')
-      fail("unexpected text after the frame time");
-    file.motion.resize(static_cast<size_t>(n) * cc);
+  // Parses motion lines from p_ (at the line break before the first line) into rows [frame, n) of
+  // file.motion until end_; returns the frame reached. Handles lines beyond n (warning or error).
+  int parse_rows(BvhFile& file, int frame, const int n, int& last_data_line) {
+    const int cc = channel_count_ ? channel_count_ : file.channel_count;
     float* out = file.motion.data();
-    int frame = 0, last_data_line = 0;
     while (p_ < end_) {
       // Move to the next line.
       if (*p_ == '\r') { ++p_; if (p_ < end_ && *p_ == '\n') ++p_; newline(); }
@@ -408,6 +389,99 @@ class Reader {
       }
       ++frame;
       last_data_line = line_;
+    }
+    return frame;
+  }
+
+  // A line start near the middle of the motion text, or nullptr when the take is small.
+  const char* split_point() const {
+    if (end_ - p_ < (1 << 20)) return nullptr;
+    const char* m = p_ + (end_ - p_) / 2;
+    while (m < end_ && *m != '\n' && *m != '\r') ++m;
+    if (m < end_ && *m == '\r' && m + 1 < end_ && m[1] == '\n') ++m;
+    return m + 1 < end_ ? m + 1 : nullptr;
+  }
+
+  // Counts the non-blank lines in [from, to) and the line breaks (CRLF, LF or lone CR count once);
+  // `from` is at a line break, `to` just after one.
+  static int count_lines(const char* from, const char* to, int& breaks) {
+    int lines = 0;
+    bool content = false;
+    breaks = 0;
+    for (const char* c = from; c < to; ++c) {
+      if (*c == '\n' || *c == '\r') {
+        if (*c == '\r' && c + 1 < to && c[1] == '\n') ++c;
+        ++breaks;
+        lines += content;
+        content = false;
+      } else if (*c != ' ' && *c != '\t' && *c != '\f' && *c != '\v') {
+        content = true;
+      }
+    }
+    return lines + content;
+  }
+
+  void parse_motion(BvhFile& file) {
+    file.channel_count = channel_count_;
+    expect_label({"Frames"}, "Frames:");
+    skip_blanks();
+    const char* s = p_;
+    int frames_line = line_;
+    double frames = number("frame count");
+    if (frames != std::floor(frames) || frames < 0 || frames > 1e8)
+      fail_line_col(frames_line, column_of(s), "frame count must be a whole number, found " + std::string(s, p_));
+    if (frames == 0) fail_line_col(frames_line, column_of(s), "the take has zero frames");
+    expect_label({"Frame", "Time"}, "Frame Time:");
+    skip_blanks();
+    const char* ts = p_;
+    int time_line = line_;
+    double ft = number("frame time");
+    if (ft <= 0) fail_line_col(time_line, column_of(ts), "frame time must be positive, found " + std::string(ts, p_));
+    file.frame_time = ft;
+    const int n = static_cast<int>(frames);
+    const int cc = channel_count_;
+    // Rest of the Frame Time line must be blank.
+    skip_blanks();
+    if (p_ < end_ && *p_ != '\n' && *p_ != '\r')
+      fail("unexpected text after the frame time");
+    file.motion.resize(static_cast<size_t>(n) * cc);
+    // Large takes are parsed in two halves at once (split at a line start); the halves fill disjoint
+    // rows and the first error in file order wins, so the result is the same as a serial parse.
+    const char* mid = split_point();
+    int frame = 0, last_data_line = 0;
+    if (mid) {
+      int breaks = 0;
+      const int first_frames = count_lines(p_, mid, breaks);
+      if (first_frames < n && (options_.threads ? options_.threads : pipeline_threads()) > 1) {
+        Reader second(std::string_view(mid - 1, static_cast<size_t>(end_ - (mid - 1))), path_, options_);
+        second.line_ = line_ + breaks - 1;
+        second.line_start_ = mid - 1;
+        const char* full_end = end_;
+        std::optional<ParseError> errors[2];
+        int reached[2] = {0, 0}, last_lines[2] = {0, 0};
+        parallel_for(2, [&](int part) {
+          try {
+            if (part == 0) {
+              end_ = mid;
+              reached[0] = parse_rows(file, 0, n, last_lines[0]);
+            } else {
+              reached[1] = second.parse_rows(file, first_frames, n, last_lines[1]);
+            }
+          } catch (ParseError& e) {
+            errors[part] = std::move(e);
+          }
+        });
+        end_ = full_end;
+        if (errors[0]) throw std::move(*errors[0]);
+        if (errors[1]) throw std::move(*errors[1]);
+        frame = reached[1];
+        last_data_line = last_lines[1] ? last_lines[1] : last_lines[0];
+        p_ = end_;
+      } else {
+        frame = parse_rows(file, 0, n, last_data_line);
+      }
+    } else {
+      frame = parse_rows(file, 0, n, last_data_line);
     }
     if (frame < n)
       fail_line_col(frames_line, 1,

@@ -61,6 +61,8 @@ struct BvhReadOptions {
   // Motion lines beyond the declared "Frames:" count are ignored with a warning (as assimp, Blender
   // and three.js read them; Boxing_Toes.bvh has one); strict makes them an error.
   bool strict = false;
+  // Large takes are parsed by two threads; 1 forces a serial parse (same result), 0 = automatic.
+  int threads = 0;
 };
 
 // Parses BVH text. `path` is used only in diagnostics. Accepts any rotation order per joint,
