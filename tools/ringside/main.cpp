@@ -1,5 +1,10 @@
 // ringside: the command-line front end. Argument parsing only; the work is in the libraries.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
 
 #include "cli.hpp"
 
@@ -7,11 +12,30 @@
 #define RINGSIDE_VERSION "0.0.0"
 #endif
 
-int main(int argc, char** argv) {
-  // Keep freed memory in the heap for reuse instead of returning it to the kernel: stages free and
-  // allocate megabyte buffers in turn, and fresh pages cost more than the work on small VMs.
+namespace {
+
+// A pipeline stage is a short process that allocates and first-touches megabytes; on small VMs the
+// 4 KB page faults cost more than the work (docs/ingest.md, "Performance"). So: one heap for all
+// threads, freed memory kept for reuse, and the heap grown once and advised to use transparent huge
+// pages (2 MB per fault where the kernel allows it; harmless where it does not).
+void tune_heap_for_short_process() {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
+  mallopt(M_ARENA_MAX, 1);
+  void* grow = malloc(32 << 20);  // virtual only: nothing is touched here
+  if (!grow) return;
+  const uintptr_t page = 4096;
+  uintptr_t lo = reinterpret_cast<uintptr_t>(grow) & ~(page - 1);
+  uintptr_t hi = reinterpret_cast<uintptr_t>(sbrk(0));
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  free(grow);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tune_heap_for_short_process();
   CLI::App app{"Ringside: motion-capture asset pipeline and reactive boxer runtime", "ringside"};
   app.set_version_flag("--version", std::string("ringside ") + RINGSIDE_VERSION);
   app.require_subcommand(1);
