@@ -12,3 +12,8 @@ target_compile_definitions(ringside_tinygltf PUBLIC
   TINYGLTF_ENABLE_DRACO TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(ringside_tinygltf PUBLIC nlohmann_json::nlohmann_json draco::draco_static)
 add_library(ringside::tinygltf ALIAS ringside_tinygltf)
+
+# The behaviour layer's vocabulary (header-only for now; routines follow in later issues).
+add_library(ringside_behaviour INTERFACE)
+target_include_directories(ringside_behaviour INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(ringside::behaviour ALIAS ringside_behaviour)

@@ -11,11 +11,13 @@ add_executable(ringside_unit_tests
   unit/test_bvh_reader.cpp
   unit/test_ingest.cpp
   unit/test_ingest_real.cpp
+  unit/test_lint.cpp
   unit/test_take_gltf.cpp
   unit/test_zup.cpp)
 target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside_test_support GTest::gtest_main)
 target_compile_definitions(ringside_unit_tests PRIVATE
-  RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}")
+  RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
+  RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
   PROPERTIES FIXTURES_SETUP unit_glbs)
 

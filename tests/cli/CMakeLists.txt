@@ -106,3 +106,17 @@ ringside_cli_test(inspect_glb ARGS inspect|${OUT}/Boxing_Toes.glb
 ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
                   STDOUT "\"animationCount\": 1.*\"frames\": 3069.*\"jointCount\": 21.*\"trackCount\": 22")
 set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED cli_glbs)
+
+# lint: the shipped annotations are clean; findings are path:line:col; --json; exit codes.
+set(ANN ${CMAKE_SOURCE_DIR}/annotations)
+set(XML ${CMAKE_SOURCE_DIR}/tests/data/xml)
+ringside_cli_test(lint_help ARGS lint|--help STDOUT "--json.*Exit codes")
+ringside_cli_test(lint_shipped ARGS lint|${ANN}/profiles/grinder.xml|${ANN}/profiles/boxer.xml|${ANN}/profiles/puncher.xml|${ANN}/intention_tree.xml|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml
+                  STDERR "lint: 5 files, 0 errors, 0 warnings")
+ringside_cli_test(lint_bad_profile ARGS lint|${XML}/bad_profile.xml EXIT 1
+                  STDERR "bad_profile.xml:3:3: error: profile.xsd: Element 'skill': \\[facet 'maxInclusive'\\] The value '1.5' is greater than the maximum value allowed \\('1'\\).*lint: 1 file, 1 error")
+ringside_cli_test(lint_bad_tree ARGS lint|${XML}/bad_tree.xml EXIT 1
+                  STDERR "bad_tree.xml:5:22: error: unknown intention 'moonwalk'.*warning: intention 'recover' is never chosen")
+ringside_cli_test(lint_json ARGS lint|${XML}/bad_tree.xml|--json EXIT 1
+                  STDOUT "\"errors\": 1,.*\"code\": \"unknown-intention\",.*\"column\": 22,.*\"line\": 5")
+ringside_cli_test(lint_unreadable ARGS lint|${XML}/missing.xml EXIT 3 STDERR "missing.xml: error: cannot read")

@@ -1,16 +1,31 @@
 # The offline pipeline library: one stage per file over plain structs (take.hpp).
+find_package(LibXml2 REQUIRED)
+
+set(SCHEMA_DIR ${CMAKE_SOURCE_DIR}/annotations/schemas)
+set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
+  COMMAND ${CMAKE_COMMAND} -DDIR=${SCHEMA_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  DEPENDS ${SCHEMAS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_schemas.cmake
+  COMMENT "Embedding the annotation schemas")
+
 add_library(ringside_pipeline STATIC
+  annotations.cpp
   bvh_reader.cpp
   file_io.cpp
   glb_builder.cpp
   ingest.cpp
-  parallel.cpp
   inspect.cpp
+  lint.cpp
+  parallel.cpp
   pose.cpp
   take.cpp
-  take_gltf.cpp)
+  take_gltf.cpp
+  xml.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp)
 target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ringside_pipeline
-  PUBLIC ringside::core glm::glm nlohmann_json::nlohmann_json
-  PRIVATE ringside::tinygltf OpenSSL::Crypto Threads::Threads)
+  PUBLIC ringside::core ringside::behaviour glm::glm nlohmann_json::nlohmann_json
+  PRIVATE ringside::tinygltf OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
 add_library(ringside::pipeline ALIAS ringside_pipeline)

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   int exit = ringside::cli::kOk;
   ringside::cli::add_ingest(app, exit);
   ringside::cli::add_inspect(app, exit);
+  ringside::cli::add_lint(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

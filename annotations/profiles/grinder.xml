@@ -1,0 +1,14 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Appendix A: "a grinder would be characterized by playing defensively and chipping away at an
+     opponent ... after tiring themselves out, a grinder would finish off such a boxer."
+     Defensive, skilled, modest power, frugal with energy and quick to recover. -->
+<profile version="1" name="Grinder" archetype="grinder">
+  <description>Plays defensively, chips away, outlasts the opponent.</description>
+  <skill>0.75</skill>
+  <style>0.2</style>
+  <strength>0.4</strength>
+  <energy max="100" start="100" moveDrainPerSecond="1.0" punchDrain="3.0" restRecoveryPerSecond="7.0"
+          landBoost="6.0" tired="30"/>
+  <handedness>right</handedness>
+  <colours skin="#8d5524" trunks="#1f4e9c" gloves="#c0392b" shoes="#202020"/>
+</profile>

@@ -1,0 +1,14 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Appendix A: "Punchers, on the other hand, rely on their power to throw big punches. While this
+     approach may be careless ... it can take only one good hit to end a match."
+     Offensive, powerful, less skilled, spends energy freely and feeds on landed punches. -->
+<profile version="1" name="Puncher" archetype="puncher">
+  <description>Relies on power: big punches, careless defence.</description>
+  <skill>0.5</skill>
+  <style>0.9</style>
+  <strength>0.95</strength>
+  <energy max="100" start="100" moveDrainPerSecond="2.0" punchDrain="6.0" restRecoveryPerSecond="5.0"
+          landBoost="12.0" tired="35"/>
+  <handedness>right</handedness>
+  <colours skin="#c68642" trunks="#111111" gloves="#d4ac0d" shoes="#111111"/>
+</profile>

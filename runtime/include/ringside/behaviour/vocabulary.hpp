@@ -1,0 +1,97 @@
+// The small fixed vocabulary through which the behaviour system directs an actor (paper 2.1.3,
+// 2.2): action names the routines request, style attributes the controller sets, and the intention
+// generator's conditions and intentions. Annotations (annotations/*.xml) must use these names;
+// `ringside lint` checks them against this table.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace ringside::behaviour {
+
+// The seven behaviour routines, one per intention (paper 2.2.3).
+enum class Intention { FaceOpponent, Approach, Recover, Evade, Attack, EscapeRopes, Defend };
+
+struct IntentionInfo {
+  std::string_view name;
+  Intention intention;
+  std::string_view description;
+};
+
+inline constexpr IntentionInfo kIntentions[] = {
+    {"face_opponent", Intention::FaceOpponent, "turn (small or large step left/right) to line up the opponent"},
+    {"approach", Intention::Approach, "step towards the opponent"},
+    {"recover", Intention::Recover, "stand off and let the head clear, regaining energy"},
+    {"evade", Intention::Evade, "slip, duck or step back out of an incoming punch"},
+    {"attack", Intention::Attack, "throw a punch chosen by distance and state"},
+    {"escape_ropes", Intention::EscapeRopes, "sidestep or step away from the ropes"},
+    {"defend", Intention::Defend, "raise the guard and block"},
+};
+
+// The six conditions of the intention generator (paper 4); each returns a confidence in [0, 1].
+inline constexpr std::string_view kConditions[] = {
+    "facing",      // the opponent is within the gaze (about 60 deg)
+    "threatened",  // an incoming punch is seen (striking joint within about 45 deg of the view)
+    "tired",       // energy is low
+    "near_ropes",  // the ring boundary is close behind or beside
+    "in_range",    // the opponent is within punching distance
+    "opening",     // the opponent is open: guard down, recovering, or off balance
+};
+
+// Who needs an action: a routine, or the bout itself (reactions are played by the simulation).
+struct ActionInfo {
+  std::string_view name;
+  std::string_view needed_by;  // intention name, or "bout"
+  std::string_view description;
+};
+
+inline constexpr ActionInfo kActions[] = {
+    {"guard", "defend", "stand in guard; the idle between actions"},
+    {"block", "defend", "gloves up, elbows in: absorb a punch"},
+    {"step_forward", "approach", "one step towards the opponent"},
+    {"step_back", "evade", "one step away"},
+    {"step_left", "escape_ropes", "one sidestep to the boxer's left"},
+    {"step_right", "escape_ropes", "one sidestep to the boxer's right"},
+    {"turn_left_small", "face_opponent", "a small turning step to the left"},
+    {"turn_left_large", "face_opponent", "a large turning step to the left"},
+    {"turn_right_small", "face_opponent", "a small turning step to the right"},
+    {"turn_right_large", "face_opponent", "a large turning step to the right"},
+    {"jab", "attack", "lead-hand straight punch"},
+    {"cross", "attack", "rear-hand straight punch"},
+    {"hook", "attack", "rear-hand (or lead) curved punch from the side"},
+    {"uppercut", "attack", "rising punch from below"},
+    {"evade", "evade", "slip or duck under a punch without stepping"},
+    {"recover", "recover", "catch breath, guard relaxed"},
+    {"hit_reaction", "bout", "recoil from a landed punch"},
+    {"fall", "bout", "go down to the canvas"},
+    {"get_up", "bout", "rise from the canvas"},
+};
+
+// Style attributes (paper 2.1.3, 2.2.1). Weights in the repertoire come from measured features
+// (docs/annotations.md); a clip's missing attributes weigh zero.
+inline constexpr std::string_view kAttributes[] = {
+    "skilled", "amateur", "offensive", "defensive", "energetic", "tired", "powerful",
+};
+
+inline bool is_action(std::string_view n) {
+  for (const auto& a : kActions)
+    if (a.name == n) return true;
+  return false;
+}
+inline bool is_attribute(std::string_view n) {
+  for (auto a : kAttributes)
+    if (a == n) return true;
+  return false;
+}
+inline bool is_condition(std::string_view n) {
+  for (auto c : kConditions)
+    if (c == n) return true;
+  return false;
+}
+inline bool is_intention(std::string_view n) {
+  for (const auto& i : kIntentions)
+    if (i.name == n) return true;
+  return false;
+}
+
+}  // namespace ringside::behaviour

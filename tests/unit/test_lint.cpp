@@ -1,0 +1,220 @@
+// Lint: each schema rejects broken files at the right line; each semantic rule fires; the shipped
+// annotations are clean.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "ringside/behaviour/vocabulary.hpp"
+#include "ringside/pipeline/lint.hpp"
+#include "test_support.hpp"
+
+using namespace ringside;
+using namespace ringside::pipeline;
+
+#ifndef RINGSIDE_SOURCE_DIR
+#define RINGSIDE_SOURCE_DIR "."
+#endif
+
+namespace {
+
+const std::string kManifest = std::string(RINGSIDE_SOURCE_DIR) + "/assets_raw/takes.xml";
+
+LintResult lint_text(const std::string& name, const std::string& xml, LintOptions opt = {}) {
+  const std::string path = test_out("lint_" + name);
+  std::ofstream(path) << xml;
+  auto r = lint_file(path, opt);
+  EXPECT_TRUE(r.ok());
+  return r.ok() ? r.value() : LintResult{};
+}
+
+std::string dump(const LintResult& r) {
+  std::string s;
+  for (const auto& f : r.findings) s += "  [" + f.code + "] " + f.where.format() + "\n";
+  return s;
+}
+
+void expect_finding(const LintResult& r, const std::string& code, int line, int col, const std::string& text,
+                    Severity sev = Severity::Error) {
+  for (const auto& f : r.findings)
+    if (f.code == code && f.where.line == line && (col == 0 || f.where.column == col) && f.where.severity == sev &&
+        f.where.message.find(text) != std::string::npos)
+      return;
+  ADD_FAILURE() << "no [" << code << "] at line " << line << ":" << col << " with '" << text << "' in\n" << dump(r);
+}
+
+std::string profile(const std::string& body_replacement_from = "", const std::string& to = "") {
+  std::string p =
+      "<?xml version=\"1.0\"?>\n"                                                      // 1
+      "<profile version=\"1\" name=\"Test\" archetype=\"boxer\">\n"                   // 2
+      "  <skill>0.5</skill>\n"                                                          // 3
+      "  <style>0.5</style>\n"                                                          // 4
+      "  <strength>0.5</strength>\n"                                                    // 5
+      "  <energy max=\"100\" moveDrainPerSecond=\"1\" punchDrain=\"4\" restRecoveryPerSecond=\"6\" landBoost=\"8\" tired=\"30\"/>\n"  // 6
+      "  <handedness>right</handedness>\n"                                              // 7
+      "  <colours skin=\"#e0ac69\" trunks=\"#c0392b\" gloves=\"#f5f5f5\" shoes=\"#f5f5f5\"/>\n"  // 8
+      "  <adjustments><adjustment condition=\"opening\" alpha=\"1.5\"/></adjustments>\n"  // 9
+      "</profile>\n";
+  if (!body_replacement_from.empty()) {
+    auto at = p.find(body_replacement_from);
+    EXPECT_NE(at, std::string::npos) << body_replacement_from;
+    p.replace(at, body_replacement_from.size(), to);
+  }
+  return p;
+}
+
+std::string repertoire(const std::string& clips, const std::string& manifest = kManifest) {
+  return "<?xml version=\"1.0\"?>\n"                                                   // 1
+         "<repertoire version=\"1\" manifest=\"" + manifest + "\">\n" +                // 2
+         clips + "</repertoire>\n";
+}
+
+}  // namespace
+
+TEST(Lint, ShippedAnnotationsAreClean) {
+  for (const char* f : {"annotations/profiles/grinder.xml", "annotations/profiles/boxer.xml",
+                        "annotations/profiles/puncher.xml", "annotations/intention_tree.xml", "assets_raw/takes.xml"}) {
+    auto r = lint_file(std::string(RINGSIDE_SOURCE_DIR) + "/" + f);
+    ASSERT_TRUE(r.ok()) << f;
+    EXPECT_EQ(r->findings.size(), 0u) << f << "\n" << dump(r.value());
+  }
+}
+
+TEST(Lint, MalformedXml) {
+  auto r = lint_text("malformed.xml", "<?xml version=\"1.0\"?>\n<profile version=\"1\">\n  <skill>0.5</skil>\n</profile>\n");
+  expect_finding(r, "xml", 3, 0, "mismatch");
+  auto e = lint_text("entity.xml", "<?xml version=\"1.0\"?>\n<!DOCTYPE p [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>\n<profile>&x;</profile>\n");
+  EXPECT_GT(e.errors(), 0) << dump(e);  // external entities are never loaded
+  auto u = lint_text("unknown.xml", "<?xml version=\"1.0\"?>\n\n<boxers/>\n");
+  expect_finding(u, "unknown-kind", 3, 1, "root element <boxers>");
+}
+
+TEST(Lint, ProfileSchemaRejectsBrokenFiles) {
+  expect_finding(lint_text("p1.xml", profile("<skill>0.5</skill>", "<skill>1.5</skill>")), "schema", 3, 0, "skill");
+  expect_finding(lint_text("p2.xml", profile("<style>0.5</style>\n", "")), "schema", 4, 5, "Expected is ( style )");
+  expect_finding(lint_text("p3.xml", profile("<handedness>right", "<handedness>both")), "schema", 7, 0, "handedness");
+  expect_finding(lint_text("p4.xml", profile("trunks=\"#c0392b\"", "trunks=\"red\"")), "schema", 8, 0, "trunks");
+  expect_finding(lint_text("p5.xml", profile("punchDrain=\"4\"", "punchDrain=\"-4\"")), "schema", 6, 0, "punchDrain");
+  expect_finding(lint_text("p6.xml", profile("alpha=\"1.5\"", "alpha=\"0\"")), "schema", 9, 0, "alpha");
+  expect_finding(lint_text("p7.xml", profile(" version=\"1\"", "")), "schema", 2, 0, "version");
+}
+
+TEST(Lint, ProfileSemantics) {
+  expect_finding(lint_text("ps1.xml", profile("condition=\"opening\"", "condition=\"hungry\"")), "unknown-condition", 9, 28,
+                 "unknown condition 'hungry'");
+  expect_finding(lint_text("ps2.xml", profile("tired=\"30\"", "tired=\"120\"")), "range", 6, 0, "tired threshold 120.000");
+  expect_finding(lint_text("ps3.xml", profile("max=\"100\"", "max=\"100\" start=\"150\"")), "range", 6, 0, "start 150.000 exceeds");
+  expect_finding(lint_text("ps4.xml", profile("landBoost=\"8\"", "landBoost=\"INF\"")), "non-finite", 6, 0, "landBoost");
+}
+
+TEST(Lint, IntentionTreeSchemaAndSemantics) {
+  const std::string head = "<?xml version=\"1.0\"?>\n<intentionTree version=\"1\">\n";
+  expect_finding(lint_text("t1.xml", head + "  <if condition=\"facing\">\n    <then><intention name=\"attack\"/></then>\n  </if>\n</intentionTree>\n"),
+                 "schema", 3, 0, "else");
+  auto r = lint_text("t2.xml", head +
+                                   "  <if condition=\"facing\">\n"                                   // 3
+                                   "    <then><if condition=\"daydreaming\">\n"                      // 4
+                                   "      <then><intention name=\"attack\"/></then>\n"               // 5
+                                   "      <else><intention name=\"dance\"/></else></if></then>\n"    // 6
+                                   "    <else><if condition=\"facing\">\n"                           // 7
+                                   "      <then><intention name=\"approach\"/></then>\n"             // 8
+                                   "      <else><intention name=\"face_opponent\"/></else></if></else>\n"  // 9
+                                   "  </if>\n</intentionTree>\n");
+  expect_finding(r, "unknown-condition", 4, 15, "unknown condition 'daydreaming'");
+  expect_finding(r, "unknown-intention", 6, 24, "unknown intention 'dance'");
+  expect_finding(r, "repeated-condition", 7, 15, "'facing' is tested again", Severity::Warning);
+  expect_finding(r, "unreachable-intention", 3, 0, "intention 'recover' is never chosen", Severity::Warning);
+}
+
+TEST(Lint, RepertoireSchemaRejectsBrokenFiles) {
+  LintOptions opt;
+  opt.check_coverage = false;
+  expect_finding(lint_text("r1.xml", repertoire("  <clip id=\"Jab 1\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\"/>\n"), opt),
+                 "schema", 3, 0, "id");
+  expect_finding(lint_text("r2.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"1.5 s\" end=\"2\" action=\"jab\"/>\n"), opt),
+                 "schema", 3, 0, "start");
+  expect_finding(lint_text("r3.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" end=\"2\" action=\"jab\"/>\n"), opt),
+                 "schema", 3, 0, "start");
+  expect_finding(lint_text("r4.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\">\n"
+                                                "    <event type=\"punch\" time=\"1.5\"/>\n  </clip>\n"), opt),
+                 "schema", 4, 0, "type");
+  expect_finding(lint_text("r5.xml", repertoire("  <derivedClip id=\"a\" from=\"b\" action=\"jab\" method=\"flip\"/>\n"), opt),
+                 "schema", 3, 0, "method");
+  expect_finding(lint_text("r6.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\">\n"
+                                                "    <attribute name=\"skilled\" weight=\"high\"/>\n  </clip>\n"), opt),
+                 "schema", 4, 0, "weight");
+}
+
+TEST(Lint, RepertoireSemantics) {
+  LintOptions opt;
+  opt.check_coverage = false;
+  auto r = lint_text("rs.xml", repertoire(
+      "  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\">\n"                   // 3
+      "    <attribute name=\"skilled\" weight=\"0.5\"/>\n"                                                    // 4
+      "    <attribute name=\"sneaky\" weight=\"0.5\"/>\n"                                                     // 5
+      "    <attribute name=\"skilled\" weight=\"NaN\"/>\n"                                                    // 6
+      "    <event type=\"impact\" time=\"11.5\" joint=\"LeftWrist\" target=\"head\"/>\n"                      // 7
+      "    <event type=\"impact\" time=\"10.5\" joint=\"LeftFist\" target=\"head\"/>\n"                       // 8
+      "    <event type=\"contact\" time=\"10.2\"/>\n"                                                         // 9
+      "  </clip>\n"                                                                                          // 10
+      "  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"3000f\" end=\"3100f\" action=\"jab\"/>\n"            // 11
+      "  <clip id=\"cross_1\" take=\"boxing_feet\" start=\"1\" end=\"2\" action=\"cross\"/>\n"                // 12
+      "  <clip id=\"hook_1\" take=\"boxing_toes\" start=\"5\" end=\"4\" action=\"haymaker\"/>\n"              // 13
+      "  <derivedClip id=\"jab_m\" from=\"jab_2\" action=\"jab\" method=\"mirror\"/>\n"                       // 14
+      "  <derivedClip id=\"loop_a\" from=\"loop_b\" action=\"jab\" method=\"mirror\"/>\n"                     // 15
+      "  <derivedClip id=\"loop_b\" from=\"loop_a\" action=\"jab\" method=\"mirror\"/>\n"                     // 16
+      "  <derivedClip id=\"turn_w\" from=\"jab_1\" action=\"turn_left_large\" method=\"yawWarp\"/>\n"         // 17
+      "  <derivedClip id=\"slow\" from=\"jab_1\" action=\"jab\" method=\"retime\" factor=\"-2\"/>\n"          // 18
+  ), opt);
+  expect_finding(r, "unknown-attribute", 5, 16, "attribute 'sneaky' is not in the vocabulary");
+  expect_finding(r, "duplicate-attribute", 6, 16, "'skilled' is given twice");
+  expect_finding(r, "non-finite-weight", 6, 31, "weight of 'skilled' is not finite");
+  expect_finding(r, "event-outside-clip", 7, 26, "impact event at 11.500 s lies outside the clip (10.000-11.000 s)");
+  expect_finding(r, "unknown-joint", 8, 38, "joint 'LeftFist' is not in take 'boxing_toes'");
+  expect_finding(r, "event-joint", 9, 12, "a contact event names its joint");
+  expect_finding(r, "duplicate-id", 11, 9, "clip id 'jab_1' is already used at line 3");
+  expect_finding(r, "clip-outside-take", 11, 53, "end 31.000 s is past the end of take 'boxing_toes' (30.680 s)");
+  expect_finding(r, "unknown-take", 12, 22, "take 'boxing_feet' is not in");
+  expect_finding(r, "unknown-action", 13, 58, "action 'haymaker' is not in the vocabulary");
+  expect_finding(r, "empty-clip", 13, 40, "start 5.000 s is not before end 4.000 s");
+  expect_finding(r, "unknown-source", 14, 27, "no clip 'jab_2' to derive it from");
+  expect_finding(r, "derivation-cycle", 15, 28, "derives from itself (loop_a -> loop_b -> loop_a)");
+  expect_finding(r, "derivation-cycle", 16, 28, "derives from itself (loop_b -> loop_a -> loop_b)");
+  expect_finding(r, "derivation-parameter", 17, 66, "yawWarp needs a finite angle");
+  expect_finding(r, "derivation-parameter", 18, 52, "retime needs a positive factor");
+  EXPECT_EQ(r.errors(), 16) << dump(r);
+}
+
+TEST(Lint, RepertoireManifestAndHashes) {
+  LintOptions opt;
+  opt.check_coverage = false;
+  expect_finding(lint_text("rm1.xml", repertoire("  <clip id=\"a\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\"/>\n",
+                                                 "/nonexistent/takes.xml"), opt),
+                 "manifest", 2, 25, "cannot use the take manifest /nonexistent/takes.xml");
+  // A manifest whose hash does not match the installed file.
+  const std::string bad = test_out("lint_bad_takes.xml");
+  {
+    std::ifstream in(kManifest);
+    std::string m((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    m.replace(m.find("ad81c1e3"), 8, "00000000");
+    std::ofstream(bad) << m;
+  }
+  auto r = lint_text("rm2.xml", repertoire("  <clip id=\"a\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\"/>\n", bad), opt);
+  expect_finding(r, "take-hash", 3, 16, "Boxing_Toes.bvh has sha256 ad81c1e3");
+  auto m = lint_file(bad);
+  ASSERT_TRUE(m.ok());
+  expect_finding(m.value(), "take-hash", 9, 9, "the manifest says 00000000");
+}
+
+TEST(Lint, RepertoireMustCoverEveryActionTheBehaviourNeeds) {
+  auto r = lint_text("rc.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\"/>\n"));
+  const int expected = static_cast<int>(std::size(behaviour::kActions)) - 1;
+  EXPECT_EQ(r.errors(), expected) << dump(r);
+  expect_finding(r, "missing-action", 2, 0, "no clip performs 'hook', which the attack routine needs");
+  expect_finding(r, "missing-action", 2, 0, "no clip performs 'get_up', which the bout simulation needs");
+}
+
+TEST(Lint, UnreadableFileIsAnIoError) {
+  auto r = lint_file("/nonexistent/profile.xml");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::Io);
+}
