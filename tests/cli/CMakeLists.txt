@@ -120,3 +120,12 @@ ringside_cli_test(lint_bad_tree ARGS lint|${XML}/bad_tree.xml EXIT 1
 ringside_cli_test(lint_json ARGS lint|${XML}/bad_tree.xml|--json EXIT 1
                   STDOUT "\"errors\": 1,.*\"code\": \"unknown-intention\",.*\"column\": 22,.*\"line\": 5")
 ringside_cli_test(lint_unreadable ARGS lint|${XML}/missing.xml EXIT 3 STDERR "missing.xml: error: cannot read")
+
+# Pictures: contact sheet and feature plot of the real take.
+ringside_cli_test(sheet_take ARGS sheet|${OUT}/Boxing_Toes.glb|--from|2|--to|4|--step|0.5|-o|${OUT}/sheet.png
+                  STDOUT "wrote .*sheet.png: 1 rows" FILE ${OUT}/sheet.png)
+ringside_cli_test(plot_take ARGS plot|${OUT}/Boxing_Toes.glb|--from|0|--to|10|-o|${OUT}/plot.png
+                  STDOUT "wrote .*plot.png: 0.00-10.00 s" FILE ${OUT}/plot.png)
+ringside_cli_test(sheet_bad_step ARGS sheet|${OUT}/Boxing_Toes.glb|--step|0|-o|${OUT}/nosheet.png EXIT 2
+                  STDERR "--step must be positive" NO_FILE ${OUT}/nosheet.png)
+set_tests_properties(cli.sheet_take cli.plot_take cli.sheet_bad_step PROPERTIES FIXTURES_REQUIRED cli_glbs)

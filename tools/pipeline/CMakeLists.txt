@@ -13,18 +13,23 @@ add_custom_command(
 add_library(ringside_pipeline STATIC
   annotations.cpp
   bvh_reader.cpp
+  contact_sheet.cpp
+  features.cpp
   file_io.cpp
   glb_builder.cpp
   ingest.cpp
   inspect.cpp
   lint.cpp
+  naming.cpp
   parallel.cpp
   pose.cpp
+  raster.cpp
   take.cpp
   take_gltf.cpp
   xml.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp)
 target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ringside_pipeline PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
 target_link_libraries(ringside_pipeline
   PUBLIC ringside::core ringside::behaviour glm::glm nlohmann_json::nlohmann_json
   PRIVATE ringside::tinygltf OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)

@@ -14,6 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "ringside/pipeline/naming.hpp"
 #include "ringside/pipeline/parallel.hpp"
 
 namespace ringside::pipeline {
@@ -271,29 +272,6 @@ void detect_up(const BvhFile& bvh, IngestReport& rep) {
     rep.warnings.push_back({bvh.path, 0, 0, Severity::Warning,
                             std::string("up axis ") + to_string(rep.up) + " is uncertain: " + rep.up_evidence +
                                 " (pass --up to be sure)"});
-}
-
-// Left/right joint naming: Left*, left*, L* followed by an upper-case letter, L_*, *_L, *.L, ...
-// Returns the side (+1 left, -1 right, 0 none) and the name with the side marker removed.
-int side_of(const std::string& name, std::string& key) {
-  auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
-  auto ends = [&](const char* s) {
-    size_t n = std::char_traits<char>::length(s);
-    return name.size() > n && name.compare(name.size() - n, n, s) == 0;
-  };
-  static const char* lp[] = {"Left", "left", "LEFT", "L_", "l_", "L.", "l."};
-  static const char* rp[] = {"Right", "right", "RIGHT", "R_", "r_", "R.", "r."};
-  for (const char* p : lp) if (starts(p)) { key = name.substr(std::strlen(p)); return 1; }
-  for (const char* p : rp) if (starts(p)) { key = name.substr(std::strlen(p)); return -1; }
-  static const char* ls[] = {"_L", "_l", ".L", ".l", "Left", "_left"};
-  static const char* rs[] = {"_R", "_r", ".R", ".r", "Right", "_right"};
-  for (const char* s : ls) if (ends(s)) { key = name.substr(0, name.size() - std::strlen(s)); return 1; }
-  for (const char* s : rs) if (ends(s)) { key = name.substr(0, name.size() - std::strlen(s)); return -1; }
-  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && std::isupper(static_cast<unsigned char>(name[1]))) {
-    key = name.substr(1);
-    return name[0] == 'L' ? 1 : -1;
-  }
-  return 0;
 }
 
 void detect_facing(const BvhFile& bvh, const glm::dquat& to_y, IngestReport& rep) {

@@ -26,5 +26,7 @@ inline void report(const Diagnostic& d) { std::fprintf(stderr, "%s\n", d.format(
 void add_ingest(CLI::App& app, int& exit);
 void add_inspect(CLI::App& app, int& exit);
 void add_lint(CLI::App& app, int& exit);
+void add_sheet(CLI::App& app, int& exit);
+void add_plot(CLI::App& app, int& exit);
 
 }  // namespace ringside::cli

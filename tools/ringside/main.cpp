@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   ringside::cli::add_ingest(app, exit);
   ringside::cli::add_inspect(app, exit);
   ringside::cli::add_lint(app, exit);
+  ringside::cli::add_sheet(app, exit);
+  ringside::cli::add_plot(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
