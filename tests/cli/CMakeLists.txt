@@ -105,7 +105,8 @@ ringside_cli_test(inspect_glb ARGS inspect|${OUT}/Boxing_Toes.glb
                   STDOUT "glb, .*joints +21 \\(\\+5 end sites\\).*frames +3069 at 100 Hz.*1 \\(22 tracks\\).*root travel")
 ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
                   STDOUT "\"animationCount\": 1.*\"frames\": 3069.*\"jointCount\": 21.*\"trackCount\": 22")
-set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED cli_glbs)
+set_tests_properties(cli.ingest_Boxing_Toes PROPERTIES FIXTURES_SETUP "cli_glbs;bt_glb")
+set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED bt_glb)
 
 # lint: the shipped annotations are clean; findings are path:line:col; --json; exit codes.
 set(ANN ${CMAKE_SOURCE_DIR}/annotations)
@@ -128,4 +129,15 @@ ringside_cli_test(plot_take ARGS plot|${OUT}/Boxing_Toes.glb|--from|0|--to|10|-o
                   STDOUT "wrote .*plot.png: 0.00-10.00 s" FILE ${OUT}/plot.png)
 ringside_cli_test(sheet_bad_step ARGS sheet|${OUT}/Boxing_Toes.glb|--step|0|-o|${OUT}/nosheet.png EXIT 2
                   STDERR "--step must be positive" NO_FILE ${OUT}/nosheet.png)
-set_tests_properties(cli.sheet_take cli.plot_take cli.sheet_bad_step PROPERTIES FIXTURES_REQUIRED cli_glbs)
+set_tests_properties(cli.sheet_take cli.plot_take cli.sheet_bad_step PROPERTIES FIXTURES_REQUIRED bt_glb)
+
+# segment: the test repertoire over the real take; lint errors stop it.
+ringside_cli_test(segment_test_repertoire ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${XML}/test_repertoire.xml|-o|${OUT}/clips.glb
+                  STDOUT "wrote .*clips.glb: 9 clips of take 'boxing_toes' \\(5 captured, 4 derived\\).*punch_a_mirror +jab"
+                  FILE ${OUT}/clips.glb FIXTURE cli_glbs)
+ringside_cli_test(segment_lint_errors ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${XML}/bad_tree.xml|-o|${OUT}/noclips.glb EXIT 1
+                  STDERR "unknown intention 'moonwalk'.*is not a repertoire" NO_FILE ${OUT}/noclips.glb)
+ringside_cli_test(inspect_clips ARGS inspect|${OUT}/clips.glb STDOUT "animations +9.*punch_a_slow: 22 tracks")
+set_tests_properties(cli.segment_test_repertoire PROPERTIES FIXTURES_REQUIRED bt_glb FIXTURES_SETUP "cli_glbs;clips_glb")
+set_tests_properties(cli.segment_lint_errors PROPERTIES FIXTURES_REQUIRED bt_glb)
+set_tests_properties(cli.inspect_clips PROPERTIES FIXTURES_REQUIRED clips_glb)

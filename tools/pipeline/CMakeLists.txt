@@ -24,6 +24,7 @@ add_library(ringside_pipeline STATIC
   parallel.cpp
   pose.cpp
   raster.cpp
+  segment.cpp
   take.cpp
   take_gltf.cpp
   xml.cpp

@@ -28,5 +28,6 @@ void add_inspect(CLI::App& app, int& exit);
 void add_lint(CLI::App& app, int& exit);
 void add_sheet(CLI::App& app, int& exit);
 void add_plot(CLI::App& app, int& exit);
+void add_segment(CLI::App& app, int& exit);
 
 }  // namespace ringside::cli

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   ringside::cli::add_lint(app, exit);
   ringside::cli::add_sheet(app, exit);
   ringside::cli::add_plot(app, exit);
+  ringside::cli::add_segment(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
