@@ -141,3 +141,22 @@ ringside_cli_test(inspect_clips ARGS inspect|${OUT}/clips.glb STDOUT "animations
 set_tests_properties(cli.segment_test_repertoire PROPERTIES FIXTURES_REQUIRED bt_glb FIXTURES_SETUP "cli_glbs;clips_glb")
 set_tests_properties(cli.segment_lint_errors PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.inspect_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
+
+# The default repertoire: lint, segment, and its weights are exactly what the tool measures.
+ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 3 warnings")
+ringside_cli_test(segment_default ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/default_clips.glb
+                  STDOUT "wrote .*default_clips.glb: 36 clips of take 'boxing_toes' \\(35 captured, 1 derived\\)"
+                  FILE ${OUT}/default_clips.glb)
+ringside_cli_test(segment_weigh ARGS segment|${OUT}/Boxing_Toes.glb|--weigh|${ANN}/repertoire.xml|-o|${OUT}/reweighed.xml
+                  STDOUT "measured the attributes of 35 clips" FILE ${OUT}/reweighed.xml)
+add_test(NAME cli.repertoire_weights_are_measured
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${ANN}/repertoire.xml ${OUT}/reweighed.xml)
+ringside_cli_test(segment_suggest ARGS segment|${OUT}/Boxing_Toes.glb|--suggest|--manifest|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml|-o|${OUT}/draft.xml
+                  STDOUT "wrote .*draft.xml: [0-9]+ suggested clips of take 'boxing_toes' \\(lead hand right" FILE ${OUT}/draft.xml)
+ringside_cli_test(lint_draft ARGS lint|${OUT}/draft.xml STDERR "lint: 1 file, 0 errors")
+set_tests_properties(cli.segment_default PROPERTIES FIXTURES_REQUIRED bt_glb FIXTURES_SETUP cli_glbs)
+set_tests_properties(cli.segment_weigh cli.segment_suggest PROPERTIES FIXTURES_REQUIRED bt_glb)
+set_tests_properties(cli.segment_weigh PROPERTIES FIXTURES_SETUP reweighed)
+set_tests_properties(cli.segment_suggest PROPERTIES FIXTURES_SETUP draft)
+set_tests_properties(cli.repertoire_weights_are_measured PROPERTIES FIXTURES_REQUIRED reweighed)
+set_tests_properties(cli.lint_draft PROPERTIES FIXTURES_REQUIRED draft)

@@ -79,6 +79,13 @@ TEST(Lint, ShippedAnnotationsAreClean) {
   }
 }
 
+TEST(Lint, DefaultRepertoireHasNoErrorsOnlyTheOptionalActionsTheTakeLacks) {
+  auto r = lint_file(std::string(RINGSIDE_SOURCE_DIR) + "/annotations/repertoire.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->errors(), 0) << dump(r.value());
+  for (const auto& f : r->findings) EXPECT_EQ(f.code, "optional-action") << f.where.format();
+}
+
 TEST(Lint, MalformedXml) {
   auto r = lint_text("malformed.xml", "<?xml version=\"1.0\"?>\n<profile version=\"1\">\n  <skill>0.5</skil>\n</profile>\n");
   expect_finding(r, "xml", 3, 0, "mismatch");
@@ -207,10 +214,14 @@ TEST(Lint, RepertoireManifestAndHashes) {
 
 TEST(Lint, RepertoireMustCoverEveryActionTheBehaviourNeeds) {
   auto r = lint_text("rc.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\"/>\n"));
-  const int expected = static_cast<int>(std::size(behaviour::kActions)) - 1;
-  EXPECT_EQ(r.errors(), expected) << dump(r);
-  expect_finding(r, "missing-action", 2, 0, "no clip performs 'hook', which the attack routine needs");
+  int required = 0, optional = 0;
+  for (const auto& a : behaviour::kActions) (a.required ? required : optional)++;
+  EXPECT_EQ(r.errors(), required - 1) << dump(r);  // jab is there
+  EXPECT_EQ(r.warnings(), optional) << dump(r);
+  expect_finding(r, "missing-action", 2, 0, "no clip performs 'cross', which the attack routine needs");
   expect_finding(r, "missing-action", 2, 0, "no clip performs 'get_up', which the bout simulation needs");
+  expect_finding(r, "optional-action", 2, 0, "no clip performs 'uppercut': the attack routine will play 'cross' instead",
+                 Severity::Warning);
 }
 
 TEST(Lint, UnreadableFileIsAnIoError) {

@@ -192,3 +192,52 @@ TEST(Segment, TakeNotInTheManifestIsAnError) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().format().find("is not in the manifest"), std::string::npos);
 }
+
+#include "ringside/pipeline/features.hpp"
+#include "ringside/pipeline/lint.hpp"
+#include "ringside/pipeline/suggest.hpp"
+
+TEST(Suggest, FindsTheAnnotatedPunchImpactsAndDraftsALintCleanRepertoire) {
+  const Take& take = boxing();
+  auto body = find_body(take);
+  ASSERT_TRUE(body.ok());
+  Features f = compute_features(take, body.value());
+  SuggestReport sr;
+  auto clips = suggest_clips(take, body.value(), f, "boxing_toes", &sr);
+  EXPECT_EQ(sr.lead_hand, 1);  // side-on, right side forward
+  EXPECT_NEAR(sr.calibration_end, 1.9, 0.1);
+  std::vector<double> found;
+  for (const auto& c : clips)
+    for (const auto& e : c.events)
+      if (e.type == "impact") found.push_back(e.time.value);
+  // The hand-annotated impacts of the default repertoire.
+  const std::string rpath = std::string(RINGSIDE_SOURCE_DIR) + "/annotations/repertoire.xml";
+  auto doc = XmlDocument::parse(read_file(rpath).value(), rpath);
+  Repertoire rep = read_repertoire(doc);
+  std::vector<double> truth;
+  for (const auto& c : rep.clips)
+    for (const auto& e : c.events)
+      if (e.type == "impact") truth.push_back(e.time.seconds(100));
+  ASSERT_FALSE(truth.empty());
+  auto matched = [](const std::vector<double>& a, const std::vector<double>& b) {
+    int n = 0;
+    for (double x : a)
+      for (double y : b)
+        if (std::abs(x - y) <= 0.1) { ++n; break; }
+    return n;
+  };
+  const double recall = double(matched(truth, found)) / truth.size();
+  const double precision = found.empty() ? 0 : double(matched(found, truth)) / found.size();
+  std::printf("suggest: %zu impacts found, %zu annotated; precision %.2f, recall %.2f (within 0.1 s)\n", found.size(),
+              truth.size(), precision, recall);
+  EXPECT_GE(recall, 0.8);
+  EXPECT_GE(precision, 0.8);
+  // The draft lints without errors (a draft's missing actions are warnings).
+  const std::string draft = test_out("draft.xml");
+  ASSERT_TRUE(write_file_atomic(draft, repertoire_xml(clips, std::string(RINGSIDE_SOURCE_DIR) + "/assets_raw/takes.xml", true,
+                                                      "test draft")).ok());
+  auto lint = lint_file(draft);
+  ASSERT_TRUE(lint.ok());
+  EXPECT_EQ(lint->errors(), 0);
+  for (const auto& x : lint->findings) EXPECT_NE(x.where.severity, Severity::Error) << x.where.format();
+}

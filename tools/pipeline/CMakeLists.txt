@@ -25,6 +25,7 @@ add_library(ringside_pipeline STATIC
   pose.cpp
   raster.cpp
   segment.cpp
+  suggest.cpp
   take.cpp
   take_gltf.cpp
   xml.cpp

@@ -157,10 +157,20 @@ struct Linter {
     if (opt.check_coverage) {
       std::set<std::string> performed;
       for (const auto& c : r.clips) performed.insert(c.action);
-      for (const auto& a : bv::kActions)
-        if (!performed.count(std::string(a.name)))
-          error(r.line, "missing-action", "no clip performs '" + std::string(a.name) + "', which the " + std::string(a.needed_by) +
-                                              (a.needed_by == "bout" ? " simulation" : " routine") + " needs");
+      const bool draft = xml_attr(doc.root(), "draft") == "true" || xml_attr(doc.root(), "draft") == "1";
+      for (const auto& a : bv::kActions) {
+        if (performed.count(std::string(a.name))) continue;
+        const std::string who = std::string(a.needed_by) + (a.needed_by == "bout" ? " simulation" : " routine");
+        if (a.required)
+          add(doc.at_line(r.line, draft ? Severity::Warning : Severity::Error,
+                          "no clip performs '" + std::string(a.name) + "', which the " + who + " needs"),
+              "missing-action");
+        else
+          add(doc.at_line(r.line, Severity::Warning,
+                          "no clip performs '" + std::string(a.name) + "': the " + who + " will play '" +
+                              std::string(a.fallback) + "' instead"),
+              "optional-action");
+      }
     }
   }
 

@@ -1,11 +1,15 @@
 // ringside segment TAKE.glb --repertoire R.xml -o clips.glb
 #include <cstdio>
+#include <filesystem>
+#include <map>
 
 #include "cli.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/lint.hpp"
 #include "ringside/pipeline/segment.hpp"
+#include "ringside/pipeline/features.hpp"
+#include "ringside/pipeline/suggest.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
 namespace ringside::cli {
@@ -13,12 +17,99 @@ namespace ringside::cli {
 namespace {
 
 struct SegmentArgs {
-  std::string input, repertoire, output;
-  bool json = false;
+  std::string input, repertoire, output, manifest = "assets_raw/takes.xml", weigh;
+  bool json = false, suggest = false;
 };
+
+// --suggest: a draft repertoire from the take's motion features.
+int run_suggest(const SegmentArgs& a) {
+  using namespace ringside::pipeline;
+  auto take = read_take_gltf(a.input);
+  if (!take) return report(take.error());
+  auto manifest = load_manifest(a.manifest);
+  if (!manifest) return report(manifest.error());
+  std::string sha = take->extras.contains("ringside") ? take->extras["ringside"]["source"].value("sha256", "") : "";
+  std::string take_id;
+  for (const auto& t : manifest->takes)
+    if (t.sha256 == sha) take_id = t.id;
+  if (take_id.empty()) return report(Error::input(a.input, 0, 0, "its source is not in the manifest " + a.manifest));
+  auto body = find_body(take.value());
+  if (!body) {
+    Error e = body.error();
+    e.where.path = a.input;
+    return report(e);
+  }
+  Features f = compute_features(take.value(), body.value());
+  SuggestReport sr;
+  auto clips = suggest_clips(take.value(), body.value(), f, take_id, &sr);
+  // The draft's manifest path is written relative to the draft's folder.
+  namespace fs = std::filesystem;
+  std::string rel = fs::relative(fs::absolute(a.manifest), fs::absolute(fs::path(a.output)).parent_path()).string();
+  std::string xml = repertoire_xml(clips, rel, true,
+                                   "Draft from ringside segment --suggest on " + a.input + " (take " + take_id + "); lead hand " +
+                                       (sr.lead_hand == 0 ? "left" : "right") + "; punches go out " +
+                                       std::to_string(static_cast<int>(std::lround(sr.stance_offset))) +
+                                       " deg from the hips' forward (steps are named in that frame). Review every clip before use.");
+  if (auto st = write_file_atomic(a.output, xml); !st) return report(st.error());
+  std::map<std::string, int> kinds;
+  for (const auto& c : clips) kinds[c.action]++;
+  std::printf("wrote %s: %zu suggested clips of take '%s' (lead hand %s, punches %+.0f deg from the hips' forward, "
+              "T-pose skipped until %.2f s)\n", a.output.c_str(), clips.size(), take_id.c_str(),
+              sr.lead_hand == 0 ? "left" : "right", sr.stance_offset, sr.calibration_end);
+  for (const auto& [k, n] : kinds) std::printf("  %-18s %d\n", k.c_str(), n);
+  return kOk;
+}
+
+// --weigh R.xml: recompute every measured attribute weight of R's clips of this take.
+int run_weigh(const SegmentArgs& a) {
+  using namespace ringside::pipeline;
+  auto take = read_take_gltf(a.input);
+  if (!take) return report(take.error());
+  auto text = read_file(a.weigh);
+  if (!text) return report(text.error());
+  auto doc = XmlDocument::parse(std::move(text).value(), a.weigh);
+  std::vector<Diagnostic> findings = doc.parse_findings();
+  if (findings.empty()) doc.validate(schema_for("repertoire"), "repertoire.xsd", findings);
+  if (!findings.empty()) {
+    for (const auto& d : findings) report(d);
+    return kBadInput;
+  }
+  Repertoire rep = read_repertoire(doc);
+  auto body = find_body(take.value());
+  if (!body) return report(body.error());
+  Features f = compute_features(take.value(), body.value());
+  int weighed = 0;
+  for (auto& c : rep.clips) {
+    if (c.derived) continue;
+    MoveContext ctx;
+    const double start = c.start.seconds(take->frame_rate), end = c.end.seconds(take->frame_rate);
+    if (c.action == "jab" || c.action == "cross" || c.action == "hook" || c.action == "uppercut")
+      ctx.striking_hand = striking_hand(f, start, end);
+    std::vector<ClipAttribute> kept;
+    for (const auto& x : c.attributes)
+      if (x.source.rfind("judgement", 0) == 0) kept.push_back(x);
+    for (auto& m : measure_attributes(f, body.value(), start, end, c.action, ctx)) {
+      bool judged = false;
+      for (const auto& k : kept) judged = judged || k.name == m.name;
+      if (!judged) kept.push_back(m);
+    }
+    c.attributes = kept;
+    ++weighed;
+  }
+  std::string description;
+  for (auto* d : xml_children(doc.root(), "description")) description = xml_text(d);
+  const bool draft = xml_attr(doc.root(), "draft") == "true";
+  if (auto st = write_file_atomic(a.output, repertoire_xml(rep.clips, rep.manifest, draft, description)); !st)
+    return report(st.error());
+  std::printf("wrote %s: measured the attributes of %d clips\n", a.output.c_str(), weighed);
+  return kOk;
+}
 
 int run_segment(const SegmentArgs& a) {
   using namespace ringside::pipeline;
+  if (a.suggest) return run_suggest(a);
+  if (!a.weigh.empty()) return run_weigh(a);
+  if (a.repertoire.empty()) return report(Error::usage("segment needs --repertoire R.xml, --suggest or --weigh R.xml"));
   // Lint first: a repertoire with errors is not cut. (Coverage is pack's concern.)
   LintOptions lo;
   lo.check_coverage = false;
@@ -74,8 +165,13 @@ void add_segment(CLI::App& app, int& exit) {
   auto args = std::make_shared<SegmentArgs>();
   auto* cmd = app.add_subcommand("segment", "Cut a take into the clips of a repertoire (root motion relative to each clip's start)");
   cmd->add_option("input", args->input, "take.glb (from ringside ingest)")->required();
-  cmd->add_option("--repertoire", args->repertoire, "repertoire XML (linted first)")->required();
-  cmd->add_option("-o,--output", args->output, "clips.glb to write: one animation per clip")->required();
+  auto* rep = cmd->add_option("--repertoire", args->repertoire, "repertoire XML (linted first)");
+  cmd->add_flag("--suggest", args->suggest, "instead, propose cuts, moves, events and weights as a draft repertoire XML")
+      ->excludes(rep);
+  cmd->add_option("--weigh", args->weigh, "instead, rewrite R.xml's measured attribute weights (docs/annotations.md) to -o")
+      ->excludes(rep);
+  cmd->add_option("--manifest", args->manifest, "with --suggest: the take manifest")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "clips.glb (or, with --suggest, draft.xml) to write")->required();
   cmd->add_flag("--json", args->json, "print the clips' action, attributes, events and root motion as JSON");
   cmd->footer("Exit codes: 0 ok, 1 bad input (including lint errors), 2 bad usage, 3 I/O failure.\n"
               "Example: ringside segment build/assets/take.glb --repertoire annotations/repertoire.xml -o build/assets/clips.glb");

@@ -1,4 +1,5 @@
 // ringside sheet TAKE.glb -o sheet.png [--from S] [--to S] [--step S] [--columns N]
+#include <algorithm>
 #include <cstdio>
 
 #include "cli.hpp"
@@ -10,7 +11,8 @@ namespace ringside::cli {
 namespace {
 
 struct SheetArgs {
-  std::string input, output, animation;
+  std::string input, output;
+  std::vector<std::string> animations;
   double from = 0, to = -1, step = 0.25;
   int columns = 8, height = 120;
 };
@@ -24,14 +26,15 @@ int run_sheet(const SheetArgs& a) {
   std::vector<SheetRow> rows;
   for (size_t i = 0; i < take->animations.size(); ++i) {
     const auto& anim = take->animations[i];
-    if (!a.animation.empty() && anim.name != a.animation) continue;
+    if (!a.animations.empty() && std::find(a.animations.begin(), a.animations.end(), anim.name) == a.animations.end())
+      continue;
     const double to = a.to >= 0 ? std::min(a.to, anim.duration()) : anim.duration();
     auto r = rows_over_time(a.from, to, a.step, a.columns, static_cast<int>(i));
     if (take->animations.size() > 1)
       for (auto& row : r) row.title = anim.name + "  " + row.title;
     rows.insert(rows.end(), r.begin(), r.end());
   }
-  if (rows.empty()) return report(Error::usage("no animation named '" + a.animation + "' in " + a.input));
+  if (rows.empty()) return report(Error::usage("none of the animations asked for is in " + a.input));
   SheetOptions opt;
   opt.cell_height = a.height;
   Image img = render_contact_sheet(take.value(), rows, opt);
@@ -47,7 +50,8 @@ void add_sheet(CLI::App& app, int& exit) {
   auto* cmd = app.add_subcommand("sheet", "Draw a stick-figure contact sheet (front, side, top views) of a take or clips");
   cmd->add_option("input", args->input, "take.glb or clips.glb")->required();
   cmd->add_option("-o,--output", args->output, "PNG to write")->required();
-  cmd->add_option("--animation", args->animation, "only this animation (default: all, one block each)");
+  cmd->add_option("--animation", args->animations, "only these animations, by name (repeatable; default: all)")
+      ->delimiter(',');
   cmd->add_option("--from", args->from, "first time drawn, seconds")->capture_default_str();
   cmd->add_option("--to", args->to, "last time drawn, seconds (default: the end)");
   cmd->add_option("--step", args->step, "seconds between drawings")->capture_default_str();

@@ -39,32 +39,36 @@ inline constexpr std::string_view kConditions[] = {
 };
 
 // Who needs an action: a routine, or the bout itself (reactions are played by the simulation).
+// A required action must have a clip; an optional one may be missing, and its routine then plays
+// the fallback instead (so a repertoire without uppercuts still boxes).
 struct ActionInfo {
   std::string_view name;
   std::string_view needed_by;  // intention name, or "bout"
+  bool required;
+  std::string_view fallback;   // optional actions: what is played instead
   std::string_view description;
 };
 
 inline constexpr ActionInfo kActions[] = {
-    {"guard", "defend", "stand in guard; the idle between actions"},
-    {"block", "defend", "gloves up, elbows in: absorb a punch"},
-    {"step_forward", "approach", "one step towards the opponent"},
-    {"step_back", "evade", "one step away"},
-    {"step_left", "escape_ropes", "one sidestep to the boxer's left"},
-    {"step_right", "escape_ropes", "one sidestep to the boxer's right"},
-    {"turn_left_small", "face_opponent", "a small turning step to the left"},
-    {"turn_left_large", "face_opponent", "a large turning step to the left"},
-    {"turn_right_small", "face_opponent", "a small turning step to the right"},
-    {"turn_right_large", "face_opponent", "a large turning step to the right"},
-    {"jab", "attack", "lead-hand straight punch"},
-    {"cross", "attack", "rear-hand straight punch"},
-    {"hook", "attack", "rear-hand (or lead) curved punch from the side"},
-    {"uppercut", "attack", "rising punch from below"},
-    {"evade", "evade", "slip or duck under a punch without stepping"},
-    {"recover", "recover", "catch breath, guard relaxed"},
-    {"hit_reaction", "bout", "recoil from a landed punch"},
-    {"fall", "bout", "go down to the canvas"},
-    {"get_up", "bout", "rise from the canvas"},
+    {"guard", "defend", true, "", "stand in guard; the idle between actions"},
+    {"block", "defend", true, "", "gloves up, elbows in: cover up against a punch"},
+    {"step_forward", "approach", true, "", "one step towards the opponent"},
+    {"step_back", "evade", true, "", "one step away"},
+    {"step_left", "escape_ropes", true, "", "one sidestep to the boxer's left"},
+    {"step_right", "escape_ropes", true, "", "one sidestep to the boxer's right"},
+    {"turn_left_small", "face_opponent", true, "", "a small turning step to the left"},
+    {"turn_left_large", "face_opponent", true, "", "a large turning step to the left"},
+    {"turn_right_small", "face_opponent", true, "", "a small turning step to the right"},
+    {"turn_right_large", "face_opponent", true, "", "a large turning step to the right"},
+    {"jab", "attack", true, "", "lead-hand straight punch"},
+    {"cross", "attack", true, "", "rear-hand straight punch"},
+    {"hook", "attack", false, "cross", "curved punch from the side, arm bent"},
+    {"uppercut", "attack", false, "cross", "rising punch from below"},
+    {"evade", "evade", false, "step_back", "slip or duck under a punch without stepping"},
+    {"recover", "recover", false, "guard", "catch breath, guard relaxed"},
+    {"hit_reaction", "bout", true, "", "recoil from a landed punch"},
+    {"fall", "bout", true, "", "go down to the canvas"},
+    {"get_up", "bout", true, "", "rise from the canvas"},
 };
 
 // Style attributes (paper 2.1.3, 2.2.1). Weights in the repertoire come from measured features
