@@ -6,7 +6,7 @@
     getting up is recover, and turn_left_large is derived by mirroring the captured large right turn.
     The boxer stands right side forward (southpaw): the lead (right) hand jabs, and punches go out
     about 60 degrees to the right of the hips' forward, the frame in which steps are named. The take
-    holds no hook, uppercut or slip: those optional actions fall back (lint warns). Attribute weights
+    holds one hook (relabelled by eye) and no uppercut or slip: those fall back (lint warns). Attribute weights
     are measured by `ringside segment --weigh` with the formulas of docs/annotations.md.</description>
   <clip id="step_back_01" take="boxing_toes" start="2.31" end="2.68" action="step_back">
     <attribute name="energetic" weight="0.393" source="peak root speed 0.47 m/s / 1.2"/>
@@ -35,8 +35,8 @@
     <attribute name="powerful" weight="0.29" source="peak fist speed 5.45 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="3.49" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.44 -&gt; 0.99, fist rise 0.31 m, hip turn 17 deg</note>
+    <event type="impact" time="3.50" joint="RightWrist" target="head"/>
+    <note>impact by eye at 3.50 s on a 0.04 s contact sheet; suggest: right hand: extension 0.44 -&gt; 0.99, fist rise 0.31 m, hip turn 17 deg</note>
   </clip>
   <clip id="step_back_02" take="boxing_toes" start="3.74" end="4.23" action="step_back">
     <attribute name="energetic" weight="0.516" source="peak root speed 0.62 m/s / 1.2"/>
@@ -73,9 +73,9 @@
     <attribute name="powerful" weight="0.446" source="peak fist speed 6.23 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="5.17" joint="RightWrist" target="head"/>
+    <event type="impact" time="5.19" joint="RightWrist" target="head"/>
     <event type="contact" time="5.40" joint="RightToes"/>
-    <note>right hand: extension 0.37 -&gt; 0.98, fist rise 0.15 m, hip turn 11 deg</note>
+    <note>impact by eye at 5.19 s on a 0.04 s contact sheet; suggest: right hand: extension 0.37 -&gt; 0.98, fist rise 0.15 m, hip turn 11 deg</note>
   </clip>
   <clip id="cross_01" take="boxing_toes" start="5.55" end="6.41" action="cross">
     <attribute name="energetic" weight="0.92" source="peak fist speed 7.36 m/s / 8"/>
@@ -85,8 +85,8 @@
     <attribute name="powerful" weight="0.673" source="peak fist speed 7.36 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="5.78" joint="LeftWrist" target="head"/>
-    <note>left hand: extension 0.40 -&gt; 0.97, fist rise -0.06 m, hip turn 71 deg</note>
+    <event type="impact" time="5.80" joint="LeftWrist" target="head"/>
+    <note>impact by eye at 5.80 s on a 0.04 s contact sheet; suggest: left hand: extension 0.40 -&gt; 0.97, fist rise -0.06 m, hip turn 71 deg</note>
   </clip>
   <clip id="jab_03" take="boxing_toes" start="6.01" end="6.84" action="jab">
     <attribute name="energetic" weight="0.683" source="peak fist speed 5.47 m/s / 8"/>
@@ -97,8 +97,8 @@
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
     <event type="contact" time="6.44" joint="RightToes"/>
-    <event type="impact" time="6.52" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.33 -&gt; 0.99, fist rise 0.21 m, hip turn 91 deg</note>
+    <event type="impact" time="6.54" joint="RightWrist" target="head"/>
+    <note>impact by eye at 6.54 s on a 0.04 s contact sheet; suggest: right hand: extension 0.33 -&gt; 0.99, fist rise 0.21 m, hip turn 91 deg</note>
   </clip>
   <clip id="turn_left_small_01" take="boxing_toes" start="6.95" end="7.31" action="turn_left_small">
     <attribute name="energetic" weight="0.26" source="peak root speed 0.31 m/s / 1.2"/>
@@ -128,7 +128,7 @@
     <attribute name="amateur" weight="0" source="1 - skilled"/>
     <note>root travel 0.22 m (towards the punches -0.21, to their left +0.08)</note>
   </clip>
-  <clip id="jab_04" take="boxing_toes" start="8.65" end="9.57" action="jab">
+  <clip id="hook_01" take="boxing_toes" start="8.65" end="9.57" action="hook">
     <attribute name="energetic" weight="0.905" source="peak fist speed 7.24 m/s / 8"/>
     <attribute name="tired" weight="0.095" source="1 - energetic"/>
     <attribute name="defensive" weight="1" source="guard fraction 1.00"/>
@@ -136,8 +136,8 @@
     <attribute name="powerful" weight="0.648" source="peak fist speed 7.24 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="8.98" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.36 -&gt; 0.83, fist rise -0.12 m, hip turn 13 deg</note>
+    <event type="impact" time="9.00" joint="RightWrist" target="head"/>
+    <note>relabelled hook by eye: the lead arm stays bent (extension 0.83) and sweeps round in the top view; impact by eye at 9.00 s on a 0.04 s contact sheet; suggest: right hand: extension 0.36 -&gt; 0.83, fist rise -0.12 m, hip turn 13 deg</note>
   </clip>
   <clip id="jab_05" take="boxing_toes" start="9.51" end="10.29" action="jab">
     <attribute name="energetic" weight="0.658" source="peak fist speed 5.27 m/s / 8"/>
@@ -148,8 +148,8 @@
     <attribute name="skilled" weight="0.975" source="guard kept by the other hand(s): 0.97"/>
     <attribute name="amateur" weight="0.025" source="1 - skilled"/>
     <event type="contact" time="9.86" joint="RightToes"/>
-    <event type="impact" time="9.98" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.34 -&gt; 0.99, fist rise 0.36 m, hip turn 81 deg</note>
+    <event type="impact" time="10.00" joint="RightWrist" target="head"/>
+    <note>impact by eye at 10.00 s on a 0.04 s contact sheet; suggest: right hand: extension 0.34 -&gt; 0.99, fist rise 0.36 m, hip turn 81 deg</note>
   </clip>
   <clip id="step_back_04" take="boxing_toes" start="10.26" end="10.82" action="step_back">
     <attribute name="energetic" weight="0.322" source="peak root speed 0.39 m/s / 1.2"/>
@@ -177,8 +177,8 @@
     <attribute name="powerful" weight="0.308" source="peak fist speed 5.54 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="11.94" joint="RightWrist" target="body"/>
-    <note>right hand: extension 0.39 -&gt; 0.84, fist rise -0.48 m, hip turn 10 deg</note>
+    <event type="impact" time="11.96" joint="RightWrist" target="body"/>
+    <note>impact by eye at 11.96 s on a 0.04 s contact sheet; suggest: right hand: extension 0.39 -&gt; 0.84, fist rise -0.48 m, hip turn 10 deg</note>
   </clip>
   <clip id="jab_07" take="boxing_toes" start="12.34" end="12.82" action="jab">
     <attribute name="energetic" weight="0.712" source="peak fist speed 5.69 m/s / 8"/>
@@ -188,8 +188,8 @@
     <attribute name="powerful" weight="0.339" source="peak fist speed 5.69 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="12.52" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.48 -&gt; 0.99, fist rise 0.34 m, hip turn 1 deg</note>
+    <event type="impact" time="12.54" joint="RightWrist" target="head"/>
+    <note>impact by eye at 12.54 s on a 0.04 s contact sheet; suggest: right hand: extension 0.48 -&gt; 0.99, fist rise 0.34 m, hip turn 1 deg</note>
   </clip>
   <clip id="guard_01" take="boxing_toes" start="12.82" end="14.03" action="guard">
     <attribute name="energetic" weight="0.776" source="peak body speed 0.78 m/s / 1.0"/>
@@ -208,8 +208,8 @@
     <attribute name="powerful" weight="0.125" source="peak fist speed 4.63 m/s: (v - 4) / 5"/>
     <attribute name="skilled" weight="1" source="guard kept by the other hand(s): 1.00"/>
     <attribute name="amateur" weight="0" source="1 - skilled"/>
-    <event type="impact" time="14.22" joint="RightWrist" target="head"/>
-    <note>right hand: extension 0.50 -&gt; 0.99, fist rise 0.36 m, hip turn 14 deg</note>
+    <event type="impact" time="14.24" joint="RightWrist" target="head"/>
+    <note>impact by eye at 14.24 s on a 0.04 s contact sheet; suggest: right hand: extension 0.50 -&gt; 0.99, fist rise 0.36 m, hip turn 14 deg</note>
   </clip>
   <clip id="turn_right_small_02" take="boxing_toes" start="14.41" end="14.86" action="turn_right_small">
     <attribute name="energetic" weight="0.346" source="peak root speed 0.42 m/s / 1.2"/>

@@ -143,7 +143,7 @@ set_tests_properties(cli.segment_lint_errors PROPERTIES FIXTURES_REQUIRED bt_glb
 set_tests_properties(cli.inspect_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
 
 # The default repertoire: lint, segment, and its weights are exactly what the tool measures.
-ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 3 warnings")
+ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 2 warnings")
 ringside_cli_test(segment_default ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/default_clips.glb
                   STDOUT "wrote .*default_clips.glb: 36 clips of take 'boxing_toes' \\(35 captured, 1 derived\\)"
                   FILE ${OUT}/default_clips.glb)

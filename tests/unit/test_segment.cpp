@@ -226,10 +226,16 @@ TEST(Suggest, FindsTheAnnotatedPunchImpactsAndDraftsALintCleanRepertoire) {
         if (std::abs(x - y) <= 0.1) { ++n; break; }
     return n;
   };
+  double offset = 0;
+  for (double x : truth) {
+    double best = 1e9;
+    for (double y : found) best = std::min(best, std::abs(x - y));
+    offset += best / truth.size();
+  }
   const double recall = double(matched(truth, found)) / truth.size();
   const double precision = found.empty() ? 0 : double(matched(found, truth)) / found.size();
-  std::printf("suggest: %zu impacts found, %zu annotated; precision %.2f, recall %.2f (within 0.1 s)\n", found.size(),
-              truth.size(), precision, recall);
+  std::printf("suggest: %zu impacts found, %zu annotated; precision %.2f, recall %.2f (within 0.1 s); mean offset %.3f s\n",
+              found.size(), truth.size(), precision, recall, offset);
   EXPECT_GE(recall, 0.8);
   EXPECT_GE(precision, 0.8);
   // The draft lints without errors (a draft's missing actions are warnings).

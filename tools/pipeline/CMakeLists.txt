@@ -31,7 +31,7 @@ add_library(ringside_pipeline STATIC
   xml.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp)
 target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(ringside_pipeline PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
+target_include_directories(ringside_pipeline SYSTEM PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
 target_link_libraries(ringside_pipeline
   PUBLIC ringside::core ringside::behaviour glm::glm nlohmann_json::nlohmann_json
   PRIVATE ringside::tinygltf OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
