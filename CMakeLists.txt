@@ -19,6 +19,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 warns falsely about std::string concatenation (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
 
 # Dependencies (Debian 12 packages; see scripts/setup and docs/index.md).
 find_package(draco CONFIG REQUIRED)

@@ -86,6 +86,29 @@ TEST(Lint, DefaultRepertoireHasNoErrorsOnlyTheOptionalActionsTheTakeLacks) {
   for (const auto& f : r->findings) EXPECT_EQ(f.code, "optional-action") << f.where.format();
 }
 
+TEST(Lint, TakeManifestSchemaRejectsBrokenFiles) {
+  const std::string head = "<?xml version=\"1.0\"?>\n<takes>\n";
+  const std::string take =
+      "  <take id=\"t\" format=\"bvh\" package=\"p\" path=\"/x.bvh\" sha256=\"%SHA%\">\n"          // 3
+      "    <source>s</source><licence spdx=\"MIT\">l</licence><upAxis value=\"%UP%\">u</upAxis>\n"  // 4
+      "    <units value=\"cm\">c</units><frameRate hz=\"100\" frames=\"%FRAMES%\">r</frameRate>\n"  // 5
+      "  </take>\n";
+  auto make = [&](std::string sha, std::string up, std::string frames) {
+    std::string t = take;
+    t.replace(t.find("%SHA%"), 5, sha);
+    t.replace(t.find("%UP%"), 4, up);
+    t.replace(t.find("%FRAMES%"), 8, frames);
+    return head + t + "</takes>\n";
+  };
+  const std::string sha(64, 'a');
+  LintOptions opt;
+  opt.check_hashes = false;
+  EXPECT_EQ(lint_text("m0.xml", make(sha, "+Y", "10"), opt).findings.size(), 0u);
+  expect_finding(lint_text("m1.xml", make("abc", "+Y", "10"), opt), "schema", 3, 0, "sha256");
+  expect_finding(lint_text("m2.xml", make(sha, "up", "10"), opt), "schema", 4, 0, "value");
+  expect_finding(lint_text("m3.xml", make(sha, "+Y", "0"), opt), "schema", 5, 0, "frames");
+}
+
 TEST(Lint, MalformedXml) {
   auto r = lint_text("malformed.xml", "<?xml version=\"1.0\"?>\n<profile version=\"1\">\n  <skill>0.5</skil>\n</profile>\n");
   expect_finding(r, "xml", 3, 0, "mismatch");

@@ -247,3 +247,31 @@ TEST(Suggest, FindsTheAnnotatedPunchImpactsAndDraftsALintCleanRepertoire) {
   EXPECT_EQ(lint->errors(), 0);
   for (const auto& x : lint->findings) EXPECT_NE(x.where.severity, Severity::Error) << x.where.format();
 }
+
+TEST(Segment, MirroringAnAsymmetricSkeletonSaysHowFarItIsFromSymmetric) {
+  auto path = take_path("01_01.bvh");
+  auto bvh = read_bvh(path);
+  IngestOptions opt;
+  opt.source_sha256 = sha256_hex(read_file(path).value());
+  auto take = ingest_bvh(bvh.value(), opt);
+  ASSERT_TRUE(take.ok());
+  const std::string rpath = test_out("cmu_repertoire.xml");
+  {
+    std::FILE* f = std::fopen(rpath.c_str(), "wb");
+    std::string x = "<?xml version=\"1.0\"?>\n<repertoire version=\"1\" manifest=\"" + std::string(RINGSIDE_SOURCE_DIR) +
+                    "/assets_raw/takes.xml\">\n  <clip id=\"walk\" take=\"cmu_01_01\" start=\"1\" end=\"2\" action=\"step_forward\"/>\n"
+                    "  <derivedClip id=\"walk_m\" from=\"walk\" action=\"step_forward\" method=\"mirror\"/>\n</repertoire>\n";
+    std::fwrite(x.data(), 1, x.size(), f);
+    std::fclose(f);
+  }
+  auto doc = XmlDocument::parse(read_file(rpath).value(), rpath);
+  Repertoire rep = read_repertoire(doc);
+  auto manifest = load_manifest(rep.manifest_path());
+  ASSERT_TRUE(manifest.ok());
+  SegmentReport sr;
+  auto clips = segment_take(take.value(), rep, manifest.value(), &sr);
+  ASSERT_TRUE(clips.ok()) << clips.error().format();
+  ASSERT_EQ(sr.warnings.size(), 1u);
+  EXPECT_EQ(sr.warnings[0].line, 4);
+  EXPECT_NE(sr.warnings[0].message.find("the skeleton is not symmetric"), std::string::npos) << sr.warnings[0].format();
+}

@@ -261,6 +261,24 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       described.events.clear();
       nlohmann::json src_events = src.extras["ringside"]["events"];
       if (c.method == "mirror") {
+        // Mirroring assumes a symmetric skeleton: say how far the rest pose is from one.
+        double worst = 0;
+        std::string worst_joint;
+        for (const auto& node : take.nodes) {
+          if (side_of(node.name) <= 0) continue;
+          int partner = take.find_node(mirror_name(node.name));
+          if (partner < 0) continue;
+          const auto& a = node.translation;
+          const auto& b = take.nodes[partner].translation;
+          double d = std::sqrt(double(a[0] + b[0]) * (a[0] + b[0]) + double(a[1] - b[1]) * (a[1] - b[1]) +
+                               double(a[2] - b[2]) * (a[2] - b[2]));
+          if (d > worst) { worst = d; worst_joint = node.name; }
+        }
+        if (worst > 1e-3)
+          report.warnings.push_back({rep.path, c.line, 0, Severity::Warning,
+                                     "derived clip '" + c.id + "': the skeleton is not symmetric (the rest offsets of '" +
+                                         worst_joint + "' and its partner differ by " + std::to_string(worst * 1000).substr(0, 5) +
+                                         " mm from mirror images), so the mirror is approximate"});
         auto m = mirror_clip(take, src, c.id);
         if (!m) {
           Error e = m.error();

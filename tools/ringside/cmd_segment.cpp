@@ -137,6 +137,7 @@ int run_segment(const SegmentArgs& a) {
     if (e.where.path.empty()) e.where.path = a.input;
     return report(e);
   }
+  for (const auto& w : sr.warnings) report(w);
   if (clips->animations.empty())
     return report(Error::input(a.repertoire, 0, 0, "has no clips of take '" + sr.take_id + "'"));
   if (auto st = write_take_glb(clips.value(), a.output); !st) return report(st.error());
