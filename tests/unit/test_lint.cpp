@@ -11,10 +11,6 @@
 using namespace ringside;
 using namespace ringside::pipeline;
 
-#ifndef RINGSIDE_SOURCE_DIR
-#define RINGSIDE_SOURCE_DIR "."
-#endif
-
 namespace {
 
 const std::string kManifest = std::string(RINGSIDE_SOURCE_DIR) + "/assets_raw/takes.xml";

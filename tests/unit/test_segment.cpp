@@ -17,10 +17,6 @@
 using namespace ringside;
 using namespace ringside::pipeline;
 
-#ifndef RINGSIDE_SOURCE_DIR
-#define RINGSIDE_SOURCE_DIR "."
-#endif
-
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -190,7 +186,7 @@ TEST(Segment, TakeNotInTheManifestIsAnError) {
   Manifest m;
   auto r = segment_take(t, Repertoire{}, m);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().format().find("is not in the manifest"), std::string::npos);
+  EXPECT_NE(r.error().format().find("is not in the manifest"), std::string::npos) << r.error().format();
 }
 
 #include "ringside/pipeline/features.hpp"

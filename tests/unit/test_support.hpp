@@ -8,11 +8,16 @@
 #ifndef RINGSIDE_TAKES_DIR
 #define RINGSIDE_TAKES_DIR "/usr/share/assimp/models/BVH"
 #endif
+#ifndef RINGSIDE_SOURCE_DIR
+#define RINGSIDE_SOURCE_DIR "."
+#endif
 #ifndef RINGSIDE_TEST_OUT
 #define RINGSIDE_TEST_OUT "test_out"
 #endif
 
 inline std::string take_path(const std::string& file) { return std::string(RINGSIDE_TAKES_DIR) + "/" + file; }
+
+inline std::string source_path(const std::string& relative) { return std::string(RINGSIDE_SOURCE_DIR) + "/" + relative; }
 
 inline std::string test_out(const std::string& file) {
   std::filesystem::path dir = std::filesystem::path(RINGSIDE_TEST_OUT) / "unit";

@@ -175,17 +175,20 @@ RootMotion root_motion(const Take& take, const Animation& clip) {
   return m;
 }
 
+const ManifestTake* manifest_take_of(const Take& take, const Manifest& manifest) {
+  if (!take.extras.contains("ringside") || !take.extras["ringside"].contains("source")) return nullptr;
+  const std::string sha = take.extras["ringside"]["source"].value("sha256", "");
+  for (const auto& t : manifest.takes)
+    if (!sha.empty() && t.sha256 == sha) return &t;
+  return nullptr;
+}
+
 Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifest& manifest, SegmentReport* report_out) {
   SegmentReport report;
-  std::string sha;
-  if (take.extras.contains("ringside") && take.extras["ringside"].contains("source"))
-    sha = take.extras["ringside"]["source"].value("sha256", "");
-  const ManifestTake* mt = nullptr;
-  for (const auto& t : manifest.takes)
-    if (!sha.empty() && t.sha256 == sha) mt = &t;
+  const ManifestTake* mt = manifest_take_of(take, manifest);
   if (!mt)
-    return Error::input("", 0, 0, "the take's source (sha256 " + (sha.empty() ? std::string("unknown") : sha) +
-                                      ") is not in the manifest " + manifest.path + ": ingest a take the manifest lists");
+    return Error::input("", 0, 0, "the take's source is not in the manifest " + manifest.path +
+                                      " (no take there has the sha256 that ingest recorded): ingest a take the manifest lists");
   report.take_id = mt->id;
   if (take.animations.empty()) return Error::input("", 0, 0, "the take has no animation");
   const Animation& source = take.animations[0];

@@ -28,11 +28,9 @@ int run_suggest(const SegmentArgs& a) {
   if (!take) return report(take.error());
   auto manifest = load_manifest(a.manifest);
   if (!manifest) return report(manifest.error());
-  std::string sha = take->extras.contains("ringside") ? take->extras["ringside"]["source"].value("sha256", "") : "";
-  std::string take_id;
-  for (const auto& t : manifest->takes)
-    if (t.sha256 == sha) take_id = t.id;
-  if (take_id.empty()) return report(Error::input(a.input, 0, 0, "its source is not in the manifest " + a.manifest));
+  const ManifestTake* mt = manifest_take_of(take.value(), manifest.value());
+  if (!mt) return report(Error::input(a.input, 0, 0, "its source is not in the manifest " + a.manifest));
+  const std::string take_id = mt->id;
   auto body = find_body(take.value());
   if (!body) {
     Error e = body.error();

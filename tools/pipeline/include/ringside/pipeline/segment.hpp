@@ -36,6 +36,9 @@ Animation retime_clip(const Animation& clip, double factor, const std::string& n
 
 RootMotion root_motion(const Take& take, const Animation& clip);
 
+// The manifest entry a take was ingested from (matched by the source sha256 ingest stored), or null.
+const ManifestTake* manifest_take_of(const Take& take, const Manifest& manifest);
+
 struct SegmentReport {
   std::string take_id;
   int captured = 0, derived = 0;
