@@ -14,6 +14,7 @@ add_library(ringside_pipeline STATIC
   annotations.cpp
   bvh_reader.cpp
   contact_sheet.cpp
+  error_metric.cpp
   features.cpp
   file_io.cpp
   glb_builder.cpp
