@@ -25,6 +25,7 @@ gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "un
   PROPERTIES FIXTURES_SETUP unit_glbs)
 
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # The manifest's hashes match the installed takes.
 add_test(NAME takes.manifest_hashes COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-takes)

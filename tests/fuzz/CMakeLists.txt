@@ -1,0 +1,24 @@
+add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline)
+
+# Always: seeded mutations of the test data through every target, as a CTest case.
+add_executable(ringside_fuzz_smoke fuzz_smoke.cpp)
+target_link_libraries(ringside_fuzz_smoke PRIVATE ringside_fuzz_targets)
+file(GLOB _bvh_seeds ${CMAKE_SOURCE_DIR}/tests/data/bvh/*.bvh)
+file(GLOB _xml_seeds ${CMAKE_SOURCE_DIR}/tests/data/xml/*.xml ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml)
+add_test(NAME fuzz.smoke_bvh COMMAND ringside_fuzz_smoke bvh 3000 ${_bvh_seeds})
+add_test(NAME fuzz.smoke_xml COMMAND ringside_fuzz_smoke xml 400 ${_xml_seeds}
+         ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
+add_test(NAME fuzz.smoke_gltf COMMAND ringside_fuzz_smoke gltf 300 ${RINGSIDE_TEST_OUT}/cli/good.glb)
+set_tests_properties(fuzz.smoke_gltf PROPERTIES FIXTURES_REQUIRED cli_glbs)
+
+# With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
+if(RINGSIDE_BUILD_FUZZ)
+  foreach(target bvh gltf xml)
+    add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
+    target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
+    target_compile_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
+    target_link_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
+    target_link_libraries(ringside_fuzz_${target} PRIVATE ringside_fuzz_targets)
+  endforeach()
+endif()

@@ -1,0 +1,13 @@
+// Fuzz entry points beside the parsers: each takes arbitrary bytes and must return without crashing,
+// hanging or leaking, whatever the input. Built for libFuzzer with RINGSIDE_BUILD_FUZZ (clang), and
+// always run over seeded mutations of the test data by fuzz_smoke (tests/fuzz/fuzz_smoke.cpp).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace ringside::fuzz {
+void bvh(const std::uint8_t* data, std::size_t size);   // parse_bvh, then ingest_bvh when it parses
+void gltf(const std::uint8_t* data, std::size_t size);  // read_take_gltf_memory
+void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + schema + readers
+}  // namespace ringside::fuzz
