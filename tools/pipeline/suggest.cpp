@@ -89,16 +89,23 @@ std::vector<ClipAttribute> measure_attributes(const Features& f, const BodyMap&,
   if (b <= a + 1) return out;
   const bool punch = action == "jab" || action == "cross" || action == "hook" || action == "uppercut";
   const bool locomotion = action.rfind("step_", 0) == 0 || action.rfind("turn_", 0) == 0;
-  auto fs0 = smooth(f.fist_speed[0], 3), fs1 = smooth(f.fist_speed[1], 3), rs = smooth(f.root_speed, 5), bs = smooth(f.body_speed, 3);
+  // Smooth only the clip's neighbourhood: weighing every clip of a long take stays linear.
+  const size_t lo = a >= 8 ? a - 8 : 0, hi = std::min(f.size(), b + 8);
+  auto local = [&](const std::vector<double>& v, int half) {
+    return smooth(std::vector<double>(v.begin() + lo, v.begin() + hi), half);  // index i - lo
+  };
+  const auto fs0 = local(f.fist_speed[0], 3), fs1 = local(f.fist_speed[1], 3), rs = local(f.root_speed, 5),
+             bs = local(f.body_speed, 3);
   double peak_fist = 0, peak_root = 0, peak_body = 0, max_ext = 0;
   int guard = 0;
   // A fist is "up" (guarding) when it is at least 0.30 m above the hips: measured against the root,
   // not the floor, so that a crouched guard still counts.
   for (size_t i = a; i < b; ++i) {
     const int s = ctx.striking_hand;
-    peak_fist = std::max(peak_fist, s == 0 ? fs0[i] : s == 1 ? fs1[i] : std::max(fs0[i], fs1[i]));
-    peak_root = std::max(peak_root, rs[i]);
-    peak_body = std::max(peak_body, bs[i]);
+    const size_t j = i - lo;
+    peak_fist = std::max(peak_fist, s == 0 ? fs0[j] : s == 1 ? fs1[j] : std::max(fs0[j], fs1[j]));
+    peak_root = std::max(peak_root, rs[j]);
+    peak_body = std::max(peak_body, bs[j]);
     if (s >= 0) max_ext = std::max(max_ext, f.extension[s][i]);
     bool up[2];
     for (int k = 0; k < 2; ++k) up[k] = f.fist_height[k][i] - f.root_height[i] >= 0.30;
