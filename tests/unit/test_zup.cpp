@@ -143,3 +143,58 @@ TEST(ZUp, OtherUpAxesAndFacingsComeBackToYUpFacingZ) {
 }
 
 }  // namespace
+
+namespace {
+
+// Re-expresses every joint's rotation in another channel order (and moves the root's position
+// channels after its rotations), keeping the motion: a hierarchy that mixes orders.
+ref::Bvh reorder(const ref::Bvh& in, const std::vector<std::string>& orders) {
+  ref::Bvh out = in;
+  int joint = 0, channel = 0;
+  for (auto& j : out.joints) {
+    if (j.end_site) continue;
+    const std::string order = orders[joint++ % orders.size()];
+    std::vector<std::string> ch;
+    for (char a : order) ch.push_back(std::string(1, a) + "rotation");
+    if (j.parent < 0) for (const char* p : {"Xposition", "Yposition", "Zposition"}) ch.push_back(p);
+    j.channels = ch;
+    j.first = channel;
+    channel += static_cast<int>(ch.size());
+  }
+  out.channels = channel;
+  for (int f = 0; f < in.frames; ++f) {
+    std::vector<double> row(channel);
+    size_t jo = 0;
+    for (size_t i = 0; i < in.joints.size(); ++i) {
+      const auto& src = in.joints[i];
+      if (src.end_site) continue;
+      const auto& dst = out.joints[i];
+      const std::string order = orders[jo++ % orders.size()];
+      ref::V3 e = ref::to_euler(ref::local_rotation(in, src, f), order);
+      for (int k = 0; k < 3; ++k) row[dst.first + k] = e[k];
+      if (src.parent < 0) {
+        ref::V3 p = ref::local_translation(in, src, f);
+        for (int k = 0; k < 3; ++k) row[dst.first + 3 + k] = p[k];
+      }
+    }
+    out.motion[f] = row;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ChannelOrders, MixedOrdersWithinOneHierarchyIngestToTheSameTracks) {
+  const std::string path = take_path("Boxing_Toes.bvh");
+  ref::Bvh rb = ref::load(path);
+  ref::Bvh mixed = reorder(rb, {"XYZ", "YZX", "ZXY", "XZY", "YXZ", "ZYX"});
+  auto original = read_bvh(path);
+  auto remixed = parse_bvh(ref::write(mixed), "mixed.bvh");
+  ASSERT_TRUE(original.ok() && remixed.ok()) << (remixed.ok() ? "" : remixed.error().format());
+  EXPECT_EQ(remixed->joints[1].rotation_order()[0], BvhChannel::Yrotation);  // really mixed
+  EXPECT_EQ(remixed->joints[0].channels.back(), BvhChannel::Zposition);      // positions last
+  auto a = ingest_bvh(original.value(), {});
+  auto b = ingest_bvh(remixed.value(), {});
+  ASSERT_TRUE(a.ok() && b.ok());
+  expect_same_tracks(a.value(), b.value(), 1e-5);
+}
