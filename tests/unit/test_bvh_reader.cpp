@@ -282,3 +282,20 @@ TEST(BvhReader, ParallelParseEqualsSerialParse) {
   same(early, false);
   same(t.substr(0, t.size() * 3 / 4), false);
 }
+
+TEST(BvhReader, DeepNestingIsParsedWithoutRecursion) {
+  // 200,000 nested joints: a recursive reader would overflow its stack.
+  const int n = 200000;
+  std::string t = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+  t.reserve(static_cast<size_t>(n) * 40);
+  for (int i = 1; i < n; ++i) t += "JOINT j\n{\nOFFSET 0 1 0\n";
+  for (int i = 0; i < n; ++i) t += "}\n";
+  t += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+  auto r = parse_bvh(t, "deep.bvh");
+  ASSERT_TRUE(r.ok()) << r.error().format();
+  EXPECT_EQ(r->joints.size(), static_cast<size_t>(n));
+  EXPECT_EQ(r->joints.back().parent, n - 2);
+  auto truncated = parse_bvh(t.substr(0, t.find("MOTION") - 400), "deep.bvh");
+  ASSERT_FALSE(truncated.ok());
+  EXPECT_NE(truncated.error().where.message.find("unexpected end of file inside joint 'j'"), std::string::npos);
+}

@@ -204,44 +204,56 @@ class Reader {
     if (w != "{") fail_at(w, "expected '{' after " + owner + ", found '" + std::string(w) + "'");
   }
 
+  // Parses a joint and everything nested in it. Iterative, with an explicit stack: a hostile file
+  // nesting joints a million deep must get an answer, not a stack overflow.
   void parse_joint(BvhFile& file, int parent, std::string_view keyword) {
-    int kw_line = line_;
-    auto name = rest_of_line();
-    if (name.empty()) fail_at(keyword, std::string(keyword) + " without a name");
-    int index = static_cast<int>(file.joints.size());
-    file.joints.push_back({});
-    file.joints[index].name = std::string(name);
-    file.joints[index].parent = parent;
-    file.joints[index].line = kw_line;
-    const std::string owner = "joint '" + std::string(name) + "'";
-    expect_open_brace(owner);
-    bool have_offset = false, have_channels = false;
-    for (;;) {
+    struct Open {
+      int index, line;
+      std::string owner;
+      bool have_offset = false, have_channels = false;
+    };
+    std::vector<Open> stack;
+    auto open = [&](int parent_index, std::string_view kw) {
+      const int kw_line = line_;
+      auto name = rest_of_line();
+      if (name.empty()) fail_at(kw, std::string(kw) + " without a name");
+      const int index = static_cast<int>(file.joints.size());
+      file.joints.push_back({});
+      file.joints[index].name = std::string(name);
+      file.joints[index].parent = parent_index;
+      file.joints[index].line = kw_line;
+      stack.push_back({index, kw_line, "joint '" + std::string(name) + "'"});
+      expect_open_brace(stack.back().owner);
+    };
+    open(parent, keyword);
+    while (!stack.empty()) {
+      Open& top = stack.back();
       skip_space();
       if (at_end())
-        fail("unexpected end of file inside " + owner + " (opened at line " +
-             std::to_string(kw_line) + "): truncated file?");
+        fail("unexpected end of file inside " + top.owner + " (opened at line " + std::to_string(top.line) +
+             "): truncated file?");
       auto w = word();
-      if (w == "}") break;
-      if (iequals(w, "OFFSET")) {
-        if (have_offset) fail_at(w, "second OFFSET in " + owner);
-        file.joints[index].offset = offset();
-        have_offset = true;
+      if (w == "}") {
+        if (!top.have_offset) fail(top.owner + " has no OFFSET");
+        stack.pop_back();
+      } else if (iequals(w, "OFFSET")) {
+        if (top.have_offset) fail_at(w, "second OFFSET in " + top.owner);
+        file.joints[top.index].offset = offset();
+        top.have_offset = true;
       } else if (iequals(w, "CHANNELS")) {
-        if (have_channels) fail_at(w, "second CHANNELS in " + owner);
-        have_channels = true;
-        parse_channels(file.joints[index], owner);
+        if (top.have_channels) fail_at(w, "second CHANNELS in " + top.owner);
+        top.have_channels = true;
+        parse_channels(file.joints[top.index], top.owner);
       } else if (iequals(w, "JOINT")) {
-        if (!have_offset) fail_at(w, owner + " has no OFFSET before its children");
-        parse_joint(file, index, w);
+        if (!top.have_offset) fail_at(w, top.owner + " has no OFFSET before its children");
+        open(top.index, w);  // invalidates `top`
       } else if (iequals(w, "End")) {
-        parse_end_site(file, index, w);
+        parse_end_site(file, top.index, w);
       } else {
-        fail_at(w, "unexpected '" + std::string(w) + "' in " + owner +
+        fail_at(w, "unexpected '" + std::string(w) + "' in " + top.owner +
                        " (expected OFFSET, CHANNELS, JOINT, End Site or '}')");
       }
     }
-    if (!have_offset) fail(owner + " has no OFFSET");
   }
 
   void parse_channels(BvhJoint& joint, const std::string& owner) {
