@@ -14,6 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "ringside/pipeline/format.hpp"
 #include "ringside/pipeline/naming.hpp"
 #include "ringside/pipeline/parallel.hpp"
 
@@ -38,11 +39,7 @@ constexpr NamedUnit kUnits[] = {
     {"in", 0.0254, "inches"},    {"ft", 0.3048, "feet"},      {"cmu", 0.0254 / 0.45, "CMU units (1/0.45 in)"},
 };
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(const char* f, double v) { return format_number(v, f); }
 
 std::string lower(std::string_view s) {
   std::string out(s);

@@ -7,6 +7,7 @@
 
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/format.hpp"
 #include "ringside/pipeline/pose.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
@@ -72,11 +73,7 @@ std::string thousands(std::int64_t v) {
   return out;
 }
 
-std::string f(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+std::string f(const char* fmt, double v) { return format_number(v, fmt); }
 
 }  // namespace
 

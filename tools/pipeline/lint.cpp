@@ -11,6 +11,7 @@
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/format.hpp"
 
 namespace ringside::pipeline {
 
@@ -222,11 +223,7 @@ struct Linter {
                 "intention '" + std::string(i.name) + "' is never chosen: its behaviour routine would never run");
   }
 
-  static std::string fmt(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.3f", v);
-    return b;
-  }
+  static std::string fmt(double v) { return format_number(v, "%.3f"); }
 };
 
 }  // namespace

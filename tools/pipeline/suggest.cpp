@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 
+#include "ringside/pipeline/format.hpp"
 #include "ringside/pipeline/pose.hpp"
 
 namespace ringside::pipeline {
@@ -29,11 +30,7 @@ std::vector<double> smooth(const std::vector<double>& v, int half) {
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 
-std::string fmt(double v, const char* f = "%.2f") {
-  char b[48];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string fmt(double v, const char* f = "%.2f") { return format_number(v, f); }
 
 struct Range {
   int a, b;  // frame indices, inclusive
