@@ -15,6 +15,7 @@ add_executable(ringside_unit_tests
   unit/test_ingest_real.cpp
   unit/test_lint.cpp
   unit/test_segment.cpp
+  unit/test_simplify.cpp
   unit/test_take_gltf.cpp
   unit/test_zup.cpp)
 target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside_test_support GTest::gtest_main)

@@ -1,5 +1,6 @@
 #include "gltf_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -14,20 +15,35 @@ struct GltfPoser::Impl {
   tinygltf::Model model;
   std::vector<int> parent;
   std::map<int, std::vector<std::vector<float>>> outputs;  // per animation, per channel
+  std::map<int, std::vector<std::pair<std::vector<float>, std::vector<float>>>> inputs;  // times, values
 };
 
 namespace {
 
+// Float, or normalized signed byte/short per the glTF 2.0 specification (max(c / (2^(n-1) - 1), -1)).
 std::vector<float> floats(const tinygltf::Model& m, int accessor) {
   const auto& a = m.accessors.at(accessor);
-  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) throw std::runtime_error("reference reader: float accessors only");
   const auto& v = m.bufferViews.at(a.bufferView);
   const auto& b = m.buffers.at(v.buffer);
   int nc = tinygltf::GetNumComponentsInType(a.type);
-  size_t stride = v.byteStride ? v.byteStride : nc * 4;
+  int size = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4 : a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ? 2
+           : a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ? 1 : 0;
+  if (size == 0 || (size < 4 && !a.normalized)) throw std::runtime_error("reference reader: unsupported accessor type");
+  size_t stride = v.byteStride ? v.byteStride : nc * size;
   std::vector<float> out(a.count * nc);
   for (size_t i = 0; i < a.count; ++i)
-    std::memcpy(&out[i * nc], b.data.data() + v.byteOffset + a.byteOffset + i * stride, nc * 4);
+    for (int c = 0; c < nc; ++c) {
+      const unsigned char* p = b.data.data() + v.byteOffset + a.byteOffset + i * stride + c * size;
+      if (size == 4) {
+        std::memcpy(&out[i * nc + c], p, 4);
+      } else if (size == 2) {
+        int16_t s;
+        std::memcpy(&s, p, 2);
+        out[i * nc + c] = std::max(s / 32767.0f, -1.0f);
+      } else {
+        out[i * nc + c] = std::max(static_cast<int8_t>(*p) / 127.0f, -1.0f);
+      }
+    }
   return out;
 }
 
@@ -59,6 +75,89 @@ std::string GltfPoser::root_extras_json() const { return impl->model.extras_json
 int GltfPoser::key_count(int animation) const {
   const auto& a = impl->model.animations.at(animation);
   return static_cast<int>(impl->model.accessors.at(a.samplers.at(a.channels.at(0).sampler).input).count);
+}
+
+double GltfPoser::duration(int animation) const {
+  double d = 0;
+  for (const auto& s : impl->model.animations.at(animation).samplers) {
+    auto in = floats(impl->model, s.input);
+    d = std::max(d, static_cast<double>(in.back()));
+  }
+  return d;
+}
+
+std::vector<GltfPoser::Frame> GltfPoser::world_at_time(double time, int animation) const {
+  const auto& m = impl->model;
+  const size_t n = m.nodes.size();
+  std::vector<V3> t(n);
+  std::vector<M3> r(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& node = m.nodes[i];
+    t[i] = node.translation.size() == 3 ? V3{node.translation[0], node.translation[1], node.translation[2]} : V3{0, 0, 0};
+    r[i] = node.rotation.size() == 4 ? quat_matrix(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3])
+                                     : identity();
+  }
+  const auto& a = m.animations.at(animation);
+  auto& cache = impl->inputs[animation];
+  if (cache.empty())
+    for (const auto& ch : a.channels)
+      cache.push_back({floats(m, a.samplers.at(ch.sampler).input), floats(m, a.samplers.at(ch.sampler).output)});
+  for (size_t c = 0; c < a.channels.size(); ++c) {
+    const auto& ch = a.channels[c];
+    const auto& in = cache[c].first;
+    const auto& out = cache[c].second;
+    const int nc = ch.target_path == "rotation" ? 4 : 3;
+    // Linear search from the start: slow and obviously right.
+    size_t k = 0;
+    double u = 0;
+    if (time >= in.back()) {
+      k = in.size() - 1;
+    } else if (time > in.front()) {
+      while (!(time >= in[k] && time < in[k + 1])) ++k;
+      u = (time - in[k]) / (static_cast<double>(in[k + 1]) - in[k]);
+    }
+    double v[4];
+    for (int i = 0; i < nc; ++i) v[i] = out[k * nc + i];
+    if (u > 0) {
+      double w[4];
+      for (int i = 0; i < nc; ++i) w[i] = out[(k + 1) * nc + i];
+      if (nc == 3) {
+        for (int i = 0; i < 3; ++i) v[i] = (1 - u) * v[i] + u * w[i];
+      } else {
+        double la = 0, lb = 0, d = 0;
+        for (int i = 0; i < 4; ++i) { la += v[i] * v[i]; lb += w[i] * w[i]; }
+        la = std::sqrt(la); lb = std::sqrt(lb);
+        for (int i = 0; i < 4; ++i) { v[i] /= la; w[i] /= lb; d += v[i] * w[i]; }
+        if (d < 0) { d = -d; for (double& x : w) x = -x; }
+        double s0 = 1 - u, s1 = u;
+        if (d < 1 - 1e-9) {
+          const double th = std::acos(d);
+          s0 = std::sin((1 - u) * th) / std::sin(th);
+          s1 = std::sin(u * th) / std::sin(th);
+        }
+        for (int i = 0; i < 4; ++i) v[i] = s0 * v[i] + s1 * w[i];
+      }
+    }
+    if (nc == 4) r[ch.target_node] = quat_matrix(v[0], v[1], v[2], v[3]);
+    else t[ch.target_node] = {v[0], v[1], v[2]};
+  }
+  std::vector<Frame> f(n);
+  std::vector<char> done(n, 0);
+  std::function<void(int)> solve = [&](int i) {
+    if (done[i]) return;
+    int p = impl->parent[i];
+    if (p < 0) {
+      f[i] = {t[i], r[i]};
+    } else {
+      solve(p);
+      V3 d = mul(f[p].rotation, t[i]);
+      for (int c = 0; c < 3; ++c) f[i].position[c] = f[p].position[c] + d[c];
+      f[i].rotation = mul(f[p].rotation, r[i]);
+    }
+    done[i] = 1;
+  };
+  for (size_t i = 0; i < n; ++i) solve(static_cast<int>(i));
+  return f;
 }
 
 std::vector<V3> GltfPoser::world_at_key(int k, int animation) const {

@@ -1,5 +1,6 @@
 # The offline pipeline library: one stage per file over plain structs (take.hpp).
 find_package(LibXml2 REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 
 set(SCHEMA_DIR ${CMAKE_SOURCE_DIR}/annotations/schemas)
 set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd)
@@ -21,11 +22,13 @@ add_library(ringside_pipeline STATIC
   ingest.cpp
   inspect.cpp
   lint.cpp
+  meshopt.cpp
   naming.cpp
   parallel.cpp
   pose.cpp
   raster.cpp
   segment.cpp
+  simplify.cpp
   suggest.cpp
   take.cpp
   take_gltf.cpp
@@ -35,5 +38,5 @@ target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_include_directories(ringside_pipeline SYSTEM PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
 target_link_libraries(ringside_pipeline
   PUBLIC ringside::core ringside::behaviour glm::glm nlohmann_json::nlohmann_json
-  PRIVATE ringside::tinygltf OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
+  PRIVATE ringside::tinygltf meshoptimizer::meshoptimizer OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
 add_library(ringside::pipeline ALIAS ringside_pipeline)

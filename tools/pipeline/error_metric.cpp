@@ -70,4 +70,19 @@ ErrorReport measure_error(const Take& take, const Animation& source, const Anima
   return rep;
 }
 
+Result<Animation> match_by_name(const Take& take, const Take& other, const Animation& lossy) {
+  Animation out;
+  out.name = lossy.name;
+  out.extras = lossy.extras;
+  for (const auto& t : lossy.tracks) {
+    const std::string& name = other.nodes.at(t.node).name;
+    const int node = take.find_node(name);
+    if (node < 0) return Error::input("", 0, 0, "animation '" + lossy.name + "' animates node '" + name + "', which the source lacks");
+    Track m = t;
+    m.node = node;
+    out.tracks.push_back(std::move(m));
+  }
+  return out;
+}
+
 }  // namespace ringside::pipeline

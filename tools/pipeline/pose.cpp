@@ -50,16 +50,22 @@ glm::dquat sample_rotation(const Track& track, double t) {
   glm::dquat a(v[3], v[0], v[1], v[2]);
   if (u == 0) return glm::normalize(a);
   glm::dquat b(v[7], v[4], v[5], v[6]);
+  return slerp_shortest(a, b, u);
+}
+
+glm::dquat slerp_shortest(const glm::dquat& a, glm::dquat b, double u) {
   // Shortest arc: slerp towards whichever of b and -b is nearer.
   double d = glm::dot(a, b);
   if (d < 0) { b = -b; d = -d; }
+  const double la = glm::length(a), lb = glm::length(b);
+  const double c = la > 0 && lb > 0 ? d / (la * lb) : 1.0;  // cosine of the half angle
   glm::dquat r;
-  if (d > 0.9999995) {
+  if (c > 0.9999995) {
     r = a * (1 - u) + b * u;
   } else {
-    double theta = std::acos(std::min(d, 1.0));
+    double theta = std::acos(std::min(c, 1.0));
     double s = std::sin(theta);
-    r = a * (std::sin((1 - u) * theta) / s) + b * (std::sin(u * theta) / s);
+    r = (a / la) * (std::sin((1 - u) * theta) / s) + (b / lb) * (std::sin(u * theta) / s);
   }
   return glm::normalize(r);
 }

@@ -45,4 +45,6 @@ int Take::find_node(const std::string& name) const {
   return -1;
 }
 
+int value_bytes(Storage s) { return s == Storage::Float32 ? 4 : s == Storage::Norm16 ? 2 : 1; }
+
 }  // namespace ringside::pipeline

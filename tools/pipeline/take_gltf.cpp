@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 #include <tiny_gltf.h>
 
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
+#include "ringside/pipeline/meshopt.hpp"
 
 namespace ringside::pipeline {
 
@@ -44,7 +46,24 @@ void build_take(const Take& take, GlbBuilder& b) {
         input = b.add_float_accessor(t.times, "SCALAR", true);
         time_accessors.emplace(t.times, input);
       }
-      int output = b.add_float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
+      int output;
+      if (t.storage != Storage::Float32 && t.path == TrackPath::Rotation) {
+        const bool wide = t.storage == Storage::Norm16;
+        const double scale = wide ? 32767.0 : 127.0;
+        std::vector<std::uint8_t> bytes(t.values.size() * (wide ? 2 : 1));
+        for (size_t i = 0; i < t.values.size(); ++i) {
+          const long q = std::lround(std::clamp(t.values[i], -1.0f, 1.0f) * scale);
+          if (wide) {
+            const auto s = static_cast<std::int16_t>(q);
+            std::memcpy(bytes.data() + 2 * i, &s, 2);
+          } else {
+            bytes[i] = static_cast<std::uint8_t>(static_cast<std::int8_t>(q));
+          }
+        }
+        output = b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
+      } else {
+        output = b.add_float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
+      }
       channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", to_string(t.path)}}}});
       samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
     }
@@ -68,6 +87,14 @@ Status write_take_glb(const Take& take, const std::string& path) {
   GlbBuilder b;
   build_take(take, b);
   return b.write(path);
+}
+
+Status write_take_glb(const Take& take, const std::string& path, const WriteOptions& options) {
+  if (!options.meshopt) return write_take_glb(take, path);
+  const auto plain = write_take_glb(take);
+  auto packed = encode_meshopt({reinterpret_cast<const char*>(plain.data()), plain.size()}, path);
+  if (!packed) return packed.error();
+  return write_file_atomic(path, packed.value());
 }
 
 namespace {
@@ -199,6 +226,10 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
       if (!read_accessor(m, smp.input, 1, t.times, err) ||
           !read_accessor(m, smp.output, components(path_kind), t.values, err))
         return Error::input(path, 0, 0, "animation '" + a.name + "': " + err);
+      if (const auto& acc = m.accessors[smp.output]; path_kind == TrackPath::Rotation && acc.normalized)
+        t.storage = acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT  ? Storage::Norm16
+                    : acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ? Storage::Norm8
+                                                                        : Storage::Float32;
       if (t.values.size() != t.times.size() * components(path_kind))
         return Error::input(path, 0, 0, "animation '" + a.name + "': sampler input and output counts differ");
       for (size_t k = 1; k < t.times.size(); ++k)
@@ -221,6 +252,13 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
 }  // namespace
 
 Result<Take> read_take_gltf_memory(std::string_view bytes, const std::string& path) {
+  std::string decoded;
+  if (uses_meshopt(bytes)) {  // gltfpack -c output: decode to plain glTF first
+    auto plain = decode_meshopt(bytes, path);
+    if (!plain) return plain.error();
+    decoded = std::move(plain).value();
+    bytes = decoded;
+  }
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
   tinygltf::Model model;

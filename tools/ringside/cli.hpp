@@ -29,5 +29,7 @@ void add_lint(CLI::App& app, int& exit);
 void add_sheet(CLI::App& app, int& exit);
 void add_plot(CLI::App& app, int& exit);
 void add_segment(CLI::App& app, int& exit);
+void add_simplify(CLI::App& app, int& exit);
+void add_error(CLI::App& app, int& exit);
 
 }  // namespace ringside::cli

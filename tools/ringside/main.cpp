@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   ringside::cli::add_sheet(app, exit);
   ringside::cli::add_plot(app, exit);
   ringside::cli::add_segment(app, exit);
+  ringside::cli::add_simplify(app, exit);
+  ringside::cli::add_error(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

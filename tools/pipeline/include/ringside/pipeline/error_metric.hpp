@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ringside/core/error.hpp"
 #include "ringside/pipeline/take.hpp"
 
 namespace ringside::pipeline {
@@ -34,5 +35,10 @@ struct ErrorOptions {
 
 // Compares `lossy` with `source` (same node hierarchy) at every sample of the source's duration.
 ErrorReport measure_error(const Take& take, const Animation& source, const Animation& lossy, const ErrorOptions& options = {});
+
+// `lossy`, an animation of another file's hierarchy (another tool's output), re-expressed on the
+// nodes of `take` by node name, so measure_error can compare it. Tracks on nodes `take` lacks are an
+// error; nodes the other file lacks keep their rest transforms.
+Result<Animation> match_by_name(const Take& take, const Take& other, const Animation& lossy);
 
 }  // namespace ringside::pipeline

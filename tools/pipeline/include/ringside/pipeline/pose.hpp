@@ -20,6 +20,8 @@ struct LocalTransform {
 // Samples one track at time t (clamped to its first/last key).
 glm::dvec3 sample_translation(const Track& track, double t);
 glm::dquat sample_rotation(const Track& track, double t);
+// Slerp from a to b (either need not be unit: quantized keys) the short way round, normalized.
+glm::dquat slerp_shortest(const glm::dquat& a, glm::dquat b, double u);
 
 // Local transforms of every node at time t: rest transforms overridden by the animation's tracks.
 void sample_local_pose(const Take& take, const Animation& anim, double t, std::vector<LocalTransform>& out);

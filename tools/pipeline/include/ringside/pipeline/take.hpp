@@ -28,11 +28,18 @@ enum class TrackPath { Translation, Rotation };
 inline int components(TrackPath p) { return p == TrackPath::Rotation ? 4 : 3; }
 const char* to_string(TrackPath p);
 
+// How a track's values are stored in glTF: float32, or (rotations only, glTF 2.0 core) normalized
+// int16 / int8, in which case `values` hold the dequantized numbers s / 32767 or s / 127 exactly.
+enum class Storage { Float32, Norm16, Norm8 };
+int value_bytes(Storage s);  // bytes per component
+
 struct Track {
   int node = 0;
   TrackPath path = TrackPath::Rotation;
   std::vector<float> times;      // seconds, strictly increasing
   std::vector<float> values;     // times.size() * components(path)
+  Storage storage = Storage::Float32;
+  int lattice_bits = 0;          // Norm16 values on meshopt's K-bit quaternion lattice (meshopt.hpp), 0: not
 
   size_t key_count() const { return times.size(); }
 };

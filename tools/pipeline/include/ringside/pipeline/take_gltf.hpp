@@ -16,6 +16,11 @@ std::vector<std::uint8_t> write_take_glb(const Take& take);
 // Writes the take atomically to `path` without building the GLB in memory.
 Status write_take_glb(const Take& take, const std::string& path);
 
+struct WriteOptions {
+  bool meshopt = false;  // compress with EXT_meshopt_compression (lossless; meshopt.hpp)
+};
+Status write_take_glb(const Take& take, const std::string& path, const WriteOptions& options);
+
 // Reads any glTF 2.0 file (GLB or JSON) into a Take: all nodes (reordered so that parents precede
 // children), all animations' translation and rotation channels (float or normalized integer
 // accessors), and the ringside extras when present.

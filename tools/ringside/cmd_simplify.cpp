@@ -1,0 +1,160 @@
+// ringside simplify IN.glb -o OUT.glb [--tolerance-mm T] [--p99-mm P] [--quantize] [--report FILE.json]
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/simplify.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+
+namespace ringside::cli {
+
+namespace {
+
+struct SimplifyArgs {
+  std::string input, output, report;
+  double tolerance_mm = 0.25, p99_mm = 0, virtual_point_mm = 30;
+  bool quantize = false, meshopt = false, json = false, quiet = false;
+};
+
+nlohmann::json stats_json(const pipeline::ErrorStats& s) {
+  return {{"max_mm", s.max_mm}, {"p99_mm", s.p99_mm}, {"mean_mm", s.mean_mm}, {"worst_time_s", s.worst_time}};
+}
+
+int run_simplify(const SimplifyArgs& a) {
+  using namespace ringside::pipeline;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto take = read_take_gltf(a.input);
+  if (!take) return report(take.error());
+  if (take->animations.empty()) return report(Error::input(a.input, 0, 0, "the file has no animations to simplify"));
+  if (!(take->frame_rate > 0)) return report(Error::input(a.input, 0, 0, "the source frame rate is unknown"));
+  SimplifyOptions opt;
+  opt.tolerance_m = a.tolerance_mm / 1000;
+  opt.p99_m = a.p99_mm / 1000;
+  opt.virtual_point_m = a.virtual_point_mm / 1000;
+  opt.quantize = a.quantize;
+  opt.meshopt = a.meshopt;
+  const bool progress = !a.quiet && !a.json && isatty(STDERR_FILENO) && take->animations.size() > 1;
+
+  Take out = take.value();
+  std::vector<SimplifiedAnimation> results;
+  SimplifyStats total;
+  std::vector<const Animation*> before;
+  for (const auto& an : take->animations) before.push_back(&an);
+  for (size_t i = 0; i < take->animations.size(); ++i) {
+    if (progress) std::fprintf(stderr, "\rsimplifying %zu/%zu %-32s", i + 1, take->animations.size(), take->animations[i].name.c_str());
+    auto r = simplify_animation(take.value(), take->animations[i], opt);
+    if (!r) {
+      Error e = r.error();
+      if (e.where.path.empty() && e.kind == ErrorKind::BadInput) e.where.path = a.input;
+      return report(e);
+    }
+    out.animations[i] = r->animation;
+    total.keys_before += r->stats.keys_before;
+    total.keys_after += r->stats.keys_after;
+    total.raw_bytes += r->stats.raw_bytes;
+    total.tracks += r->stats.tracks;
+    total.constant_tracks += r->stats.constant_tracks;
+    total.quantized_tracks += r->stats.quantized_tracks;
+    results.push_back(std::move(r).value());
+  }
+  if (progress) std::fprintf(stderr, "\r%60s\r", "");
+  std::vector<const Animation*> after;
+  for (const auto& an : out.animations) after.push_back(&an);
+  total.curve_bytes_before = curve_bytes(before);
+  total.curve_bytes_after = curve_bytes(after);
+  auto& rs = out.extras["ringside"];
+  if (!rs.is_object()) rs = nlohmann::json::object();
+  rs["simplify"] = {{"toleranceMm", a.tolerance_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt}, {"virtualPointMm", a.virtual_point_mm}};
+  if (a.p99_mm > 0) rs["simplify"]["p99Mm"] = a.p99_mm;
+  if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return report(st.error());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto file_before = std::filesystem::file_size(a.input), file_after = std::filesystem::file_size(a.output);
+
+  // Worst over all animations.
+  ErrorStats worst;
+  for (const auto& r : results) {
+    worst.max_mm = std::max(worst.max_mm, r.error.overall.max_mm);
+    worst.p99_mm = std::max(worst.p99_mm, r.error.overall.p99_mm);
+    worst.mean_mm = std::max(worst.mean_mm, r.error.overall.mean_mm);
+  }
+  nlohmann::json j = {
+      {"input", a.input}, {"output", a.output},
+      {"tolerance_mm", a.tolerance_mm}, {"p99_bound_mm", a.p99_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt},
+      {"virtual_point_mm", a.virtual_point_mm},
+      {"keys_before", total.keys_before}, {"keys_after", total.keys_after},
+      {"curve_bytes_before", total.curve_bytes_before}, {"curve_bytes_after", total.curve_bytes_after},
+      {"file_bytes_before", file_before}, {"file_bytes_after", file_after},
+      {"raw_bytes", total.raw_bytes},
+      {"ratio_curves", static_cast<double>(total.raw_bytes) / total.curve_bytes_after},
+      {"ratio_file", static_cast<double>(total.raw_bytes) / file_after},
+      {"tracks", total.tracks}, {"constant_tracks", total.constant_tracks}, {"quantized_tracks", total.quantized_tracks},
+      {"error", stats_json(worst)}, {"seconds", seconds},
+      {"animations", nlohmann::json::array()}};
+  for (const auto& r : results) {
+    nlohmann::json aj = {{"name", r.animation.name}, {"samples", r.error.samples},
+                         {"keys_before", r.stats.keys_before}, {"keys_after", r.stats.keys_after},
+                         {"curve_bytes_after", r.stats.curve_bytes_after}, {"raw_bytes", r.stats.raw_bytes},
+                         {"scale", r.stats.scale}, {"evaluations", r.stats.iterations},
+                         {"error", stats_json(r.error.overall)}, {"joints", nlohmann::json::array()}};
+    for (const auto& je : r.error.joints) {
+      const int node = take->find_node(je.joint);
+      size_t kb = 0, ka = 0;
+      for (const auto& t : take->animations[&r - results.data()].tracks) kb += t.node == node ? t.key_count() : 0;
+      for (const auto& t : r.animation.tracks) ka += t.node == node ? t.key_count() : 0;
+      aj["joints"].push_back({{"joint", je.joint}, {"keys_before", kb}, {"keys_after", ka}, {"error", stats_json(je.stats)}});
+    }
+    j["animations"].push_back(std::move(aj));
+  }
+  if (!a.report.empty())
+    if (auto st = write_file_atomic(a.report, j.dump(2) + "\n"); !st) return report(st.error());
+  if (a.json) {
+    j.erase("animations");
+    std::printf("%s\n", j.dump(2).c_str());
+  } else if (!a.quiet) {
+    std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu int16)\n", a.input.c_str(), results.size(),
+                total.tracks, total.constant_tracks, total.quantized_tracks);
+    std::printf("keys   %zu -> %zu (%.1f%%)\n", total.keys_before, total.keys_after, 100.0 * total.keys_after / total.keys_before);
+    std::printf("curves %zu -> %zu bytes; raw %zu bytes; ratio %.2f:1 (whole file %zu -> %zu bytes, %.2f:1)\n",
+                total.curve_bytes_before, total.curve_bytes_after, total.raw_bytes,
+                static_cast<double>(total.raw_bytes) / total.curve_bytes_after, static_cast<size_t>(file_before),
+                static_cast<size_t>(file_after), static_cast<double>(total.raw_bytes) / file_after);
+    std::printf("error  max %.4f mm, p99 %.4f mm, mean %.4f mm (budget %.4g mm, virtual points at %g mm)\n", worst.max_mm,
+                worst.p99_mm, worst.mean_mm, a.tolerance_mm, a.virtual_point_mm);
+    std::printf("time   %.3f s (%.1f MB/s of raw data)\nwrote %s\n", seconds, total.raw_bytes / 1e6 / seconds, a.output.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_simplify(CLI::App& app, int& exit) {
+  auto args = std::make_shared<SimplifyArgs>();
+  auto* cmd = app.add_subcommand("simplify", "Reduce and quantize animation keys under a world-space error budget");
+  cmd->add_option("input", args->input, "glTF take or clip file (from ingest or segment)")->required();
+  cmd->add_option("-o,--output", args->output, "glTF binary to write (written atomically)")->required();
+  cmd->add_option("--tolerance-mm", args->tolerance_mm, "largest world-space virtual-point error, mm")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--p99-mm", args->p99_mm, "also bound the 99th percentile of the error, mm (0: no bound)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--virtual-point-mm", args->virtual_point_mm, "virtual point distance from each joint, mm")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--quantize", args->quantize, "store rotations as normalized int16 (glTF core) within the same budget");
+  cmd->add_flag("--meshopt", args->meshopt,
+                "also compress with EXT_meshopt_compression (three.js, gltfpack read it; not core glTF); with --quantize, "
+                "rotations take the fewest lattice bits the budget allows");
+  cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
+  cmd->add_flag("--json", args->json, "print the summary as JSON");
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
+  cmd->footer("Error metric: docs/error_metrics.md. Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
+              "Example: ringside simplify build/assets/take.glb -o build/take_small.glb --tolerance-mm 0.25 --quantize");
+  cmd->callback([args, &exit] { exit = run_simplify(*args); });
+}
+
+}  // namespace ringside::cli
