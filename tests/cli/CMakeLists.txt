@@ -160,3 +160,34 @@ set_tests_properties(cli.segment_weigh PROPERTIES FIXTURES_SETUP reweighed)
 set_tests_properties(cli.segment_suggest PROPERTIES FIXTURES_SETUP draft)
 set_tests_properties(cli.repertoire_weights_are_measured PROPERTIES FIXTURES_REQUIRED reweighed)
 set_tests_properties(cli.lint_draft PROPERTIES FIXTURES_REQUIRED draft)
+
+# simplify and error: the budget is met and reported, per clip too; bad budgets and inputs.
+ringside_cli_test(simplify_help ARGS simplify|--help STDOUT "--tolerance-mm.*--quantize.*--report.*Exit codes")
+ringside_cli_test(error_help ARGS error|--help STDOUT "--virtual-point-mm.*Exit codes")
+ringside_cli_test(simplify_take ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/bt_simplified.glb|--tolerance-mm|1|--quantize|--report|${OUT}/bt_simplified.json
+                  STDOUT "keys +67518 -> .*ratio [4-9]\\.[0-9]+:1.*error +max 0\\.[0-9]+ mm, p99 .*budget 1 mm.*MB/s"
+                  FILE ${OUT}/bt_simplified.json FIXTURE cli_glbs)
+ringside_cli_test(simplify_clips ARGS simplify|${OUT}/clips.glb|-o|${OUT}/clips_simplified.glb|--tolerance-mm|0.5|--json
+                  STDOUT "\"max_mm\": 0\\.[0-4].*\"keys_before\": [0-9]+" FILE ${OUT}/clips_simplified.glb FIXTURE cli_glbs)
+ringside_cli_test(error_simplified ARGS error|${OUT}/Boxing_Toes.glb|${OUT}/bt_simplified.glb|--joints
+                  STDOUT "Boxing_Toes: max 0\\.[0-9]+ mm .*over 3069 samples.*LeftWrist +max")
+ringside_cli_test(simplify_zero_tolerance ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/bt_zero.glb|--tolerance-mm|0 EXIT 2
+                  STDERR "tolerance-mm" NO_FILE ${OUT}/bt_zero.glb)
+ringside_cli_test(simplify_not_gltf ARGS simplify|${BVH}/good.bvh|-o|${OUT}/bvh_simplified.glb EXIT 1
+                  STDERR "good.bvh:.*error: not a readable glTF" NO_FILE ${OUT}/bvh_simplified.glb)
+ringside_cli_test(simplify_missing ARGS simplify|${OUT}/missing.glb|-o|${OUT}/missing_out.glb EXIT 3
+                  STDERR "missing.glb: error: cannot" NO_FILE ${OUT}/missing_out.glb)
+ringside_cli_test(error_other_skeleton ARGS error|${OUT}/Boxing_Toes.glb|${OUT}/good.glb EXIT 1
+                  STDERR "good.glb.*error: animation .* animates node '.*', which the source lacks")
+set_tests_properties(cli.simplify_take cli.simplify_zero_tolerance cli.simplify_missing PROPERTIES FIXTURES_REQUIRED bt_glb)
+set_tests_properties(cli.simplify_take PROPERTIES FIXTURES_SETUP bt_simplified)
+set_tests_properties(cli.error_simplified PROPERTIES FIXTURES_REQUIRED "bt_glb;bt_simplified")
+set_tests_properties(cli.error_other_skeleton PROPERTIES FIXTURES_REQUIRED "bt_glb;cli_glbs")
+set_tests_properties(cli.simplify_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
+
+# gltfpack (npm, tests/js) output, meshopt-compressed, is read and measured by ringside error.
+set(GLTFPACK ${CMAKE_SOURCE_DIR}/tests/js/node_modules/.bin/gltfpack)
+add_test(NAME cli.error_reads_gltfpack_meshopt
+  COMMAND sh -c "'${GLTFPACK}' -i '${OUT}/Boxing_Toes.glb' -o '${OUT}/bt_gltfpack_cc.glb' -af 0 -cc >/dev/null && $<TARGET_FILE:ringside> error '${OUT}/Boxing_Toes.glb' '${OUT}/bt_gltfpack_cc.glb'")
+set_tests_properties(cli.error_reads_gltfpack_meshopt PROPERTIES FIXTURES_REQUIRED bt_glb
+  PASS_REGULAR_EXPRESSION "Boxing_Toes: max 1\\.[0-9]+ mm .*over 3069 samples")

@@ -77,6 +77,7 @@ int run_simplify(const SimplifyArgs& a) {
   // Worst over all animations.
   ErrorStats worst;
   for (const auto& r : results) {
+    if (r.error.overall.max_mm >= worst.max_mm) worst.worst_time = r.error.overall.worst_time;
     worst.max_mm = std::max(worst.max_mm, r.error.overall.max_mm);
     worst.p99_mm = std::max(worst.p99_mm, r.error.overall.p99_mm);
     worst.mean_mm = std::max(worst.mean_mm, r.error.overall.mean_mm);
