@@ -3,3 +3,6 @@ set(RINGSIDE_TAKES_DIR /usr/share/assimp/models/BVH CACHE PATH "Where assimp-tes
 add_executable(ringside_bench_ingest bench_ingest.cpp)
 target_link_libraries(ringside_bench_ingest PRIVATE ringside::pipeline benchmark::benchmark)
 target_compile_definitions(ringside_bench_ingest PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
+add_executable(ringside_bench_simplify bench_simplify.cpp)
+target_link_libraries(ringside_bench_simplify PRIVATE ringside::pipeline benchmark::benchmark)
+target_compile_definitions(ringside_bench_simplify PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")

@@ -213,6 +213,7 @@ Track best_track(const Track& track, const Samples& s, double tol, bool quantize
   for (Encoding e : encodings) {
     bool ok = true;
     for (bool dense : {false, true}) {
+      if (meshopt && !dense) continue;  // irregular key times cost meshopt's codec more than they save
       Track t = reduce_rotation(track, s, tol, e, dense, ok);
       if (!ok) break;
       const double cost = track_cost(t, track.key_count(), meshopt);
@@ -299,16 +300,15 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
   ErrorOptions eo;
   eo.virtual_point_m = opt.virtual_point_m;
 
-  // One evaluation: every track reduced at scale s, then the world-space error of the result.
-  auto attempt = [&](double s, SimplifiedAnimation& out) {
+  auto make_track = [&](size_t i, double s) {
+    const Track& t = source.tracks[i];
+    const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
+    return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
+  };
+  // The world-space error of a candidate track set; true when it meets the budget.
+  auto evaluate = [&](SimplifiedAnimation& out) {
     out.animation.name = source.name;
     out.animation.extras = source.extras;
-    out.animation.tracks.assign(source.tracks.size(), Track{});
-    parallel_for(static_cast<int>(source.tracks.size()), [&](int i) {
-      const Track& t = source.tracks[i];
-      const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
-      out.animation.tracks[i] = best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
-    });
     // Keep the clip's length: some track must still end at the source's last key.
     bool ends = false;
     for (const auto& t : out.animation.tracks) ends = ends || t.times.back() >= duration;
@@ -332,14 +332,18 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
     return out.error.overall.max_mm <= opt.tolerance_m * 1000 && (opt.p99_m == 0 || out.error.overall.p99_mm <= opt.p99_m * 1000);
   };
 
-  // Search the largest scale that meets the budget: grow or shrink by halves, then bisect.
+  // 1. The largest common scale that meets the budget: grow or shrink by halves, then bisect.
   int iterations = 0;
   double pass = 0, fail = 0;
-  SimplifiedAnimation trial;
+  std::vector<Track> kept;  // the passing tracks
   bool have = false;
   auto keep = [&](double s) {
     ++iterations;
-    if (attempt(s, trial)) {
+    SimplifiedAnimation trial;
+    trial.animation.tracks.assign(source.tracks.size(), Track{});
+    parallel_for(static_cast<int>(source.tracks.size()), [&](int i) { trial.animation.tracks[i] = make_track(i, s); });
+    kept.assign(trial.animation.tracks.begin(), trial.animation.tracks.end());
+    if (evaluate(trial)) {
       pass = s;
       best.animation = std::move(trial.animation);
       best.error = trial.error;
@@ -357,7 +361,37 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
   }
   if (!have) return Error::input("", 0, 0, "animation '" + source.name + "': no reduction meets the budget");
   if (fail > 0)
-    for (int k = 0; k < 7; ++k) keep(std::sqrt(pass * fail));
+    for (int k = 0; k < 6; ++k) keep(std::sqrt(pass * fail));
+  // 2. Per track: loosen one track at a time while the whole still meets the budget, the
+  //    costliest tracks first (a leaf with slack takes what the hips cannot).
+  std::vector<Track> current(source.tracks.size());
+  for (size_t i = 0; i < current.size(); ++i) current[i] = make_track(i, pass);
+  std::vector<double> scale(source.tracks.size(), pass);
+  std::vector<size_t> order(source.tracks.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    return track_cost(current[x], source.tracks[x].key_count(), opt.meshopt) > track_cost(current[y], source.tracks[y].key_count(), opt.meshopt);
+  });
+  for (double factor : {2.0, 1.4}) {
+    for (size_t i : order) {
+      if (current[i].key_count() == 1) continue;
+      for (int step = 0; step < 3; ++step) {
+        Track candidate = make_track(i, scale[i] * factor);
+        if (track_cost(candidate, source.tracks[i].key_count(), opt.meshopt) >=
+            track_cost(current[i], source.tracks[i].key_count(), opt.meshopt))
+          break;
+        SimplifiedAnimation trial;
+        trial.animation.tracks = current;
+        trial.animation.tracks[i] = candidate;
+        ++iterations;
+        if (!evaluate(trial)) break;
+        current[i] = std::move(candidate);
+        scale[i] *= factor;
+        best.animation = std::move(trial.animation);
+        best.error = trial.error;
+      }
+    }
+  }
   best.stats.scale = pass;
   best.stats.iterations = iterations;
   for (const auto& t : best.animation.tracks) {
