@@ -11,6 +11,8 @@ add_test(NAME fuzz.smoke_xml COMMAND ringside_fuzz_smoke xml 400 ${_xml_seeds}
          ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
 add_test(NAME fuzz.smoke_gltf COMMAND ringside_fuzz_smoke gltf 300 ${RINGSIDE_TEST_OUT}/cli/good.glb)
 set_tests_properties(fuzz.smoke_gltf PROPERTIES FIXTURES_REQUIRED cli_glbs)
+add_test(NAME fuzz.smoke_gltf_meshopt COMMAND ringside_fuzz_smoke gltf 200 ${RINGSIDE_TEST_OUT}/unit/simplify_meshopt.glb)
+set_tests_properties(fuzz.smoke_gltf_meshopt PROPERTIES FIXTURES_REQUIRED unit_glbs)
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
