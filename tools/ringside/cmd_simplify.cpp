@@ -116,7 +116,7 @@ int run_simplify(const SimplifyArgs& a) {
     j.erase("animations");
     std::printf("%s\n", j.dump(2).c_str());
   } else if (!a.quiet) {
-    std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu int16)\n", a.input.c_str(), results.size(),
+    std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu quantized)\n", a.input.c_str(), results.size(),
                 total.tracks, total.constant_tracks, total.quantized_tracks);
     std::printf("keys   %zu -> %zu (%.1f%%)\n", total.keys_before, total.keys_after, 100.0 * total.keys_after / total.keys_before);
     std::printf("curves %zu -> %zu bytes; raw %zu bytes; ratio %.2f:1 (whole file %zu -> %zu bytes, %.2f:1)\n",
