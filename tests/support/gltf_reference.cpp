@@ -55,6 +55,40 @@ M3 quat_matrix(double x, double y, double z, double w) {
            {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}}};
 }
 
+// Every node's rest translation and rotation.
+void rest_transforms(const tinygltf::Model& m, std::vector<V3>& t, std::vector<M3>& r) {
+  const size_t n = m.nodes.size();
+  t.assign(n, V3{0, 0, 0});
+  r.assign(n, identity());
+  for (size_t i = 0; i < n; ++i) {
+    const auto& node = m.nodes[i];
+    if (node.translation.size() == 3) t[i] = {node.translation[0], node.translation[1], node.translation[2]};
+    if (node.rotation.size() == 4) r[i] = quat_matrix(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]);
+  }
+}
+
+// World transforms from local ones, composed from the roots down (any node order).
+std::vector<GltfPoser::Frame> compose(const std::vector<int>& parent, const std::vector<V3>& t, const std::vector<M3>& r) {
+  const size_t n = t.size();
+  std::vector<GltfPoser::Frame> f(n);
+  std::vector<char> done(n, 0);
+  std::function<void(int)> solve = [&](int i) {
+    if (done[i]) return;
+    int p = parent[i];
+    if (p < 0) {
+      f[i] = {t[i], r[i]};
+    } else {
+      solve(p);
+      V3 d = mul(f[p].rotation, t[i]);
+      for (int c = 0; c < 3; ++c) f[i].position[c] = f[p].position[c] + d[c];
+      f[i].rotation = mul(f[p].rotation, r[i]);
+    }
+    done[i] = 1;
+  };
+  for (size_t i = 0; i < n; ++i) solve(static_cast<int>(i));
+  return f;
+}
+
 }  // namespace
 
 GltfPoser::GltfPoser(const std::string& path) : impl(std::make_shared<Impl>()) {
@@ -88,15 +122,9 @@ double GltfPoser::duration(int animation) const {
 
 std::vector<GltfPoser::Frame> GltfPoser::world_at_time(double time, int animation) const {
   const auto& m = impl->model;
-  const size_t n = m.nodes.size();
-  std::vector<V3> t(n);
-  std::vector<M3> r(n);
-  for (size_t i = 0; i < n; ++i) {
-    const auto& node = m.nodes[i];
-    t[i] = node.translation.size() == 3 ? V3{node.translation[0], node.translation[1], node.translation[2]} : V3{0, 0, 0};
-    r[i] = node.rotation.size() == 4 ? quat_matrix(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3])
-                                     : identity();
-  }
+  std::vector<V3> t;
+  std::vector<M3> r;
+  rest_transforms(m, t, r);
   const auto& a = m.animations.at(animation);
   auto& cache = impl->inputs[animation];
   if (cache.empty())
@@ -141,36 +169,14 @@ std::vector<GltfPoser::Frame> GltfPoser::world_at_time(double time, int animatio
     if (nc == 4) r[ch.target_node] = quat_matrix(v[0], v[1], v[2], v[3]);
     else t[ch.target_node] = {v[0], v[1], v[2]};
   }
-  std::vector<Frame> f(n);
-  std::vector<char> done(n, 0);
-  std::function<void(int)> solve = [&](int i) {
-    if (done[i]) return;
-    int p = impl->parent[i];
-    if (p < 0) {
-      f[i] = {t[i], r[i]};
-    } else {
-      solve(p);
-      V3 d = mul(f[p].rotation, t[i]);
-      for (int c = 0; c < 3; ++c) f[i].position[c] = f[p].position[c] + d[c];
-      f[i].rotation = mul(f[p].rotation, r[i]);
-    }
-    done[i] = 1;
-  };
-  for (size_t i = 0; i < n; ++i) solve(static_cast<int>(i));
-  return f;
+  return compose(impl->parent, t, r);
 }
 
 std::vector<V3> GltfPoser::world_at_key(int k, int animation) const {
   const auto& m = impl->model;
-  const size_t n = m.nodes.size();
-  std::vector<V3> t(n);
-  std::vector<M3> r(n);
-  for (size_t i = 0; i < n; ++i) {
-    const auto& node = m.nodes[i];
-    t[i] = node.translation.size() == 3 ? V3{node.translation[0], node.translation[1], node.translation[2]} : V3{0, 0, 0};
-    r[i] = node.rotation.size() == 4 ? quat_matrix(node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3])
-                                     : identity();
-  }
+  std::vector<V3> t;
+  std::vector<M3> r;
+  rest_transforms(m, t, r);
   const auto& a = m.animations.at(animation);
   auto& cache = impl->outputs[animation];
   if (cache.empty())
@@ -183,25 +189,8 @@ std::vector<V3> GltfPoser::world_at_key(int k, int animation) const {
     else if (ch.target_path == "translation")
       t[ch.target_node] = {out[k * 3], out[k * 3 + 1], out[k * 3 + 2]};
   }
-  // Compose from the roots down (any node order).
-  std::vector<V3> pos(n);
-  std::vector<M3> rot(n);
-  std::vector<char> done(n, 0);
-  std::function<void(int)> solve = [&](int i) {
-    if (done[i]) return;
-    int p = impl->parent[i];
-    if (p < 0) {
-      pos[i] = t[i];
-      rot[i] = r[i];
-    } else {
-      solve(p);
-      V3 d = mul(rot[p], t[i]);
-      for (int c = 0; c < 3; ++c) pos[i][c] = pos[p][c] + d[c];
-      rot[i] = mul(rot[p], r[i]);
-    }
-    done[i] = 1;
-  };
-  for (size_t i = 0; i < n; ++i) solve(static_cast<int>(i));
+  std::vector<V3> pos;
+  for (const auto& f : compose(impl->parent, t, r)) pos.push_back(f.position);
   return pos;
 }
 
