@@ -1,6 +1,7 @@
 # The offline pipeline library: one stage per file over plain structs (take.hpp).
 find_package(LibXml2 REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # no version file: do not ask for a version
 
 set(SCHEMA_DIR ${CMAKE_SOURCE_DIR}/annotations/schemas)
 set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd)
@@ -13,6 +14,7 @@ add_custom_command(
 
 add_library(ringside_pipeline STATIC
   annotations.cpp
+  body.cpp
   bvh_reader.cpp
   contact_sheet.cpp
   error_metric.cpp
@@ -20,15 +22,22 @@ add_library(ringside_pipeline STATIC
   file_io.cpp
   glb_builder.cpp
   ingest.cpp
+  isosurface.cpp
   inspect.cpp
   lint.cpp
+  mesh_gltf.cpp
+  mesh_import.cpp
+  mesh_ops.cpp
+  mesh_render.cpp
   meshopt.cpp
   naming.cpp
+  pack.cpp
   parallel.cpp
   pose.cpp
   raster.cpp
   segment.cpp
   simplify.cpp
+  skinned_mesh.cpp
   suggest.cpp
   take.cpp
   take_gltf.cpp
@@ -38,5 +47,5 @@ target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_include_directories(ringside_pipeline SYSTEM PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
 target_link_libraries(ringside_pipeline
   PUBLIC ringside::core ringside::behaviour glm::glm nlohmann_json::nlohmann_json
-  PRIVATE ringside::tinygltf meshoptimizer::meshoptimizer OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
+  PRIVATE ringside::tinygltf meshoptimizer::meshoptimizer OpenMeshTools OpenMeshCore OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
 add_library(ringside::pipeline ALIAS ringside_pipeline)

@@ -7,15 +7,14 @@
 
 #include <tiny_gltf.h>
 
+#include "gltf_accessor.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/meshopt.hpp"
 
 namespace ringside::pipeline {
 
-namespace {
-
-void build_take(const Take& take, GlbBuilder& b) {
+void add_take(GlbBuilder& b, const Take& take) {
   auto& doc = b.doc();
   nlohmann::json nodes = nlohmann::json::array();
   std::vector<int> roots;
@@ -75,17 +74,15 @@ void build_take(const Take& take, GlbBuilder& b) {
   if (!take.extras.empty()) doc["extras"] = take.extras;
 }
 
-}  // namespace
-
 std::vector<std::uint8_t> write_take_glb(const Take& take) {
   GlbBuilder b;
-  build_take(take, b);
+  add_take(b, take);
   return b.finish();
 }
 
 Status write_take_glb(const Take& take, const std::string& path) {
   GlbBuilder b;
-  build_take(take, b);
+  add_take(b, take);
   return b.write(path);
 }
 
@@ -103,59 +100,6 @@ nlohmann::json parse_extras(const std::string& s) {
   if (s.empty()) return nlohmann::json::object();
   auto j = nlohmann::json::parse(s, nullptr, false);
   return j.is_discarded() ? nlohmann::json::object() : j;
-}
-
-// Reads accessor `index` as floats (normalized integers are mapped to [-1, 1] / [0, 1]).
-bool read_accessor(const tinygltf::Model& m, int index, int want_components, std::vector<float>& out,
-                   std::string& err) {
-  if (index < 0 || index >= static_cast<int>(m.accessors.size())) { err = "accessor index out of range"; return false; }
-  const auto& acc = m.accessors[index];
-  const int nc = tinygltf::GetNumComponentsInType(acc.type);
-  if (nc != want_components) { err = "accessor " + std::to_string(index) + " has the wrong type"; return false; }
-  if (acc.bufferView < 0 || acc.bufferView >= static_cast<int>(m.bufferViews.size())) {
-    err = "accessor " + std::to_string(index) + " has no bufferView";
-    return false;
-  }
-  const auto& view = m.bufferViews[acc.bufferView];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) { err = "bad buffer index"; return false; }
-  const auto& buf = m.buffers[view.buffer].data;
-  const int csize = tinygltf::GetComponentSizeInBytes(acc.componentType);
-  if (csize <= 0) { err = "accessor " + std::to_string(index) + " has an unknown component type"; return false; }
-  const size_t elem = static_cast<size_t>(csize) * nc;
-  const size_t stride = view.byteStride ? view.byteStride : elem;
-  const size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count > 0 && (start + stride * (acc.count - 1) + elem > buf.size() ||
-                        acc.byteOffset + stride * (acc.count - 1) + elem > view.byteLength)) {
-    err = "accessor " + std::to_string(index) + " reads past its buffer";
-    return false;
-  }
-  out.resize(acc.count * nc);
-  for (size_t i = 0; i < acc.count; ++i) {
-    const unsigned char* p = buf.data() + start + i * stride;
-    for (int c = 0; c < nc; ++c) {
-      const unsigned char* q = p + c * csize;
-      float v = 0;
-      switch (acc.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { std::memcpy(&v, q, 4); break; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-          std::int16_t s; std::memcpy(&s, q, 2);
-          v = acc.normalized ? std::max(s / 32767.0f, -1.0f) : s; break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t s; std::memcpy(&s, q, 2);
-          v = acc.normalized ? s / 65535.0f : s; break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
-          std::int8_t s; std::memcpy(&s, q, 1);
-          v = acc.normalized ? std::max(s / 127.0f, -1.0f) : s; break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = acc.normalized ? *q / 255.0f : *q; break;
-        default: err = "accessor " + std::to_string(index) + " has an unsupported component type"; return false;
-      }
-      out[i * nc + c] = v;
-    }
-  }
-  return true;
 }
 
 Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
@@ -189,6 +133,16 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
     }
   }
   if (static_cast<int>(order.size()) != n) return Error::input(path, 0, 0, "the node hierarchy has a cycle");
+  // Nodes that only place a mesh (a leaf with a mesh, like a bout asset's skinned boxer and its
+  // levels of detail) are not part of the skeleton.
+  {
+    std::vector<int> kept;
+    for (int i : order)
+      if (!(m.nodes[i].mesh >= 0 && m.nodes[i].children.empty())) kept.push_back(i);
+    order = kept;
+    std::fill(remap.begin(), remap.end(), -1);
+    for (size_t k = 0; k < order.size(); ++k) remap[order[k]] = static_cast<int>(k);
+  }
   for (int i : order) {
     const auto& src = m.nodes[i];
     Node node;
@@ -219,6 +173,7 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
       if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
         return Error::input(path, 0, 0, "animation '" + a.name + "': interpolation " + smp.interpolation +
                                             " is not supported (LINEAR only)");
+      if (remap[ch.target_node] < 0) continue;  // animates a mesh node
       Track t;
       t.node = remap[ch.target_node];
       t.path = path_kind;

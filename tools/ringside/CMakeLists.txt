@@ -1,3 +1,3 @@
-add_executable(ringside main.cpp cmd_ingest.cpp cmd_inspect.cpp cmd_lint.cpp cmd_sheet.cpp cmd_plot.cpp cmd_segment.cpp cmd_simplify.cpp cmd_error.cpp)
+add_executable(ringside main.cpp cmd_ingest.cpp cmd_inspect.cpp cmd_lint.cpp cmd_sheet.cpp cmd_plot.cpp cmd_segment.cpp cmd_simplify.cpp cmd_error.cpp cmd_pack.cpp cmd_render.cpp)
 target_link_libraries(ringside PRIVATE ringside::pipeline CLI11::CLI11 Threads::Threads)
 target_compile_definitions(ringside PRIVATE RINGSIDE_VERSION="${PROJECT_VERSION}")

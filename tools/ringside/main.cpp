@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   ringside::cli::add_segment(app, exit);
   ringside::cli::add_simplify(app, exit);
   ringside::cli::add_error(app, exit);
+  ringside::cli::add_pack(app, exit);
+  ringside::cli::add_render(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

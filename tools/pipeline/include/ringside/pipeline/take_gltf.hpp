@@ -12,6 +12,10 @@
 
 namespace ringside::pipeline {
 
+class GlbBuilder;
+// Adds the take's nodes (first, in Take order), scene, animations and extras to a document.
+void add_take(GlbBuilder& b, const Take& take);
+
 std::vector<std::uint8_t> write_take_glb(const Take& take);
 // Writes the take atomically to `path` without building the GLB in memory.
 Status write_take_glb(const Take& take, const std::string& path);

@@ -1,0 +1,248 @@
+// The mesh work done with OpenMesh: half-edge checks, cleanup, decimation, normals and file I/O.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <glm/geometric.hpp>
+
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/mesh.hpp"
+
+namespace ringside::pipeline {
+
+namespace {
+
+struct Traits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+
+bool degenerate(const TriangleMesh& m, const std::array<std::uint32_t, 3>& t) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const glm::dvec3 n = glm::cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]);
+  return 0.5 * glm::length(n) < 1e-12;
+}
+
+// Builds the OpenMesh mesh; returns the number of faces it refused (non-manifold configurations).
+size_t to_openmesh(const TriangleMesh& m, OMesh& om) {
+  std::vector<OMesh::VertexHandle> vh(m.vertices.size());
+  for (size_t i = 0; i < m.vertices.size(); ++i)
+    vh[i] = om.add_vertex(OMesh::Point(m.vertices[i].x, m.vertices[i].y, m.vertices[i].z));
+  size_t rejected = 0;
+  for (const auto& t : m.triangles) {
+    if (t[0] >= vh.size() || t[1] >= vh.size() || t[2] >= vh.size() || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++rejected;
+      continue;
+    }
+    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++rejected;
+  }
+  return rejected;
+}
+
+TriangleMesh from_openmesh(const OMesh& om) {
+  TriangleMesh m;
+  std::vector<std::uint32_t> remap(om.n_vertices(), UINT32_MAX);
+  for (auto v : om.vertices()) {
+    if (om.status(v).deleted()) continue;
+    remap[v.idx()] = static_cast<std::uint32_t>(m.vertices.size());
+    const auto& p = om.point(v);
+    m.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (auto f : om.faces()) {
+    if (om.status(f).deleted()) continue;
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (auto v : om.fv_range(f)) t[k++] = remap[v.idx()];
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+// Face labels of connected pieces (through shared vertices), numbered in face order.
+std::vector<int> face_components(const TriangleMesh& m, size_t* count) {
+  std::vector<int> parent(m.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& t : m.triangles) {
+    int a = find(t[0]);
+    for (int k = 1; k < 3; ++k) {
+      int b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b), a = std::min(a, b);
+    }
+  }
+  std::map<int, int> label;
+  std::vector<int> out(m.triangles.size());
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    const int r = find(m.triangles[i][0]);
+    auto it = label.try_emplace(r, static_cast<int>(label.size())).first;
+    out[i] = it->second;
+  }
+  if (count) *count = label.size();
+  return out;
+}
+
+}  // namespace
+
+MeshCheck check_mesh(const TriangleMesh& m) {
+  MeshCheck c;
+  c.vertices = m.vertices.size();
+  c.faces = m.triangles.size();
+  for (const auto& t : m.triangles)
+    if (t[0] >= m.vertices.size() || t[1] >= m.vertices.size() || t[2] >= m.vertices.size() || degenerate(m, t))
+      ++c.degenerate_faces;
+  OMesh om;
+  c.rejected_faces = to_openmesh(m, om);
+  for (auto e : om.edges())
+    if (om.is_boundary(e)) ++c.boundary_edges;
+  for (auto v : om.vertices()) {
+    if (om.is_isolated(v)) ++c.unreferenced_vertices;
+    else if (!om.is_manifold(v)) ++c.nonmanifold_vertices;
+  }
+  if (c.degenerate_faces == 0) face_components(m, &c.components);
+  return c;
+}
+
+TriangleMesh weld_vertices(const TriangleMesh& m, double tol) {
+  // Quantize to a grid of cell `tol` and merge vertices that land in the same or a touching cell.
+  std::map<std::array<long long, 3>, std::uint32_t> cells;
+  std::vector<std::uint32_t> remap(m.vertices.size());
+  TriangleMesh out;
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    const auto& p = m.vertices[i];
+    const std::array<long long, 3> key{std::llround(p.x / tol), std::llround(p.y / tol), std::llround(p.z / tol)};
+    std::uint32_t found = UINT32_MAX;
+    for (int dx = -1; dx <= 1 && found == UINT32_MAX; ++dx)
+      for (int dy = -1; dy <= 1 && found == UINT32_MAX; ++dy)
+        for (int dz = -1; dz <= 1 && found == UINT32_MAX; ++dz) {
+          auto it = cells.find({key[0] + dx, key[1] + dy, key[2] + dz});
+          if (it != cells.end() && glm::distance(out.vertices[it->second], p) <= tol) found = it->second;
+        }
+    if (found == UINT32_MAX) {
+      found = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back(p);
+      cells.emplace(key, found);
+    }
+    remap[i] = found;
+  }
+  for (const auto& t : m.triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  out.face_labels = m.face_labels;
+  return out;
+}
+
+TriangleMesh remove_small_components(const TriangleMesh& m, size_t min_faces) {
+  size_t n = 0;
+  const auto label = face_components(m, &n);
+  std::vector<size_t> size(n, 0);
+  for (int l : label) ++size[l];
+  TriangleMesh out;
+  std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    if (size[label[i]] < min_faces) continue;
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      auto& r = remap[m.triangles[i][k]];
+      if (r == UINT32_MAX) {
+        r = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back(m.vertices[m.triangles[i][k]]);
+      }
+      t[k] = r;
+    }
+    out.triangles.push_back(t);
+    if (m.face_labels.size() == m.triangles.size()) out.face_labels.push_back(m.face_labels[i]);
+  }
+  return out;
+}
+
+TriangleMesh decimate(const TriangleMesh& input, size_t target_faces) {
+  if (input.triangles.size() <= target_faces) return input;
+  const TriangleMesh& pre = input;
+  const bool labelled = pre.face_labels.size() == pre.triangles.size();
+  OMesh om;
+  to_openmesh(pre, om);
+  OpenMesh::FPropHandleT<int> label;
+  om.add_property(label);
+  om.request_vertex_status();
+  om.request_edge_status();
+  om.request_face_status();
+  for (auto f : om.faces()) om.property(label, f) = labelled ? pre.face_labels[f.idx()] : 0;
+  // Borders between labels are features: their vertices may only slide along them.
+  for (auto e : om.edges()) {
+    if (om.is_boundary(e)) continue;
+    const auto h = om.halfedge_handle(e, 0);
+    if (om.property(label, om.face_handle(h)) == om.property(label, om.opposite_face_handle(h))) continue;
+    om.status(e).set_feature(true);
+    om.status(om.to_vertex_handle(h)).set_feature(true);
+    om.status(om.from_vertex_handle(h)).set_feature(true);
+  }
+  om.request_face_normals();
+  om.update_face_normals();
+  using Decimater = OpenMesh::Decimater::DecimaterT<OMesh>;
+  Decimater dec(om);
+  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
+  dec.add(quadric);
+  dec.add(flipping);
+  dec.module(flipping).set_max_normal_deviation(60.0);
+  dec.initialize();
+  dec.decimate_to_faces(0, target_faces);
+  om.garbage_collection();
+  TriangleMesh out = from_openmesh(om);
+  if (labelled) {
+    for (auto f : om.faces()) out.face_labels.push_back(om.property(label, f));
+  }
+  return out;
+}
+
+std::vector<glm::dvec3> vertex_normals(const TriangleMesh& m) {
+  OMesh om;
+  to_openmesh(m, om);
+  om.request_face_normals();
+  om.request_vertex_normals();
+  om.update_normals();
+  std::vector<glm::dvec3> n(m.vertices.size(), glm::dvec3(0, 1, 0));
+  for (auto v : om.vertices()) {
+    const auto& q = om.normal(v);
+    glm::dvec3 d(q[0], q[1], q[2]);
+    if (glm::length(d) > 0) n[v.idx()] = glm::normalize(d);
+  }
+  return n;
+}
+
+Result<TriangleMesh> read_mesh_file(const std::string& path) {
+  if (auto bytes = read_file(path); !bytes) return bytes.error();  // a clear error for a missing file
+  OMesh om;
+  OpenMesh::IO::Options opt;
+  if (!OpenMesh::IO::read_mesh(om, path, opt))
+    return Error::input(path, 0, 0, "cannot read the mesh (OpenMesh reads OBJ, PLY, OFF and STL; is it one?)");
+  if (om.n_faces() == 0) return Error::input(path, 0, 0, "the mesh has no faces");
+  auto m = from_openmesh(om);
+  return m;
+}
+
+Status write_mesh_obj(const TriangleMesh& m, const std::string& path) {
+  std::string s;
+  s.reserve(m.vertices.size() * 40 + m.triangles.size() * 24);
+  char line[128];
+  for (const auto& v : m.vertices) {
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.x, v.y, v.z);
+    s += line;
+  }
+  for (const auto& t : m.triangles) {
+    std::snprintf(line, sizeof line, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    s += line;
+  }
+  return write_file_atomic(path, s);
+}
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,103 @@
+// ringside pack --repertoire R.xml [--mesh M] [--tolerance-mm T] [--no-draco] -o bout.glb
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "cli.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/pack.hpp"
+
+namespace ringside::cli {
+
+namespace {
+
+struct PackArgs {
+  std::string repertoire, mesh, output;
+  double tolerance_mm = 0.25, spacing_mm = 8;
+  bool no_draco = false, no_lods = false, no_quantize = false, json = false, quiet = false;
+};
+
+int run_pack(const PackArgs& a) {
+  using namespace ringside::pipeline;
+  PackOptions o;
+  o.repertoire = a.repertoire;
+  o.mesh = a.mesh;
+  o.tolerance_mm = a.tolerance_mm;
+  o.quantize = !a.no_quantize;
+  o.mesh_options.draco = !a.no_draco;
+  o.mesh_options.lods = !a.no_lods;
+  o.boxer.spacing_m = a.spacing_mm / 1000.0;
+  const bool tty = !a.quiet && !a.json && isatty(STDERR_FILENO);
+  if (tty)
+    o.progress = [](const std::string& stage, int done, int total) {
+      std::fprintf(stderr, "\rpack: %-10s %3d/%-3d", stage.c_str(), done, total);
+      std::fflush(stderr);
+    };
+  const auto t0 = std::chrono::steady_clock::now();
+  PackReport rep;
+  auto bytes = pack_bout(o, &rep);
+  if (tty) std::fprintf(stderr, "\r%40s\r", "");
+  if (!bytes) return report(bytes.error());
+  if (!a.quiet)
+    for (const auto& w : rep.warnings) report(w);
+  if (auto st = write_file_atomic(a.output, bytes.value()); !st) return report(st.error());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const size_t out = bytes->size();
+  if (a.json) {
+    nlohmann::json j = {{"output", {{"path", a.output}, {"bytes", out}}},
+                        {"inputBytes", rep.input_bytes},
+                        {"takes", rep.takes},
+                        {"clips", rep.clips},
+                        {"toleranceMm", a.tolerance_mm},
+                        {"maxErrorMm", rep.max_error_mm},
+                        {"p99ErrorMm", rep.max_p99_mm},
+                        {"curveBytes", rep.curve_bytes},
+                        {"mesh", {{"draco", !a.no_draco}, {"bytes", rep.mesh.vertex_bytes}, {"vertices", rep.mesh.vertices},
+                                  {"triangles", rep.mesh.triangles}, {"lodTriangles", rep.lod_triangles},
+                                  {"surfaceTriangles", rep.surface_faces}}},
+                        {"warnings", rep.warnings.size()},
+                        {"timingsMs", rep.timings_ms},
+                        {"totalMs", ms}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else if (!a.quiet) {
+    std::printf("wrote %s: %zu bytes (inputs %zu bytes, %.1f:1) in %.1f s\n", a.output.c_str(), out, rep.input_bytes,
+                out ? double(rep.input_bytes) / out : 0.0, ms / 1000);
+    std::printf("  clips     %d from %zu take(s), curves %zu bytes, error max %.3f mm p99 %.3f mm (budget %.3f mm)\n",
+                rep.clips, rep.takes.size(), rep.curve_bytes, rep.max_error_mm, rep.max_p99_mm, a.tolerance_mm);
+    std::printf("  mesh      %s, %zu bytes%s, levels of detail:", a.mesh.empty() ? "generated boxer" : a.mesh.c_str(),
+                rep.mesh.vertex_bytes, a.no_draco ? "" : " (Draco)");
+    for (auto t : rep.lod_triangles) std::printf(" %zu", t);
+    std::printf(" triangles\n");
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_pack(CLI::App& app, int& exit) {
+  auto args = std::make_shared<PackArgs>();
+  auto* cmd = app.add_subcommand("pack", "Build the bout asset: skeleton, skinned boxer mesh, every clip, repertoire data");
+  cmd->add_option("--repertoire", args->repertoire, "repertoire XML (linted first; an error stops the pack)")->required();
+  cmd->add_option("-o,--output", args->output, "glTF binary to write (written atomically)")->required();
+  cmd->add_option("--mesh", args->mesh,
+                  "use this mesh instead of the generated boxer: OBJ/PLY/OFF/STL in the rest pose (rigged by the body's "
+                  "weighting), or a glTF (a skinned one keeps its weights)");
+  cmd->add_option("--tolerance-mm", args->tolerance_mm, "simplify budget per clip, mm (docs/error_metrics.md)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--spacing-mm", args->spacing_mm, "grid of the generated body's isosurface, mm")
+      ->check(CLI::Range(2.0, 50.0))
+      ->capture_default_str();
+  cmd->add_flag("--no-draco", args->no_draco, "write the mesh uncompressed (no KHR_draco_mesh_compression)");
+  cmd->add_flag("--no-lods", args->no_lods, "write only the finest level of detail (no MSFT_lod)");
+  cmd->add_flag("--no-quantize", args->no_quantize, "keep rotations as float32");
+  cmd->add_flag("--json", args->json, "print the summary as JSON");
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
+  cmd->footer("Docs: docs/pack.md. Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
+              "Example: ringside pack --repertoire annotations/repertoire.xml -o build/assets/bout.glb");
+  cmd->callback([args, &exit] { exit = run_pack(*args); });
+}
+
+}  // namespace ringside::cli
