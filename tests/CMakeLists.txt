@@ -14,6 +14,7 @@ add_executable(ringside_unit_tests
   unit/test_ingest.cpp
   unit/test_ingest_real.cpp
   unit/test_lint.cpp
+  unit/test_pack.cpp
   unit/test_segment.cpp
   unit/test_simplify.cpp
   unit/test_take_gltf.cpp

@@ -191,3 +191,44 @@ add_test(NAME cli.error_reads_gltfpack_meshopt
   COMMAND sh -c "'${GLTFPACK}' -i '${OUT}/Boxing_Toes.glb' -o '${OUT}/bt_gltfpack_cc.glb' -af 0 -cc >/dev/null && $<TARGET_FILE:ringside> error '${OUT}/Boxing_Toes.glb' '${OUT}/bt_gltfpack_cc.glb'")
 set_tests_properties(cli.error_reads_gltfpack_meshopt PROPERTIES FIXTURES_REQUIRED bt_glb
   PASS_REGULAR_EXPRESSION "Boxing_Toes: max 1\\.[0-9]+ mm .*over 3069 samples")
+
+# pack: the bout asset from the default repertoire, Draco and plain; bad inputs; two other loaders
+# (three.js with draco3d, assimp) agree with ringside inspect; the render draws it.
+ringside_cli_test(pack_help ARGS pack|--help STDOUT "--repertoire.*--mesh.*--tolerance-mm.*--no-draco.*Exit codes")
+ringside_cli_test(pack_draco ARGS pack|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/bout.glb
+                  STDOUT "wrote .*bout.glb: [0-9]+ bytes .*clips +36 from 1 take.*error max 0\\.2[0-5][0-9] mm.*\\(Draco\\), levels of detail: 16000 5000 1500"
+                  FILE ${OUT}/bout.glb)
+ringside_cli_test(pack_plain ARGS pack|--repertoire|${ANN}/repertoire.xml|--no-draco|-o|${OUT}/bout_plain.glb|--json
+                  STDOUT "\"clips\": 36.*\"draco\": false" FILE ${OUT}/bout_plain.glb)
+set_tests_properties(cli.pack_draco PROPERTIES FIXTURES_SETUP "cli_glbs;bout_glb")
+set_tests_properties(cli.pack_plain PROPERTIES FIXTURES_SETUP "cli_glbs;bout_plain_glb")
+ringside_cli_test(pack_missing_repertoire ARGS pack|--repertoire|${OUT}/missing.xml|-o|${OUT}/bout_missing.glb EXIT 3
+                  STDERR "missing.xml: error: cannot" NO_FILE ${OUT}/bout_missing.glb)
+ringside_cli_test(pack_not_a_repertoire ARGS pack|--repertoire|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml|-o|${OUT}/bout_takes.glb EXIT 1
+                  STDERR "takes.xml.*error: is not a repertoire" NO_FILE ${OUT}/bout_takes.glb)
+ringside_cli_test(pack_bad_mesh ARGS pack|--repertoire|${ANN}/repertoire.xml|--mesh|${BVH}/good.bvh|-o|${OUT}/bout_badmesh.glb EXIT 1
+                  STDERR "good.bvh.*error: cannot read the mesh" NO_FILE ${OUT}/bout_badmesh.glb)
+ringside_cli_test(pack_zero_tolerance ARGS pack|--repertoire|${ANN}/repertoire.xml|--tolerance-mm|0|-o|${OUT}/bout_zero.glb EXIT 2
+                  STDERR "tolerance-mm" NO_FILE ${OUT}/bout_zero.glb)
+ringside_cli_test(render_bout ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer.png|--size|200
+                  STDOUT "wrote .*boxer.png: [0-9]+ vertices, 16000 triangles, [1-9][0-9]+ pixels drawn" FILE ${OUT}/boxer.png)
+ringside_cli_test(render_unknown_clip ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer_none.png|--clip|nope EXIT 1
+                  STDERR "has no animation named 'nope'" NO_FILE ${OUT}/boxer_none.png)
+set_tests_properties(cli.render_bout cli.render_unknown_clip PROPERTIES FIXTURES_REQUIRED bout_glb)
+
+find_program(NODE node REQUIRED)
+find_program(ASSIMP assimp REQUIRED)
+set(JS ${CMAKE_SOURCE_DIR}/tests/js)
+add_test(NAME loaders.three_draco_agrees_with_inspect
+  COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout.glb' --json > '${OUT}/bout.inspect.json' && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout.inspect.json' --three '${OUT}/bout.glb'")
+add_test(NAME loaders.three_and_assimp_plain_agree_with_inspect
+  COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout_plain.glb' --json > '${OUT}/bout_plain.inspect.json' && '${ASSIMP}' dump '${OUT}/bout_plain.glb' '${OUT}/bout_plain.assimp.xml' >/dev/null && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout_plain.inspect.json' --three '${OUT}/bout_plain.glb' --assimp-dump '${OUT}/bout_plain.assimp.xml'")
+set_tests_properties(loaders.three_draco_agrees_with_inspect PROPERTIES FIXTURES_REQUIRED bout_glb
+  PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations")
+set_tests_properties(loaders.three_and_assimp_plain_agree_with_inspect PROPERTIES FIXTURES_REQUIRED bout_plain_glb
+  PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations.*assimp: 21 joints, 36 animations")
+# The validator over both, explicitly (gltf_validator.test_outputs also covers them).
+add_test(NAME gltf_validator.bout_draco_and_plain
+  COMMAND ${NODE} ${JS}/validate.mjs --no-warnings ${OUT}/bout.glb ${OUT}/bout_plain.glb)
+set_tests_properties(gltf_validator.bout_draco_and_plain PROPERTIES FIXTURES_REQUIRED "bout_glb;bout_plain_glb"
+  PASS_REGULAR_EXPRESSION "bout.glb: 0 errors, 0 warnings.*bout_plain.glb: 0 errors, 0 warnings")

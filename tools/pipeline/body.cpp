@@ -101,13 +101,16 @@ Result<BodyRoles> find_body_roles(const Take& take) {
       if (limb.chain.size() < 3) continue;
       const double L = chain_length(limb.chain, pos);
       if (L < 0.2 * height) continue;  // a short appendage (a tail, a prop), not a limb
-      double best = -1;
+      // The longest two bones in a row; a clavicle (or pelvis bone) before them can be nearly as long
+      // as the pair after it, so of pairs within 10% of the longest the one nearest the tip wins.
+      std::vector<double> pair;
+      for (size_t i = 0; i + 2 < limb.chain.size(); ++i)
+        pair.push_back(glm::distance(pos[limb.chain[i]], pos[limb.chain[i + 1]]) +
+                       glm::distance(pos[limb.chain[i + 1]], pos[limb.chain[i + 2]]));
+      const double best = *std::max_element(pair.begin(), pair.end());
       size_t at = 0;
-      for (size_t i = 0; i + 2 < limb.chain.size(); ++i) {
-        double l = glm::distance(pos[limb.chain[i]], pos[limb.chain[i + 1]]) +
-                   glm::distance(pos[limb.chain[i + 1]], pos[limb.chain[i + 2]]);
-        if (l > best + 1e-9) best = l, at = i;
-      }
+      for (size_t i = 0; i < pair.size(); ++i)
+        if (pair[i] >= 0.9 * best) at = i;
       limb.upper = limb.chain[at];
       limb.middle = limb.chain[at + 1];
       limb.lower = limb.chain[at + 2];

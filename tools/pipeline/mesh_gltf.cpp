@@ -1,6 +1,7 @@
 #include "ringside/pipeline/mesh_gltf.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -93,7 +94,13 @@ Result<DracoPrimitive> encode_draco(const SkinnedMesh& m, const PartVertices& pv
     dm.AddFace({draco::PointIndex(pv.indices[f]), draco::PointIndex(pv.indices[f + 1]), draco::PointIndex(pv.indices[f + 2])});
 
   draco::Encoder enc;
-  enc.SetAttributeQuantization(draco::GeometryAttribute::POSITION, o.position_bits);
+  // Every primitive on the same position grid (the whole mesh's bounds), so the vertices that two
+  // materials share decode to the same point and the mesh stays watertight.
+  std::array<float, 3> lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+  for (const auto& p : m.positions)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  const float range = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-6f});
+  enc.SetAttributeExplicitQuantization(draco::GeometryAttribute::POSITION, o.position_bits, 3, lo.data(), range);
   enc.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, o.normal_bits);
   enc.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, o.uv_bits);
   enc.SetSpeedOptions(o.draco_speed, o.draco_speed);
@@ -140,42 +147,43 @@ Result<nlohmann::json> write_mesh(GlbBuilder& b, const SkinnedMesh& m, const std
   const bool small = joints_fit_bytes(m);
   nlohmann::json prims = nlohmann::json::array();
   if (!o.draco) {
-    // Shared vertex accessors; one index accessor per material.
-    std::vector<float> pos, nrm, uv;
-    std::vector<std::uint8_t> j8;
-    std::vector<std::uint16_t> j16, w16;
-    for (size_t i = 0; i < m.vertex_count(); ++i) {
-      pos.insert(pos.end(), m.positions[i].begin(), m.positions[i].end());
-      nrm.insert(nrm.end(), m.normals[i].begin(), m.normals[i].end());
-      uv.insert(uv.end(), m.uvs[i].begin(), m.uvs[i].end());
-      for (int k = 0; k < 4; ++k) {
-        if (small) j8.push_back(static_cast<std::uint8_t>(m.joints[i][k]));
-        else j16.push_back(m.joints[i][k]);
-        w16.push_back(m.weights[i][k]);
-      }
-    }
-    std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
-    for (const auto& p : m.positions)
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double(p[k])), hi[k] = std::max(hi[k], double(p[k]));
-    const size_t n = m.vertex_count();
-    nlohmann::json attrs;
-    auto view = [&](std::vector<std::uint8_t> bytes, int target) {
-      if (stats) stats->vertex_bytes += bytes.size();
-      return b.add_buffer_view_copy(std::move(bytes), target);
-    };
-    attrs["POSITION"] = b.add_accessor(view(bytes_of(pos), kArrayBuffer), n, kFloat, "VEC3", false, &lo, &hi);
-    attrs["NORMAL"] = b.add_accessor(view(bytes_of(nrm), kArrayBuffer), n, kFloat, "VEC3", false);
-    attrs["TEXCOORD_0"] = b.add_accessor(view(bytes_of(uv), kArrayBuffer), n, kFloat, "VEC2", false);
-    attrs["JOINTS_0"] = small ? b.add_accessor(view(j8, kArrayBuffer), n, kUByte, "VEC4", false)
-                              : b.add_accessor(view(bytes_of(j16), kArrayBuffer), n, kUShort, "VEC4", false);
-    attrs["WEIGHTS_0"] = b.add_accessor(view(bytes_of(w16), kArrayBuffer), n, kUShort, "VEC4", true);
+    // Each primitive has its own vertices (those its triangles use), as with Draco: loaders upload
+    // a primitive's attribute arrays whole, so shared arrays would be uploaded once per material.
     for (const auto& part : m.parts) {
+      const auto pv = part_vertices(m, part);
+      std::vector<float> pos, nrm, uv;
+      std::vector<std::uint8_t> j8;
+      std::vector<std::uint16_t> j16, w16;
+      std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -std::numeric_limits<double>::infinity());
+      for (auto i : pv.source) {
+        pos.insert(pos.end(), m.positions[i].begin(), m.positions[i].end());
+        nrm.insert(nrm.end(), m.normals[i].begin(), m.normals[i].end());
+        uv.insert(uv.end(), m.uvs[i].begin(), m.uvs[i].end());
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double(m.positions[i][k])), hi[k] = std::max(hi[k], double(m.positions[i][k]));
+        for (int k = 0; k < 4; ++k) {
+          if (small) j8.push_back(static_cast<std::uint8_t>(m.joints[i][k]));
+          else j16.push_back(m.joints[i][k]);
+          w16.push_back(m.weights[i][k]);
+        }
+      }
+      const size_t n = pv.source.size();
+      auto view = [&](std::vector<std::uint8_t> bytes, int target) {
+        if (stats) stats->vertex_bytes += bytes.size();
+        return b.add_buffer_view_copy(std::move(bytes), target);
+      };
+      nlohmann::json attrs;
+      attrs["POSITION"] = b.add_accessor(view(bytes_of(pos), kArrayBuffer), n, kFloat, "VEC3", false, &lo, &hi);
+      attrs["NORMAL"] = b.add_accessor(view(bytes_of(nrm), kArrayBuffer), n, kFloat, "VEC3", false);
+      attrs["TEXCOORD_0"] = b.add_accessor(view(bytes_of(uv), kArrayBuffer), n, kFloat, "VEC2", false);
+      attrs["JOINTS_0"] = small ? b.add_accessor(view(j8, kArrayBuffer), n, kUByte, "VEC4", false)
+                                : b.add_accessor(view(bytes_of(j16), kArrayBuffer), n, kUShort, "VEC4", false);
+      attrs["WEIGHTS_0"] = b.add_accessor(view(bytes_of(w16), kArrayBuffer), n, kUShort, "VEC4", true);
       int acc;
       if (n <= 65535) {
-        std::vector<std::uint16_t> idx(part.indices.begin(), part.indices.end());
+        std::vector<std::uint16_t> idx(pv.indices.begin(), pv.indices.end());
         acc = b.add_accessor(view(bytes_of(idx), kElementArrayBuffer), idx.size(), kUShort, "SCALAR", false);
       } else {
-        acc = b.add_accessor(view(bytes_of(part.indices), kElementArrayBuffer), part.indices.size(), kUInt, "SCALAR", false);
+        acc = b.add_accessor(view(bytes_of(pv.indices), kElementArrayBuffer), pv.indices.size(), kUInt, "SCALAR", false);
       }
       prims.push_back({{"attributes", attrs}, {"indices", acc}, {"material", part.material}, {"mode", 4}});
     }

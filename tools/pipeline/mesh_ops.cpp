@@ -51,13 +51,13 @@ TriangleMesh from_openmesh(const OMesh& om) {
   TriangleMesh m;
   std::vector<std::uint32_t> remap(om.n_vertices(), UINT32_MAX);
   for (auto v : om.vertices()) {
-    if (om.status(v).deleted()) continue;
+    if (om.has_vertex_status() && om.status(v).deleted()) continue;
     remap[v.idx()] = static_cast<std::uint32_t>(m.vertices.size());
     const auto& p = om.point(v);
     m.vertices.emplace_back(p[0], p[1], p[2]);
   }
   for (auto f : om.faces()) {
-    if (om.status(f).deleted()) continue;
+    if (om.has_face_status() && om.status(f).deleted()) continue;
     std::array<std::uint32_t, 3> t{};
     int k = 0;
     for (auto v : om.fv_range(f)) t[k++] = remap[v.idx()];
@@ -109,7 +109,9 @@ MeshCheck check_mesh(const TriangleMesh& m) {
     if (om.is_isolated(v)) ++c.unreferenced_vertices;
     else if (!om.is_manifold(v)) ++c.nonmanifold_vertices;
   }
-  if (c.degenerate_faces == 0) face_components(m, &c.components);
+  bool indices_ok = true;
+  for (const auto& t : m.triangles) indices_ok = indices_ok && t[0] < m.vertices.size() && t[1] < m.vertices.size() && t[2] < m.vertices.size();
+  if (indices_ok) face_components(m, &c.components);
   return c;
 }
 

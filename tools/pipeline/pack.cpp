@@ -195,7 +195,7 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
   // 7. Write.
   progress("write", 0, 1);
   GlbBuilder b;
-  add_take(b, bout);
+  add_take(b, bout, /*pool=*/true);
   if (auto st = add_skinned_mesh(b, lods, "boxer", o.mesh_options, &rep.mesh); !st) return st.error();
   auto bytes = b.finish();
   progress("write", 1, 1);

@@ -14,8 +14,29 @@
 
 namespace ringside::pipeline {
 
-void add_take(GlbBuilder& b, const Take& take) {
+void add_take(GlbBuilder& b, const Take& take, bool pool) {
   auto& doc = b.doc();
+  // Pooled: accessors of one component type share one bufferView (at their byteOffset), which keeps
+  // the JSON of many-clip files small. Pool 0 float, 1 int16, 2 int8.
+  std::vector<std::uint8_t> pools[3];
+  std::vector<std::pair<int, int>> pooled;  // (accessor, pool)
+  const auto pooled_accessor = [&](int which, const void* data, size_t bytes, size_t count, int ctype, const char* type,
+                                   bool normalized, const std::vector<double>* lo, const std::vector<double>* hi) {
+    auto& p = pools[which];
+    const size_t offset = p.size();
+    p.insert(p.end(), static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + bytes);
+    const int acc = b.add_accessor(0, count, ctype, type, normalized, lo, hi);
+    doc["accessors"][acc]["byteOffset"] = offset;
+    pooled.emplace_back(acc, which);
+    return acc;
+  };
+  const auto float_accessor = [&](const std::vector<float>& v, const char* type, bool min_max) {
+    if (!pool) return b.add_float_accessor(v, type, min_max);
+    const int nc = component_count(type);
+    std::vector<double> lo(nc, 1e300), hi(nc, -1e300);
+    for (size_t i = 0; i < v.size(); ++i) lo[i % nc] = std::min(lo[i % nc], double(v[i])), hi[i % nc] = std::max(hi[i % nc], double(v[i]));
+    return pooled_accessor(0, v.data(), v.size() * 4, v.size() / nc, 5126, type, false, min_max ? &lo : nullptr, min_max ? &hi : nullptr);
+  };
   nlohmann::json nodes = nlohmann::json::array();
   std::vector<int> roots;
   const auto children = take.child_lists(&roots);
@@ -42,7 +63,7 @@ void add_take(GlbBuilder& b, const Take& take) {
       if (it != time_accessors.end()) {
         input = it->second;
       } else {
-        input = b.add_float_accessor(t.times, "SCALAR", true);
+        input = float_accessor(t.times, "SCALAR", true);
         time_accessors.emplace(t.times, input);
       }
       int output;
@@ -59,9 +80,10 @@ void add_take(GlbBuilder& b, const Take& take) {
             bytes[i] = static_cast<std::uint8_t>(static_cast<std::int8_t>(q));
           }
         }
-        output = b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
+        output = pool ? pooled_accessor(wide ? 1 : 2, bytes.data(), bytes.size(), t.key_count(), wide ? 5122 : 5120, "VEC4", true, nullptr, nullptr)
+                      : b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
       } else {
-        output = b.add_float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
+        output = float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
       }
       channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", to_string(t.path)}}}});
       samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
@@ -72,6 +94,10 @@ void add_take(GlbBuilder& b, const Take& take) {
   }
   if (!anims.empty()) doc["animations"] = std::move(anims);
   if (!take.extras.empty()) doc["extras"] = take.extras;
+  int view_of[3] = {-1, -1, -1};
+  for (int k = 0; k < 3; ++k)
+    if (!pools[k].empty()) view_of[k] = b.add_buffer_view_copy(std::move(pools[k]));
+  for (const auto& [acc, which] : pooled) doc["accessors"][acc]["bufferView"] = view_of[which];
 }
 
 std::vector<std::uint8_t> write_take_glb(const Take& take) {

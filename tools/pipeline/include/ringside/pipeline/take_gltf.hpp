@@ -13,8 +13,10 @@
 namespace ringside::pipeline {
 
 class GlbBuilder;
-// Adds the take's nodes (first, in Take order), scene, animations and extras to a document.
-void add_take(GlbBuilder& b, const Take& take);
+// Adds the take's nodes (first, in Take order), scene, animations and extras to a document. With
+// `pool`, all animation accessors of one component type share a bufferView (smaller JSON; the bout
+// asset); without, each accessor has its own (what the meshopt stage expects).
+void add_take(GlbBuilder& b, const Take& take, bool pool = false);
 
 std::vector<std::uint8_t> write_take_glb(const Take& take);
 // Writes the take atomically to `path` without building the GLB in memory.
