@@ -6,3 +6,6 @@ target_compile_definitions(ringside_bench_ingest PRIVATE RINGSIDE_TAKES_DIR="${R
 add_executable(ringside_bench_simplify bench_simplify.cpp)
 target_link_libraries(ringside_bench_simplify PRIVATE ringside::pipeline benchmark::benchmark)
 target_compile_definitions(ringside_bench_simplify PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
+add_executable(ringside_bench_boxer bench_boxer.cpp)
+target_link_libraries(ringside_bench_boxer PRIVATE ringside::pipeline benchmark::benchmark)
+target_compile_definitions(ringside_bench_boxer PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
