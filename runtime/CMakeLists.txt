@@ -17,3 +17,18 @@ add_library(ringside::tinygltf ALIAS ringside_tinygltf)
 add_library(ringside_behaviour INTERFACE)
 target_include_directories(ringside_behaviour INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(ringside::behaviour ALIAS ringside_behaviour)
+
+# The animation core: skeleton, clip sampling, root motion, transitions, actors, repertoire.
+add_library(ringside_anim STATIC anim/clip.cpp anim/repertoire.cpp anim/actor.cpp)
+target_link_libraries(ringside_anim PUBLIC ringside::core ringside::behaviour)
+add_library(ringside::anim ALIAS ringside_anim)
+
+# Linear blend skinning over spans.
+add_library(ringside_skin STATIC skin/skinning.cpp)
+target_link_libraries(ringside_skin PUBLIC ringside::anim)
+add_library(ringside::skin ALIAS ringside_skin)
+
+# Loading bout assets (tinygltf + Draco) into the structures above.
+add_library(ringside_assets STATIC assets/bout_asset.cpp)
+target_link_libraries(ringside_assets PUBLIC ringside::anim PRIVATE ringside::tinygltf nlohmann_json::nlohmann_json)
+add_library(ringside::assets ALIAS ringside_assets)

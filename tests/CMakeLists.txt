@@ -3,9 +3,9 @@ set(RINGSIDE_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
 
 include(GoogleTest)
 
-add_library(ringside_test_support STATIC support/reference_bvh.cpp support/gltf_reference.cpp)
+add_library(ringside_test_support STATIC support/reference_bvh.cpp support/gltf_reference.cpp support/transition_metric.cpp)
 target_include_directories(ringside_test_support PUBLIC support)
-target_link_libraries(ringside_test_support PUBLIC ringside::tinygltf)
+target_link_libraries(ringside_test_support PUBLIC ringside::tinygltf ringside::anim)
 
 add_executable(ringside_unit_tests
   unit/test_bvh_reader.cpp
@@ -15,11 +15,12 @@ add_executable(ringside_unit_tests
   unit/test_ingest_real.cpp
   unit/test_lint.cpp
   unit/test_pack.cpp
+  unit/test_runtime.cpp
   unit/test_segment.cpp
   unit/test_simplify.cpp
   unit/test_take_gltf.cpp
   unit/test_zup.cpp)
-target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside_test_support GTest::gtest_main)
+target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
 target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

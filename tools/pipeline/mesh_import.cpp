@@ -11,12 +11,14 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "gltf_accessor.hpp"
+#include "ringside/assets/gltf_accessor.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/pack.hpp"
 #include "ringside/pipeline/skinned_mesh.hpp"
 
 namespace ringside::pipeline {
+
+using assets::read_accessor;
 
 namespace {
 

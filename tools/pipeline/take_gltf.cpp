@@ -7,12 +7,14 @@
 
 #include <tiny_gltf.h>
 
-#include "gltf_accessor.hpp"
+#include "ringside/assets/gltf_accessor.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/meshopt.hpp"
 
 namespace ringside::pipeline {
+
+using assets::read_accessor;
 
 void add_take(GlbBuilder& b, const Take& take, bool pool) {
   auto& doc = b.doc();

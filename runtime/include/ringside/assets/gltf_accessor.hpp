@@ -1,4 +1,5 @@
-// Internal to the pipeline: reading any glTF accessor (float or integer, normalized or not) as floats.
+// Reading any glTF accessor (float or integer, normalized or not) as floats, for the runtime's asset
+// loader and the pipeline's readers (both link ringside_tinygltf).
 #pragma once
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 
 #include <tiny_gltf.h>
 
-namespace ringside::pipeline {
+namespace ringside::assets {
 
 // Reads accessor `index` as floats (normalized integers are mapped to [-1, 1] / [0, 1]).
 inline bool read_accessor(const tinygltf::Model& m, int index, int want_components, std::vector<float>& out,
@@ -68,4 +69,4 @@ inline bool read_accessor(const tinygltf::Model& m, int index, int want_componen
   return true;
 }
 
-}  // namespace ringside::pipeline
+}  // namespace ringside::assets

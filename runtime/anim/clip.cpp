@@ -1,0 +1,132 @@
+#include "ringside/anim/clip.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ringside::anim {
+
+int Skeleton::find(const std::string& name) const {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Clip::build_index() {
+  buckets.clear();
+  const size_t n = static_cast<size_t>(std::floor(duration / kBucket)) + 2;
+  for (auto& t : tracks) {
+    t.first_bucket = static_cast<std::uint32_t>(buckets.size());
+    const float* k = times.data() + t.first_key;
+    std::uint32_t seg = 0;
+    for (size_t b = 0; b < n; ++b) {
+      const float at = static_cast<float>(b) * kBucket;
+      while (seg + 2 < t.key_count && k[seg + 1] <= at) ++seg;
+      buckets.push_back(seg);
+    }
+  }
+}
+
+namespace {
+
+Error bad(const std::string& what) { return Error::usage(what); }
+
+}  // namespace
+
+Status SampleJob::validate() const {
+  if (!skeleton || !clip) return bad("SampleJob: no skeleton or clip");
+  if (output.size() < skeleton->size()) return bad("SampleJob: output holds fewer transforms than the skeleton has nodes");
+  if (!std::isfinite(time)) return bad("SampleJob: time is not finite");
+  if (cursor && (cursor->clip != clip || cursor->key.size() != clip->tracks.size()))
+    return bad("SampleJob: the cursor was not reset for this clip");
+  for (const auto& t : clip->tracks)
+    if (t.node >= skeleton->size() || t.key_count == 0) return bad("SampleJob: the clip does not fit the skeleton");
+  return {};
+}
+
+Status SampleJob::run() const {
+  if (auto st = validate(); !st) return st;
+  const Clip& c = *clip;
+  float t = time;
+  if (wrap == Wrap::Loop && c.duration > 0) {
+    t = std::fmod(t, c.duration);
+    if (t < 0) t += c.duration;
+  }
+  t = std::clamp(t, 0.0f, c.duration);
+  std::copy(skeleton->rest.begin(), skeleton->rest.end(), output.begin());
+  const int bucket = static_cast<int>(t * (1.0f / Clip::kBucket));
+  for (size_t i = 0; i < c.tracks.size(); ++i) {
+    const Track& tr = c.tracks[i];
+    const float* k = c.times.data() + tr.first_key;
+    const float* v = c.values.data() + tr.first_value;
+    const int comps = tr.rotation ? 4 : 3;
+    float u = 0;
+    std::uint32_t s = 0;
+    if (tr.key_count == 1 || t <= k[0]) {
+      s = 0;
+      u = 0;
+    } else if (t >= k[tr.key_count - 1]) {
+      s = tr.key_count - 2;
+      u = 1;
+    } else {
+      // The cursor's segment when it still holds t (sequential playback), else the bucket's.
+      s = cursor ? cursor->key[i] : 0;
+      if (!(k[s] <= t && t < k[s + 1])) {
+        s = c.buckets[tr.first_bucket + bucket];
+        while (k[s + 1] <= t) ++s;
+      }
+      if (cursor) cursor->key[i] = s;
+      u = (t - k[s]) / (k[s + 1] - k[s]);
+    }
+    Transform& out = output[tr.node];
+    const float* a = v + s * comps;
+    if (tr.key_count == 1) {
+      if (tr.rotation) out.rotation = {a[0], a[1], a[2], a[3]};
+      else out.translation = {a[0], a[1], a[2]};
+      continue;
+    }
+    const float* b = a + comps;
+    if (tr.rotation) out.rotation = normalize(slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, u));
+    else out.translation = lerp({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, u);
+  }
+  return {};
+}
+
+Status LocalToModelJob::validate() const {
+  if (!skeleton) return bad("LocalToModelJob: no skeleton");
+  if (local.size() < skeleton->size() || output.size() < skeleton->size())
+    return bad("LocalToModelJob: the input or output span is smaller than the skeleton");
+  for (size_t i = 0; i < skeleton->size(); ++i)
+    if (skeleton->parents[i] >= static_cast<int>(i)) return bad("LocalToModelJob: a parent does not precede its child");
+  return {};
+}
+
+Status LocalToModelJob::run() const {
+  if (auto st = validate(); !st) return st;
+  // Compose in quaternion form (cheaper than 4x4 products), convert once per node.
+  Transform model[512];
+  const size_t n = skeleton->size();
+  if (n > 512) return bad("LocalToModelJob: more than 512 nodes");
+  for (size_t i = 0; i < n; ++i) {
+    const int p = skeleton->parents[i];
+    model[i] = (p < 0 ? root : model[p]) * local[i];
+    output[i] = to_matrix(model[i]);
+  }
+  return {};
+}
+
+Status BlendJob::validate() const {
+  if (a.size() != b.size() || output.size() < a.size()) return bad("BlendJob: the poses differ in size or the output is too small");
+  if (!(weight >= 0 && weight <= 1)) return bad("BlendJob: weight must be in [0, 1]");
+  return {};
+}
+
+Status BlendJob::run() const {
+  if (auto st = validate(); !st) return st;
+  for (size_t i = 0; i < a.size(); ++i) {
+    output[i].translation = lerp(a[i].translation, b[i].translation, weight);
+    output[i].rotation = normalize(slerp(a[i].rotation, b[i].rotation, weight));
+  }
+  return {};
+}
+
+}  // namespace ringside::anim

@@ -1,0 +1,101 @@
+// KeyFrameAnim-style clips (paper 2.1.2) and the jobs that sample them. A clip holds per-node
+// tracks of keys (LINEAR: slerp for rotations, lerp for translations); sampling writes a
+// whole-skeleton local pose into a caller-owned span and allocates nothing. Each track has a
+// bucket index over time (one entry per 10 ms) so that seeking to any time costs the same as
+// playing forward; a cursor remembers the last key per track so sequential playback skips even
+// the index. Jobs validate their inputs and say what is wrong (ozz-animation's habit).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ringside/anim/math.hpp"
+#include "ringside/anim/skeleton.hpp"
+#include "ringside/core/error.hpp"
+
+namespace ringside::anim {
+
+struct Track {
+  std::uint16_t node = 0;
+  bool rotation = true;                 // rotation (4 floats per key) or translation (3)
+  std::uint32_t first_key = 0;          // into Clip::times
+  std::uint32_t key_count = 0;
+  std::uint32_t first_value = 0;        // into Clip::values
+  std::uint32_t first_bucket = 0;       // into Clip::buckets
+};
+
+enum class EventType : std::uint8_t { Impact, Contact, Other };
+
+struct ClipEvent {
+  EventType type = EventType::Other;
+  float time = 0;       // seconds from the clip's start
+  int node = -1;        // the joint it concerns, or -1
+  std::string target;   // e.g. "head" for an impact
+};
+
+struct Clip {
+  std::string name;
+  std::string action;
+  float duration = 0;                   // seconds
+  std::vector<Track> tracks;
+  std::vector<float> times;             // all tracks' key times, track after track
+  std::vector<float> values;
+  std::vector<std::uint32_t> buckets;   // per track: key index at the start of each 10 ms bucket
+  std::vector<float> attributes;        // weight per behaviour attribute (vocabulary order)
+  std::vector<ClipEvent> events;        // by time
+
+  static constexpr float kBucket = 0.01f;
+  // Builds the bucket index; call after filling tracks, times and values.
+  void build_index();
+};
+
+// Per-track key hints for one clip, owned by the caller (one per playing clip).
+struct SamplingCursor {
+  const Clip* clip = nullptr;
+  std::vector<std::uint32_t> key;  // last segment start per track
+  void reset(const Clip& c) {
+    clip = &c;
+    key.assign(c.tracks.size(), 0);
+  }
+};
+
+enum class Wrap : std::uint8_t { Clamp, Loop };
+
+// Samples `clip` at `time` seconds into `output` (one Transform per skeleton node): nodes without a
+// track keep their rest transform.
+struct SampleJob {
+  const Skeleton* skeleton = nullptr;
+  const Clip* clip = nullptr;
+  float time = 0;
+  Wrap wrap = Wrap::Clamp;
+  SamplingCursor* cursor = nullptr;  // optional; must have been reset() for this clip
+  std::span<Transform> output;
+
+  Status validate() const;
+  Status run() const;  // validates, then samples
+};
+
+// Local to model space: output[i] = output[parent] * local[i], with `root` applied to roots.
+struct LocalToModelJob {
+  const Skeleton* skeleton = nullptr;
+  std::span<const Transform> local;
+  Transform root;  // actor placement
+  std::span<Float4x4> output;
+
+  Status validate() const;
+  Status run() const;
+};
+
+// Per-node blend of two local poses: slerp rotations, lerp translations; weight 0 gives `a`.
+struct BlendJob {
+  std::span<const Transform> a, b;
+  float weight = 0;
+  std::span<Transform> output;
+
+  Status validate() const;
+  Status run() const;
+};
+
+}  // namespace ringside::anim

@@ -1,0 +1,477 @@
+// The runtime animation core against independent references: the pipeline's double-precision
+// sampler and forward kinematics, a direct slerp, a straightforward skinning loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "ringside/anim/actor.hpp"
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/pipeline/annotations.hpp"
+#include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/ingest.hpp"
+#include "ringside/pipeline/pack.hpp"
+#include "ringside/pipeline/pose.hpp"
+#include "ringside/pipeline/segment.hpp"
+#include "ringside/pipeline/simplify.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/skin/skinning.hpp"
+#include "test_support.hpp"
+#include "transition_metric.hpp"
+
+using namespace ringside;
+using namespace ringside::anim;
+
+namespace {
+
+// The default repertoire's clips: cut (full rate) and simplified at 0.25 mm as the pack does.
+struct Clips {
+  pipeline::Take take, cut, simplified;
+  AnimationSet set;  // runtime view of `simplified`
+};
+
+const Clips& clips() {
+  static const Clips c = [] {
+    Clips x;
+    auto bvh = pipeline::read_bvh(take_path("Boxing_Toes.bvh"));
+    auto text = pipeline::read_file(take_path("Boxing_Toes.bvh"));
+    pipeline::IngestOptions io;
+    io.source_sha256 = pipeline::sha256_hex(text.value());
+    x.take = std::move(pipeline::ingest_bvh(bvh.value(), io)).value();
+    const std::string rp = source_path("annotations/repertoire.xml");
+    auto doc = pipeline::XmlDocument::parse(pipeline::read_file(rp).value(), rp);
+    const auto rep = pipeline::read_repertoire(doc);
+    const auto manifest = pipeline::load_manifest(rep.manifest_path()).value();
+    x.cut = std::move(pipeline::segment_take(x.take, rep, manifest)).value();
+    x.simplified = x.cut;
+    pipeline::SimplifyOptions so;
+    so.quantize = true;
+    for (auto& a : x.simplified.animations) {
+      auto extras = a.extras;
+      a = std::move(pipeline::simplify_animation(x.cut, a, so).value().animation);
+      a.extras = extras;
+    }
+    const auto bytes = pipeline::write_take_glb(x.simplified);
+    x.set = std::move(assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "clips")).value();
+    return x;
+  }();
+  return c;
+}
+
+glm::dquat dq(Quat q) { return glm::dquat(q.w, q.x, q.y, q.z); }
+
+// Double-precision slerp the textbook way.
+glm::dquat ref_slerp(glm::dquat a, glm::dquat b, double t) {
+  double d = glm::dot(a, b);
+  if (d < 0) b = -b, d = -d;
+  const double th = std::acos(std::min(1.0, d));
+  if (th < 1e-12) return a;
+  return (a * std::sin((1 - t) * th) + b * std::sin(t * th)) / std::sin(th);
+}
+
+double qdist(Quat a, glm::dquat b) {
+  const glm::dquat q = dq(a);
+  const double s = glm::dot(q, b) < 0 ? -1 : 1;
+  return std::max({std::abs(q.x - s * b.x), std::abs(q.y - s * b.y), std::abs(q.z - s * b.z), std::abs(q.w - s * b.w)});
+}
+
+}  // namespace
+
+TEST(RuntimeMath, SlerpMatchesTheTextbookFormula) {
+  std::mt19937 g(7);
+  std::normal_distribution<double> n;
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    glm::dquat a(n(g), n(g), n(g), n(g)), b;
+    a = glm::normalize(a);
+    const double spread = (i % 4 + 1) * 0.3;  // up to beyond 120 degrees apart
+    b = glm::normalize(glm::dquat(a.w + spread * n(g), a.x + spread * n(g), a.y + spread * n(g), a.z + spread * n(g)));
+    if (i % 3 == 0) b = -b;  // the short way round regardless of sign
+    const double t = (i % 11) / 10.0;
+    const Quat r = slerp({float(a.x), float(a.y), float(a.z), float(a.w)}, {float(b.x), float(b.y), float(b.z), float(b.w)}, float(t));
+    worst = std::max(worst, qdist(r, ref_slerp(a, b, t)));
+  }
+  EXPECT_LT(worst, 2e-6);
+}
+
+TEST(RuntimeSampling, KeysMidpointsClampLoopAndCursor) {
+  Skeleton sk;
+  sk.names = {"root", "arm"};
+  sk.parents = {-1, 0};
+  sk.rest = {Transform{}, Transform{{0, 1, 0}, {}}};
+  sk.end_site = {0, 0};
+  Clip c;
+  c.duration = 1.0f;
+  const glm::dquat k0 = glm::angleAxis(0.0, glm::dvec3(0, 1, 0)), k1 = glm::angleAxis(0.6, glm::dvec3(0, 1, 0)),
+                   k2 = glm::angleAxis(0.9, glm::normalize(glm::dvec3(1, 1, 0)));
+  const glm::dquat keys[3] = {k0, k1, k2};
+  const float times[3] = {0.0f, 0.4f, 1.0f};
+  Track rot{1, true, 0, 3, 0, 0};
+  Track tr{0, false, 3, 2, 12, 0};
+  c.times = {0.0f, 0.4f, 1.0f, 0.0f, 1.0f};
+  for (const auto& q : keys) c.values.insert(c.values.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+  c.values.insert(c.values.end(), {0, 0, 0, 2, 0, -1});
+  c.tracks = {rot, tr};
+  c.build_index();
+  std::vector<Transform> out(2);
+  SampleJob job{&sk, &c, 0, Wrap::Clamp, nullptr, out};
+  for (int k = 0; k < 3; ++k) {
+    job.time = times[k];
+    ASSERT_TRUE(job.run());
+    EXPECT_LT(qdist(out[1].rotation, keys[k]), 1e-6) << "key " << k;
+  }
+  job.time = 0.2f;
+  ASSERT_TRUE(job.run());
+  EXPECT_LT(qdist(out[1].rotation, ref_slerp(k0, k1, 0.5)), 1e-6);
+  job.time = 0.7f;
+  ASSERT_TRUE(job.run());
+  EXPECT_LT(qdist(out[1].rotation, ref_slerp(k1, k2, 0.5)), 1e-6);
+  EXPECT_NEAR(out[0].translation.x, 1.4f, 1e-6);
+  EXPECT_NEAR(out[0].translation.z, -0.7f, 1e-6);
+  job.time = -1;
+  ASSERT_TRUE(job.run());
+  EXPECT_LT(qdist(out[1].rotation, k0), 1e-6);
+  job.time = 5;
+  ASSERT_TRUE(job.run());
+  EXPECT_LT(qdist(out[1].rotation, k2), 1e-6);
+  job.wrap = Wrap::Loop;
+  job.time = 2.2f;  // = 0.2 looped
+  ASSERT_TRUE(job.run());
+  EXPECT_LT(qdist(out[1].rotation, ref_slerp(k0, k1, 0.5)), 1e-5);
+  EXPECT_EQ(out[1].translation.y, 1.0f);  // untracked: the rest transform
+
+  // Cursor: sequential, random and backwards access give identical results to no cursor.
+  const auto& set = clips().set;
+  const Clip& jab = set.clips[set.find_clip("jab_01")];
+  SamplingCursor cur;
+  cur.reset(jab);
+  std::vector<Transform> a(set.skeleton.size()), b(set.skeleton.size());
+  std::mt19937 g(3);
+  for (int i = 0; i < 400; ++i) {
+    const float t = i < 200 ? i * 0.0025f : std::uniform_real_distribution<float>(-0.1f, jab.duration + 0.1f)(g);
+    SampleJob with{&set.skeleton, &jab, t, Wrap::Clamp, &cur, a}, without{&set.skeleton, &jab, t, Wrap::Clamp, nullptr, b};
+    ASSERT_TRUE(with.run());
+    ASSERT_TRUE(without.run());
+    for (size_t j = 0; j < a.size(); ++j) {
+      ASSERT_EQ(std::memcmp(&a[j], &b[j], sizeof(Transform)), 0) << "t " << t << " node " << j;
+    }
+  }
+}
+
+TEST(RuntimeJobs, EveryInvalidInputIsRejected) {
+  const auto& set = clips().set;
+  const Clip& clip = set.clips[0];
+  std::vector<Transform> pose(set.skeleton.size());
+  std::vector<Float4x4> model(set.skeleton.size());
+  SampleJob ok{&set.skeleton, &clip, 0.1f, Wrap::Clamp, nullptr, pose};
+  EXPECT_TRUE(ok.validate());
+  auto s = ok;
+  s.skeleton = nullptr;
+  EXPECT_FALSE(s.run());
+  s = ok, s.clip = nullptr;
+  EXPECT_FALSE(s.run());
+  s = ok, s.output = std::span<Transform>(pose.data(), pose.size() - 1);
+  EXPECT_FALSE(s.run());
+  s = ok, s.time = NAN;
+  EXPECT_FALSE(s.run());
+  SamplingCursor wrong;
+  wrong.reset(set.clips[1]);
+  s = ok, s.cursor = &wrong;
+  EXPECT_FALSE(s.run());
+  Skeleton tiny;
+  tiny.names = {"a"}, tiny.parents = {-1}, tiny.rest = {Transform{}}, tiny.end_site = {0};
+  s = ok, s.skeleton = &tiny;  // the clip's tracks animate nodes the skeleton lacks
+  EXPECT_FALSE(s.run());
+
+  LocalToModelJob l2m{&set.skeleton, pose, {}, model};
+  EXPECT_TRUE(l2m.run());
+  auto l = l2m;
+  l.skeleton = nullptr;
+  EXPECT_FALSE(l.run());
+  l = l2m, l.output = std::span<Float4x4>(model.data(), 3);
+  EXPECT_FALSE(l.run());
+  l = l2m, l.local = std::span<const Transform>(pose.data(), 2);
+  EXPECT_FALSE(l.run());
+  Skeleton backwards = set.skeleton;
+  backwards.parents[1] = 5;
+  l = l2m, l.skeleton = &backwards;
+  EXPECT_FALSE(l.run());
+
+  std::vector<Transform> other(pose.size() - 1);
+  EXPECT_FALSE((BlendJob{pose, other, 0.5f, pose}).run());
+  EXPECT_FALSE((BlendJob{pose, pose, 1.5f, pose}).run());
+  EXPECT_FALSE((BlendJob{pose, pose, NAN, pose}).run());
+  EXPECT_TRUE((BlendJob{pose, pose, 0.5f, other.size() ? pose : pose}).run());
+
+  std::vector<Float4x4> palette(2), ibm(2);
+  std::vector<std::uint16_t> sj{0, 1};
+  EXPECT_TRUE((skin::PaletteJob{model, sj, ibm, palette}).run());
+  EXPECT_FALSE((skin::PaletteJob{model, sj, std::span<const Float4x4>(ibm.data(), 1), palette}).run());
+  std::vector<std::uint16_t> far{0, 999};
+  EXPECT_FALSE((skin::PaletteJob{model, far, ibm, palette}).run());
+  std::vector<float> p{0, 0, 0, 1, 1, 1}, n{0, 1, 0, 0, 1, 0}, w{1, 0, 0, 0, 0.5f, 0.5f, 0, 0}, op(6), on(6);
+  std::vector<std::uint16_t> j{0, 0, 0, 0, 0, 1, 0, 0};
+  skin::SkinningJob sk{palette, p, n, j, w, op, on};
+  EXPECT_TRUE(sk.run());
+  auto k = sk;
+  k.positions = std::span<const float>(p.data(), 5);
+  EXPECT_FALSE(k.run());
+  k = sk, k.normals = std::span<const float>(n.data(), 3);
+  EXPECT_FALSE(k.run());
+  k = sk, k.joints = std::span<const std::uint16_t>(j.data(), 4);
+  EXPECT_FALSE(k.run());
+  k = sk, k.weights = std::span<const float>(w.data(), 7);
+  EXPECT_FALSE(k.run());
+  k = sk, k.out_positions = std::span<float>(op.data(), 3);
+  EXPECT_FALSE(k.run());
+  std::vector<std::uint16_t> bad{0, 0, 0, 0, 7, 0, 0, 0};
+  k = sk, k.joints = bad;
+  EXPECT_FALSE(k.run());
+}
+
+TEST(RuntimeSampling, SimplifiedClipsMatchTheIngestedTakeWithinTheBudget) {
+  const auto& c = clips();
+  std::vector<Transform> pose(c.set.skeleton.size());
+  std::vector<Float4x4> model(pose.size());
+  std::vector<pipeline::LocalTransform> local, world;
+  double worst = 0;
+  for (size_t a = 0; a < c.cut.animations.size(); ++a) {
+    const auto& src = c.cut.animations[a];
+    const Clip& clip = c.set.clips[c.set.find_clip(src.name)];
+    SamplingCursor cur;
+    cur.reset(clip);
+    for (double t = 0; t <= src.duration() + 1e-9; t += 1.0 / c.take.frame_rate) {
+      SampleJob job{&c.set.skeleton, &clip, float(t), Wrap::Clamp, &cur, pose};
+      ASSERT_TRUE(job.run());
+      ASSERT_TRUE((LocalToModelJob{&c.set.skeleton, pose, {}, model}).run());
+      pipeline::sample_local_pose(c.cut, src, t, local);
+      pipeline::local_to_world(c.cut, local, world);
+      for (size_t j = 0; j < pose.size(); ++j) {
+        const glm::dvec3 p(model[j].m[12], model[j].m[13], model[j].m[14]);
+        worst = std::max(worst, glm::distance(p, world[j].translation));
+      }
+    }
+  }
+  EXPECT_LT(worst, 0.00025 + 0.00002) << "worst joint " << worst * 1000 << " mm";
+}
+
+TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
+  const auto& set = clips().set;
+  std::vector<int> moves;
+  for (size_t i = 0; i < set.clips.size(); ++i)
+    if (set.clips[i].action.rfind("step_", 0) == 0 || set.clips[i].action.rfind("turn_", 0) == 0) moves.push_back(int(i));
+  ASSERT_GE(moves.size(), 10u);
+  double worst_ratio = 0;
+  for (int a : moves)
+    for (int b : moves) {
+      ActorOptions o;
+      o.transition = TransitionMode::Cut;
+      Actor actor(set, o);
+      actor.play(a);
+      actor.queue(b);
+      std::vector<double> step_len;
+      Float3 last = actor.pose()[set.root].translation;
+      int seam = -1;
+      for (int f = 0; f < 400 && (seam < 0 || f < seam + 5); ++f) {
+        actor.step(0.01f);
+        const Float3 now = actor.pose()[set.root].translation;
+        step_len.push_back(std::hypot(now.x - last.x, now.z - last.z));
+        last = now;
+        for (const auto& e : actor.events())
+          if (seam < 0 && e.type == ActorEventType::ActionFinished) seam = f;
+      }
+      ASSERT_GE(seam, 2) << set.clips[a].name << " -> " << set.clips[b].name;
+      const double around = std::max({step_len[seam - 2], step_len[seam - 1], step_len[seam + 1], step_len[seam + 2], 0.002});
+      worst_ratio = std::max(worst_ratio, step_len[seam] / around);
+      ASSERT_LT(step_len[seam], 2.5 * around + 0.002) << set.clips[a].name << " -> " << set.clips[b].name << ": the root moves "
+                                                     << step_len[seam] << " m in the seam frame";
+    }
+  RecordProperty("worst_seam_ratio", std::to_string(worst_ratio));
+}
+
+TEST(RuntimeRepertoire, HandBuiltActionsetPicksTheMatrixProduct) {
+  const int na = attribute_count();
+  ASSERT_EQ(na, 7);
+  Actionset s{"jab", {10, 11, 12}, std::vector<float>(3 * na, 0.0f)};
+  const int energetic = attribute_index("energetic"), tired = attribute_index("tired"), skilled = attribute_index("skilled");
+  s.weights[0 * na + energetic] = 0.9f, s.weights[0 * na + tired] = 0.1f;
+  s.weights[1 * na + energetic] = 0.2f, s.weights[1 * na + tired] = 0.8f;
+  s.weights[2 * na + skilled] = 0.6f, s.weights[2 * na + tired] = 0.3f;
+  Rng rng;
+  std::vector<float> attr(na, 0.0f);
+  attr[energetic] = 1;  // scores 0.9, 0.2, 0
+  EXPECT_EQ(choose_clip(s, attr, rng, 0), 10);
+  attr[energetic] = 0, attr[tired] = 1;  // 0.1, 0.8, 0.3
+  EXPECT_EQ(choose_clip(s, attr, rng, 0), 11);
+  attr[tired] = 0.5f, attr[skilled] = 1;  // 0.05, 0.4, 0.75
+  EXPECT_EQ(choose_clip(s, attr, rng, 0), 12);
+  std::fill(attr.begin(), attr.end(), 0.0f);  // all zero: the earlier clip wins the tie
+  EXPECT_EQ(choose_clip(s, attr, rng, 0), 10);
+  EXPECT_EQ(choose_clip(s, std::vector<float>(3, 0.0f), rng, 0), -1);  // wrong attribute count
+  EXPECT_EQ(choose_clip(Actionset{"x", {}, {}}, attr, rng, 0), -1);
+}
+
+TEST(RuntimeRepertoire, SameSeedSameClipsAndUnknownActionsDoNothing) {
+  const auto& set = clips().set;
+  const auto run = [&](std::uint64_t seed) {
+    ActorOptions o;
+    o.seed = seed;
+    o.perturbation = 1.0f;  // large, so the seed matters
+    Actor actor(set, o);
+    std::vector<int> chosen;
+    const char* actions[] = {"jab", "step_back", "turn_left_small", "jab", "step_left"};
+    for (int i = 0; i < 40; ++i) {
+      for (int guard = 0; !actor.idle() && guard < 1000; ++guard) actor.step(0.01f);
+      EXPECT_EQ(actor.perform(actions[i % 5]), PerformResult::Started);
+      chosen.push_back(actor.clip());
+    }
+    return chosen;
+  };
+  EXPECT_EQ(run(42), run(42));
+  EXPECT_NE(run(42), run(43));
+  Actor actor(set);
+  const int before = actor.clip();
+  EXPECT_EQ(actor.perform("kick"), PerformResult::UnknownAction);
+  EXPECT_EQ(actor.clip(), before);
+  // The attribute state steers the choice: tired prefers the jab clips weighed tired.
+  EXPECT_TRUE(actor.set_attribute("tired", 1.0f));
+  EXPECT_FALSE(actor.set_attribute("sleepy", 1.0f));
+}
+
+TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
+  const auto& set = clips().set;
+  ActorOptions o;
+  o.transition = TransitionMode::Cut;
+  const int turn = set.find_clip("turn_left_small_01"), jab = set.find_clip("jab_01");
+  ASSERT_GE(turn, 0);
+  ASSERT_GE(jab, 0);
+  for (float dt : {0.01f, 0.004f, 0.033f}) {
+    Actor actor(set, o);
+    actor.play(turn);
+    for (int guard = 0; guard < 1000 && actor.time() < 0.23f; ++guard) actor.step(dt);
+    const float asked = actor.time();
+    EXPECT_EQ(actor.perform("jab"), PerformResult::Queued);
+    float before = actor.time();
+    for (int guard = 0; guard < 1000 && set.clips[actor.clip()].action == "turn_left_small"; ++guard) {
+      before = actor.time();
+      actor.step(dt);
+    }
+    // The switch happened at the first 0.1 s mark after the request: the new clip has run for
+    // exactly (time before the step + dt) - mark.
+    const float mark = std::ceil(asked / 0.1f - 1e-4f) * 0.1f;
+    EXPECT_NEAR(before + dt - mark, actor.time(), 1e-4) << "dt " << dt;
+    EXPECT_LE(before, mark + 1e-5f);
+  }
+  // A punch is not interrupted: the queued action starts when it ends.
+  Actor actor(set, o);
+  actor.play(jab);
+  actor.step(0.1f);
+  EXPECT_EQ(actor.perform("step_back"), PerformResult::Queued);
+  bool finished = false;
+  for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
+    actor.step(0.01f);
+    for (const auto& e : actor.events()) finished |= e.type == ActorEventType::ActionFinished;
+  }
+  EXPECT_TRUE(finished);
+  EXPECT_EQ(set.clips[actor.clip()].action, "step_back");
+}
+
+TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
+  const auto& set = clips().set;
+  const int jab = set.find_clip("jab_01");
+  const Clip& c = set.clips[jab];
+  ASSERT_FALSE(c.events.empty());
+  Actor actor(set);
+  actor.play(jab);
+  int impacts = 0, finished = 0;
+  float impact_time = -1;
+  for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
+    actor.step(0.01f);
+    for (const auto& e : actor.events()) {
+      if (e.type == ActorEventType::Impact) ++impacts, impact_time = e.time;
+      if (e.type == ActorEventType::ActionFinished) ++finished;
+    }
+  }
+  EXPECT_EQ(impacts, 1);
+  EXPECT_EQ(finished, 1);
+  EXPECT_NEAR(impact_time, c.events[0].time, 1e-6);
+}
+
+TEST(RuntimeActor, BlendedTransitionsJumpLessThanACut) {
+  const auto& set = clips().set;
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t a = 0; a < set.clips.size(); a += 3)
+    for (size_t b = 1; b < set.clips.size(); b += 4) pairs.emplace_back(int(a), int(b));
+  const auto cut = measure_transition_jumps(set, pairs, TransitionMode::Cut, 0.2f);
+  const auto fade = measure_transition_jumps(set, pairs, TransitionMode::Crossfade, 0.2f);
+  const auto inert = measure_transition_jumps(set, pairs, TransitionMode::Inertialize, 0.2f);
+  std::printf("velocity jump, m/s (max / median over %zu pairs): cut %.2f / %.2f, crossfade %.2f / %.2f, inertialization %.2f / %.2f\n",
+              pairs.size(), cut.max, cut.median, fade.max, fade.median, inert.max, inert.median);
+  EXPECT_LT(fade.median, cut.median);
+  EXPECT_LT(inert.median, cut.median);
+}
+
+TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
+  pipeline::PackOptions po;
+  po.repertoire = source_path("annotations/repertoire.xml");
+  auto bytes = pipeline::pack_bout(po);
+  ASSERT_TRUE(bytes) << bytes.error().format();
+  auto bout = assets::load_bout_memory({reinterpret_cast<const char*>(bytes->data()), bytes->size()}, "bout.glb");
+  ASSERT_TRUE(bout) << bout.error().format();
+  const auto& a = bout.value();
+  EXPECT_EQ(a.animation.clips.size(), 36u);
+  EXPECT_EQ(a.mesh.lods.size(), 3u);
+  EXPECT_EQ(a.mesh.skin_joints.size(), 21u);
+  EXPECT_EQ(a.mesh.materials.size(), 5u);
+  EXPECT_EQ(a.mesh.lods[0].triangle_count(), 16000u);
+  EXPECT_NE(a.animation.repertoire.find("jab"), nullptr);
+
+  // Two actors share the asset and keep their own colours and state.
+  auto red = assets::make_actor(a), blue = assets::make_actor(a);
+  blue.colours[2] = {0.05f, 0.1f, 0.8f, 1};
+  EXPECT_NE(red.colours[2], blue.colours[2]);
+  red.play(a.animation.find_clip("jab_01"));
+  red.step(0.19f);
+  EXPECT_NE(red.clip(), blue.clip());
+
+  const auto& lod = a.mesh.lods[0];
+  std::vector<Float4x4> model(a.animation.skeleton.size()), palette(a.mesh.skin_joints.size());
+  ASSERT_TRUE(red.model(model));
+  ASSERT_TRUE((skin::PaletteJob{model, a.mesh.skin_joints, a.mesh.inverse_bind, palette}).run());
+  std::vector<float> out_p(lod.positions.size()), out_n(lod.normals.size());
+  ASSERT_TRUE((skin::SkinningJob{palette, lod.positions, lod.normals, lod.joints, lod.weights, out_p, out_n}).run());
+  double worst = 0;
+  for (size_t v = 0; v < lod.vertex_count(); ++v) {
+    glm::dvec3 acc(0.0);
+    for (int k = 0; k < 4; ++k) {
+      const double w = lod.weights[4 * v + k];
+      if (w == 0) continue;
+      const int j = lod.joints[4 * v + k];
+      const glm::dmat4 M = glm::dmat4(glm::make_mat4(model[a.mesh.skin_joints[j]].m)) * glm::dmat4(glm::make_mat4(a.mesh.inverse_bind[j].m));
+      acc += w * glm::dvec3(M * glm::dvec4(lod.positions[3 * v], lod.positions[3 * v + 1], lod.positions[3 * v + 2], 1.0));
+    }
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(acc[c] - out_p[3 * v + c]));
+  }
+  EXPECT_LT(worst, 1e-5) << worst;
+}
+
+TEST(RuntimeAssets, FilesThatAreNotBoutAssetsAreClearErrors) {
+  const auto& c = clips();
+  const auto bytes = pipeline::write_take_glb(c.take);
+  auto r = assets::load_bout_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take.glb");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().format().find("take.glb: error: not a bout asset"), std::string::npos) << r.error().format();
+  auto g = assets::load_bout_memory("this is not glTF", "junk.glb");
+  ASSERT_FALSE(g);
+  EXPECT_EQ(g.error().kind, ErrorKind::BadInput);
+  auto m = assets::load_bout("/nonexistent/bout.glb");
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.error().kind, ErrorKind::Io);
+  auto s = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take.glb");
+  ASSERT_TRUE(s) << s.error().format();
+  EXPECT_EQ(s->clips.size(), 1u);
+}
