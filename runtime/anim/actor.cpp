@@ -41,13 +41,14 @@ Float3 angular_velocity(Quat a, Quat b, float dt) {
 
 }  // namespace
 
-// Bollo's quintic: x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0, with t1 shortened so the
-// decay does not overshoot.
+// Bollo's quintic over a fixed interval: x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0, with
+// the initial acceleration Bollo chooses. Applied per component, so the whole offset velocity is
+// carried into the transition (Bollo's overshoot clamp works on a magnitude and would drop the
+// velocity across the offset's axis).
 void Actor::Decay::init(float x0_, float v0_, float blend) {
   x0 = x0_;
-  v0 = std::min(v0_, 0.0f);  // an offset already growing is not pushed further
+  v0 = v0_;
   t1 = blend;
-  if (v0 < 0) t1 = std::min(blend, -5 * x0 / v0);
   if (t1 <= 1e-6f) {
     t1 = 0;
     return;
@@ -56,6 +57,12 @@ void Actor::Decay::init(float x0_, float v0_, float blend) {
   A = -(a0 * t1 * t1 + 6 * v0 * t1 + 12 * x0) / (2 * std::pow(t1, 5.0f));
   B = (3 * a0 * t1 * t1 + 16 * v0 * t1 + 30 * x0) / (2 * std::pow(t1, 4.0f));
   C = -(3 * a0 * t1 * t1 + 12 * v0 * t1 + 20 * x0) / (2 * std::pow(t1, 3.0f));
+}
+
+void Actor::Decay3::init(Float3 x0, Float3 v0, float blend) {
+  c[0].init(x0.x, v0.x, blend);
+  c[1].init(x0.y, v0.y, blend);
+  c[2].init(x0.z, v0.z, blend);
 }
 
 float Actor::Decay::at(float t) const {
@@ -68,7 +75,7 @@ Actor::Actor(const AnimationSet& set, const ActorOptions& options)
   rng_.state = options.seed;
   const size_t n = set.skeleton.size();
   raw_.resize(n), pose_.resize(n), previous_.resize(n), stored_.resize(n), scratch_.resize(n);
-  rot_decay_.resize(n), rot_axis_.resize(n);
+  rot_decay_.resize(n);
   cursor_.key.reserve(64);
   if (set.clips.empty()) {
     std::copy(set.skeleton.rest.begin(), set.skeleton.rest.end(), pose_.begin());
@@ -158,19 +165,17 @@ void Actor::start(int clip) {
     sample_world(clip, h, scratch_, nullptr);
     const float dt = std::max(last_dt_, 1e-4f);
     for (size_t i = 0; i < raw_.size(); ++i) {
+      Float3 axis;
       float angle;
-      axis_angle(stored_[i].rotation * conjugate(raw_[i].rotation), rot_axis_[i], angle);
+      axis_angle(stored_[i].rotation * conjugate(raw_[i].rotation), axis, angle);
       const Float3 w_old = angular_velocity(previous_[i].rotation, stored_[i].rotation, dt);
       const Float3 w_new = angular_velocity(raw_[i].rotation, scratch_[i].rotation, h);
-      rot_decay_[i].init(angle, dot(w_old - w_new, rot_axis_[i]), options_.transition_s);
+      rot_decay_[i].init(axis * angle, w_old - w_new, options_.transition_s);
     }
     const int r = set_->root;
-    const Float3 d = stored_[r].translation - raw_[r].translation;
-    const float len = length(d);
-    move_dir_ = len > 1e-9f ? d * (1 / len) : Float3{1, 0, 0};
     const Float3 v = (stored_[r].translation - previous_[r].translation) * (1 / dt) -
                      (scratch_[r].translation - raw_[r].translation) * (1 / h);
-    move_decay_.init(len, dot(v, move_dir_), options_.transition_s);
+    move_decay_.init(stored_[r].translation - raw_[r].translation, v, options_.transition_s);
   }
 }
 
@@ -188,11 +193,13 @@ void Actor::compose_pose() {
     return;
   }
   for (size_t i = 0; i < raw_.size(); ++i) {
-    pose_[i].rotation = normalize(from_axis_angle(rot_axis_[i], rot_decay_[i].at(time_)) * raw_[i].rotation);
+    const Float3 o = rot_decay_[i].at(time_);
+    const float angle = length(o);
+    pose_[i].rotation = angle > 1e-9f ? normalize(from_axis_angle(o * (1 / angle), angle) * raw_[i].rotation) : raw_[i].rotation;
     pose_[i].translation = raw_[i].translation;
   }
   const int r = set_->root;
-  pose_[r].translation = raw_[r].translation + move_dir_ * move_decay_.at(time_);
+  pose_[r].translation = raw_[r].translation + move_decay_.at(time_);
 }
 
 void Actor::step(float dt) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace ringside::anim {
 
@@ -12,7 +13,22 @@ int Skeleton::find(const std::string& name) const {
 }
 
 void Clip::build_index() {
+  // Unit rotation keys (quantized keys are not quite), so sampling need not normalize.
+  for (const auto& t : tracks)
+    if (t.rotation)
+      for (std::uint32_t k = 0; k < t.key_count; ++k) {
+        float* q = values.data() + t.first_value + 4 * k;
+        const Quat n = normalize({q[0], q[1], q[2], q[3]});
+        q[0] = n.x, q[1] = n.y, q[2] = n.z, q[3] = n.w;
+      }
   buckets.clear();
+  max_node = -1;
+  indexed = true;
+  for (const auto& t : tracks) {
+    max_node = std::max(max_node, static_cast<int>(t.node));
+    indexed = indexed && t.key_count > 0 && t.first_key + t.key_count <= times.size() &&
+              t.first_value + t.key_count * (t.rotation ? 4u : 3u) <= values.size();
+  }
   const size_t n = static_cast<size_t>(std::floor(duration / kBucket)) + 2;
   for (auto& t : tracks) {
     t.first_bucket = static_cast<std::uint32_t>(buckets.size());
@@ -38,8 +54,8 @@ Status SampleJob::validate() const {
   if (!std::isfinite(time)) return bad("SampleJob: time is not finite");
   if (cursor && (cursor->clip != clip || cursor->key.size() != clip->tracks.size()))
     return bad("SampleJob: the cursor was not reset for this clip");
-  for (const auto& t : clip->tracks)
-    if (t.node >= skeleton->size() || t.key_count == 0) return bad("SampleJob: the clip does not fit the skeleton");
+  if (!clip->indexed) return bad("SampleJob: the clip has no index or a track without keys (call Clip::build_index)");
+  if (clip->max_node >= static_cast<int>(skeleton->size())) return bad("SampleJob: the clip animates nodes the skeleton lacks");
   return {};
 }
 
@@ -85,7 +101,7 @@ Status SampleJob::run() const {
       continue;
     }
     const float* b = a + comps;
-    if (tr.rotation) out.rotation = normalize(slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, u));
+    if (tr.rotation) out.rotation = slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, u);
     else out.translation = lerp({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, u);
   }
   return {};
@@ -102,14 +118,22 @@ Status LocalToModelJob::validate() const {
 
 Status LocalToModelJob::run() const {
   if (auto st = validate(); !st) return st;
-  // Compose in quaternion form (cheaper than 4x4 products), convert once per node.
-  Transform model[512];
+  // Each node's matrix from its local transform, times its parent's matrix (already in `output`),
+  // column by column in 4-wide vectors (GCC/Clang vector extensions: SSE/NEON without intrinsics).
+  using v4 = float __attribute__((vector_size(16)));
+  const auto load = [](const float* p) { v4 v; std::memcpy(&v, p, 16); return v; };
+  const Float4x4 root_m = to_matrix(root);
   const size_t n = skeleton->size();
-  if (n > 512) return bad("LocalToModelJob: more than 512 nodes");
   for (size_t i = 0; i < n; ++i) {
+    const Float4x4 l = to_matrix(local[i]);
     const int p = skeleton->parents[i];
-    model[i] = (p < 0 ? root : model[p]) * local[i];
-    output[i] = to_matrix(model[i]);
+    const float* pm = p < 0 ? root_m.m : output[p].m;
+    const v4 c0 = load(pm), c1 = load(pm + 4), c2 = load(pm + 8), c3 = load(pm + 12);
+    float* o = output[i].m;
+    for (int j = 0; j < 4; ++j) {
+      const v4 r = c0 * l.m[4 * j] + c1 * l.m[4 * j + 1] + c2 * l.m[4 * j + 2] + c3 * l.m[4 * j + 3];
+      std::memcpy(o + 4 * j, &r, 16);
+    }
   }
   return {};
 }

@@ -186,6 +186,15 @@ TEST(RuntimeJobs, EveryInvalidInputIsRejected) {
   tiny.names = {"a"}, tiny.parents = {-1}, tiny.rest = {Transform{}}, tiny.end_site = {0};
   s = ok, s.skeleton = &tiny;  // the clip's tracks animate nodes the skeleton lacks
   EXPECT_FALSE(s.run());
+  Clip unindexed = clip;
+  unindexed.indexed = false;  // build_index never ran
+  s = ok, s.clip = &unindexed;
+  EXPECT_FALSE(s.run());
+  Clip keyless = clip;
+  keyless.tracks[0].key_count = 0;
+  keyless.build_index();
+  s = ok, s.clip = &keyless;
+  EXPECT_FALSE(s.run());
 
   LocalToModelJob l2m{&set.skeleton, pose, {}, model};
   EXPECT_TRUE(l2m.run());

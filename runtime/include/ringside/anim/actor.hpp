@@ -104,17 +104,20 @@ class Actor {
   Transform placement_;
   SamplingCursor cursor_;
   std::vector<Transform> raw_, pose_, previous_, stored_, scratch_;
-  // Inertialization: per node, a rotation offset decaying about a fixed axis; the root's
-  // translation offset decaying along a fixed direction.
+  // Inertialization: per node, the rotation offset (as a rotation vector) and the root's translation
+  // offset, each component decaying to zero by Bollo's quintic, starting with the offset's velocity.
   struct Decay {
     float x0 = 0, v0 = 0, a0 = 0, A = 0, B = 0, C = 0, t1 = 0;
     void init(float x0, float v0, float blend);
     float at(float t) const;
   };
-  std::vector<Decay> rot_decay_;
-  std::vector<Float3> rot_axis_;
-  Decay move_decay_;
-  Float3 move_dir_;
+  struct Decay3 {
+    Decay c[3];
+    void init(Float3 x0, Float3 v0, float blend);
+    Float3 at(float t) const { return {c[0].at(t), c[1].at(t), c[2].at(t)}; }
+  };
+  std::vector<Decay3> rot_decay_;
+  Decay3 move_decay_;
   bool transitioning_ = false;
   std::array<ActorEvent, kMaxEvents> events_;
   int event_count_ = 0, dropped_events_ = 0;

@@ -45,6 +45,8 @@ struct Clip {
   std::vector<std::uint32_t> buckets;   // per track: key index at the start of each 10 ms bucket
   std::vector<float> attributes;        // weight per behaviour attribute (vocabulary order)
   std::vector<ClipEvent> events;        // by time
+  int max_node = -1;                    // largest node a track animates (build_index sets it)
+  bool indexed = false;                 // build_index ran and every track has keys
 
   static constexpr float kBucket = 0.01f;
   // Builds the bucket index; call after filling tracks, times and values.

@@ -57,8 +57,10 @@ inline Transform inverse(const Transform& t) {
 inline Quat yaw_rotation(float radians) { return {0, std::sin(radians * 0.5f), 0, std::cos(radians * 0.5f)}; }
 inline float yaw_of(Quat q) { return 2.0f * std::atan2(q.y, q.w); }
 
-// Shortest-arc spherical interpolation. Eberly's polynomial form (no trigonometry; float-accurate,
-// 2e-7, for keys up to 60 degrees apart), exact trigonometric slerp beyond that.
+// Shortest-arc spherical interpolation. Eberly's polynomial form (no trigonometry): the series in
+// (cos - 1) is cut after as many terms as float precision needs for the keys' angle (2 terms up to
+// 3.6 degrees apart, 3 to 11, 4 to 23, all 8 with Eberly's end correction to 60), exact trigonometric
+// slerp beyond that. Float-accurate (2e-7) throughout.
 inline Quat slerp(Quat a, Quat b, float t) {
   float x = dot(a, b);
   const float sign = x >= 0 ? 1.0f : -1.0f;
@@ -69,10 +71,12 @@ inline Quat slerp(Quat a, Quat b, float t) {
     constexpr float u[8] = {1.f / 3, 1.f / 10, 1.f / 21, 1.f / 36, 1.f / 55, 1.f / 78, 1.f / 105, mu / 136};
     constexpr float v[8] = {1.f / 3, 2.f / 5, 3.f / 7, 4.f / 9, 5.f / 11, 6.f / 13, 7.f / 15, mu * 8 / 17};
     const float xm1 = x - 1, d = 1 - t, t2 = t * t, d2 = d * d;
+    const int terms = x > 0.9995f ? 2 : x > 0.9953f ? 3 : x > 0.98f ? 4 : 8;
     float bt = 1, bd = 1;
-    for (int i = 7; i >= 0; --i) {
-      bt = 1 + (u[i] * t2 - v[i]) * xm1 * bt;
-      bd = 1 + (u[i] * d2 - v[i]) * xm1 * bd;
+    for (int i = terms - 1; i >= 0; --i) {
+      const float ui = u[i], vi = v[i];
+      bt = 1 + (ui * t2 - vi) * xm1 * bt;
+      bd = 1 + (ui * d2 - vi) * xm1 * bd;
     }
     ca = d * bd;
     cb = t * bt;

@@ -1,0 +1,142 @@
+// The runtime's hot paths on real data: whole-skeleton pose sampling plus local-to-model for the
+// 21-joint Boxing_Toes take (the full take at full rate, as ozz-animation is measured on it:
+// sequential 100 Hz playback, and random seeks), the same for the bout's simplified clips, CPU
+// skinning of the finest LOD, and the Actionset choice. Run: build/bin/ringside_bench_runtime
+// (docs/runtime.md).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "ringside/anim/actor.hpp"
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/ingest.hpp"
+#include "ringside/pipeline/pack.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/skin/skinning.hpp"
+
+using namespace ringside;
+using namespace ringside::anim;
+
+namespace {
+
+const AnimationSet& take_set() {
+  static const AnimationSet s = [] {
+    auto bvh = pipeline::read_bvh(RINGSIDE_TAKES_DIR "/Boxing_Toes.bvh");
+    if (!bvh) std::abort();
+    auto take = pipeline::ingest_bvh(bvh.value(), {});
+    const auto bytes = pipeline::write_take_glb(take.value());
+    auto set = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take");
+    if (!set) std::abort();
+    return std::move(set).value();
+  }();
+  return s;
+}
+
+const assets::BoutAsset& bout() {
+  static const assets::BoutAsset b = [] {
+    const char* env = std::getenv("RINGSIDE_BOUT");
+    if (env) {
+      auto a = assets::load_bout(env);
+      if (a) return std::move(a).value();
+    }
+    pipeline::PackOptions o;
+    o.repertoire = RINGSIDE_SOURCE_DIR "/annotations/repertoire.xml";
+    auto bytes = pipeline::pack_bout(o);
+    if (!bytes) std::abort();
+    auto a = assets::load_bout_memory({reinterpret_cast<const char*>(bytes->data()), bytes->size()}, "bout");
+    if (!a) std::abort();
+    return std::move(a).value();
+  }();
+  return b;
+}
+
+void sample_and_model(benchmark::State& state, const AnimationSet& set, bool random) {
+  std::vector<Transform> local(set.skeleton.size());
+  std::vector<Float4x4> model(set.skeleton.size());
+  size_t clip_index = 0;
+  SamplingCursor cursor;
+  cursor.reset(set.clips[0]);
+  // Random seeks: times drawn beforehand (so the generator is not timed), fractions of the duration.
+  std::mt19937 g(1);
+  std::vector<float> seeks(4096);
+  for (auto& x : seeks) x = std::uniform_real_distribution<float>(0, 1)(g);
+  size_t next_seek = 0;
+  float t = 0;
+  for (auto _ : state) {
+    const Clip& clip = set.clips[clip_index];
+    if (random) t = seeks[next_seek++ & 4095] * clip.duration;
+    SampleJob s{&set.skeleton, &clip, t, Wrap::Clamp, random ? nullptr : &cursor, local};
+    (void)s.run();
+    LocalToModelJob l{&set.skeleton, local, {}, model};
+    (void)l.run();
+    benchmark::DoNotOptimize(model.data());
+    if (!random) {
+      t += 0.01f;
+      if (t > clip.duration) {
+        t = 0;
+        clip_index = (clip_index + 1) % set.clips.size();
+        cursor.reset(set.clips[clip_index]);
+      }
+    }
+  }
+  state.counters["joints"] = static_cast<double>(set.skeleton.size());
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TakeSequential(benchmark::State& s) { sample_and_model(s, take_set(), false); }
+void BM_TakeRandomSeek(benchmark::State& s) { sample_and_model(s, take_set(), true); }
+void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, bout().animation, false); }
+void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, bout().animation, true); }
+BENCHMARK(BM_TakeSequential);
+BENCHMARK(BM_TakeRandomSeek);
+BENCHMARK(BM_BoutClipsSequential);
+BENCHMARK(BM_BoutClipsRandomSeek);
+
+void BM_Skinning(benchmark::State& state) {
+  const auto& a = bout();
+  const auto& lod = a.mesh.lods[0];
+  Actor actor(a.animation);
+  actor.play(a.animation.find_clip("jab_01"));
+  actor.step(0.19f);
+  std::vector<Float4x4> model(a.animation.skeleton.size()), palette(a.mesh.skin_joints.size());
+  (void)actor.model(model);
+  (void)skin::PaletteJob{model, a.mesh.skin_joints, a.mesh.inverse_bind, palette}.run();
+  std::vector<float> op(lod.positions.size()), on(lod.normals.size());
+  for (auto _ : state) {
+    (void)skin::SkinningJob{palette, lod.positions, lod.normals, lod.joints, lod.weights, op, on}.run();
+    benchmark::DoNotOptimize(op.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(lod.vertex_count()));  // vertices/s
+}
+BENCHMARK(BM_Skinning);
+
+void BM_ActionsetChoice(benchmark::State& state) {
+  const auto& set = bout().animation;
+  const Actionset* jab = set.repertoire.find("jab");
+  std::vector<float> attributes(attribute_count(), 0.5f);
+  Rng rng;
+  for (auto _ : state) benchmark::DoNotOptimize(choose_clip(*jab, attributes, rng, 0.02f));
+  state.counters["clips"] = static_cast<double>(jab->clips.size());
+}
+BENCHMARK(BM_ActionsetChoice);
+
+void BM_ActorStep(benchmark::State& state) {
+  const auto& set = bout().animation;
+  ActorOptions o;
+  o.transition = state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
+  Actor actor(set, o);
+  const char* actions[] = {"jab", "step_back", "turn_left_small", "cross", "step_forward"};
+  int i = 0;
+  for (auto _ : state) {
+    if (actor.idle()) actor.perform(actions[i++ % 5]);
+    actor.step(0.01f);
+    benchmark::DoNotOptimize(actor.pose().data());
+  }
+}
+BENCHMARK(BM_ActorStep)->Arg(0)->Arg(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
