@@ -13,14 +13,6 @@ int Skeleton::find(const std::string& name) const {
 }
 
 void Clip::build_index() {
-  // Unit rotation keys (quantized keys are not quite), so sampling need not normalize.
-  for (const auto& t : tracks)
-    if (t.rotation)
-      for (std::uint32_t k = 0; k < t.key_count; ++k) {
-        float* q = values.data() + t.first_value + 4 * k;
-        const Quat n = normalize({q[0], q[1], q[2], q[3]});
-        q[0] = n.x, q[1] = n.y, q[2] = n.z, q[3] = n.w;
-      }
   buckets.clear();
   max_node = -1;
   indexed = true;
@@ -29,15 +21,27 @@ void Clip::build_index() {
     indexed = indexed && t.key_count > 0 && t.first_key + t.key_count <= times.size() &&
               t.first_value + t.key_count * (t.rotation ? 4u : 3u) <= values.size();
   }
+  if (!indexed) return;
+  // Unit rotation keys (quantized keys are not quite), so sampling need not normalize.
+  for (const auto& t : tracks)
+    if (t.rotation)
+      for (std::uint32_t k = 0; k < t.key_count; ++k) {
+        float* q = values.data() + t.first_value + 4 * k;
+        const Quat n = normalize({q[0], q[1], q[2], q[3]});
+        q[0] = n.x, q[1] = n.y, q[2] = n.z, q[3] = n.w;
+      }
+  // Bucket-major (all tracks' keys for one bucket side by side), so a seek reads one or two cache
+  // lines of index instead of one per track.
   const size_t n = static_cast<size_t>(std::floor(duration / kBucket)) + 2;
-  for (auto& t : tracks) {
-    t.first_bucket = static_cast<std::uint32_t>(buckets.size());
+  buckets.assign(n * tracks.size(), 0);
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const Track& t = tracks[i];
     const float* k = times.data() + t.first_key;
     std::uint32_t seg = 0;
     for (size_t b = 0; b < n; ++b) {
       const float at = static_cast<float>(b) * kBucket;
       while (seg + 2 < t.key_count && k[seg + 1] <= at) ++seg;
-      buckets.push_back(seg);
+      buckets[b * tracks.size() + i] = seg;
     }
   }
 }
@@ -87,7 +91,7 @@ Status SampleJob::run() const {
       // The cursor's segment when it still holds t (sequential playback), else the bucket's.
       s = cursor ? cursor->key[i] : 0;
       if (!(k[s] <= t && t < k[s + 1])) {
-        s = c.buckets[tr.first_bucket + bucket];
+        s = c.buckets[bucket * c.tracks.size() + i];
         while (k[s + 1] <= t) ++s;
       }
       if (cursor) cursor->key[i] = s;

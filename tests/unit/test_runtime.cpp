@@ -110,8 +110,8 @@ TEST(RuntimeSampling, KeysMidpointsClampLoopAndCursor) {
                    k2 = glm::angleAxis(0.9, glm::normalize(glm::dvec3(1, 1, 0)));
   const glm::dquat keys[3] = {k0, k1, k2};
   const float times[3] = {0.0f, 0.4f, 1.0f};
-  Track rot{1, true, 0, 3, 0, 0};
-  Track tr{0, false, 3, 2, 12, 0};
+  Track rot{1, true, 0, 3, 0};
+  Track tr{0, false, 3, 2, 12};
   c.times = {0.0f, 0.4f, 1.0f, 0.0f, 1.0f};
   for (const auto& q : keys) c.values.insert(c.values.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
   c.values.insert(c.values.end(), {0, 0, 0, 2, 0, -1});
@@ -446,6 +446,28 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   red.play(a.animation.find_clip("jab_01"));
   red.step(0.19f);
   EXPECT_NE(red.clip(), blue.clip());
+
+  // Sampling bout.glb itself (milliseconds API) against the ingested take's cut clips, every frame.
+  {
+    const auto& c = clips();
+    std::vector<Transform> pose(a.animation.skeleton.size());
+    std::vector<Float4x4> world_m(pose.size());
+    std::vector<pipeline::LocalTransform> local, world;
+    double worst = 0;
+    for (const auto& src : c.cut.animations) {
+      const int ci = a.animation.find_clip(src.name);
+      ASSERT_GE(ci, 0) << src.name;
+      for (int f = 0; f / c.take.frame_rate <= src.duration() + 1e-9; ++f) {
+        ASSERT_TRUE(sample_ms(a.animation.skeleton, a.animation.clips[ci], f * 1000.0 / c.take.frame_rate, pose));
+        ASSERT_TRUE((LocalToModelJob{&a.animation.skeleton, pose, {}, world_m}).run());
+        pipeline::sample_local_pose(c.cut, src, f / c.take.frame_rate, local);
+        pipeline::local_to_world(c.cut, local, world);
+        for (size_t j = 0; j < pose.size(); ++j)
+          worst = std::max(worst, glm::distance(glm::dvec3(world_m[j].m[12], world_m[j].m[13], world_m[j].m[14]), world[j].translation));
+      }
+    }
+    EXPECT_LT(worst, 0.00025 + 0.00002) << "bout.glb vs the ingested take: " << worst * 1000 << " mm";
+  }
 
   const auto& lod = a.mesh.lods[0];
   std::vector<Float4x4> model(a.animation.skeleton.size()), palette(a.mesh.skin_joints.size());

@@ -72,6 +72,7 @@ class Actor {
   void queue(int clip) { if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) pending_ = clip; }
   // Advances by dt seconds; events() then holds what happened during this step.
   void step(float dt);
+  void step_ms(int ms) { step(static_cast<float>(ms) / 1000.0f); }  // the paper's millisecond clock
 
   std::span<const ActorEvent> events() const { return {events_.data(), static_cast<size_t>(event_count_)}; }
   int dropped_events() const { return dropped_events_; }

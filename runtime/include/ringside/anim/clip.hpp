@@ -23,7 +23,6 @@ struct Track {
   std::uint32_t first_key = 0;          // into Clip::times
   std::uint32_t key_count = 0;
   std::uint32_t first_value = 0;        // into Clip::values
-  std::uint32_t first_bucket = 0;       // into Clip::buckets
 };
 
 enum class EventType : std::uint8_t { Impact, Contact, Other };
@@ -42,7 +41,7 @@ struct Clip {
   std::vector<Track> tracks;
   std::vector<float> times;             // all tracks' key times, track after track
   std::vector<float> values;
-  std::vector<std::uint32_t> buckets;   // per track: key index at the start of each 10 ms bucket
+  std::vector<std::uint32_t> buckets;   // per 10 ms bucket, per track: the key segment at its start
   std::vector<float> attributes;        // weight per behaviour attribute (vocabulary order)
   std::vector<ClipEvent> events;        // by time
   int max_node = -1;                    // largest node a track animates (build_index sets it)
@@ -78,6 +77,12 @@ struct SampleJob {
   Status validate() const;
   Status run() const;  // validates, then samples
 };
+
+// The paper's API in milliseconds: the pose of `clip` at `ms` into `output` (SampleJob underneath).
+inline Status sample_ms(const Skeleton& skeleton, const Clip& clip, double ms, std::span<Transform> output,
+                        SamplingCursor* cursor = nullptr, Wrap wrap = Wrap::Clamp) {
+  return SampleJob{&skeleton, &clip, static_cast<float>(ms / 1000.0), wrap, cursor, output}.run();
+}
 
 // Local to model space: output[i] = output[parent] * local[i], with `root` applied to roots.
 struct LocalToModelJob {
