@@ -1,5 +1,5 @@
 add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline ringside::assets)
 
 # Always: seeded mutations of the test data through every target, as a CTest case.
 add_executable(ringside_fuzz_smoke fuzz_smoke.cpp)
@@ -14,9 +14,12 @@ set_tests_properties(fuzz.smoke_gltf PROPERTIES FIXTURES_REQUIRED cli_glbs)
 add_test(NAME fuzz.smoke_gltf_meshopt COMMAND ringside_fuzz_smoke gltf 200 ${RINGSIDE_TEST_OUT}/unit/simplify_meshopt.glb)
 set_tests_properties(fuzz.smoke_gltf_meshopt PROPERTIES FIXTURES_REQUIRED unit_glbs)
 
+add_test(NAME fuzz.smoke_bout COMMAND ringside_fuzz_smoke bout 60 ${RINGSIDE_TEST_OUT}/cli/bout_plain.glb ${RINGSIDE_TEST_OUT}/cli/bout.glb)
+set_tests_properties(fuzz.smoke_bout PROPERTIES FIXTURES_REQUIRED "bout_glb;bout_plain_glb")
+
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
-  foreach(target bvh gltf xml)
+  foreach(target bvh gltf xml bout)
     add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
     target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
     target_compile_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)

@@ -13,12 +13,12 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: fuzz_smoke bvh|gltf|xml ITERATIONS SEED_FILE...\n");
+    std::fprintf(stderr, "usage: fuzz_smoke bvh|gltf|xml|bout ITERATIONS SEED_FILE...\n");
     return 2;
   }
   const std::string target = argv[1];
   const int iterations = std::atoi(argv[2]);
-  auto run = target == "bvh" ? &ringside::fuzz::bvh : target == "gltf" ? &ringside::fuzz::gltf : &ringside::fuzz::xml;
+  auto run = target == "bvh" ? &ringside::fuzz::bvh : target == "gltf" ? &ringside::fuzz::gltf : target == "bout" ? &ringside::fuzz::bout : &ringside::fuzz::xml;
   std::mt19937 rng(1234567);
   size_t runs = 0;
   for (int f = 3; f < argc; ++f) {

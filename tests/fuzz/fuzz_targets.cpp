@@ -3,6 +3,7 @@
 #include <string>
 #include <string_view>
 
+#include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/ingest.hpp"
@@ -27,6 +28,14 @@ void bvh(const std::uint8_t* data, std::size_t size) {
 
 void gltf(const std::uint8_t* data, std::size_t size) {
   (void)read_take_gltf_memory(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.glb");
+}
+
+void bout(const std::uint8_t* data, std::size_t size) {
+  // The runtime's loader, then a few frames of an actor over whatever loaded.
+  auto asset = assets::load_bout_memory(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.glb");
+  if (!asset || asset->animation.clips.empty()) return;
+  auto actor = assets::make_actor(asset.value());
+  for (int i = 0; i < 5; ++i) actor.step(0.05f);
 }
 
 void xml(const std::uint8_t* data, std::size_t size) {

@@ -10,4 +10,5 @@ namespace ringside::fuzz {
 void bvh(const std::uint8_t* data, std::size_t size);   // parse_bvh, then ingest_bvh when it parses
 void gltf(const std::uint8_t* data, std::size_t size);  // read_take_gltf_memory
 void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + schema + readers
+void bout(const std::uint8_t* data, std::size_t size);  // assets::load_bout_memory, then an actor steps
 }  // namespace ringside::fuzz

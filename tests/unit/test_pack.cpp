@@ -196,6 +196,24 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
   for (size_t i = 0; i < im.vertex_count(); ++i) same += im.weights[i] == boxer->lods[1].weights[i] && im.joints[i] == boxer->lods[1].joints[i];
   EXPECT_GT(same, im.vertex_count() * 99 / 100);  // OBJ rounds positions to 9 digits
   expect_sound_mesh(take, im, "imported OBJ");
+
+  // The same mesh as ASCII PLY (OpenMesh's PLY reader) imports the same way.
+  const std::string ply = test_out("boxer_lod1.ply");
+  std::string text = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(lod1.vertices.size()) +
+                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                     std::to_string(lod1.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  char line[128];
+  for (const auto& v : lod1.vertices) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
+    text += line;
+  }
+  for (const auto& t : lod1.triangles) text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  ASSERT_TRUE(write_file_atomic(ply, text));
+  auto from_ply = import_mesh(ply, take, no_lods);
+  ASSERT_TRUE(from_ply) << from_ply.error().format();
+  EXPECT_EQ(from_ply->front().vertex_count(), im.vertex_count());
+  EXPECT_EQ(from_ply->front().triangle_count(), im.triangle_count());
+  expect_sound_mesh(take, from_ply->front(), "imported PLY");
 }
 
 TEST(Boxer, CmuSkeletonWithFingersAndHipJoints) {
