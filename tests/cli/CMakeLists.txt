@@ -214,7 +214,9 @@ ringside_cli_test(render_bout ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer.png|--
                   STDOUT "wrote .*boxer.png: [0-9]+ vertices, 16000 triangles, [1-9][0-9]+ pixels drawn" FILE ${OUT}/boxer.png)
 ringside_cli_test(render_unknown_clip ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer_none.png|--clip|nope EXIT 1
                   STDERR "has no animation named 'nope'" NO_FILE ${OUT}/boxer_none.png)
-set_tests_properties(cli.render_bout cli.render_unknown_clip PROPERTIES FIXTURES_REQUIRED bout_glb)
+ringside_cli_test(inspect_bout ARGS inspect|${OUT}/bout.glb
+                  STDOUT "joints +21 \\(\\+5 end sites\\).*animations +36 .*mesh +boxer: [0-9,]+ vertices, 16,000 triangles in 5 primitives, skin of 21 joints, Draco, 3 levels of detail.*materials +skin hair gloves trunks shoes")
+set_tests_properties(cli.render_bout cli.render_unknown_clip cli.inspect_bout PROPERTIES FIXTURES_REQUIRED bout_glb)
 
 find_program(NODE node REQUIRED)
 find_program(ASSIMP assimp REQUIRED)

@@ -8,6 +8,7 @@
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/format.hpp"
+#include "ringside/pipeline/pack.hpp"
 #include "ringside/pipeline/pose.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
@@ -97,6 +98,30 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
     if (!take) return take.error();
     s.extras = take->extras;
     summarise_take(take.value(), s);
+    // The mesh: structure from the JSON, counts from a real (Draco-decoding) read.
+    const std::string json_text = is_glb ? (b.size() >= 20 + static_cast<size_t>(s.json_bytes) ? b.substr(20, s.json_bytes) : "") : b;
+    const auto doc = nlohmann::json::parse(json_text, nullptr, false);
+    if (!doc.is_discarded() && doc.contains("meshes") && doc["meshes"].is_array() && !doc["meshes"].empty()) {
+      bool skinned = false;
+      auto mesh = read_gltf_mesh(path, take.value(), &skinned);
+      if (mesh) {
+        s.mesh.present = true;
+        s.mesh.vertices = static_cast<std::int64_t>(mesh->vertex_count());
+        s.mesh.triangles = static_cast<std::int64_t>(mesh->triangle_count());
+        s.mesh.skin_joints = skinned ? static_cast<int>(mesh->skin_joints.size()) : 0;
+        for (const auto& m : mesh->materials) s.mesh.materials.push_back(m.name);
+        s.mesh.levels = static_cast<int>(doc["meshes"].size());
+        for (const auto& n : doc.value("nodes", nlohmann::json::array()))
+          if (n.contains("mesh") && n.contains("skin")) {
+            s.mesh.name = n.value("name", "");
+            break;
+          }
+        const auto& m0 = doc["meshes"][0];
+        s.mesh.primitives = static_cast<int>(m0.value("primitives", nlohmann::json::array()).size());
+        for (const auto& e : doc.value("extensionsUsed", nlohmann::json::array()))
+          s.mesh.draco = s.mesh.draco || e == "KHR_draco_mesh_compression";
+      }
+    }
     return s;
   }
   s.format = "bvh";
@@ -146,6 +171,16 @@ std::string to_text(const Summary& s) {
          " rotation, " + std::to_string(a.translation_tracks) + " translation), " + thousands(a.keys) + " keys, " +
          f("%.3f", a.duration) + " s, root travel " + f("%.2f", a.root_path_m) + " m path / " +
          f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves\n";
+  if (s.mesh.present) {
+    o += "  mesh         " + (s.mesh.name.empty() ? std::string("(unnamed)") : s.mesh.name) + ": " + thousands(s.mesh.vertices) +
+         " vertices, " + thousands(s.mesh.triangles) + " triangles in " + std::to_string(s.mesh.primitives) + " primitives";
+    if (s.mesh.skin_joints) o += ", skin of " + std::to_string(s.mesh.skin_joints) + " joints";
+    o += s.mesh.draco ? ", Draco" : ", uncompressed";
+    if (s.mesh.levels > 1) o += ", " + std::to_string(s.mesh.levels) + " levels of detail";
+    o += "\n  materials   ";
+    for (const auto& m : s.mesh.materials) o += " " + m;
+    o += "\n";
+  }
   o += "  skeleton\n";
   for (const auto& j : s.joints) {
     o += std::string(4 + 2 * j.depth, ' ') + j.name;
@@ -208,6 +243,10 @@ nlohmann::json to_json(const Summary& s) {
                   {"evidence", s.ingest.units_evidence}};
     j["facing"] = {{"quarterTurns", s.ingest.facing_quarter_turns}, {"evidence", s.ingest.facing_evidence}};
   }
+  if (s.mesh.present)
+    j["mesh"] = {{"name", s.mesh.name},         {"vertices", s.mesh.vertices}, {"triangles", s.mesh.triangles},
+                 {"primitives", s.mesh.primitives}, {"levels", s.mesh.levels},   {"skinJoints", s.mesh.skin_joints},
+                 {"draco", s.mesh.draco},         {"materials", s.mesh.materials}};
   if (!s.extras.empty()) j["extras"] = s.extras;
   return j;
 }

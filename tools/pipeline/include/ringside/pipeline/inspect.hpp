@@ -33,6 +33,16 @@ struct AnimationSummary {
   std::int64_t data_bytes = 0; // key times (each distinct array once) and values
 };
 
+// A glTF's skinned mesh (bout assets), when it has one.
+struct MeshSummary {
+  bool present = false;
+  std::string name;
+  std::int64_t vertices = 0, triangles = 0;   // the finest level, decoded
+  int primitives = 0, levels = 0, skin_joints = 0;
+  bool draco = false;
+  std::vector<std::string> materials;
+};
+
 struct Summary {
   std::string path;
   std::string format;          // "bvh", "glb" or "gltf"
@@ -48,6 +58,7 @@ struct Summary {
   std::vector<AnimationSummary> animations;
   IngestReport ingest;         // BVH: what ingest would choose
   nlohmann::json extras;       // glTF root extras
+  MeshSummary mesh;
 };
 
 struct InspectOptions {
