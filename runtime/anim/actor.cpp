@@ -146,14 +146,12 @@ void Actor::sample_world(int clip, float t, std::vector<Transform>& out, Samplin
 void Actor::start(int clip) {
   // The pose at the switch, and the motion into it, are what the transition starts from.
   stored_ = pose_;
-  const Transform old_root = clip_ >= 0 ? raw_[set_->root] : Transform{};
   if (clip_ >= 0) {
     // The root motion so far of the clip being left becomes part of the placement.
     SampleJob job{&set_->skeleton, &set_->clips[clip_], time_, Wrap::Clamp, nullptr, scratch_};
     (void)job.run();
     placement_ = placement_ * motion_part(scratch_[set_->root]);
   }
-  (void)old_root;
   clip_ = clip;
   time_ = 0;
   cursor_.reset(set_->clips[clip]);

@@ -55,7 +55,9 @@ void expect_sound_mesh(const Take& take, const SkinnedMesh& m, const std::string
     for (int k = 0; k < 4; ++k) {
       sum += m.weights[i][k] / double(kWeightOne);
       ASSERT_LT(m.joints[i][k], m.skin_joints.size());
-      if (m.weights[i][k] == 0) ASSERT_EQ(m.joints[i][k], 0) << "vertex " << i;
+      if (m.weights[i][k] == 0) {
+        ASSERT_EQ(m.joints[i][k], 0) << "vertex " << i;
+      }
     }
     ASSERT_NEAR(sum, 1.0, 1e-6) << "vertex " << i;
     const auto& n = m.normals[i];
@@ -156,15 +158,23 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
     for (size_t i = 0; i < part.indices.size(); i += 3) {
       const auto& a = m.positions[part.indices[i]];
       const glm::dvec3 p(a[0], a[1], a[2]);
-      if (region == "gloves") ASSERT_TRUE(near_any(p, {"LeftWrist", "RightWrist"}, 0.25)) << p.x << " " << p.y;
-      if (region == "shoes") ASSERT_TRUE(near_any(p, {"LeftAnkle", "RightAnkle", "LeftToes", "RightToes"}, 0.25));
-      if (region == "hair") ASSERT_GT(p.y, world[take.find_node("Head")].translation.y);
-      if (region == "trunks") ASSERT_LT(std::abs(p.y - world[0].translation.y), 0.45);
+      if (region == "gloves") {
+        ASSERT_TRUE(near_any(p, {"LeftWrist", "RightWrist"}, 0.25)) << p.x << " " << p.y;
+      }
+      if (region == "shoes") {
+        ASSERT_TRUE(near_any(p, {"LeftAnkle", "RightAnkle", "LeftToes", "RightToes"}, 0.25));
+      }
+      if (region == "hair") {
+        ASSERT_GT(p.y, world[take.find_node("Head")].translation.y);
+      }
+      if (region == "trunks") {
+        ASSERT_LT(std::abs(p.y - world[0].translation.y), 0.45);
+      }
     }
   }
   for (const char* r : {"skin", "hair", "gloves", "trunks", "shoes"}) EXPECT_GT(tris[r], 50u) << r;
   // Weights blend across the elbow: vertices within 4 cm of it have both the upper arm and the forearm.
-  const int shoulder = 0, elbow_node = take.find_node("LeftElbow");
+  const int elbow_node = take.find_node("LeftElbow");
   int blended = 0;
   for (size_t i = 0; i < m.vertex_count(); ++i) {
     const glm::dvec3 p(m.positions[i][0], m.positions[i][1], m.positions[i][2]);
@@ -178,7 +188,6 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
     }
     blended += has_upper && has_fore;
   }
-  (void)shoulder;
   EXPECT_GT(blended, 10);
 
   // Import: the same mesh as OBJ, rigged by the body's weighting, gets the same weights.

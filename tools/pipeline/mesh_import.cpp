@@ -37,29 +37,6 @@ glm::dmat4 node_matrix(const tinygltf::Node& n) {
   return m;
 }
 
-std::array<std::uint16_t, 4> quantize(std::vector<std::pair<int, double>> w) {
-  std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
-  if (w.size() > 4) w.resize(4);
-  double sum = 0;
-  for (const auto& e : w) sum += e.second;
-  std::array<std::uint16_t, 4> q{0, 0, 0, 0};
-  if (sum <= 0) return {kWeightOne, 0, 0, 0};
-  std::array<double, 4> frac{-1, -1, -1, -1};
-  int used = 0;
-  for (size_t i = 0; i < w.size(); ++i) {
-    const double x = w[i].second / sum * kWeightOne;
-    q[i] = static_cast<std::uint16_t>(std::floor(x));
-    frac[i] = x - q[i];
-    used += q[i];
-  }
-  for (int left = kWeightOne - used; left > 0; --left) {
-    const size_t best = std::max_element(frac.begin(), frac.end()) - frac.begin();
-    ++q[best];
-    frac[best] = -1;
-  }
-  return q;
-}
-
 }  // namespace
 
 Result<SkinnedMesh> read_gltf_mesh(const std::string& path, const Take& take, bool* skinned) {
@@ -150,11 +127,11 @@ Result<SkinnedMesh> read_gltf_mesh(const std::string& path, const Take& take, bo
           if (fj < 0 || fj >= static_cast<int>(file_joint_to_ours.size())) return Error::input(path, 0, 0, "a JOINTS_0 index is outside the skin");
           w.emplace_back(file_joint_to_ours[fj], weights[4 * i + k]);
         }
-      const auto q16 = quantize(w);
-      out.weights.push_back(q16);
+      // No weights (an unskinned mesh): everything on skin joint 0 until it is rigged.
+      auto qi = quantize_influences(w.empty() ? std::vector<std::pair<int, double>>{{0, 1.0}} : std::move(w));
+      out.weights.push_back(qi.weights);
       std::array<std::uint16_t, 4> j{0, 0, 0, 0};
-      std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
-      for (size_t k = 0; k < 4 && k < w.size(); ++k) j[k] = q16[k] ? static_cast<std::uint16_t>(w[k].first) : 0;
+      for (size_t k = 0; k < 4; ++k) j[k] = qi.ids[k] >= 0 ? static_cast<std::uint16_t>(qi.ids[k]) : 0;
       out.joints.push_back(j);
     }
     int mat = prim.material;

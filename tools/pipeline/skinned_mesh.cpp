@@ -62,28 +62,37 @@ void rest_skin(const Take& take, std::vector<int>& joints, std::vector<std::arra
 
 namespace {
 
-// Rounds weights (summing to 1) to integers summing to exactly kWeightOne: largest remainder.
-std::array<std::uint16_t, 4> quantize_weights(const std::vector<std::pair<int, double>>& w) {
-  std::array<std::uint16_t, 4> q{0, 0, 0, 0};
-  std::array<double, 4> frac{0, 0, 0, 0};
+}  // namespace
+
+QuantizedInfluences quantize_influences(std::vector<std::pair<int, double>> w) {
+  std::sort(w.begin(), w.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
+  if (w.size() > 4) w.resize(4);
+  double sum = 0;
+  for (const auto& e : w) sum += std::max(e.second, 0.0);
+  QuantizedInfluences q;
+  if (w.empty()) return q;
+  if (!(sum > 0)) {
+    q.ids[0] = w[0].first;
+    q.weights[0] = kWeightOne;
+    return q;
+  }
+  std::array<double, 4> frac{-1, -1, -1, -1};
   int used = 0;
-  for (size_t i = 0; i < w.size() && i < 4; ++i) {
-    const double x = w[i].second * kWeightOne;
-    q[i] = static_cast<std::uint16_t>(std::floor(x));
-    frac[i] = x - q[i];
-    used += q[i];
+  for (size_t i = 0; i < w.size(); ++i) {
+    const double x = std::max(w[i].second, 0.0) / sum * kWeightOne;
+    q.weights[i] = static_cast<std::uint16_t>(std::floor(x));
+    frac[i] = x - q.weights[i];
+    used += q.weights[i];
   }
   for (int left = kWeightOne - used; left > 0; --left) {
-    size_t best = 0;
-    for (size_t i = 1; i < w.size() && i < 4; ++i)
-      if (frac[i] > frac[best]) best = i;
-    ++q[best];
+    const size_t best = std::max_element(frac.begin(), frac.end()) - frac.begin();
+    ++q.weights[best];
     frac[best] = -1;
   }
+  for (size_t i = 0; i < w.size(); ++i)
+    if (q.weights[i]) q.ids[i] = w[i].first;
   return q;
 }
-
-}  // namespace
 
 std::vector<int> face_regions(const BodyShape& body, const TriangleMesh& mesh) {
   std::vector<int> out(mesh.triangles.size());
@@ -119,10 +128,9 @@ SkinnedMesh rig_mesh(const Take& take, const BodyShape& body, const TriangleMesh
       out.positions[i] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
       out.normals[i] = {static_cast<float>(normals[i].x), static_cast<float>(normals[i].y), static_cast<float>(normals[i].z)};
       out.uvs[i] = {static_cast<float>((p.x - lo.x) / ext.x), static_cast<float>((hi.y - p.y) / ext.y)};
-      const auto w = influences_at(body, p);
-      out.weights[i] = quantize_weights(w);
-      for (size_t k = 0; k < 4; ++k)
-        out.joints[i][k] = k < w.size() && out.weights[i][k] > 0 ? static_cast<std::uint16_t>(joint_of[w[k].first]) : 0;
+      const auto q = quantize_influences(influences_at(body, p));
+      out.weights[i] = q.weights;
+      for (size_t k = 0; k < 4; ++k) out.joints[i][k] = q.ids[k] >= 0 ? static_cast<std::uint16_t>(joint_of[q.ids[k]]) : 0;
     }
   });
 

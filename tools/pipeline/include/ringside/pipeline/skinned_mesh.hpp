@@ -47,6 +47,15 @@ struct SkinnedMesh {
   TriangleMesh triangles() const;
 };
 
+// Up to four influences as stored: the (id, weight) pairs sorted by weight (then id), the four
+// largest kept, normalised and rounded to integers summing to exactly kWeightOne (largest
+// remainder). ids[k] is -1 where weights[k] is 0. No positive weight: all on the first id.
+struct QuantizedInfluences {
+  std::array<int, 4> ids{-1, -1, -1, -1};
+  std::array<std::uint16_t, 4> weights{0, 0, 0, 0};
+};
+QuantizedInfluences quantize_influences(std::vector<std::pair<int, double>> influences);
+
 // The boxer's materials, one per BodyRegion, in BodyRegion order.
 std::vector<Material> boxer_materials();
 
