@@ -1,10 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(ringside VERSION 0.1.0 LANGUAGES CXX)
 
+option(RINGSIDE_BUILD_TOOLS  "Build the offline pipeline and the ringside CLI (needs CLI11, libxml2, OpenMesh, ...)" ON)
 option(RINGSIDE_BUILD_TESTS  "Build the unit and CLI tests" ON)
 option(RINGSIDE_BUILD_BENCH  "Build the Google Benchmark programs" ON)
 option(RINGSIDE_BUILD_FUZZ   "Build fuzz entry points (needs clang for libFuzzer)" OFF)
 option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer" OFF)
+# Proves the layer check once: makes a runtime library link what it must not ("gl" or "pipeline").
+set(RINGSIDE_LAYER_SELFTEST "" CACHE STRING "Deliberately break the layer rule (tests/layers)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,20 +27,31 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
-# Dependencies (Debian 12 packages; see scripts/setup and docs/index.md).
+# Dependencies (Debian 12 packages; see scripts/setup and docs/index.md). The runtime needs only
+# Draco and nlohmann_json (through its tinygltf); the tools and tests need the rest.
 find_package(draco CONFIG REQUIRED)
-find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-# Static libcrypto, Draco and libstdc++: a pipeline stage is a short process, and dynamic loading of
-# these three costs more than ingesting a whole take (docs/ingest.md, "Performance").
-set(OPENSSL_USE_STATIC_LIBS TRUE)
-find_package(OpenSSL REQUIRED)
-add_link_options(-static-libstdc++ -static-libgcc -no-pie)
 find_package(Threads REQUIRED)
+include(cmake/LayerCheck.cmake)
 
 add_subdirectory(runtime)
-add_subdirectory(tools)
+if(RINGSIDE_BUILD_TOOLS)
+  find_package(glm CONFIG REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  # Static libcrypto for the CLI (see tools/ringside/CMakeLists.txt).
+  set(OPENSSL_USE_STATIC_LIBS TRUE)
+  find_package(OpenSSL REQUIRED)
+  add_subdirectory(tools)
+endif()
+
+if(RINGSIDE_LAYER_SELFTEST STREQUAL "gl")
+  set(OpenGL_GL_PREFERENCE GLVND)
+  find_package(OpenGL REQUIRED)
+  target_link_libraries(ringside_anim PUBLIC OpenGL::GL)
+elseif(RINGSIDE_LAYER_SELFTEST STREQUAL "pipeline")
+  target_link_libraries(ringside_assets PRIVATE ringside::pipeline)
+endif()
+ringside_check_layers(${RINGSIDE_RUNTIME_LIBRARIES})
 
 if(RINGSIDE_BUILD_TESTS)
   enable_testing()

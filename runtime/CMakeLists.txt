@@ -1,26 +1,27 @@
-# Runtime libraries. None of them links OpenGL; tools may link these, never the other way round.
+# Runtime libraries, one per layer: core <- anim <- skin, assets. None links OpenGL, GLFW, ImGui,
+# libxml2 or the pipeline (cmake/LayerCheck.cmake fails the configure if one does); tools may link
+# these, never the other way round.
 
+# Errors, the behaviour vocabulary, the seeded Rng.
 add_library(ringside_core STATIC core/error.cpp)
 target_include_directories(ringside_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(ringside::core ALIAS ringside_core)
 
-# tinygltf with Draco decoding, compiled once (see tinygltf_impl.cpp for why).
-add_library(ringside_tinygltf STATIC assets/tinygltf_impl.cpp)
+# tinygltf with Draco decoding, compiled once (see gltf/tinygltf_impl.cpp for why). Its include
+# folder (gltf_accessor.hpp) is visible only to targets that link it: the assets library privately,
+# and the pipeline's readers.
+add_library(ringside_tinygltf STATIC assets/gltf/tinygltf_impl.cpp)
 target_compile_options(ringside_tinygltf PRIVATE -w)
+target_include_directories(ringside_tinygltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf)
 # Ringside assets carry no images (materials are factors only), so stb is not compiled in.
 target_compile_definitions(ringside_tinygltf PUBLIC
   TINYGLTF_ENABLE_DRACO TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 target_link_libraries(ringside_tinygltf PUBLIC nlohmann_json::nlohmann_json draco::draco_static)
 add_library(ringside::tinygltf ALIAS ringside_tinygltf)
 
-# The behaviour layer's vocabulary (header-only for now; routines follow in later issues).
-add_library(ringside_behaviour INTERFACE)
-target_include_directories(ringside_behaviour INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-add_library(ringside::behaviour ALIAS ringside_behaviour)
-
-# The animation core: skeleton, clip sampling, root motion, transitions, actors, repertoire.
+# The animation core: skeleton, clip sampling, root motion, transitions, mirroring, actors, repertoire.
 add_library(ringside_anim STATIC anim/clip.cpp anim/repertoire.cpp anim/actor.cpp)
-target_link_libraries(ringside_anim PUBLIC ringside::core ringside::behaviour)
+target_link_libraries(ringside_anim PUBLIC ringside::core)
 add_library(ringside::anim ALIAS ringside_anim)
 
 # Linear blend skinning over spans.
@@ -32,3 +33,5 @@ add_library(ringside::skin ALIAS ringside_skin)
 add_library(ringside_assets STATIC assets/bout_asset.cpp)
 target_link_libraries(ringside_assets PUBLIC ringside::anim PRIVATE ringside::tinygltf nlohmann_json::nlohmann_json)
 add_library(ringside::assets ALIAS ringside_assets)
+
+set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringside_assets PARENT_SCOPE)

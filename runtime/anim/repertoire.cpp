@@ -1,25 +1,6 @@
 #include "ringside/anim/repertoire.hpp"
 
-#include "ringside/behaviour/vocabulary.hpp"
-
 namespace ringside::anim {
-
-int attribute_count() { return static_cast<int>(std::size(behaviour::kAttributes)); }
-
-int attribute_index(std::string_view name) {
-  for (int i = 0; i < attribute_count(); ++i)
-    if (behaviour::kAttributes[i] == name) return i;
-  return -1;
-}
-
-std::uint64_t Rng::next() {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-float Rng::uniform() { return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f); }
 
 Repertoire Repertoire::from_clips(std::span<const Clip> clips) {
   Repertoire r;
@@ -40,9 +21,29 @@ Repertoire Repertoire::from_clips(std::span<const Clip> clips) {
 }
 
 const Actionset* Repertoire::find(std::string_view action) const {
-  for (const auto& s : sets_)
-    if (s.action == action) return &s;
-  return nullptr;
+  const int i = find_index(action);
+  return i < 0 ? nullptr : &sets_[i];
+}
+
+int Repertoire::find_index(std::string_view action) const {
+  for (size_t i = 0; i < sets_.size(); ++i)
+    if (sets_[i].action == action) return static_cast<int>(i);
+  return -1;
+}
+
+Status Repertoire::validate(size_t clip_count) const {
+  const size_t na = static_cast<size_t>(attribute_count());
+  for (const auto& s : sets_) {
+    if (s.clips.empty()) return Error::usage("Repertoire: the Actionset '" + s.action + "' has no clips");
+    if (s.weights.size() != s.clips.size() * na)
+      return Error::usage("Repertoire: the Actionset '" + s.action + "' has " + std::to_string(s.weights.size()) +
+                          " weights for " + std::to_string(s.clips.size()) + " clips x " + std::to_string(na) + " attributes");
+    for (int c : s.clips)
+      if (c < 0 || static_cast<size_t>(c) >= clip_count)
+        return Error::usage("Repertoire: the Actionset '" + s.action + "' names clip " + std::to_string(c) +
+                            ", outside the " + std::to_string(clip_count) + " clips");
+  }
+  return {};
 }
 
 int choose_clip(const Actionset& set, std::span<const float> attributes, Rng& rng, float perturbation) {

@@ -1,5 +1,8 @@
 # Google Benchmark programs; run them with scripts/bench-ingest (docs/ingest.md, "Performance").
 set(RINGSIDE_TAKES_DIR /usr/share/assimp/models/BVH CACHE PATH "Where assimp-testmodels installs the raw takes")
+if(NOT RINGSIDE_BUILD_TOOLS)
+  return()  # every benchmark below measures pipeline output or compares against it
+endif()
 add_executable(ringside_bench_ingest bench_ingest.cpp)
 target_link_libraries(ringside_bench_ingest PRIVATE ringside::pipeline benchmark::benchmark)
 target_compile_definitions(ringside_bench_ingest PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")

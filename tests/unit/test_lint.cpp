@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "ringside/behaviour/vocabulary.hpp"
+#include "ringside/core/vocabulary.hpp"
 #include "ringside/pipeline/lint.hpp"
 #include "test_support.hpp"
 
@@ -234,7 +234,7 @@ TEST(Lint, RepertoireManifestAndHashes) {
 TEST(Lint, RepertoireMustCoverEveryActionTheBehaviourNeeds) {
   auto r = lint_text("rc.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\"/>\n"));
   int required = 0, optional = 0;
-  for (const auto& a : behaviour::kActions) (a.required ? required : optional)++;
+  for (const auto& a : vocabulary::kActions) (a.required ? required : optional)++;
   EXPECT_EQ(r.errors(), required - 1) << dump(r);  // jab is there
   EXPECT_EQ(r.warnings(), optional) << dump(r);
   expect_finding(r, "missing-action", 2, 0, "no clip performs 'cross', which the attack routine needs");

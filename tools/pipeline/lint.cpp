@@ -7,7 +7,7 @@
 #include <map>
 #include <set>
 
-#include "ringside/behaviour/vocabulary.hpp"
+#include "ringside/core/vocabulary.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
@@ -15,7 +15,7 @@
 
 namespace ringside::pipeline {
 
-namespace bv = ringside::behaviour;
+namespace bv = ringside::vocabulary;
 
 int LintResult::errors() const {
   int n = 0;

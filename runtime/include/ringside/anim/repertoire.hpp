@@ -1,7 +1,7 @@
 // Repertoire and Actionset (paper 2.1.3). An Actionset holds, for one action, a matrix of weights
 // indexed by clip and attribute (a clip's missing attributes weigh zero). Choosing a clip multiplies
 // the matrix by the actor's attribute vector, adds a small seeded perturbation to break ties, and
-// takes the best.
+// takes the best. Attribute names and order are the core vocabulary's (ringside/core/vocabulary.hpp).
 #pragma once
 
 #include <cstdint>
@@ -11,12 +11,15 @@
 #include <vector>
 
 #include "ringside/anim/clip.hpp"
+#include "ringside/core/error.hpp"
+#include "ringside/core/rng.hpp"
+#include "ringside/core/vocabulary.hpp"
 
 namespace ringside::anim {
 
-// Attributes in the behaviour vocabulary's order (ringside/behaviour/vocabulary.hpp).
-int attribute_count();
-int attribute_index(std::string_view name);  // -1 when unknown
+using ringside::Rng;
+using vocabulary::attribute_count;
+using vocabulary::attribute_index;
 
 struct Actionset {
   std::string action;
@@ -24,20 +27,16 @@ struct Actionset {
   std::vector<float> weights;    // clips.size() x attribute_count(), row per clip
 };
 
-// A small deterministic generator (splitmix64), one per actor.
-struct Rng {
-  std::uint64_t state = 1;
-  std::uint64_t next();
-  float uniform();  // [0, 1)
-};
-
 class Repertoire {
  public:
   // One Actionset per action named by the clips, clips in clip-set order.
   static Repertoire from_clips(std::span<const Clip> clips);
   const Actionset* find(std::string_view action) const;
+  int find_index(std::string_view action) const;  // -1 when there is no such Actionset
   const std::vector<Actionset>& sets() const { return sets_; }
   void add(Actionset set) { sets_.push_back(std::move(set)); }
+  // Every Actionset has clips, each an index below clip_count, and a full weight matrix.
+  Status validate(size_t clip_count) const;
 
  private:
   std::vector<Actionset> sets_;
@@ -45,7 +44,8 @@ class Repertoire {
 
 // The clip (an entry of set.clips) with the largest weights . attributes + perturbation * u,
 // u uniform in [0, 1) from `rng`; ties between equal scores go to the earlier clip. -1 when the set
-// is empty or `attributes` is not attribute_count() long.
+// is empty or `attributes` is not attribute_count() long (a Repertoire that passed validate() and
+// an actor's attribute vector never give -1).
 int choose_clip(const Actionset& set, std::span<const float> attributes, Rng& rng, float perturbation);
 
 }  // namespace ringside::anim

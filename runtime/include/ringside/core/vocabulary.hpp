@@ -1,13 +1,17 @@
 // The small fixed vocabulary through which the behaviour system directs an actor (paper 2.1.3,
 // 2.2): action names the routines request, style attributes the controller sets, and the intention
 // generator's conditions and intentions. Annotations (annotations/*.xml) must use these names;
-// `ringside lint` checks them against this table.
+// `ringside lint` checks them against this table. It lives in core, below both the animation layer
+// and the behaviour layer, so that neither depends on the other for names. How an action plays
+// (the idle between actions, the turns that may be interrupted, the reactions the bout starts) is
+// data in this table, read by anim::ActorPolicy::from_vocabulary(), never a name compared in code.
 #pragma once
 
+#include <iterator>
 #include <span>
 #include <string_view>
 
-namespace ringside::behaviour {
+namespace ringside::vocabulary {
 
 // The seven behaviour routines, one per intention (paper 2.2.3).
 enum class Intention { FaceOpponent, Approach, Recover, Evade, Attack, EscapeRopes, Defend };
@@ -41,34 +45,40 @@ inline constexpr std::string_view kConditions[] = {
 // Who needs an action: a routine, or the bout itself (reactions are played by the simulation).
 // A required action must have a clip; an optional one may be missing, and its routine then plays
 // the fallback instead (so a repertoire without uppercuts still boxes).
+// How an action plays (paper 3): Normal actions play to completion; the Idle one fills the time
+// between actions; Turn actions may be interrupted on the 0.1 s grid; a Reaction is started by the
+// bout itself and interrupts whatever plays.
+enum class Playback { Normal, Idle, Turn, Reaction };
+
 struct ActionInfo {
   std::string_view name;
   std::string_view needed_by;  // intention name, or "bout"
   bool required;
   std::string_view fallback;   // optional actions: what is played instead
   std::string_view description;
+  Playback playback = Playback::Normal;
 };
 
 inline constexpr ActionInfo kActions[] = {
-    {"guard", "defend", true, "", "stand in guard; the idle between actions"},
+    {"guard", "defend", true, "", "stand in guard; the idle between actions", Playback::Idle},
     {"block", "defend", true, "", "gloves up, elbows in: cover up against a punch"},
     {"step_forward", "approach", true, "", "one step towards the opponent"},
     {"step_back", "evade", true, "", "one step away"},
     {"step_left", "escape_ropes", true, "", "one sidestep to the boxer's left"},
     {"step_right", "escape_ropes", true, "", "one sidestep to the boxer's right"},
-    {"turn_left_small", "face_opponent", true, "", "a small turning step to the left"},
-    {"turn_left_large", "face_opponent", true, "", "a large turning step to the left"},
-    {"turn_right_small", "face_opponent", true, "", "a small turning step to the right"},
-    {"turn_right_large", "face_opponent", true, "", "a large turning step to the right"},
+    {"turn_left_small", "face_opponent", true, "", "a small turning step to the left", Playback::Turn},
+    {"turn_left_large", "face_opponent", true, "", "a large turning step to the left", Playback::Turn},
+    {"turn_right_small", "face_opponent", true, "", "a small turning step to the right", Playback::Turn},
+    {"turn_right_large", "face_opponent", true, "", "a large turning step to the right", Playback::Turn},
     {"jab", "attack", true, "", "lead-hand straight punch"},
     {"cross", "attack", true, "", "rear-hand straight punch"},
     {"hook", "attack", false, "cross", "curved punch from the side, arm bent"},
     {"uppercut", "attack", false, "cross", "rising punch from below"},
     {"evade", "evade", false, "step_back", "slip or duck under a punch without stepping"},
     {"recover", "recover", false, "guard", "catch breath, guard relaxed"},
-    {"hit_reaction", "bout", true, "", "recoil from a landed punch"},
-    {"fall", "bout", true, "", "go down to the canvas"},
-    {"get_up", "bout", true, "", "rise from the canvas"},
+    {"hit_reaction", "bout", true, "", "recoil from a landed punch", Playback::Reaction},
+    {"fall", "bout", true, "", "go down to the canvas", Playback::Reaction},
+    {"get_up", "bout", true, "", "rise from the canvas", Playback::Reaction},
 };
 
 // Style attributes (paper 2.1.3, 2.2.1). Weights in the repertoire come from measured features
@@ -76,6 +86,18 @@ inline constexpr ActionInfo kActions[] = {
 inline constexpr std::string_view kAttributes[] = {
     "skilled", "amateur", "offensive", "defensive", "energetic", "tired", "powerful",
 };
+
+inline constexpr int attribute_count() { return static_cast<int>(std::size(kAttributes)); }
+inline int attribute_index(std::string_view n) {
+  for (int i = 0; i < attribute_count(); ++i)
+    if (kAttributes[i] == n) return i;
+  return -1;
+}
+inline const ActionInfo* find_action(std::string_view n) {
+  for (const auto& a : kActions)
+    if (a.name == n) return &a;
+  return nullptr;
+}
 
 inline bool is_action(std::string_view n) {
   for (const auto& a : kActions)
@@ -98,4 +120,4 @@ inline bool is_intention(std::string_view n) {
   return false;
 }
 
-}  // namespace ringside::behaviour
+}  // namespace ringside::vocabulary
