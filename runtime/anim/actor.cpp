@@ -1,6 +1,7 @@
 #include "ringside/anim/actor.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace ringside::anim {
@@ -9,6 +10,16 @@ int AnimationSet::find_clip(std::string_view name) const {
   for (size_t i = 0; i < clips.size(); ++i)
     if (clips[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+ActorPolicy ActorPolicy::from_vocabulary() {
+  ActorPolicy p;
+  for (const auto& a : vocabulary::kActions) {
+    if (a.playback == vocabulary::Playback::Idle && p.idle_action.empty()) p.idle_action = a.name;
+    if (a.playback == vocabulary::Playback::Turn) p.turn_actions.emplace_back(a.name);
+    if (a.playback == vocabulary::Playback::Reaction) p.reaction_actions.emplace_back(a.name);
+  }
+  return p;
 }
 
 namespace {
@@ -39,13 +50,17 @@ Float3 angular_velocity(Quat a, Quat b, float dt) {
   return axis * (angle / dt);
 }
 
+bool contains(const std::vector<std::string>& v, std::string_view s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+Error invalid(const std::string& what) { return Error::usage("Actor: " + what); }
+
 }  // namespace
 
-// Bollo's quintic over a fixed interval: x(0) = x0, x'(0) = v0, x(t1) = x'(t1) = x''(t1) = 0, with
-// the initial acceleration Bollo chooses. Applied per component, so the whole offset velocity is
-// carried into the transition (Bollo's overshoot clamp works on a magnitude and would drop the
-// velocity across the offset's axis).
-void Actor::Decay::init(float x0_, float v0_, float blend) {
+// Per component, so the whole offset velocity is carried into the transition (Bollo's overshoot
+// clamp works on a magnitude and would drop the velocity across the offset's axis).
+void QuinticDecay::init(float x0_, float v0_, float blend) {
   x0 = x0_;
   v0 = v0_;
   t1 = blend;
@@ -65,29 +80,79 @@ void Actor::Decay3::init(Float3 x0, Float3 v0, float blend) {
   c[2].init(x0.z, v0.z, blend);
 }
 
-float Actor::Decay::at(float t) const {
+float QuinticDecay::at(float t) const {
   if (t >= t1) return 0;
   return (((((A * t + B) * t + C) * t + 0.5f * a0) * t + v0) * t) + x0;
 }
 
-Actor::Actor(const AnimationSet& set, const ActorOptions& options)
-    : set_(&set), options_(options), attributes_(attribute_count(), 0.0f) {
-  rng_.state = options.seed;
-  const size_t n = set.skeleton.size();
-  raw_.resize(n), pose_.resize(n), previous_.resize(n), stored_.resize(n), scratch_.resize(n);
-  rot_decay_.resize(n);
-  cursor_.key.reserve(64);
-  if (set.clips.empty()) {
-    std::copy(set.skeleton.rest.begin(), set.skeleton.rest.end(), pose_.begin());
-    return;
+Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const ActorOptions& options) {
+  if (!shared) return invalid("no animation set");
+  const AnimationSet& s = *shared;
+  const size_t n = s.skeleton.size();
+  if (n == 0) return invalid("the skeleton has no nodes");
+  if (s.skeleton.parents.size() != n || s.skeleton.rest.size() != n)
+    return invalid("the skeleton's names, parents and rest transforms differ in count");
+  for (size_t i = 0; i < n; ++i)
+    if (s.skeleton.parents[i] >= static_cast<int>(i)) return invalid("node " + std::to_string(i) + "'s parent does not precede it");
+  if (s.root < 0 || static_cast<size_t>(s.root) >= n) return invalid("the root node " + std::to_string(s.root) + " is outside the skeleton");
+  if (s.clips.empty()) return invalid("the animation set has no clips");
+  size_t max_tracks = 0;
+  for (const auto& c : s.clips) {
+    if (!c.indexed) return invalid("clip '" + c.name + "' has no index or a track without keys (Clip::build_index)");
+    if (c.max_node >= static_cast<int>(n)) return invalid("clip '" + c.name + "' animates nodes the skeleton lacks");
+    if (!(c.duration >= 0 && std::isfinite(c.duration))) return invalid("clip '" + c.name + "' has no finite duration");
+    for (const auto& e : c.events)
+      if (e.node >= static_cast<int>(n)) return invalid("clip '" + c.name + "' has an event on a node the skeleton lacks");
+    max_tracks = std::max(max_tracks, c.tracks.size());
   }
-  int first = 0;
-  if (const auto* idle = set.repertoire.find(options.idle_action))
-    first = choose_clip(*idle, attributes_, rng_, options.perturbation);
-  clip_ = first;
-  cursor_.reset(set.clips[clip_]);
-  compose_pose();
-  previous_ = pose_;
+  if (auto st = s.repertoire.validate(s.clips.size()); !st) return st.error();
+  if (!(options.transition_s >= 0 && std::isfinite(options.transition_s)) ||
+      !(options.interrupt_step_s >= 0 && std::isfinite(options.interrupt_step_s)) ||
+      !(options.perturbation >= 0 && std::isfinite(options.perturbation)))
+    return invalid("transition_s, interrupt_step_s and perturbation must be finite and not negative");
+  const int idle = s.repertoire.find_index(options.policy.idle_action);
+  if (idle < 0) return invalid("no clip performs the idle action '" + options.policy.idle_action + "'");
+  if (options.mirror) {
+    if (s.body.mirror.size() != n) return invalid("mirroring needs the asset's left/right node map (ringside pack writes it)");
+    for (size_t i = 0; i < n; ++i) {
+      const int p = s.body.mirror[i];
+      if (p < 0 || static_cast<size_t>(p) >= n || s.body.mirror[p] != static_cast<int>(i))
+        return invalid("the left/right node map is not a pairing (node " + std::to_string(i) + ")");
+    }
+  }
+
+  Actor a;
+  a.set_ = std::move(shared);
+  a.options_ = options;
+  a.rng_.state = options.seed;
+  a.attributes_.assign(attribute_count(), 0.0f);
+  a.idle_set_ = idle;
+  for (const auto& c : s.clips)
+    a.playback_.push_back(c.action == options.policy.idle_action              ? kIdle
+                          : contains(options.policy.turn_actions, c.action)     ? kTurn
+                          : contains(options.policy.reaction_actions, c.action) ? kReaction
+                                                                                : kNormal);
+  for (auto* v : {&a.from_, &a.local_, &a.world_, &a.pose_, &a.sample_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
+  a.local_stamp_.assign(n, 0);
+  a.world_stamp_.assign(n, 0);
+  a.chain_.resize(n);
+  a.model_.resize(n);
+  a.rot_decay_.resize(n);
+  a.cursor_.key.reserve(max_tracks);  // so that reset() never allocates in step()
+  a.clip_ = a.choose(idle);
+  a.cursor_.reset(s.clips[a.clip_]);
+  if (options.keep_previous_pose) {
+    a.previous_.resize(n);
+    const auto p = a.pose();
+    std::copy(p.begin(), p.end(), a.previous_.begin());
+  }
+  return a;
+}
+
+int Actor::choose(int actionset) {
+  const int c = choose_clip(set_->repertoire.sets()[actionset], attributes_, rng_, options_.perturbation);
+  assert(c >= 0);  // the repertoire was validated in create()
+  return c;
 }
 
 bool Actor::set_attribute(std::string_view name, float value) {
@@ -97,113 +162,220 @@ bool Actor::set_attribute(std::string_view name, float value) {
   return true;
 }
 
-bool Actor::idle() const { return clip_ < 0 || set_->clips[clip_].action == options_.idle_action; }
-
-bool Actor::interruptible(int clip) const {
-  return clip >= 0 && set_->clips[clip].action.rfind("turn_", 0) == 0;
+float Actor::progress() const {
+  const float d = set_->clips[clip_].duration;
+  return d > 0 ? std::clamp(time_ / d, 0.0f, 1.0f) : 1.0f;
 }
 
-PerformResult Actor::perform(std::string_view action) {
-  const Actionset* s = set_->repertoire.find(action);
-  if (!s || s->clips.empty()) return PerformResult::UnknownAction;
-  const int chosen = choose_clip(*s, attributes_, rng_, options_.perturbation);
+float Actor::next_interrupt_in() const {
+  const float grid = options_.interrupt_step_s;
+  if (!interruptible() || !(grid > 0)) return -1;
+  if (std::abs(time_ / grid - std::round(time_ / grid)) < 1e-4f && time_ > 0) return 0;
+  const float mark = (std::floor(time_ / grid + 1e-4f) + 1) * grid;
+  return std::min(mark, set_->clips[clip_].duration) - time_;
+}
+
+PerformResult Actor::perform(std::string_view action, QueueMode mode) {
+  const int i = set_->repertoire.find_index(action);
+  if (i < 0) return PerformResult::UnknownAction;
+  const bool was_queued = pending_ >= 0;
+  if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
+  const int chosen = choose(i);
   last_chosen_ = chosen;
   if (idle()) {
+    pending_ = -1;
     start(chosen);
-    compose_pose();
     return PerformResult::Started;
   }
   pending_ = chosen;
-  return PerformResult::Queued;
+  return was_queued ? PerformResult::Replaced : PerformResult::Queued;
+}
+
+PerformResult Actor::interrupt(std::string_view action) {
+  const int i = set_->repertoire.find_index(action);
+  if (i < 0) return PerformResult::UnknownAction;
+  const int chosen = choose(i);
+  last_chosen_ = chosen;
+  pending_ = -1;
+  start(chosen);
+  return PerformResult::Started;
 }
 
 void Actor::play(int clip) {
   if (clip < 0 || clip >= static_cast<int>(set_->clips.size())) return;
   pending_ = -1;
   start(clip);
-  compose_pose();
 }
 
-void Actor::emit(ActorEventType type, int clip, float time, int node) {
+void Actor::queue(int clip) {
+  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) pending_ = clip;
+}
+
+void Actor::emit(ActorEventType type, int clip, float time, int node, HitTarget target) {
   if (event_count_ >= kMaxEvents) {
     ++dropped_events_;
     return;
   }
-  events_[event_count_++] = {type, clip, time, node};
+  if (options_.mirror && node >= 0) node = set_->body.mirror[node];
+  events_[event_count_++] = {type, clip, time, node, target};
 }
 
-void Actor::sample_world(int clip, float t, std::vector<Transform>& out, SamplingCursor* cursor) {
-  SampleJob job;
-  job.skeleton = &set_->skeleton;
-  job.clip = &set_->clips[clip];
-  job.time = t;
-  job.cursor = cursor;
-  job.output = out;
-  (void)job.run();  // inputs are the actor's own, validated at construction
-  out[set_->root] = placement_ * out[set_->root];
+// --- evaluation -----------------------------------------------------------------------------
+
+Transform Actor::clip_local(int clip, int node, float t) const {
+  const Clip& c = set_->clips[clip];
+  SamplingCursor* cur = cursor_.clip == &c ? &cursor_ : nullptr;
+  if (!options_.mirror) return sample_node(c, node, set_->skeleton.rest[node], t, cur);
+  const int p = set_->body.mirror[node];
+  return reflect(sample_node(c, p, set_->skeleton.rest[p], t, cur));
 }
+
+void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
+  const Clip& c = set_->clips[clip];
+  SamplingCursor* cur = cursor_.clip == &c ? &cursor_ : nullptr;
+  if (!options_.mirror) {
+    SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, out}.sample();
+    return;
+  }
+  SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, sample_}.sample();
+  for (size_t i = 0; i < out.size(); ++i) out[i] = reflect(sample_[set_->body.mirror[i]]);
+}
+
+Transform Actor::blend(int node, const Transform& raw, float t) const {
+  if (!transitioning_ || t >= options_.transition_s) return raw;
+  if (options_.transition == TransitionMode::Crossfade) {
+    const float w = std::clamp(t / options_.transition_s, 0.0f, 1.0f);
+    return {lerp(from_[node].translation, raw.translation, w), normalize(slerp(from_[node].rotation, raw.rotation, w))};
+  }
+  Transform out = raw;
+  const Float3 o = rot_decay_[node].at(t);
+  const float angle = length(o);
+  if (angle > 1e-9f) out.rotation = normalize(from_axis_angle(o * (1 / angle), angle) * raw.rotation);
+  if (node == set_->root) out.translation = raw.translation + move_decay_.at(t);
+  return out;
+}
+
+void Actor::blended_pose(float t, std::span<Transform> out) const {
+  clip_pose(clip_, t, out);
+  if (transitioning_ && t < options_.transition_s)
+    for (size_t i = 0; i < out.size(); ++i) out[i] = blend(static_cast<int>(i), out[i], t);
+}
+
+void Actor::evaluate_full() const {
+  if (full_stamp_ == local_epoch_) return;
+  blended_pose(time_, local_);
+  std::fill(local_stamp_.begin(), local_stamp_.end(), local_epoch_);
+  full_stamp_ = local_epoch_;
+}
+
+Transform Actor::world(int node) const {
+  assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
+  if (world_stamp_[node] == world_epoch_) return world_[node];
+  // The chain up to the first node whose world transform is known this step, then down again.
+  int depth = 0;
+  for (int k = node; k >= 0 && world_stamp_[k] != world_epoch_; k = set_->skeleton.parents[k]) chain_[depth++] = k;
+  while (depth > 0) {
+    const int k = chain_[--depth];
+    if (local_stamp_[k] != local_epoch_) {
+      local_[k] = blend(k, clip_local(clip_, k, time_), time_);
+      local_stamp_[k] = local_epoch_;
+    }
+    const int p = set_->skeleton.parents[k];
+    world_[k] = (p < 0 ? start_ : world_[p]) * local_[k];
+    world_stamp_[k] = world_epoch_;
+  }
+  return world_[node];
+}
+
+std::span<const Transform> Actor::pose() const {
+  if (pose_stamp_ != world_epoch_) {
+    evaluate_full();
+    for (size_t i = 0; i < pose_.size(); ++i) pose_[i] = set_->skeleton.parents[i] < 0 ? start_ * local_[i] : local_[i];
+    pose_stamp_ = world_epoch_;
+  }
+  return pose_;
+}
+
+std::span<const Float4x4> Actor::model() const {
+  if (model_stamp_ != world_epoch_) {
+    evaluate_full();
+    LocalToModelJob{&set_->skeleton, local_, start_, model_}.compute();
+    model_stamp_ = world_epoch_;
+  }
+  return model_;
+}
+
+// --- placement ------------------------------------------------------------------------------
+
+Placement Actor::placement() const {
+  const Transform now = start_ * motion_part(clip_local(clip_, set_->root, time_));
+  return {now.translation.x, now.translation.z, yaw_of(now.rotation)};
+}
+
+void Actor::set_placement(const Placement& p) {
+  const Transform target{{p.x, 0, p.z}, yaw_rotation(p.yaw)};
+  start_ = target * inverse(motion_part(clip_local(clip_, set_->root, time_)));
+  start_.translation.y = 0;
+  invalidate_world();
+}
+
+void Actor::correct(float dx, float dz) {
+  start_.translation.x += dx;
+  start_.translation.z += dz;
+  invalidate_world();
+}
+
+// --- playing --------------------------------------------------------------------------------
 
 void Actor::start(int clip) {
-  // The pose at the switch, and the motion into it, are what the transition starts from.
-  stored_ = pose_;
-  if (clip_ >= 0) {
-    // The root motion so far of the clip being left becomes part of the placement.
-    SampleJob job{&set_->skeleton, &set_->clips[clip_], time_, Wrap::Clamp, nullptr, scratch_};
-    (void)job.run();
-    placement_ = placement_ * motion_part(scratch_[set_->root]);
-  }
+  // The pose at the switch, and (for inertialization) just before it, relative to the old start.
+  invalidate_local();
+  evaluate_full();
+  const bool inertialize = options_.transition == TransitionMode::Inertialize;
+  const float h_old = std::min(std::max(last_dt_, 1e-4f), time_);
+  if (inertialize && h_old > 0) blended_pose(time_ - h_old, tmp_b_);
+  std::copy(local_.begin(), local_.end(), from_.begin());
+  if (inertialize && !(h_old > 0)) std::copy(from_.begin(), from_.end(), tmp_b_.begin());
+
+  // The root motion so far of the clip being left becomes part of the start of the next.
+  const Transform m = motion_part(clip_local(clip_, set_->root, time_));
+  const Transform back = inverse(m);
+  start_ = start_ * m;
+  for (size_t i = 0; i < from_.size(); ++i)
+    if (set_->skeleton.parents[i] < 0) from_[i] = back * from_[i], tmp_b_[i] = back * tmp_b_[i];
+
   clip_ = clip;
   time_ = 0;
   cursor_.reset(set_->clips[clip]);
   transitioning_ = options_.transition != TransitionMode::Cut && options_.transition_s > 0;
-  if (options_.transition == TransitionMode::Inertialize && transitioning_) {
+  if (inertialize && transitioning_) {
     // Offsets between the old pose and the new clip's first frame, with their velocities.
     const float h = 0.01f;
-    sample_world(clip, 0, raw_, nullptr);
-    sample_world(clip, h, scratch_, nullptr);
-    const float dt = std::max(last_dt_, 1e-4f);
-    for (size_t i = 0; i < raw_.size(); ++i) {
+    clip_pose(clip, 0, tmp_a_);
+    clip_pose(clip, h, local_);
+    const float dt = h_old > 0 ? h_old : 1.0f;
+    for (size_t i = 0; i < from_.size(); ++i) {
       Float3 axis;
       float angle;
-      axis_angle(stored_[i].rotation * conjugate(raw_[i].rotation), axis, angle);
-      const Float3 w_old = angular_velocity(previous_[i].rotation, stored_[i].rotation, dt);
-      const Float3 w_new = angular_velocity(raw_[i].rotation, scratch_[i].rotation, h);
+      axis_angle(from_[i].rotation * conjugate(tmp_a_[i].rotation), axis, angle);
+      const Float3 w_old = angular_velocity(tmp_b_[i].rotation, from_[i].rotation, dt);
+      const Float3 w_new = angular_velocity(tmp_a_[i].rotation, local_[i].rotation, h);
       rot_decay_[i].init(axis * angle, w_old - w_new, options_.transition_s);
     }
     const int r = set_->root;
-    const Float3 v = (stored_[r].translation - previous_[r].translation) * (1 / dt) -
-                     (scratch_[r].translation - raw_[r].translation) * (1 / h);
-    move_decay_.init(stored_[r].translation - raw_[r].translation, v, options_.transition_s);
+    const Float3 v = (from_[r].translation - tmp_b_[r].translation) * (1 / dt) - (local_[r].translation - tmp_a_[r].translation) * (1 / h);
+    move_decay_.init(from_[r].translation - tmp_a_[r].translation, v, options_.transition_s);
   }
-}
-
-void Actor::compose_pose() {
-  if (clip_ < 0) return;
-  sample_world(clip_, time_, raw_, &cursor_);
-  if (!transitioning_ || time_ >= options_.transition_s) {
-    transitioning_ = false;
-    pose_ = raw_;
-    return;
-  }
-  if (options_.transition == TransitionMode::Crossfade) {
-    BlendJob job{stored_, raw_, std::clamp(time_ / options_.transition_s, 0.0f, 1.0f), pose_};
-    (void)job.run();
-    return;
-  }
-  for (size_t i = 0; i < raw_.size(); ++i) {
-    const Float3 o = rot_decay_[i].at(time_);
-    const float angle = length(o);
-    pose_[i].rotation = angle > 1e-9f ? normalize(from_axis_angle(o * (1 / angle), angle) * raw_[i].rotation) : raw_[i].rotation;
-    pose_[i].translation = raw_[i].translation;
-  }
-  const int r = set_->root;
-  pose_[r].translation = raw_[r].translation + move_decay_.at(time_);
+  invalidate_local();
 }
 
 void Actor::step(float dt) {
   event_count_ = 0;
-  if (clip_ < 0 || !(dt > 0)) return;
-  previous_ = pose_;
+  if (!(dt > 0)) return;
+  if (options_.keep_previous_pose) {
+    const auto p = pose();
+    std::copy(p.begin(), p.end(), previous_.begin());
+  }
   last_dt_ = dt;
   float remaining = dt;
   for (int guard = 0; remaining > 0 && guard < 64; ++guard) {
@@ -211,7 +383,7 @@ void Actor::step(float dt) {
     const float t0 = time_;
     float limit = c.duration;
     const float grid = options_.interrupt_step_s;
-    const bool interrupt = pending_ >= 0 && interruptible(clip_) && grid > 0;
+    const bool interrupt = pending_ >= 0 && interruptible() && grid > 0;
     if (interrupt) {
       const float mark = (std::floor(t0 / grid + 1e-4f) + 1) * grid;
       if (std::abs(t0 / grid - std::round(t0 / grid)) < 1e-4f && t0 > 0) limit = t0;  // on a mark now
@@ -220,37 +392,26 @@ void Actor::step(float dt) {
     const float t1 = std::min(t0 + remaining, limit);
     for (const auto& e : c.events)
       if ((e.time > t0 || (t0 == 0 && e.time == 0)) && e.time <= t1)
-        emit(e.type == EventType::Impact ? ActorEventType::Impact
-                                         : e.type == EventType::Contact ? ActorEventType::Contact : ActorEventType::Other,
-             clip_, e.time, e.node);
+        emit(e.type == EventType::Impact    ? ActorEventType::Impact
+             : e.type == EventType::Contact ? ActorEventType::Contact
+                                            : ActorEventType::Other,
+             clip_, e.time, e.node, e.target);
     remaining -= t1 - t0;
     time_ = t1;
     if (t1 >= c.duration) {
-      emit(ActorEventType::ActionFinished, clip_, c.duration, -1);
+      emit(ActorEventType::ActionFinished, clip_, c.duration, -1, HitTarget::None);
       int next = pending_;
       pending_ = -1;
-      if (next < 0) {
-        const Actionset* idle = set_->repertoire.find(options_.idle_action);
-        next = idle ? choose_clip(*idle, attributes_, rng_, options_.perturbation) : clip_;
-      }
-      compose_pose();
+      if (next < 0) next = choose(idle_set_);
       start(next);
     } else if (interrupt && t1 >= limit) {
-      compose_pose();
       const int next = pending_;
       pending_ = -1;
       start(next);
     }
   }
-  compose_pose();
-}
-
-Status Actor::model(std::span<Float4x4> out) const {
-  LocalToModelJob job;
-  job.skeleton = &set_->skeleton;
-  job.local = pose_;
-  job.output = out;
-  return job.run();
+  if (transitioning_ && time_ >= options_.transition_s) transitioning_ = false;
+  invalidate_local();
 }
 
 }  // namespace ringside::anim

@@ -1,6 +1,7 @@
 #include "ringside/anim/clip.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 
@@ -22,6 +23,8 @@ void Clip::build_index() {
               t.first_value + t.key_count * (t.rotation ? 4u : 3u) <= values.size();
   }
   if (!indexed) return;
+  node_tracks.assign(2 * static_cast<size_t>(max_node + 1), -1);
+  for (size_t i = 0; i < tracks.size(); ++i) node_tracks[2 * tracks[i].node + (tracks[i].rotation ? 0 : 1)] = static_cast<std::int32_t>(i);
   // Unit rotation keys (quantized keys are not quite), so sampling need not normalize.
   for (const auto& t : tracks)
     if (t.rotation)
@@ -63,52 +66,77 @@ Status SampleJob::validate() const {
   return {};
 }
 
-Status SampleJob::run() const {
-  if (auto st = validate(); !st) return st;
-  const Clip& c = *clip;
-  float t = time;
+namespace {
+
+// Track i of clip c at clamped time t into `out` (the node's rotation or translation).
+inline void sample_track(const Clip& c, size_t i, float t, int bucket, SamplingCursor* cursor, Transform& out) {
+  const Track& tr = c.tracks[i];
+  const float* k = c.times.data() + tr.first_key;
+  const float* v = c.values.data() + tr.first_value;
+  const int comps = tr.rotation ? 4 : 3;
+  float u = 0;
+  std::uint32_t s = 0;
+  if (tr.key_count == 1 || t <= k[0]) {
+    s = 0;
+    u = 0;
+  } else if (t >= k[tr.key_count - 1]) {
+    s = tr.key_count - 2;
+    u = 1;
+  } else {
+    // The cursor's segment when it still holds t (sequential playback), else the bucket's.
+    s = cursor ? cursor->key[i] : 0;
+    if (!(k[s] <= t && t < k[s + 1])) {
+      s = c.buckets[bucket * c.tracks.size() + i];
+      while (k[s + 1] <= t) ++s;
+    }
+    if (cursor) cursor->key[i] = s;
+    u = (t - k[s]) / (k[s + 1] - k[s]);
+  }
+  const float* a = v + s * comps;
+  if (tr.key_count == 1) {
+    if (tr.rotation) out.rotation = {a[0], a[1], a[2], a[3]};
+    else out.translation = {a[0], a[1], a[2]};
+    return;
+  }
+  const float* b = a + comps;
+  if (tr.rotation) out.rotation = slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, u);
+  else out.translation = lerp({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, u);
+}
+
+inline float clamp_time(const Clip& c, float t, Wrap wrap) {
   if (wrap == Wrap::Loop && c.duration > 0) {
     t = std::fmod(t, c.duration);
     if (t < 0) t += c.duration;
   }
-  t = std::clamp(t, 0.0f, c.duration);
+  return std::clamp(t, 0.0f, c.duration);
+}
+
+}  // namespace
+
+Status SampleJob::run() const {
+  if (auto st = validate(); !st) return st;
+  sample();
+  return {};
+}
+
+void SampleJob::sample() const {
+  assert(validate().ok());
+  const Clip& c = *clip;
+  const float t = clamp_time(c, time, wrap);
   std::copy(skeleton->rest.begin(), skeleton->rest.end(), output.begin());
   const int bucket = static_cast<int>(t * (1.0f / Clip::kBucket));
-  for (size_t i = 0; i < c.tracks.size(); ++i) {
-    const Track& tr = c.tracks[i];
-    const float* k = c.times.data() + tr.first_key;
-    const float* v = c.values.data() + tr.first_value;
-    const int comps = tr.rotation ? 4 : 3;
-    float u = 0;
-    std::uint32_t s = 0;
-    if (tr.key_count == 1 || t <= k[0]) {
-      s = 0;
-      u = 0;
-    } else if (t >= k[tr.key_count - 1]) {
-      s = tr.key_count - 2;
-      u = 1;
-    } else {
-      // The cursor's segment when it still holds t (sequential playback), else the bucket's.
-      s = cursor ? cursor->key[i] : 0;
-      if (!(k[s] <= t && t < k[s + 1])) {
-        s = c.buckets[bucket * c.tracks.size() + i];
-        while (k[s + 1] <= t) ++s;
-      }
-      if (cursor) cursor->key[i] = s;
-      u = (t - k[s]) / (k[s + 1] - k[s]);
-    }
-    Transform& out = output[tr.node];
-    const float* a = v + s * comps;
-    if (tr.key_count == 1) {
-      if (tr.rotation) out.rotation = {a[0], a[1], a[2], a[3]};
-      else out.translation = {a[0], a[1], a[2]};
-      continue;
-    }
-    const float* b = a + comps;
-    if (tr.rotation) out.rotation = slerp({a[0], a[1], a[2], a[3]}, {b[0], b[1], b[2], b[3]}, u);
-    else out.translation = lerp({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, u);
-  }
-  return {};
+  for (size_t i = 0; i < c.tracks.size(); ++i) sample_track(c, i, t, bucket, cursor, output[c.tracks[i].node]);
+}
+
+Transform sample_node(const Clip& c, int node, const Transform& rest, float time, SamplingCursor* cursor) {
+  assert(c.indexed && (!cursor || cursor->clip == &c));
+  Transform out = rest;
+  if (node > c.max_node) return out;
+  const float t = clamp_time(c, time, Wrap::Clamp);
+  const int bucket = static_cast<int>(t * (1.0f / Clip::kBucket));
+  for (int k = 0; k < 2; ++k)
+    if (const std::int32_t i = c.node_tracks[2 * node + k]; i >= 0) sample_track(c, static_cast<size_t>(i), t, bucket, cursor, out);
+  return out;
 }
 
 Status LocalToModelJob::validate() const {
@@ -122,6 +150,12 @@ Status LocalToModelJob::validate() const {
 
 Status LocalToModelJob::run() const {
   if (auto st = validate(); !st) return st;
+  compute();
+  return {};
+}
+
+void LocalToModelJob::compute() const {
+  assert(validate().ok());
   // Each node's matrix from its local transform, times its parent's matrix (already in `output`),
   // column by column in 4-wide vectors (GCC/Clang vector extensions: SSE/NEON without intrinsics).
   using v4 = float __attribute__((vector_size(16)));
@@ -139,7 +173,6 @@ Status LocalToModelJob::run() const {
       std::memcpy(o + 4 * j, &r, 16);
     }
   }
-  return {};
 }
 
 Status BlendJob::validate() const {

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ringside/assets/gltf_accessor.hpp"
+#include "gltf_accessor.hpp"
 
 namespace ringside::assets {
 
@@ -41,7 +41,31 @@ Result<tinygltf::Model> parse(std::string_view bytes, const std::string& path) {
 
 nlohmann::json extras_of(const std::string& s) {
   auto j = nlohmann::json::parse(s.empty() ? "{}" : s, nullptr, false);
-  return j.is_discarded() ? nlohmann::json::object() : j;
+  return j.is_discarded() || !j.is_object() ? nlohmann::json::object() : j;
+}
+
+// Typed reads of extras that never throw: a value of the wrong type reads as absent.
+const nlohmann::json* member(const nlohmann::json& j, const char* key) {
+  if (!j.is_object()) return nullptr;
+  auto it = j.find(key);
+  return it == j.end() ? nullptr : &*it;
+}
+std::string str(const nlohmann::json& j, const char* key) {
+  const auto* v = member(j, key);
+  return v && v->is_string() ? v->get<std::string>() : std::string();
+}
+double num(const nlohmann::json& j, const char* key, double fallback) {
+  const auto* v = member(j, key);
+  return v && v->is_number() && std::isfinite(v->get<double>()) ? v->get<double>() : fallback;
+}
+bool flag(const nlohmann::json& j, const char* key) {
+  const auto* v = member(j, key);
+  return v && v->is_boolean() && v->get<bool>();
+}
+const nlohmann::json& ringside_of(const nlohmann::json& extras) {
+  static const nlohmann::json empty = nlohmann::json::object();
+  const auto* r = member(extras, "ringside");
+  return r && r->is_object() ? *r : empty;
 }
 
 // Skeleton nodes: every node except mesh-only leaves; file order must put parents first.
@@ -55,6 +79,8 @@ Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::stri
     }
   for (int i = 0; i < n; ++i) {
     const auto& node = m.nodes[i];
+    if (node.mesh >= static_cast<int>(m.meshes.size()) || node.skin >= static_cast<int>(m.skins.size()))
+      return bad(path, "node " + std::to_string(i) + " names a mesh or skin the file lacks");
     if (node.mesh >= 0 && node.children.empty()) continue;
     if (parent[i] >= i) return bad(path, "node " + std::to_string(i) + " comes before its parent (not a Ringside file?)");
     remap[i] = static_cast<int>(sk.size());
@@ -65,8 +91,12 @@ Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::stri
     if (node.rotation.size() == 4)
       t.rotation = {float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]), float(node.rotation[3])};
     sk.rest.push_back(t);
-    const auto ex = extras_of(node.extras_json_string);
-    sk.end_site.push_back(ex.contains("ringside") && ex["ringside"].value("endSite", false));
+    sk.end_site.push_back(flag(ringside_of(extras_of(node.extras_json_string)), "endSite"));
+    for (float v : {t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w})
+      if (!std::isfinite(v)) return bad(path, "node " + std::to_string(i) + " has a transform that is not finite");
+    if (!(anim::dot(t.rotation, t.rotation) > 1e-12f)) return bad(path, "node " + std::to_string(i) + " has a zero rotation");
+    t.rotation = anim::normalize(t.rotation);
+    sk.rest.back() = t;
   }
   if (sk.size() == 0) return bad(path, "has no skeleton nodes");
   if (sk.size() > 512) return bad(path, "has more than 512 skeleton nodes");
@@ -78,12 +108,13 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
     anim::Clip clip;
     clip.name = a.name;
     const auto ex = extras_of(a.extras_json_string);
-    const auto rs = ex.contains("ringside") ? ex["ringside"] : nlohmann::json::object();
-    clip.action = rs.value("action", "");
+    const auto& rs = ringside_of(ex);
+    clip.action = str(rs, "action");
     clip.attributes.assign(anim::attribute_count(), 0.0f);
-    if (rs.contains("attributes"))
-      for (const auto& [k, v] : rs["attributes"].items())
-        if (const int i = anim::attribute_index(k); i >= 0 && v.is_number()) clip.attributes[i] = v.get<float>();
+    if (const auto* attrs = member(rs, "attributes"); attrs && attrs->is_object())
+      for (const auto& [k, v] : attrs->items())
+        if (const int i = anim::attribute_index(k); i >= 0 && v.is_number() && std::isfinite(v.get<double>()))
+          clip.attributes[i] = v.get<float>();
     for (const auto& ch : a.channels) {
       const bool rot = ch.target_path == "rotation";
       if (!rot && ch.target_path != "translation") continue;
@@ -101,6 +132,11 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
         return bad(path, "animation '" + a.name + "': a sampler's input and output disagree in length");
       for (size_t i = 1; i < times.size(); ++i)
         if (!(times[i] > times[i - 1])) return bad(path, "animation '" + a.name + "': key times are not increasing");
+      if (!(times.front() >= 0) || !std::isfinite(times.back()) || times.back() > 3600)
+        return bad(path, "animation '" + a.name + "': key times must lie in [0, 3600] s");
+      for (float v : values)
+        if (!std::isfinite(v)) return bad(path, "animation '" + a.name + "': a key value is not finite");
+      if (clip.tracks.size() >= 4096) return bad(path, "animation '" + a.name + "' has more than 4096 tracks");
       anim::Track t;
       t.node = static_cast<std::uint16_t>(remap[ch.target_node]);
       t.rotation = rot;
@@ -112,14 +148,16 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
       clip.duration = std::max(clip.duration, times.back());
       clip.tracks.push_back(t);
     }
-    if (rs.contains("events"))
-      for (const auto& e : rs["events"]) {
+    if (const auto* events = member(rs, "events"); events && events->is_array())
+      for (const auto& e : *events) {
         anim::ClipEvent ce;
-        const std::string type = e.value("type", "");
+        const std::string type = str(e, "type");
         ce.type = type == "impact" ? anim::EventType::Impact : type == "contact" ? anim::EventType::Contact : anim::EventType::Other;
-        ce.time = e.value("time", 0.0f);
-        ce.node = set.skeleton.find(e.value("joint", ""));
-        ce.target = e.value("target", "");
+        ce.time = static_cast<float>(num(e, "time", 0.0));
+        ce.node = set.skeleton.find(str(e, "joint"));
+        const std::string target = str(e, "target");
+        ce.target = target == "head" ? anim::HitTarget::Head : target == "body" ? anim::HitTarget::Body : anim::HitTarget::None;
+        if (clip.events.size() >= 256) return bad(path, "animation '" + a.name + "' has more than 256 events");
         clip.events.push_back(ce);
       }
     std::sort(clip.events.begin(), clip.events.end(), [](const auto& x, const auto& y) { return x.time < y.time; });
@@ -134,6 +172,16 @@ Result<anim::AnimationSet> animation_set(const tinygltf::Model& m, const std::st
   anim::AnimationSet set;
   auto remap = read_skeleton(m, path, set.skeleton);
   if (!remap) return remap.error();
+  // The node that carries root motion: named by the file (bout assets), else the first root.
+  set.root = -1;
+  const std::string motion_root = str(ringside_of(extras_of(m.extras_json_string)), "motionRoot");
+  if (!motion_root.empty()) {
+    set.root = set.skeleton.find(motion_root);
+    if (set.root < 0) return bad(path, "extras.ringside.motionRoot names '" + motion_root + "', which is not a skeleton node");
+  } else {
+    for (size_t i = 0; i < set.skeleton.size() && set.root < 0; ++i)
+      if (set.skeleton.parents[i] < 0) set.root = static_cast<int>(i);
+  }
   if (m.animations.empty()) return bad(path, "has no animations");
   if (auto st = read_clips(m, path, remap.value(), set); !st) return st.error();
   if (remap_out) *remap_out = remap.value();
@@ -142,6 +190,7 @@ Result<anim::AnimationSet> animation_set(const tinygltf::Model& m, const std::st
 
 Result<MeshLod> read_lod(const tinygltf::Model& m, const std::string& path, int mesh) {
   MeshLod lod;
+  if (mesh < 0 || mesh >= static_cast<int>(m.meshes.size())) return bad(path, "mesh " + std::to_string(mesh) + " is not in the file");
   for (const auto& prim : m.meshes[mesh].primitives) {
     const auto attr = [&](const char* name) { auto it = prim.attributes.find(name); return it == prim.attributes.end() ? -1 : it->second; };
     std::vector<float> pos, nrm, jnt, wgt, idx;
@@ -160,9 +209,17 @@ Result<MeshLod> read_lod(const tinygltf::Model& m, const std::string& path, int 
     lod.positions.insert(lod.positions.end(), pos.begin(), pos.end());
     if (nrm.empty()) nrm.assign(3 * n, 0.0f);
     lod.normals.insert(lod.normals.end(), nrm.begin(), nrm.end());
-    for (float j : jnt) lod.joints.push_back(static_cast<std::uint16_t>(j));
+    for (float j : jnt) {
+      if (!(j >= 0 && j < 65536)) return bad(path, "a JOINTS_0 value is not a joint index");
+      lod.joints.push_back(static_cast<std::uint16_t>(j));
+    }
+    for (const auto* a : {&pos, &nrm, &wgt})
+      for (float v : *a)
+        if (!std::isfinite(v)) return bad(path, "a mesh attribute value is not finite");
     lod.weights.insert(lod.weights.end(), wgt.begin(), wgt.end());
     MeshPart part;
+    if (prim.material >= static_cast<int>(m.materials.size()))
+      return bad(path, "a mesh primitive names material " + std::to_string(prim.material) + ", which the file lacks");
     part.material = std::max(prim.material, 0);
     for (float v : idx) {
       if (v >= n) return bad(path, "a mesh index is outside its primitive");
@@ -199,62 +256,152 @@ Result<anim::AnimationSet> load_animation_set(const std::string& path) {
   return load_animation_set_memory(bytes, path);
 }
 
+namespace {
+
+Result<anim::Float3> vec3(const nlohmann::json& j, const char* key, const std::string& path) {
+  const auto* v = member(j, key);
+  if (!v || !v->is_array() || v->size() != 3) return bad(path, std::string("extras.ringside.body: '") + key + "' is not 3 numbers");
+  float f[3];
+  for (int k = 0; k < 3; ++k) {
+    if (!(*v)[k].is_number() || !std::isfinite((*v)[k].get<double>()))
+      return bad(path, std::string("extras.ringside.body: '") + key + "' is not 3 finite numbers");
+    f[k] = (*v)[k].get<float>();
+  }
+  return anim::Float3{f[0], f[1], f[2]};
+}
+
+// extras.ringside.body: parts and hit volumes by node name, the left/right pairs (ringside pack).
+Status read_body(const nlohmann::json& rs, const std::string& path, anim::AnimationSet& set) {
+  const auto* body = member(rs, "body");
+  if (!body || !body->is_object()) return bad(path, "has no extras.ringside.body (body parts, hit volumes, mirror map): repack it");
+  const auto node_of = [&](const std::string& name, const char* what) -> Result<int> {
+    const int n = set.skeleton.find(name);
+    if (n < 0) return bad(path, std::string("extras.ringside.body: ") + what + " names '" + name + "', which is not a skeleton node");
+    return n;
+  };
+  const auto* parts = member(*body, "parts");
+  for (int p = 0; p < anim::kBodyPartCount; ++p) {
+    const std::string key(anim::kBodyPartNames[p]);
+    const std::string name = parts ? str(*parts, key.c_str()) : std::string();
+    if (name.empty()) return bad(path, "extras.ringside.body.parts lacks '" + key + "'");
+    auto n = node_of(name, key.c_str());
+    if (!n) return n.error();
+    set.body.nodes[p] = n.value();
+  }
+  set.body.mirror.resize(set.skeleton.size());
+  for (size_t i = 0; i < set.body.mirror.size(); ++i) set.body.mirror[i] = static_cast<std::int16_t>(i);
+  if (const auto* pairs = member(*body, "mirror"); pairs && pairs->is_array()) {
+    for (const auto& pr : *pairs) {
+      if (!pr.is_array() || pr.size() != 2 || !pr[0].is_string() || !pr[1].is_string())
+        return bad(path, "extras.ringside.body.mirror: each entry is a pair of node names");
+      auto l = node_of(pr[0].get<std::string>(), "mirror"), r = node_of(pr[1].get<std::string>(), "mirror");
+      if (!l) return l.error();
+      if (!r) return r.error();
+      if (set.body.mirror[l.value()] != l.value() || set.body.mirror[r.value()] != r.value() || l.value() == r.value())
+        return bad(path, "extras.ringside.body.mirror: node '" + pr[0].get<std::string>() + "' or '" + pr[1].get<std::string>() + "' is paired twice");
+      set.body.mirror[l.value()] = static_cast<std::int16_t>(r.value());
+      set.body.mirror[r.value()] = static_cast<std::int16_t>(l.value());
+    }
+  } else {
+    return bad(path, "extras.ringside.body has no 'mirror' pairs");
+  }
+  if (const auto* vols = member(*body, "hitVolumes"); vols && vols->is_array()) {
+    for (const auto& v : *vols) {
+      anim::HitVolume h;
+      const std::string part = str(v, "part");
+      int p = 0;
+      while (p < anim::kBodyPartCount && anim::kBodyPartNames[p] != part) ++p;
+      if (p == anim::kBodyPartCount) return bad(path, "extras.ringside.body.hitVolumes: unknown part '" + part + "'");
+      h.part = static_cast<anim::BodyPart>(p);
+      auto n = node_of(str(v, "node"), "a hit volume");
+      if (!n) return n.error();
+      h.node = n.value();
+      auto a = vec3(v, "a", path), b = vec3(v, "b", path);
+      if (!a) return a.error();
+      if (!b) return b.error();
+      h.a = a.value(), h.b = b.value();
+      h.radius = static_cast<float>(num(v, "radius", -1));
+      if (!(h.radius > 0 && h.radius < 2)) return bad(path, "extras.ringside.body.hitVolumes: a radius must be in (0, 2) m");
+      set.body.volumes.push_back(h);
+    }
+  }
+  if (set.body.volumes.empty()) return bad(path, "extras.ringside.body has no hit volumes");
+  return {};
+}
+
+}  // namespace
+
 Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& path) {
   auto parsed = parse(bytes, path);
   if (!parsed) return parsed.error();
   const auto& m = parsed.value();
   const auto root_extras = extras_of(m.extras_json_string);
-  if (!root_extras.contains("ringside") || root_extras["ringside"].value("kind", "") != "bout")
+  const auto& rs = ringside_of(root_extras);
+  if (str(rs, "kind") != "bout")
     return bad(path, "not a bout asset (no extras.ringside.kind \"bout\"): make one with `ringside pack`");
+  const int version = static_cast<int>(num(rs, "formatVersion", 0));
+  if (version != kBoutFormatVersion)
+    return bad(path, "bout asset format version " + std::to_string(version) + " is not the one this runtime reads (" +
+                         std::to_string(kBoutFormatVersion) + "): repack it with `ringside pack`");
   BoutAsset out;
+  out.format_version = version;
   std::vector<int> remap;
   auto set = animation_set(m, path, &remap);
   if (!set) return set.error();
-  out.animation = std::move(set.value());
+  if (auto st = read_body(rs, path, set.value()); !st) return st.error();
+  auto mesh = std::make_shared<SkinnedMesh>();
   // The mesh node: the scene's skinned mesh node; its MSFT_lod ids are the coarser levels.
   int node = -1;
   for (size_t i = 0; i < m.nodes.size() && node < 0; ++i)
     if (m.nodes[i].mesh >= 0 && m.nodes[i].skin >= 0) node = static_cast<int>(i);
   if (node < 0) return bad(path, "has no skinned mesh node");
   const auto& gn = m.nodes[node];
-  const auto& skin = m.skins[gn.skin];
+  const auto& skin = m.skins[gn.skin];  // node.skin was range-checked with the skeleton
   std::vector<float> ibm;
   std::string err;
   if (skin.inverseBindMatrices < 0 || !read_accessor(m, skin.inverseBindMatrices, 16, ibm, err) ||
       ibm.size() != skin.joints.size() * 16)
     return bad(path, "the skin's inverse bind matrices cannot be read " + err);
+  for (float v : ibm)
+    if (!std::isfinite(v)) return bad(path, "the skin's inverse bind matrices are not finite");
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     const int jn = skin.joints[j];
     if (jn < 0 || jn >= static_cast<int>(remap.size()) || remap[jn] < 0) return bad(path, "a skin joint is not a skeleton node");
-    out.mesh.skin_joints.push_back(static_cast<std::uint16_t>(remap[jn]));
+    mesh->skin_joints.push_back(static_cast<std::uint16_t>(remap[jn]));
     Float4x4 f;
     std::copy(ibm.begin() + j * 16, ibm.begin() + (j + 1) * 16, f.m);
-    out.mesh.inverse_bind.push_back(f);
+    mesh->inverse_bind.push_back(f);
   }
   for (const auto& gm : m.materials) {
     Material mat;
     mat.name = gm.name;
     const auto& bc = gm.pbrMetallicRoughness.baseColorFactor;
-    for (size_t k = 0; k < 4 && k < bc.size(); ++k) mat.base_color[k] = static_cast<float>(bc[k]);
-    mat.metallic = static_cast<float>(gm.pbrMetallicRoughness.metallicFactor);
-    mat.roughness = static_cast<float>(gm.pbrMetallicRoughness.roughnessFactor);
-    out.mesh.materials.push_back(mat);
+    for (size_t k = 0; k < 4 && k < bc.size(); ++k) mat.base_color[k] = std::clamp(static_cast<float>(bc[k]), 0.0f, 1.0f);
+    mat.metallic = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.metallicFactor), 0.0f, 1.0f);
+    mat.roughness = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.roughnessFactor), 0.0f, 1.0f);
+    mesh->materials.push_back(mat);
   }
   std::vector<int> lod_meshes{gn.mesh};
   if (auto it = gn.extensions.find("MSFT_lod"); it != gn.extensions.end() && it->second.Has("ids")) {
     const auto& ids = it->second.Get("ids");
+    if (!ids.IsArray() || ids.ArrayLen() > 8) return bad(path, "the mesh node's MSFT_lod ids are not a list of at most 8 nodes");
     for (size_t k = 0; k < ids.ArrayLen(); ++k) {
-      const int id = ids.Get(static_cast<int>(k)).GetNumberAsInt();
-      if (id >= 0 && id < static_cast<int>(m.nodes.size()) && m.nodes[id].mesh >= 0) lod_meshes.push_back(m.nodes[id].mesh);
+      const auto& v = ids.Get(static_cast<int>(k));
+      const int id = v.IsNumber() || v.IsInt() ? v.GetNumberAsInt() : -1;
+      if (id < 0 || id >= static_cast<int>(m.nodes.size()) || m.nodes[id].mesh < 0)
+        return bad(path, "MSFT_lod names node " + std::to_string(id) + ", which is not a mesh node of the file");
+      lod_meshes.push_back(m.nodes[id].mesh);
     }
   }
-  for (int mesh : lod_meshes) {
-    auto lod = read_lod(m, path, mesh);
+  for (int lm : lod_meshes) {
+    auto lod = read_lod(m, path, lm);
     if (!lod) return lod.error();
     for (auto j : lod->joints)
-      if (j >= out.mesh.skin_joints.size()) return bad(path, "a JOINTS_0 index is outside the skin");
-    out.mesh.lods.push_back(std::move(lod.value()));
+      if (j >= mesh->skin_joints.size()) return bad(path, "a JOINTS_0 index is outside the skin");
+    mesh->lods.push_back(std::move(lod.value()));
   }
+  out.animation = std::make_shared<const anim::AnimationSet>(std::move(set.value()));
+  out.mesh = std::move(mesh);
   return out;
 }
 
@@ -265,10 +412,14 @@ Result<BoutAsset> load_bout(const std::string& path) {
   return load_bout_memory(bytes, path);
 }
 
-anim::Actor make_actor(const BoutAsset& asset, const anim::ActorOptions& options) {
-  anim::Actor a(asset.animation, options);
-  for (const auto& m : asset.mesh.materials) a.colours.push_back(m.base_color);
-  return a;
+ActorLook default_look(const BoutAsset& asset) {
+  ActorLook look;
+  for (const auto& m : asset.mesh->materials) look.colours.push_back(m.base_color);
+  return look;
+}
+
+Result<anim::Actor> make_actor(const BoutAsset& asset, const anim::ActorOptions& options) {
+  return anim::Actor::create(asset.animation, options);
 }
 
 }  // namespace ringside::assets

@@ -87,8 +87,8 @@ void sample_and_model(benchmark::State& state, const AnimationSet& set, bool ran
 
 void BM_TakeSequential(benchmark::State& s) { sample_and_model(s, take_set(), false); }
 void BM_TakeRandomSeek(benchmark::State& s) { sample_and_model(s, take_set(), true); }
-void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, bout().animation, false); }
-void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, bout().animation, true); }
+void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, *bout().animation, false); }
+void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, *bout().animation, true); }
 BENCHMARK(BM_TakeSequential);
 BENCHMARK(BM_TakeRandomSeek);
 BENCHMARK(BM_BoutClipsSequential);
@@ -96,13 +96,12 @@ BENCHMARK(BM_BoutClipsRandomSeek);
 
 void BM_Skinning(benchmark::State& state) {
   const auto& a = bout();
-  const auto& lod = a.mesh.lods[0];
-  Actor actor(a.animation);
-  actor.play(a.animation.find_clip("jab_01"));
+  const auto& lod = a.mesh->lods[0];
+  Actor actor = Actor::create(a.animation).value();
+  actor.play(a.animation->find_clip("jab_01"));
   actor.step(0.19f);
-  std::vector<Float4x4> model(a.animation.skeleton.size()), palette(a.mesh.skin_joints.size());
-  (void)actor.model(model);
-  (void)skin::PaletteJob{model, a.mesh.skin_joints, a.mesh.inverse_bind, palette}.run();
+  std::vector<Float4x4> palette(a.mesh->skin_joints.size());
+  (void)skin::PaletteJob{actor.model(), a.mesh->skin_joints, a.mesh->inverse_bind, palette}.run();
   std::vector<float> op(lod.positions.size()), on(lod.normals.size());
   for (auto _ : state) {
     (void)skin::SkinningJob{palette, lod.positions, lod.normals, lod.joints, lod.weights, op, on}.run();
@@ -113,7 +112,7 @@ void BM_Skinning(benchmark::State& state) {
 BENCHMARK(BM_Skinning);
 
 void BM_ActionsetChoice(benchmark::State& state) {
-  const auto& set = bout().animation;
+  const auto& set = *bout().animation;
   const Actionset* jab = set.repertoire.find("jab");
   std::vector<float> attributes(attribute_count(), 0.5f);
   Rng rng;
@@ -122,20 +121,29 @@ void BM_ActionsetChoice(benchmark::State& state) {
 }
 BENCHMARK(BM_ActionsetChoice);
 
+// An actor stepping at 100 Hz through a fixed action sequence, and per step: nothing else (what a
+// headless bout pays between queries, arg 1 = 0), the seven body parts' world transforms (arg 1 = 1:
+// what perception and hit tests need), or the full pose and model matrices (arg 1 = 2: what a viewer
+// needs). Arg 0 picks the transition: 0 crossfade, 1 inertialization.
 void BM_ActorStep(benchmark::State& state) {
-  const auto& set = bout().animation;
   ActorOptions o;
   o.transition = state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
-  Actor actor(set, o);
+  Actor actor = Actor::create(bout().animation, o).value();
   const char* actions[] = {"jab", "step_back", "turn_left_small", "cross", "step_forward"};
+  const int query = static_cast<int>(state.range(1));
   int i = 0;
   for (auto _ : state) {
     if (actor.idle()) actor.perform(actions[i++ % 5]);
     actor.step(0.01f);
-    benchmark::DoNotOptimize(actor.pose().data());
+    if (query == 1) {
+      for (int p = 0; p < kBodyPartCount; ++p) benchmark::DoNotOptimize(actor.world(static_cast<BodyPart>(p)));
+    } else if (query == 2) {
+      benchmark::DoNotOptimize(actor.model().data());
+    }
   }
+  state.SetLabel(query == 0 ? "step only" : query == 1 ? "step + 7 body parts" : "step + full pose + model");
 }
-BENCHMARK(BM_ActorStep)->Arg(0)->Arg(1);
+BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1}, {0, 1, 2}});
 
 }  // namespace
 

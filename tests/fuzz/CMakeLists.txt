@@ -14,8 +14,15 @@ set_tests_properties(fuzz.smoke_gltf PROPERTIES FIXTURES_REQUIRED cli_glbs)
 add_test(NAME fuzz.smoke_gltf_meshopt COMMAND ringside_fuzz_smoke gltf 200 ${RINGSIDE_TEST_OUT}/unit/simplify_meshopt.glb)
 set_tests_properties(fuzz.smoke_gltf_meshopt PROPERTIES FIXTURES_REQUIRED unit_glbs)
 
-add_test(NAME fuzz.smoke_bout COMMAND ringside_fuzz_smoke bout 60 ${RINGSIDE_TEST_OUT}/cli/bout_plain.glb ${RINGSIDE_TEST_OUT}/cli/bout.glb)
-set_tests_properties(fuzz.smoke_bout PROPERTIES FIXTURES_REQUIRED "bout_glb;bout_plain_glb")
+# The bout loader: thousands of mutations of the project's mini bout asset (Draco, 3 LODs), and some
+# of the plain default bout.
+add_test(NAME fuzz.smoke_bout_mini COMMAND ringside_fuzz_smoke bout 3000 ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
+add_test(NAME fuzz.smoke_bout COMMAND ringside_fuzz_smoke bout 300 ${RINGSIDE_TEST_OUT}/cli/bout_plain.glb)
+set_tests_properties(fuzz.smoke_bout PROPERTIES FIXTURES_REQUIRED "bout_plain_glb")
+
+get_property(_fuzz_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${_fuzz_tests} PROPERTIES LABELS fuzz TIMEOUT 600)
+ringside_finish_tests()
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)

@@ -5,23 +5,23 @@
 
 using namespace ringside::anim;
 
-TransitionJumps measure_transition_jumps(const AnimationSet& set, const std::vector<std::pair<int, int>>& pairs,
+TransitionJumps measure_transition_jumps(const std::shared_ptr<const AnimationSet>& shared, const std::vector<std::pair<int, int>>& pairs,
                                          TransitionMode mode, float blend_s) {
   TransitionJumps out;
+  const AnimationSet& set = *shared;
   const float dt = 0.01f;
-  std::vector<Float4x4> world(set.skeleton.size());
   for (const auto& [a, b] : pairs) {
     ActorOptions o;
     o.transition = mode;
     o.transition_s = blend_s;
-    Actor actor(set, o);
+    Actor actor = Actor::create(shared, o).value();
     actor.play(a);
     actor.queue(b);
     std::vector<std::vector<Float3>> frames;  // joint positions per frame, from 3 frames before the switch
     int switched_at = -1;
     for (int f = 0; f < 1000 && (switched_at < 0 || f < switched_at + 6); ++f) {
       actor.step(dt);
-      if (!actor.model(world)) break;
+      const auto world = actor.model();
       std::vector<Float3> p(world.size());
       for (size_t i = 0; i < world.size(); ++i) p[i] = {world[i].m[12], world[i].m[13], world[i].m[14]};
       frames.push_back(std::move(p));

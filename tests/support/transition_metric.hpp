@@ -4,6 +4,7 @@
 #pragma once
 
 #include <utility>
+#include <memory>
 #include <vector>
 
 #include "ringside/anim/actor.hpp"
@@ -13,6 +14,6 @@ struct TransitionJumps {
   double max = 0, mean = 0, median = 0;
 };
 
-TransitionJumps measure_transition_jumps(const ringside::anim::AnimationSet& set,
+TransitionJumps measure_transition_jumps(const std::shared_ptr<const ringside::anim::AnimationSet>& set,
                                          const std::vector<std::pair<int, int>>& pairs,
                                          ringside::anim::TransitionMode mode, float blend_s);

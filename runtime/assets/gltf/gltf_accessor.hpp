@@ -1,5 +1,6 @@
 // Reading any glTF accessor (float or integer, normalized or not) as floats, for the runtime's asset
-// loader and the pipeline's readers (both link ringside_tinygltf).
+// loader and the pipeline's readers. Private to the targets that link ringside_tinygltf: the
+// runtime's public headers never include tinygltf.
 #pragma once
 
 #include <algorithm>
@@ -28,14 +29,22 @@ inline bool read_accessor(const tinygltf::Model& m, int index, int want_componen
   const auto& buf = m.buffers[view.buffer].data;
   const int csize = tinygltf::GetComponentSizeInBytes(acc.componentType);
   if (csize <= 0) { err = "accessor " + std::to_string(index) + " has an unknown component type"; return false; }
+  // Every size below is bounded by the buffer before it is multiplied, so nothing can wrap: a count
+  // near 2^62 is refused here rather than overflowing stride * (count - 1).
   const size_t elem = static_cast<size_t>(csize) * nc;
   const size_t stride = view.byteStride ? view.byteStride : elem;
-  const size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count > 0 && (start + stride * (acc.count - 1) + elem > buf.size() ||
-                        acc.byteOffset + stride * (acc.count - 1) + elem > view.byteLength)) {
-    err = "accessor " + std::to_string(index) + " reads past its buffer";
+  const size_t view_end = view.byteOffset + view.byteLength;
+  if (stride < elem || view.byteOffset > buf.size() || view.byteLength > buf.size() - view.byteOffset ||
+      acc.byteOffset > view.byteLength || view_end > buf.size()) {
+    err = "accessor " + std::to_string(index) + " lies outside its buffer view or buffer";
     return false;
   }
+  const size_t room = view.byteLength - acc.byteOffset;  // bytes the accessor may read
+  if (acc.count > 0 && (room < elem || acc.count - 1 > (room - elem) / stride)) {
+    err = "accessor " + std::to_string(index) + " reads past its buffer (" + std::to_string(acc.count) + " elements)";
+    return false;
+  }
+  const size_t start = view.byteOffset + acc.byteOffset;
   out.resize(acc.count * nc);
   for (size_t i = 0; i < acc.count; ++i) {
     const unsigned char* p = buf.data() + start + i * stride;

@@ -3,18 +3,29 @@
 // (a clip starts where its predecessor ended: X/Z translation and yaw accumulate into the actor's
 // placement, the root's other degrees of freedom pass through), blends into each new clip
 // (crossfade per the paper, or inertialization after Bollo 2018), and reports action-finished,
-// impact and contact events. step() allocates nothing.
+// impact and contact events.
+//
+// Built for a simulation that steps it with dt: step() samples nothing and allocates nothing; poses
+// are evaluated on demand and cached for the step: one node's world transform (a body part for
+// perception or a hit test) evaluates only that node's chain of tracks, the whole pose only when
+// something draws. Placement can be set or corrected at any time: every pose the actor keeps is
+// relative to its placement, so a correction moves the boxer rigidly and never pops a transition.
+// With `mirror` the actor plays every clip reflected across the sagittal plane (left and right
+// swapped), so one packed asset serves both stances.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
 #include "ringside/anim/repertoire.hpp"
+#include "ringside/core/error.hpp"
 
 namespace ringside::anim {
 
@@ -24,11 +35,31 @@ struct AnimationSet {
   std::vector<Clip> clips;
   Repertoire repertoire;
   int root = 0;  // the node that carries root motion
+  Body body;     // body parts, hit volumes, mirror map (bout assets carry them)
 
   int find_clip(std::string_view name) const;
 };
 
 enum class TransitionMode : std::uint8_t { Cut, Crossfade, Inertialize };
+
+// Bollo's quintic decay of one offset component over [0, t1]: x(0) = x0, x'(0) = v0 and
+// x(t1) = x'(t1) = x''(t1) = 0, with the initial acceleration Bollo chooses. Inertialization applies
+// it per component, so the whole offset velocity is carried in.
+struct QuinticDecay {
+  float x0 = 0, v0 = 0, a0 = 0, A = 0, B = 0, C = 0, t1 = 0;
+  void init(float x0, float v0, float blend);
+  float at(float t) const;
+};
+
+// How actions play, as data (by default the core vocabulary's Playback column): the idle action
+// that fills the time between actions, the turns that may be interrupted on the grid, and the
+// reactions a simulation starts with interrupt().
+struct ActorPolicy {
+  std::string idle_action;
+  std::vector<std::string> turn_actions;
+  std::vector<std::string> reaction_actions;
+  static ActorPolicy from_vocabulary();
+};
 
 struct ActorOptions {
   TransitionMode transition = TransitionMode::Crossfade;
@@ -36,7 +67,9 @@ struct ActorOptions {
   float perturbation = 0.02f;       // tie-breaking noise added to Actionset scores
   std::uint64_t seed = 1;
   float interrupt_step_s = 0.1f;    // turns may be interrupted only on this grid of clip time
-  std::string idle_action = "guard";
+  bool mirror = false;              // play every clip reflected (the other stance)
+  bool keep_previous_pose = false;  // evaluate the pose every step and keep the last (viewers interpolate)
+  ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
 enum class ActorEventType : std::uint8_t { ActionFinished, Impact, Contact, Other };
@@ -44,82 +77,140 @@ enum class ActorEventType : std::uint8_t { ActionFinished, Impact, Contact, Othe
 struct ActorEvent {
   ActorEventType type = ActorEventType::Other;
   int clip = -1;
-  float time = 0;   // clip time of the event, seconds
-  int node = -1;
+  float time = 0;                      // clip time of the event, seconds
+  int node = -1;                       // the striking node of an impact (mirrored for a mirrored actor)
+  HitTarget target = HitTarget::None;  // what an impact aims at
 };
 
 enum class PerformResult : std::uint8_t {
   Started,        // the actor was idle: the chosen clip plays now
   Queued,         // it plays when the current action ends (or, for a turn, at the next 0.1 s mark)
+  AlreadyQueued,  // another action is queued already; it stays queued and this one is not
+  Replaced,       // QueueMode::Replace: this one took the queued action's place
   UnknownAction,  // no Actionset for that action: nothing happens
+};
+
+enum class QueueMode : std::uint8_t { Keep, Replace };
+
+// Where the actor stands: position on the canvas (X, Z) and facing (yaw about +Y, radians; 0 faces +Z).
+struct Placement {
+  float x = 0, z = 0, yaw = 0;
 };
 
 class Actor {
  public:
   static constexpr int kMaxEvents = 16;
 
-  explicit Actor(const AnimationSet& set, const ActorOptions& options = {});
+  // Validates the set and options once (clips indexed and inside the skeleton, the repertoire's
+  // Actionsets complete, the policy's idle action present, the mirror map complete when mirroring);
+  // the actor's hot paths then assert instead of checking again. The actor shares the set.
+  static Result<Actor> create(std::shared_ptr<const AnimationSet> set, const ActorOptions& options = {});
+
+  const AnimationSet& set() const { return *set_; }
+  const ActorOptions& options() const { return options_; }
 
   // Attribute state (paper 2.1.3), by vocabulary index or name; false for an unknown name.
   void set_attribute(int index, float value) { attributes_.at(index) = value; }
   bool set_attribute(std::string_view name, float value);
   std::span<const float> attributes() const { return attributes_; }
 
-  PerformResult perform(std::string_view action);
-  // Plays `clip` now regardless of the current action (tests, tools, the viewer's clip browser).
+  // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
+  // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
+  PerformResult perform(std::string_view action, QueueMode mode = QueueMode::Keep);
+  // Plays a clip for `action` now, whatever plays (reactions: hit_reaction, fall, get_up); clears the queue.
+  PerformResult interrupt(std::string_view action);
+  // Plays `clip` now regardless of the current action (tests, tools, a clip browser).
   void play(int clip);
-  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn).
-  void queue(int clip) { if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) pending_ = clip; }
+  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the queue.
+  void queue(int clip);
+  void clear_queue() { pending_ = -1; }
+
   // Advances by dt seconds; events() then holds what happened during this step.
   void step(float dt);
   void step_ms(int ms) { step(static_cast<float>(ms) / 1000.0f); }  // the paper's millisecond clock
-
   std::span<const ActorEvent> events() const { return {events_.data(), static_cast<size_t>(event_count_)}; }
   int dropped_events() const { return dropped_events_; }
-  // The current local pose; the root node's transform is in world space (placement applied).
-  std::span<const Transform> pose() const { return pose_; }
-  // World matrices of every node.
-  Status model(std::span<Float4x4> out) const;
 
-  const Transform& placement() const { return placement_; }  // where the current clip started
+  // What plays.
   int clip() const { return clip_; }
-  float time() const { return time_; }
-  bool idle() const;
+  std::string_view action() const { return set_->clips[clip_].action; }
+  float time() const { return time_; }                                  // clip time, seconds
+  float remaining() const { return set_->clips[clip_].duration - time_; }
+  float progress() const;                                                // 0 .. 1 through the clip
+  bool idle() const { return playback_[clip_] == kIdle; }
+  bool interruptible() const { return playback_[clip_] == kTurn; }       // a queued action cuts in at the next mark
+  float next_interrupt_in() const;                                       // seconds to that mark (-1: not interruptible)
+  int queued() const { return pending_; }                                // clip, or -1
+  std::string_view queued_action() const { return pending_ < 0 ? std::string_view{} : set_->clips[pending_].action; }
   int last_chosen() const { return last_chosen_; }
 
-  std::vector<std::array<float, 4>> colours;  // the actor's own material colours (assets fill them)
+  // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
+  // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.
+  Placement placement() const;
+  void set_placement(const Placement& p);
+  void correct(float dx, float dz);
+  const Transform& clip_start() const { return start_; }  // where the current clip's root motion starts
+
+  // World transform of one node or body part, evaluating only its chain; cached for the step.
+  Transform world(int node) const;
+  Transform world(BodyPart part) const { return world(set_->body.node(part)); }
+  // The local pose (root node in world space, placement applied), evaluated once per step.
+  std::span<const Transform> pose() const;
+  // The pose at the end of the previous step (keep_previous_pose); empty otherwise.
+  std::span<const Transform> previous_pose() const {
+    return options_.keep_previous_pose ? std::span<const Transform>(previous_) : std::span<const Transform>();
+  }
+  // World matrices of every node, cached once per step for whoever draws.
+  std::span<const Float4x4> model() const;
 
  private:
-  bool interruptible(int clip) const;
+  enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
+  Actor() = default;
   void start(int clip);
-  void sample_world(int clip, float t, std::vector<Transform>& out, SamplingCursor* cursor);
-  void compose_pose();
-  void emit(ActorEventType type, int clip, float time, int node);
+  int choose(int actionset);
+  Transform clip_local(int clip, int node, float t) const;             // mirrored, root relative to start_
+  void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way
+  Transform blend(int node, const Transform& raw, float t) const;      // the transition applied at clip time t
+  void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
+  void evaluate_full() const;
+  void invalidate_local() { ++local_epoch_, ++world_epoch_; }
+  void invalidate_world() { ++world_epoch_; }
+  void emit(ActorEventType type, int clip, float time, int node, HitTarget target);
 
-  const AnimationSet* set_;
+  std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
   Rng rng_;
   std::vector<float> attributes_;
+  std::vector<std::uint8_t> playback_;  // per clip
+  int idle_set_ = -1;
   int clip_ = -1, pending_ = -1, last_chosen_ = -1;
   float time_ = 0, last_dt_ = 0.01f;
-  Transform placement_;
-  SamplingCursor cursor_;
-  std::vector<Transform> raw_, pose_, previous_, stored_, scratch_;
-  // Inertialization: per node, the rotation offset (as a rotation vector) and the root's translation
+  Transform start_;  // the current clip's start in the world (the placement its root motion is relative to)
+  mutable SamplingCursor cursor_;
+
+  // The transition into the current clip: the pose it starts from (relative to start_), and for
+  // inertialization, per node the rotation offset (as a rotation vector) and the root's translation
   // offset, each component decaying to zero by Bollo's quintic, starting with the offset's velocity.
-  struct Decay {
-    float x0 = 0, v0 = 0, a0 = 0, A = 0, B = 0, C = 0, t1 = 0;
-    void init(float x0, float v0, float blend);
-    float at(float t) const;
-  };
   struct Decay3 {
-    Decay c[3];
+    QuinticDecay c[3];
     void init(Float3 x0, Float3 v0, float blend);
     Float3 at(float t) const { return {c[0].at(t), c[1].at(t), c[2].at(t)}; }
   };
+  bool transitioning_ = false;
+  std::vector<Transform> from_;
   std::vector<Decay3> rot_decay_;
   Decay3 move_decay_;
-  bool transitioning_ = false;
+
+  // Caches for the current step: local transforms (root relative to start_) and world transforms
+  // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
+  std::uint32_t local_epoch_ = 1, world_epoch_ = 1;
+  mutable std::uint32_t full_stamp_ = 0, pose_stamp_ = 0, model_stamp_ = 0;
+  mutable std::vector<std::uint32_t> local_stamp_, world_stamp_;
+  mutable std::vector<int> chain_;
+  mutable std::vector<Transform> local_, world_, pose_, sample_, tmp_a_, tmp_b_;
+  mutable std::vector<Float4x4> model_;
+  std::vector<Transform> previous_;
+
   std::array<ActorEvent, kMaxEvents> events_;
   int event_count_ = 0, dropped_events_ = 0;
 };

@@ -27,11 +27,14 @@ struct Track {
 
 enum class EventType : std::uint8_t { Impact, Contact, Other };
 
+// What an impact aims at (the repertoire's `target`); None for other events.
+enum class HitTarget : std::uint8_t { None, Head, Body };
+
 struct ClipEvent {
   EventType type = EventType::Other;
   float time = 0;       // seconds from the clip's start
-  int node = -1;        // the joint it concerns, or -1
-  std::string target;   // e.g. "head" for an impact
+  int node = -1;        // the joint it concerns (the striking node of an impact), or -1
+  HitTarget target = HitTarget::None;
 };
 
 struct Clip {
@@ -42,6 +45,7 @@ struct Clip {
   std::vector<float> times;             // all tracks' key times, track after track
   std::vector<float> values;
   std::vector<std::uint32_t> buckets;   // per 10 ms bucket, per track: the key segment at its start
+  std::vector<std::int32_t> node_tracks;  // per node to max_node: rotation track, translation track (-1: none)
   std::vector<float> attributes;        // weight per behaviour attribute (vocabulary order)
   std::vector<ClipEvent> events;        // by time
   int max_node = -1;                    // largest node a track animates (build_index sets it)
@@ -76,7 +80,12 @@ struct SampleJob {
 
   Status validate() const;
   Status run() const;  // validates, then samples
+  void sample() const;  // samples inputs the caller has validated once (asserts in debug builds)
 };
+
+// One node's local transform in `clip` at `time` seconds (clamped): its tracks over `rest`. For
+// queries that need a few nodes, not the pose; the clip must be indexed (asserted, not checked).
+Transform sample_node(const Clip& clip, int node, const Transform& rest, float time, SamplingCursor* cursor = nullptr);
 
 // The paper's API in milliseconds: the pose of `clip` at `ms` into `output` (SampleJob underneath).
 inline Status sample_ms(const Skeleton& skeleton, const Clip& clip, double ms, std::span<Transform> output,
@@ -93,6 +102,7 @@ struct LocalToModelJob {
 
   Status validate() const;
   Status run() const;
+  void compute() const;  // for inputs the caller has validated once (asserts in debug builds)
 };
 
 // Per-node blend of two local poses: slerp rotations, lerp translations; weight 0 gives `a`.

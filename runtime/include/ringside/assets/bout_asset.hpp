@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,10 +44,15 @@ struct SkinnedMesh {
   std::vector<Material> materials;
 };
 
-// Everything actors share: one skeleton, clip set and repertoire, one mesh.
+// The bout asset format this runtime reads (extras.ringside.formatVersion, written by `ringside pack`).
+inline constexpr int kBoutFormatVersion = 2;
+
+// Everything actors share: one skeleton, clip set, repertoire and body description, one mesh.
+// Shared pointers, so that a BoutAsset can be moved or dropped while actors still play it.
 struct BoutAsset {
-  anim::AnimationSet animation;
-  SkinnedMesh mesh;
+  std::shared_ptr<const anim::AnimationSet> animation;
+  std::shared_ptr<const SkinnedMesh> mesh;
+  int format_version = 0;
 };
 
 Result<anim::AnimationSet> load_animation_set(const std::string& path);
@@ -54,7 +60,14 @@ Result<anim::AnimationSet> load_animation_set_memory(std::string_view bytes, con
 Result<BoutAsset> load_bout(const std::string& path);
 Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& name);
 
-// An actor over the asset, with its own copy of the materials' colours.
-anim::Actor make_actor(const BoutAsset& asset, const anim::ActorOptions& options = {});
+// How one actor looks: its own copy of the materials' colours (a profile recolours them). Render
+// state belongs here and in the viewer, not in the animation layer.
+struct ActorLook {
+  std::vector<std::array<float, 4>> colours;  // per material, linear RGBA
+};
+ActorLook default_look(const BoutAsset& asset);
+
+// An actor over the asset (anim::Actor::create over its shared animation set).
+Result<anim::Actor> make_actor(const BoutAsset& asset, const anim::ActorOptions& options = {});
 
 }  // namespace ringside::assets
