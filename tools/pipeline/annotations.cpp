@@ -70,7 +70,13 @@ ManifestTake read_manifest_take(const xmlNode* n) {
 Manifest read_manifest(const XmlDocument& doc) {
   Manifest m;
   m.path = doc.path();
-  for (auto* t : xml_children(doc.root(), "take")) m.takes.push_back(read_manifest_take(t));
+  for (auto* t : xml_children(doc.root(), "take")) {
+    m.takes.push_back(read_manifest_take(t));
+    // A relative path is relative to the manifest's folder (project-made takes live beside it).
+    auto& path = m.takes.back().path;
+    if (!path.empty() && std::filesystem::path(path).is_relative())
+      path = (std::filesystem::path(doc.path()).parent_path() / path).lexically_normal().string();
+  }
   return m;
 }
 

@@ -240,11 +240,23 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
       {0.80, 0.92 * shoulder_half, 0.24 * spine_len, 0.112 * s, 0.008 * s, BodyRegion::Skin, BodyRegion::Skin, 2},
       {0.95, 0.86 * shoulder_half, 0.12 * spine_len, 0.090 * s, -0.006 * s, BodyRegion::Skin, BodyRegion::Skin, 2},
   };
-  for (const auto& sl : slices) {
+  glm::dvec3 slice_c[6];
+  for (int k = 0; k < 6; ++k) {
+    const auto& sl = slices[k];
     const double y = hip_y + sl.f * (shoulder_y - hip_y);
-    const glm::dvec3 c = spine_point_at(roles, pos, y) + torso[2] * sl.fwd;
-    P.push_back(ellipsoid(c, torso, {sl.rx, sl.ry, sl.rz}, spine_node_at(roles, pos, y), sl.below, sl.above, sl.split));
+    slice_c[k] = spine_point_at(roles, pos, y) + torso[2] * sl.fwd;
+    P.push_back(ellipsoid(slice_c[k], torso, {sl.rx, sl.ry, sl.rz}, spine_node_at(roles, pos, y), sl.below, sl.above, sl.split));
   }
+  // Hit volumes of the trunk: the pelvis over the first two slices, the chest over the middle three;
+  // radii are the slices' mean half-width and depth (a capsule between a torso's width and depth).
+  const auto mean_r = [&](int k) { return 0.5 * (slices[k].rx + slices[k].rz); };
+  const int pelvis_node = take.nodes[roles.legs[0].chain.front()].parent >= 0 ? take.nodes[roles.legs[0].chain.front()].parent
+                                                                               : roles.spine.front();
+  const int chest_node = spine_node_at(roles, pos, hip_y + slices[4].f * (shoulder_y - hip_y));
+  body.part_nodes = {roles.head, chest_node, pelvis_node, roles.arms[0].lower, roles.arms[1].lower, roles.legs[0].lower,
+                     roles.legs[1].lower};
+  body.hit_volumes.push_back({2, pelvis_node, slice_c[0], slice_c[1], 0.5 * (mean_r(0) + mean_r(1))});
+  body.hit_volumes.push_back({1, chest_node, slice_c[2], slice_c[4], (mean_r(2) + mean_r(3) + mean_r(4)) / 3});
 
   // Neck and head (with jaw and nose so that the face reads from a distance; hair on top).
   const int head = roles.head;
@@ -255,11 +267,13 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
   const int neck_node = spine_node_at(roles, pos, shoulder_y);
   P.push_back(capsule(top_pt, head_pos + torso[1] * (0.02 * s), 0.062 * s, 0.054 * s, neck_node));
   P.push_back(ellipsoid(head_c, torso, {0.080 * s, 0.104 * s, 0.094 * s}, head, BodyRegion::Skin, BodyRegion::Hair, 0.42));
+  body.hit_volumes.push_back({0, head, head_c, head_c, 0.093 * s});
   P.push_back(ellipsoid(head_c + torso[1] * (-0.045 * s) + torso[2] * (0.022 * s), torso, {0.058 * s, 0.050 * s, 0.068 * s}, head));
   P.push_back(ellipsoid(head_c + torso[2] * (0.086 * s) + torso[1] * (-0.008 * s), torso, {0.013 * s, 0.022 * s, 0.020 * s}, head));
 
   // Arms: collar, deltoid, upper arm, forearm (cuff at the wrist), glove with a thumb.
-  for (const auto& arm : roles.arms) {
+  for (int side = 0; side < 2; ++side) {
+    const auto& arm = roles.arms[side];
     const auto &sh = pos[arm.upper], &el = pos[arm.middle], &wr = pos[arm.lower];
     const int first = arm.chain.front();
     if (first != arm.upper) {
@@ -276,12 +290,14 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
     const glm::dvec3 glove_c = wr + d * (0.085 * s);
     P.push_back(capsule(wr - d * (0.035 * s), wr + d * (0.03 * s), 0.046 * s, 0.052 * s, arm.lower, BodyRegion::Gloves, BodyRegion::Gloves));
     P.push_back(ellipsoid(glove_c, hand, {0.058 * s, 0.082 * s, 0.064 * s}, arm.lower, BodyRegion::Gloves, BodyRegion::Gloves));
+    body.hit_volumes.push_back({3 + side, arm.lower, glove_c, glove_c, 0.070 * s});
     P.push_back(ellipsoid(glove_c + hand[2] * (0.045 * s) - d * (0.012 * s), hand, {0.028 * s, 0.040 * s, 0.030 * s}, arm.lower,
                           BodyRegion::Gloves, BodyRegion::Gloves));
   }
 
   // Legs: thigh (trunks at the top), shin (boots at the bottom), shoe of heel, mid-foot and toe cap.
-  for (const auto& leg : roles.legs) {
+  for (int side = 0; side < 2; ++side) {
+    const auto& leg = roles.legs[side];
     const auto &hp = pos[leg.upper], &kn = pos[leg.middle], &an = pos[leg.lower];
     P.push_back(capsule(hp, kn, 0.090 * s, 0.060 * s, leg.upper, BodyRegion::Trunks, BodyRegion::Skin, 0.42));
     P.push_back(capsule(kn, an, 0.058 * s, 0.042 * s, leg.middle, BodyRegion::Skin, BodyRegion::Shoes, 0.74));
@@ -307,6 +323,8 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
     const double cap = std::max(foot_len - toe_at, 0.04 * s);
     P.push_back(ellipsoid(ground + fdir * (toe_at + 0.35 * cap) + glm::dvec3(0, 0.030 * s, 0), foot,
                           {0.044 * s, 0.030 * s, 0.55 * cap + 0.01 * s}, toe, BodyRegion::Shoes, BodyRegion::Shoes));
+    body.hit_volumes.push_back({5 + side, leg.lower, ground + fdir * (-0.015 * s) + glm::dvec3(0, 0.045 * s, 0),
+                                ground + fdir * (toe_at + 0.35 * cap) + glm::dvec3(0, 0.040 * s, 0), 0.045 * s});
   }
 
   const double margin = 2 * std::max(body.blend, body.weight_falloff);
@@ -414,6 +432,72 @@ std::vector<std::pair<int, double>> influences_at(const BodyShape& body, const g
   for (const auto& e : w) sum += e.second;
   for (auto& e : w) e.second /= sum;
   return w;
+}
+
+}  // namespace ringside::pipeline
+
+namespace ringside::pipeline {
+
+std::vector<std::pair<int, int>> mirror_pairs(const Take& take, const BodyRoles& roles) {
+  const auto pos = rest_positions(take);
+  const size_t n = take.nodes.size();
+  std::vector<int> partner(n, -1);
+  std::vector<char> midline(n, 0);
+  for (int s : roles.spine) midline[s] = 1;
+  const auto pair_chains = [&](const Limb& l, const Limb& r) {
+    for (size_t k = 0; k < std::min(l.chain.size(), r.chain.size()); ++k)
+      if (partner[l.chain[k]] < 0 && partner[r.chain[k]] < 0) partner[l.chain[k]] = r.chain[k], partner[r.chain[k]] = l.chain[k];
+  };
+  pair_chains(roles.arms[0], roles.arms[1]);
+  pair_chains(roles.legs[0], roles.legs[1]);
+  // The rest (fingers, thumbs, extra end sites): nearest reflection on the other side, mutual.
+  const double tol = 0.05 * rest_height(take);
+  const double mid_x = pos[roles.spine.front()].x;
+  const auto nearest = [&](size_t i) {
+    const glm::dvec3 m{2 * mid_x - pos[i].x, pos[i].y, pos[i].z};
+    int best = -1;
+    double best_d = tol;
+    for (size_t j = 0; j < n; ++j) {
+      if (j == i || midline[j] || partner[j] >= 0 || (pos[j].x - mid_x) * (pos[i].x - mid_x) >= 0) continue;
+      const double d = glm::distance(m, pos[j]);
+      if (d < best_d) best_d = d, best = static_cast<int>(j);
+    }
+    return best;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    if (midline[i] || partner[i] >= 0) continue;
+    const int j = nearest(i);
+    if (j >= 0 && nearest(static_cast<size_t>(j)) == static_cast<int>(i)) partner[i] = j, partner[j] = static_cast<int>(i);
+  }
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t i = 0; i < n; ++i)
+    if (partner[i] > static_cast<int>(i)) {
+      // Left first: the node at +X (the boxer's left when facing +Z).
+      const int a = static_cast<int>(i), b = partner[i];
+      pairs.emplace_back(pos[a].x >= pos[b].x ? a : b, pos[a].x >= pos[b].x ? b : a);
+    }
+  return pairs;
+}
+
+nlohmann::json body_extras(const Take& take, const BodyRoles& roles, const BodyShape& body) {
+  static constexpr const char* kPartNames[7] = {"head", "chest", "pelvis", "leftFist", "rightFist", "leftFoot", "rightFoot"};
+  std::vector<LocalTransform> local, world;
+  rest_local_pose(take, local);
+  local_to_world(take, local, world);
+  const auto to_node = [&](int node, const glm::dvec3& p) {
+    const glm::dvec3 d = glm::conjugate(world[node].rotation) * (p - world[node].translation);
+    const auto r = [](double v) { return std::round(v * 1e6) / 1e6; };  // micrometres: stable text
+    return nlohmann::json::array({r(d.x), r(d.y), r(d.z)});
+  };
+  nlohmann::json parts = nlohmann::json::object();
+  for (int p = 0; p < 7; ++p) parts[kPartNames[p]] = take.nodes[body.part_nodes[p]].name;
+  nlohmann::json volumes = nlohmann::json::array();
+  for (const auto& v : body.hit_volumes)
+    volumes.push_back({{"part", kPartNames[v.part]}, {"node", take.nodes[v.node].name}, {"a", to_node(v.node, v.a)},
+                       {"b", to_node(v.node, v.b)}, {"radius", std::round(v.radius * 1e6) / 1e6}});
+  nlohmann::json mirror = nlohmann::json::array();
+  for (const auto& [l, r] : mirror_pairs(take, roles)) mirror.push_back({take.nodes[l].name, take.nodes[r].name});
+  return {{"parts", parts}, {"hitVolumes", volumes}, {"mirror", mirror}};
 }
 
 }  // namespace ringside::pipeline

@@ -1,5 +1,6 @@
-// BVH reader: one pass over the text, no token vectors. The hierarchy is parsed by a small
-// recursive-descent reader; motion lines are parsed in place with std::from_chars.
+// BVH reader: one pass over the text, no token vectors. The hierarchy is parsed iteratively with an
+// explicit stack of open joints (no recursion, so deep nesting cannot overflow the call stack);
+// motion lines are parsed in place with std::from_chars.
 #include <charconv>
 #include <cmath>
 #include <cstdint>

@@ -4,45 +4,26 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ringside/pipeline/naming.hpp"
+#include "ringside/pipeline/body.hpp"
 #include "ringside/pipeline/pose.hpp"
 
 namespace ringside::pipeline {
 
 Result<BodyMap> find_body(const Take& take) {
-  BodyMap b;
+  // One body-role finder for the whole pipeline (body.cpp): the features measure the same hands,
+  // feet and head that the boxer's body, hit volumes and mirror map are built on.
+  auto roles = find_body_roles(take);
+  if (!roles) return roles.error();
   std::vector<LocalTransform> local, world;
   rest_local_pose(take, local);
   local_to_world(take, local, world);
-  const int n = static_cast<int>(take.nodes.size());
-  auto side_below = [&](int i) {  // side of the first sided joint on the way up from i
-    for (int k = i; k >= 0; k = take.nodes[k].parent)
-      if (int s = side_of(take.nodes[k].name)) return s;
-    return 0;
-  };
-  double best_up = -1e9, best_lat[2] = {-1, -1}, best_low[2] = {1e9, 1e9};
-  for (int i = 0; i < n; ++i) {
-    if (!take.nodes[i].end_site && !take.children(i).empty()) continue;
-    const auto& p = world[i].translation;
-    const int s = side_below(i);
-    if (s == 0 && p.y > best_up) { best_up = p.y; b.head_tip = i; }
-    if (s == 0) continue;
-    const int k = s > 0 ? 0 : 1;
-    const double height_above_root = p.y - world[0].translation.y;
-    if (height_above_root > 0 && std::abs(p.x) > best_lat[k]) { best_lat[k] = std::abs(p.x); b.fist[k] = i; }
-    if (height_above_root < 0 && p.y < best_low[k]) { best_low[k] = p.y; b.foot[k] = i; }
-  }
+  BodyMap b;
+  b.root = roles->spine.front();
+  b.head_tip = roles->spine.back();
   for (int k = 0; k < 2; ++k) {
-    if (b.fist[k] < 0 || b.foot[k] < 0)
-      return Error::input("", 0, 0, "cannot find both hands and feet from the joint names (need Left*/Right* or similar)");
-    // The arm starts below the last centre joint above the fist: the first sided joint is the collar
-    // or clavicle; its child on the way to the fist is the shoulder.
-    std::vector<int> chain;
-    for (int j = b.fist[k]; j >= 0; j = take.nodes[j].parent) chain.push_back(j);
-    int first_sided = -1;
-    for (int c = static_cast<int>(chain.size()) - 1; c >= 0; --c)
-      if (side_of(take.nodes[chain[c]].name)) { first_sided = c; break; }
-    b.shoulder[k] = first_sided > 0 ? chain[first_sided - 1] : chain[std::max(first_sided, 0)];
+    b.fist[k] = roles->arms[k].chain.back();
+    b.shoulder[k] = roles->arms[k].upper;
+    b.foot[k] = roles->legs[k].chain.back();
     b.arm_length[k] = glm::length(world[b.fist[k]].translation - world[b.shoulder[k]].translation);
   }
   return b;

@@ -11,7 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
-#include "ringside/assets/gltf_accessor.hpp"
+#include "gltf_accessor.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/pack.hpp"
 #include "ringside/pipeline/skinned_mesh.hpp"

@@ -21,8 +21,8 @@ std::uint8_t to_srgb8(double linear) {
 MeshCanvas::MeshCanvas(Image& image)
     : image_(image), depth_(static_cast<size_t>(image.width()) * image.height(), -std::numeric_limits<float>::infinity()) {}
 
-void MeshCanvas::draw(const MeshView& v, const SkinnedMesh& mesh, const std::vector<Vec3>& positions,
-                      const std::vector<Vec3>& normals) {
+void MeshCanvas::draw(const MeshView& v, std::span<const MeshDrawPart> parts, std::span<const float> positions,
+                      std::span<const float> normals) {
   const glm::dvec3 look = glm::normalize(v.look);
   const glm::dvec3 right = glm::normalize(glm::cross(look, v.up));
   const glm::dvec3 up = glm::cross(right, look);
@@ -30,17 +30,19 @@ void MeshCanvas::draw(const MeshView& v, const SkinnedMesh& mesh, const std::vec
   // Key light from above the camera's right shoulder, fill from the left, ambient from the sky.
   const glm::dvec3 key = glm::normalize(-look + 0.6 * up + 0.5 * right), fill = glm::normalize(-look - 0.8 * right);
   struct S { double x, y, z; glm::dvec3 n; };
-  std::vector<S> sp(positions.size());
-  for (size_t i = 0; i < positions.size(); ++i) {
-    const glm::dvec3 p(positions[i][0], positions[i][1], positions[i][2]);
+  const size_t n = positions.size() / 3;
+  std::vector<S> sp(n);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec3 p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
     const glm::dvec3 d = p - v.centre;
-    sp[i] = {cx + glm::dot(d, right) * v.pixels_per_metre, cy - glm::dot(d, up) * v.pixels_per_metre, -glm::dot(d, look),
-             glm::dvec3(normals[i][0], normals[i][1], normals[i][2])};
+    const glm::dvec3 nrm = 3 * i + 2 < normals.size() ? glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]) : glm::dvec3(0.0);
+    sp[i] = {cx + glm::dot(d, right) * v.pixels_per_metre, cy - glm::dot(d, up) * v.pixels_per_metre, -glm::dot(d, look), nrm};
   }
   const int W = image_.width();
-  for (const auto& part : mesh.parts) {
-    const auto& col = mesh.materials[part.material].base_color;
+  for (const auto& part : parts) {
+    const auto& col = part.colour;
     for (size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+      if (part.indices[t] >= n || part.indices[t + 1] >= n || part.indices[t + 2] >= n) continue;
       const S& a = sp[part.indices[t]];
       const S& b = sp[part.indices[t + 1]];
       const S& c = sp[part.indices[t + 2]];

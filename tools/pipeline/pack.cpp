@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/file_io.hpp"
@@ -177,14 +178,21 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
   progress("mesh", 1, 1);
   lap("mesh");
 
-  // 6. Extras: the repertoire keyed by animation name, and how the asset was made.
+  // 6. Extras: the repertoire keyed by animation name, the body the runtime needs (parts, hit
+  // volumes, mirror pairs: found once, here), and how the asset was made.
+  auto roles = find_body_roles(bout);
+  if (!roles) return at_path(roles.error(), takes.front()->path);
+  auto body = design_body(bout, roles.value());
+  if (!body) return at_path(body.error(), takes.front()->path);
   nlohmann::json clips = nlohmann::json::object();
   for (const auto& a : bout.animations) clips[a.name] = a.extras["ringside"];
   nlohmann::json take_ids = rep.takes;
   bout.extras = nlohmann::json::object();
   bout.extras["ringside"] = {
       {"kind", "bout"},
-      {"formatVersion", 1},
+      {"formatVersion", assets::kBoutFormatVersion},
+      {"motionRoot", bout.nodes[bout.root()].name},
+      {"body", body_extras(bout, roles.value(), body.value())},
       {"repertoire", {{"path", std::filesystem::path(o.repertoire).filename().string()}, {"clips", clips}}},
       {"takes", take_ids},
       {"mesh", {{"source", o.mesh.empty() ? std::string("generated") : std::filesystem::path(o.mesh).filename().string()},

@@ -7,7 +7,7 @@
 
 #include <tiny_gltf.h>
 
-#include "ringside/assets/gltf_accessor.hpp"
+#include "gltf_accessor.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/meshopt.hpp"

@@ -25,8 +25,8 @@ int run_error(const ErrorArgs& a) {
   if (!(src->frame_rate > 0)) return report(Error::input(a.source, 0, 0, "the source frame rate is unknown"));
   ErrorOptions opt;
   opt.virtual_point_m = a.virtual_point_mm / 1000;
-  nlohmann::json j = {{"source", a.source}, {"lossy", a.lossy}, {"virtual_point_mm", a.virtual_point_mm},
-                      {"lossy_file_bytes", std::filesystem::file_size(a.lossy)}, {"animations", nlohmann::json::array()}};
+  nlohmann::json j = {{"source", a.source}, {"lossy", a.lossy}, {"virtualPointMm", a.virtual_point_mm},
+                      {"lossyFileBytes", std::filesystem::file_size(a.lossy)}, {"animations", nlohmann::json::array()}};
   for (const auto& sa : src->animations) {
     // The same name, or the only animation of each file.
     const Animation* la = nullptr;
@@ -40,11 +40,11 @@ int run_error(const ErrorArgs& a) {
       return report(e);
     }
     ErrorReport r = measure_error(src.value(), sa, matched.value(), opt);
-    nlohmann::json aj = {{"name", sa.name}, {"samples", r.samples}, {"max_mm", r.overall.max_mm},
-                         {"p99_mm", r.overall.p99_mm}, {"mean_mm", r.overall.mean_mm}, {"worst_time_s", r.overall.worst_time}};
+    nlohmann::json aj = {{"name", sa.name}, {"samples", r.samples}, {"maxMm", r.overall.max_mm},
+                         {"p99Mm", r.overall.p99_mm}, {"meanMm", r.overall.mean_mm}, {"worstTimeS", r.overall.worst_time}};
     if (a.joints)
       for (const auto& je : r.joints)
-        aj["joints"].push_back({{"joint", je.joint}, {"max_mm", je.stats.max_mm}, {"p99_mm", je.stats.p99_mm}, {"mean_mm", je.stats.mean_mm}});
+        aj["joints"].push_back({{"joint", je.joint}, {"maxMm", je.stats.max_mm}, {"p99Mm", je.stats.p99_mm}, {"meanMm", je.stats.mean_mm}});
     if (!a.json) {
       std::printf("%s: max %.4f mm (at %.2f s), p99 %.4f mm, mean %.4f mm over %zu samples\n", sa.name.c_str(),
                   r.overall.max_mm, r.overall.worst_time, r.overall.p99_mm, r.overall.mean_mm, r.samples);

@@ -21,7 +21,7 @@ struct SimplifyArgs {
 };
 
 nlohmann::json stats_json(const pipeline::ErrorStats& s) {
-  return {{"max_mm", s.max_mm}, {"p99_mm", s.p99_mm}, {"mean_mm", s.mean_mm}, {"worst_time_s", s.worst_time}};
+  return {{"maxMm", s.max_mm}, {"p99Mm", s.p99_mm}, {"meanMm", s.mean_mm}, {"worstTimeS", s.worst_time}};
 }
 
 int run_simplify(const SimplifyArgs& a) {
@@ -84,21 +84,21 @@ int run_simplify(const SimplifyArgs& a) {
   }
   nlohmann::json j = {
       {"input", a.input}, {"output", a.output},
-      {"tolerance_mm", a.tolerance_mm}, {"p99_bound_mm", a.p99_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt},
-      {"virtual_point_mm", a.virtual_point_mm},
-      {"keys_before", total.keys_before}, {"keys_after", total.keys_after},
-      {"curve_bytes_before", total.curve_bytes_before}, {"curve_bytes_after", total.curve_bytes_after},
-      {"file_bytes_before", file_before}, {"file_bytes_after", file_after},
-      {"raw_bytes", total.raw_bytes},
-      {"ratio_curves", static_cast<double>(total.raw_bytes) / total.curve_bytes_after},
-      {"ratio_file", static_cast<double>(total.raw_bytes) / file_after},
-      {"tracks", total.tracks}, {"constant_tracks", total.constant_tracks}, {"quantized_tracks", total.quantized_tracks},
+      {"toleranceMm", a.tolerance_mm}, {"p99BoundMm", a.p99_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt},
+      {"virtualPointMm", a.virtual_point_mm},
+      {"keysBefore", total.keys_before}, {"keysAfter", total.keys_after},
+      {"curveBytesBefore", total.curve_bytes_before}, {"curveBytesAfter", total.curve_bytes_after},
+      {"fileBytesBefore", file_before}, {"fileBytesAfter", file_after},
+      {"rawBytes", total.raw_bytes},
+      {"ratioCurves", static_cast<double>(total.raw_bytes) / total.curve_bytes_after},
+      {"ratioFile", static_cast<double>(total.raw_bytes) / file_after},
+      {"tracks", total.tracks}, {"constantTracks", total.constant_tracks}, {"quantizedTracks", total.quantized_tracks},
       {"error", stats_json(worst)}, {"seconds", seconds},
       {"animations", nlohmann::json::array()}};
   for (const auto& r : results) {
     nlohmann::json aj = {{"name", r.animation.name}, {"samples", r.error.samples},
-                         {"keys_before", r.stats.keys_before}, {"keys_after", r.stats.keys_after},
-                         {"curve_bytes_after", r.stats.curve_bytes_after}, {"raw_bytes", r.stats.raw_bytes},
+                         {"keysBefore", r.stats.keys_before}, {"keysAfter", r.stats.keys_after},
+                         {"curveBytesAfter", r.stats.curve_bytes_after}, {"rawBytes", r.stats.raw_bytes},
                          {"scale", r.stats.scale}, {"evaluations", r.stats.iterations},
                          {"error", stats_json(r.error.overall)}, {"joints", nlohmann::json::array()}};
     for (const auto& je : r.error.joints) {
@@ -106,7 +106,7 @@ int run_simplify(const SimplifyArgs& a) {
       size_t kb = 0, ka = 0;
       for (const auto& t : take->animations[&r - results.data()].tracks) kb += t.node == node ? t.key_count() : 0;
       for (const auto& t : r.animation.tracks) ka += t.node == node ? t.key_count() : 0;
-      aj["joints"].push_back({{"joint", je.joint}, {"keys_before", kb}, {"keys_after", ka}, {"error", stats_json(je.stats)}});
+      aj["joints"].push_back({{"joint", je.joint}, {"keysBefore", kb}, {"keysAfter", ka}, {"error", stats_json(je.stats)}});
     }
     j["animations"].push_back(std::move(aj));
   }

@@ -14,6 +14,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "ringside/core/error.hpp"
 #include "ringside/pipeline/take.hpp"
@@ -59,8 +60,19 @@ struct BodyPrimitive {
   glm::dvec3 box_lo{0.0}, box_hi{0.0};  // bounds of the part, grown by the blend radius
 };
 
+// A hit volume of one body part (anim::BodyPart order), a capsule a-b (a sphere when a == b) in the
+// rest pose's world space, moving with `node`.
+struct BodyHitVolume {
+  int part = 0;
+  int node = -1;
+  glm::dvec3 a{0.0}, b{0.0};
+  double radius = 0;
+};
+
 struct BodyShape {
   std::vector<BodyPrimitive> parts;
+  std::vector<BodyHitVolume> hit_volumes;          // from the same shapes: head, chest, pelvis, fists, feet
+  std::array<int, 7> part_nodes{-1, -1, -1, -1, -1, -1, -1};  // the node of each anim::BodyPart
   double height = 0;           // standing height of the rest pose, metres
   double blend = 0;            // smooth-union radius, metres
   double weight_falloff = 0;   // skin weights fall to zero this far beyond the nearest part, metres
@@ -69,6 +81,15 @@ struct BodyShape {
 
 // Designs the body for the take's rest pose (rest rotations included).
 Result<BodyShape> design_body(const Take& take, const BodyRoles& roles);
+
+// Left/right node pairs for mirroring: the limbs' chains node by node, then any other off-spine
+// node with the node nearest its reflection on the other side (within 5% of the height, mutual).
+// Nodes in no pair are on the midline (the spine, the head) or have no partner.
+std::vector<std::pair<int, int>> mirror_pairs(const Take& take, const BodyRoles& roles);
+
+// What the runtime needs of the body, for a bout asset's extras.ringside.body: the body parts' node
+// names, hit volumes in their nodes' frames, and the mirror pairs (docs/pack.md, "Body").
+nlohmann::json body_extras(const Take& take, const BodyRoles& roles, const BodyShape& body);
 
 // Signed field of the body at p: negative inside, about the distance to the surface near it.
 double body_field(const BodyShape& body, const glm::dvec3& p);

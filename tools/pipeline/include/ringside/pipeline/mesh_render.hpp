@@ -3,12 +3,14 @@
 // pack report) and for tests that look at pixels without a GPU; the viewer renders with OpenGL.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "ringside/pipeline/raster.hpp"
-#include "ringside/pipeline/skinned_mesh.hpp"
 
 namespace ringside::pipeline {
 
@@ -20,12 +22,19 @@ struct MeshView {
   double pixels_per_metre = 200;
 };
 
+// One triangle list in one colour (linear RGBA).
+struct MeshDrawPart {
+  std::array<float, 4> colour{1, 1, 1, 1};
+  std::span<const std::uint32_t> indices;
+};
+
 class MeshCanvas {
  public:
   explicit MeshCanvas(Image& image);
-  // Draws the mesh's parts in their materials' colours with the given (posed) positions and normals.
-  void draw(const MeshView& view, const SkinnedMesh& mesh, const std::vector<Vec3>& positions,
-            const std::vector<Vec3>& normals);
+  // Draws triangle lists over posed positions and normals (3 floats per vertex, e.g. the runtime's
+  // SkinningJob output).
+  void draw(const MeshView& view, std::span<const MeshDrawPart> parts, std::span<const float> positions,
+            std::span<const float> normals);
   // Number of pixels drawn so far (tests check that a view is not empty).
   size_t pixels_drawn() const { return drawn_; }
 
