@@ -1,7 +1,67 @@
 set(RINGSIDE_TAKES_DIR /usr/share/assimp/models/BVH CACHE PATH "Where assimp-testmodels installs the raw takes")
 set(RINGSIDE_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
+set(RINGSIDE_MINI_BOUT ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
 
 include(GoogleTest)
+
+# Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
+# ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks).
+# Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
+function(ringside_finish_tests)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    get_test_property(${t} LABELS labels)
+    if(NOT labels)
+      message(FATAL_ERROR "CTest case ${t} has no label (unit, real, cli, js, fuzz, layers)")
+    endif()
+    get_test_property(${t} TIMEOUT timeout)
+    if(NOT timeout)
+      set_tests_properties(${t} PROPERTIES TIMEOUT 600)
+    endif()
+  endforeach()
+endfunction()
+
+# The runtime on its own: runtime libraries and GoogleTest only, over the project's checked-in
+# mini bout asset (tests/data/bout), so these run where neither the pipeline nor the raw takes are.
+add_executable(ringside_runtime_tests
+  runtime/test_actor.cpp
+  runtime/test_loader.cpp)
+target_include_directories(ringside_runtime_tests PRIVATE unit)
+target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::skin ringside::assets GTest::gtest_main)
+target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
+gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
+  PROPERTIES LABELS unit TIMEOUT 120)
+
+# The docs' example (docs/runtime.md) compiles and runs: the file is extracted from the page.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs_example.cpp
+  COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/runtime.md -DOUT=${CMAKE_CURRENT_BINARY_DIR}/docs_example.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/extract_example.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/docs/runtime.md ${CMAKE_CURRENT_SOURCE_DIR}/extract_example.cmake)
+add_executable(ringside_docs_example ${CMAKE_CURRENT_BINARY_DIR}/docs_example.cpp)
+target_link_libraries(ringside_docs_example PRIVATE ringside::anim ringside::skin ringside::assets)
+add_test(NAME unit.docs_runtime_example COMMAND ringside_docs_example ${RINGSIDE_MINI_BOUT})
+set_tests_properties(unit.docs_runtime_example PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "jab_01: right fist at [-0-9.]+ [-0-9.]+ [-0-9.]+ m")
+
+# The layer rule fails the configure when a runtime library links GL or the pipeline (shown once
+# each: a scratch configure of this project with RINGSIDE_LAYER_SELFTEST).
+set(_layer_kinds gl)
+if(RINGSIDE_BUILD_TOOLS)
+  list(APPEND _layer_kinds pipeline)  # needs the pipeline's own dependencies to configure
+endif()
+foreach(kind IN LISTS _layer_kinds)
+  add_test(NAME layers.rejects_${kind}
+    COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_BINARY_DIR}/layer_selftest_${kind}
+            -DRINGSIDE_LAYER_SELFTEST=${kind} -DRINGSIDE_BUILD_TESTS=OFF -DRINGSIDE_BUILD_BENCH=OFF
+            -DRINGSIDE_BUILD_TOOLS=$<IF:$<STREQUAL:${kind},pipeline>,ON,OFF>)
+  set_tests_properties(layers.rejects_${kind} PROPERTIES LABELS "unit;layers" TIMEOUT 120 WILL_FAIL FALSE
+    PASS_REGULAR_EXPRESSION "layer check: the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)")
+endforeach()
+
+if(NOT RINGSIDE_BUILD_TOOLS)
+  ringside_finish_tests()
+  return()
+endif()
 
 add_library(ringside_test_support STATIC support/reference_bvh.cpp support/gltf_reference.cpp support/transition_metric.cpp)
 target_include_directories(ringside_test_support PUBLIC support)
@@ -24,17 +84,24 @@ target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside::a
 target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
-  PROPERTIES FIXTURES_SETUP unit_glbs)
+# The pipeline's suites that use only the project's own test data are unit tests; the rest read the
+# raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
+set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf*:FileIo*:ErrorMetric*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeJobs*:RuntimeRepertoire.Hand*")
+gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
+  PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT 300)
+gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
+  PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT 600)
 
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 
 # The manifest's hashes match the installed takes.
 add_test(NAME takes.manifest_hashes COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-takes)
+set_tests_properties(takes.manifest_hashes PROPERTIES LABELS real TIMEOUT 60)
 
 # The Khronos glTF validator over every .glb the tests above wrote: no errors, no warnings.
 find_program(NODE node REQUIRED)
 add_test(NAME gltf_validator.test_outputs
   COMMAND ${NODE} ${CMAKE_SOURCE_DIR}/tests/js/validate.mjs --no-warnings ${RINGSIDE_TEST_OUT})
-set_tests_properties(gltf_validator.test_outputs PROPERTIES FIXTURES_REQUIRED "unit_glbs;cli_glbs")
+set_tests_properties(gltf_validator.test_outputs PROPERTIES FIXTURES_REQUIRED "unit_glbs;cli_glbs" LABELS js TIMEOUT 300)
+ringside_finish_tests()

@@ -24,6 +24,7 @@ function(ringside_cli_test name)
     list(APPEND defs "-DFILE=${T_FILE}")
   endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${RUN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300)
   if(DEFINED T_FIXTURE)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_FIXTURE})
   endif()
@@ -87,7 +88,8 @@ ringside_cli_test(error_directory_input ARGS ingest|${BVH}|-o|${OUT}/dir.glb EXI
 ringside_cli_test(error_unwritable_output ARGS ingest|${BVH}/good.bvh|-o|${OUT}/no/such/dir/out.glb EXIT 3
                   STDERR "out.glb: error: cannot write: No such file or directory" NO_FILE ${OUT}/no/such/dir/out.glb)
 ringside_cli_test(error_inspect_missing ARGS inspect|${OUT}/missing.glb EXIT 3 STDERR "missing.glb: error: cannot read")
-ringside_cli_test(error_inspect_not_gltf ARGS inspect|${BVH}/../bvh/good.bvh.glb EXIT 3 STDERR "cannot read")
+ringside_cli_test(error_inspect_not_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb EXIT 1
+                  STDERR "not_gltf.glb: error: .*glTF")
 
 # The real takes, through the CLI.
 foreach(take Boxing_Toes 01_01 01_03)
@@ -158,7 +160,7 @@ set_tests_properties(cli.segment_default PROPERTIES FIXTURES_REQUIRED bt_glb FIX
 set_tests_properties(cli.segment_weigh cli.segment_suggest PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.segment_weigh PROPERTIES FIXTURES_SETUP reweighed)
 set_tests_properties(cli.segment_suggest PROPERTIES FIXTURES_SETUP draft)
-set_tests_properties(cli.repertoire_weights_are_measured PROPERTIES FIXTURES_REQUIRED reweighed)
+set_tests_properties(cli.repertoire_weights_are_measured PROPERTIES FIXTURES_REQUIRED reweighed LABELS cli TIMEOUT 60)
 set_tests_properties(cli.lint_draft PROPERTIES FIXTURES_REQUIRED draft)
 
 # simplify and error: the budget is met and reported, per clip too; bad budgets and inputs.
@@ -168,7 +170,7 @@ ringside_cli_test(simplify_take ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/b
                   STDOUT "keys +67518 -> .*ratio [4-9]\\.[0-9]+:1.*error +max 0\\.[0-9]+ mm, p99 .*budget 1 mm.*MB/s"
                   FILE ${OUT}/bt_simplified.json FIXTURE cli_glbs)
 ringside_cli_test(simplify_clips ARGS simplify|${OUT}/clips.glb|-o|${OUT}/clips_simplified.glb|--tolerance-mm|0.5|--json
-                  STDOUT "\"max_mm\": 0\\.[0-4].*\"keys_before\": [0-9]+" FILE ${OUT}/clips_simplified.glb FIXTURE cli_glbs)
+                  STDOUT "\"maxMm\": 0\\.[0-4].*\"keysBefore\": [0-9]+" FILE ${OUT}/clips_simplified.glb FIXTURE cli_glbs)
 ringside_cli_test(error_simplified ARGS error|${OUT}/Boxing_Toes.glb|${OUT}/bt_simplified.glb|--joints
                   STDOUT "Boxing_Toes: max 0\\.[0-9]+ mm .*over 3069 samples.*LeftWrist +max")
 ringside_cli_test(simplify_zero_tolerance ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/bt_zero.glb|--tolerance-mm|0 EXIT 2
@@ -189,7 +191,7 @@ set_tests_properties(cli.simplify_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
 set(GLTFPACK ${CMAKE_SOURCE_DIR}/tests/js/node_modules/.bin/gltfpack)
 add_test(NAME cli.error_reads_gltfpack_meshopt
   COMMAND sh -c "'${GLTFPACK}' -i '${OUT}/Boxing_Toes.glb' -o '${OUT}/bt_gltfpack_cc.glb' -af 0 -cc >/dev/null && $<TARGET_FILE:ringside> error '${OUT}/Boxing_Toes.glb' '${OUT}/bt_gltfpack_cc.glb'")
-set_tests_properties(cli.error_reads_gltfpack_meshopt PROPERTIES FIXTURES_REQUIRED bt_glb
+set_tests_properties(cli.error_reads_gltfpack_meshopt PROPERTIES FIXTURES_REQUIRED bt_glb LABELS "cli;js" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "Boxing_Toes: max 1\\.[0-9]+ mm .*over 3069 samples")
 
 # pack: the bout asset from the default repertoire, Draco and plain; bad inputs; two other loaders
@@ -225,12 +227,21 @@ add_test(NAME loaders.three_draco_agrees_with_inspect
   COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout.glb' --json > '${OUT}/bout.inspect.json' && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout.inspect.json' --three '${OUT}/bout.glb'")
 add_test(NAME loaders.three_and_assimp_plain_agree_with_inspect
   COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout_plain.glb' --json > '${OUT}/bout_plain.inspect.json' && '${ASSIMP}' dump '${OUT}/bout_plain.glb' '${OUT}/bout_plain.assimp.xml' >/dev/null && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout_plain.inspect.json' --three '${OUT}/bout_plain.glb' --assimp-dump '${OUT}/bout_plain.assimp.xml'")
-set_tests_properties(loaders.three_draco_agrees_with_inspect PROPERTIES FIXTURES_REQUIRED bout_glb
+set_tests_properties(loaders.three_draco_agrees_with_inspect PROPERTIES FIXTURES_REQUIRED bout_glb LABELS js TIMEOUT 300
   PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations")
-set_tests_properties(loaders.three_and_assimp_plain_agree_with_inspect PROPERTIES FIXTURES_REQUIRED bout_plain_glb
+set_tests_properties(loaders.three_and_assimp_plain_agree_with_inspect PROPERTIES FIXTURES_REQUIRED bout_plain_glb LABELS js TIMEOUT 300
   PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations.*assimp: 21 joints, 36 animations")
 # The validator over both, explicitly (gltf_validator.test_outputs also covers them).
 add_test(NAME gltf_validator.bout_draco_and_plain
   COMMAND ${NODE} ${JS}/validate.mjs --no-warnings ${OUT}/bout.glb ${OUT}/bout_plain.glb)
-set_tests_properties(gltf_validator.bout_draco_and_plain PROPERTIES FIXTURES_REQUIRED "bout_glb;bout_plain_glb"
+set_tests_properties(gltf_validator.bout_draco_and_plain PROPERTIES FIXTURES_REQUIRED "bout_glb;bout_plain_glb" LABELS js TIMEOUT 300
   PASS_REGULAR_EXPRESSION "bout.glb: 0 errors, 0 warnings.*bout_plain.glb: 0 errors, 0 warnings")
+
+# The runtime tests' mini bout asset is exactly what tests/data/bout/make packs from the project's
+# own synthetic take (provenance and pack determinism, without the raw takes).
+set(MINI ${CMAKE_SOURCE_DIR}/tests/data/bout)
+ringside_cli_test(mini_bout_pack ARGS pack|--repertoire|${MINI}/mini_repertoire.xml|--spacing-mm|14|-q|-o|${OUT}/mini_bout.glb
+                  FILE ${OUT}/mini_bout.glb FIXTURE mini_bout)
+add_test(NAME cli.mini_bout_is_reproducible COMMAND ${CMAKE_COMMAND} -E compare_files ${MINI}/mini_bout.glb ${OUT}/mini_bout.glb)
+set_tests_properties(cli.mini_bout_is_reproducible PROPERTIES FIXTURES_REQUIRED mini_bout LABELS cli TIMEOUT 60)
+ringside_finish_tests()

@@ -31,7 +31,7 @@ namespace {
 // The default repertoire's clips: cut (full rate) and simplified at 0.25 mm as the pack does.
 struct Clips {
   pipeline::Take take, cut, simplified;
-  AnimationSet set;  // runtime view of `simplified`
+  std::shared_ptr<const AnimationSet> set;  // runtime view of `simplified`
 };
 
 const Clips& clips() {
@@ -56,10 +56,18 @@ const Clips& clips() {
       a.extras = extras;
     }
     const auto bytes = pipeline::write_take_glb(x.simplified);
-    x.set = std::move(assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "clips")).value();
+    x.set = std::make_shared<const AnimationSet>(
+        std::move(assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "clips")).value());
     return x;
   }();
   return c;
+}
+
+// An actor over the default repertoire's clips.
+Actor make_actor(const ActorOptions& o = {}) {
+  auto a = Actor::create(clips().set, o);
+  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().format());
+  return std::move(a).value();
 }
 
 glm::dquat dq(Quat q) { return glm::dquat(q.w, q.x, q.y, q.z); }
@@ -145,7 +153,7 @@ TEST(RuntimeSampling, KeysMidpointsClampLoopAndCursor) {
   EXPECT_EQ(out[1].translation.y, 1.0f);  // untracked: the rest transform
 
   // Cursor: sequential, random and backwards access give identical results to no cursor.
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   const Clip& jab = set.clips[set.find_clip("jab_01")];
   SamplingCursor cur;
   cur.reset(jab);
@@ -163,7 +171,7 @@ TEST(RuntimeSampling, KeysMidpointsClampLoopAndCursor) {
 }
 
 TEST(RuntimeJobs, EveryInvalidInputIsRejected) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   const Clip& clip = set.clips[0];
   std::vector<Transform> pose(set.skeleton.size());
   std::vector<Float4x4> model(set.skeleton.size());
@@ -244,19 +252,20 @@ TEST(RuntimeJobs, EveryInvalidInputIsRejected) {
 
 TEST(RuntimeSampling, SimplifiedClipsMatchTheIngestedTakeWithinTheBudget) {
   const auto& c = clips();
-  std::vector<Transform> pose(c.set.skeleton.size());
+  const AnimationSet& set = *c.set;
+  std::vector<Transform> pose(set.skeleton.size());
   std::vector<Float4x4> model(pose.size());
   std::vector<pipeline::LocalTransform> local, world;
   double worst = 0;
   for (size_t a = 0; a < c.cut.animations.size(); ++a) {
     const auto& src = c.cut.animations[a];
-    const Clip& clip = c.set.clips[c.set.find_clip(src.name)];
+    const Clip& clip = set.clips[set.find_clip(src.name)];
     SamplingCursor cur;
     cur.reset(clip);
     for (double t = 0; t <= src.duration() + 1e-9; t += 1.0 / c.take.frame_rate) {
-      SampleJob job{&c.set.skeleton, &clip, float(t), Wrap::Clamp, &cur, pose};
+      SampleJob job{&set.skeleton, &clip, float(t), Wrap::Clamp, &cur, pose};
       ASSERT_TRUE(job.run());
-      ASSERT_TRUE((LocalToModelJob{&c.set.skeleton, pose, {}, model}).run());
+      ASSERT_TRUE((LocalToModelJob{&set.skeleton, pose, {}, model}).run());
       pipeline::sample_local_pose(c.cut, src, t, local);
       pipeline::local_to_world(c.cut, local, world);
       for (size_t j = 0; j < pose.size(); ++j) {
@@ -269,7 +278,7 @@ TEST(RuntimeSampling, SimplifiedClipsMatchTheIngestedTakeWithinTheBudget) {
 }
 
 TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   std::vector<int> moves;
   for (size_t i = 0; i < set.clips.size(); ++i)
     if (set.clips[i].action.rfind("step_", 0) == 0 || set.clips[i].action.rfind("turn_", 0) == 0) moves.push_back(int(i));
@@ -279,7 +288,7 @@ TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
     for (int b : moves) {
       ActorOptions o;
       o.transition = TransitionMode::Cut;
-      Actor actor(set, o);
+      Actor actor = make_actor(o);
       actor.play(a);
       actor.queue(b);
       std::vector<double> step_len;
@@ -325,12 +334,12 @@ TEST(RuntimeRepertoire, HandBuiltActionsetPicksTheMatrixProduct) {
 }
 
 TEST(RuntimeRepertoire, SameSeedSameClipsAndUnknownActionsDoNothing) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   const auto run = [&](std::uint64_t seed) {
     ActorOptions o;
     o.seed = seed;
     o.perturbation = 1.0f;  // large, so the seed matters
-    Actor actor(set, o);
+    Actor actor = make_actor(o);
     std::vector<int> chosen;
     const char* actions[] = {"jab", "step_back", "turn_left_small", "jab", "step_left"};
     for (int i = 0; i < 40; ++i) {
@@ -342,24 +351,33 @@ TEST(RuntimeRepertoire, SameSeedSameClipsAndUnknownActionsDoNothing) {
   };
   EXPECT_EQ(run(42), run(42));
   EXPECT_NE(run(42), run(43));
-  Actor actor(set);
+  Actor actor = make_actor();
   const int before = actor.clip();
   EXPECT_EQ(actor.perform("kick"), PerformResult::UnknownAction);
   EXPECT_EQ(actor.clip(), before);
-  // The attribute state steers the choice: tired prefers the jab clips weighed tired.
-  EXPECT_TRUE(actor.set_attribute("tired", 1.0f));
+  // The attribute state steers the choice: fully tired, the jab is the clip weighed most tired.
   EXPECT_FALSE(actor.set_attribute("sleepy", 1.0f));
+  ASSERT_TRUE(actor.set_attribute("tired", 1.0f));
+  const Actionset& jabs = *set.repertoire.find("jab");
+  const int tired = attribute_index("tired");
+  int most_tired = jabs.clips[0];
+  float best = -1;
+  for (size_t c = 0; c < jabs.clips.size(); ++c)
+    if (jabs.weights[c * attribute_count() + tired] > best) best = jabs.weights[c * attribute_count() + tired], most_tired = jabs.clips[c];
+  for (int guard = 0; !actor.idle() && guard < 1000; ++guard) actor.step(0.01f);
+  ASSERT_EQ(actor.perform("jab"), PerformResult::Started);
+  EXPECT_EQ(actor.clip(), most_tired) << set.clips[actor.clip()].name;
 }
 
 TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   ActorOptions o;
   o.transition = TransitionMode::Cut;
   const int turn = set.find_clip("turn_left_small_01"), jab = set.find_clip("jab_01");
   ASSERT_GE(turn, 0);
   ASSERT_GE(jab, 0);
   for (float dt : {0.01f, 0.004f, 0.033f}) {
-    Actor actor(set, o);
+    Actor actor = make_actor(o);
     actor.play(turn);
     for (int guard = 0; guard < 1000 && actor.time() < 0.23f; ++guard) actor.step(dt);
     const float asked = actor.time();
@@ -376,7 +394,7 @@ TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
     EXPECT_LE(before, mark + 1e-5f);
   }
   // A punch is not interrupted: the queued action starts when it ends.
-  Actor actor(set, o);
+  Actor actor = make_actor(o);
   actor.play(jab);
   actor.step(0.1f);
   EXPECT_EQ(actor.perform("step_back"), PerformResult::Queued);
@@ -390,11 +408,11 @@ TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
 }
 
 TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   const int jab = set.find_clip("jab_01");
   const Clip& c = set.clips[jab];
   ASSERT_FALSE(c.events.empty());
-  Actor actor(set);
+  Actor actor = make_actor();
   actor.play(jab);
   int impacts = 0, finished = 0;
   float impact_time = -1;
@@ -411,13 +429,13 @@ TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
 }
 
 TEST(RuntimeActor, BlendedTransitionsJumpLessThanACut) {
-  const auto& set = clips().set;
+  const AnimationSet& set = *clips().set;
   std::vector<std::pair<int, int>> pairs;
   for (size_t a = 0; a < set.clips.size(); a += 3)
     for (size_t b = 1; b < set.clips.size(); b += 4) pairs.emplace_back(int(a), int(b));
-  const auto cut = measure_transition_jumps(set, pairs, TransitionMode::Cut, 0.2f);
-  const auto fade = measure_transition_jumps(set, pairs, TransitionMode::Crossfade, 0.2f);
-  const auto inert = measure_transition_jumps(set, pairs, TransitionMode::Inertialize, 0.2f);
+  const auto cut = measure_transition_jumps(clips().set, pairs, TransitionMode::Cut, 0.2f);
+  const auto fade = measure_transition_jumps(clips().set, pairs, TransitionMode::Crossfade, 0.2f);
+  const auto inert = measure_transition_jumps(clips().set, pairs, TransitionMode::Inertialize, 0.2f);
   std::printf("velocity jump, m/s (max / median over %zu pairs): cut %.2f / %.2f, crossfade %.2f / %.2f, inertialization %.2f / %.2f\n",
               pairs.size(), cut.max, cut.median, fade.max, fade.median, inert.max, inert.median);
   EXPECT_LT(fade.median, cut.median);
@@ -425,41 +443,41 @@ TEST(RuntimeActor, BlendedTransitionsJumpLessThanACut) {
 }
 
 TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
-  pipeline::PackOptions po;
-  po.repertoire = source_path("annotations/repertoire.xml");
-  auto bytes = pipeline::pack_bout(po);
-  ASSERT_TRUE(bytes) << bytes.error().format();
-  auto bout = assets::load_bout_memory({reinterpret_cast<const char*>(bytes->data()), bytes->size()}, "bout.glb");
+  // The bout.glb that the CLI test cli.pack_default packs once per test run (fixture bout_glb).
+  auto bout = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
   ASSERT_TRUE(bout) << bout.error().format();
   const auto& a = bout.value();
-  EXPECT_EQ(a.animation.clips.size(), 36u);
-  EXPECT_EQ(a.mesh.lods.size(), 3u);
-  EXPECT_EQ(a.mesh.skin_joints.size(), 21u);
-  EXPECT_EQ(a.mesh.materials.size(), 5u);
-  EXPECT_EQ(a.mesh.lods[0].triangle_count(), 16000u);
-  EXPECT_NE(a.animation.repertoire.find("jab"), nullptr);
+  const AnimationSet& set = *a.animation;
+  const assets::SkinnedMesh& mesh = *a.mesh;
+  EXPECT_EQ(set.clips.size(), 36u);
+  EXPECT_EQ(mesh.lods.size(), 3u);
+  EXPECT_EQ(mesh.skin_joints.size(), 21u);
+  EXPECT_EQ(mesh.materials.size(), 5u);
+  EXPECT_EQ(mesh.lods[0].triangle_count(), 16000u);
+  EXPECT_NE(set.repertoire.find("jab"), nullptr);
 
-  // Two actors share the asset and keep their own colours and state.
-  auto red = assets::make_actor(a), blue = assets::make_actor(a);
-  blue.colours[2] = {0.05f, 0.1f, 0.8f, 1};
-  EXPECT_NE(red.colours[2], blue.colours[2]);
-  red.play(a.animation.find_clip("jab_01"));
+  // Two actors share the asset and keep their own state; the look starts from the materials.
+  auto red = assets::make_actor(a).value(), blue = assets::make_actor(a).value();
+  const auto look = assets::default_look(a);
+  ASSERT_EQ(look.colours.size(), mesh.materials.size());
+  EXPECT_EQ(look.colours[2], mesh.materials[2].base_color);
+  red.play(set.find_clip("jab_01"));
   red.step(0.19f);
   EXPECT_NE(red.clip(), blue.clip());
 
   // Sampling bout.glb itself (milliseconds API) against the ingested take's cut clips, every frame.
   {
     const auto& c = clips();
-    std::vector<Transform> pose(a.animation.skeleton.size());
+    std::vector<Transform> pose(set.skeleton.size());
     std::vector<Float4x4> world_m(pose.size());
     std::vector<pipeline::LocalTransform> local, world;
     double worst = 0;
     for (const auto& src : c.cut.animations) {
-      const int ci = a.animation.find_clip(src.name);
+      const int ci = set.find_clip(src.name);
       ASSERT_GE(ci, 0) << src.name;
       for (int f = 0; f / c.take.frame_rate <= src.duration() + 1e-9; ++f) {
-        ASSERT_TRUE(sample_ms(a.animation.skeleton, a.animation.clips[ci], f * 1000.0 / c.take.frame_rate, pose));
-        ASSERT_TRUE((LocalToModelJob{&a.animation.skeleton, pose, {}, world_m}).run());
+        ASSERT_TRUE(sample_ms(set.skeleton, set.clips[ci], f * 1000.0 / c.take.frame_rate, pose));
+        ASSERT_TRUE((LocalToModelJob{&set.skeleton, pose, {}, world_m}).run());
         pipeline::sample_local_pose(c.cut, src, f / c.take.frame_rate, local);
         pipeline::local_to_world(c.cut, local, world);
         for (size_t j = 0; j < pose.size(); ++j)
@@ -469,10 +487,10 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
     EXPECT_LT(worst, 0.00025 + 0.00002) << "bout.glb vs the ingested take: " << worst * 1000 << " mm";
   }
 
-  const auto& lod = a.mesh.lods[0];
-  std::vector<Float4x4> model(a.animation.skeleton.size()), palette(a.mesh.skin_joints.size());
-  ASSERT_TRUE(red.model(model));
-  ASSERT_TRUE((skin::PaletteJob{model, a.mesh.skin_joints, a.mesh.inverse_bind, palette}).run());
+  const auto& lod = mesh.lods[0];
+  const auto model = red.model();
+  std::vector<Float4x4> palette(mesh.skin_joints.size());
+  ASSERT_TRUE((skin::PaletteJob{model, mesh.skin_joints, mesh.inverse_bind, palette}).run());
   std::vector<float> out_p(lod.positions.size()), out_n(lod.normals.size());
   ASSERT_TRUE((skin::SkinningJob{palette, lod.positions, lod.normals, lod.joints, lod.weights, out_p, out_n}).run());
   double worst = 0;
@@ -482,27 +500,10 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
       const double w = lod.weights[4 * v + k];
       if (w == 0) continue;
       const int j = lod.joints[4 * v + k];
-      const glm::dmat4 M = glm::dmat4(glm::make_mat4(model[a.mesh.skin_joints[j]].m)) * glm::dmat4(glm::make_mat4(a.mesh.inverse_bind[j].m));
+      const glm::dmat4 M = glm::dmat4(glm::make_mat4(model[mesh.skin_joints[j]].m)) * glm::dmat4(glm::make_mat4(mesh.inverse_bind[j].m));
       acc += w * glm::dvec3(M * glm::dvec4(lod.positions[3 * v], lod.positions[3 * v + 1], lod.positions[3 * v + 2], 1.0));
     }
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(acc[c] - out_p[3 * v + c]));
   }
   EXPECT_LT(worst, 1e-5) << worst;
-}
-
-TEST(RuntimeAssets, FilesThatAreNotBoutAssetsAreClearErrors) {
-  const auto& c = clips();
-  const auto bytes = pipeline::write_take_glb(c.take);
-  auto r = assets::load_bout_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take.glb");
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().format().find("take.glb: error: not a bout asset"), std::string::npos) << r.error().format();
-  auto g = assets::load_bout_memory("this is not glTF", "junk.glb");
-  ASSERT_FALSE(g);
-  EXPECT_EQ(g.error().kind, ErrorKind::BadInput);
-  auto m = assets::load_bout("/nonexistent/bout.glb");
-  ASSERT_FALSE(m);
-  EXPECT_EQ(m.error().kind, ErrorKind::Io);
-  auto s = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take.glb");
-  ASSERT_TRUE(s) << s.error().format();
-  EXPECT_EQ(s->clips.size(), 1u);
 }
