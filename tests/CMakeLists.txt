@@ -86,7 +86,7 @@ target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The pipeline's suites that use only the project's own test data are unit tests; the rest read the
 # raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
-set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf*:FileIo*:ErrorMetric*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeJobs*:RuntimeRepertoire.Hand*")
+set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT 300)
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "real." TEST_FILTER "-${_own_data}"

@@ -139,6 +139,29 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.model_.resize(n);
   a.rot_decay_.resize(n);
   a.cursor_.key.reserve(max_tracks);  // so that reset() never allocates in step()
+  a.part_of_node_.assign(n, -1);
+  if (s.body.has_parts()) {
+    for (int p = 0; p < kBodyPartCount; ++p) {
+      auto& chain = a.part_chain_[p];
+      for (int k = s.body.nodes[p]; k >= 0; k = s.skeleton.parents[k]) chain.insert(chain.begin(), static_cast<std::uint16_t>(k));
+      a.part_of_node_[s.body.nodes[p]] = static_cast<std::int8_t>(p);
+    }
+    auto& all = a.part_chain_[kBodyPartCount];
+    for (int p = 0; p < kBodyPartCount; ++p) all.insert(all.end(), a.part_chain_[p].begin(), a.part_chain_[p].end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    for (const auto& c : s.clips) {
+      auto& per_part = a.part_tracks_.emplace_back();
+      for (int p = 0; p <= kBodyPartCount; ++p)
+        for (std::uint16_t node : a.part_chain_[p]) {
+          const int src = options.mirror ? s.body.mirror[node] : node;
+          for (int k = 0; k < 2; ++k)
+            if (src <= c.max_node && c.node_tracks[2 * src + k] >= 0)
+              per_part[p].push_back(static_cast<std::uint16_t>(c.node_tracks[2 * src + k]));
+        }
+    }
+  }
+  a.track_scratch_.reserve(2 * n);
   a.clip_ = a.choose(idle);
   a.cursor_.reset(s.clips[a.clip_]);
   if (options.keep_previous_pose) {
@@ -268,9 +291,57 @@ void Actor::evaluate_full() const {
   full_stamp_ = local_epoch_;
 }
 
+void Actor::evaluate_part(int part) const {
+  const auto& chain = part_chain_[part];
+  const auto& mirror = set_->body.mirror;
+  // Sample the tracks of the chain's nodes not yet known this step, in one pass.
+  track_scratch_.clear();
+  const Clip& c = set_->clips[clip_];
+  for (std::uint16_t t : part_tracks_[clip_][part]) {
+    const int node = c.tracks[t].node;
+    if (local_stamp_[options_.mirror ? mirror[node] : node] != local_epoch_) track_scratch_.push_back(t);
+  }
+  if (!track_scratch_.empty() || std::any_of(chain.begin(), chain.end(), [&](int k) { return local_stamp_[k] != local_epoch_; })) {
+    const auto& rest = set_->skeleton.rest;
+    auto& raw = options_.mirror ? sample_ : local_;
+    for (std::uint16_t k : chain)
+      if (local_stamp_[k] != local_epoch_) {
+        const int src = options_.mirror ? mirror[k] : k;
+        raw[src] = rest[src];
+      }
+    sample_tracks(c, track_scratch_, time_, cursor_.clip == &c ? &cursor_ : nullptr, raw);
+    const bool blending = transitioning_ && time_ < options_.transition_s;
+    for (std::uint16_t k : chain)
+      if (local_stamp_[k] != local_epoch_) {
+        if (options_.mirror) local_[k] = reflect(sample_[mirror[k]]);
+        if (blending) local_[k] = blend(k, local_[k], time_);
+        local_stamp_[k] = local_epoch_;
+      }
+  }
+  const auto& parents = set_->skeleton.parents;
+  for (std::uint16_t k : chain)
+    if (world_stamp_[k] != world_epoch_) {
+      const int p = parents[k];
+      world_[k] = (p < 0 ? start_ : world_[p]) * local_[k];
+      world_stamp_[k] = world_epoch_;
+    }
+}
+
+std::array<Transform, kBodyPartCount> Actor::body_parts() const {
+  std::array<Transform, kBodyPartCount> out;
+  if (!set_->body.has_parts()) return out;
+  evaluate_part(kBodyPartCount);
+  for (int p = 0; p < kBodyPartCount; ++p) out[p] = world_[set_->body.nodes[p]];
+  return out;
+}
+
 Transform Actor::world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
   if (world_stamp_[node] == world_epoch_) return world_[node];
+  if (part_of_node_[node] >= 0) {
+    evaluate_part(part_of_node_[node]);
+    return world_[node];
+  }
   // The chain up to the first node whose world transform is known this step, then down again.
   int depth = 0;
   for (int k = node; k >= 0 && world_stamp_[k] != world_epoch_; k = set_->skeleton.parents[k]) chain_[depth++] = k;

@@ -128,6 +128,14 @@ void SampleJob::sample() const {
   for (size_t i = 0; i < c.tracks.size(); ++i) sample_track(c, i, t, bucket, cursor, output[c.tracks[i].node]);
 }
 
+void sample_tracks(const Clip& c, std::span<const std::uint16_t> tracks, float time, SamplingCursor* cursor,
+                   std::span<Transform> output) {
+  assert(c.indexed && (!cursor || cursor->clip == &c));
+  const float t = clamp_time(c, time, Wrap::Clamp);
+  const int bucket = static_cast<int>(t * (1.0f / Clip::kBucket));
+  for (std::uint16_t i : tracks) sample_track(c, i, t, bucket, cursor, output[c.tracks[i].node]);
+}
+
 Transform sample_node(const Clip& c, int node, const Transform& rest, float time, SamplingCursor* cursor) {
   assert(c.indexed && (!cursor || cursor->clip == &c));
   Transform out = rest;

@@ -121,10 +121,10 @@ void BM_ActionsetChoice(benchmark::State& state) {
 }
 BENCHMARK(BM_ActionsetChoice);
 
-// An actor stepping at 100 Hz through a fixed action sequence, and per step: nothing else (what a
-// headless bout pays between queries, arg 1 = 0), the seven body parts' world transforms (arg 1 = 1:
-// what perception and hit tests need), or the full pose and model matrices (arg 1 = 2: what a viewer
-// needs). Arg 0 picks the transition: 0 crossfade, 1 inertialization.
+// An actor stepping at 100 Hz through a fixed action sequence, and per step (arg 1): 0 nothing else
+// (what a headless bout pays between queries), 1 the seven body parts' world transforms, 2 the full
+// pose and model matrices (what a viewer needs), 3 the head alone (gaze), 4 one fist (a hit test's
+// striker), 5 head, chest and pelvis (a hit test's targets). Arg 0: 0 crossfade, 1 inertialization.
 void BM_ActorStep(benchmark::State& state) {
   ActorOptions o;
   o.transition = state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
@@ -135,15 +135,22 @@ void BM_ActorStep(benchmark::State& state) {
   for (auto _ : state) {
     if (actor.idle()) actor.perform(actions[i++ % 5]);
     actor.step(0.01f);
-    if (query == 1) {
-      for (int p = 0; p < kBodyPartCount; ++p) benchmark::DoNotOptimize(actor.world(static_cast<BodyPart>(p)));
-    } else if (query == 2) {
-      benchmark::DoNotOptimize(actor.model().data());
+    switch (query) {
+      case 1: benchmark::DoNotOptimize(actor.body_parts()); break;
+      case 2: benchmark::DoNotOptimize(actor.model().data()); break;
+      case 3: benchmark::DoNotOptimize(actor.world(BodyPart::Head)); break;
+      case 4: benchmark::DoNotOptimize(actor.world(BodyPart::RightFist)); break;
+      case 5:
+        for (BodyPart p : {BodyPart::Head, BodyPart::Chest, BodyPart::Pelvis}) benchmark::DoNotOptimize(actor.world(p));
+        break;
+      default: break;
     }
   }
-  state.SetLabel(query == 0 ? "step only" : query == 1 ? "step + 7 body parts" : "step + full pose + model");
+  const char* labels[] = {"step only", "step + 7 body parts", "step + full pose + model", "step + head",
+                          "step + right fist", "step + head, chest, pelvis"};
+  state.SetLabel(labels[query]);
 }
-BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5}});
 
 }  // namespace
 

@@ -139,6 +139,7 @@ TEST(Actor, CorrectionsDuringATransitionMoveTheWholeBoxerRigidly) {
     Actor a = make(o), b = make(o);
     a.perform("jab"), b.perform("jab");
     for (int i = 0; i < 5; ++i) a.step(0.01f), b.step(0.01f);  // mid-blend from guard into the jab
+    (void)a.model(), (void)a.world(BodyPart::Head);  // cached for this step: the correction must refresh them
     a.correct(0.03f, -0.02f);
     const auto pa = a.model(), pb = b.model();
     for (size_t n = 0; n < pa.size(); ++n) {
@@ -148,6 +149,30 @@ TEST(Actor, CorrectionsDuringATransitionMoveTheWholeBoxerRigidly) {
     a.step(0.01f), b.step(0.01f);
     EXPECT_LT(dist(a.world(BodyPart::Head).translation - b.world(BodyPart::Head).translation, {0.03f, 0, -0.02f}), 1e-5f);
   }
+}
+
+TEST(Actor, ATransitionAfterRootMotionStartsWhereThePreviousClipEnded) {
+  // The pose a blend starts from is re-expressed in the next clip's frame: no jump back by the
+  // step's travel or turn at the switch, for every blend and both stances.
+  for (bool mirror : {false, true})
+    for (auto mode : {TransitionMode::Cut, TransitionMode::Crossfade, TransitionMode::Inertialize})
+      for (const char* first : {"step_forward_01", "step_left_01", "turn_left_large_01"}) {
+        ActorOptions o;
+        o.mirror = mirror;
+        o.transition = mode;
+        Actor a = make(o);
+        a.play(clip(first));
+        a.queue(clip("jab_01"));
+        float worst = 0;
+        Float3 last = a.world(BodyPart::Head).translation;
+        for (int i = 0; i < 100; ++i) {
+          a.step(0.01f);
+          const Float3 now = a.world(BodyPart::Head).translation;
+          worst = std::max(worst, dist(now, last));
+          last = now;
+        }
+        EXPECT_LT(worst, 0.03f) << first << " mirror " << mirror << " mode " << int(mode);  // head speed < 3 m/s
+      }
 }
 
 TEST(Actor, BodyPartWorldTransformsEqualTheFullModelPose) {
@@ -163,10 +188,14 @@ TEST(Actor, BodyPartWorldTransformsEqualTheFullModelPose) {
         if (parts.idle()) parts.perform(actions[(i / 7) % 7]), full.perform(actions[(i / 7) % 7]);
         parts.step(0.01f), full.step(0.01f);
         const auto model = full.model();
+        // One part at a time on even steps (each its own chain), all seven at once on odd ones.
+        const auto all = (i % 2) ? parts.body_parts() : std::array<Transform, kBodyPartCount>{};
         for (int p = 0; p < kBodyPartCount; ++p) {
           const int n = set().body.nodes[p];
-          const Transform w = parts.world(static_cast<BodyPart>(p));
+          const Transform w = (i % 2) ? all[p] : parts.world(static_cast<BodyPart>(p));
           worst = std::max(worst, double(dist(w.translation, {model[n].m[12], model[n].m[13], model[n].m[14]})));
+          const Float3 x_axis = rotate(w.rotation, {1, 0, 0});  // the rotation too
+          worst = std::max(worst, double(dist(x_axis, {model[n].m[0], model[n].m[1], model[n].m[2]})));
         }
         ASSERT_EQ(parts.clip(), full.clip());
       }
@@ -333,7 +362,13 @@ TEST(Actor, StepsNeverAllocate) {
   o.keep_previous_pose = true;
   ActorOptions m = o;
   m.mirror = true;
-  Actor a = make(o), b = make(m);
+  // Clips of different track counts: the jab gets 60 more (copies of its tracks, same result).
+  auto wide = std::make_shared<AnimationSet>(set());
+  Clip& jab = wide->clips[clip("jab_01")];
+  const auto tracks = jab.tracks;
+  for (int k = 0; k < 60; ++k) jab.tracks.push_back(tracks[k % tracks.size()]);
+  jab.build_index();
+  Actor a = Actor::create(wide, o).value(), b = Actor::create(wide, m).value();
   const char* actions[] = {"jab", "step_forward", "turn_left_large", "cross", "block", "step_right"};
   g_allocations = 0;
   g_counting = true;

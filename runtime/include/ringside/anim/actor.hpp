@@ -154,6 +154,8 @@ class Actor {
   // World transform of one node or body part, evaluating only its chain; cached for the step.
   Transform world(int node) const;
   Transform world(BodyPart part) const { return world(set_->body.node(part)); }
+  // All seven body parts at once (BodyPart order): their chains' tracks sampled in one pass.
+  std::array<Transform, kBodyPartCount> body_parts() const;
   // The local pose (root node in world space, placement applied), evaluated once per step.
   std::span<const Transform> pose() const;
   // The pose at the end of the previous step (keep_previous_pose); empty otherwise.
@@ -173,6 +175,7 @@ class Actor {
   Transform blend(int node, const Transform& raw, float t) const;      // the transition applied at clip time t
   void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
   void evaluate_full() const;
+  void evaluate_part(int part) const;  // one body part's chain, its tracks sampled in one pass
   void invalidate_local() { ++local_epoch_, ++world_epoch_; }
   void invalidate_world() { ++world_epoch_; }
   void emit(ActorEventType type, int clip, float time, int node, HitTarget target);
@@ -207,6 +210,14 @@ class Actor {
   mutable std::uint32_t full_stamp_ = 0, pose_stamp_ = 0, model_stamp_ = 0;
   mutable std::vector<std::uint32_t> local_stamp_, world_stamp_;
   mutable std::vector<int> chain_;
+  // Per body part: its chain from the root (ascending, so parents first) and, per clip, the tracks
+  // that animate the chain (a mirrored node's come from its partner): what perception and hit tests
+  // need, sampled together, each node once per step however many parts share it.
+  // Index kBodyPartCount holds the union of the seven chains.
+  std::array<std::vector<std::uint16_t>, kBodyPartCount + 1> part_chain_;
+  std::vector<std::array<std::vector<std::uint16_t>, kBodyPartCount + 1>> part_tracks_;  // per clip
+  std::vector<std::int8_t> part_of_node_;
+  mutable std::vector<std::uint16_t> track_scratch_;
   mutable std::vector<Transform> local_, world_, pose_, sample_, tmp_a_, tmp_b_;
   mutable std::vector<Float4x4> model_;
   std::vector<Transform> previous_;

@@ -83,6 +83,11 @@ struct SampleJob {
   void sample() const;  // samples inputs the caller has validated once (asserts in debug builds)
 };
 
+// Only the given tracks of `clip` at `time` seconds (clamped), into `output` (indexed by node; other
+// nodes untouched). For the few chains a query needs; inputs as for SampleJob::sample().
+void sample_tracks(const Clip& clip, std::span<const std::uint16_t> tracks, float time, SamplingCursor* cursor,
+                   std::span<Transform> output);
+
 // One node's local transform in `clip` at `time` seconds (clamped): its tracks over `rest`. For
 // queries that need a few nodes, not the pose; the clip must be indexed (asserted, not checked).
 Transform sample_node(const Clip& clip, int node, const Transform& rest, float time, SamplingCursor* cursor = nullptr);
