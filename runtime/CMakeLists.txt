@@ -1,4 +1,4 @@
-# Runtime libraries, one per layer: core <- anim <- skin, assets. None links OpenGL, GLFW, ImGui,
+# Runtime libraries, one per layer: core <- anim <- skin, assets <- behaviour <- sim. None links OpenGL, GLFW, ImGui,
 # libxml2 or the pipeline (cmake/LayerCheck.cmake fails the configure if one does); tools may link
 # these, never the other way round.
 
@@ -34,4 +34,15 @@ add_library(ringside_assets STATIC assets/bout_asset.cpp)
 target_link_libraries(ringside_assets PUBLIC ringside::anim PRIVATE ringside::tinygltf nlohmann_json::nlohmann_json)
 add_library(ringside::assets ALIAS ringside_assets)
 
-set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringside_assets PARENT_SCOPE)
+# The reactive boxer (paper 2.2): state, perception, conditions, the intention generator and its
+# learning, the seven routines, the control interface.
+add_library(ringside_behaviour STATIC behaviour/intention.cpp behaviour/boxer.cpp)
+target_link_libraries(ringside_behaviour PUBLIC ringside::anim)
+add_library(ringside::behaviour ALIAS ringside_behaviour)
+
+# The bout: ring, fixed-dt world step, punches and their outcomes, knockdowns, rounds, scoring.
+add_library(ringside_sim STATIC sim/bout.cpp)
+target_link_libraries(ringside_sim PUBLIC ringside::behaviour)
+add_library(ringside::sim ALIAS ringside_sim)
+
+set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringside_assets ringside_behaviour ringside_sim PARENT_SCOPE)

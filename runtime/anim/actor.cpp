@@ -198,6 +198,30 @@ float Actor::next_interrupt_in() const {
   return std::min(mark, set_->clips[clip_].duration) - time_;
 }
 
+namespace {
+const ClipEvent* first_impact(const Clip& c) {
+  for (const auto& e : c.events)
+    if (e.type == EventType::Impact) return &e;
+  return nullptr;
+}
+}  // namespace
+
+float Actor::impact_time() const {
+  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  return e ? e->time : -1.0f;
+}
+
+int Actor::striking_node() const {
+  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  if (!e || e->node < 0) return -1;
+  return options_.mirror ? set_->body.mirror[e->node] : e->node;
+}
+
+HitTarget Actor::impact_target() const {
+  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  return e ? e->target : HitTarget::None;
+}
+
 PerformResult Actor::perform(std::string_view action, QueueMode mode) {
   const int i = set_->repertoire.find_index(action);
   if (i < 0) return PerformResult::UnknownAction;

@@ -33,5 +33,6 @@ void add_simplify(CLI::App& app, int& exit);
 void add_error(CLI::App& app, int& exit);
 void add_pack(CLI::App& app, int& exit);
 void add_render(CLI::App& app, int& exit);
+void add_sim(CLI::App& app, int& exit);
 
 }  // namespace ringside::cli

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   ringside::cli::add_error(app, exit);
   ringside::cli::add_pack(app, exit);
   ringside::cli::add_render(app, exit);
+  ringside::cli::add_sim(app, exit);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

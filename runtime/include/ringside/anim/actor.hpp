@@ -143,6 +143,11 @@ class Actor {
   int queued() const { return pending_; }                                // clip, or -1
   std::string_view queued_action() const { return pending_ < 0 ? std::string_view{} : set_->clips[pending_].action; }
   int last_chosen() const { return last_chosen_; }
+  // The current clip's first impact event (a punch's): clip time, striking node (mirrored for a
+  // mirrored actor) and target; -1 / -1 / None when the clip has none.
+  float impact_time() const;
+  int striking_node() const;
+  HitTarget impact_target() const;
 
   // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
   // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.

@@ -50,6 +50,11 @@ inline constexpr std::string_view kConditions[] = {
 // bout itself and interrupts whatever plays.
 enum class Playback { Normal, Idle, Turn, Reaction };
 
+// What an action does in a bout (the simulation and the routines read this, not names): punches
+// have an impact; a block covers; steps, turns and evasions move (and drain energy as movement);
+// guard and recover are rest (energy recovers).
+enum class ActionKind { Guard, Block, Step, Turn, Punch, Evade, Recover, Reaction };
+
 struct ActionInfo {
   std::string_view name;
   std::string_view needed_by;  // intention name, or "bout"
@@ -57,28 +62,29 @@ struct ActionInfo {
   std::string_view fallback;   // optional actions: what is played instead
   std::string_view description;
   Playback playback = Playback::Normal;
+  ActionKind kind = ActionKind::Guard;
 };
 
 inline constexpr ActionInfo kActions[] = {
-    {"guard", "defend", true, "", "stand in guard; the idle between actions", Playback::Idle},
-    {"block", "defend", true, "", "gloves up, elbows in: cover up against a punch"},
-    {"step_forward", "approach", true, "", "one step towards the opponent"},
-    {"step_back", "evade", true, "", "one step away"},
-    {"step_left", "escape_ropes", true, "", "one sidestep to the boxer's left"},
-    {"step_right", "escape_ropes", true, "", "one sidestep to the boxer's right"},
-    {"turn_left_small", "face_opponent", true, "", "a small turning step to the left", Playback::Turn},
-    {"turn_left_large", "face_opponent", true, "", "a large turning step to the left", Playback::Turn},
-    {"turn_right_small", "face_opponent", true, "", "a small turning step to the right", Playback::Turn},
-    {"turn_right_large", "face_opponent", true, "", "a large turning step to the right", Playback::Turn},
-    {"jab", "attack", true, "", "lead-hand straight punch"},
-    {"cross", "attack", true, "", "rear-hand straight punch"},
-    {"hook", "attack", false, "cross", "curved punch from the side, arm bent"},
-    {"uppercut", "attack", false, "cross", "rising punch from below"},
-    {"evade", "evade", false, "step_back", "slip or duck under a punch without stepping"},
-    {"recover", "recover", false, "guard", "catch breath, guard relaxed"},
-    {"hit_reaction", "bout", true, "", "recoil from a landed punch", Playback::Reaction},
-    {"fall", "bout", true, "", "go down to the canvas", Playback::Reaction},
-    {"get_up", "bout", true, "", "rise from the canvas", Playback::Reaction},
+    {"guard", "defend", true, "", "stand in guard; the idle between actions", Playback::Idle, ActionKind::Guard},
+    {"block", "defend", true, "", "gloves up, elbows in: cover up against a punch", Playback::Normal, ActionKind::Block},
+    {"step_forward", "approach", true, "", "one step towards the opponent", Playback::Normal, ActionKind::Step},
+    {"step_back", "evade", true, "", "one step away", Playback::Normal, ActionKind::Step},
+    {"step_left", "escape_ropes", true, "", "one sidestep to the boxer's left", Playback::Normal, ActionKind::Step},
+    {"step_right", "escape_ropes", true, "", "one sidestep to the boxer's right", Playback::Normal, ActionKind::Step},
+    {"turn_left_small", "face_opponent", true, "", "a small turning step to the left", Playback::Turn, ActionKind::Turn},
+    {"turn_left_large", "face_opponent", true, "", "a large turning step to the left", Playback::Turn, ActionKind::Turn},
+    {"turn_right_small", "face_opponent", true, "", "a small turning step to the right", Playback::Turn, ActionKind::Turn},
+    {"turn_right_large", "face_opponent", true, "", "a large turning step to the right", Playback::Turn, ActionKind::Turn},
+    {"jab", "attack", true, "", "lead-hand straight punch", Playback::Normal, ActionKind::Punch},
+    {"cross", "attack", true, "", "rear-hand straight punch", Playback::Normal, ActionKind::Punch},
+    {"hook", "attack", false, "cross", "curved punch from the side, arm bent", Playback::Normal, ActionKind::Punch},
+    {"uppercut", "attack", false, "cross", "rising punch from below", Playback::Normal, ActionKind::Punch},
+    {"evade", "evade", false, "step_back", "slip or duck under a punch without stepping", Playback::Normal, ActionKind::Evade},
+    {"recover", "recover", false, "guard", "catch breath, guard relaxed", Playback::Normal, ActionKind::Recover},
+    {"hit_reaction", "bout", true, "", "recoil from a landed punch", Playback::Reaction, ActionKind::Reaction},
+    {"fall", "bout", true, "", "go down to the canvas", Playback::Reaction, ActionKind::Reaction},
+    {"get_up", "bout", true, "", "rise from the canvas", Playback::Reaction, ActionKind::Reaction},
 };
 
 // Style attributes (paper 2.1.3, 2.2.1). Weights in the repertoire come from measured features

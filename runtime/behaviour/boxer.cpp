@@ -1,0 +1,311 @@
+#include "ringside/behaviour/boxer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ringside::behaviour {
+
+using anim::BodyPart;
+using anim::Float3;
+using vocabulary::ActionKind;
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+float clamp01(float v) { return std::clamp(v, 0.0f, 1.0f); }
+Float3 flat(Float3 v) {
+  v.y = 0;
+  const float l = length(v);
+  return l > 1e-6f ? v * (1 / l) : Float3{0, 0, 1};
+}
+// Signed angle on the canvas from direction a to direction b, + to the left (towards +X from +Z).
+float signed_angle(Float3 a, Float3 b) { return std::atan2(a.z * b.x - a.x * b.z, a.x * b.x + a.z * b.z); }
+
+ActionKind kind_of(std::string_view action) {
+  const auto* a = vocabulary::find_action(action);
+  return a ? a->kind : ActionKind::Guard;
+}
+
+}  // namespace
+
+int punch_index(std::string_view action) {
+  for (int i = 0; i < 4; ++i)
+    if (kPunches[i] == action) return i;
+  return -1;
+}
+
+Status BoxerProfile::validate() const {
+  const auto unit = [](float v) { return v >= 0 && v <= 1; };
+  if (!unit(skill) || !unit(style) || !unit(strength)) return Error::usage("profile '" + name + "': skill, style and strength lie in [0, 1]");
+  const auto& e = energy;
+  for (float v : {e.start, e.move_drain_per_second, e.punch_drain, e.rest_recovery_per_second, e.land_boost, e.tired})
+    if (!(v >= 0 && std::isfinite(v))) return Error::usage("profile '" + name + "': energy parameters must be finite and not negative");
+  if (!(e.max > 0 && std::isfinite(e.max)) || e.start > e.max || e.tired > e.max)
+    return Error::usage("profile '" + name + "': energy needs 0 < max, start <= max, tired <= max");
+  for (float a : adjustments)
+    if (!(a > 0 && std::isfinite(a))) return Error::usage("profile '" + name + "': adjustments must be positive and finite");
+  return {};
+}
+
+bool performer_orthodox(const anim::AnimationSet& set) {
+  if (const auto* jabs = set.repertoire.find("jab"))
+    for (const auto& e : set.clips[jabs->clips.front()].events)
+      if (e.type == anim::EventType::Impact) return e.node == set.body.node(BodyPart::LeftFist);
+  return true;
+}
+
+Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& profile,
+                            const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options) {
+  if (auto st = profile.validate(); !st) return st.error();
+  if (!set) return Error::usage("Boxer: no animation set");
+  if (!set->body.has_parts()) return Error::usage("Boxer: the asset has no body parts (repack it with `ringside pack`)");
+  for (const auto& a : vocabulary::kActions)
+    if (a.required && !set->repertoire.find(a.name))
+      return Error::usage("Boxer: the asset has no clip for the required action '" + std::string(a.name) + "'");
+  actor_options.mirror = profile.orthodox != performer_orthodox(*set);
+  actor_options.seed = seed * 2 + 1;
+  auto actor = anim::Actor::create(set, actor_options);
+  if (!actor) return actor.error();
+  auto gen = IntentionGenerator::create(tree, profile.learning);
+  if (!gen) return gen.error();
+  Boxer b(std::move(actor).value(), std::move(gen).value());
+  for (int c = 0; c < kConditionCount; ++c)
+    b.generator_.adjustments()[c] = std::clamp(profile.adjustments[c], profile.learning.min_alpha, profile.learning.max_alpha);
+  b.profile_ = profile;
+  b.rng_.state = seed ^ 0xB0C5E5ull;
+  b.energy_ = profile.energy.start;
+  // Reach of each punch: the striking joint's largest distance on the canvas from the root.
+  std::vector<anim::Transform> local(set->skeleton.size());
+  std::vector<anim::Float4x4> model(set->skeleton.size());
+  for (int p = 0; p < 4; ++p) {
+    const auto* s = set->repertoire.find(kPunches[p]);
+    if (!s) continue;
+    float best = 0;
+    for (int c : s->clips) {
+      const auto& clip = set->clips[c];
+      int node = -1;
+      for (const auto& e : clip.events)
+        if (e.type == anim::EventType::Impact) node = e.node;
+      if (node < 0) continue;
+      for (float t = 0; t <= clip.duration; t += 0.01f) {
+        anim::SampleJob{&set->skeleton, &clip, t, anim::Wrap::Clamp, nullptr, local}.sample();
+        anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
+        const auto& f = model[node].m;
+        const auto& r = model[set->root].m;
+        best = std::max(best, std::hypot(f[12] - r[12], f[14] - r[14]));
+      }
+    }
+    if (best > 0) b.reach_[p] = best;
+  }
+  // The aim offset: from the head's gaze at the jab's start to its fist at impact, on the canvas.
+  if (const auto* jabs = set->repertoire.find("jab")) {
+    double sum = 0;
+    int n = 0;
+    const int head = set->body.node(BodyPart::Head);
+    for (int c : jabs->clips) {
+      const auto& clip = set->clips[c];
+      for (const auto& e : clip.events) {
+        if (e.type != anim::EventType::Impact || e.node < 0) continue;
+        anim::SampleJob{&set->skeleton, &clip, 0, anim::Wrap::Clamp, nullptr, local}.sample();
+        anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
+        const Float3 gaze = flat({model[head].m[8], model[head].m[9], model[head].m[10]});
+        anim::SampleJob{&set->skeleton, &clip, e.time, anim::Wrap::Clamp, nullptr, local}.sample();
+        anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
+        const Float3 to_fist = flat({model[e.node].m[12] - model[head].m[12], 0, model[e.node].m[14] - model[head].m[14]});
+        sum += signed_angle(gaze, to_fist);
+        ++n;
+        break;
+      }
+    }
+    // A mirrored actor's punches go the other way off its gaze.
+    if (n) b.aim_offset_ = static_cast<float>(sum / n) * (b.actor_.options().mirror ? -1.0f : 1.0f);
+  }
+  b.update_attributes();
+  return b;
+}
+
+void Boxer::add_energy(float delta) { energy_ = std::clamp(energy_ + delta, 0.0f, profile_.energy.max); }
+
+void Boxer::update_attributes() {
+  const float e = energy_ / profile_.energy.max;
+  const std::pair<const char*, float> values[] = {
+      {"skilled", profile_.skill}, {"amateur", 1 - profile_.skill}, {"offensive", profile_.style},
+      {"defensive", 1 - profile_.style}, {"powerful", profile_.strength}, {"energetic", e}, {"tired", 1 - e}};
+  for (const auto& [name, v] : values) actor_.set_attribute(name, v);
+}
+
+float Boxer::reach(std::string_view punch) const {
+  const int i = punch_index(punch);
+  return i < 0 ? 0 : reach_[i];
+}
+
+Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits) {
+  Perception p;
+  p.last_side = perception_.last_side;
+  const anim::Transform head = actor_.world(BodyPart::Head);
+  const Float3 gaze3 = rotate(head.rotation, {0, 0, 1});  // the head joint's forward, from the pose
+  const Float3 gaze = flat(gaze3);
+  const Float3 self = actor_.world(BodyPart::Pelvis).translation;
+  const Float3 other = opponent.actor_.world(BodyPart::Pelvis).translation;
+  const Float3 to_other{other.x - head.translation.x, 0, other.z - head.translation.z};
+  const float angle = signed_angle(gaze, flat(to_other));
+  p.visible = std::abs(angle) <= limits.gaze_half_angle;
+  if (p.visible) {
+    p.angle = std::remainder(angle - aim_offset_, 2 * kPi);
+    p.distance = std::hypot(other.x - self.x, other.z - self.z);
+    p.last_side = angle >= 0 ? 1 : -1;
+  }
+  // An incoming punch: the opponent's striking joint, before its impact, within the punch cone.
+  const auto& oa = opponent.actor_;
+  const int striker = oa.striking_node();
+  if (striker >= 0 && oa.time() <= oa.impact_time() + 0.05f) {
+    const Float3 fist = oa.world(striker).translation;
+    const Float3 v = fist - head.translation;
+    const float d = length(v);
+    const float cosang = d > 1e-6f ? dot(v, gaze3) / (d * length(gaze3)) : 1.0f;
+    p.threat = std::acos(std::clamp(cosang, -1.0f, 1.0f)) <= limits.punch_half_angle;
+    p.threat_distance = d;
+  }
+  // The ring is always known (2.2.1): the nearest rope and the way away from it.
+  const float h = ring.half_size;
+  const float d[4] = {h - self.x, h + self.x, h - self.z, h + self.z};
+  const Float3 away[4] = {{-1, 0, 0}, {1, 0, 0}, {0, 0, -1}, {0, 0, 1}};
+  const int k = static_cast<int>(std::min_element(d, d + 4) - d);
+  p.rope_distance = d[k] - ring.body_radius;
+  p.away_from_ropes = away[k];
+  if (p.visible) {
+    float open = 0.25f;
+    switch (kind_of(oa.action())) {
+      case ActionKind::Reaction: open = 1.0f; break;
+      case ActionKind::Punch: open = oa.time() > oa.impact_time() ? 0.8f : 0.4f; break;
+      case ActionKind::Recover: open = 0.8f; break;
+      case ActionKind::Step: case ActionKind::Turn: case ActionKind::Evade: open = 0.5f; break;
+      case ActionKind::Block: open = 0.05f; break;
+      case ActionKind::Guard: open = 0.25f; break;
+    }
+    p.opponent_openness = clamp01(open + 0.2f * (1 - opponent.energy_ / opponent.profile_.energy.max));
+  }
+  perception_ = p;
+  return p;
+}
+
+std::array<float, kConditionCount> Boxer::conditions(const Perception& p) const {
+  std::array<float, kConditionCount> c{};
+  const float deg = kPi / 180;
+  c[int(Condition::Facing)] = p.visible ? clamp01((40 * deg - std::abs(p.angle)) / (30 * deg)) : 0.0f;
+  c[int(Condition::Threatened)] = p.threat ? clamp01((1.2f - p.threat_distance) / 0.6f) : 0.0f;
+  const float T = profile_.energy.tired;
+  c[int(Condition::Tired)] = T > 0 ? clamp01((1.25f * T - energy_) / (0.5f * T)) : 0.0f;
+  c[int(Condition::NearRopes)] = clamp01((0.9f - p.rope_distance) / 0.6f);
+  const float reach = std::max(reach_[0], reach_[1]) + 0.15f;  // fist reach plus the opponent's head offset
+  c[int(Condition::InRange)] = p.visible ? clamp01((reach + 0.15f - p.distance) / 0.3f) : 0.0f;
+  c[int(Condition::Opening)] = p.visible ? p.opponent_openness : 0.0f;
+  return c;
+}
+
+bool Boxer::can_act() const { return actor_.idle() || actor_.interruptible(); }
+
+anim::PerformResult Boxer::command_action(std::string_view action) {
+  // A name the repertoire lacks plays its vocabulary fallback (an optional action).
+  if (!actor_.set().repertoire.find(action))
+    if (const auto* a = vocabulary::find_action(action); a && !a->fallback.empty()) action = a->fallback;
+  return actor_.perform(action, actor_.interruptible() ? anim::QueueMode::Replace : anim::QueueMode::Keep);
+}
+
+std::string_view Boxer::routine_action(Intention intention, const Perception& p) {
+  // A mirrored actor plays every clip reflected: its "left" clips move it to its right. Routines
+  // ask for a direction; sided() names the clip that goes that way in this actor.
+  const bool mirrored = actor_.options().mirror;
+  const auto sided = [&](std::string_view left, std::string_view right, bool want_left) {
+    return (want_left != mirrored) ? left : right;
+  };
+  const float deg = kPi / 180;
+  const auto face = [&]() -> std::string_view {
+    const bool left = p.visible ? p.angle > 0 : p.last_side > 0;
+    const bool large = !p.visible || std::abs(p.angle) > 35 * deg;
+    if (p.visible && std::abs(p.angle) < 10 * deg) return {};
+    return large ? sided("turn_left_large", "turn_right_large", left) : sided("turn_left_small", "turn_right_small", left);
+  };
+  // Circle away from the opponent's power hand: an orthodox opponent's right is on our left, so
+  // sidestep to our right (and the other way round for a southpaw).
+  const auto circle = [&]() { return sided("step_left", "step_right", !opponent_orthodox_); };
+  switch (intention) {
+    case Intention::FaceOpponent: return face();
+    case Intention::Approach:
+      if (p.visible && std::abs(p.angle) < 30 * deg) return "step_forward";
+      return face();
+    case Intention::Recover:
+      return p.visible && p.distance < std::max(reach_[0], reach_[1]) + 0.4f ? std::string_view("step_back")
+                                                                           : std::string_view("recover");
+    case Intention::Evade: {
+      const float r = rng_.uniform();
+      if (r < 0.5f) return "evade";
+      if (r < 0.8f) return "step_back";
+      return circle();
+    }
+    case Intention::Attack: {
+      // Stochastic choice by distance and state: jabs from afar and when tired, power punches from
+      // strong boxers up close (paper 2.2.3, appendix A).
+      float w[4] = {1.0f + (1 - profile_.strength) + 0.5f * (1 - profile_.style), 0.5f + profile_.strength,
+                    0.2f + profile_.strength, 0.1f + 0.8f * profile_.strength};
+      if (tired()) w[0] *= 2;
+      float total = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (p.visible && p.distance > reach_[i] + 0.3f) w[i] = 0;  // out of this punch's range
+        total += w[i];
+      }
+      if (total <= 0) return "jab";
+      float r = rng_.uniform() * total;
+      for (int i = 0; i < 4; ++i) {
+        if (r < w[i]) return kPunches[i];
+        r -= w[i];
+      }
+      return kPunches[0];
+    }
+    case Intention::EscapeRopes: {
+      // The step whose direction on the canvas leads furthest from the nearest rope.
+      const float yaw = actor_.placement().yaw;
+      const Float3 fwd{std::sin(yaw), 0, std::cos(yaw)}, left{std::cos(yaw), 0, -std::sin(yaw)};
+      const std::pair<std::string_view, float> options[] = {
+          {"step_forward", dot(fwd, p.away_from_ropes)}, {"step_back", -dot(fwd, p.away_from_ropes)},
+          {sided("step_left", "step_right", true), dot(left, p.away_from_ropes)},
+          {sided("step_left", "step_right", false), -dot(left, p.away_from_ropes)}};
+      return std::max_element(std::begin(options), std::end(options), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    }
+    case Intention::Defend: return p.threat ? std::string_view("block") : std::string_view();
+  }
+  return {};
+}
+
+std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry& ring) {
+  if (control_ == Control::Actions || !can_act()) return std::nullopt;
+  opponent_orthodox_ = opponent.profile_.orthodox;
+  const Perception p = perceive(opponent, ring);
+  update_attributes();
+  intention_ = control_ == Control::Generator ? generator_.decide(conditions(p), rng_) : commanded_;
+  ++stats_.decisions;
+  const std::string_view action = routine_action(intention_, p);
+  // A turn that already goes where the routine wants plays on (re-starting it every 0.1 s would
+  // never turn); anything else replaces what a turn has queued, at its next 0.1 s mark.
+  if (!action.empty() && !(actor_.interruptible() && actor_.action() == action)) (void)command_action(action);
+  return intention_;
+}
+
+void Boxer::account(float dt) {
+  switch (kind_of(actor_.action())) {
+    case ActionKind::Step: case ActionKind::Turn: case ActionKind::Evade:
+      add_energy(-profile_.energy.move_drain_per_second * dt);
+      break;
+    case ActionKind::Guard: case ActionKind::Recover:
+      add_energy(profile_.energy.rest_recovery_per_second * dt);
+      break;
+    default: break;
+  }
+  stats_.time += dt;
+  stats_.intention_time[static_cast<int>(intention_)] += dt;
+  stats_.energy_min = std::min<double>(stats_.energy_min, energy_);
+  stats_.energy_sum += energy_ * dt;
+  if (tired()) stats_.tired_time += dt;
+}
+
+}  // namespace ringside::behaviour

@@ -1,0 +1,143 @@
+// One reactive boxer (paper 2.2): the profile's state (skill, style, strength, energy), perception of
+// the opponent and the ring, the six conditions' confidences, the intention generator with its
+// learned adjustments, and the seven behaviour routines that turn an intention into actions through
+// the actor. docs/behaviour.md gives every formula. The control interface lets a caller (the
+// viewer's keyboard, a script) drive the boxer by direct actions or by intentions instead of the
+// generator; the same rules apply (actions play to completion, only turns are interrupted).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ringside/anim/actor.hpp"
+#include "ringside/behaviour/intention.hpp"
+
+namespace ringside::behaviour {
+
+struct BoxerProfile {
+  std::string name = "boxer";
+  float skill = 0.5f, style = 0.5f, strength = 0.5f;  // each in [0, 1]
+  struct Energy {
+    float max = 100, start = 100, move_drain_per_second = 1.5f, punch_drain = 4, rest_recovery_per_second = 6,
+          land_boost = 8, tired = 30;
+  } energy;
+  bool orthodox = true;  // right-handed: left side forward, jabs with the left (paper, appendix A)
+  std::array<float, kConditionCount> adjustments{1, 1, 1, 1, 1, 1};
+  LearningParams learning;
+  Status validate() const;
+};
+
+// The ring as a boxer perceives it: a square inside the ropes, centred on the origin.
+struct RingGeometry {
+  float half_size = 3.05f;    // 6.1 m inside the ropes
+  float body_radius = 0.3f;   // a boxer's footprint; boxers keep twice this apart
+  float on_ropes = 0.45f;     // within this of a rope (beyond the body radius) a boxer is on the ropes
+};
+
+// What the boxer knows of the world (2.2.1), refreshed at each decision.
+struct Perception {
+  bool visible = false;       // the opponent within ~60 deg of the gaze
+  float angle = 0;            // radians to the opponent from the line of the punches (gaze + aim offset), + left (visible only)
+  float distance = 0;         // metres between the two roots on the canvas (visible only)
+  int last_side = 1;          // +1 left, -1 right: where the opponent was (or disappeared)
+  bool threat = false;        // an incoming punch seen (striking joint within ~45 deg of the view)
+  float threat_distance = 0;  // striking joint to the own head, metres
+  float rope_distance = 0;    // from the root to the nearest rope, less the body radius (always known)
+  anim::Float3 away_from_ropes;  // unit direction on the canvas away from the nearest rope
+  float opponent_openness = 0;   // how open the opponent looks (visible only): 0 covered .. 1 helpless
+};
+
+// The perception cones, the paper's "about 60" and "about 45" degrees.
+struct PerceptionLimits {
+  float gaze_half_angle = 60.0f * 3.14159265f / 180;
+  float punch_half_angle = 45.0f * 3.14159265f / 180;
+};
+
+// How a boxer is driven.
+enum class Control : std::uint8_t { Generator, Intentions, Actions };
+
+struct BoxerStats {
+  std::array<int, 4> thrown{}, landed_head{}, landed_body{}, blocked{}, missed{}, evaded{};  // per punch type
+  int hits_taken = 0, knockdowns = 0;
+  std::array<double, kIntentionCount> intention_time{};  // seconds per intention
+  double energy_min = 1e9, energy_sum = 0, tired_time = 0, time = 0;
+  int decisions = 0, rewards = 0, punishments = 0;
+};
+
+class Boxer {
+ public:
+  // A boxer over the bout asset's clips. The actor mirrors them when the profile's stance differs
+  // from the performer's (performer_orthodox: read from the data, the hand the jabs strike with).
+  static Result<Boxer> create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& profile,
+                              const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options = {});
+
+  anim::Actor& actor() { return actor_; }
+  const anim::Actor& actor() const { return actor_; }
+  const BoxerProfile& profile() const { return profile_; }
+  IntentionGenerator& generator() { return generator_; }
+  const IntentionGenerator& generator() const { return generator_; }
+  BoxerStats& stats() { return stats_; }
+  const BoxerStats& stats() const { return stats_; }
+
+  float energy() const { return energy_; }
+  void add_energy(float delta);
+  bool tired() const { return energy_ < profile_.energy.tired; }
+  // Sets the Actionset attributes from the state: skilled/amateur from skill, offensive/defensive
+  // from style, powerful from strength, tired rising as energy falls, energetic the other way.
+  void update_attributes();
+
+  // Perception of `opponent` in `ring` (uses the body parts' world transforms only).
+  Perception perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits = {});
+  const Perception& perception() const { return perception_; }
+  // The six confidences from perception and state (docs/behaviour.md, "Conditions").
+  std::array<float, kConditionCount> conditions(const Perception& p) const;
+
+  // Control interface.
+  void set_control(Control c) { control_ = c; }
+  Control control() const { return control_; }
+  void command_intention(Intention i) { commanded_ = i; }            // Control::Intentions
+  anim::PerformResult command_action(std::string_view action);       // Control::Actions (and routines)
+
+  // One decision (called by the bout every decision period while the boxer can act): perceive,
+  // choose an intention (generator or command), run its routine. Returns the intention acted on.
+  std::optional<Intention> decide(const Boxer& opponent, const RingGeometry& ring);
+  // The routine of `intention` for the current perception: the action it performs (or none).
+  std::string_view routine_action(Intention intention, const Perception& p);
+  Intention intention() const { return intention_; }
+  bool can_act() const;  // idle, or in an interruptible turn
+
+  // Energy over dt from what the actor plays (movement drains, rest recovers); stats.
+  void account(float dt);
+  // Reach of each punch (max horizontal distance of the striking joint from the root), metres.
+  float reach(std::string_view punch) const;
+  // Where the lead punches go relative to the head's gaze, radians (+ left), measured on the jab
+  // clips at impact: a stance turns the head off the line of the punches, so facing means aiming.
+  float aim_offset() const { return aim_offset_; }
+
+ private:
+  Boxer(anim::Actor actor, IntentionGenerator generator) : actor_(std::move(actor)), generator_(std::move(generator)) {}
+  anim::Actor actor_;
+  BoxerProfile profile_;
+  IntentionGenerator generator_;
+  Rng rng_;
+  Perception perception_;
+  BoxerStats stats_;
+  float energy_ = 0;
+  Control control_ = Control::Generator;
+  Intention commanded_ = Intention::FaceOpponent, intention_ = Intention::FaceOpponent;
+  std::array<float, 4> reach_{0.7f, 0.75f, 0.55f, 0.5f};  // jab, cross, hook, uppercut
+  bool opponent_orthodox_ = true;
+  float aim_offset_ = 0;
+};
+
+// The performer's stance in the clips: orthodox when the jabs strike with the left fist.
+bool performer_orthodox(const anim::AnimationSet& set);
+
+// The punch types of the stats arrays, in the vocabulary's order (jab, cross, hook, uppercut).
+int punch_index(std::string_view action);
+inline constexpr std::string_view kPunches[4] = {"jab", "cross", "hook", "uppercut"};
+
+}  // namespace ringside::behaviour

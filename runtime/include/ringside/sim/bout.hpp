@@ -1,0 +1,124 @@
+// The bout (paper 3, appendix A): a square ring with ropes and two reactive boxers stepped with a
+// fixed dt, everything seeded. Boxers never overlap (body radius) and never leave the ropes: each
+// step's overshoot is corrected on the actors' placements. Punches land when the striking glove
+// reaches the opponent's head or body volumes inside the clip's impact window, are blocked by a
+// block facing them, or miss (an evading opponent counted as the cause). A landed punch drains the
+// target's energy by punch type x the attacker's strength, plays hit_reaction and boosts the
+// attacker's energy; at zero energy, or a heavy blow when tired, the target falls and a count runs:
+// up in time with enough energy, else a KO. Rounds, rest with recovery, a decision on points.
+// docs/behaviour.md gives every rule and number. No GL, no pipeline: headless and fast.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ringside/behaviour/boxer.hpp"
+
+namespace ringside::sim {
+
+using behaviour::Boxer;
+using behaviour::BoxerProfile;
+
+struct BoutConfig {
+  behaviour::RingGeometry ring;
+  float dt = 0.01f;              // fixed step, seconds
+  int rounds = 3;
+  float round_s = 180, rest_s = 60;
+  float decision_period_s = 0.1f;  // a boxer that can act re-decides at most this often (reaction time)
+  float impact_window_s = 0.06f;   // either side of the clip's impact event
+  float count_s = 10;              // a knockdown's count
+  float get_up_fraction = 0.3f;    // energy (of max) needed to rise before the count ends
+  float down_recovery = 0.5f;      // on the canvas energy recovers at this fraction of the rest rate
+  float heavy_blow = 14;           // a landed punch this strong knocks a tired boxer down
+  bool learn = false;
+  bool recover_punishment = true;  // punish choosing recover while not tired (paper 3)
+  std::uint64_t seed = 1;
+  bool keep_log = false;           // record every event (BoutEvent) for --log
+};
+
+enum class PunchOutcome : std::uint8_t { LandedHead, LandedBody, Blocked, Missed, Evaded };
+enum class Method : std::uint8_t { KO, Decision, Draw };
+
+struct BoutEvent {
+  enum class Type : std::uint8_t { Intention, Action, Punch, Knockdown, GetUp, KO, Round } type = Type::Action;
+  double time = 0;   // bout clock, seconds of fighting
+  int boxer = 0;     // 0 red, 1 blue
+  int intention = -1;
+  int clip = -1;
+  int punch = -1;    // punch type for Punch events
+  PunchOutcome outcome = PunchOutcome::Missed;
+  float damage = 0;
+};
+
+struct BoutResult {
+  int winner = -1;                 // 0 red, 1 blue, -1 draw
+  Method method = Method::Draw;
+  double time = 0;                 // seconds fought
+  int rounds = 0;                  // rounds started
+  std::array<double, 2> points{};
+  std::array<behaviour::BoxerStats, 2> stats{};
+  std::array<std::array<float, behaviour::kConditionCount>, 2> adjustments{};
+  std::array<float, 2> final_energy{};
+};
+
+class Bout {
+ public:
+  // Red and blue over one shared asset.
+  static Result<Bout> create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& red, const BoxerProfile& blue,
+                             const behaviour::IntentionTree& tree, const BoutConfig& config);
+
+  void step();                 // one fixed dt (during rests: the rest as one step)
+  bool finished() const { return finished_; }
+  BoutResult run();            // steps to the end
+  BoutResult result() const;
+
+  Boxer& boxer(int i) { return boxers_[i]; }
+  const Boxer& boxer(int i) const { return boxers_[i]; }
+  const BoutConfig& config() const { return config_; }
+  double clock() const { return clock_; }      // seconds fought
+  int round() const { return round_; }          // 1-based
+  float round_time() const { return round_time_; }
+  bool down(int i) const { return down_[i]; }
+  const std::vector<BoutEvent>& log() const { return log_; }
+  // Punches the last step resolved (for tests and the viewer).
+  const std::vector<BoutEvent>& step_events() const { return step_events_; }
+
+ private:
+  struct Punch {
+    int clip = -1;
+    int type = -1;
+    int striker = -1;
+    float impact = 0;
+    bool resolved = true;
+    bool evaded = false;
+  };
+  Bout() = default;
+  void start_round();
+  void track_punch(int i);
+  void resolve_punch(int attacker);
+  void land(int attacker, int type, bool head);
+  void knock_down(int i);
+  void keep_apart();
+  void emit(BoutEvent e);
+  void finish(int winner, Method m);
+
+  BoutConfig config_;
+  std::vector<Boxer> boxers_;  // red, blue
+  std::array<Punch, 2> punch_{};
+  std::array<int, 2> last_clip_{-1, -1};
+  std::array<float, 2> since_decision_{1e9f, 1e9f};
+  std::array<bool, 2> down_{false, false};
+  std::array<float, 2> count_{0, 0};
+  std::array<double, 2> points_{0, 0};
+  double clock_ = 0;
+  float round_time_ = 0;
+  int round_ = 0;
+  bool finished_ = false;
+  int winner_ = -1;
+  Method method_ = Method::Draw;
+  std::vector<BoutEvent> log_, step_events_;
+};
+
+}  // namespace ringside::sim
