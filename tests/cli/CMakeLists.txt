@@ -244,4 +244,39 @@ ringside_cli_test(mini_bout_pack ARGS pack|--repertoire|${MINI}/mini_repertoire.
                   FILE ${OUT}/mini_bout.glb FIXTURE mini_bout)
 add_test(NAME cli.mini_bout_is_reproducible COMMAND ${CMAKE_COMMAND} -E compare_files ${MINI}/mini_bout.glb ${OUT}/mini_bout.glb)
 set_tests_properties(cli.mini_bout_is_reproducible PROPERTIES FIXTURES_REQUIRED mini_bout LABELS cli TIMEOUT 60)
+
+# sim: headless bouts on the mini asset; determinism, shards, errors (no output file on failure).
+set(PROF ${CMAKE_SOURCE_DIR}/annotations/profiles)
+set(SIM sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--rounds|1|--bouts|4)
+ringside_cli_test(sim_help ARGS sim|--help STDOUT "--bouts.*--learn.*--shard.*Exit codes")
+ringside_cli_test(sim_run ARGS ${SIM}|--json|${OUT}/sim_a.json|--log|${OUT}/sim_a.jsonl
+                  STDOUT "sim: 4 bouts \\(Boxer vs Puncher\\).*wins +red [0-9]+, blue [0-9]+, draws [0-9]+" FILE ${OUT}/sim_a.json FIXTURE sim_a)
+ringside_cli_test(sim_run_again ARGS ${SIM}|--json|${OUT}/sim_b.json FILE ${OUT}/sim_b.json FIXTURE sim_b)
+ringside_cli_test(sim_other_seed ARGS ${SIM}|--seed|2|--json|${OUT}/sim_c.json FILE ${OUT}/sim_c.json FIXTURE sim_c)
+ringside_cli_test(sim_shard_1 ARGS ${SIM}|--shard|1/2|--json|${OUT}/sim_s1.json FILE ${OUT}/sim_s1.json FIXTURE sim_s1)
+ringside_cli_test(sim_shard_2 ARGS ${SIM}|--shard|2/2|--json|${OUT}/sim_s2.json FILE ${OUT}/sim_s2.json FIXTURE sim_s2)
+ringside_cli_test(sim_merge ARGS sim|merge|${OUT}/sim_s1.json|${OUT}/sim_s2.json|-o|${OUT}/sim_merged.json
+                  STDOUT "merged 4 bouts from 2 files" FILE ${OUT}/sim_merged.json FIXTURE sim_merged)
+set_tests_properties(cli.sim_merge PROPERTIES FIXTURES_REQUIRED "sim_s1;sim_s2")
+add_test(NAME cli.sim_same_seed_same_json COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_b.json)
+add_test(NAME cli.sim_other_seed_differs COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_c.json)
+add_test(NAME cli.sim_shards_merge_to_the_unsharded_run COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_merged.json)
+set_tests_properties(cli.sim_same_seed_same_json PROPERTIES FIXTURES_REQUIRED "sim_a;sim_b" LABELS cli TIMEOUT 60)
+set_tests_properties(cli.sim_other_seed_differs PROPERTIES FIXTURES_REQUIRED "sim_a;sim_c" LABELS cli TIMEOUT 60 WILL_FAIL TRUE)
+set_tests_properties(cli.sim_shards_merge_to_the_unsharded_run PROPERTIES FIXTURES_REQUIRED "sim_a;sim_merged" LABELS cli TIMEOUT 60)
+ringside_cli_test(sim_log_lines ARGS sim|merge|${OUT}/sim_a.jsonl|-o|${OUT}/sim_nolog.json EXIT 1
+                  STDERR "sim_a.jsonl: error: is not the --json output" NO_FILE ${OUT}/sim_nolog.json)
+set_tests_properties(cli.sim_log_lines PROPERTIES FIXTURES_REQUIRED sim_a)
+ringside_cli_test(sim_zero_bouts ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--bouts|0|--json|${OUT}/sim_zero.json
+                  EXIT 2 STDERR "--bouts must be at least 1" NO_FILE ${OUT}/sim_zero.json)
+ringside_cli_test(sim_bad_profile ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${XML}/bad_profile.xml|--blue|${PROF}/puncher.xml|--json|${OUT}/sim_bad.json
+                  EXIT 1 STDERR "bad_profile.xml:3:3: error: profile.xsd" NO_FILE ${OUT}/sim_bad.json)
+ringside_cli_test(sim_not_a_bout ARGS sim|--assets|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--json|${OUT}/sim_nb.json
+                  EXIT 1 STDERR "not_gltf.glb: error: not a readable glTF" NO_FILE ${OUT}/sim_nb.json)
+ringside_cli_test(sim_missing_assets ARGS sim|--assets|${OUT}/no_such_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml
+                  EXIT 3 STDERR "no_such_bout.glb: error: cannot read")
+ringside_cli_test(sim_learn_sharded ARGS ${SIM}|--learn|--shard|1/2|--json|${OUT}/sim_ls.json EXIT 2
+                  STDERR "learning run is sequential" NO_FILE ${OUT}/sim_ls.json)
+ringside_cli_test(sim_learn_saves ARGS ${SIM}|--learn|--save-adjustments|${OUT}|--json|${OUT}/sim_learn.json
+                  FILE ${OUT}/red_adjustments.xml)
 ringside_finish_tests()

@@ -1,0 +1,351 @@
+// The reactive boxer and the bout on the project's mini bout asset: the paper's adjustment formula
+// and the halving rule on known numbers, the perception cones at their edges, routines in set-up
+// situations (checked by what the played clips do, not by their names), punches that land, are
+// blocked and miss in set-up geometries, stance, determinism, and bouts that keep their invariants.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/sim/bout.hpp"
+
+using namespace ringside;
+using namespace ringside::behaviour;
+using anim::BodyPart;
+using anim::Float3;
+
+namespace {
+
+constexpr float kDeg = 3.14159265f / 180;
+
+const assets::BoutAsset& mini() {
+  static const assets::BoutAsset a = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
+  return a;
+}
+
+Boxer make_boxer(BoxerProfile p = {}, std::uint64_t seed = 1) {
+  auto b = Boxer::create(mini().animation, p, IntentionTree::reconstructed_default(), seed);
+  EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().format());
+  return std::move(b).value();
+}
+
+Float3 gaze_of(const Boxer& b) {
+  Float3 g = rotate(b.actor().world(BodyPart::Head).rotation, {0, 0, 1});
+  g.y = 0;
+  return g * (1 / length(g));
+}
+
+// Puts `other`'s pelvis at `distance` from `self`'s head, `angle` radians left of `direction`.
+void place_at(const Boxer& self, Boxer& other, Float3 direction, float angle, float distance) {
+  const Float3 d = rotate(anim::yaw_rotation(angle), direction);
+  const Float3 head = self.actor().world(BodyPart::Head).translation;
+  other.actor().set_placement({head.x + d.x * distance, head.z + d.z * distance, 0});
+  const Float3 pelvis = other.actor().world(BodyPart::Pelvis).translation;
+  other.actor().correct(head.x + d.x * distance - pelvis.x, head.z + d.z * distance - pelvis.z);
+}
+
+// Plays whatever the actor has started to its end; returns the change of yaw and of the distance
+// to `target`.
+std::pair<float, float> play_out(Boxer& b, Float3 target) {
+  const auto p0 = b.actor().placement();
+  const float d0 = std::hypot(target.x - p0.x, target.z - p0.z);
+  for (int i = 0; i < 300 && !b.actor().idle(); ++i) b.actor().step(0.01f);
+  const auto p1 = b.actor().placement();
+  return {std::remainder(p1.yaw - p0.yaw, 2 * 3.14159265f), std::hypot(target.x - p1.x, target.z - p1.z) - d0};
+}
+
+}  // namespace
+
+TEST(Intention, AdjustedConfidenceFollowsThePaper) {
+  EXPECT_FLOAT_EQ(adjust_confidence(0.0f, 0.3f), 0.0f);   // c = 0 never moves up
+  EXPECT_FLOAT_EQ(adjust_confidence(0.0f, 5.0f), 0.0f);
+  EXPECT_FLOAT_EQ(adjust_confidence(1.0f, 0.3f), 1.0f);   // c = 1 never moves down
+  EXPECT_FLOAT_EQ(adjust_confidence(1.0f, 5.0f), 1.0f);
+  EXPECT_FLOAT_EQ(adjust_confidence(0.5f, 0.4f), 0.2f);   // alpha < 1: alpha c
+  EXPECT_FLOAT_EQ(adjust_confidence(0.6f, 1.0f), 0.6f);   // alpha = 1: c
+  EXPECT_FLOAT_EQ(adjust_confidence(0.6f, 2.0f), 0.8f);   // alpha > 1: 1 - (1 - c) / alpha
+  EXPECT_FLOAT_EQ(adjust_confidence(0.2f, 4.0f), 0.8f);
+}
+
+TEST(Intention, LearningHalvesTheStepUpThePathTrueOneWayFalseTheOther) {
+  // A(then B, else X); B(then Y, else C); C(then Z, else W): confidences 1, 0, 1 give the path
+  // A true, B false, C true, ending at Z.
+  IntentionTree t;
+  t.nodes = {{false, int(Condition::Facing), Intention::FaceOpponent, 1, 2},
+             {false, int(Condition::Threatened), Intention::FaceOpponent, 3, 4},
+             {true, -1, Intention::FaceOpponent, -1, -1},
+             {true, -1, Intention::Defend, -1, -1},
+             {false, int(Condition::Opening), Intention::FaceOpponent, 5, 6},
+             {true, -1, Intention::Attack, -1, -1},
+             {true, -1, Intention::Approach, -1, -1}};
+  LearningParams lp;
+  lp.reward_step = 0.2f, lp.punish_step = 0.1f;
+  auto g = IntentionGenerator::create(t, lp).value();
+  Rng rng;
+  const std::array<float, kConditionCount> c{1, 0, 0.5f, 0.5f, 0.5f, 1};
+  ASSERT_EQ(g.decide(c, rng), Intention::Attack);
+  ASSERT_EQ(g.path().size(), 3u);
+  EXPECT_EQ(g.learn(true), 3);
+  const auto& a = g.adjustments();
+  EXPECT_NEAR(a[int(Condition::Opening)], std::exp(0.2f), 1e-6);       // last condition, true: up, full step
+  EXPECT_NEAR(a[int(Condition::Threatened)], std::exp(-0.1f), 1e-6);   // one up, false: down, half
+  EXPECT_NEAR(a[int(Condition::Facing)], std::exp(0.05f), 1e-6);       // two up, true: up, a quarter
+  EXPECT_FLOAT_EQ(a[int(Condition::Tired)], 1.0f);                     // not on the path
+  g.learn(false);  // a punishment the other way, with its own step
+  EXPECT_NEAR(a[int(Condition::Opening)], std::exp(0.2f - 0.1f), 1e-6);
+  EXPECT_NEAR(a[int(Condition::Threatened)], std::exp(-0.1f + 0.05f), 1e-6);
+  EXPECT_NEAR(a[int(Condition::Facing)], std::exp(0.05f - 0.025f), 1e-6);
+  for (int i = 0; i < 200; ++i) g.learn(true);  // bounded, positive, finite
+  for (float x : a) EXPECT_TRUE(x >= lp.min_alpha && x <= lp.max_alpha && std::isfinite(x)) << x;
+  EXPECT_FLOAT_EQ(a[int(Condition::Opening)], lp.max_alpha);
+  EXPECT_FLOAT_EQ(a[int(Condition::Threatened)], lp.min_alpha);
+  IntentionTree cyclic = t;
+  cyclic.nodes[4].else_child = 1;
+  EXPECT_FALSE(IntentionGenerator::create(cyclic).ok());
+}
+
+TEST(Perception, TheOpponentIsVisibleWithinSixtyDegreesOfTheGaze) {
+  Boxer self = make_boxer(), other = make_boxer({}, 2);
+  const RingGeometry ring{20, 0.3f, 0.45f};  // a big ring: no ropes in the way
+  const Float3 g = gaze_of(self);
+  for (const auto& [deg, seen] : {std::pair{59.0f, true}, {61.0f, false}, {-59.0f, true}, {-61.0f, false}, {0.0f, true}}) {
+    place_at(self, other, g, deg * kDeg, 2.0f);
+    const auto p = self.perceive(other, ring);
+    EXPECT_EQ(p.visible, seen) << deg;
+    if (seen) {
+      EXPECT_NEAR(p.angle + self.aim_offset(), deg * kDeg, 0.5f * kDeg) << deg;
+      EXPECT_GT(p.distance, 1.5f);
+    } else {
+      EXPECT_EQ(p.last_side, deg > 0 ? 1 : -1) << "the side it disappeared to";
+    }
+  }
+}
+
+TEST(Perception, AnIncomingPunchIsSeenOnlyWithinFortyFiveDegrees) {
+  // The opponent's jab frozen before its impact; the boxer turned so that the striking joint lies
+  // at 44 or 46 degrees from his gaze (found by bisection on his yaw, measured independently here).
+  const RingGeometry ring{20, 0.3f, 0.45f};
+  for (float edge : {44.0f, 46.0f}) {
+    Boxer self = make_boxer(), other = make_boxer({}, 2);
+    place_at(self, other, gaze_of(self), 0, 1.0f);
+    other.actor().set_placement({other.actor().placement().x, other.actor().placement().z,
+                                 self.actor().placement().yaw + 3.14159265f});
+    ASSERT_EQ(other.actor().perform("jab"), anim::PerformResult::Started);
+    for (int i = 0; i < 10; ++i) other.actor().step(0.01f);
+    ASSERT_LT(other.actor().time(), other.actor().impact_time());
+    const Float3 fist = other.actor().world(other.actor().striking_node()).translation;
+    const auto angle_at = [&](float yaw) {
+      self.actor().set_placement({self.actor().placement().x, self.actor().placement().z, yaw});
+      const auto head = self.actor().world(BodyPart::Head);
+      const Float3 v = fist - head.translation, g = rotate(head.rotation, {0, 0, 1});
+      return std::acos(std::clamp(dot(v, g) / (length(v) * length(g)), -1.0f, 1.0f)) / kDeg;
+    };
+    // Turn away from the fist until the angle crosses the edge.
+    const float yaw0 = self.actor().placement().yaw;
+    float lo = yaw0, hi = yaw0 + 120 * kDeg;
+    if (angle_at(lo) > edge) GTEST_SKIP() << "the fist starts outside the cone";
+    for (int k = 0; k < 40; ++k) {
+      const float mid = 0.5f * (lo + hi);
+      (angle_at(mid) < edge ? lo : hi) = mid;
+    }
+    const float a = angle_at(lo);
+    ASSERT_NEAR(a, edge, 0.05f);
+    const auto p = self.perceive(other, ring);
+    EXPECT_EQ(p.threat, edge < 45) << "fist at " << a << " degrees";
+  }
+}
+
+TEST(Routines, FaceOpponentTurnsTheQuickerWayAndTowardsTheLastSeenSide) {
+  const RingGeometry ring{20, 0.3f, 0.45f};
+  for (bool orthodox : {true, false}) {
+    BoxerProfile prof;
+    prof.orthodox = orthodox;  // mirrored or not on the mini asset: the turn still goes the right way
+    {
+      Boxer self = make_boxer(prof), other = make_boxer({}, 2);
+      const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
+      place_at(self, other, aim, 30 * kDeg, 2.5f);
+      const auto p = self.perceive(other, ring);
+      ASSERT_TRUE(p.visible);
+      const auto action = self.routine_action(Intention::FaceOpponent, p);
+      ASSERT_FALSE(action.empty());
+      ASSERT_EQ(self.command_action(action), anim::PerformResult::Started);
+      const auto [turn, closer] = play_out(self, other.actor().world(BodyPart::Pelvis).translation);
+      EXPECT_GT(turn, 5 * kDeg) << "opponent at +30 deg: turn left (" << action << ", orthodox " << orthodox << ")";
+    }
+    {
+      Boxer self = make_boxer(prof), other = make_boxer({}, 2);
+      const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
+      place_at(self, other, aim, -50 * kDeg, 2.5f);
+      ASSERT_TRUE(self.perceive(other, ring).visible);  // seen on the right ...
+      place_at(self, other, aim, -120 * kDeg, 2.5f);    // ... then gone behind on that side
+      const auto p = self.perceive(other, ring);
+      ASSERT_FALSE(p.visible);
+      const auto action = self.routine_action(Intention::FaceOpponent, p);
+      ASSERT_EQ(self.command_action(action), anim::PerformResult::Started);
+      const auto [turn, closer] = play_out(self, other.actor().world(BodyPart::Pelvis).translation);
+      EXPECT_LT(turn, -20 * kDeg) << "opponent at -120 deg: a large turn right (" << action << ")";
+    }
+  }
+}
+
+TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
+  const RingGeometry ring{20, 0.3f, 0.45f};
+  Boxer self = make_boxer(), other = make_boxer({}, 2);
+  const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
+  place_at(self, other, aim, 0, 3.0f);
+  auto p = self.perceive(other, ring);
+  auto c = self.conditions(p);
+  EXPECT_EQ(c[int(Condition::Facing)], 1.0f);
+  EXPECT_EQ(c[int(Condition::InRange)], 0.0f);
+  Rng rng;
+  // Facing, no threat, away from the ropes, fresh, out of range: the generator approaches.
+  ASSERT_EQ(self.generator().decide(c, rng), Intention::Approach);
+  const auto step = self.routine_action(Intention::Approach, p);
+  ASSERT_EQ(self.command_action(step), anim::PerformResult::Started);
+  EXPECT_LT(play_out(self, other.actor().world(BodyPart::Pelvis).translation).second, -0.1f) << step << " comes closer";
+  // Close (within the jab's reach): every attack the routine picks is a punch.
+  place_at(self, other, aim, 0, self.reach("jab") - 0.1f);
+  p = self.perceive(other, ring);
+  EXPECT_GT(self.conditions(p)[int(Condition::InRange)], 0.9f);
+  for (int i = 0; i < 20; ++i) {
+    const auto punch = self.routine_action(Intention::Attack, p);
+    EXPECT_GE(punch_index(punch), 0) << punch;
+  }
+  // Tired and threatened: the tree defends, and defending under a threat is a block.
+  std::array<float, kConditionCount> tired_threat{1, 1, 1, 0, 1, 0};
+  ASSERT_EQ(self.generator().decide(tired_threat, rng), Intention::Defend);
+  Perception threat = p;
+  threat.threat = true;
+  EXPECT_EQ(vocabulary::find_action(self.routine_action(Intention::Defend, threat))->kind, vocabulary::ActionKind::Block);
+  // Not tired: evade instead.
+  std::array<float, kConditionCount> fresh_threat{1, 1, 0, 0, 1, 0};
+  EXPECT_EQ(self.generator().decide(fresh_threat, rng), Intention::Evade);
+  // Near the ropes: the escape step leads away from them.
+  Boxer roped = make_boxer();
+  roped.actor().set_placement({2.6f, 0, 0});
+  const RingGeometry small{3.05f, 0.3f, 0.45f};
+  auto rp = roped.perceive(other, small);
+  EXPECT_GT(roped.conditions(rp)[int(Condition::NearRopes)], 0.9f);
+  const auto esc = roped.routine_action(Intention::EscapeRopes, rp);
+  ASSERT_EQ(roped.command_action(esc), anim::PerformResult::Started);
+  const float x0 = roped.actor().placement().x;
+  for (int i = 0; i < 100 && !roped.actor().idle(); ++i) roped.actor().step(0.01f);
+  EXPECT_LT(roped.actor().placement().x, x0 - 0.05f) << esc << " leads off the +X rope";
+}
+
+namespace {
+
+// A bout with both corners on direct actions, red's aim on blue at `distance`.
+sim::Bout facing_bout(float distance) {
+  sim::BoutConfig cfg;
+  cfg.ring.half_size = 20;
+  auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  for (int i = 0; i < 2; ++i) b.boxer(i).set_control(Control::Actions);
+  Boxer& red = b.boxer(0);
+  Boxer& blue = b.boxer(1);
+  const Float3 aim = rotate(anim::yaw_rotation(red.aim_offset()), gaze_of(red));
+  place_at(red, blue, aim, 0, distance);
+  // Blue faces red the same way.
+  const Float3 back{-aim.x, 0, -aim.z};
+  const float blue_yaw = std::atan2(back.x, back.z) - blue.aim_offset() -
+                         (std::atan2(gaze_of(blue).x, gaze_of(blue).z) - blue.actor().placement().yaw);
+  blue.actor().set_placement({blue.actor().placement().x, blue.actor().placement().z, blue_yaw});
+  return b;
+}
+
+std::vector<sim::PunchOutcome> outcomes_of(sim::Bout& b, int steps) {
+  std::vector<sim::PunchOutcome> out;
+  for (int i = 0; i < steps; ++i) {
+    b.step();
+    for (const auto& e : b.step_events()) out.push_back(e.outcome);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
+  {
+    auto b = facing_bout(0.8f);
+    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    const auto o = outcomes_of(b, 60);
+    ASSERT_EQ(o.size(), 1u);
+    EXPECT_TRUE(o[0] == sim::PunchOutcome::LandedHead || o[0] == sim::PunchOutcome::LandedBody);
+    EXPECT_LT(b.boxer(1).energy(), b.boxer(1).profile().energy.start) << "the target's energy drains";
+    EXPECT_EQ(b.boxer(1).actor().action(), "hit_reaction");
+  }
+  {
+    auto b = facing_bout(0.8f);
+    ASSERT_EQ(b.boxer(1).command_action("block"), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    const auto o = outcomes_of(b, 60);
+    ASSERT_EQ(o.size(), 1u);
+    EXPECT_EQ(o[0], sim::PunchOutcome::Blocked);
+  }
+  {
+    auto b = facing_bout(2.0f);
+    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    const auto o = outcomes_of(b, 60);
+    ASSERT_EQ(o.size(), 1u);
+    EXPECT_EQ(o[0], sim::PunchOutcome::Missed);
+  }
+}
+
+TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
+  const auto& set = *mini().animation;
+  ASSERT_TRUE(performer_orthodox(set));  // the mini take's boxer leads with the left
+  for (bool orthodox : {true, false}) {
+    BoxerProfile p;
+    p.orthodox = orthodox;
+    Boxer b = make_boxer(p);
+    ASSERT_EQ(b.command_action("jab"), anim::PerformResult::Started);
+    EXPECT_EQ(b.actor().striking_node(), set.body.node(orthodox ? BodyPart::LeftFist : BodyPart::RightFist)) << orthodox;
+  }
+}
+
+TEST(Bout, SameSeedSameBoutAnotherSeedDiffers) {
+  const auto run = [](std::uint64_t seed) {
+    sim::BoutConfig cfg;
+    cfg.rounds = 1;
+    cfg.round_s = 40;
+    cfg.seed = seed;
+    cfg.learn = true;
+    auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+    const auto r = b.run();
+    return std::tuple{r.points, r.stats[0].thrown, r.stats[1].hits_taken, r.adjustments, r.stats[0].decisions};
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+}
+
+TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
+  sim::BoutConfig cfg;
+  cfg.rounds = 1;
+  cfg.round_s = 20;
+  cfg.learn = true;
+  const float lim = cfg.ring.half_size - cfg.ring.body_radius + 1e-4f;
+  BoxerProfile puncher;
+  puncher.style = 0.9f, puncher.strength = 0.9f, puncher.skill = 0.5f;
+  int bouts = 0, punches = 0;
+  for (std::uint64_t seed = 1; seed <= 1000; ++seed, ++bouts) {
+    cfg.seed = seed;
+    auto b = sim::Bout::create(mini().animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
+    while (!b.finished()) {
+      b.step();
+      const auto p0 = b.boxer(0).actor().placement(), p1 = b.boxer(1).actor().placement();
+      ASSERT_LE(std::abs(p0.x), lim);
+      ASSERT_LE(std::abs(p0.z), lim);
+      ASSERT_LE(std::abs(p1.x), lim);
+      ASSERT_LE(std::abs(p1.z), lim);
+      ASSERT_GE(std::hypot(p0.x - p1.x, p0.z - p1.z), 2 * cfg.ring.body_radius - 1e-3f) << "seed " << seed;
+      for (int i = 0; i < 2; ++i) ASSERT_TRUE(std::isfinite(b.boxer(i).energy()));
+    }
+    const auto r = b.result();
+    for (int i = 0; i < 2; ++i) {
+      for (float a : r.adjustments[i]) ASSERT_TRUE(std::isfinite(a) && a > 0);
+      for (int t = 0; t < 4; ++t) punches += r.stats[i].thrown[t];
+    }
+  }
+  EXPECT_EQ(bouts, 1000);
+  EXPECT_GT(punches, 1000) << "they fight";
+}
