@@ -485,6 +485,8 @@ void Actor::step(float dt) {
       else limit = std::min(limit, mark);
     }
     const float t1 = std::min(t0 + remaining, limit);
+    // What float time cannot resolve any more is not worth another pass (it would spin to the guard).
+    if (t1 <= t0 && t1 < limit) break;
     for (const auto& e : c.events)
       if ((e.time > t0 || (t0 == 0 && e.time == 0)) && e.time <= t1)
         emit(e.type == EventType::Impact    ? ActorEventType::Impact

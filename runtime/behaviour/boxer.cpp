@@ -72,6 +72,7 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   for (int c = 0; c < kConditionCount; ++c)
     b.generator_.adjustments()[c] = std::clamp(profile.adjustments[c], profile.learning.min_alpha, profile.learning.max_alpha);
   b.profile_ = profile;
+  for (const auto& c : set->clips) b.kinds_.push_back(kind_of(c.action));
   b.rng_.state = seed ^ 0xB0C5E5ull;
   b.energy_ = profile.energy.start;
   // Reach of each punch: the striking joint's largest distance on the canvas from the root.
@@ -175,7 +176,7 @@ Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, cons
   p.away_from_ropes = away[k];
   if (p.visible) {
     float open = 0.25f;
-    switch (kind_of(oa.action())) {
+    switch (opponent.kind()) {
       case ActionKind::Reaction: open = 1.0f; break;
       case ActionKind::Punch: open = oa.time() > oa.impact_time() ? 0.8f : 0.4f; break;
       case ActionKind::Recover: open = 0.8f; break;
@@ -292,7 +293,7 @@ std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry
 }
 
 void Boxer::account(float dt) {
-  switch (kind_of(actor_.action())) {
+  switch (kind()) {
     case ActionKind::Step: case ActionKind::Turn: case ActionKind::Evade:
       add_energy(-profile_.energy.move_drain_per_second * dt);
       break;

@@ -20,11 +20,6 @@ constexpr float kHeadFactor = 1.25f;
 constexpr double kPoints[4] = {1, 2, 2, 3};
 constexpr double kKnockdownPoints = 5;
 
-ActionKind kind_of(std::string_view action) {
-  const auto* a = vocabulary::find_action(action);
-  return a ? a->kind : ActionKind::Guard;
-}
-
 float segment_distance(Float3 p, Float3 a, Float3 b) {
   const Float3 ab = b - a;
   const float l2 = dot(ab, ab);
@@ -81,7 +76,7 @@ void Bout::track_punch(int i) {
   if (a.clip() == last_clip_[i] && a.time() > 0) return;
   last_clip_[i] = a.clip();
   if (config_.keep_log) emit({BoutEvent::Type::Action, 0, i, -1, a.clip()});
-  if (kind_of(a.action()) != ActionKind::Punch || a.striking_node() < 0) return;
+  if (boxers_[i].kind() != ActionKind::Punch || a.striking_node() < 0) return;
   Punch p;
   p.clip = a.clip();
   p.type = std::max(0, behaviour::punch_index(a.action()));
@@ -131,7 +126,7 @@ void Bout::resolve_punch(int attacker) {
     return;
   }
   const float t = a.actor().time();
-  const ActionKind dk = kind_of(d.actor().action());
+  const ActionKind dk = d.kind();
   if (t < p.impact - config_.impact_window_s) return;
   if (dk == ActionKind::Evade || dk == ActionKind::Step) p.evaded = true;
   if (t > p.impact + config_.impact_window_s) {  // the window passed: a miss
@@ -182,7 +177,7 @@ void Bout::resolve_punch(int attacker) {
 void Bout::keep_apart() {
   const auto& ring = config_.ring;
   const float lim = ring.half_size - ring.body_radius;
-  anim::Placement p[2] = {boxers_[0].actor().placement(), boxers_[1].actor().placement()};
+  Float3 p[2] = {boxers_[0].position(), boxers_[1].position()};
   // Apart: each pushed back half the overlap along the line between them.
   const float dx = p[1].x - p[0].x, dz = p[1].z - p[0].z, d = std::hypot(dx, dz), min_d = 2 * ring.body_radius;
   if (d < min_d) {

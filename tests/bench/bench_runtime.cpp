@@ -14,6 +14,7 @@
 #include "ringside/pipeline/ingest.hpp"
 #include "ringside/pipeline/pack.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/sim/bout.hpp"
 #include "ringside/skin/skinning.hpp"
 
 using namespace ringside;
@@ -151,6 +152,34 @@ void BM_ActorStep(benchmark::State& state) {
   state.SetLabel(labels[query]);
 }
 BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5}});
+
+// One bout of three 3-minute rounds at 100 Hz (two default boxers, the reconstructed tree, seeded):
+// arg 0 as a headless bout queries (perception at decisions, hit tests in impact windows), arg 1
+// with both boxers' full poses and model matrices every step (what drawing them costs on top).
+void BM_Bout(benchmark::State& state) {
+  behaviour::BoxerProfile red, blue;
+  blue.style = 0.9f, blue.strength = 0.9f, blue.skill = 0.5f;
+  const auto tree = behaviour::IntentionTree::reconstructed_default();
+  std::uint64_t seed = 1;
+  long steps = 0;
+  for (auto _ : state) {
+    sim::BoutConfig cfg;
+    cfg.seed = seed++;
+    auto b = sim::Bout::create(bout().animation, red, blue, tree, cfg).value();
+    while (!b.finished()) {
+      b.step();
+      ++steps;
+      if (state.range(0)) {
+        benchmark::DoNotOptimize(b.boxer(0).actor().model().data());
+        benchmark::DoNotOptimize(b.boxer(1).actor().model().data());
+      }
+    }
+  }
+  state.counters["steps"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  state.counters["boxer_step_s"] = benchmark::Counter(static_cast<double>(steps) * 2, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(state.range(0) ? "with full poses every step" : "headless");
+}
+BENCHMARK(BM_Bout)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

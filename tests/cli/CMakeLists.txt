@@ -277,6 +277,11 @@ ringside_cli_test(sim_missing_assets ARGS sim|--assets|${OUT}/no_such_bout.glb|-
                   EXIT 3 STDERR "no_such_bout.glb: error: cannot read")
 ringside_cli_test(sim_learn_sharded ARGS ${SIM}|--learn|--shard|1/2|--json|${OUT}/sim_ls.json EXIT 2
                   STDERR "learning run is sequential" NO_FILE ${OUT}/sim_ls.json)
-ringside_cli_test(sim_learn_saves ARGS ${SIM}|--learn|--save-adjustments|${OUT}|--json|${OUT}/sim_learn.json
-                  FILE ${OUT}/red_adjustments.xml)
+file(MAKE_DIRECTORY ${OUT}/learned)
+ringside_cli_test(sim_learn_saves ARGS ${SIM}|--learn|--save-adjustments|${OUT}/learned|--json|${OUT}/sim_learn.json
+                  FILE ${OUT}/learned/red.xml FIXTURE learned)
+ringside_cli_test(lint_learned ARGS lint|${OUT}/learned/red.xml|${OUT}/learned/blue.xml STDERR "lint: 2 files, 0 errors, 0 warnings")
+ringside_cli_test(sim_from_learned ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${OUT}/learned/red.xml|--blue|${OUT}/learned/blue.xml|--rounds|1
+                  STDOUT "sim: 1 bout \\(Boxer vs Puncher\\)")
+set_tests_properties(cli.lint_learned cli.sim_from_learned PROPERTIES FIXTURES_REQUIRED learned)
 ringside_finish_tests()

@@ -332,7 +332,7 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
     auto b = sim::Bout::create(mini().animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
     while (!b.finished()) {
       b.step();
-      const auto p0 = b.boxer(0).actor().placement(), p1 = b.boxer(1).actor().placement();
+      const Float3 p0 = b.boxer(0).position(), p1 = b.boxer(1).position();  // the roots as drawn
       ASSERT_LE(std::abs(p0.x), lim);
       ASSERT_LE(std::abs(p0.z), lim);
       ASSERT_LE(std::abs(p1.x), lim);

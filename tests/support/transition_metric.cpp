@@ -8,7 +8,6 @@ using namespace ringside::anim;
 TransitionJumps measure_transition_jumps(const std::shared_ptr<const AnimationSet>& shared, const std::vector<std::pair<int, int>>& pairs,
                                          TransitionMode mode, float blend_s) {
   TransitionJumps out;
-  const AnimationSet& set = *shared;
   const float dt = 0.01f;
   for (const auto& [a, b] : pairs) {
     ActorOptions o;

@@ -118,7 +118,9 @@ TEST_P(SimplifyRealTake, BoundHoldsAtEverySampleByAnIndependentRecomputation) {
   // Never larger than the input (at 0.1 mm Boxing_Toes' frame-to-frame jitter keeps every key).
   EXPECT_LE(r->stats.keys_after, r->stats.keys_before);
   EXPECT_LE(r->stats.curve_bytes_after, r->stats.curve_bytes_before);
-  if (c.tolerance_mm >= 10) EXPECT_LT(r->stats.keys_after, r->stats.keys_before * 6 / 10);
+  if (c.tolerance_mm >= 10) {
+    EXPECT_LT(r->stats.keys_after, r->stats.keys_before * 6 / 10);
+  }
   EXPECT_EQ(r->animation.duration(), take.animations[0].duration());
 
   const std::string stem = std::string(c.file).substr(0, std::string(c.file).find('.')) + "_" +

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <libxml/tree.h>
 
@@ -186,9 +187,58 @@ Profile read_profile(const XmlDocument& doc) {
     } else if (k == "adjustments") {
       for (auto* a : xml_children(n, "adjustment"))
         p.adjustments.push_back({xml_attr(a, "condition"), to_double(xml_attr(a, "alpha"), 1), xml_line(a)});
+    } else if (k == "learning") {
+      p.learning = {true, to_double(xml_attr(n, "rewardStep")), to_double(xml_attr(n, "punishStep")),
+                    to_double(xml_attr(n, "minAlpha")), to_double(xml_attr(n, "maxAlpha")), xml_line(n)};
     }
   }
   return p;
+}
+
+namespace {
+std::string xml_escape(const std::string& t) {
+  std::string o;
+  for (char c : t) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+}  // namespace
+
+std::string write_profile(const Profile& p) {
+  const auto num = [](double v) { std::ostringstream s; s.precision(9); s << v; return s.str(); };
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<profile version=\"1\" name=\"" << xml_escape(p.name) << "\"";
+  if (!p.archetype.empty()) x << " archetype=\"" << xml_escape(p.archetype) << "\"";
+  x << ">\n  <skill>" << num(p.skill) << "</skill>\n  <style>" << num(p.style) << "</style>\n  <strength>" << num(p.strength)
+    << "</strength>\n";
+  const auto& e = p.energy;
+  x << "  <energy max=\"" << num(e.max) << "\" start=\"" << num(e.start) << "\" moveDrainPerSecond=\"" << num(e.move_drain_per_second)
+    << "\" punchDrain=\"" << num(e.punch_drain) << "\" restRecoveryPerSecond=\"" << num(e.rest_recovery_per_second)
+    << "\" landBoost=\"" << num(e.land_boost) << "\" tired=\"" << num(e.tired) << "\"/>\n";
+  x << "  <handedness>" << xml_escape(p.handedness) << "</handedness>\n  <colours";
+  for (const char* c : {"skin", "trunks", "gloves", "shoes"}) {
+    auto it = p.colours.find(c);
+    x << " " << c << "=\"" << (it == p.colours.end() ? std::string("#808080") : xml_escape(it->second)) << "\"";
+  }
+  x << "/>\n";
+  if (p.learning.present)
+    x << "  <learning rewardStep=\"" << num(p.learning.reward_step) << "\" punishStep=\"" << num(p.learning.punish_step)
+      << "\" minAlpha=\"" << num(p.learning.min_alpha) << "\" maxAlpha=\"" << num(p.learning.max_alpha) << "\"/>\n";
+  if (!p.adjustments.empty()) {
+    x << "  <adjustments>\n";
+    for (const auto& a : p.adjustments)
+      x << "    <adjustment condition=\"" << xml_escape(a.condition) << "\" alpha=\"" << num(a.alpha) << "\"/>\n";
+    x << "  </adjustments>\n";
+  }
+  x << "</profile>\n";
+  return x.str();
 }
 
 namespace {

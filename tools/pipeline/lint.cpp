@@ -189,7 +189,16 @@ struct Linter {
       error(p.energy.line, "range", "energy start " + fmt(p.energy.start) + " exceeds max " + fmt(p.energy.max), "start");
     if (!(p.energy.tired < p.energy.max))
       error(p.energy.line, "range", "the tired threshold " + fmt(p.energy.tired) + " must lie below max " + fmt(p.energy.max), "tired");
+    if (p.learning.present) {
+      const auto& l = p.learning;
+      for (double v : {l.reward_step, l.punish_step, l.min_alpha, l.max_alpha})
+        if (!std::isfinite(v)) error(l.line, "non-finite", "a learning parameter is not finite", "rewardStep");
+      if (!(l.min_alpha <= 1 && l.max_alpha >= 1))
+        error(l.line, "range", "the adjustment bounds must hold 1 (minAlpha " + fmt(l.min_alpha) + ", maxAlpha " + fmt(l.max_alpha) + ")", "minAlpha");
+    }
     for (const auto& a : p.adjustments) {
+      if (p.learning.present && (a.alpha < p.learning.min_alpha || a.alpha > p.learning.max_alpha))
+        error(a.line, "range", "adjustment " + fmt(a.alpha) + " lies outside the learning bounds", "alpha");
       if (!bv::is_condition(a.condition))
         error(a.line, "unknown-condition", "adjustment of unknown condition '" + a.condition + "'", "condition");
       if (!std::isfinite(a.alpha)) error(a.line, "non-finite", "adjustment alpha is not finite", "alpha");

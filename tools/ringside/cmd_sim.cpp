@@ -43,8 +43,9 @@ constexpr const char* kOutcome[] = {"landedHead", "landedBody", "blocked", "miss
 constexpr const char* kMethod[] = {"ko", "decision", "draw"};
 const char* corner(int i) { return i == 0 ? "red" : "blue"; }
 
-// Lint first (an error stops), then read the profile into the runtime's plain struct.
-Result<BoxerProfile> load_profile(const std::string& path) {
+// Lint first (an error stops), then read the profile into the runtime's plain struct (and keep
+// the file's own for --save-adjustments).
+Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* source = nullptr) {
   auto lint = pipeline::lint_file(path);
   if (!lint) return lint.error();
   if (lint->kind != "profile") return Error::input(path, 0, 0, "is not a profile (root element <" + lint->kind + ">)");
@@ -54,6 +55,7 @@ Result<BoxerProfile> load_profile(const std::string& path) {
   if (!text) return text.error();
   auto doc = pipeline::XmlDocument::parse(std::move(text).value(), path);
   const auto p = pipeline::read_profile(doc);
+  if (source) *source = p;
   BoxerProfile b;
   b.name = p.name;
   b.skill = static_cast<float>(p.skill), b.style = static_cast<float>(p.style), b.strength = static_cast<float>(p.strength);
@@ -64,6 +66,9 @@ Result<BoxerProfile> load_profile(const std::string& path) {
   for (const auto& a : p.adjustments)
     for (int c = 0; c < kConditionCount; ++c)
       if (vocabulary::kConditions[c] == a.condition) b.adjustments[c] = static_cast<float>(a.alpha);
+  if (p.learning.present)
+    b.learning = {static_cast<float>(p.learning.reward_step), static_cast<float>(p.learning.punish_step),
+                  static_cast<float>(p.learning.min_alpha), static_cast<float>(p.learning.max_alpha)};
   if (auto st = b.validate(); !st) return Error::input(path, p.line, 0, st.error().where.message);
   return b;
 }
@@ -212,9 +217,10 @@ int run_sim(const SimArgs& a) {
       return report(Error::usage("--shard takes K/N with 1 <= K <= N, e.g. 2/8"));
     if (a.learn && shard_n > 1) return report(Error::usage("--shard with --learn: a learning run is sequential (each bout learns from the one before)"));
   }
-  auto red = load_profile(a.red);
+  pipeline::Profile sources[2];
+  auto red = load_profile(a.red, &sources[0]);
   if (!red) return report(red.error());
-  auto blue = load_profile(a.blue);
+  auto blue = load_profile(a.blue, &sources[1]);
   if (!blue) return report(blue.error());
   auto tree = load_tree(a.tree);
   if (!tree) return report(tree.error());
@@ -275,15 +281,17 @@ int run_sim(const SimArgs& a) {
   if (!a.log_out.empty())
     if (auto st = pipeline::write_file_atomic(a.log_out, log); !st) return report(st.error());
   if (!a.save_dir.empty()) {
+    // Each corner's profile again, with the learned adjustments: lint checks it, --red/--blue load it.
     for (int c = 0; c < 2; ++c) {
-      std::ostringstream x;
-      x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Adjustments learned by `ringside sim --learn` (" << a.bouts
-        << " bouts, seed " << a.seed << ") for " << profiles[c].name << ". -->\n<adjustments>\n";
-      for (int k = 0; k < kConditionCount; ++k)
-        x << "  <adjustment condition=\"" << vocabulary::kConditions[k] << "\" alpha=\"" << round6(profiles[c].adjustments[k]) << "\"/>\n";
-      x << "</adjustments>\n";
-      if (auto st = pipeline::write_file_atomic((std::filesystem::path(a.save_dir) / (std::string(corner(c)) + "_adjustments.xml")).string(), x.str()); !st)
-        return report(st.error());
+      auto p = sources[c];
+      p.adjustments.clear();
+      for (int k = 0; k < kConditionCount; ++k) p.adjustments.push_back({std::string(vocabulary::kConditions[k]), round6(profiles[c].adjustments[k]), 0});
+      if (!p.learning.present) {
+        const auto& l = profiles[c].learning;
+        p.learning = {true, round6(l.reward_step), round6(l.punish_step), round6(l.min_alpha), round6(l.max_alpha), 0};
+      }
+      const auto path = (std::filesystem::path(a.save_dir) / (std::string(corner(c)) + ".xml")).string();
+      if (auto st = pipeline::write_file_atomic(path, pipeline::write_profile(p)); !st) return report(st.error());
     }
   }
   if (!a.quiet) {
@@ -316,7 +324,7 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();
   cmd->add_flag("--learn", args->learn, "learn adjustments; each bout starts from the previous bout's (sequential)");
   cmd->add_flag("--no-recover-punishment", args->no_recover_punishment, "do not punish recovering while not tired (paper 3)");
-  cmd->add_option("--save-adjustments", args->save_dir, "folder for red_adjustments.xml and blue_adjustments.xml after the run");
+  cmd->add_option("--save-adjustments", args->save_dir, "folder for red.xml and blue.xml: the profiles with the learned adjustments");
   cmd->add_option("--json", args->json_out, "write per-bout and overall results as JSON");
   cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
   cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");

@@ -111,6 +111,12 @@ class Boxer {
 
   // Energy over dt from what the actor plays (movement drains, rest recovers); stats.
   void account(float dt);
+  // What the current clip's action does (the vocabulary's kind, cached per clip).
+  vocabulary::ActionKind kind() const { return kinds_[actor_.clip()]; }
+  vocabulary::ActionKind kind_of_clip(int clip) const { return kinds_[clip]; }
+  // Where the boxer stands on the canvas now (the root node's world position; y is its height).
+  anim::Float3 position() const { return actor_.world(actor_.set().root).translation; }
+
   // Reach of each punch (max horizontal distance of the striking joint from the root), metres.
   float reach(std::string_view punch) const;
   // Where the lead punches go relative to the head's gaze, radians (+ left), measured on the jab
@@ -131,6 +137,7 @@ class Boxer {
   std::array<float, 4> reach_{0.7f, 0.75f, 0.55f, 0.5f};  // jab, cross, hook, uppercut
   bool opponent_orthodox_ = true;
   float aim_offset_ = 0;
+  std::vector<vocabulary::ActionKind> kinds_;  // per clip
 };
 
 // The performer's stance in the clips: orthodox when the jabs strike with the left fist.

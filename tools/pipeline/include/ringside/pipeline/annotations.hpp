@@ -95,9 +95,16 @@ struct Profile {
     int line = 0;
   };
   std::vector<Adjustment> adjustments;
+  struct Learning {
+    bool present = false;
+    double reward_step = 0.1, punish_step = 0.1, min_alpha = 0.1, max_alpha = 10;
+    int line = 0;
+  } learning;
   int line = 0;
 };
 Profile read_profile(const XmlDocument& doc);
+// The profile as XML (profile.xsd), e.g. with learned adjustments; read_profile reads it back.
+std::string write_profile(const Profile& p);
 
 struct IntentionTree {
   struct Node {
