@@ -216,6 +216,11 @@ void Bout::step() {
     track_punch(i);
   }
   keep_apart();
+  {
+    const Float3 a = boxers_[0].position(), b = boxers_[1].position();
+    if (std::hypot(a.x - b.x, a.z - b.z) > 1.5f)
+      for (auto& x : boxers_) x.stats().apart_time += dt;
+  }
   for (int i = 0; i < 2; ++i)
     if (!down_[i] && !down_[1 - i]) resolve_punch(i);
   // Knockdowns: the count runs while the boxer rests on the canvas; up with enough energy in time.

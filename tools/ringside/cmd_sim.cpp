@@ -123,6 +123,7 @@ json boxer_json(const BoxerStats& s, const std::array<float, kConditionCount>& a
             {"intentionShare", intentions},
             {"energy", {{"min", round6(s.energy_min)}, {"mean", s.time > 0 ? round6(s.energy_sum / s.time) : 0.0},
                         {"tiredSeconds", round6(s.tired_time)}, {"final", round6(energy)}}},
+            {"apartShare", s.time > 0 ? round6(s.apart_time / s.time) : 0.0},
             {"decisions", s.decisions}};
   if (learn) j["adjustments"] = adjustments_json(adj);
   return j;

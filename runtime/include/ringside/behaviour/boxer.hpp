@@ -64,6 +64,7 @@ struct BoxerStats {
   int hits_taken = 0, knockdowns = 0;
   std::array<double, kIntentionCount> intention_time{};  // seconds per intention
   double energy_min = 1e9, energy_sum = 0, tired_time = 0, time = 0;
+  double apart_time = 0;  // seconds with the two roots more than 1.5 m apart (out of punching range)
   int decisions = 0, rewards = 0, punishments = 0;
 };
 

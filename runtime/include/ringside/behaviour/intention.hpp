@@ -42,8 +42,8 @@ struct IntentionTree {
 };
 
 struct LearningParams {
-  float reward_step = 0.10f;      // log-step of the adjustment at the last condition for a reward
-  float punish_step = 0.10f;      // and for a punishment
+  float reward_step = 0.002f;      // log-step of the adjustment at the last condition for a reward
+  float punish_step = 0.002f;     // and for a punishment
   float min_alpha = 0.1f, max_alpha = 10.0f;
 };
 
