@@ -267,6 +267,9 @@ set_tests_properties(cli.sim_shards_merge_to_the_unsharded_run PROPERTIES FIXTUR
 ringside_cli_test(sim_log_lines ARGS sim|merge|${OUT}/sim_a.jsonl|-o|${OUT}/sim_nolog.json EXIT 1
                   STDERR "sim_a.jsonl: error: is not the --json output" NO_FILE ${OUT}/sim_nolog.json)
 set_tests_properties(cli.sim_log_lines PROPERTIES FIXTURES_REQUIRED sim_a)
+ringside_cli_test(lint_bad_learning ARGS lint|${XML}/bad_learning.xml EXIT 1
+                  STDERR "bad_learning.xml:10:49: error: the adjustment bounds must hold 1 \\(minAlpha 2.000, maxAlpha 5.000\\).*bad_learning.xml:12:37: error: adjustment 7.000 lies outside the learning bounds")
+ringside_cli_test(sim_bad_ring ARGS ${SIM}|--ring-m|1|--json|${OUT}/sim_ring.json EXIT 2 STDERR "--ring-m must be" NO_FILE ${OUT}/sim_ring.json)
 ringside_cli_test(sim_zero_bouts ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--bouts|0|--json|${OUT}/sim_zero.json
                   EXIT 2 STDERR "--bouts must be at least 1" NO_FILE ${OUT}/sim_zero.json)
 ringside_cli_test(sim_bad_profile ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${XML}/bad_profile.xml|--blue|${PROF}/puncher.xml|--json|${OUT}/sim_bad.json

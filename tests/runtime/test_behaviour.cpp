@@ -291,6 +291,24 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
   }
 }
 
+TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
+  auto b = facing_bout(0.6f);
+  Boxer& red = b.boxer(0);
+  red.set_control(Control::Intentions);
+  red.command_intention(Intention::Attack);
+  for (int i = 0; i < 5 && red.actor().idle(); ++i) b.step();
+  EXPECT_EQ(red.intention(), Intention::Attack);
+  EXPECT_GE(punch_index(red.actor().action()), 0) << "the attack routine threw a punch: " << red.actor().action();
+  // The punch plays to completion: commanding another intention now changes nothing until it ends.
+  const int punch = red.actor().clip();
+  red.command_intention(Intention::Approach);
+  b.step();
+  EXPECT_EQ(red.actor().clip(), punch);
+  for (int i = 0; i < 200 && red.actor().clip() == punch; ++i) b.step();
+  for (int i = 0; i < 30 && red.actor().action() != "step_forward"; ++i) b.step();
+  EXPECT_EQ(red.intention(), Intention::Approach);
+}
+
 TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
   const auto& set = *mini().animation;
   ASSERT_TRUE(performer_orthodox(set));  // the mini take's boxer leads with the left

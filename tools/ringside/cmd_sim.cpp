@@ -33,6 +33,7 @@ using namespace ringside::behaviour;
 struct SimArgs {
   std::string assets = "build/assets/bout.glb", red, blue, tree, json_out, log_out, save_dir, shard;
   int bouts = 1, rounds = 3;
+  double ring_m = 6.1;
   std::uint64_t seed = 1;
   bool learn = false, no_recover_punishment = false, quiet = false;
   std::vector<std::string> merge_inputs;
@@ -212,6 +213,7 @@ int run_merge(const SimArgs& a) {
 int run_sim(const SimArgs& a) {
   if (a.bouts < 1) return report(Error::usage("--bouts must be at least 1"));
   if (a.rounds < 1) return report(Error::usage("--rounds must be at least 1"));
+  if (!(a.ring_m >= 2 && a.ring_m <= 20)) return report(Error::usage("--ring-m must be between 2 and 20 metres"));
   int shard_k = 1, shard_n = 1;
   if (!a.shard.empty()) {
     if (std::sscanf(a.shard.c_str(), "%d/%d", &shard_k, &shard_n) != 2 || shard_n < 1 || shard_k < 1 || shard_k > shard_n)
@@ -230,6 +232,7 @@ int run_sim(const SimArgs& a) {
 
   sim::BoutConfig cfg;
   cfg.rounds = a.rounds;
+  cfg.ring.half_size = static_cast<float>(a.ring_m / 2);
   cfg.learn = a.learn;
   cfg.recover_punishment = !a.no_recover_punishment;
   cfg.keep_log = !a.log_out.empty();
@@ -273,7 +276,7 @@ int run_sim(const SimArgs& a) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json config = {{"assets", std::filesystem::path(a.assets).filename().string()}, {"red", profiles[0].name}, {"blue", profiles[1].name},
                  {"bouts", a.bouts}, {"rounds", a.rounds}, {"seed", a.seed}, {"learn", a.learn},
-                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}};
+                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}, {"ringMetres", a.ring_m}};
   json out = {{"config", config}, {"summary", summarize(per)}, {"perBout", per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
   // Every output or none: write to temporaries first.
@@ -323,6 +326,7 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();
+  cmd->add_option("--ring-m", args->ring_m, "side of the square ring inside the ropes, metres")->capture_default_str();
   cmd->add_flag("--learn", args->learn, "learn adjustments; each bout starts from the previous bout's (sequential)");
   cmd->add_flag("--no-recover-punishment", args->no_recover_punishment, "do not punish recovering while not tired (paper 3)");
   cmd->add_option("--save-adjustments", args->save_dir, "folder for red.xml and blue.xml: the profiles with the learned adjustments");
