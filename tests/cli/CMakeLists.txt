@@ -264,6 +264,11 @@ add_test(NAME cli.sim_shards_merge_to_the_unsharded_run COMMAND ${CMAKE_COMMAND}
 set_tests_properties(cli.sim_same_seed_same_json PROPERTIES FIXTURES_REQUIRED "sim_a;sim_b" LABELS cli TIMEOUT 60)
 set_tests_properties(cli.sim_other_seed_differs PROPERTIES FIXTURES_REQUIRED "sim_a;sim_c" LABELS cli TIMEOUT 60 WILL_FAIL TRUE)
 set_tests_properties(cli.sim_shards_merge_to_the_unsharded_run PROPERTIES FIXTURES_REQUIRED "sim_a;sim_merged" LABELS cli TIMEOUT 60)
+# The shipped intention_tree.xml, read through lint and the tools, is the runtime's built-in tree.
+ringside_cli_test(sim_tree_xml ARGS ${SIM}|--tree|${ANN}/intention_tree.xml|--json|${OUT}/sim_tree.json FILE ${OUT}/sim_tree.json FIXTURE sim_tree)
+add_test(NAME cli.sim_tree_xml_is_the_builtin_tree COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_tree.json)
+set_tests_properties(cli.sim_tree_xml_is_the_builtin_tree PROPERTIES FIXTURES_REQUIRED "sim_a;sim_tree" LABELS cli TIMEOUT 60)
+ringside_cli_test(sim_tree_not_a_tree ARGS ${SIM}|--tree|${PROF}/boxer.xml EXIT 1 STDERR "boxer.xml: error: is not an intention tree")
 ringside_cli_test(sim_log_lines ARGS sim|merge|${OUT}/sim_a.jsonl|-o|${OUT}/sim_nolog.json EXIT 1
                   STDERR "sim_a.jsonl: error: is not the --json output" NO_FILE ${OUT}/sim_nolog.json)
 set_tests_properties(cli.sim_log_lines PROPERTIES FIXTURES_REQUIRED sim_a)

@@ -44,18 +44,23 @@ constexpr const char* kOutcome[] = {"landedHead", "landedBody", "blocked", "miss
 constexpr const char* kMethod[] = {"ko", "decision", "draw"};
 const char* corner(int i) { return i == 0 ? "red" : "blue"; }
 
-// Lint first (an error stops), then read the profile into the runtime's plain struct (and keep
-// the file's own for --save-adjustments).
-Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* source = nullptr) {
+// Lints an annotation file (an error stops, with its line) and parses it.
+Result<pipeline::XmlDocument> linted(const std::string& path, const char* kind, const char* what) {
   auto lint = pipeline::lint_file(path);
   if (!lint) return lint.error();
-  if (lint->kind != "profile") return Error::input(path, 0, 0, "is not a profile (root element <" + lint->kind + ">)");
+  if (lint->kind != kind) return Error::input(path, 0, 0, std::string("is not ") + what + " (root element <" + lint->kind + ">)");
   for (const auto& f : lint->findings)
     if (f.where.severity == Severity::Error) return Error{ErrorKind::BadInput, f.where};
   auto text = pipeline::read_file(path);
   if (!text) return text.error();
-  auto doc = pipeline::XmlDocument::parse(std::move(text).value(), path);
-  const auto p = pipeline::read_profile(doc);
+  return pipeline::XmlDocument::parse(std::move(text).value(), path);
+}
+
+// The profile in the runtime's plain struct (and the file's own, for --save-adjustments).
+Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* source = nullptr) {
+  auto doc = linted(path, "profile", "a profile");
+  if (!doc) return doc.error();
+  const auto p = pipeline::read_profile(doc.value());
   if (source) *source = p;
   BoxerProfile b;
   b.name = p.name;
@@ -76,14 +81,9 @@ Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* so
 
 Result<IntentionTree> load_tree(const std::string& path) {
   if (path.empty()) return IntentionTree::reconstructed_default();
-  auto lint = pipeline::lint_file(path);
-  if (!lint) return lint.error();
-  for (const auto& f : lint->findings)
-    if (f.where.severity == Severity::Error) return Error{ErrorKind::BadInput, f.where};
-  auto text = pipeline::read_file(path);
-  if (!text) return text.error();
-  auto doc = pipeline::XmlDocument::parse(std::move(text).value(), path);
-  const auto t = pipeline::read_intention_tree(doc);
+  auto doc = linted(path, "intentionTree", "an intention tree");
+  if (!doc) return doc.error();
+  const auto t = pipeline::read_intention_tree(doc.value());
   IntentionTree out;
   for (const auto& n : t.nodes) {
     IntentionTree::Node m;
