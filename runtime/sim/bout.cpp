@@ -256,6 +256,12 @@ void Bout::step() {
   }
 }
 
+bool Bout::on_ropes(int i) const {
+  const Float3 p = boxers_[i].position();
+  const float h = config_.ring.half_size - config_.ring.body_radius;
+  return h - std::max(std::abs(p.x), std::abs(p.z)) < config_.ring.on_ropes;
+}
+
 BoutResult Bout::run() {
   while (!finished_) step();
   return result();

@@ -236,8 +236,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
 namespace {
 
 // A bout with both corners on direct actions, red's aim on blue at `distance`.
-sim::Bout facing_bout(float distance) {
-  sim::BoutConfig cfg;
+sim::Bout facing_bout(float distance, sim::BoutConfig cfg = {}) {
   cfg.ring.half_size = 20;
   auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
   for (int i = 0; i < 2; ++i) b.boxer(i).set_control(Control::Actions);
@@ -307,6 +306,72 @@ TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
   for (int i = 0; i < 200 && red.actor().clip() == punch; ++i) b.step();
   for (int i = 0; i < 30 && red.actor().action() != "step_forward"; ++i) b.step();
   EXPECT_EQ(red.intention(), Intention::Approach);
+}
+
+TEST(Bout, AnEmptyBoxerFallsAndIsCountedOutOrGetsUpInTime) {
+  for (float needed : {0.9f, 0.02f}) {
+    sim::BoutConfig cfg;
+    cfg.get_up_fraction = needed;
+    auto b = facing_bout(0.8f, cfg);
+    b.boxer(1).add_energy(-b.boxer(1).energy() + 1);  // one point left: the next landed punch empties him
+    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    for (int i = 0; i < 60 && !b.down(1); ++i) b.step();
+    ASSERT_TRUE(b.down(1));
+    EXPECT_EQ(b.boxer(1).actor().action(), "fall");
+    EXPECT_EQ(b.boxer(1).stats().knockdowns, 1);
+    bool got_up = false;
+    for (int i = 0; i < 1200 && !b.finished(); ++i) {
+      b.step();
+      got_up |= b.boxer(1).actor().action() == "get_up";
+      if (got_up && !b.down(1)) break;
+    }
+    if (needed > 0.5f) {
+      EXPECT_TRUE(b.finished()) << "counted out";
+      EXPECT_EQ(b.result().winner, 0);
+      EXPECT_EQ(b.result().method, sim::Method::KO);
+      EXPECT_NEAR(b.result().time, 0.3 + cfg.count_s, 0.3) << "the count ran its 10 s";
+    } else {
+      EXPECT_TRUE(got_up);
+      EXPECT_FALSE(b.finished());
+      EXPECT_FALSE(b.down(1)) << "back on his feet after get_up";
+    }
+  }
+}
+
+TEST(Bout, RoundsEndInADecisionOnPointsOrADraw) {
+  sim::BoutConfig cfg;
+  cfg.rounds = 2;
+  cfg.round_s = 1.0f;
+  auto b = facing_bout(0.8f, cfg);
+  ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);  // red scores a point
+  int rounds_seen = 1;
+  for (int i = 0; i < 400 && !b.finished(); ++i) {
+    b.step();
+    rounds_seen = std::max(rounds_seen, b.round());
+  }
+  ASSERT_TRUE(b.finished());
+  EXPECT_EQ(rounds_seen, 2);
+  const auto r = b.result();
+  EXPECT_NEAR(r.time, 2.0, 0.02);
+  EXPECT_EQ(r.method, sim::Method::Decision);
+  EXPECT_EQ(r.winner, 0);
+  EXPECT_GT(r.points[0], r.points[1]);
+  auto quiet = facing_bout(2.5f, cfg);  // nobody lands anything: a draw
+  const auto d = quiet.run();
+  EXPECT_EQ(d.method, sim::Method::Draw);
+  EXPECT_EQ(d.winner, -1);
+}
+
+TEST(Bout, TheRingKnowsABoxerIsOnTheRopes) {
+  sim::BoutConfig cfg;  // the 6.1 m ring
+  auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  EXPECT_FALSE(b.on_ropes(0));
+  b.boxer(0).actor().set_placement({2.6f, 0, 0});
+  EXPECT_TRUE(b.on_ropes(0));
+  b.boxer(0).actor().set_placement({3.5f, 0, 0});  // past the ropes: the next step puts him back inside
+  b.boxer(0).set_control(Control::Actions);
+  b.step();
+  EXPECT_LE(b.boxer(0).position().x, cfg.ring.half_size - cfg.ring.body_radius + 1e-4f);
 }
 
 TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {

@@ -81,6 +81,8 @@ class Bout {
   int round() const { return round_; }          // 1-based
   float round_time() const { return round_time_; }
   bool down(int i) const { return down_[i]; }
+  // Boxer i is on the ropes: his root within `ring.on_ropes` of a rope (beyond his body radius).
+  bool on_ropes(int i) const;
   const std::vector<BoutEvent>& log() const { return log_; }
   // Punches the last step resolved (for tests and the viewer).
   const std::vector<BoutEvent>& step_events() const { return step_events_; }
