@@ -5,7 +5,7 @@ option(RINGSIDE_BUILD_TOOLS  "Build the offline pipeline and the ringside CLI (n
 option(RINGSIDE_BUILD_TESTS  "Build the unit and CLI tests" ON)
 option(RINGSIDE_BUILD_BENCH  "Build the Google Benchmark programs" ON)
 option(RINGSIDE_BUILD_FUZZ   "Build fuzz entry points (needs clang for libFuzzer)" OFF)
-option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer" OFF)
+option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer (needs GL and EGL; headless on Mesa)" ON)
 # Proves the layer check once: makes a runtime library link what it must not ("gl" or "pipeline").
 set(RINGSIDE_LAYER_SELFTEST "" CACHE STRING "Deliberately break the layer rule (tests/layers)")
 

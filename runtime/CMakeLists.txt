@@ -46,3 +46,12 @@ target_link_libraries(ringside_sim PUBLIC ringside::behaviour)
 add_library(ringside::sim ALIAS ringside_sim)
 
 set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringside_assets ringside_behaviour ringside_sim PARENT_SCOPE)
+
+# The bout viewer: the only library that links OpenGL (and EGL for headless frames).
+if(RINGSIDE_BUILD_VIEWER)
+  set(OpenGL_GL_PREFERENCE GLVND)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp)
+  target_link_libraries(ringside_viewer PUBLIC ringside::sim ringside::skin ringside::assets PRIVATE OpenGL::OpenGL OpenGL::EGL)
+  add_library(ringside::viewer ALIAS ringside_viewer)
+endif()

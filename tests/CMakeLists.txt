@@ -5,7 +5,8 @@ set(RINGSIDE_MINI_BOUT ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
 include(GoogleTest)
 
 # Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
-# ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks).
+# ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
+# viewer (headless OpenGL on Mesa).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
 function(ringside_finish_tests)
   get_property(tests DIRECTORY PROPERTY TESTS)
@@ -32,6 +33,14 @@ target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::sk
 target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
 gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
   PROPERTIES LABELS unit TIMEOUT 120)
+
+# The viewer headless on Mesa (EGL surfaceless): real frames, looked at by the tests.
+if(TARGET ringside_viewer)
+  add_executable(ringside_viewer_tests viewer/test_viewer.cpp)
+  target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
+  target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
+  gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "viewer." PROPERTIES LABELS viewer TIMEOUT 120)
+endif()
 
 # The docs' example (docs/runtime.md) compiles and runs: the file is extracted from the page.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs_example.cpp

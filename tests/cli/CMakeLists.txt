@@ -292,4 +292,17 @@ ringside_cli_test(lint_learned ARGS lint|${OUT}/learned/red.xml|${OUT}/learned/b
 ringside_cli_test(sim_from_learned ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${OUT}/learned/red.xml|--blue|${OUT}/learned/blue.xml|--rounds|1
                   STDOUT "sim: 1 bout \\(Boxer vs Puncher\\)")
 set_tests_properties(cli.lint_learned cli.sim_from_learned PROPERTIES FIXTURES_REQUIRED learned)
+
+# bout: the viewer headless (EGL on Mesa); the same command gives the same frames.
+if(TARGET ringside_viewer)
+  set(BOUT bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--frames|3|--size|160x90)
+  ringside_cli_test(bout_help ARGS bout|--help STDOUT "--headless.*--frames.*--out.*--size.*Exit codes")
+  ringside_cli_test(bout_headless ARGS ${BOUT}|--out|${OUT}/frames_a STDOUT "wrote 3 frames \\(160x90\\)" FILE ${OUT}/frames_a/frame_00002.png FIXTURE frames_a)
+  ringside_cli_test(bout_headless_again ARGS ${BOUT}|--out|${OUT}/frames_b FILE ${OUT}/frames_b/frame_00002.png FIXTURE frames_b)
+  add_test(NAME cli.bout_same_command_same_frames COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_b/frame_00002.png)
+  set_tests_properties(cli.bout_same_command_same_frames PROPERTIES FIXTURES_REQUIRED "frames_a;frames_b" LABELS "cli;viewer" TIMEOUT 60)
+  ringside_cli_test(bout_needs_headless ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml EXIT 2
+                    STDERR "the windowed viewer is not built yet")
+  ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)
+endif()
 ringside_finish_tests()

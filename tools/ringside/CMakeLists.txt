@@ -5,3 +5,8 @@ target_compile_definitions(ringside PRIVATE RINGSIDE_VERSION="${PROJECT_VERSION}
 # dynamic loading of these three costs more than ingesting a whole take (docs/ingest.md,
 # "Performance"). Libraries and tests link normally.
 target_link_options(ringside PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+if(TARGET ringside_viewer)
+  target_sources(ringside PRIVATE cmd_bout.cpp)
+  target_link_libraries(ringside PRIVATE ringside::viewer)
+  target_compile_definitions(ringside PRIVATE RINGSIDE_HAVE_VIEWER)
+endif()

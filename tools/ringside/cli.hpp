@@ -34,5 +34,6 @@ void add_error(CLI::App& app, int& exit);
 void add_pack(CLI::App& app, int& exit);
 void add_render(CLI::App& app, int& exit);
 void add_sim(CLI::App& app, int& exit);
+void add_bout(CLI::App& app, int& exit);  // with the viewer (RINGSIDE_BUILD_VIEWER)
 
 }  // namespace ringside::cli

@@ -316,6 +316,8 @@ int run_sim(const SimArgs& a) {
 
 }  // namespace
 
+Result<BoxerProfile> load_sim_profile(const std::string& path, pipeline::Profile* source) { return load_profile(path, source); }
+
 void add_sim(CLI::App& app, int& exit) {
   auto args = std::make_shared<SimArgs>();
   auto* cmd = app.add_subcommand("sim", "Run headless bouts of two reactive boxers and report their statistics");

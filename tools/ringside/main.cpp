@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   ringside::cli::add_pack(app, exit);
   ringside::cli::add_render(app, exit);
   ringside::cli::add_sim(app, exit);
+#ifdef RINGSIDE_HAVE_VIEWER
+  ringside::cli::add_bout(app, exit);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

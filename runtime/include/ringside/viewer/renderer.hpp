@@ -1,0 +1,46 @@
+// The bout viewer's renderer (OpenGL 3.3 core): the ring (canvas, corner posts, three ropes), both
+// boxers from the one shared skinned mesh with their own looks, linear blend skinning on the GPU in
+// the vertex shader from the runtime's joint palette, a key light with contact shadows under the
+// boxers, and a camera that follows the bout. The only layer that links OpenGL; it needs a current
+// GL context (a window, or the headless EGL context of headless.hpp).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/sim/bout.hpp"
+
+namespace ringside::viewer {
+
+struct Camera {
+  anim::Float3 eye{0, 2.2f, -5.5f}, target{0, 1.0f, 0};
+  float fov_y_deg = 45, near_m = 0.1f, far_m = 60;
+  // Looks at the two boxers from the side, far enough to keep both in view.
+  static Camera follow(anim::Float3 a, anim::Float3 b, float aspect);
+  std::array<float, 16> view_projection(float aspect) const;  // column-major
+};
+
+class Renderer {
+ public:
+  // Uploads the mesh's levels of detail and builds the shaders and the ring (context current).
+  static Result<std::unique_ptr<Renderer>> create(const assets::BoutAsset& asset, float ring_half_size);
+  ~Renderer();
+
+  // Draws one frame of the bout into the bound framebuffer (width x height pixels).
+  void draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2> looks, const Camera& camera, int width, int height);
+  // GPU skinning of `lod` for an actor's model pose, read back by transform feedback: 3 floats per
+  // vertex in world space (the test against the CPU's SkinningJob).
+  std::vector<float> skin_on_gpu(const anim::Actor& actor, int lod);
+  int lod_for_distance(float metres) const;  // finest within 4 m, coarser beyond
+
+ private:
+  Renderer() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ringside::viewer

@@ -1,0 +1,349 @@
+#include "ringside/viewer/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ringside/skin/skinning.hpp"
+
+namespace ringside::viewer {
+
+using anim::Float3;
+
+namespace {
+
+// GPU linear blend skinning: each vertex blends up to four palette matrices (model x inverse
+// bind) by its weights, exactly as skin::SkinningJob does on the CPU. v_world is also captured by
+// transform feedback for the test against the CPU.
+const char* kSkinnedVs = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_joints;
+layout(location = 3) in vec4 a_weights;
+uniform mat4 u_palette[64];
+uniform mat4 u_view_proj;
+out vec3 v_world;
+out vec3 v_normal;
+void main() {
+  mat4 m = a_weights.x * u_palette[int(a_joints.x)] + a_weights.y * u_palette[int(a_joints.y)] +
+           a_weights.z * u_palette[int(a_joints.z)] + a_weights.w * u_palette[int(a_joints.w)];
+  vec4 w = m * vec4(a_position, 1.0);
+  v_world = w.xyz;
+  v_normal = mat3(m) * a_normal;
+  gl_Position = u_view_proj * w;
+}
+)";
+
+const char* kStaticVs = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_view_proj;
+uniform vec4 u_offset;  // xyz translation, w uniform scale (contact shadows)
+out vec3 v_world;
+out vec3 v_normal;
+void main() {
+  v_world = a_position * u_offset.w + u_offset.xyz;
+  v_normal = a_normal;
+  gl_Position = u_view_proj * vec4(v_world, 1.0);
+}
+)";
+
+// A key light from above and to the side, a sky fill, linear colours written as sRGB.
+const char* kFs = R"(#version 330 core
+in vec3 v_world;
+in vec3 v_normal;
+uniform vec4 u_colour;
+uniform int u_unlit;
+out vec4 o_colour;
+void main() {
+  vec3 c = u_colour.rgb;
+  if (u_unlit == 0) {
+    vec3 n = normalize(v_normal);
+    float key = max(dot(n, normalize(vec3(0.35, 1.0, -0.45))), 0.0);
+    float fill = 0.5 + 0.5 * n.y;
+    c *= 0.18 + 0.7 * key + 0.22 * fill;
+  }
+  o_colour = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), u_colour.a);
+}
+)";
+
+GLuint compile(GLenum type, const char* src, std::string& log) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char buf[2048];
+    glGetShaderInfoLog(s, sizeof buf, nullptr, buf);
+    log = buf;
+  }
+  return s;
+}
+
+GLuint link(const char* vs, const char* fs, bool capture, std::string& log) {
+  const GLuint p = glCreateProgram();
+  glAttachShader(p, compile(GL_VERTEX_SHADER, vs, log));
+  glAttachShader(p, compile(GL_FRAGMENT_SHADER, fs, log));
+  if (capture) {
+    const char* varyings[] = {"v_world"};
+    glTransformFeedbackVaryings(p, 1, varyings, GL_INTERLEAVED_ATTRIBS);
+  }
+  glLinkProgram(p);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char buf[2048];
+    glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
+    log += buf;
+    return 0;
+  }
+  return p;
+}
+
+struct Geometry {
+  std::vector<float> data;  // position, normal interleaved
+  void box(Float3 lo, Float3 hi) {
+    const Float3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
+                         {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+    const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 4, 7, 3}, {1, 2, 6, 5}, {3, 7, 6, 2}, {0, 1, 5, 4}};
+    const Float3 n[6] = {{0, 0, -1}, {0, 0, 1}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+    for (int i = 0; i < 6; ++i)
+      for (int k : {0, 1, 2, 0, 2, 3}) {
+        const Float3& p = c[f[i][k]];
+        data.insert(data.end(), {p.x, p.y, p.z, n[i].x, n[i].y, n[i].z});
+      }
+  }
+  void disc(int segments) {  // unit disc at y = 0, facing up
+    for (int i = 0; i < segments; ++i) {
+      const float a0 = 2 * 3.14159265f * i / segments, a1 = 2 * 3.14159265f * (i + 1) / segments;
+      data.insert(data.end(), {0, 0, 0, 0, 1, 0, std::cos(a1), 0, std::sin(a1), 0, 1, 0, std::cos(a0), 0, std::sin(a0), 0, 1, 0});
+    }
+  }
+};
+
+struct StaticMesh {
+  GLuint vao = 0, vbo = 0;
+  GLsizei count = 0;
+  void upload(const Geometry& g) {
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(g.data.size() * 4), g.data.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, reinterpret_cast<void*>(12));
+    count = static_cast<GLsizei>(g.data.size() / 6);
+  }
+};
+
+struct SkinnedLod {
+  GLuint vao = 0, buffers[5] = {};
+  GLsizei vertices = 0;
+  std::vector<std::pair<size_t, size_t>> parts;  // first index, count
+  std::vector<int> materials;
+};
+
+std::array<float, 16> multiply(const std::array<float, 16>& a, const std::array<float, 16>& b) {
+  std::array<float, 16> r{};
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row)
+      for (int k = 0; k < 4; ++k) r[c * 4 + row] += a[k * 4 + row] * b[c * 4 + k];
+  return r;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  const assets::BoutAsset* asset = nullptr;
+  std::shared_ptr<const assets::SkinnedMesh> mesh;
+  GLuint skinned = 0, flat = 0;
+  std::vector<SkinnedLod> lods;
+  StaticMesh canvas, apron, posts, ropes, floor, disc;
+  GLuint feedback = 0;
+  std::vector<anim::Float4x4> palette;
+};
+
+Camera Camera::follow(Float3 a, Float3 b, float aspect) {
+  Camera c;
+  const Float3 mid{(a.x + b.x) / 2, 0, (a.z + b.z) / 2};
+  Float3 d{b.x - a.x, 0, b.z - a.z};
+  const float sep = std::max(length(d), 0.3f);
+  d = d * (1 / sep);
+  const Float3 side{-d.z, 0, d.x};
+  const float back = std::max(3.2f, (1.4f * sep + 2.4f) / std::min(aspect, 1.6f) * 1.4f);
+  c.eye = {mid.x + side.x * back, 1.9f, mid.z + side.z * back};
+  c.target = {mid.x, 1.0f, mid.z};
+  return c;
+}
+
+std::array<float, 16> Camera::view_projection(float aspect) const {
+  Float3 f = target - eye;
+  f = f * (1 / length(f));
+  Float3 s = cross(f, {0, 1, 0});
+  s = s * (1 / length(s));
+  const Float3 u = cross(s, f);
+  const std::array<float, 16> view = {s.x, u.x, -f.x, 0, s.y, u.y, -f.y, 0, s.z, u.z, -f.z, 0,
+                                      -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+  const float t = 1 / std::tan(fov_y_deg * 3.14159265f / 360), n = near_m, fa = far_m;
+  const std::array<float, 16> proj = {t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (fa + n) / (n - fa), -1, 0, 0, 2 * fa * n / (n - fa), 0};
+  return multiply(proj, view);
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asset, float h) {
+  std::unique_ptr<Renderer> r(new Renderer);
+  r->impl_ = std::make_unique<Impl>();
+  Impl& m = *r->impl_;
+  m.asset = &asset;
+  m.mesh = asset.mesh;
+  if (m.mesh->skin_joints.size() > 64) return Error::input("viewer", 0, 0, "the skin has more than 64 joints (the shader's palette)");
+  std::string log;
+  m.skinned = link(kSkinnedVs, kFs, true, log);
+  m.flat = link(kStaticVs, kFs, false, log);
+  if (!m.skinned || !m.flat) return Error::io("viewer", "the shaders do not build: " + log);
+  for (const auto& lod : m.mesh->lods) {
+    SkinnedLod g;
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glGenBuffers(5, g.buffers);
+    const auto upload = [&](int i, const std::vector<float>& v, int comps) {
+      glBindBuffer(GL_ARRAY_BUFFER, g.buffers[i]);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * 4), v.data(), GL_STATIC_DRAW);
+      glEnableVertexAttribArray(i);
+      glVertexAttribPointer(i, comps, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    upload(0, lod.positions, 3);
+    upload(1, lod.normals, 3);
+    upload(2, std::vector<float>(lod.joints.begin(), lod.joints.end()), 4);
+    upload(3, lod.weights, 4);
+    std::vector<std::uint32_t> indices;
+    for (const auto& p : lod.parts) {
+      g.parts.push_back({indices.size(), p.indices.size()});
+      g.materials.push_back(p.material);
+      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[4]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
+    g.vertices = static_cast<GLsizei>(lod.vertex_count());
+    m.lods.push_back(std::move(g));
+  }
+  // The ring: canvas and apron, four corner posts, three ropes a side; a floor around it.
+  Geometry canvas, apron, posts, ropes, floor, disc;
+  canvas.box({-h, -0.02f, -h}, {h, 0, h});
+  apron.box({-h - 0.6f, -0.9f, -h - 0.6f}, {h + 0.6f, -0.021f, h + 0.6f});
+  for (float x : {-h, h})
+    for (float z : {-h, h}) posts.box({x - 0.06f, 0, z - 0.06f}, {x + 0.06f, 1.45f, z + 0.06f});
+  for (float y : {0.45f, 0.85f, 1.25f}) {
+    const float t = 0.02f;
+    ropes.box({-h, y - t, -h - t}, {h, y + t, -h + t});
+    ropes.box({-h, y - t, h - t}, {h, y + t, h + t});
+    ropes.box({-h - t, y - t, -h}, {-h + t, y + t, h});
+    ropes.box({h - t, y - t, -h}, {h + t, y + t, h});
+  }
+  floor.box({-30, -0.95f, -30}, {30, -0.9f, 30});
+  disc.disc(32);
+  m.canvas.upload(canvas), m.apron.upload(apron), m.posts.upload(posts), m.ropes.upload(ropes), m.floor.upload(floor), m.disc.upload(disc);
+  glGenBuffers(1, &m.feedback);
+  if (glGetError() != GL_NO_ERROR) return Error::io("viewer", "OpenGL reported an error while uploading the scene");
+  return r;
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::lod_for_distance(float metres) const {
+  const int last = static_cast<int>(impl_->lods.size()) - 1;
+  return std::min(last, metres < 4.5f ? 0 : metres < 9 ? 1 : 2);
+}
+
+void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2> looks, const Camera& camera, int width, int height) {
+  Impl& m = *impl_;
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const auto vp = camera.view_projection(aspect);
+  glViewport(0, 0, width, height);
+  glClearColor(0.09f, 0.10f, 0.13f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(m.flat);
+  glUniformMatrix4fv(glGetUniformLocation(m.flat, "u_view_proj"), 1, GL_FALSE, vp.data());
+  const GLint colour = glGetUniformLocation(m.flat, "u_colour"), offset = glGetUniformLocation(m.flat, "u_offset"),
+              unlit = glGetUniformLocation(m.flat, "u_unlit");
+  glUniform4f(offset, 0, 0, 0, 1);
+  glUniform1i(unlit, 0);
+  const auto draw_static = [&](const StaticMesh& s, float r, float g, float b) {
+    glUniform4f(colour, r, g, b, 1);
+    glBindVertexArray(s.vao);
+    glDrawArrays(GL_TRIANGLES, 0, s.count);
+  };
+  draw_static(m.floor, 0.05f, 0.05f, 0.06f);
+  draw_static(m.apron, 0.10f, 0.12f, 0.30f);
+  draw_static(m.canvas, 0.55f, 0.58f, 0.62f);
+  draw_static(m.posts, 0.75f, 0.75f, 0.78f);
+  draw_static(m.ropes, 0.70f, 0.05f, 0.05f);
+  // Contact shadows: a dark disc on the canvas under each boxer's root.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glUniform1i(unlit, 1);
+  for (int i = 0; i < 2; ++i) {
+    const Float3 p = bout.boxer(i).position();
+    glUniform4f(colour, 0, 0, 0, 0.45f);
+    glUniform4f(offset, p.x, 0.003f, p.z, 0.42f);
+    glBindVertexArray(m.disc.vao);
+    glDrawArrays(GL_TRIANGLES, 0, m.disc.count);
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  // The boxers: one shared mesh, each with its own palette and look; the level of detail by distance.
+  glUseProgram(m.skinned);
+  glUniformMatrix4fv(glGetUniformLocation(m.skinned, "u_view_proj"), 1, GL_FALSE, vp.data());
+  const GLint scol = glGetUniformLocation(m.skinned, "u_colour"), spal = glGetUniformLocation(m.skinned, "u_palette");
+  glUniform1i(glGetUniformLocation(m.skinned, "u_unlit"), 0);
+  m.palette.resize(m.mesh->skin_joints.size());
+  for (int i = 0; i < 2; ++i) {
+    const auto& actor = bout.boxer(i).actor();
+    if (!skin::PaletteJob{actor.model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) continue;
+    glUniformMatrix4fv(spal, static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
+    const Float3 p = bout.boxer(i).position();
+    const int lod = lod_for_distance(length(p - camera.eye));
+    const auto& g = m.lods[lod];
+    glBindVertexArray(g.vao);
+    for (size_t k = 0; k < g.parts.size(); ++k) {
+      const auto& c = looks[i].colours[std::min<size_t>(g.materials[k], looks[i].colours.size() - 1)];
+      glUniform4f(scol, c[0], c[1], c[2], 1);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.parts[k].second), GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(g.parts[k].first * 4));
+    }
+  }
+  glBindVertexArray(0);
+}
+
+std::vector<float> Renderer::skin_on_gpu(const anim::Actor& actor, int lod) {
+  Impl& m = *impl_;
+  const auto& g = m.lods.at(lod);
+  m.palette.resize(m.mesh->skin_joints.size());
+  if (!skin::PaletteJob{actor.model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) return {};
+  glUseProgram(m.skinned);
+  glUniformMatrix4fv(glGetUniformLocation(m.skinned, "u_palette"), static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
+  glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, m.feedback);
+  glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(g.vertices) * 12, nullptr, GL_STREAM_READ);
+  glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, m.feedback);
+  glEnable(GL_RASTERIZER_DISCARD);
+  glBindVertexArray(g.vao);
+  glBeginTransformFeedback(GL_POINTS);
+  glDrawArrays(GL_POINTS, 0, g.vertices);
+  glEndTransformFeedback();
+  glDisable(GL_RASTERIZER_DISCARD);
+  std::vector<float> out(static_cast<size_t>(g.vertices) * 3);
+  glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(out.size() * 4), out.data());
+  glBindVertexArray(0);
+  return out;
+}
+
+}  // namespace ringside::viewer

@@ -1,0 +1,123 @@
+// The viewer headless on Mesa (EGL surfaceless): a frame shows both boxers where they are and the
+// ring, frames change as the bout runs, and the GPU's skinning matches the CPU's SkinningJob.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/skin/skinning.hpp"
+#include "ringside/viewer/headless.hpp"
+#include "ringside/viewer/renderer.hpp"
+
+using namespace ringside;
+using anim::Float3;
+
+namespace {
+
+constexpr int W = 320, H = 200;
+
+struct Scene {
+  assets::BoutAsset asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
+  std::unique_ptr<viewer::HeadlessContext> ctx;
+  std::unique_ptr<viewer::Renderer> renderer;
+  std::unique_ptr<sim::Bout> bout;
+  std::array<assets::ActorLook, 2> looks;
+  Scene() {
+    auto c = viewer::HeadlessContext::create(W, H);
+    if (!c) return;
+    ctx = std::move(c).value();
+    sim::BoutConfig cfg;
+    bout = std::make_unique<sim::Bout>(std::move(sim::Bout::create(asset.animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value());
+    renderer = std::move(viewer::Renderer::create(asset, cfg.ring.half_size)).value();
+    // Each corner in one pure colour, so a pixel tells whose it is.
+    looks = {assets::default_look(asset), assets::default_look(asset)};
+    for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
+    for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
+  }
+  viewer::Camera camera() const { return viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(W) / H); }
+  std::vector<std::uint8_t> frame() {
+    ctx->bind();
+    renderer->draw(*bout, looks, camera(), W, H);
+    return ctx->read_rgba();
+  }
+  // Pixel of a world point (x right, y down), by the camera's matrix.
+  std::pair<int, int> project(Float3 p) const {
+    const auto m = camera().view_projection(float(W) / H);
+    const float x = m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12], y = m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
+                w = m[3] * p.x + m[7] * p.y + m[11] * p.z + m[15];
+    return {static_cast<int>((x / w * 0.5f + 0.5f) * W), static_cast<int>((0.5f - y / w * 0.5f) * H)};
+  }
+};
+
+// Pixels within `r` of (x, y) whose colour is mostly channel `c` (0 r, 1 g, 2 b).
+int count_hue(const std::vector<std::uint8_t>& px, int x, int y, int r, int c) {
+  int n = 0;
+  for (int j = std::max(0, y - r); j < std::min(H, y + r); ++j)
+    for (int i = std::max(0, x - r); i < std::min(W, x + r); ++i) {
+      const auto* p = &px[(static_cast<size_t>(j) * W + i) * 4];
+      if (p[c] > 60 && p[c] > 2 * p[(c + 1) % 3] && p[c] > 2 * p[(c + 2) % 3]) ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(Viewer, AFrameShowsBothBoxersWhereTheyAreAndTheRing) {
+  Scene s;
+  if (!s.ctx) GTEST_FAIL() << "no headless EGL context (Mesa's libegl-mesa0 and libgl1-mesa-dri are installed by scripts/setup)";
+  for (int i = 0; i < 50; ++i) s.bout->step();
+  const auto px = s.frame();
+  for (int corner = 0; corner < 2; ++corner) {
+    const auto [x, y] = s.project(s.bout->boxer(corner).actor().world(anim::BodyPart::Chest).translation);
+    ASSERT_TRUE(x > 0 && x < W && y > 0 && y < H) << "boxer " << corner << " in view";
+    EXPECT_GT(count_hue(px, x, y, 6, corner == 0 ? 1 : 2), 20) << "boxer " << corner << "'s colour at his chest (" << x << ", " << y << ")";
+    EXPECT_EQ(count_hue(px, x, y, 6, corner == 0 ? 2 : 1), 0) << "and not the other's";
+  }
+  // The canvas: bright grey at a point of it between the boxers and the near ropes.
+  const Float3 a = s.bout->boxer(0).position(), b = s.bout->boxer(1).position();
+  const auto cam = s.camera();
+  const Float3 mid{(a.x + b.x) / 2, 0, (a.z + b.z) / 2};
+  const Float3 toward{cam.eye.x - mid.x, 0, cam.eye.z - mid.z};
+  const Float3 spot = mid + toward * (0.6f / length(toward));
+  const auto [cx, cy] = s.project(spot);
+  const auto* p = &px[(static_cast<size_t>(cy) * W + cx) * 4];
+  EXPECT_GT(p[0], 120) << "canvas";
+  EXPECT_LT(std::abs(int(p[0]) - int(p[2])), 40) << "grey";
+  // The ropes: red pixels somewhere (the corners' colours are green and blue).
+  EXPECT_GT(count_hue(px, W / 2, H / 2, W, 0), 100);
+}
+
+TEST(Viewer, FramesChangeWhileTheBoutRuns) {
+  Scene s;
+  if (!s.ctx) GTEST_FAIL() << "no headless EGL context";
+  const auto first = s.frame();
+  for (int i = 0; i < 60; ++i) s.bout->step();
+  const auto later = s.frame();
+  size_t changed = 0;
+  for (size_t i = 0; i < first.size(); i += 4)
+    changed += std::abs(int(first[i]) - int(later[i])) + std::abs(int(first[i + 1]) - int(later[i + 1])) > 30;
+  EXPECT_GT(changed, 500u);
+  // The same bout state renders the same frame.
+  EXPECT_EQ(s.frame(), later);
+}
+
+TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
+  Scene s;
+  if (!s.ctx) GTEST_FAIL() << "no headless EGL context";
+  auto& actor = s.bout->boxer(0).actor();
+  actor.perform("cross");
+  for (int i = 0; i < 25; ++i) s.bout->step();
+  const auto& mesh = *s.asset.mesh;
+  for (int lod = 0; lod < static_cast<int>(mesh.lods.size()); ++lod) {
+    const auto gpu = s.renderer->skin_on_gpu(actor, lod);
+    const auto& l = mesh.lods[lod];
+    std::vector<anim::Float4x4> palette(mesh.skin_joints.size());
+    ASSERT_TRUE((skin::PaletteJob{actor.model(), mesh.skin_joints, mesh.inverse_bind, palette}).run());
+    std::vector<float> cpu(l.positions.size()), normals(l.normals.size());
+    ASSERT_TRUE((skin::SkinningJob{palette, l.positions, l.normals, l.joints, l.weights, cpu, normals}).run());
+    ASSERT_EQ(gpu.size(), cpu.size());
+    double worst = 0;
+    for (size_t i = 0; i < cpu.size(); ++i) worst = std::max(worst, double(std::abs(gpu[i] - cpu[i])));
+    EXPECT_LT(worst, 1e-4) << "LOD " << lod << ": " << worst << " m";
+  }
+}

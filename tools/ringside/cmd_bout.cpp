@@ -1,0 +1,125 @@
+// ringside bout --assets bout.glb --red P.xml --blue P.xml --headless --frames N --out DIR [--size WxH] [--seed S]
+// The bout viewer. This first slice renders headless (EGL on Mesa) into PNG frames; the window,
+// HUD and keyboard control come next (docs/viewer.md).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "cli.hpp"
+#include "ringside/assets/bout_asset.hpp"
+#include "ringside/pipeline/annotations.hpp"
+#include "ringside/pipeline/lint.hpp"
+#include "ringside/pipeline/raster.hpp"
+#include "ringside/pipeline/xml.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/viewer/headless.hpp"
+#include "ringside/viewer/renderer.hpp"
+
+namespace ringside::cli {
+
+Result<behaviour::BoxerProfile> load_sim_profile(const std::string& path, pipeline::Profile* source);  // cmd_sim.cpp
+
+namespace {
+
+struct BoutArgs {
+  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360";
+  int frames = 60;
+  std::uint64_t seed = 1;
+  bool headless = false, quiet = false;
+};
+
+float srgb_to_linear(unsigned v) {
+  const float c = static_cast<float>(v) / 255;
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+// A corner's look: the asset's materials, recoloured by the profile where it names the material.
+assets::ActorLook look_of(const assets::BoutAsset& asset, const pipeline::Profile& p) {
+  auto look = assets::default_look(asset);
+  for (size_t m = 0; m < asset.mesh->materials.size(); ++m) {
+    auto it = p.colours.find(asset.mesh->materials[m].name);
+    unsigned rgb = 0;
+    if (it != p.colours.end() && std::sscanf(it->second.c_str(), "#%6x", &rgb) == 1)
+      look.colours[m] = {srgb_to_linear(rgb >> 16), srgb_to_linear((rgb >> 8) & 255), srgb_to_linear(rgb & 255), 1};
+  }
+  return look;
+}
+
+int run_bout(const BoutArgs& a) {
+  int w = 0, h = 0;
+  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
+    return report(Error::usage("--size takes WIDTHxHEIGHT, 16..8192 pixels each, e.g. 640x360"));
+  if (a.frames < 1) return report(Error::usage("--frames must be at least 1"));
+  if (!a.headless)
+    return report(Error::usage("the windowed viewer is not built yet: run with --headless --frames N --out DIR"));
+  if (a.out.empty()) return report(Error::usage("--headless needs --out DIR for the frames"));
+  pipeline::Profile sources[2];
+  auto red = load_sim_profile(a.red, &sources[0]);
+  if (!red) return report(red.error());
+  auto blue = load_sim_profile(a.blue, &sources[1]);
+  if (!blue) return report(blue.error());
+  auto asset = assets::load_bout(a.assets);
+  if (!asset) return report(asset.error());
+  sim::BoutConfig cfg;
+  cfg.seed = a.seed;
+  auto bout = sim::Bout::create(asset->animation, red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
+  if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
+  auto ctx = viewer::HeadlessContext::create(w, h);
+  if (!ctx) return report(ctx.error());
+  auto renderer = viewer::Renderer::create(asset.value(), cfg.ring.half_size);
+  if (!renderer) return report(renderer.error());
+  const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) return report(Error::io(a.out, "cannot create the folder: " + ec.message()));
+  // 30 frames per second of bout time at the fixed 10 ms step.
+  double frame_time = 0;
+  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  for (int f = 0; f < a.frames; ++f) {
+    while (bout->clock() < frame_time && !bout->finished()) bout->step();
+    frame_time += 1.0 / 30;
+    const auto cam = viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(w) / float(h));
+    (*ctx)->bind();
+    (*renderer)->draw(bout.value(), looks, cam, w, h);
+    const auto rgba = (*ctx)->read_rgba();
+    pipeline::Image img(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto* p = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+        img.set(x, y, {p[0], p[1], p[2]});
+      }
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", f);
+    if (auto st = img.write_png((std::filesystem::path(a.out) / name).string()); !st) return report(st.error());
+    if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  if (!a.quiet) std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu)\n", a.frames, w, h, a.out.c_str(),
+                            bout->clock(), static_cast<unsigned long long>(a.seed));
+  return kOk;
+}
+
+}  // namespace
+
+void add_bout(CLI::App& app, int& exit) {
+  auto args = std::make_shared<BoutArgs>();
+  auto* cmd = app.add_subcommand("bout", "The bout viewer: two reactive boxers in the ring (headless frames for now)");
+  cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
+  cmd->add_option("--red", args->red, "red corner's profile XML")->required();
+  cmd->add_option("--blue", args->blue, "blue corner's profile XML")->required();
+  cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
+  cmd->add_option("--frames", args->frames, "frames to render, 30 per second of the bout")->capture_default_str();
+  cmd->add_option("--out", args->out, "folder for frame_NNNNN.png");
+  cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "the bout's seed")->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
+  cmd->footer("Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 I/O failure (no EGL display).\n"
+              "Example: ringside bout --red annotations/profiles/boxer.xml --blue annotations/profiles/puncher.xml \\\n"
+              "           --headless --frames 90 --out build/frames");
+  cmd->callback([args, &exit] { exit = run_bout(*args); });
+}
+
+}  // namespace ringside::cli
