@@ -125,10 +125,11 @@ BENCHMARK(BM_ActionsetChoice);
 // An actor stepping at 100 Hz through a fixed action sequence, and per step (arg 1): 0 nothing else
 // (what a headless bout pays between queries), 1 the seven body parts' world transforms, 2 the full
 // pose and model matrices (what a viewer needs), 3 the head alone (gaze), 4 one fist (a hit test's
-// striker), 5 head, chest and pelvis (a hit test's targets). Arg 0: 0 crossfade, 1 inertialization.
+// striker), 5 head, chest and pelvis (a hit test's targets). Arg 0: 0 crossfade, 1 inertialization,
+// 2 cut (no blending: the sampling alone).
 void BM_ActorStep(benchmark::State& state) {
   ActorOptions o;
-  o.transition = state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
+  o.transition = state.range(0) == 2 ? TransitionMode::Cut : state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
   Actor actor = Actor::create(bout().animation, o).value();
   const char* actions[] = {"jab", "step_back", "turn_left_small", "cross", "step_forward"};
   const int query = static_cast<int>(state.range(1));
@@ -151,7 +152,7 @@ void BM_ActorStep(benchmark::State& state) {
                           "step + right fist", "step + head, chest, pelvis"};
   state.SetLabel(labels[query]);
 }
-BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5}});
+BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}});
 
 // One bout of three 3-minute rounds at 100 Hz (two default boxers, the reconstructed tree, seeded):
 // arg 0 as a headless bout queries (perception at decisions, hit tests in impact windows), arg 1

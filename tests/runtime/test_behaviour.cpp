@@ -374,6 +374,19 @@ TEST(Bout, TheRingKnowsABoxerIsOnTheRopes) {
   EXPECT_LE(b.boxer(0).position().x, cfg.ring.half_size - cfg.ring.body_radius + 1e-4f);
 }
 
+TEST(Bout, AnAssetWithoutARequiredActionIsRefused) {
+  auto set = std::make_shared<anim::AnimationSet>(*mini().animation);
+  for (auto& c : set->clips)
+    if (c.action == "fall") c.action = "fall_over";  // no Actionset "fall" any more
+  set->repertoire = anim::Repertoire::from_clips(set->clips);
+  auto b = Boxer::create(set, BoxerProfile{}, IntentionTree::reconstructed_default(), 1);
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.error().format().find("no clip for the required action 'fall'"), std::string::npos) << b.error().format();
+  BoxerProfile bad;
+  bad.skill = 1.5f;
+  EXPECT_FALSE(Boxer::create(mini().animation, bad, IntentionTree::reconstructed_default(), 1).ok());
+}
+
 TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
   const auto& set = *mini().animation;
   ASSERT_TRUE(performer_orthodox(set));  // the mini take's boxer leads with the left
