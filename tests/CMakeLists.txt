@@ -40,6 +40,11 @@ if(TARGET ringside_viewer)
   target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "viewer." PROPERTIES LABELS viewer TIMEOUT 120)
+  if(RINGSIDE_BUILD_TOOLS)
+    find_package(OpenEXR CONFIG REQUIRED)
+    add_executable(ringside_exr_check viewer/exr_check.cpp)
+    target_link_libraries(ringside_exr_check PRIVATE OpenEXR::OpenEXR)
+  endif()
 endif()
 
 # The docs' example (docs/runtime.md) compiles and runs: the file is extracted from the page.

@@ -66,4 +66,18 @@ std::vector<std::uint8_t> HeadlessContext::read_rgba() const {
   return flipped;
 }
 
+std::vector<float> HeadlessContext::read_depth(float n, float f) const {
+  std::vector<float> d(static_cast<size_t>(width_) * height_), out(d.size());
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const float z = d[static_cast<size_t>(height_ - 1 - y) * width_ + x];
+      const float ndc = 2 * z - 1;  // back to eye distance from the standard perspective depth
+      out[static_cast<size_t>(y) * width_ + x] = z >= 1.0f ? f : 2 * n * f / (f + n - ndc * (f - n));
+    }
+  return out;
+}
+
 }  // namespace ringside::viewer

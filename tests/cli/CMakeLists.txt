@@ -301,6 +301,10 @@ if(TARGET ringside_viewer)
   ringside_cli_test(bout_headless_again ARGS ${BOUT}|--out|${OUT}/frames_b FILE ${OUT}/frames_b/frame_00002.png FIXTURE frames_b)
   add_test(NAME cli.bout_same_command_same_frames COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_b/frame_00002.png)
   set_tests_properties(cli.bout_same_command_same_frames PROPERTIES FIXTURES_REQUIRED "frames_a;frames_b" LABELS "cli;viewer" TIMEOUT 60)
+  ringside_cli_test(bout_exr ARGS ${BOUT}|--exr|--out|${OUT}/frames_exr FILE ${OUT}/frames_exr/frame_00002.exr FIXTURE frames_exr)
+  add_test(NAME cli.bout_exr_reads_back_with_depth COMMAND ringside_exr_check ${OUT}/frames_exr/frame_00002.exr 0.1 60)
+  set_tests_properties(cli.bout_exr_reads_back_with_depth PROPERTIES FIXTURES_REQUIRED frames_exr LABELS "cli;viewer" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "160x90: Z [0-9.]+ \\.\\. [0-9.]+ m, nearest in the middle")
   ringside_cli_test(bout_needs_headless ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml EXIT 2
                     STDERR "the windowed viewer is not built yet")
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)

@@ -6,7 +6,8 @@ target_compile_definitions(ringside PRIVATE RINGSIDE_VERSION="${PROJECT_VERSION}
 # "Performance"). Libraries and tests link normally.
 target_link_options(ringside PRIVATE -static-libstdc++ -static-libgcc -no-pie)
 if(TARGET ringside_viewer)
-  target_sources(ringside PRIVATE cmd_bout.cpp)
-  target_link_libraries(ringside PRIVATE ringside::viewer)
+  find_package(OpenEXR CONFIG REQUIRED)
+  target_sources(ringside PRIVATE cmd_bout.cpp exr_frame.cpp)
+  target_link_libraries(ringside PRIVATE ringside::viewer OpenEXR::OpenEXR)
   target_compile_definitions(ringside PRIVATE RINGSIDE_HAVE_VIEWER)
 endif()

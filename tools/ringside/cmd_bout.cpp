@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "exr_frame.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/lint.hpp"
@@ -28,7 +29,7 @@ struct BoutArgs {
   std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360";
   int frames = 60;
   std::uint64_t seed = 1;
-  bool headless = false, quiet = false;
+  bool headless = false, quiet = false, exr = false;
 };
 
 float srgb_to_linear(unsigned v) {
@@ -92,8 +93,13 @@ int run_bout(const BoutArgs& a) {
         img.set(x, y, {p[0], p[1], p[2]});
       }
     char name[32];
-    std::snprintf(name, sizeof name, "frame_%05d.png", f);
-    if (auto st = img.write_png((std::filesystem::path(a.out) / name).string()); !st) return report(st.error());
+    std::snprintf(name, sizeof name, a.exr ? "frame_%05d.exr" : "frame_%05d.png", f);
+    const std::string path = (std::filesystem::path(a.out) / name).string();
+    if (a.exr) {
+      if (auto st = write_exr_frame(path, w, h, rgba, (*ctx)->read_depth(cam.near_m, cam.far_m)); !st) return report(st.error());
+    } else if (auto st = img.write_png(path); !st) {
+      return report(st.error());
+    }
     if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
   }
   if (tty) std::fprintf(stderr, "\n");
@@ -115,6 +121,7 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--out", args->out, "folder for frame_NNNNN.png");
   cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the bout's seed")->capture_default_str();
+  cmd->add_flag("--exr", args->exr, "write OpenEXR frames: linear half-float RGBA and a depth channel Z in metres");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 I/O failure (no EGL display).\n"
               "Example: ringside bout --red annotations/profiles/boxer.xml --blue annotations/profiles/puncher.xml \\\n"

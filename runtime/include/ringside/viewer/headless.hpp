@@ -18,6 +18,9 @@ class HeadlessContext {
   int height() const { return height_; }
   void bind();                                 // makes the offscreen framebuffer the target
   std::vector<std::uint8_t> read_rgba() const;  // the last frame, top row first, 8-bit RGBA
+  // The last frame's depth as distance along the view axis in metres (top row first), for a
+  // perspective projection with these planes; `far_m` where nothing was drawn.
+  std::vector<float> read_depth(float near_m, float far_m) const;
 
  private:
   HeadlessContext() = default;
