@@ -305,6 +305,13 @@ if(TARGET ringside_viewer)
   add_test(NAME cli.bout_exr_reads_back_with_depth COMMAND ringside_exr_check ${OUT}/frames_exr/frame_00002.exr 0.1 60)
   set_tests_properties(cli.bout_exr_reads_back_with_depth PROPERTIES FIXTURES_REQUIRED frames_exr LABELS "cli;viewer" TIMEOUT 60
     PASS_REGULAR_EXPRESSION "160x90: Z [0-9.]+ \\.\\. [0-9.]+ m, nearest in the middle")
+  find_program(FFMPEG ffmpeg)
+  if(FFMPEG)
+    ringside_cli_test(bout_video ARGS ${BOUT}|--out|${OUT}/frames_v|--video|${OUT}/bout.mp4 STDOUT "wrote .*bout.mp4 \\(H.264" FILE ${OUT}/bout.mp4)
+  else()
+    ringside_cli_test(bout_video ARGS ${BOUT}|--out|${OUT}/frames_v|--video|${OUT}/bout.mp4 EXIT 3
+                      STDERR "no video: ffmpeg is not installed" NO_FILE ${OUT}/bout.mp4)
+  endif()
   ringside_cli_test(bout_needs_headless ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml EXIT 2
                     STDERR "the windowed viewer is not built yet")
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)

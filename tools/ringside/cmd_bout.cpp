@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,7 +27,7 @@ Result<behaviour::BoxerProfile> load_sim_profile(const std::string& path, pipeli
 namespace {
 
 struct BoutArgs {
-  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360";
+  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video;
   int frames = 60;
   std::uint64_t seed = 1;
   bool headless = false, quiet = false, exr = false;
@@ -103,6 +104,25 @@ int run_bout(const BoutArgs& a) {
     if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
   }
   if (tty) std::fprintf(stderr, "\n");
+  if (!a.video.empty()) {
+    // ffmpeg (Debian's `ffmpeg`, libx264) encodes the PNG frames when it is installed.
+    if (a.exr) return report(Error::usage("--video encodes PNG frames: leave out --exr"));
+    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+      std::fprintf(stderr, "ringside bout: no video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in %s\n", a.out.c_str());
+      return kIo;
+    }
+    const std::string tmp = a.video + ".tmp.mp4";
+    const std::string cmdline = "ffmpeg -y -loglevel error -framerate 30 -i '" + (std::filesystem::path(a.out) / "frame_%05d.png").string() +
+                                "' -c:v libx264 -pix_fmt yuv420p '" + tmp + "'";
+    if (std::system(cmdline.c_str()) != 0) {
+      std::remove(tmp.c_str());
+      return report(Error::io(a.video, "ffmpeg could not encode the frames"));
+    }
+    std::error_code rc;
+    std::filesystem::rename(tmp, a.video, rc);
+    if (rc) return report(Error::io(a.video, "cannot write: " + rc.message()));
+    if (!a.quiet) std::printf("wrote %s (H.264, 30 fps)\n", a.video.c_str());
+  }
   if (!a.quiet) std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu)\n", a.frames, w, h, a.out.c_str(),
                             bout->clock(), static_cast<unsigned long long>(a.seed));
   return kOk;
@@ -121,6 +141,7 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--out", args->out, "folder for frame_NNNNN.png");
   cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the bout's seed")->capture_default_str();
+  cmd->add_option("--video", args->video, "also encode the frames as an MP4 with ffmpeg (when installed)");
   cmd->add_flag("--exr", args->exr, "write OpenEXR frames: linear half-float RGBA and a depth channel Z in metres");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input, 2 bad usage, 3 I/O failure (no EGL display).\n"
