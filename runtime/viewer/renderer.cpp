@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "ringside/sim/ring_mesh.hpp"
 #include "ringside/skin/skinning.hpp"
 
 namespace ringside::viewer {
@@ -233,19 +234,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asse
     g.vertices = static_cast<GLsizei>(lod.vertex_count());
     m.lods.push_back(std::move(g));
   }
-  // The ring: canvas and apron, four corner posts, three ropes a side; a floor around it.
+  // The ring (sim/ring_mesh.hpp, shared with replays) and a floor around it.
   Geometry canvas, apron, posts, ropes, floor, disc;
-  canvas.box({-h, -0.02f, -h}, {h, 0, h});
-  apron.box({-h - 0.6f, -0.9f, -h - 0.6f}, {h + 0.6f, -0.021f, h + 0.6f});
-  for (float x : {-h, h})
-    for (float z : {-h, h}) posts.box({x - 0.06f, 0, z - 0.06f}, {x + 0.06f, 1.45f, z + 0.06f});
-  for (float y : {0.45f, 0.85f, 1.25f}) {
-    const float t = 0.02f;
-    ropes.box({-h, y - t, -h - t}, {h, y + t, -h + t});
-    ropes.box({-h, y - t, h - t}, {h, y + t, h + t});
-    ropes.box({-h - t, y - t, -h}, {-h + t, y + t, h});
-    ropes.box({h - t, y - t, -h}, {h + t, y + t, h});
-  }
+  const auto ring = sim::ring_mesh(h);
+  canvas.data = ring[0].triangles, apron.data = ring[1].triangles, posts.data = ring[2].triangles, ropes.data = ring[3].triangles;
   floor.box({-30, -0.95f, -30}, {30, -0.9f, 30});
   disc.disc(32);
   m.canvas.upload(canvas), m.apron.upload(apron), m.posts.upload(posts), m.ropes.upload(ropes), m.floor.upload(floor), m.disc.upload(disc);

@@ -312,6 +312,15 @@ if(TARGET ringside_viewer)
     ringside_cli_test(bout_video ARGS ${BOUT}|--out|${OUT}/frames_v|--video|${OUT}/bout.mp4 EXIT 3
                       STDERR "no video: ffmpeg is not installed" NO_FILE ${OUT}/bout.mp4)
   endif()
+  # The replay: validator-clean, and three.js sees two skinned boxers, the ring and the span's length.
+  ringside_cli_test(bout_export ARGS ${BOUT}|--out|${OUT}/frames_x|--export|${OUT}/replay.glb STDOUT "wrote .*replay.glb: the ring, both boxers and 3 frames"
+                    FILE ${OUT}/replay.glb FIXTURE replay_glb)
+  add_test(NAME gltf_validator.replay COMMAND ${NODE} ${JS}/validate.mjs --no-warnings ${OUT}/replay.glb)
+  set_tests_properties(gltf_validator.replay PROPERTIES FIXTURES_REQUIRED replay_glb LABELS "js;viewer" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "replay.glb: 0 errors, 0 warnings")
+  add_test(NAME loaders.three_plays_the_replay COMMAND ${NODE} ${JS}/replay_check.mjs ${OUT}/replay.glb)
+  set_tests_properties(loaders.three_plays_the_replay PROPERTIES FIXTURES_REQUIRED replay_glb LABELS "js;viewer" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "three: 2 skinned boxers \\(21 and 21 bones\\), ring present, 1 animation: bout 0.0667 s")
   ringside_cli_test(bout_needs_headless ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml EXIT 2
                     STDERR "the windowed viewer is not built yet")
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)

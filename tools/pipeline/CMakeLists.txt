@@ -35,6 +35,7 @@ add_library(ringside_pipeline STATIC
   parallel.cpp
   pose.cpp
   raster.cpp
+  replay.cpp
   segment.cpp
   simplify.cpp
   skinned_mesh.cpp
@@ -46,6 +47,6 @@ add_library(ringside_pipeline STATIC
 target_include_directories(ringside_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(ringside_pipeline SYSTEM PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
 target_link_libraries(ringside_pipeline
-  PUBLIC ringside::core ringside::assets ringside::skin glm::glm nlohmann_json::nlohmann_json
+  PUBLIC ringside::core ringside::assets ringside::skin ringside::sim glm::glm nlohmann_json::nlohmann_json
   PRIVATE ringside::tinygltf meshoptimizer::meshoptimizer OpenMeshTools OpenMeshCore OpenSSL::Crypto LibXml2::LibXml2 Threads::Threads)
 add_library(ringside::pipeline ALIAS ringside_pipeline)

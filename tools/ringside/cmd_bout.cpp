@@ -15,6 +15,7 @@
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/lint.hpp"
 #include "ringside/pipeline/raster.hpp"
+#include "ringside/pipeline/replay.hpp"
 #include "ringside/pipeline/xml.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/viewer/headless.hpp"
@@ -27,7 +28,7 @@ Result<behaviour::BoxerProfile> load_sim_profile(const std::string& path, pipeli
 namespace {
 
 struct BoutArgs {
-  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video;
+  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video, export_path;
   int frames = 60;
   std::uint64_t seed = 1;
   bool headless = false, quiet = false, exr = false;
@@ -79,10 +80,17 @@ int run_bout(const BoutArgs& a) {
   if (ec) return report(Error::io(a.out, "cannot create the folder: " + ec.message()));
   // 30 frames per second of bout time at the fixed 10 ms step.
   double frame_time = 0;
+  pipeline::ReplayRecording replay;
+  replay.looks = looks;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   for (int f = 0; f < a.frames; ++f) {
     while (bout->clock() < frame_time && !bout->finished()) bout->step();
     frame_time += 1.0 / 30;
+    if (!a.export_path.empty())
+      for (int c = 0; c < 2; ++c) {
+        const auto pose = bout->boxer(c).actor().pose();
+        replay.poses[c].emplace_back(pose.begin(), pose.end());
+      }
     const auto cam = viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(w) / float(h));
     (*ctx)->bind();
     (*renderer)->draw(bout.value(), looks, cam, w, h);
@@ -104,6 +112,12 @@ int run_bout(const BoutArgs& a) {
     if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
   }
   if (tty) std::fprintf(stderr, "\n");
+  if (!a.export_path.empty()) {
+    auto glb = pipeline::write_replay(asset.value(), replay, cfg.ring.half_size);
+    if (!glb) return report(glb.error());
+    if (auto st = pipeline::write_file_atomic(a.export_path, glb.value()); !st) return report(st.error());
+    if (!a.quiet) std::printf("wrote %s: the ring, both boxers and %d frames of their motion (glTF)\n", a.export_path.c_str(), a.frames);
+  }
   if (!a.video.empty()) {
     // ffmpeg (Debian's `ffmpeg`, libx264) encodes the PNG frames when it is installed.
     if (a.exr) return report(Error::usage("--video encodes PNG frames: leave out --exr"));
@@ -141,6 +155,7 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--out", args->out, "folder for frame_NNNNN.png");
   cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--seed", args->seed, "the bout's seed")->capture_default_str();
+  cmd->add_option("--export", args->export_path, "also write the rendered span as a glTF replay (ring, both skinned boxers, baked motion)");
   cmd->add_option("--video", args->video, "also encode the frames as an MP4 with ffmpeg (when installed)");
   cmd->add_flag("--exr", args->exr, "write OpenEXR frames: linear half-float RGBA and a depth channel Z in metres");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
