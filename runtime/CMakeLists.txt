@@ -51,7 +51,7 @@ set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringsid
 if(RINGSIDE_BUILD_VIEWER)
   set(OpenGL_GL_PREFERENCE GLVND)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp)
+  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp viewer/keyboard.cpp)
   target_link_libraries(ringside_viewer PUBLIC ringside::sim ringside::skin ringside::assets PRIVATE OpenGL::OpenGL OpenGL::EGL)
   add_library(ringside::viewer ALIAS ringside_viewer)
 endif()

@@ -121,3 +121,50 @@ TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
     EXPECT_LT(worst, 1e-4) << "LOD " << lod << ": " << worst << " m";
   }
 }
+
+#include "ringside/viewer/keyboard.hpp"
+
+TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
+  auto asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
+  sim::BoutConfig cfg;
+  cfg.ring.half_size = 20;
+  auto bout = std::move(sim::Bout::create(asset.animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  auto& red = bout.boxer(0);
+  bout.boxer(1).set_control(behaviour::Control::Actions);  // blue stands still
+  // J: the jab starts.
+  auto k = viewer::press_key(red, 'J', false);
+  ASSERT_TRUE(k.handled);
+  EXPECT_EQ(k.perform, anim::PerformResult::Started);
+  EXPECT_EQ(red.control(), behaviour::Control::Actions);
+  const int first = red.actor().clip();
+  for (int i = 0; i < 10; ++i) bout.step();
+  // J again during the jab: queued, and the first jab plays on.
+  k = viewer::press_key(red, 'J', false);
+  EXPECT_EQ(k.perform, anim::PerformResult::Queued);
+  EXPECT_EQ(red.actor().queued_action(), "jab");  // what the HUD shows
+  EXPECT_EQ(red.actor().clip(), first);
+  EXPECT_EQ(viewer::press_key(red, 'K', false).perform, anim::PerformResult::AlreadyQueued);
+  // The first jab plays to its end, with the second waiting; then the second starts at once.
+  bool finished = false;
+  for (int i = 0; i < 200 && !finished; ++i) {
+    bout.step();
+    for (const auto& e : red.actor().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
+    if (!finished) ASSERT_EQ(red.actor().queued_action(), "jab") << "step " << i;
+  }
+  ASSERT_TRUE(finished);
+  EXPECT_EQ(red.actor().action(), "jab") << "the queued jab followed the first";
+  EXPECT_LT(red.actor().time(), 0.02f);
+  EXPECT_EQ(red.actor().queued(), -1);
+  // E (after the jab): a small turn to the boxer's right.
+  for (int i = 0; i < 200 && !red.actor().idle(); ++i) bout.step();
+  const float yaw0 = red.actor().placement().yaw;
+  k = viewer::press_key(red, 'E', false);
+  EXPECT_EQ(k.perform, anim::PerformResult::Started);
+  for (int i = 0; i < 200 && !red.actor().idle(); ++i) bout.step();
+  EXPECT_LT(std::remainder(red.actor().placement().yaw - yaw0, 6.2831853f), -0.1f) << k.action << " turned right";
+  // 5: the corner now acts on the attack intention by itself.
+  k = viewer::press_key(red, '5', false);
+  EXPECT_TRUE(k.intention);
+  EXPECT_EQ(red.control(), behaviour::Control::Intentions);
+  EXPECT_FALSE(viewer::press_key(red, 'Z', false).handled);
+}
