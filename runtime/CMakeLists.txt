@@ -51,7 +51,11 @@ set(RINGSIDE_RUNTIME_LIBRARIES ringside_core ringside_anim ringside_skin ringsid
 if(RINGSIDE_BUILD_VIEWER)
   set(OpenGL_GL_PREFERENCE GLVND)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp viewer/keyboard.cpp)
-  target_link_libraries(ringside_viewer PUBLIC ringside::sim ringside::skin ringside::assets PRIVATE OpenGL::OpenGL OpenGL::EGL)
+  find_package(glfw3 CONFIG REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a holds the GLFW and OpenGL3 backends
+  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp viewer/keyboard.cpp viewer/window.cpp)
+  target_link_libraries(ringside_viewer PUBLIC ringside::sim ringside::skin ringside::assets
+                        PRIVATE OpenGL::OpenGL OpenGL::EGL glfw PkgConfig::IMGUI)
   add_library(ringside::viewer ALIAS ringside_viewer)
 endif()

@@ -321,8 +321,21 @@ if(TARGET ringside_viewer)
   add_test(NAME loaders.three_plays_the_replay COMMAND ${NODE} ${JS}/replay_check.mjs ${OUT}/replay.glb)
   set_tests_properties(loaders.three_plays_the_replay PROPERTIES FIXTURES_REQUIRED replay_glb LABELS "js;viewer" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "three: 2 skinned boxers \\(21 and 21 bones\\), ring present, 1 animation: bout 0.0667 s")
-  ringside_cli_test(bout_needs_headless ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml EXIT 2
-                    STDERR "the windowed viewer is not built yet")
+  # Without a display the viewer says so in one line and renders headless instead.
+  add_test(NAME cli.bout_without_a_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
+           $<TARGET_FILE:ringside> bout --assets ${MINI}/mini_bout.glb --red ${PROF}/boxer.xml --blue ${PROF}/puncher.xml
+           --frames 2 --size 160x90 --out ${OUT}/frames_nodisplay)
+  set_tests_properties(cli.bout_without_a_display PROPERTIES LABELS "cli;viewer" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "no display \\(\\$DISPLAY is not set\\): rendering 2 frames headless into .*frames_nodisplay instead")
+  # The window with its HUD, under Xvfb (Mesa's GLX), closed after 30 frames.
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME viewer.window_with_hud_under_xvfb COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+             $<TARGET_FILE:ringside> bout --assets ${MINI}/mini_bout.glb --red ${PROF}/boxer.xml --blue ${PROF}/puncher.xml
+             --frames 30 --size 960x540 --cones --keys --screenshot ${OUT}/window.png)
+    set_tests_properties(viewer.window_with_hud_under_xvfb PROPERTIES LABELS viewer TIMEOUT 180
+      PASS_REGULAR_EXPRESSION "window: 30 frames, HUD 4 panels \\([0-9]+ vertices\\), screenshot")
+  endif()
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)
 endif()
 ringside_finish_tests()

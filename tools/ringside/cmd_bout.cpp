@@ -1,6 +1,6 @@
 // ringside bout --assets bout.glb --red P.xml --blue P.xml --headless --frames N --out DIR [--size WxH] [--seed S]
-// The bout viewer. This first slice renders headless (EGL on Mesa) into PNG frames; the window,
-// HUD and keyboard control come next (docs/viewer.md).
+// The bout viewer: a window with the HUD and keyboard control, or headless frames (EGL on Mesa)
+// when asked or when there is no display (docs/viewer.md).
 #include <unistd.h>
 
 #include <cmath>
@@ -20,6 +20,7 @@
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
+#include "ringside/viewer/window.hpp"
 
 namespace ringside::cli {
 
@@ -31,7 +32,8 @@ struct BoutArgs {
   std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video, export_path;
   int frames = 60;
   std::uint64_t seed = 1;
-  bool headless = false, quiet = false, exr = false;
+  bool headless = false, quiet = false, exr = false, keys = false, cones = false;
+  std::string screenshot;
 };
 
 float srgb_to_linear(unsigned v) {
@@ -56,9 +58,15 @@ int run_bout(const BoutArgs& a) {
   if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
     return report(Error::usage("--size takes WIDTHxHEIGHT, 16..8192 pixels each, e.g. 640x360"));
   if (a.frames < 1) return report(Error::usage("--frames must be at least 1"));
-  if (!a.headless)
-    return report(Error::usage("the windowed viewer is not built yet: run with --headless --frames N --out DIR"));
-  if (a.out.empty()) return report(Error::usage("--headless needs --out DIR for the frames"));
+  bool headless = a.headless;
+  std::string out = a.out;
+  if (!headless && !viewer::display_available()) {
+    // No display: say so in one line, and render a short bout headless instead of failing.
+    if (out.empty()) out = "build/frames";
+    std::fprintf(stderr, "ringside bout: no display ($DISPLAY is not set): rendering %d frames headless into %s instead\n", a.frames, out.c_str());
+    headless = true;
+  }
+  if (headless && out.empty()) return report(Error::usage("--headless needs --out DIR for the frames"));
   pipeline::Profile sources[2];
   auto red = load_sim_profile(a.red, &sources[0]);
   if (!red) return report(red.error());
@@ -70,14 +78,39 @@ int run_bout(const BoutArgs& a) {
   cfg.seed = a.seed;
   auto bout = sim::Bout::create(asset->animation, red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
   if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
+  if (!headless) {
+    const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
+    viewer::WindowOptions wo;
+    wo.width = w, wo.height = h;
+    wo.frames = a.screenshot.empty() ? 0 : a.frames;
+    wo.keyboard_red = a.keys;
+    wo.perception = a.cones;
+    std::vector<std::uint8_t> last;
+    viewer::WindowReport hud;
+    wo.report = &hud;
+    if (auto st = viewer::run_window(bout.value(), asset.value(), looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
+    if (!a.screenshot.empty() && !last.empty()) {
+      pipeline::Image img(w, h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const auto* p = &last[(static_cast<size_t>(y) * w + x) * 4];
+          img.set(x, y, {p[0], p[1], p[2]});
+        }
+      if (auto st = img.write_png(a.screenshot); !st) return report(st.error());
+      if (!a.quiet)
+        std::printf("window: %d frames, HUD %d panels (%d vertices), screenshot %s\n", a.frames, hud.hud_panels, hud.hud_vertices,
+                    a.screenshot.c_str());
+    }
+    return kOk;
+  }
   auto ctx = viewer::HeadlessContext::create(w, h);
   if (!ctx) return report(ctx.error());
   auto renderer = viewer::Renderer::create(asset.value(), cfg.ring.half_size);
   if (!renderer) return report(renderer.error());
   const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
   std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) return report(Error::io(a.out, "cannot create the folder: " + ec.message()));
+  std::filesystem::create_directories(out, ec);
+  if (ec) return report(Error::io(out, "cannot create the folder: " + ec.message()));
   // 30 frames per second of bout time at the fixed 10 ms step.
   double frame_time = 0;
   pipeline::ReplayRecording replay;
@@ -103,7 +136,7 @@ int run_bout(const BoutArgs& a) {
       }
     char name[32];
     std::snprintf(name, sizeof name, a.exr ? "frame_%05d.exr" : "frame_%05d.png", f);
-    const std::string path = (std::filesystem::path(a.out) / name).string();
+    const std::string path = (std::filesystem::path(out) / name).string();
     if (a.exr) {
       if (auto st = write_exr_frame(path, w, h, rgba, (*ctx)->read_depth(cam.near_m, cam.far_m)); !st) return report(st.error());
     } else if (auto st = img.write_png(path); !st) {
@@ -122,11 +155,11 @@ int run_bout(const BoutArgs& a) {
     // ffmpeg (Debian's `ffmpeg`, libx264) encodes the PNG frames when it is installed.
     if (a.exr) return report(Error::usage("--video encodes PNG frames: leave out --exr"));
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-      std::fprintf(stderr, "ringside bout: no video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in %s\n", a.out.c_str());
+      std::fprintf(stderr, "ringside bout: no video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in %s\n", out.c_str());
       return kIo;
     }
     const std::string tmp = a.video + ".tmp.mp4";
-    const std::string cmdline = "ffmpeg -y -loglevel error -framerate 30 -i '" + (std::filesystem::path(a.out) / "frame_%05d.png").string() +
+    const std::string cmdline = "ffmpeg -y -loglevel error -framerate 30 -i '" + (std::filesystem::path(out) / "frame_%05d.png").string() +
                                 "' -c:v libx264 -pix_fmt yuv420p '" + tmp + "'";
     if (std::system(cmdline.c_str()) != 0) {
       std::remove(tmp.c_str());
@@ -137,7 +170,7 @@ int run_bout(const BoutArgs& a) {
     if (rc) return report(Error::io(a.video, "cannot write: " + rc.message()));
     if (!a.quiet) std::printf("wrote %s (H.264, 30 fps)\n", a.video.c_str());
   }
-  if (!a.quiet) std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu)\n", a.frames, w, h, a.out.c_str(),
+  if (!a.quiet) std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu)\n", a.frames, w, h, out.c_str(),
                             bout->clock(), static_cast<unsigned long long>(a.seed));
   return kOk;
 }
@@ -146,11 +179,14 @@ int run_bout(const BoutArgs& a) {
 
 void add_bout(CLI::App& app, int& exit) {
   auto args = std::make_shared<BoutArgs>();
-  auto* cmd = app.add_subcommand("bout", "The bout viewer: two reactive boxers in the ring (headless frames for now)");
+  auto* cmd = app.add_subcommand("bout", "The bout viewer: two reactive boxers in the ring (a window, or headless frames)");
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
   cmd->add_option("--red", args->red, "red corner's profile XML")->required();
   cmd->add_option("--blue", args->blue, "blue corner's profile XML")->required();
   cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
+  cmd->add_flag("--keys", args->keys, "the window: the red corner starts on the keyboard's action keys");
+  cmd->add_flag("--cones", args->cones, "the window: draw the perception cones (60 and 45 degrees) from the start");
+  cmd->add_option("--screenshot", args->screenshot, "the window: close after --frames frames and save the last as PNG");
   cmd->add_option("--frames", args->frames, "frames to render, 30 per second of the bout")->capture_default_str();
   cmd->add_option("--out", args->out, "folder for frame_NNNNN.png");
   cmd->add_option("--size", args->size, "frame size WIDTHxHEIGHT")->capture_default_str();

@@ -1,0 +1,271 @@
+#include "ringside/viewer/window.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "ringside/viewer/keyboard.hpp"
+#include "ringside/viewer/renderer.hpp"
+
+namespace ringside::viewer {
+
+using anim::Float3;
+using behaviour::Control;
+
+bool display_available() {
+  const char* d = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (d && *d) || (w && *w);
+}
+
+namespace {
+
+struct State {
+  sim::Bout* bout = nullptr;
+  bool paused = false, step_once = false, perception = false;
+  float speed = 1.0f;
+  int view = 0;                           // 0 follow, 1 red's eyes, 2 blue's eyes
+  std::array<int, 2> control{0, 0};       // 0 generator, 1 intention keys, 2 action keys
+  int keyboard_corner = 0;                // the corner the keys drive
+  float orbit = 0, pitch = 0, zoom = 1;   // mouse camera offsets from the following camera
+  double last_x = 0, last_y = 0;
+  bool dragging = false;
+};
+
+void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS) return;
+  if (ImGui::GetIO().WantCaptureKeyboard) return;
+  auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
+  if (key == GLFW_KEY_P) s->paused = !s->paused;
+  else if (key == GLFW_KEY_N) s->step_once = true;
+  else if (key == GLFW_KEY_V) s->view = (s->view + 1) % 3;
+  else if (key == GLFW_KEY_C) s->perception = !s->perception;
+  else if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(w, 1);
+  else if (key == GLFW_KEY_MINUS) s->speed = std::max(0.1f, s->speed * 0.5f);
+  else if (key == GLFW_KEY_EQUAL) s->speed = std::min(4.0f, s->speed * 2.0f);
+  else if (s->control[s->keyboard_corner] != 0) {
+    const auto r = press_key(s->bout->boxer(s->keyboard_corner), key, (mods & GLFW_MOD_SHIFT) != 0);
+    if (r.handled) s->control[s->keyboard_corner] = r.intention ? 1 : 2;
+  }
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  auto* s = static_cast<State*>(glfwGetWindowUserPointer(w));
+  s->zoom = std::clamp(s->zoom * static_cast<float>(std::pow(0.9, dy)), 0.3f, 3.0f);
+}
+
+Camera camera_for(const State& s, float aspect) {
+  const auto& b = *s.bout;
+  if (s.view > 0) {
+    // Behind the boxer's head, looking where he looks.
+    const auto head = b.boxer(s.view - 1).actor().world(anim::BodyPart::Head);
+    Float3 g = rotate(head.rotation, {0, 0, 1});
+    g.y = 0;
+    g = g * (1 / std::max(length(g), 1e-4f));
+    Camera c;
+    c.eye = head.translation - g * 0.35f + Float3{0, 0.12f, 0};
+    c.target = head.translation + g * 2.0f;
+    c.fov_y_deg = 60;
+    return c;
+  }
+  Camera c = Camera::follow(b.boxer(0).position(), b.boxer(1).position(), aspect);
+  Float3 off = c.eye - c.target;
+  const float r = length(off) * s.zoom;
+  const float yaw = std::atan2(off.x, off.z) + s.orbit;
+  const float el = std::clamp(std::asin(off.y / length(off)) + s.pitch, 0.05f, 1.4f);
+  c.eye = c.target + Float3{std::sin(yaw) * std::cos(el), std::sin(el), std::cos(yaw) * std::cos(el)} * r;
+  return c;
+}
+
+// World point to window pixels (top-left origin); false when behind the camera.
+bool project(const std::array<float, 16>& m, Float3 p, float w, float h, ImVec2& out) {
+  const float x = m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12], y = m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
+              q = m[3] * p.x + m[7] * p.y + m[11] * p.z + m[15];
+  if (q <= 1e-4f) return false;
+  out = ImVec2((x / q * 0.5f + 0.5f) * w, (0.5f - y / q * 0.5f) * h);
+  return true;
+}
+
+void draw_cones(const State& s, const std::array<float, 16>& vp, float w, float h) {
+  auto* dl = ImGui::GetBackgroundDrawList();
+  for (int i = 0; i < 2; ++i) {
+    const auto head = s.bout->boxer(i).actor().world(anim::BodyPart::Head);
+    Float3 g = rotate(head.rotation, {0, 0, 1});
+    g.y = 0;
+    g = g * (1 / std::max(length(g), 1e-4f));
+    const Float3 base{head.translation.x, 0.01f, head.translation.z};
+    const ImU32 col[2] = {IM_COL32(255, 220, 60, 200), IM_COL32(255, 90, 60, 220)};
+    const float deg[2] = {60, 45};
+    for (int k = 0; k < 2; ++k)
+      for (float sign : {-1.0f, 1.0f}) {
+        const Float3 d = rotate(anim::yaw_rotation(sign * deg[k] * 3.14159265f / 180), g) * 2.5f;
+        ImVec2 a, b;
+        if (project(vp, base, w, h, a) && project(vp, base + d, w, h, b)) dl->AddLine(a, b, col[k], 2.0f);
+      }
+  }
+}
+
+void hud(State& s) {
+  auto& b = *s.bout;
+  const char* names[2] = {"Red", "Blue"};
+  const ImVec2 screen = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Bout");
+  const auto r = b.result();
+  ImGui::Text("Round %d   %02d:%02d   points %.0f : %.0f", b.round(), int(b.round_time()) / 60, int(b.round_time()) % 60, r.points[0], r.points[1]);
+  if (b.finished()) ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "%s", r.winner < 0 ? "Draw" : r.winner == 0 ? "Red wins" : "Blue wins");
+  ImGui::Checkbox("Pause (P)", &s.paused);
+  ImGui::SameLine();
+  if (ImGui::Button("Step (N)")) s.step_once = true;
+  ImGui::SliderFloat("Speed (-/=)", &s.speed, 0.1f, 4.0f, "%.1fx", ImGuiSliderFlags_Logarithmic);
+  ImGui::Checkbox("Perception cones (C)", &s.perception);
+  const char* views[3] = {"Follow the bout", "Red's eyes", "Blue's eyes"};
+  ImGui::Combo("View (V)", &s.view, views, 3);
+  ImGui::End();
+  for (int i = 0; i < 2; ++i) {
+    auto& boxer = b.boxer(i);
+    // The corners' panels along the right edge, out of the camera's centre.
+    ImGui::SetNextWindowPos(ImVec2(screen.x - 300, 10 + 250.0f * i), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(290, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    ImGui::Begin(names[i]);
+    ImGui::Text("%s", boxer.profile().name.c_str());
+    ImGui::ProgressBar(boxer.energy() / boxer.profile().energy.max, ImVec2(-1, 0), boxer.tired() ? "energy (tired)" : "energy");
+    ImGui::Text("intention %s", std::string(vocabulary::kIntentions[int(boxer.intention())].name).c_str());
+    ImGui::Text("action    %s%s", std::string(boxer.actor().action()).c_str(), b.down(i) ? "  (down)" : "");
+    const auto q = boxer.actor().queued_action();
+    ImGui::Text("queued    %s", q.empty() ? "-" : std::string(q).c_str());
+    // A corner on the keys decides nothing, so refresh what it perceives for the panel.
+    const auto c = boxer.conditions(s.control[i] == 0 ? boxer.perception() : boxer.perceive(b.boxer(1 - i), b.config().ring));
+    const auto& a = boxer.generator().adjustments();
+    for (int k = 0; k < behaviour::kConditionCount; ++k)
+      ImGui::Text("%-11s c %.2f  alpha %.2f", std::string(vocabulary::kConditions[k]).c_str(), c[k], a[k]);
+    const auto& st = boxer.stats();
+    int thrown = 0, landed = 0, blocked = 0;
+    for (int p = 0; p < 4; ++p) thrown += st.thrown[p], landed += st.landed_head[p] + st.landed_body[p], blocked += st.blocked[p];
+    ImGui::Text("punches %d thrown, %d landed, %d blocked", thrown, landed, blocked);
+    const char* modes[3] = {"intention generator", "intention keys", "action keys"};
+    int m = s.control[i];
+    if (ImGui::Combo("control", &m, modes, 3)) {
+      s.control[i] = m;
+      if (m > 0) s.keyboard_corner = i;
+      boxer.set_control(m == 0 ? Control::Generator : m == 1 ? Control::Intentions : Control::Actions);
+    }
+    ImGui::End();
+  }
+  ImGui::SetNextWindowPos(ImVec2(10, screen.y - 90), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("Keys");
+  ImGui::TextUnformatted("W/S step fwd/back  A/D step left/right  Q/E turn (Shift: large)");
+  ImGui::TextUnformatted("J jab  K cross  L hook  U uppercut  Space block   1-7 intentions");
+  ImGui::TextUnformatted("P pause  N step  -/= speed  V view  C cones  mouse drag orbit, wheel zoom  Esc quit");
+  ImGui::End();
+}
+
+}  // namespace
+
+Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::array<assets::ActorLook, 2>& looks,
+                  const WindowOptions& o, std::vector<std::uint8_t>* last_frame) {
+  if (!glfwInit()) return Error::io("viewer", "GLFW could not start (no display?)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* win = glfwCreateWindow(o.width, o.height, "Ringside bout", nullptr, nullptr);
+  if (!win) {
+    glfwTerminate();
+    return Error::io("viewer", "cannot open an OpenGL 3.3 core window on this display");
+  }
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(o.frames > 0 ? 0 : 1);
+  State s;
+  s.bout = &bout;
+  s.perception = o.perception;
+  if (o.keyboard_red) {
+    s.control[0] = 2;
+    bout.boxer(0).set_control(Control::Actions);
+  }
+  glfwSetWindowUserPointer(win, &s);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left behind
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int k, int sc, int a, int m) {
+    ImGui_ImplGlfw_KeyCallback(w, k, sc, a, m);
+    on_key(w, k, sc, a, m);
+  });
+  glfwSetScrollCallback(win, [](GLFWwindow* w, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
+    if (!ImGui::GetIO().WantCaptureMouse) on_scroll(w, dx, dy);
+  });
+  auto renderer = Renderer::create(asset, bout.config().ring.half_size);
+  Status result;
+  if (!renderer) {
+    result = renderer.error();
+  } else {
+    double sim_debt = 0, last = glfwGetTime();
+    for (int frame = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || frame < o.frames); ++frame) {
+      glfwPollEvents();
+      // Simulation time: real time x speed (a fixed 1/30 s per frame when counting frames, so a
+      // captured run is the same every time), unless paused; N steps once.
+      const double now = glfwGetTime();
+      sim_debt += (o.frames > 0 ? 1.0 / 30 : now - last) * (s.paused ? 0.0 : s.speed);
+      last = now;
+      const double dt = bout.config().dt;
+      for (int guard = 0; sim_debt >= dt && guard < 200 && !bout.finished(); ++guard, sim_debt -= dt) bout.step();
+      if (s.step_once && !bout.finished()) bout.step(), s.step_once = false;
+      // The mouse orbits the following camera.
+      double mx = 0, my = 0;
+      glfwGetCursorPos(win, &mx, &my);
+      const bool down = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+      if (down && s.dragging) s.orbit -= float(mx - s.last_x) * 0.005f, s.pitch += float(my - s.last_y) * 0.005f;
+      s.dragging = down, s.last_x = mx, s.last_y = my;
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(win, &w, &h);
+      const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
+      const Camera cam = camera_for(s, aspect);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      (*renderer)->draw(bout, looks, cam, w, h);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (s.perception) draw_cones(s, cam.view_projection(aspect), float(w), float(h));
+      hud(s);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (o.frames > 0 && frame == o.frames - 1 && o.report) {
+        int panels = 0;
+        for (const char* n : {"Bout", "Red", "Blue", "Keys"})
+          if (ImGuiWindow* hw = ImGui::FindWindowByName(n); hw && hw->Active) ++panels;
+        o.report->hud_panels = panels;
+        o.report->hud_vertices = ImGui::GetDrawData()->TotalVtxCount;
+      }
+      if (last_frame && o.frames > 0 && frame == o.frames - 1) {
+        std::vector<std::uint8_t> px(static_cast<size_t>(w) * h * 4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        last_frame->resize(px.size());
+        const size_t row = static_cast<size_t>(w) * 4;
+        for (int y = 0; y < h; ++y) std::copy_n(px.data() + (h - 1 - y) * row, row, last_frame->data() + y * row);
+      }
+      glfwSwapBuffers(win);
+    }
+  }
+  if (renderer) renderer.value().reset();  // release GL objects while the context lives
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(win);
+  glfwTerminate();
+  return result;
+}
+
+}  // namespace ringside::viewer
