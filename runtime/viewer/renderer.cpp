@@ -146,6 +146,7 @@ struct StaticMesh {
 
 struct SkinnedLod {
   GLuint vao = 0, buffers[5] = {};
+  GLuint cpu_vao = 0, cpu_buffers[2] = {};  // positions and normals skinned on the CPU, uploaded per frame
   GLsizei vertices = 0;
   std::vector<std::pair<size_t, size_t>> parts;  // first index, count
   std::vector<int> materials;
@@ -169,6 +170,8 @@ struct Renderer::Impl {
   StaticMesh canvas, apron, posts, ropes, floor, disc;
   GLuint feedback = 0;
   std::vector<anim::Float4x4> palette;
+  bool cpu_skinning = false;
+  std::vector<float> cpu_positions, cpu_normals;
 };
 
 Camera Camera::follow(Float3 a, Float3 b, float aspect) {
@@ -231,6 +234,17 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asse
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[4]);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
+    // The CPU path: the same indices over positions and normals the CPU skins every frame.
+    glGenVertexArrays(1, &g.cpu_vao);
+    glBindVertexArray(g.cpu_vao);
+    glGenBuffers(2, g.cpu_buffers);
+    for (int i = 0; i < 2; ++i) {
+      glBindBuffer(GL_ARRAY_BUFFER, g.cpu_buffers[i]);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lod.positions.size() * 4), nullptr, GL_DYNAMIC_DRAW);
+      glEnableVertexAttribArray(i);
+      glVertexAttribPointer(i, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[4]);
     g.vertices = static_cast<GLsizei>(lod.vertex_count());
     m.lods.push_back(std::move(g));
   }
@@ -247,6 +261,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asse
 }
 
 Renderer::~Renderer() = default;
+
+void Renderer::set_cpu_skinning(bool on) { impl_->cpu_skinning = on; }
 
 int Renderer::lod_for_distance(float metres) const {
   const int last = static_cast<int>(impl_->lods.size()) - 1;
@@ -301,14 +317,30 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
   for (int i = 0; i < 2; ++i) {
     const auto& actor = bout.boxer(i).actor();
     if (!skin::PaletteJob{actor.model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) continue;
-    glUniformMatrix4fv(spal, static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
     const Float3 p = bout.boxer(i).position();
     const int lod = lod_for_distance(length(p - camera.eye));
     const auto& g = m.lods[lod];
-    glBindVertexArray(g.vao);
+    if (m.cpu_skinning) {
+      const auto& l = m.mesh->lods[lod];
+      m.cpu_positions.resize(l.positions.size());
+      m.cpu_normals.resize(l.normals.size());
+      if (!skin::SkinningJob{m.palette, l.positions, l.normals, l.joints, l.weights, m.cpu_positions, m.cpu_normals}.run()) continue;
+      glBindBuffer(GL_ARRAY_BUFFER, g.cpu_buffers[0]);
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.cpu_positions.size() * 4), m.cpu_positions.data());
+      glBindBuffer(GL_ARRAY_BUFFER, g.cpu_buffers[1]);
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.cpu_normals.size() * 4), m.cpu_normals.data());
+      glUseProgram(m.flat);
+      glUniform4f(offset, 0, 0, 0, 1);
+      glUniform1i(unlit, 0);
+      glBindVertexArray(g.cpu_vao);
+    } else {
+      glUseProgram(m.skinned);
+      glUniformMatrix4fv(spal, static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
+      glBindVertexArray(g.vao);
+    }
     for (size_t k = 0; k < g.parts.size(); ++k) {
       const auto& c = looks[i].colours[std::min<size_t>(g.materials[k], looks[i].colours.size() - 1)];
-      glUniform4f(scol, c[0], c[1], c[2], 1);
+      glUniform4f(m.cpu_skinning ? colour : scol, c[0], c[1], c[2], 1);
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.parts[k].second), GL_UNSIGNED_INT,
                      reinterpret_cast<void*>(g.parts[k].first * 4));
     }

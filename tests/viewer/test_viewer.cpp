@@ -101,6 +101,23 @@ TEST(Viewer, FramesChangeWhileTheBoutRuns) {
   EXPECT_EQ(s.frame(), later);
 }
 
+TEST(Viewer, TheCpuSkinnedFrameLooksLikeTheGpuSkinnedOne) {
+  Scene s;
+  if (!s.ctx) GTEST_FAIL() << "no headless EGL context";
+  for (int i = 0; i < 40; ++i) s.bout->step();
+  const auto gpu = s.frame();
+  s.renderer->set_cpu_skinning(true);
+  const auto cpu = s.frame();
+  s.renderer->set_cpu_skinning(false);
+  size_t differ = 0, boxer = 0;
+  for (size_t i = 0; i < gpu.size(); i += 4) {
+    differ += std::abs(int(gpu[i]) - int(cpu[i])) + std::abs(int(gpu[i + 1]) - int(cpu[i + 1])) + std::abs(int(gpu[i + 2]) - int(cpu[i + 2])) > 12;
+    boxer += gpu[i + 1] > 2 * gpu[i] && gpu[i + 1] > 60;  // green: the red corner's look
+  }
+  EXPECT_GT(boxer, 100u);
+  EXPECT_LT(differ, boxer / 20 + 10) << "pixels that differ between the two skinning paths";
+}
+
 TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
   Scene s;
   if (!s.ctx) GTEST_FAIL() << "no headless EGL context";

@@ -3,6 +3,7 @@
 // when asked or when there is no display (docs/viewer.md).
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -32,7 +33,7 @@ struct BoutArgs {
   std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video, export_path;
   int frames = 60;
   std::uint64_t seed = 1;
-  bool headless = false, quiet = false, exr = false, keys = false, cones = false;
+  bool headless = false, quiet = false, exr = false, keys = false, cones = false, cpu_skinning = false;
   std::string screenshot;
 };
 
@@ -107,12 +108,13 @@ int run_bout(const BoutArgs& a) {
   if (!ctx) return report(ctx.error());
   auto renderer = viewer::Renderer::create(asset.value(), cfg.ring.half_size);
   if (!renderer) return report(renderer.error());
+  (*renderer)->set_cpu_skinning(a.cpu_skinning);
   const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return report(Error::io(out, "cannot create the folder: " + ec.message()));
   // 30 frames per second of bout time at the fixed 10 ms step.
-  double frame_time = 0;
+  double frame_time = 0, render_s = 0;
   pipeline::ReplayRecording replay;
   replay.looks = looks;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
@@ -125,9 +127,11 @@ int run_bout(const BoutArgs& a) {
         replay.poses[c].emplace_back(pose.begin(), pose.end());
       }
     const auto cam = viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(w) / float(h));
+    const auto t0 = std::chrono::steady_clock::now();
     (*ctx)->bind();
     (*renderer)->draw(bout.value(), looks, cam, w, h);
-    const auto rgba = (*ctx)->read_rgba();
+    const auto rgba = (*ctx)->read_rgba();  // waits for the frame
+    render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pipeline::Image img(w, h);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
@@ -170,8 +174,10 @@ int run_bout(const BoutArgs& a) {
     if (rc) return report(Error::io(a.video, "cannot write: " + rc.message()));
     if (!a.quiet) std::printf("wrote %s (H.264, 30 fps)\n", a.video.c_str());
   }
-  if (!a.quiet) std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu)\n", a.frames, w, h, out.c_str(),
-                            bout->clock(), static_cast<unsigned long long>(a.seed));
+  if (!a.quiet)
+    std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu); rendering %.1f ms per frame (%s skinning, draw + read back)\n",
+                a.frames, w, h, out.c_str(), bout->clock(), static_cast<unsigned long long>(a.seed), 1000 * render_s / a.frames,
+                a.cpu_skinning ? "CPU" : "GPU");
   return kOk;
 }
 
@@ -184,6 +190,7 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--red", args->red, "red corner's profile XML")->required();
   cmd->add_option("--blue", args->blue, "blue corner's profile XML")->required();
   cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
+  cmd->add_flag("--cpu-skinning", args->cpu_skinning, "headless: skin on the CPU and upload each frame (the comparison of docs/viewer.md)");
   cmd->add_flag("--keys", args->keys, "the window: the red corner starts on the keyboard's action keys");
   cmd->add_flag("--cones", args->cones, "the window: draw the perception cones (60 and 45 degrees) from the start");
   cmd->add_option("--screenshot", args->screenshot, "the window: close after --frames frames and save the last as PNG");

@@ -35,7 +35,10 @@ class Renderer {
   // GPU skinning of `lod` for an actor's model pose, read back by transform feedback: 3 floats per
   // vertex in world space (the test against the CPU's SkinningJob).
   std::vector<float> skin_on_gpu(const anim::Actor& actor, int lod);
-  int lod_for_distance(float metres) const;  // finest within 4 m, coarser beyond
+  int lod_for_distance(float metres) const;  // finest within 4.5 m, coarser beyond
+  // Skin on the CPU (skin::SkinningJob, uploaded each frame) instead of in the vertex shader: the
+  // comparison of docs/viewer.md.
+  void set_cpu_skinning(bool on);
 
  private:
   Renderer() = default;
