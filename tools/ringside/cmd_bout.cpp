@@ -54,6 +54,16 @@ assets::ActorLook look_of(const assets::BoutAsset& asset, const pipeline::Profil
   return look;
 }
 
+pipeline::Image image_of(const std::vector<std::uint8_t>& rgba, int w, int h) {
+  pipeline::Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const auto* p = &rgba[(static_cast<size_t>(y) * w + x) * 4];
+      img.set(x, y, {p[0], p[1], p[2]});
+    }
+  return img;
+}
+
 int run_bout(const BoutArgs& a) {
   int w = 0, h = 0;
   if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
@@ -91,13 +101,7 @@ int run_bout(const BoutArgs& a) {
     wo.report = &hud;
     if (auto st = viewer::run_window(bout.value(), asset.value(), looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
     if (!a.screenshot.empty() && !last.empty()) {
-      pipeline::Image img(w, h);
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          const auto* p = &last[(static_cast<size_t>(y) * w + x) * 4];
-          img.set(x, y, {p[0], p[1], p[2]});
-        }
-      if (auto st = img.write_png(a.screenshot); !st) return report(st.error());
+      if (auto st = image_of(last, w, h).write_png(a.screenshot); !st) return report(st.error());
       if (!a.quiet)
         std::printf("window: %d frames, HUD %d panels (%d vertices), screenshot %s\n", a.frames, hud.hud_panels, hud.hud_vertices,
                     a.screenshot.c_str());
@@ -132,18 +136,12 @@ int run_bout(const BoutArgs& a) {
     (*renderer)->draw(bout.value(), looks, cam, w, h);
     const auto rgba = (*ctx)->read_rgba();  // waits for the frame
     render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    pipeline::Image img(w, h);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const auto* p = &rgba[(static_cast<size_t>(y) * w + x) * 4];
-        img.set(x, y, {p[0], p[1], p[2]});
-      }
     char name[32];
     std::snprintf(name, sizeof name, a.exr ? "frame_%05d.exr" : "frame_%05d.png", f);
     const std::string path = (std::filesystem::path(out) / name).string();
     if (a.exr) {
       if (auto st = write_exr_frame(path, w, h, rgba, (*ctx)->read_depth(cam.near_m, cam.far_m)); !st) return report(st.error());
-    } else if (auto st = img.write_png(path); !st) {
+    } else if (auto st = image_of(rgba, w, h).write_png(path); !st) {
       return report(st.error());
     }
     if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
