@@ -441,6 +441,7 @@ void Actor::start(int clip) {
 
   clip_ = clip;
   time_ = 0;
+  ++starts_;
   cursor_.reset(set_->clips[clip]);
   transitioning_ = options_.transition != TransitionMode::Cut && options_.transition_s > 0;
   if (inertialize && transitioning_) {

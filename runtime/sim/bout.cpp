@@ -73,8 +73,8 @@ void Bout::finish(int winner, Method m) {
 
 void Bout::track_punch(int i) {
   auto& a = boxers_[i].actor();
-  if (a.clip() == last_clip_[i] && a.time() > 0) return;
-  last_clip_[i] = a.clip();
+  if (a.clip_starts() == last_start_[i]) return;  // the same clip playing on (a repeat counts as new)
+  last_start_[i] = a.clip_starts();
   if (config_.keep_log) emit({BoutEvent::Type::Action, 0, i, -1, a.clip()});
   if (boxers_[i].kind() != ActionKind::Punch || a.striking_node() < 0) return;
   Punch p;

@@ -308,6 +308,22 @@ TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
   EXPECT_EQ(red.intention(), Intention::Approach);
 }
 
+TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
+  auto b = facing_bout(2.0f);  // out of reach: both miss
+  auto& red = b.boxer(0);
+  ASSERT_EQ(red.command_action("jab"), anim::PerformResult::Started);
+  const int clip = red.actor().clip();
+  ASSERT_EQ(red.command_action("jab"), anim::PerformResult::Queued);
+  ASSERT_EQ(red.actor().queued(), clip) << "the mini asset has one jab clip: the queue holds the same clip";
+  std::vector<sim::PunchOutcome> o;
+  for (int i = 0; i < 150; ++i) {
+    b.step();
+    for (const auto& e : b.step_events()) o.push_back(e.outcome);
+  }
+  EXPECT_EQ(red.stats().thrown[0], 2);
+  EXPECT_EQ(o.size(), 2u);
+}
+
 TEST(Bout, AnEmptyBoxerFallsAndIsCountedOutOrGetsUpInTime) {
   for (float needed : {0.9f, 0.02f}) {
     sim::BoutConfig cfg;

@@ -166,7 +166,9 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   for (int i = 0; i < 200 && !finished; ++i) {
     bout.step();
     for (const auto& e : red.actor().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
-    if (!finished) ASSERT_EQ(red.actor().queued_action(), "jab") << "step " << i;
+    if (!finished) {
+      ASSERT_EQ(red.actor().queued_action(), "jab") << "step " << i;
+    }
   }
   ASSERT_TRUE(finished);
   EXPECT_EQ(red.actor().action(), "jab") << "the queued jab followed the first";

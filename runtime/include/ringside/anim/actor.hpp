@@ -143,6 +143,8 @@ class Actor {
   int queued() const { return pending_; }                                // clip, or -1
   std::string_view queued_action() const { return pending_ < 0 ? std::string_view{} : set_->clips[pending_].action; }
   int last_chosen() const { return last_chosen_; }
+  // How many clips have started: changes with every start, the same clip again included.
+  std::uint32_t clip_starts() const { return starts_; }
   // The current clip's first impact event (a punch's): clip time, striking node (mirrored for a
   // mirrored actor) and target; -1 / -1 / None when the clip has none.
   float impact_time() const;
@@ -192,6 +194,7 @@ class Actor {
   std::vector<std::uint8_t> playback_;  // per clip
   int idle_set_ = -1;
   int clip_ = -1, pending_ = -1, last_chosen_ = -1;
+  std::uint32_t starts_ = 1;  // the first clip, chosen at creation
   float time_ = 0, last_dt_ = 0.01f;
   Transform start_;  // the current clip's start in the world (the placement its root motion is relative to)
   mutable SamplingCursor cursor_;

@@ -109,7 +109,7 @@ class Bout {
   BoutConfig config_;
   std::vector<Boxer> boxers_;  // red, blue
   std::array<Punch, 2> punch_{};
-  std::array<int, 2> last_clip_{-1, -1};
+  std::array<std::uint32_t, 2> last_start_{0, 0};  // Actor::clip_starts() when last seen
   std::array<float, 2> since_decision_{1e9f, 1e9f};
   std::array<bool, 2> down_{false, false};
   std::array<float, 2> count_{0, 0};
