@@ -88,6 +88,7 @@ add_executable(ringside_unit_tests
   unit/test_features.cpp
   unit/test_ingest.cpp
   unit/test_ingest_real.cpp
+  unit/test_ingest_variants.cpp
   unit/test_lint.cpp
   unit/test_pack.cpp
   unit/test_runtime.cpp

@@ -139,6 +139,13 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.model_.resize(n);
   a.rot_decay_.resize(n);
   a.cursor_.key.reserve(max_tracks);  // so that reset() never allocates in step()
+  // Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
+  a.above_root_ = Transform{};
+  a.root_ancestor_.assign(n, 0);
+  for (int k = s.skeleton.parents[s.root]; k >= 0; k = s.skeleton.parents[k]) {
+    a.above_root_ = s.skeleton.rest[k] * a.above_root_;
+    a.root_ancestor_[k] = 1;
+  }
   a.part_of_node_.assign(n, -1);
   if (s.body.has_parts()) {
     for (int p = 0; p < kBodyPartCount; ++p) {
@@ -436,8 +443,14 @@ void Actor::start(int clip) {
   const Transform m = motion_part(clip_local(clip_, set_->root, time_));
   const Transform back = inverse(m);
   start_ = start_ * m;
+  // The kept poses, relative to the new start: the motion root moves (seen from the static frame
+  // above it, if any), and so does any other top-level node; the static nodes above the root stay.
+  const int r = set_->root;
+  const Transform back_r = inverse(above_root_) * back * above_root_;
+  from_[r] = back_r * from_[r], tmp_b_[r] = back_r * tmp_b_[r];
   for (size_t i = 0; i < from_.size(); ++i)
-    if (set_->skeleton.parents[i] < 0) from_[i] = back * from_[i], tmp_b_[i] = back * tmp_b_[i];
+    if (set_->skeleton.parents[i] < 0 && static_cast<int>(i) != r && !root_ancestor_[i])
+      from_[i] = back * from_[i], tmp_b_[i] = back * tmp_b_[i];
 
   clip_ = clip;
   time_ = 0;

@@ -48,7 +48,7 @@ ringside_cli_test(ingest_good ARGS ingest|${BVH}/good.bvh|-o|${OUT}/good.glb
                   STDOUT "units cm = 0.01 m \\(detected: rest pose 175 units tall.*up \\+Y|up \\+Y.*units cm"
                   FILE ${OUT}/good.glb FIXTURE cli_glbs)
 ringside_cli_test(ingest_six_channel ARGS ingest|${BVH}/six_channel_joint.bvh|-o|${OUT}/six.glb
-                  STDERR "six_channel_joint.bvh:15: warning: joint 'LeftLeg' has position channels; only its rotations are kept \\(largest deviation from its OFFSET: 5.000 mm at frame 2\\)"
+                  STDERR "six_channel_joint.bvh:15: warning: joint 'LeftLeg' has position channels that move \\(up to 5.0 mm over the take, 5.0 mm from its OFFSET at frame 2\\): kept as a translation track"
                   FILE ${OUT}/six.glb FIXTURE cli_glbs)
 ringside_cli_test(ingest_extra_frames ARGS ingest|${BVH}/extra_frames.bvh|-o|${OUT}/extra.glb
                   STDERR "extra_frames.bvh:40:1: warning: 1 motion line beyond the 3 frames" FILE ${OUT}/extra.glb FIXTURE cli_glbs)

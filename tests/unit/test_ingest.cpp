@@ -80,8 +80,9 @@ TEST(Ingest, UndetectableUnitsAreAnErrorThatNamesTheCandidates) {
   EXPECT_NEAR(rep.standing_height_m, 1.225, 1e-9);
 }
 
-TEST(Ingest, NonRootPositionChannelsAreDroppedWithTheirLargestDeviation) {
-  // LeftLeg gets position channels that stray 2 cm from its OFFSET on frame 2.
+TEST(Ingest, NonRootPositionChannelsThatMoveKeepATranslationTrack) {
+  // LeftLeg gets position channels that stray 2 cm from its OFFSET on frame 2: nothing the file says
+  // may be lost, so it keeps a translation track, and a warning says how far it moves.
   std::string t = figure(1.0, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
                          "0 0.95 0 0 0 0 0 0 0 0.1 0 0 0 0 0 0 0 0\n0 0.95 0 0 0 0 0 0 0 0.1 0.02 0 0 0 0 0 0 0\n");
   auto bvh = parse_bvh(t, "six.bvh");
@@ -92,11 +93,28 @@ TEST(Ingest, NonRootPositionChannelsAreDroppedWithTheirLargestDeviation) {
   ASSERT_EQ(rep.warnings.size(), 1u);
   EXPECT_EQ(rep.warnings[0].line, 15);
   EXPECT_EQ(rep.warnings[0].severity, Severity::Warning);
-  EXPECT_NE(rep.warnings[0].message.find("'LeftLeg' has position channels; only its rotations are kept (largest "
-                                         "deviation from its OFFSET: 20.000 mm at frame 2)"),
+  EXPECT_NE(rep.warnings[0].message.find("'LeftLeg' has position channels that move (up to 20.0 mm over the take, "
+                                         "20.0 mm from its OFFSET at frame 2): kept as a translation track"),
             std::string::npos)
       << rep.warnings[0].format();
-  // Only rotations are kept for it: one root translation track, four rotation tracks.
+  const int leg = take->find_node("LeftLeg");
+  const Track* kept = take->animations[0].find(leg, TrackPath::Translation);
+  ASSERT_NE(kept, nullptr);
+  EXPECT_FLOAT_EQ(kept->values[3 + 1], 0.02f);
+  EXPECT_EQ(take->root(), 0);
+  EXPECT_EQ(take->extras["ringside"]["keptTranslations"].size(), 1u);
+  EXPECT_TRUE(take->extras["ringside"]["droppedTranslations"].empty());
+}
+
+TEST(Ingest, PositionChannelsThatRepeatTheOffsetAreDroppedSilently) {
+  std::string t = figure(1.0, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+                         "0 0.95 0 0 0 0 0 0 0 0.1 0 0 0 0 0 0 0 0\n0 0.95 0 0 0 0 0 0 0 0.1 0 0 0 0 0 0 0 0\n");
+  auto bvh = parse_bvh(t, "six.bvh");
+  ASSERT_TRUE(bvh.ok()) << bvh.error().format();
+  IngestReport rep;
+  auto take = ingest_bvh(bvh.value(), {}, &rep);
+  ASSERT_TRUE(take.ok());
+  EXPECT_TRUE(rep.warnings.empty());
   int translations = 0;
   for (const auto& tr : take->animations[0].tracks) translations += tr.path == TrackPath::Translation;
   EXPECT_EQ(translations, 1);

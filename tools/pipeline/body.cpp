@@ -79,6 +79,9 @@ Result<BodyRoles> find_body_roles(const Take& take) {
   for (size_t i = 0; i < take.nodes.size(); ++i)
     if (children[i].empty() && (head_tip < 0 || pos[i].y > pos[head_tip].y + 1e-9)) head_tip = static_cast<int>(i);
   roles.spine = path_from_root(take, head_tip);
+  // A static node above the motion root (a `Root` at the origin above the hips) is not body.
+  if (auto at = std::find(roles.spine.begin(), roles.spine.end(), take.root()); at != roles.spine.end())
+    roles.spine.erase(roles.spine.begin(), at);
   if (roles.spine.size() < 3) return Error::input("", 0, 0, "the skeleton's spine (root to the highest tip) has fewer than three nodes");
   std::vector<char> on_spine(take.nodes.size(), 0);
   for (int n : roles.spine) on_spine[n] = 1;

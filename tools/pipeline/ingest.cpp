@@ -168,6 +168,54 @@ glm::dvec3 centroid(const std::vector<glm::dvec3>& pts, const std::vector<int>& 
   return c / static_cast<double>(idx.size());
 }
 
+// A rest pose that is not a figure: every OFFSET zero, or all of them along one line (the figure is
+// only formed by the motion's channels). Its extent says nothing about the performer's height or facing.
+bool degenerate_rest(const BvhFile& bvh, std::string* why) {
+  std::vector<glm::dvec3> pts;
+  std::vector<glm::dquat> rot;
+  file_space_points(bvh, nullptr, pts, rot);
+  // Joints only: bone tips (End Sites) carry no channels, so they keep their OFFSETs either way.
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < bvh.joints.size(); ++i) { lo = glm::min(lo, pts[i]); hi = glm::max(hi, pts[i]); }
+  double e[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+  std::sort(e, e + 3);
+  if (!(e[2] > 0)) { if (why) *why = "every joint's OFFSET is zero"; return true; }
+  if (e[1] < 0.1 * e[2]) {
+    if (why) *why = "the OFFSETs lie along one line (" + format_number(e[1] / e[2] * 100, "%.1f") + "% as wide as long)";
+    return true;
+  }
+  return false;
+}
+
+// Frames sampled for detection: about 120, spread over the take.
+std::vector<int> sampled_frames(const BvhFile& bvh) {
+  std::vector<int> out;
+  const int step = std::max(1, bvh.frame_count / 120);
+  for (int f = 0; f < bvh.frame_count; f += step) out.push_back(f);
+  return out;
+}
+
+// The median, over sampled frames, of the posed figure's extent along +Y after `to_y` (file units).
+double posed_height(const BvhFile& bvh, const glm::dquat& to_y, int* frames_used) {
+  std::vector<glm::dvec3> pts;
+  std::vector<glm::dquat> rot;
+  std::vector<double> heights;
+  for (int f : sampled_frames(bvh)) {
+    file_space_points(bvh, bvh.frame(f), pts, rot);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : pts) {
+      const double y = (to_y * p).y;
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    heights.push_back(hi - lo);
+  }
+  if (frames_used) *frames_used = static_cast<int>(heights.size());
+  if (heights.empty()) return 0;
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
+}
+
 // Splits the skeleton at its first branching joint into the upper body (the branch holding the
 // most tips: head and hands) and the rest (the legs). Tips are end sites and childless joints.
 struct BodySplit {
@@ -236,22 +284,22 @@ void detect_up(const BvhFile& bvh, IngestReport& rep) {
   std::vector<glm::dvec3> pts;
   std::vector<glm::dquat> rot;
   if (!split.ok) {
-    file_space_points(bvh, nullptr, pts, rot);
+    const bool posed = degenerate_rest(bvh, nullptr);
+    file_space_points(bvh, posed ? bvh.frame(0) : nullptr, pts, rot);
     glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
     for (const auto& p : pts) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
     glm::dvec3 ext = hi - lo;
     rep.up = signed_axis(ext);
-    rep.up_evidence = "no upper-body/legs split in the hierarchy; chose the longest rest-pose extent";
+    rep.up_evidence = std::string("no upper-body/legs split in the hierarchy; chose the longest extent of the ") +
+                      (posed ? "first frame's pose (the rest pose is not a figure)" : "rest pose");
     rep.warnings.push_back({bvh.path, 0, 0, Severity::Warning,
                             std::string("could not tell the up axis from the hierarchy; guessed ") +
                                 to_string(rep.up) + " (pass --up to be sure)"});
     return;
   }
-  const int n = bvh.frame_count;
-  const int step = std::max(1, n / 120);
   glm::dvec3 sum(0.0);
   int votes[6] = {0, 0, 0, 0, 0, 0}, sampled = 0;
-  for (int f = 0; f < n; f += step) {
+  for (int f : sampled_frames(bvh)) {
     file_space_points(bvh, bvh.frame(f), pts, rot);
     glm::dvec3 v = centroid(pts, split.upper) - centroid(pts, split.lower);
     double len = glm::length(v);
@@ -271,10 +319,23 @@ void detect_up(const BvhFile& bvh, IngestReport& rep) {
                                 " (pass --up to be sure)"});
 }
 
-void detect_facing(const BvhFile& bvh, const glm::dquat& to_y, IngestReport& rep) {
+// Left-minus-right vectors of the joint pairs, summed: in the rest pose, or (posed) over sampled
+// frames in the frame of the hierarchy's root joint, which is where the rest pose would stand.
+void detect_facing(const BvhFile& bvh, const glm::dquat& to_y, bool posed, IngestReport& rep) {
   std::vector<glm::dvec3> pts;
   std::vector<glm::dquat> rot;
-  file_space_points(bvh, nullptr, pts, rot);
+  std::vector<std::vector<glm::dvec3>> poses;
+  if (!posed) {
+    file_space_points(bvh, nullptr, pts, rot);
+    poses.push_back(pts);
+  } else {
+    for (int f : sampled_frames(bvh)) {
+      file_space_points(bvh, bvh.frame(f), pts, rot);
+      const glm::dquat inv = glm::conjugate(rot[0]);
+      for (auto& p : pts) p = inv * (p - pts[0]);
+      poses.push_back(pts);
+    }
+  }
   std::map<std::string, int> left, right;
   for (size_t i = 0; i < bvh.joints.size(); ++i) {
     std::string key;
@@ -287,7 +348,7 @@ void detect_facing(const BvhFile& bvh, const glm::dquat& to_y, IngestReport& rep
   for (const auto& [key, li] : left) {
     auto it = right.find(key);
     if (it == right.end()) continue;
-    lv += to_y * (pts[li] - pts[it->second]);
+    for (const auto& p : poses) lv += to_y * (p[li] - p[it->second]);
     ++pairs;
   }
   lv.y = 0;
@@ -302,7 +363,9 @@ void detect_facing(const BvhFile& bvh, const glm::dquat& to_y, IngestReport& rep
   k = ((k % 4) + 4) % 4;
   rep.facing_quarter_turns = k;
   static const char* dirs[] = {"+Z", "+X", "-Z", "-X"};
-  rep.facing_evidence = std::to_string(pairs) + " left/right joint pairs put the rest pose facing " + dirs[k] +
+  rep.facing_evidence = std::to_string(pairs) + " left/right joint pairs put the " +
+                        (posed ? "posed frames (in the root joint's frame; the rest pose is not a figure)" : "rest pose") +
+                        " facing " + dirs[k] +
                         (k == 0 ? "; no turn needed" : "; turned " + std::to_string(k * 90) + " deg about +Y");
 }
 
@@ -333,7 +396,9 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
   }
   const glm::dquat to_y = up_to_y(rep.up);
 
-  // Units, from the rest pose's extent along the up axis.
+  // Units, from the figure's extent along the up axis: the rest pose's, or the posed frames' when the
+  // rest pose is not a figure or gives no human height in any unit.
+  const bool rest_degenerate = degenerate_rest(bvh, &rep.rest_pose_problem);
   {
     std::vector<glm::dvec3> pts;
     std::vector<glm::dquat> rot;
@@ -346,40 +411,62 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
     }
     rep.standing_height_units = hi - lo;
   }
+  const double rest_height_units = rep.standing_height_units;
+  const auto human_unit = [](double height_units) -> const NamedUnit* {
+    const NamedUnit* best = nullptr;
+    for (const auto& u : kUnits) {
+      const double h = height_units * u.metres;
+      if (h >= kMinHumanHeight && h <= kMaxHumanHeight &&
+          (!best || std::abs(std::log(h / 1.75)) < std::abs(std::log(height_units * best->metres / 1.75))))
+        best = &u;
+    }
+    return best;
+  };
+  const bool auto_units = !options.units.metres_per_unit;
+  if (rest_degenerate || (auto_units && !human_unit(rep.standing_height_units))) {
+    if (!rest_degenerate)
+      rep.rest_pose_problem = "the rest pose is " + fmt("%.4g", rep.standing_height_units) +
+                              " units tall, no human height in any candidate unit";
+    int used = 0;
+    rep.standing_height_units = posed_height(bvh, to_y, &used);
+    rep.height_source = "posed frames";
+    rep.rest_pose_problem += "; measured the median height of " + std::to_string(used) + " posed frames instead";
+  }
+  const std::string measured = rep.height_source == "rest pose" ? "rest pose" : "posed figure (median of sampled frames)";
   if (options.units.metres_per_unit) {
     rep.metres_per_unit = *options.units.metres_per_unit;
     rep.unit_name = options.units.name;
     rep.units_evidence = "given with --units";
   } else {
     rep.units_detected = true;
-    const NamedUnit* best = nullptr;
+    const NamedUnit* best = human_unit(rep.standing_height_units);
     std::string tried;
-    for (const auto& u : kUnits) {
-      double h = rep.standing_height_units * u.metres;
-      tried += std::string(tried.empty() ? "" : ", ") + u.name + " " + fmt("%.3g m", h);
-      if (h >= kMinHumanHeight && h <= kMaxHumanHeight &&
-          (!best || std::abs(std::log(h / 1.75)) < std::abs(std::log(rep.standing_height_units * best->metres / 1.75))))
-        best = &u;
-    }
+    for (const auto& u : kUnits)
+      tried += std::string(tried.empty() ? "" : ", ") + u.name + " " + fmt("%.3g m", rep.standing_height_units * u.metres);
+    const std::string heights =
+        rest_degenerate ? "the posed figure (median of sampled frames) is " + fmt("%.4g", rep.standing_height_units) +
+                              " units tall along " + to_string(rep.up) + " (" + rep.rest_pose_problem + ")"
+                        : "the rest pose is " + fmt("%.4g", rest_height_units) + " units tall along " + to_string(rep.up) +
+                              " and the posed figure " + fmt("%.4g", rep.standing_height_units) + " (median of sampled frames)";
     if (!best)
       return Error::input(bvh.path, 0, 0,
-                          "cannot tell the units: the rest pose is " + fmt("%.4g", rep.standing_height_units) +
-                              " units tall along " + to_string(rep.up) + ", and no candidate gives a human height of " +
+                          "cannot tell the units: " + heights + ", and no candidate gives a human height of " +
                               fmt("%.1f", kMinHumanHeight) + "-" + fmt("%.1f", kMaxHumanHeight) + " m (" + tried +
                               "); pass --units");
     rep.metres_per_unit = best->metres;
     rep.unit_name = best->name;
-    rep.units_evidence = "rest pose " + fmt("%.4g", rep.standing_height_units) + " units tall = " +
+    rep.units_evidence = measured + " " + fmt("%.4g", rep.standing_height_units) + " units tall = " +
                          fmt("%.3f", rep.standing_height_units * best->metres) + " m in " + best->label +
                          ", the only candidate in the human band " + fmt("%.1f", kMinHumanHeight) + "-" +
                          fmt("%.1f", kMaxHumanHeight) + " m";
+    if (!rep.rest_pose_problem.empty()) rep.units_evidence += " (" + rep.rest_pose_problem + ")";
   }
   rep.standing_height_m = rep.standing_height_units * rep.metres_per_unit;
   const double s = rep.metres_per_unit;
 
   // Facing.
   if (options.auto_facing) {
-    detect_facing(bvh, to_y, rep);
+    detect_facing(bvh, to_y, rest_degenerate, rep);
   } else {
     rep.facing_evidence = "kept as in the file (--facing keep)";
   }
@@ -417,36 +504,89 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
   std::vector<float> times(nf);
   for (int f = 0; f < nf; ++f) times[f] = static_cast<float>(f * bvh.frame_time);
 
-  // Root translation track (always present, so clips can carry root motion).
+  // Position channels, measured in metres: how far each joint's channels put it from its OFFSET,
+  // and how far it travels from its first frame.
+  struct PositionUse {
+    double from_offset = 0, range = 0;
+    int worst_frame = 0;
+  };
+  std::vector<PositionUse> use(nj);
+  std::vector<bool> varies(nj, false);  // any channel of the joint changes over the take
+  for (int i = 0; i < nj; ++i) {
+    const auto& j = bvh.joints[i];
+    for (size_t k = 0; k < j.channels.size() && !varies[i]; ++k) {
+      const int c = j.first_channel + static_cast<int>(k);
+      const float v0 = bvh.frame(0)[c];
+      for (int f = 1; f < nf && !varies[i]; ++f) varies[i] = bvh.frame(f)[c] != v0;
+    }
+    if (!j.has_position()) continue;
+    const glm::dvec3 off(j.offset[0], j.offset[1], j.offset[2]), first = joint_translation(j, bvh.frame(0));
+    for (int f = 0; f < nf; ++f) {
+      const glm::dvec3 p = joint_translation(j, bvh.frame(f));
+      const double d = glm::length(p - off) * s;
+      if (d > use[i].from_offset) { use[i].from_offset = d; use[i].worst_frame = f; }
+      use[i].range = std::max(use[i].range, glm::length(p - first) * s);
+    }
+  }
+  // The motion root: the root when its positions move; otherwise the first joint whose positions move
+  // by more than 1 mm on the chain from the root down to the first branching joint (the hips), below
+  // ancestors whose channels never change (a static `Root` or `joint_Root` above `Hips`).
+  constexpr double kMovesM = 0.001, kKeepM = 1e-5;
   {
+    int motion = 0;
+    if (!(use[0].range > kMovesM)) {
+      std::vector<int> child_count(nj, 0), only_child(nj, -1);
+      for (int i = 1; i < nj; ++i) {
+        ++child_count[bvh.joints[i].parent];
+        only_child[bvh.joints[i].parent] = i;
+      }
+      for (const auto& e : bvh.end_sites) ++child_count[e.parent];
+      for (int i = 0; child_count[i] == 1 && only_child[i] > 0 && !varies[i];) {
+        i = only_child[i];
+        if (use[i].range > kMovesM) { motion = i; break; }
+      }
+    }
+    rep.motion_root = motion;
+    if (motion == 0)
+      rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "'" +
+                                 (use[0].range > kMovesM ? " travels " + fmt("%.2f", use[0].range) + " m"
+                                                         : " (no joint's positions carry travel)");
+    else
+      rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "' is static; '" + bvh.joints[motion].name +
+                                 "' below it travels " + fmt("%.2f", use[motion].range) + " m";
+    take.motion_root = motion;
+  }
+  // The motion root's translation track (always present, so clips can carry root motion); any other
+  // joint whose position channels differ from its OFFSET keeps a translation track of its own.
+  nlohmann::json dropped = nlohmann::json::array(), kept = nlohmann::json::array();
+  for (int i = 0; i < nj; ++i) {
+    const auto& j = bvh.joints[i];
+    const bool motion_root = i == take.motion_root;
+    if (!motion_root && !j.has_position()) continue;
+    if (!motion_root && !(use[i].from_offset > kKeepM)) {
+      // Position channels that repeat the OFFSET: nothing is lost by not keeping them.
+      dropped.push_back({{"joint", j.name}, {"maxDeviationMetres", use[i].from_offset}, {"frame", use[i].worst_frame + 1}});
+      continue;
+    }
     Track t;
-    t.node = 0;
+    t.node = i;
     t.path = TrackPath::Translation;
     t.times = times;
     t.values.resize(static_cast<size_t>(nf) * 3);
     for (int f = 0; f < nf; ++f) {
-      glm::dvec3 p = Q * (joint_translation(bvh.joints[0], bvh.frame(f)) * s);
+      glm::dvec3 p = Q * (joint_translation(j, bvh.frame(f)) * s);
       for (int k = 0; k < 3; ++k) t.values[f * 3 + k] = static_cast<float>(p[k]);
     }
     anim.tracks.push_back(std::move(t));
-  }
-  // Rigidity check of non-root joints with position channels (paper 2.1.2: only rotations are kept).
-  nlohmann::json dropped = nlohmann::json::array();
-  for (int i = 1; i < nj; ++i) {
-    const auto& j = bvh.joints[i];
-    if (!j.has_position()) continue;
-    glm::dvec3 off(j.offset[0], j.offset[1], j.offset[2]);
-    double worst = 0;
-    int worst_frame = 0;
-    for (int f = 0; f < nf; ++f) {
-      double d = glm::length(joint_translation(j, bvh.frame(f)) - off) * s;
-      if (d > worst) { worst = d; worst_frame = f; }
-    }
-    rep.warnings.push_back({bvh.path, j.line, 0, Severity::Warning,
-                            "joint '" + j.name + "' has position channels; only its rotations are kept (largest "
-                            "deviation from its OFFSET: " + fmt("%.3f", worst * 1000) + " mm at frame " +
-                            std::to_string(worst_frame + 1) + ")"});
-    dropped.push_back({{"joint", j.name}, {"maxDeviationMetres", worst}, {"frame", worst_frame + 1}});
+    if (motion_root) continue;
+    rep.kept_translations.push_back({j.name, use[i].from_offset, use[i].range});
+    kept.push_back({{"joint", j.name}, {"maxFromOffsetMetres", use[i].from_offset}, {"rangeMetres", use[i].range}});
+    if (use[i].range > kMovesM)
+      rep.warnings.push_back({bvh.path, j.line, 0, Severity::Warning,
+                              "joint '" + j.name + "' has position channels that move (up to " +
+                                  fmt("%.1f", use[i].range * 1000) + " mm over the take, " +
+                                  fmt("%.1f", use[i].from_offset * 1000) + " mm from its OFFSET at frame " +
+                                  std::to_string(use[i].worst_frame + 1) + "): kept as a translation track"});
   }
   // Rotation tracks, one per joint with rotation channels, converted in parallel into their slots.
   std::vector<int> rotated;
@@ -506,8 +646,12 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
         {"standingHeightMetres", rep.standing_height_m},
         {"evidence", rep.units_evidence}}},
       {"facing", {{"quarterTurns", rep.facing_quarter_turns}, {"evidence", rep.facing_evidence}}},
+      {"motionRoot", {{"joint", bvh.joints[take.motion_root].name}, {"evidence", rep.motion_root_evidence}}},
+      {"heightSource", rep.height_source},
+      {"keptTranslations", kept},
       {"droppedTranslations", dropped},
   };
+  if (!rep.rest_pose_problem.empty()) take.extras["ringside"]["restPoseProblem"] = rep.rest_pose_problem;
   if (report_out) *report_out = std::move(rep);
   return take;
 }

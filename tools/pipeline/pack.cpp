@@ -30,23 +30,23 @@ Error at_path(Error e, const std::string& path) {
 }
 
 bool same_skeleton(const Take& a, const Take& b) {
-  if (a.nodes.size() != b.nodes.size()) return false;
+  if (a.nodes.size() != b.nodes.size() || a.root() != b.root()) return false;
   for (size_t i = 0; i < a.nodes.size(); ++i)
     if (a.nodes[i].name != b.nodes[i].name || a.nodes[i].parent != b.nodes[i].parent) return false;
   return true;
 }
 
-// Moves the root's rest translation so that the rest pose stands on the floor (y = 0): the bind
-// pose of the mesh is then the skeleton standing in the ring. Animations set the root's translation
-// themselves, so clips are unchanged.
+// Moves the motion root's rest translation so that the rest pose stands on the floor (y = 0): the
+// bind pose of the mesh is then the skeleton standing in the ring. Animations set the motion root's
+// translation themselves, so clips are unchanged (a static node above it is left where it is).
 void stand_on_floor(Take& take) {
   std::vector<LocalTransform> local, world;
   rest_local_pose(take, local);
   local_to_world(take, local, world);
   double lo = 0;
   for (size_t i = 0; i < world.size(); ++i) lo = i ? std::min(lo, world[i].translation.y) : world[i].translation.y;
-  for (auto& n : take.nodes)
-    if (n.parent < 0) n.translation[1] = static_cast<float>(n.translation[1] - lo);
+  auto& root = take.nodes[take.root()].translation;
+  root[1] = static_cast<float>(root[1] - lo);
 }
 
 }  // namespace
@@ -117,6 +117,7 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     for (auto& w : sr.warnings) rep.warnings.push_back(w);
     if (bout.nodes.empty()) {
       bout.nodes = clips->nodes;
+      bout.motion_root = clips->motion_root;
       bout.frame_rate = clips->frame_rate;
     } else if (!same_skeleton(bout, clips.value())) {
       return Error::input(mt->path, 0, 0, "its skeleton differs from the first take's (" + takes.front()->id +

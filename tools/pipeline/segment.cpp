@@ -195,6 +195,7 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
 
   Take out;
   out.nodes = take.nodes;
+  out.motion_root = take.motion_root;
   out.frame_rate = take.frame_rate;
   out.extras["ringside"] = {{"kind", "clips"},
                             {"formatVersion", 1},

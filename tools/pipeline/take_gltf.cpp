@@ -96,6 +96,16 @@ void add_take(GlbBuilder& b, const Take& take, bool pool) {
   }
   if (!anims.empty()) doc["animations"] = std::move(anims);
   if (!take.extras.empty()) doc["extras"] = take.extras;
+  if (take.root() >= 0 && doc.contains("extras") && doc["extras"].contains("ringside") &&
+      doc["extras"]["ringside"].is_object()) {
+    // A take's motionRoot is {joint, evidence}; a bout's is the name (bout format 2).
+    auto& m = doc["extras"]["ringside"]["motionRoot"];
+    if (m.is_string()) m = take.nodes[take.root()].name;
+    else {
+      if (!m.is_object()) m = nlohmann::json::object();
+      m["joint"] = take.nodes[take.root()].name;
+    }
+  }
   int view_of[3] = {-1, -1, -1};
   for (int k = 0; k < 3; ++k)
     if (!pools[k].empty()) view_of[k] = b.add_buffer_view_copy(std::move(pools[k]));
@@ -223,6 +233,14 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
     take.animations.push_back(std::move(anim));
   }
   take.extras = parse_extras(m.extras_json_string);
+  if (take.extras.contains("ringside") && take.extras["ringside"].is_object() &&
+      take.extras["ringside"].contains("motionRoot")) {
+    const auto& m = take.extras["ringside"]["motionRoot"];
+    const bool named = m.is_string() || (m.is_object() && m.contains("joint") && m["joint"].is_string());
+    take.motion_root = !named ? -1 : take.find_node(m.is_string() ? m.get<std::string>() : m["joint"].get<std::string>());
+    if (take.motion_root < 0)
+      return Error::input(path, 0, 0, "extras.ringside.motionRoot.joint does not name a node of the file");
+  }
   if (take.extras.contains("ringside") && take.extras["ringside"].contains("frameRate"))
     take.frame_rate = take.extras["ringside"]["frameRate"].get<double>();
   else if (!take.animations.empty() && !take.animations[0].tracks.empty() && take.animations[0].tracks[0].times.size() > 1) {

@@ -81,6 +81,11 @@ int run_ingest(const IngestArgs& a) {
     std::printf("%s: units %s = %g m (%s: %s)\n", a.input.c_str(), rep.unit_name.c_str(), rep.metres_per_unit,
                 rep.units_detected ? "detected" : "given", rep.units_evidence.c_str());
     std::printf("%s: facing: %s\n", a.input.c_str(), rep.facing_evidence.c_str());
+    std::printf("%s: motion root '%s': %s\n", a.input.c_str(), take->nodes[take->root()].name.c_str(),
+                rep.motion_root_evidence.c_str());
+    for (const auto& k : rep.kept_translations)
+      std::printf("%s: joint '%s' keeps a translation track (%.1f mm from its OFFSET at most)\n", a.input.c_str(),
+                  k.joint.c_str(), k.max_from_offset_m * 1000);
     std::printf("wrote %s: %d joints, %d frames at %g Hz (%.3f s), %zu tracks, height %.3f m, %zu bytes\n",
                 a.output.c_str(), take->joint_count(), frame_count, take->frame_rate, anim.duration(),
                 anim.tracks.size(), rep.standing_height_m, glb_bytes);

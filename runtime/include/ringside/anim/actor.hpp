@@ -197,6 +197,8 @@ class Actor {
   std::uint32_t starts_ = 1;  // the first clip, chosen at creation
   float time_ = 0, last_dt_ = 0.01f;
   Transform start_;  // the current clip's start in the world (the placement its root motion is relative to)
+  Transform above_root_;                    // rest frame of the static nodes above the motion root
+  std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
   mutable SamplingCursor cursor_;
 
   // The transition into the current clip: the pose it starts from (relative to start_), and for

@@ -42,11 +42,27 @@ struct IngestReport {
   double metres_per_unit = 1;
   std::string unit_name;
   bool units_detected = false;
-  double standing_height_units = 0;   // rest-pose extent along the up axis, file units
+  double standing_height_units = 0;   // the figure's extent along the up axis, file units
   double standing_height_m = 0;
+  // Where the height was measured: "rest pose", or "posed frames" (the median over sampled frames)
+  // when the rest pose is not a figure (zero OFFSETs, or all along one line) or gives no human height.
+  std::string height_source = "rest pose";
+  std::string rest_pose_problem;      // why the rest pose was not used; empty when it was
   std::string units_evidence;
   int facing_quarter_turns = 0;       // applied yaw, in multiples of 90 deg
   std::string facing_evidence;
+  // The joint whose translation carries the travel: the root, or the shallowest joint with moving
+  // position channels below a static root (docs/ingest.md, "Translation below the root").
+  int motion_root = 0;
+  std::string motion_root_evidence;
+  // Joints other than the motion root whose position channels differ from their OFFSET: each keeps a
+  // translation track, so nothing the file says is lost.
+  struct KeptTranslation {
+    std::string joint;
+    double max_from_offset_m = 0;  // largest distance of the channels' position from the OFFSET
+    double range_m = 0;            // largest distance from the first frame's position (0: constant)
+  };
+  std::vector<KeptTranslation> kept_translations;
   std::vector<Diagnostic> warnings;
 };
 

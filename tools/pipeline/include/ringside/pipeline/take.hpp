@@ -58,8 +58,14 @@ struct Take {
   std::vector<Animation> animations;
   double frame_rate = 0;         // source sampling rate in Hz
   nlohmann::json extras = nlohmann::json::object();  // stored under the glTF root's extras
+  // The node whose translation carries the travel (root motion): the hierarchy's root, or a joint
+  // below a static root (a `Root` at the origin above `Hips`). Stored as extras.ringside.motionRoot.
+  int motion_root = 0;
 
-  int root() const { return nodes.empty() ? -1 : 0; }
+  int root() const {
+    if (nodes.empty()) return -1;
+    return motion_root >= 0 && motion_root < static_cast<int>(nodes.size()) ? motion_root : 0;
+  }
   int joint_count() const;       // nodes that are not end sites
   std::vector<int> children(int node) const;
   // Children of every node, and the roots (parent -1), in node order.
