@@ -14,6 +14,7 @@
     <frameRate hz="100" frames="3069">Frame Time 0.010000; the file holds one motion line more than its Frames header (3070), and readers keep the declared 3069</frameRate>
     <skeleton joints="21" endSites="5" rotationOrder="ZXY"/>
     <description>A boxer warming up, throwing punches, getting hit, going down and getting up: the default take of the bout.</description>
+    <clean lockFeet="true">Trimmed, filtered at the cutoff its noise gives, foot contacts found and the feet locked (docs/clean.md).</clean>
   </take>
   <take id="cmu_01_01" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
         path="/usr/share/assimp/models/BVH/01_01.bvh"

@@ -20,7 +20,7 @@ target_link_libraries(ringside_tinygltf PUBLIC nlohmann_json::nlohmann_json drac
 add_library(ringside::tinygltf ALIAS ringside_tinygltf)
 
 # The animation core: skeleton, clip sampling, root motion, transitions, mirroring, actors, repertoire.
-add_library(ringside_anim STATIC anim/clip.cpp anim/repertoire.cpp anim/actor.cpp)
+add_library(ringside_anim STATIC anim/clip.cpp anim/repertoire.cpp anim/actor.cpp anim/foot_lock.cpp)
 target_link_libraries(ringside_anim PUBLIC ringside::core)
 add_library(ringside::anim ALIAS ringside_anim)
 

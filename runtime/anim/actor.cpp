@@ -1,5 +1,7 @@
 #include "ringside/anim/actor.hpp"
 
+#include "ringside/anim/foot_lock.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -139,6 +141,21 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.model_.resize(n);
   a.rot_decay_.resize(n);
   a.cursor_.key.reserve(max_tracks);  // so that reset() never allocates in step()
+  // Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip.
+  for (const auto& c : s.clips)
+    for (const auto& e : c.events) {
+      if (e.type != EventType::Contact || !(e.duration > 0) || e.node < 0 || a.foot_count_ >= 2) continue;
+      bool known = false;
+      for (int i = 0; i < a.foot_count_; ++i) known = known || a.feet_[i].ball == e.node;
+      if (known) continue;
+      FootLock f;
+      f.ball = e.node;
+      f.ankle = s.skeleton.parents[f.ball];
+      f.knee = f.ankle >= 0 ? s.skeleton.parents[f.ankle] : -1;
+      f.hip = f.knee >= 0 ? s.skeleton.parents[f.knee] : -1;
+      if (f.hip >= 0) a.feet_[a.foot_count_++] = f;
+    }
+  if (a.foot_count_ > 0) a.ik_slot_.assign(n, -1);
   // Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
   a.above_root_ = Transform{};
   a.root_ancestor_.assign(n, 0);
@@ -316,13 +333,18 @@ void Actor::blended_pose(float t, std::span<Transform> out) const {
 }
 
 void Actor::evaluate_full() const {
+  resolve_ik();
   if (full_stamp_ == local_epoch_) return;
   blended_pose(time_, local_);
+  if (!ik_slot_.empty())
+    for (int i = 0; i < foot_count_; ++i)
+      for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) apply_ik(k);
   std::fill(local_stamp_.begin(), local_stamp_.end(), local_epoch_);
   full_stamp_ = local_epoch_;
 }
 
 void Actor::evaluate_part(int part) const {
+  resolve_ik();
   const auto& chain = part_chain_[part];
   const auto& mirror = set_->body.mirror;
   // Sample the tracks of the chain's nodes not yet known this step, in one pass.
@@ -346,6 +368,7 @@ void Actor::evaluate_part(int part) const {
       if (local_stamp_[k] != local_epoch_) {
         if (options_.mirror) local_[k] = reflect(sample_[mirror[k]]);
         if (blending) local_[k] = blend(k, local_[k], time_);
+        apply_ik(k);
         local_stamp_[k] = local_epoch_;
       }
   }
@@ -361,6 +384,7 @@ void Actor::evaluate_part(int part) const {
 std::array<Transform, kBodyPartCount> Actor::body_parts() const {
   std::array<Transform, kBodyPartCount> out;
   if (!set_->body.has_parts()) return out;
+  resolve_ik();
   evaluate_part(kBodyPartCount);
   for (int p = 0; p < kBodyPartCount; ++p) out[p] = world_[set_->body.nodes[p]];
   return out;
@@ -368,6 +392,7 @@ std::array<Transform, kBodyPartCount> Actor::body_parts() const {
 
 Transform Actor::world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
+  resolve_ik();
   if (world_stamp_[node] == world_epoch_) return world_[node];
   if (part_of_node_[node] >= 0) {
     evaluate_part(part_of_node_[node]);
@@ -380,6 +405,7 @@ Transform Actor::world(int node) const {
     const int k = chain_[--depth];
     if (local_stamp_[k] != local_epoch_) {
       local_[k] = blend(k, clip_local(clip_, k, time_), time_);
+      apply_ik(k);
       local_stamp_[k] = local_epoch_;
     }
     const int p = set_->skeleton.parents[k];
@@ -418,6 +444,8 @@ void Actor::set_placement(const Placement& p) {
   const Transform target{{p.x, 0, p.z}, yaw_rotation(p.yaw)};
   start_ = target * inverse(motion_part(clip_local(clip_, set_->root, time_)));
   start_.translation.y = 0;
+  // A new place: planted feet plant again where they now are.
+  for (auto& f : feet_) f.anchored = false, f.release_t = -1;
   invalidate_world();
 }
 
@@ -523,6 +551,83 @@ void Actor::step(float dt) {
   }
   if (transitioning_ && time_ >= options_.transition_s) transitioning_ = false;
   invalidate_local();
+  update_feet(dt);
+}
+
+// --- foot locking ---------------------------------------------------------------------------
+
+bool Actor::contact_now(int ball) const {
+  const Clip& c = set_->clips[clip_];
+  const int node = options_.mirror ? set_->body.mirror[ball] : ball;
+  for (const auto& e : c.events)
+    if (e.type == EventType::Contact && e.duration > 0 && e.node == node && e.time <= time_ + 1e-4f &&
+        time_ <= e.time + e.duration + 1e-4f)
+      return true;
+  return false;
+}
+
+void Actor::update_feet(float dt) {
+  for (int i = 0; i < foot_count_; ++i) {
+    FootLock& f = feet_[i];
+    const bool now = contact_now(f.ball);
+    if (now && !f.contact) {
+      f.anchored = false;  // anchored where the ball is when next evaluated
+      f.release_t = -1;
+    } else if (!now && f.contact) {
+      f.release_t = 0;
+      f.release_offset = f.offset;
+    } else if (f.release_t >= 0) {
+      f.release_t += dt;
+      if (f.release_t >= options_.foot_release_s) f.release_t = -1;
+    }
+    f.contact = now;
+  }
+  ik_dirty_ = true;
+}
+
+void Actor::resolve_ik() const {
+  if (!ik_dirty_ || in_ik_ || foot_count_ == 0 || !options_.foot_locking) return;
+  in_ik_ = true;
+  ik_dirty_ = false;
+  // The unlocked pose first.
+  bool had = false;
+  for (auto& s : ik_slot_) had = had || s >= 0, s = -1;
+  if (had) invalidate_local();
+  bool any = false;
+  for (int i = 0; i < foot_count_; ++i) {
+    const FootLock& f = feet_[i];
+    if (!f.contact && f.release_t < 0) continue;
+    const Float3 ball = world(f.ball).translation;
+    Float3 offset;
+    if (f.contact) {
+      if (!f.anchored) f.anchor = ball, f.anchored = true;
+      offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
+      f.offset = offset;
+    } else {
+      const float u = std::clamp(f.release_t / std::max(options_.foot_release_s, 1e-4f), 0.0f, 1.0f);
+      offset = f.release_offset * (1 - u * u * (3 - 2 * u));
+    }
+    if (length(offset) < 1e-6f) continue;
+    const Transform hip = world(f.hip), knee = world(f.knee), ankle = world(f.ankle);
+    const int parent = set_->skeleton.parents[f.hip];
+    const Quat parent_rot = parent >= 0 ? world(parent).rotation : start_.rotation;
+    TwoBoneSolution sol;
+    const Float3 pole = knee_direction(hip.translation, knee.translation, ankle.translation);
+    // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
+    // when the body does.
+    if (!solve_two_bone(hip.translation, knee.translation, ankle.translation, ankle.translation + offset, pole, sol)) continue;
+    const Quat hip_w = normalize(sol.hip * hip.rotation);
+    const Quat knee_w = normalize(sol.knee * sol.hip * knee.rotation);
+    ik_local_[i * 3 + 0] = normalize(conjugate(parent_rot) * hip_w);
+    ik_local_[i * 3 + 1] = normalize(conjugate(hip_w) * knee_w);
+    ik_local_[i * 3 + 2] = normalize(conjugate(knee_w) * ankle.rotation);
+    ik_slot_[f.hip] = static_cast<std::int8_t>(i * 3 + 0);
+    ik_slot_[f.knee] = static_cast<std::int8_t>(i * 3 + 1);
+    ik_slot_[f.ankle] = static_cast<std::int8_t>(i * 3 + 2);
+    any = true;
+  }
+  if (any) invalidate_local();
+  in_ik_ = false;
 }
 
 }  // namespace ringside::anim

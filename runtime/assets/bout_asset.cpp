@@ -154,6 +154,9 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
         const std::string type = str(e, "type");
         ce.type = type == "impact" ? anim::EventType::Impact : type == "contact" ? anim::EventType::Contact : anim::EventType::Other;
         ce.time = static_cast<float>(num(e, "time", 0.0));
+        ce.duration = static_cast<float>(num(e, "duration", 0.0));
+        if (!(ce.duration >= 0 && ce.duration < 1e6f))
+          return bad(path, "animation '" + a.name + "' has an event whose duration is negative or not finite");
         ce.node = set.skeleton.find(str(e, "joint"));
         const std::string target = str(e, "target");
         ce.target = target == "head" ? anim::HitTarget::Head : target == "body" ? anim::HitTarget::Body : anim::HitTarget::None;

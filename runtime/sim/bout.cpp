@@ -36,13 +36,37 @@ Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const B
     return Error::usage("bout: dt in (0, 0.1] s, at least one round of positive length, a ring wider than two boxers");
   Bout b;
   b.config_ = config;
+  anim::ActorOptions actor_options;
+  actor_options.foot_locking = config.foot_locking;
   for (int i = 0; i < 2; ++i) {
-    auto boxer = Boxer::create(set, i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i));
+    auto boxer = Boxer::create(set, i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i), actor_options);
     if (!boxer) return boxer.error();
     b.boxers_.push_back(std::move(boxer).value());
   }
+  if (config.measure_motion) {
+    for (int i = 0; i < 2; ++i) {
+      b.motion_.emplace_back(set->skeleton.size(), config.dt);
+      b.motion_starts_[i] = b.boxers_[i].actor().clip_starts();
+    }
+    b.positions_.resize(set->skeleton.size());
+  }
   b.start_round();
   return b;
+}
+
+void Bout::measure(int i) {
+  const anim::Actor& a = boxers_[i].actor();
+  for (int f = 0; f < a.foot_count(); ++f) {
+    const Float3 p = a.world(a.foot_node(f)).translation;
+    sliding_[i].add(f, a.foot_planted(f), p.x, p.z, config_.dt);
+  }
+  if (a.clip_starts() != motion_starts_[i]) {
+    motion_[i].mark_boundary();
+    motion_starts_[i] = a.clip_starts();
+  }
+  const auto model = a.model();
+  for (size_t k = 0; k < model.size(); ++k) positions_[k] = {model[k].m[12], model[k].m[13], model[k].m[14]};
+  motion_[i].add(positions_);
 }
 
 void Bout::emit(BoutEvent e) {
@@ -57,6 +81,8 @@ void Bout::start_round() {
   // Corners: red at -Z facing +Z, blue at +Z facing -Z, 3 m apart.
   boxers_[0].actor().set_placement({0, -1.5f, 0});
   boxers_[1].actor().set_placement({0, 1.5f, kPi});
+  for (auto& m : motion_) m.restart();  // the corners are a cut, not motion
+  for (auto& m : sliding_) m.restart();
   for (int i = 0; i < 2; ++i) {
     down_[i] = false;
     punch_[i].resolved = true;
@@ -216,6 +242,8 @@ void Bout::step() {
     track_punch(i);
   }
   keep_apart();
+  if (config_.measure_motion)
+    for (int i = 0; i < 2; ++i) measure(i);
   {
     const Float3 a = boxers_[0].position(), b = boxers_[1].position();
     if (std::hypot(a.x - b.x, a.z - b.z) > 1.5f)
@@ -278,6 +306,17 @@ BoutResult Bout::result() const {
     r.stats[i] = boxers_[i].stats();
     r.adjustments[i] = boxers_[i].generator().adjustments();
     r.final_energy[i] = boxers_[i].energy();
+    if (config_.measure_motion) {
+      auto& m = r.motion[i];
+      m.contacts = sliding_[i].contacts();
+      m.contact_s = sliding_[i].contact_seconds();
+      m.sliding_m = sliding_[i].travel_m();
+      m.worst_contact_cm = sliding_[i].worst_contact_cm();
+      m.jitter = motion_[i].jitter_rms();
+      m.worst_pop = motion_[i].worst_pop();
+      m.mean_pop = motion_[i].mean_pop();
+      m.clip_starts = motion_[i].boundaries();
+    }
   }
   return r;
 }

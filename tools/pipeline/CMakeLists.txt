@@ -14,6 +14,7 @@ add_custom_command(
 
 add_library(ringside_pipeline STATIC
   annotations.cpp
+  clean.cpp
   body.cpp
   bvh_reader.cpp
   contact_sheet.cpp

@@ -65,6 +65,21 @@ ManifestTake read_manifest_take(const xmlNode* n) {
     t.frame_rate = to_double(xml_attr(fr, "hz"));
     t.frames = static_cast<int>(to_double(xml_attr(fr, "frames")));
   }
+  for (auto* c : xml_children(n, "clean")) {
+    const auto flag = [&](const char* name, bool fallback) {
+      const std::string v = xml_attr(c, name);
+      return v.empty() ? fallback : (v == "true" || v == "1");
+    };
+    t.clean.present = true;
+    t.clean.trim = flag("trim", true);
+    t.clean.continuity = flag("continuity", true);
+    t.clean.filter = flag("filter", true);
+    t.clean.contacts = flag("contacts", true);
+    t.clean.lock_feet = flag("lockFeet", false);
+    const std::string hz = xml_attr(c, "filterHz");
+    t.clean.filter_hz = hz.empty() ? 0 : to_double(hz);
+    t.clean.line = xml_line(c);
+  }
   return t;
 }
 

@@ -63,6 +63,16 @@ struct Linter {
     for (const auto& t : m.takes) {
       if (!paths.insert(t.path).second) warning(t.line, "duplicate-path", "take '" + t.id + "' repeats the path " + t.path, "path");
       if (opt.check_hashes) check_take_file(t, t.line, "sha256");
+      // Cleaning choices that cannot work on this take (docs/clean.md).
+      if (t.clean.present && t.clean.filter && t.clean.filter_hz > 0 && t.frame_rate > 0 && t.clean.filter_hz >= 0.45 * t.frame_rate)
+        error(t.clean.line, "clean-filter", "take '" + t.id + "': filterHz " + format_number(t.clean.filter_hz, "%g") +
+                                                " is not below 0.45 x the take's " + format_number(t.frame_rate, "%g") +
+                                                " Hz (the filter would do nothing; omit filterHz to choose it from the noise)",
+              "filterHz");
+      if (t.clean.present && !t.clean.filter && t.clean.filter_hz > 0)
+        warning(t.clean.line, "clean-filter", "take '" + t.id + "': filterHz is set but filter=\"false\"", "filterHz");
+      if (t.clean.present && t.clean.lock_feet && !t.clean.contacts)
+        error(t.clean.line, "clean-contacts", "take '" + t.id + "': lockFeet needs the foot contacts (contacts=\"true\")", "lockFeet");
     }
   }
 

@@ -8,6 +8,7 @@
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/clean.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/ingest.hpp"
@@ -109,6 +110,24 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     if (!take) return at_path(take.error(), mt->path);
     for (auto& w : ir.warnings) rep.warnings.push_back(w);
     rep.takes.push_back(mt->id);
+    // Clean it as the manifest says (docs/clean.md).
+    if (mt->clean.present) {
+      CleanOptions co;
+      co.trim = mt->clean.trim;
+      co.continuity = mt->clean.continuity;
+      co.filter = mt->clean.filter;
+      co.filter_hz = mt->clean.filter_hz;
+      co.contacts = mt->clean.contacts;
+      co.lock_feet = mt->clean.lock_feet;
+      co.repertoire = &repertoire;
+      co.take_id = mt->id;
+      CleanReport cr;
+      auto cleaned = clean_take(take.value(), co, &cr);
+      if (!cleaned) return at_path(cleaned.error(), mt->path);
+      take = std::move(cleaned);
+      rep.cleaned.push_back({mt->id, cr.trim.start, cr.trim.end, cr.filter.cutoff_hz, static_cast<int>(cr.contacts.size()),
+                             cr.jitter_before, cr.jitter_after});
+    }
 
     // 3. Segment it into clips.
     SegmentReport sr;
@@ -196,6 +215,13 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
       {"body", body_extras(bout, roles.value(), body.value())},
       {"repertoire", {{"path", std::filesystem::path(o.repertoire).filename().string()}, {"clips", clips}}},
       {"takes", take_ids},
+      {"cleaned", [&] {
+         nlohmann::json j = nlohmann::json::array();
+         for (const auto& c : rep.cleaned)
+           j.push_back({{"take", c.take}, {"keptStart", c.kept_start}, {"keptEnd", c.kept_end}, {"cutoffHz", c.cutoff_hz},
+                        {"contacts", c.contacts}, {"jitterBefore", c.jitter_before}, {"jitterAfter", c.jitter_after}});
+         return j;
+       }()},
       {"mesh", {{"source", o.mesh.empty() ? std::string("generated") : std::filesystem::path(o.mesh).filename().string()},
                 {"lodTriangles", rep.lod_triangles},
                 {"draco", o.mesh_options.draco}}},

@@ -1,5 +1,8 @@
 #include "ringside/pipeline/segment.hpp"
 
+#include "ringside/pipeline/clean.hpp"
+#include "ringside/pipeline/format.hpp"
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -201,6 +204,9 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
                             {"formatVersion", 1},
                             {"take", {{"id", mt->id}, {"sha256", mt->sha256}}},
                             {"repertoire", rep.path}};
+  // A cleaned take starts where clean trimmed it, and carries the foot contacts it found.
+  const double offset = trim_offset(take);
+  const std::vector<FootContact> contacts = stored_contacts(take);
   std::map<std::string, size_t> done;  // clip id -> index in out.animations
   std::map<std::string, const ClipSpec*> spec_of;
   for (const auto& c : rep.clips) spec_of[c.id] = &c;
@@ -212,6 +218,19 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
     for (const auto& x : a.attributes) attrs[x.name] = x.weight;
     nlohmann::json events = nlohmann::json::array();
     const double start = c.derived ? 0.0 : c.start.seconds(take.frame_rate);
+    if (!c.derived) {
+      // Foot contacts that clean detected (take time = source time - offset), clipped to the clip.
+      const double a = start - offset, b = c.end.seconds(take.frame_rate) - offset;
+      for (const auto& fc : contacts) {
+        const double s0 = std::max(a, fc.start), s1 = std::min(b, fc.end);
+        if (s1 < s0) continue;
+        events.push_back({{"type", "contact"},
+                          {"time", s0 - a},
+                          {"duration", s1 - s0},
+                          {"joint", take.nodes[fc.node].name},
+                          {"detected", true}});
+      }
+    }
     for (const auto& e : c.events) {
       nlohmann::json j = {{"type", e.type}, {"time", (e.time.seconds(take.frame_rate) - start) * time_scale}};
       if (!e.joint.empty()) j["joint"] = mirror_of.empty() ? e.joint : mirror_name(e.joint);
@@ -239,7 +258,13 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
   // Captured clips of this take, then derived ones (possibly chained) until no more can be made.
   for (const auto& c : rep.clips) {
     if (c.derived || c.take != mt->id) continue;
-    auto clip = cut_clip(take, source, c.start.seconds(take.frame_rate), c.end.seconds(take.frame_rate), c.id);
+    const double a = c.start.seconds(take.frame_rate) - offset, b = c.end.seconds(take.frame_rate) - offset;
+    if (a < -0.5 / take.frame_rate || b > source.duration() + 0.5 / take.frame_rate)
+      return Error::input(rep.path, c.line, 0,
+                          "clip '" + c.id + "' (" + format_number(a + offset, "%.2f") + "-" + format_number(b + offset, "%.2f") +
+                              " s) lies outside the cleaned take, which keeps " + format_number(offset, "%.2f") + "-" +
+                              format_number(offset + source.duration(), "%.2f") + " s of the source: trim less");
+    auto clip = cut_clip(take, source, std::max(0.0, a), std::min(source.duration(), b), c.id);
     if (!clip) {
       Error e = clip.error();
       e.where.path = rep.path;
@@ -303,6 +328,7 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       nlohmann::json ev = nlohmann::json::array();
       for (auto e : src_events) {
         e["time"] = e["time"].get<double>() * scale;
+        if (e.contains("duration")) e["duration"] = e["duration"].get<double>() * scale;
         if (!mirrored.empty() && e.contains("joint")) e["joint"] = mirror_name(e["joint"].get<std::string>());
         ev.push_back(e);
       }

@@ -24,6 +24,7 @@ inline void report(const Diagnostic& d) { std::fprintf(stderr, "%s\n", d.format(
 
 // Each subcommand registers itself and stores its exit code in `exit` when it runs.
 void add_ingest(CLI::App& app, int& exit);
+void add_clean(CLI::App& app, int& exit);
 void add_inspect(CLI::App& app, int& exit);
 void add_lint(CLI::App& app, int& exit);
 void add_sheet(CLI::App& app, int& exit);

@@ -57,6 +57,13 @@ int run_pack(const PackArgs& a) {
                         {"mesh", {{"draco", !a.no_draco}, {"bytes", rep.mesh.vertex_bytes}, {"vertices", rep.mesh.vertices},
                                   {"triangles", rep.mesh.triangles}, {"lodTriangles", rep.lod_triangles},
                                   {"surfaceTriangles", rep.surface_faces}}},
+                        {"cleaned", [&] {
+                           nlohmann::json c = nlohmann::json::array();
+                           for (const auto& x : rep.cleaned)
+                             c.push_back({{"take", x.take}, {"keptStart", x.kept_start}, {"keptEnd", x.kept_end},
+                                          {"cutoffHz", x.cutoff_hz}, {"contacts", x.contacts}});
+                           return c;
+                         }()},
                         {"warnings", rep.warnings.size()},
                         {"timingsMs", rep.timings_ms},
                         {"totalMs", ms}};
@@ -66,6 +73,9 @@ int run_pack(const PackArgs& a) {
                 out ? double(rep.input_bytes) / out : 0.0, ms / 1000);
     std::printf("  clips     %d from %zu take(s), curves %zu bytes, error max %.3f mm p99 %.3f mm (budget %.3f mm)\n",
                 rep.clips, rep.takes.size(), rep.curve_bytes, rep.max_error_mm, rep.max_p99_mm, a.tolerance_mm);
+    for (const auto& c : rep.cleaned)
+      std::printf("  cleaned   %s: kept %.2f-%.2f s, %.1f Hz low-pass (jitter %.0f -> %.0f m/s^3), %d foot contacts\n",
+                  c.take.c_str(), c.kept_start, c.kept_end, c.cutoff_hz, c.jitter_before, c.jitter_after, c.contacts);
     std::printf("  mesh      %s, %zu bytes%s, levels of detail:", a.mesh.empty() ? "generated boxer" : a.mesh.c_str(),
                 rep.mesh.vertex_bytes, a.no_draco ? "" : " (Draco)");
     for (auto t : rep.lod_triangles) std::printf(" %zu", t);

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "cli.hpp"
+#include "ringside/pipeline/clean.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/lint.hpp"
@@ -80,7 +81,8 @@ int run_weigh(const SegmentArgs& a) {
   for (auto& c : rep.clips) {
     if (c.derived) continue;
     MoveContext ctx;
-    const double start = c.start.seconds(take->frame_rate), end = c.end.seconds(take->frame_rate);
+    const double offset = trim_offset(take.value());  // a cleaned take starts where it was trimmed
+    const double start = c.start.seconds(take->frame_rate) - offset, end = c.end.seconds(take->frame_rate) - offset;
     if (c.action == "jab" || c.action == "cross" || c.action == "hook" || c.action == "uppercut")
       ctx.striking_hand = striking_hand(f, start, end);
     std::vector<ClipAttribute> kept;

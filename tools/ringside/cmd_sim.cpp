@@ -35,7 +35,7 @@ struct SimArgs {
   int bouts = 1, rounds = 3;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
-  bool learn = false, no_recover_punishment = false, quiet = false;
+  bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false;
   std::vector<std::string> merge_inputs;
   std::string merge_output;
 };
@@ -130,7 +130,26 @@ json boxer_json(const BoxerStats& s, const std::array<float, kConditionCount>& a
   return j;
 }
 
-json bout_json(int index, std::uint64_t seed, const sim::BoutResult& r, bool learn) {
+json bout_json_core(int index, std::uint64_t seed, const sim::BoutResult& r, bool learn);
+
+json motion_json(const sim::MotionStats& m) {
+  return {{"contacts", m.contacts},
+          {"contactSeconds", round6(m.contact_s)},
+          {"slidingMetres", round6(m.sliding_m)},
+          {"worstContactCm", round6(m.worst_contact_cm)},
+          {"jitter", round6(m.jitter)},
+          {"worstPop", round6(m.worst_pop)},
+          {"meanPop", round6(m.mean_pop)},
+          {"clipStarts", m.clip_starts}};
+}
+
+json bout_json(int index, std::uint64_t seed, const sim::BoutResult& r, bool learn, bool motion) {
+  json j = bout_json_core(index, seed, r, learn);
+  if (motion) j["motion"] = {{"red", motion_json(r.motion[0])}, {"blue", motion_json(r.motion[1])}};
+  return j;
+}
+
+json bout_json_core(int index, std::uint64_t seed, const sim::BoutResult& r, bool learn) {
   return {{"index", index},
           {"seed", seed},
           {"winner", r.winner < 0 ? "draw" : corner(r.winner)},
@@ -165,6 +184,31 @@ json summarize(const json& bouts) {
   for (const auto& b : bouts) {
     s["wins"][b["winner"].get<std::string>()] = s["wins"][b["winner"].get<std::string>()].get<int>() + 1;
     s["methods"][b["method"].get<std::string>()] = s["methods"][b["method"].get<std::string>()].get<int>() + 1;
+  }
+  // Motion quality over every boxer of every bout (when measured): foot sliding per contact and per
+  // second of contact, mean jitter, transition pops.
+  if (!bouts.empty() && bouts[0].contains("motion")) {
+    double contacts = 0, seconds = 0, sliding = 0, jitter = 0, worst_pop = 0, pop_sum = 0, starts = 0, worst_contact = 0;
+    for (const auto& b : bouts)
+      for (const char* c : {"red", "blue"}) {
+        const auto& m = b["motion"][c];
+        contacts += m["contacts"].get<double>();
+        seconds += m["contactSeconds"].get<double>();
+        sliding += m["slidingMetres"].get<double>();
+        worst_contact = std::max(worst_contact, m["worstContactCm"].get<double>());
+        jitter += m["jitter"].get<double>() / (2.0 * bouts.size());
+        worst_pop = std::max(worst_pop, m["worstPop"].get<double>());
+        pop_sum += m["meanPop"].get<double>() * m["clipStarts"].get<double>();
+        starts += m["clipStarts"].get<double>();
+      }
+    s["motion"] = {{"contacts", contacts},
+                   {"contactSeconds", round6(seconds)},
+                   {"slidingCmPerContact", round6(contacts > 0 ? sliding * 100 / contacts : 0)},
+                   {"slidingCmPerSecond", round6(seconds > 0 ? sliding * 100 / seconds : 0)},
+                   {"worstContactCm", round6(worst_contact)},
+                   {"jitter", round6(jitter)},
+                   {"worstPop", round6(worst_pop)},
+                   {"meanPop", round6(starts > 0 ? pop_sum / starts : 0)}};
   }
   // Red's win rate among decided bouts, with a 95% Wilson interval.
   const double n = s["wins"]["red"].get<int>() + s["wins"]["blue"].get<int>(), k = s["wins"]["red"].get<int>();
@@ -236,6 +280,8 @@ int run_sim(const SimArgs& a) {
   cfg.learn = a.learn;
   cfg.recover_punishment = !a.no_recover_punishment;
   cfg.keep_log = !a.log_out.empty();
+  cfg.measure_motion = a.motion;
+  cfg.foot_locking = !a.no_foot_lock;
   BoxerProfile profiles[2] = {red.value(), blue.value()};
   json per = json::array();
   std::string log;
@@ -248,7 +294,7 @@ int run_sim(const SimArgs& a) {
     auto bout = sim::Bout::create(asset->animation, profiles[0], profiles[1], tree.value(), cfg);
     if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
     const auto r = bout->run();
-    per.push_back(bout_json(i, cfg.seed, r, a.learn));
+    per.push_back(bout_json(i, cfg.seed, r, a.learn, a.motion));
     if (a.learn)  // the next bout starts from what this one learned
       for (int c = 0; c < 2; ++c) profiles[c].adjustments = r.adjustments[c];
     if (cfg.keep_log)
@@ -276,7 +322,8 @@ int run_sim(const SimArgs& a) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json config = {{"assets", std::filesystem::path(a.assets).filename().string()}, {"red", profiles[0].name}, {"blue", profiles[1].name},
                  {"bouts", a.bouts}, {"rounds", a.rounds}, {"seed", a.seed}, {"learn", a.learn},
-                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}, {"ringMetres", a.ring_m}};
+                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}, {"ringMetres", a.ring_m},
+                 {"footLocking", cfg.foot_locking}};
   json out = {{"config", config}, {"summary", summarize(per)}, {"perBout", per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
   // Every output or none: write to temporaries first.
@@ -304,6 +351,14 @@ int run_sim(const SimArgs& a) {
                 profiles[1].name.c_str(), secs, 1000 * secs / std::max(done, 1));
     std::printf("  wins    red %d, blue %d, draws %d (KO %d, decision %d)\n", s["wins"]["red"].get<int>(), s["wins"]["blue"].get<int>(),
                 s["wins"]["draw"].get<int>(), s["methods"]["ko"].get<int>(), s["methods"]["decision"].get<int>());
+    if (s.contains("motion")) {
+      const auto& m = s["motion"];
+      std::printf("  motion  foot locking %s: sliding %.3f cm per contact (%.0f contacts), %.3f cm/s of contact; jitter %.0f m/s^3; "
+                  "pops mean %.1f, worst %.1f m/s^2\n",
+                  cfg.foot_locking ? "on" : "off", m["slidingCmPerContact"].get<double>(), m["contacts"].get<double>(),
+                  m["slidingCmPerSecond"].get<double>(), m["jitter"].get<double>(), m["meanPop"].get<double>(),
+                  m["worstPop"].get<double>());
+    }
     for (const char* c : {"red", "blue"}) {
       const auto& t = s[c]["totals"];
       std::printf("  %-5s   thrown %ld, landed head %ld, body %ld, blocked %ld, missed %ld (evaded %ld), knockdowns %ld\n", c,
@@ -334,6 +389,8 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--save-adjustments", args->save_dir, "folder for red.xml and blue.xml: the profiles with the learned adjustments");
   cmd->add_option("--json", args->json_out, "write per-bout and overall results as JSON");
   cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
+  cmd->add_flag("--motion", args->motion, "measure foot sliding, jitter and transition pops (docs/clean.md)");
+  cmd->add_flag("--no-foot-lock", args->no_foot_lock, "turn the runtime foot locking off");
   cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input (a profile that fails lint, an asset without the required actions),\n"

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   int exit = ringside::cli::kOk;
   ringside::cli::add_ingest(app, exit);
+  ringside::cli::add_clean(app, exit);
   ringside::cli::add_inspect(app, exit);
   ringside::cli::add_lint(app, exit);
   ringside::cli::add_sheet(app, exit);

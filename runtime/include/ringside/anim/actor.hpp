@@ -69,6 +69,12 @@ struct ActorOptions {
   float interrupt_step_s = 0.1f;    // turns may be interrupted only on this grid of clip time
   bool mirror = false;              // play every clip reflected (the other stance)
   bool keep_previous_pose = false;  // evaluate the pose every step and keep the last (viewers interpolate)
+  // Foot locking (docs/clean.md): while a clip's foot contact lasts (contact events with a
+  // duration), the ball of that foot stays where the contact began, across clip switches,
+  // transitions and placement corrections, by two-bone IK on hip-knee-ankle; released smoothly
+  // over foot_release_s.
+  bool foot_locking = true;
+  float foot_release_s = 0.15f;
   ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
@@ -172,6 +178,12 @@ class Actor {
   // World matrices of every node, cached once per step for whoever draws.
   std::span<const Float4x4> model() const;
 
+  // Feet that clips plant (the nodes of their contact events): how many, which node, and whether
+  // the current clip has it planted now (locked, with foot_locking).
+  int foot_count() const { return foot_count_; }
+  int foot_node(int i) const { return feet_[i].ball; }
+  bool foot_planted(int i) const { return feet_[i].contact; }
+
  private:
   enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
   Actor() = default;
@@ -183,8 +195,14 @@ class Actor {
   void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
   void evaluate_full() const;
   void evaluate_part(int part) const;  // one body part's chain, its tracks sampled in one pass
-  void invalidate_local() { ++local_epoch_, ++world_epoch_; }
-  void invalidate_world() { ++world_epoch_; }
+  void invalidate_local() const { ++local_epoch_, ++world_epoch_; }
+  void invalidate_world() { ++world_epoch_; ik_dirty_ = true; }
+  bool contact_now(int ball) const;  // the current clip has `ball` planted at time_
+  void update_feet(float dt);         // after a step: engage and release locks
+  void resolve_ik() const;            // the locks' IK for this step, before any evaluation uses locals
+  void apply_ik(int node) const {
+    if (!ik_slot_.empty() && ik_slot_[node] >= 0) local_[node].rotation = ik_local_[ik_slot_[node]];
+  }
   void emit(ActorEventType type, int clip, float time, int node, HitTarget target);
 
   std::shared_ptr<const AnimationSet> set_;
@@ -216,7 +234,7 @@ class Actor {
 
   // Caches for the current step: local transforms (root relative to start_) and world transforms
   // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
-  std::uint32_t local_epoch_ = 1, world_epoch_ = 1;
+  mutable std::uint32_t local_epoch_ = 1, world_epoch_ = 1;
   mutable std::uint32_t full_stamp_ = 0, pose_stamp_ = 0, model_stamp_ = 0;
   mutable std::vector<std::uint32_t> local_stamp_, world_stamp_;
   mutable std::vector<int> chain_;
@@ -231,6 +249,22 @@ class Actor {
   mutable std::vector<Transform> local_, world_, pose_, sample_, tmp_a_, tmp_b_;
   mutable std::vector<Float4x4> model_;
   std::vector<Transform> previous_;
+
+  // Foot locks: per foot the ball, ankle, knee and hip, the contact state, where the lock holds the
+  // ball, and the IK's local rotations for hip, knee and ankle this step (slot foot*3 + j).
+  struct FootLock {
+    int ball = -1, ankle = -1, knee = -1, hip = -1;
+    bool contact = false;
+    mutable bool anchored = false;
+    mutable Float3 anchor, offset;   // offset: the last correction applied while planted
+    Float3 release_offset;
+    float release_t = -1;            // seconds since the contact ended (< 0: not releasing)
+  };
+  std::array<FootLock, 2> feet_;
+  int foot_count_ = 0;
+  mutable bool ik_dirty_ = true, in_ik_ = false;
+  mutable std::vector<std::int8_t> ik_slot_;  // per node
+  mutable std::array<Quat, 6> ik_local_;
 
   std::array<ActorEvent, kMaxEvents> events_;
   int event_count_ = 0, dropped_events_ = 0;

@@ -35,6 +35,7 @@ struct ClipEvent {
   float time = 0;       // seconds from the clip's start
   int node = -1;        // the joint it concerns (the striking node of an impact), or -1
   HitTarget target = HitTarget::None;
+  float duration = 0;   // a foot contact's length in seconds (0: an instant)
 };
 
 struct Clip {

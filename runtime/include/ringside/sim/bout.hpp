@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "ringside/anim/foot_lock.hpp"
 #include "ringside/behaviour/boxer.hpp"
 
 namespace ringside::sim {
@@ -36,6 +37,19 @@ struct BoutConfig {
   bool recover_punishment = true;  // punish choosing recover while not tired (paper 3)
   std::uint64_t seed = 1;
   bool keep_log = false;           // record every event (BoutEvent) for --log
+  bool foot_locking = true;        // the Actor's runtime foot locking (anim::ActorOptions::foot_locking)
+  bool measure_motion = false;     // foot sliding, jitter and transition pops per boxer (BoutResult::motion)
+};
+
+// What measure_motion records per boxer (docs/clean.md, "Metrics"), sampled every step.
+struct MotionStats {
+  int contacts = 0;                // foot contacts begun
+  double contact_s = 0, sliding_m = 0, worst_contact_cm = 0;
+  double jitter = 0;               // RMS third derivative of joint positions, m/s^3
+  double worst_pop = 0, mean_pop = 0;  // acceleration jump across clip starts, m/s^2
+  int clip_starts = 0;
+  double cm_per_contact() const { return contacts ? sliding_m * 100 / contacts : 0; }
+  double cm_per_second() const { return contact_s > 0 ? sliding_m * 100 / contact_s : 0; }
 };
 
 enum class PunchOutcome : std::uint8_t { LandedHead, LandedBody, Blocked, Missed, Evaded };
@@ -61,6 +75,7 @@ struct BoutResult {
   std::array<behaviour::BoxerStats, 2> stats{};
   std::array<std::array<float, behaviour::kConditionCount>, 2> adjustments{};
   std::array<float, 2> final_energy{};
+  std::array<MotionStats, 2> motion{};  // with BoutConfig::measure_motion
 };
 
 class Bout {
@@ -121,6 +136,12 @@ class Bout {
   int winner_ = -1;
   Method method_ = Method::Draw;
   std::vector<BoutEvent> log_, step_events_;
+  // measure_motion
+  std::array<anim::SlidingMeter, 2> sliding_{};
+  std::vector<anim::MotionMeter> motion_;
+  std::array<std::uint32_t, 2> motion_starts_{0, 0};
+  std::vector<anim::Float3> positions_;
+  void measure(int i);
 };
 
 }  // namespace ringside::sim

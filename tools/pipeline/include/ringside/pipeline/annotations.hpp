@@ -16,11 +16,20 @@ namespace ringside::pipeline {
 // Built-in XSDs (compiled in from annotations/schemas/), by root element name.
 std::string_view schema_for(const std::string& root_element);
 
+// The manifest's <clean> choices for a take (docs/clean.md); `present` false: pack does not clean it.
+struct CleanSpec {
+  bool present = false;
+  bool trim = true, continuity = true, filter = true, contacts = true, lock_feet = false;
+  double filter_hz = 0;  // 0: chosen from the take's noise
+  int line = 0;
+};
+
 struct ManifestTake {
   std::string id, path, sha256, package, format;
   double frame_rate = 0;
   int frames = 0;
   int line = 0;
+  CleanSpec clean;
   double duration() const { return frames > 1 ? (frames - 1) / frame_rate : 0.0; }
 };
 

@@ -32,6 +32,13 @@ struct PackOptions {
 struct PackReport {
   std::vector<Diagnostic> warnings;     // lint warnings, segment warnings
   std::vector<std::string> takes;       // take ids ingested
+  struct Cleaned {
+    std::string take;
+    double kept_start = 0, kept_end = 0, cutoff_hz = 0;
+    int contacts = 0;
+    double jitter_before = 0, jitter_after = 0;
+  };
+  std::vector<Cleaned> cleaned;         // takes cleaned as the manifest says
   size_t input_bytes = 0;               // take files + repertoire (+ mesh)
   int clips = 0;
   double max_error_mm = 0, max_p99_mm = 0;

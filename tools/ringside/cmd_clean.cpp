@@ -1,0 +1,153 @@
+// ringside clean TAKE.glb -o OUT.glb [--no-trim] [--no-continuity] [--no-filter] [--filter-hz F]
+//                [--no-contacts] [--lock-feet] [--repertoire R.xml] [--json]
+#include <cstdio>
+#include <filesystem>
+
+#include "cli.hpp"
+#include "ringside/pipeline/annotations.hpp"
+#include "ringside/pipeline/clean.hpp"
+#include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/lint.hpp"
+#include "ringside/pipeline/segment.hpp"
+#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/pipeline/xml.hpp"
+
+namespace ringside::cli {
+
+namespace {
+
+struct CleanArgs {
+  std::string input, output, repertoire;
+  bool no_trim = false, no_continuity = false, no_filter = false, no_contacts = false, lock_feet = false;
+  double filter_hz = 0;
+  bool json = false, quiet = false;
+};
+
+nlohmann::json report_json(const pipeline::CleanReport& r) {
+  nlohmann::json punches = nlohmann::json::array();
+  for (const auto& p : r.punches)
+    punches.push_back({{"clip", p.clip}, {"peakBefore", p.before}, {"peakAfter", p.after}, {"change", p.change()}});
+  nlohmann::json residuals = nlohmann::json::array();
+  for (const auto& [fc, res] : r.filter.residuals) residuals.push_back({{"cutoffHz", fc}, {"residualDeg", res}});
+  const auto sliding = [](const pipeline::SlidingStats& s) {
+    return nlohmann::json{{"contacts", s.contacts},
+                          {"seconds", s.seconds},
+                          {"cmPerContact", s.cm_per_contact()},
+                          {"cmPerSecond", s.cm_per_second()},
+                          {"worstContactCm", s.worst_cm}};
+  };
+  return {{"trim",
+           {{"applied", r.trim.applied},
+            {"start", r.trim.start},
+            {"end", r.trim.end},
+            {"inputDuration", r.trim.input_duration},
+            {"startReason", r.trim.start_reason},
+            {"endReason", r.trim.end_reason}}},
+          {"continuity", {{"flipsFixed", r.flips_fixed}}},
+          {"filter",
+           {{"applied", r.filter.applied},
+            {"cutoffHz", r.filter.cutoff_hz},
+            {"chosen", r.filter.chosen},
+            {"noiseDeg", r.filter.noise_deg},
+            {"evidence", r.filter.evidence},
+            {"residuals", residuals}}},
+          {"jitter", {{"before", r.jitter_before}, {"after", r.jitter_after},
+                      {"factor", r.jitter_after > 0 ? r.jitter_before / r.jitter_after : 0}}},
+          {"punches", punches},
+          {"contacts", r.contacts.size()},
+          {"sliding", {{"before", sliding(r.sliding_before)}, {"after", sliding(r.sliding_after)}}},
+          {"ik", {{"worstErrorMm", r.ik_worst_error_mm}, {"unreachable", r.ik_unreachable}, {"kneeFlips", r.knee_flips}}}};
+}
+
+int run_clean(const CleanArgs& a) {
+  using namespace ringside::pipeline;
+  if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) return report(Error::usage("--filter-hz must be a positive number of hertz"));
+  auto take = read_take_gltf(a.input);
+  if (!take) return report(take.error());
+  CleanOptions o;
+  o.trim = !a.no_trim;
+  o.continuity = !a.no_continuity;
+  o.filter = !a.no_filter;
+  o.filter_hz = a.filter_hz;
+  o.contacts = !a.no_contacts;
+  o.lock_feet = a.lock_feet;
+  Repertoire rep;
+  if (!a.repertoire.empty()) {
+    auto lint = lint_file(a.repertoire);
+    if (!lint) return report(lint.error());
+    if (lint->errors() > 0) {
+      for (const auto& f : lint->findings) report(f.where);
+      return kBadInput;
+    }
+    auto text = read_file(a.repertoire);
+    if (!text) return report(text.error());
+    auto doc = XmlDocument::parse(std::move(text).value(), a.repertoire);
+    rep = read_repertoire(doc);
+    auto manifest = load_manifest(rep.manifest_path());
+    if (!manifest) return report(manifest.error());
+    const ManifestTake* mt = manifest_take_of(take.value(), manifest.value());
+    if (!mt) return report(Error::input(a.input, 0, 0, "its source is not a take of " + manifest->path + " (the repertoire's manifest)"));
+    o.repertoire = &rep;
+    o.take_id = mt->id;
+  }
+  CleanReport r;
+  auto out = clean_take(take.value(), o, &r);
+  if (!out) {
+    Error e = out.error();
+    if (e.where.path.empty()) e.where.path = a.input;
+    return report(e);
+  }
+  if (auto st = write_take_glb(out.value(), a.output); !st) return report(st.error());
+  const auto bytes = std::filesystem::file_size(a.output);
+  if (a.json) {
+    nlohmann::json j = report_json(r);
+    j["output"] = {{"path", a.output}, {"bytes", bytes}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return kOk;
+  }
+  if (a.quiet) return kOk;
+  if (o.trim)
+    std::printf("trim        kept %.2f-%.2f s of %.2f s; start: %s; end: %s\n", r.trim.start, r.trim.end,
+                r.trim.input_duration, r.trim.start_reason.c_str(), r.trim.end_reason.c_str());
+  if (o.continuity) std::printf("continuity  %d hemisphere flips fixed\n", r.flips_fixed);
+  if (o.filter)
+    std::printf("filter      %.1f Hz zero-phase low-pass (%s): jitter %.0f -> %.0f m/s^3 (%.1fx less)\n", r.filter.cutoff_hz,
+                r.filter.evidence.c_str(), r.jitter_before, r.jitter_after,
+                r.jitter_after > 0 ? r.jitter_before / r.jitter_after : 0.0);
+  for (const auto& p : r.punches)
+    std::printf("  punch %-16s peak fist speed %.2f -> %.2f m/s (%+.1f%%)\n", p.clip.c_str(), p.before, p.after, p.change() * 100);
+  if (o.contacts || o.lock_feet)
+    std::printf("contacts    %zu foot contacts (%.1f s); sliding %.2f cm per contact raw, %.2f cleaned (%.2f -> %.2f cm/s of contact)\n",
+                r.contacts.size(), r.sliding_before.seconds, r.sliding_before.cm_per_contact(), r.sliding_after.cm_per_contact(),
+                r.sliding_before.cm_per_second(), r.sliding_after.cm_per_second());
+  if (o.lock_feet)
+    std::printf("lock feet   IK worst %.3f mm off target, %d unreachable frames, %d knee flips\n", r.ik_worst_error_mm,
+                r.ik_unreachable, r.knee_flips);
+  std::printf("wrote %s: %zu bytes\n", a.output.c_str(), static_cast<size_t>(bytes));
+  return kOk;
+}
+
+}  // namespace
+
+void add_clean(CLI::App& app, int& exit) {
+  auto args = std::make_shared<CleanArgs>();
+  auto* cmd = app.add_subcommand("clean", "Clean a take: trim calibration/idle frames, fix quaternion flips, low-pass filter, "
+                                          "detect foot contacts, lock the feet (docs/clean.md)");
+  cmd->add_option("input", args->input, "take.glb (as ingest writes it)")->required();
+  cmd->add_option("-o,--output", args->output, "cleaned take.glb to write (written atomically)")->required();
+  cmd->add_flag("--no-trim", args->no_trim, "keep leading/trailing calibration and idle frames");
+  cmd->add_flag("--no-continuity", args->no_continuity, "leave quaternion hemisphere flips");
+  cmd->add_flag("--no-filter", args->no_filter, "do not low-pass filter");
+  cmd->add_option("--filter-hz", args->filter_hz, "low-pass cutoff in Hz (default: chosen from the take's noise)");
+  cmd->add_flag("--no-contacts", args->no_contacts, "do not detect foot contacts");
+  cmd->add_flag("--lock-feet", args->lock_feet, "pin each foot where its contact began (two-bone IK)");
+  cmd->add_option("--repertoire", args->repertoire,
+                  "repertoire whose clips of this take trimming keeps and whose punches' peak speeds are reported");
+  cmd->add_flag("--json", args->json, "print the report as JSON");
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
+  cmd->footer("Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
+              "Example: ringside clean build/take.glb --repertoire annotations/repertoire.xml --lock-feet -o build/take_clean.glb");
+  cmd->callback([args, &exit] { exit = run_clean(*args); });
+}
+
+}  // namespace ringside::cli
