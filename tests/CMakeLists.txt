@@ -84,6 +84,7 @@ target_link_libraries(ringside_test_support PUBLIC ringside::tinygltf ringside::
 
 add_executable(ringside_unit_tests
   unit/test_bvh_reader.cpp
+  unit/test_clean.cpp
   unit/test_error_metric.cpp
   unit/test_features.cpp
   unit/test_ingest.cpp

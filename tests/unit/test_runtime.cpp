@@ -12,6 +12,8 @@
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
 #include "ringside/pipeline/bvh.hpp"
+#include "ringside/pipeline/clean.hpp"
+#include "ringside/anim/foot_lock.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/ingest.hpp"
 #include "ringside/pipeline/pack.hpp"
@@ -46,6 +48,15 @@ const Clips& clips() {
     auto doc = pipeline::XmlDocument::parse(pipeline::read_file(rp).value(), rp);
     const auto rep = pipeline::read_repertoire(doc);
     const auto manifest = pipeline::load_manifest(rep.manifest_path()).value();
+    // Cleaned as the manifest says, as pack does.
+    if (const auto* mt = manifest.find("boxing_toes"); mt && mt->clean.present) {
+      pipeline::CleanOptions co;
+      co.trim = mt->clean.trim, co.continuity = mt->clean.continuity, co.filter = mt->clean.filter;
+      co.filter_hz = mt->clean.filter_hz, co.contacts = mt->clean.contacts, co.lock_feet = mt->clean.lock_feet;
+      co.repertoire = &rep;
+      co.take_id = mt->id;
+      x.take = std::move(pipeline::clean_take(x.take, co)).value();
+    }
     x.cut = std::move(pipeline::segment_take(x.take, rep, manifest)).value();
     x.simplified = x.cut;
     pipeline::SimplifyOptions so;
@@ -506,4 +517,36 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(acc[c] - out_p[3 * v + c]));
   }
   EXPECT_LT(worst, 1e-5) << worst;
+}
+
+TEST(RuntimeFootLock, PlantedFeetStayPlantedAcrossTransitionsAndCorrections) {
+  // The default bout (cleaned take: clips carry their foot contacts): the same actions with and
+  // without foot locking, pushed around by corrections like the sim's keep-apart.
+  auto bout = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
+  ASSERT_TRUE(bout) << bout.error().format();
+  double cm[2] = {0, 0};
+  for (int locking = 0; locking < 2; ++locking) {
+    ActorOptions o;
+    o.foot_locking = locking == 1;
+    auto a = assets::make_actor(bout.value(), o).value();
+    ASSERT_EQ(a.foot_count(), 2);
+    SlidingMeter meter;
+    const char* actions[] = {"step_forward", "jab", "step_back", "cross", "step_left", "turn_right_small", "jab", "step_right"};
+    for (int round = 0; round < 3; ++round)
+      for (const char* action : actions) {
+        a.perform(action, QueueMode::Replace);
+        for (int k = 0; k < 50; ++k) {
+          a.step(0.01f);
+          a.correct(0.002f * std::sin(k * 0.3f), 0.0015f);
+          for (int f = 0; f < a.foot_count(); ++f) {
+            const Float3 p = a.world(a.foot_node(f)).translation;
+            meter.add(f, a.foot_planted(f), p.x, p.z, 0.01f);
+          }
+        }
+      }
+    ASSERT_GT(meter.contacts(), 10);
+    cm[locking] = meter.cm_per_contact();
+  }
+  std::printf("foot sliding per contact: %.2f cm unlocked, %.2f cm locked\n", cm[0], cm[1]);
+  EXPECT_LT(cm[1], cm[0] / 3);
 }

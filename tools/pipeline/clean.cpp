@@ -714,3 +714,84 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
 }
 
 }  // namespace ringside::pipeline
+
+namespace ringside::pipeline {
+
+Image plot_clean(const Take& before, const Take& after, const std::vector<FootContact>& contacts, double from, double to) {
+  const Poses pa = world_poses(before), pb = world_poses(after);
+  const double shift = trim_offset(after) - trim_offset(before), rate = after.frame_rate;
+  const int nb = static_cast<int>(pb.frames()), na = static_cast<int>(pa.frames());
+  // The jitteriest joint: largest RMS third difference of the raw positions.
+  int joint = 0;
+  double worst = -1;
+  for (size_t j = 0; j < before.nodes.size(); ++j) {
+    double sum = 0;
+    for (int k = 3; k < na; ++k) {
+      const glm::dvec3 d = pa.world[k][j].translation - 3.0 * pa.world[k - 1][j].translation + 3.0 * pa.world[k - 2][j].translation -
+                           pa.world[k - 3][j].translation;
+      sum += glm::dot(d, d);
+    }
+    if (sum > worst) worst = sum, joint = static_cast<int>(j);
+  }
+  const int ball = contacts.empty() ? -1 : contacts.front().node;
+  const int foot = contacts.empty() ? 0 : contacts.front().foot;
+  const int pps = 300, left = 130, panel_h = 150, width = left + static_cast<int>((to - from) * pps) + 10;
+  Image img(width, 3 * (panel_h + 30) + 10);
+  const auto series = [&](const Poses& p, int node, double t0, int n, int what, std::vector<std::pair<double, double>>& out) {
+    out.clear();
+    for (int k = 1; k + 1 < n; ++k) {
+      const double t = k / rate - t0;
+      if (t < from || t > to || node < 0) continue;
+      const auto& x = p.world[k][node].translation;
+      double v = x.y;
+      if (what == 1) {
+        const auto& a = p.world[k - 1][node].translation;
+        const auto& b = p.world[k + 1][node].translation;
+        v = std::hypot(b.x - a.x, b.z - a.z) * rate / 2;
+      }
+      out.push_back({t, v});
+    }
+  };
+  const char* titles[3] = {"height m (jitteriest joint)", "foot ball height m", "foot ball speed m/s"};
+  std::vector<std::pair<double, double>> a, b;
+  for (int panel = 0; panel < 3; ++panel) {
+    const int top = 8 + panel * (panel_h + 30), node = panel == 0 ? joint : ball, what = panel == 2 ? 1 : 0;
+    series(pa, node, shift, na, what, a);
+    series(pb, node, 0, nb, what, b);
+    double lo = 1e9, hi = -1e9;
+    for (const auto* s : {&a, &b})
+      for (const auto& [t, v] : *s) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!(hi > lo)) hi = lo + 1;
+    img.fill_rect(left, top, width - 10, top + panel_h, {248, 248, 248});
+    if (panel > 0)
+      for (const auto& c : contacts) {
+        if (c.foot != foot || c.end < from || c.start > to) continue;
+        img.fill_rect(left + static_cast<int>((std::max(c.start, from) - from) * pps), top,
+                      left + static_cast<int>((std::min(c.end, to) - from) * pps), top + panel_h, {220, 235, 220});
+      }
+    std::string title = titles[panel];
+    if (panel == 0) title = after.nodes[joint].name + " " + title;
+    img.text(4, top + 2, title, {0, 0, 0});
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", hi);
+    img.text(4, top + 16, buf, {90, 90, 90});
+    std::snprintf(buf, sizeof buf, "%.3g", lo);
+    img.text(4, top + panel_h - 10, buf, {90, 90, 90});
+    const auto y_of = [&](double v) { return top + panel_h - 1 - (v - lo) / (hi - lo) * (panel_h - 2); };
+    const Rgb colours[2] = {{200, 60, 60}, {30, 90, 200}};
+    for (int s = 0; s < 2; ++s) {
+      const auto& pts = s ? b : a;
+      for (size_t i = 1; i < pts.size(); ++i)
+        img.line(left + (pts[i - 1].first - from) * pps, y_of(pts[i - 1].second), left + (pts[i].first - from) * pps,
+                 y_of(pts[i].second), s ? 1.6 : 1.0, colours[s]);
+    }
+    img.text(left + 6, top + panel_h + 6, "red: raw   blue: cleaned   green: contacts", {60, 60, 60});
+    for (double t = std::ceil(from); t <= to; t += 1) {
+      std::snprintf(buf, sizeof buf, "%.0f s", t);
+      img.text(left + static_cast<int>((t - from) * pps), top + panel_h + 18, buf, {0, 0, 0});
+    }
+  }
+  return img;
+}
+
+}  // namespace ringside::pipeline

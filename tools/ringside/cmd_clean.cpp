@@ -17,7 +17,8 @@ namespace ringside::cli {
 namespace {
 
 struct CleanArgs {
-  std::string input, output, repertoire;
+  std::string input, output, repertoire, plot;
+  double plot_from = 2, plot_to = 6;
   bool no_trim = false, no_continuity = false, no_filter = false, no_contacts = false, lock_feet = false;
   double filter_hz = 0;
   bool json = false, quiet = false;
@@ -99,6 +100,10 @@ int run_clean(const CleanArgs& a) {
   }
   if (auto st = write_take_glb(out.value(), a.output); !st) return report(st.error());
   const auto bytes = std::filesystem::file_size(a.output);
+  if (!a.plot.empty()) {
+    const Image img = plot_clean(take.value(), out.value(), r.contacts, a.plot_from, a.plot_to);
+    if (auto st = img.write_png(a.plot); !st) return report(st.error());
+  }
   if (a.json) {
     nlohmann::json j = report_json(r);
     j["output"] = {{"path", a.output}, {"bytes", bytes}};
@@ -143,6 +148,9 @@ void add_clean(CLI::App& app, int& exit) {
   cmd->add_flag("--lock-feet", args->lock_feet, "pin each foot where its contact began (two-bone IK)");
   cmd->add_option("--repertoire", args->repertoire,
                   "repertoire whose clips of this take trimming keeps and whose punches' peak speeds are reported");
+  cmd->add_option("--plot", args->plot, "also write a before/after PNG (jitteriest joint, one foot's height and speed)");
+  cmd->add_option("--plot-from", args->plot_from, "plot start, seconds of the cleaned take")->capture_default_str();
+  cmd->add_option("--plot-to", args->plot_to, "plot end, seconds")->capture_default_str();
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"

@@ -108,3 +108,14 @@ std::vector<FootContact> stored_contacts(const Take& take);
 double trim_offset(const Take& take);
 
 }  // namespace ringside::pipeline
+
+#include "ringside/pipeline/raster.hpp"
+
+namespace ringside::pipeline {
+
+// Before/after picture over [from, to] s of the cleaned take's time (docs/clean.md): the jitteriest
+// joint's height, and one foot's ball height and horizontal speed with its contacts shaded. `before`
+// is the input take (its time shifted by the trim), `after` the cleaned one.
+Image plot_clean(const Take& before, const Take& after, const std::vector<FootContact>& contacts, double from, double to);
+
+}  // namespace ringside::pipeline
