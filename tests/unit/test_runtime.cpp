@@ -436,7 +436,10 @@ TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
   }
   EXPECT_EQ(impacts, 1);
   EXPECT_EQ(finished, 1);
-  EXPECT_NEAR(impact_time, c.events[0].time, 1e-6);
+  // Clips carry foot contacts too: the impact is the one Impact event.
+  const auto impact = std::find_if(c.events.begin(), c.events.end(), [](const ClipEvent& e) { return e.type == EventType::Impact; });
+  ASSERT_NE(impact, c.events.end());
+  EXPECT_NEAR(impact_time, impact->time, 1e-6);
 }
 
 TEST(RuntimeActor, BlendedTransitionsJumpLessThanACut) {
