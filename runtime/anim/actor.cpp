@@ -315,7 +315,8 @@ void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
 Transform Actor::blend(int node, const Transform& raw, float t) const {
   if (!transitioning_ || t >= options_.transition_s) return raw;
   if (options_.transition == TransitionMode::Crossfade) {
-    const float w = std::clamp(t / options_.transition_s, 0.0f, 1.0f);
+    const float u = std::clamp(t / options_.transition_s, 0.0f, 1.0f);
+    const float w = u * u * (3 - 2 * u);  // smoothstep: no velocity jump where the blend begins and ends
     return {lerp(from_[node].translation, raw.translation, w), normalize(slerp(from_[node].rotation, raw.rotation, w))};
   }
   Transform out = raw;
@@ -458,9 +459,12 @@ void Actor::correct(float dx, float dz) {
 // --- playing --------------------------------------------------------------------------------
 
 void Actor::start(int clip) {
-  // The pose at the switch, and (for inertialization) just before it, relative to the old start.
+  // The pose at the switch, and (for inertialization) just before it, relative to the old start;
+  // without the foot locks' IK, which goes on being applied on top of the blend (the locks' anchors
+  // are captured first).
+  resolve_ik();
   invalidate_local();
-  evaluate_full();
+  blended_pose(time_, local_);
   const bool inertialize = options_.transition == TransitionMode::Inertialize;
   const float h_old = std::min(std::max(last_dt_, 1e-4f), time_);
   if (inertialize && h_old > 0) blended_pose(time_ - h_old, tmp_b_);
@@ -469,8 +473,14 @@ void Actor::start(int clip) {
 
   // The root motion so far of the clip being left becomes part of the start of the next.
   const Transform m = motion_part(clip_local(clip_, set_->root, time_));
-  const Transform back = inverse(m);
+  const Transform old_start = start_;
   start_ = start_ * m;
+  // Feet planted across the switch: the next clip starts where its planted feet land on the locks'
+  // anchors (the mean over both when both are planted), so chaining moves the body, not the foot.
+  // Only under a blended transition, which carries the body there smoothly (a cut would jump).
+  if (options_.foot_locking && options_.transition != TransitionMode::Cut && options_.transition_s > 0)
+    start_.translation = start_.translation + planted_shift(clip);
+  const Transform back = inverse(start_) * old_start;
   // The kept poses, relative to the new start: the motion root moves (seen from the static frame
   // above it, if any), and so does any other top-level node; the static nodes above the root stay.
   const int r = set_->root;
@@ -556,6 +566,28 @@ void Actor::step(float dt) {
 
 // --- foot locking ---------------------------------------------------------------------------
 
+Float3 Actor::planted_shift(int clip) const {
+  Float3 sum;
+  int count = 0;
+  const Clip& c = set_->clips[clip];
+  for (int i = 0; i < foot_count_; ++i) {
+    const FootLock& f = feet_[i];
+    if (!f.contact || !f.anchored) continue;
+    const int node = options_.mirror ? set_->body.mirror[f.ball] : f.ball;
+    bool planted = false;
+    for (const auto& e : c.events)
+      planted = planted || (e.type == EventType::Contact && e.duration > 0 && e.node == node && e.time <= 1e-4f);
+    if (!planted) continue;
+    // The ball at the next clip's first frame, from the new start.
+    Transform w;
+    for (int k = f.ball; k >= 0; k = set_->skeleton.parents[k]) w = clip_local(clip, k, 0) * w;
+    const Float3 ball = (start_ * w).translation;
+    sum = sum + Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
+    ++count;
+  }
+  return count ? sum * (1.0f / count) : Float3{};
+}
+
 bool Actor::contact_now(int ball) const {
   const Clip& c = set_->clips[clip_];
   const int node = options_.mirror ? set_->body.mirror[ball] : ball;
@@ -566,12 +598,23 @@ bool Actor::contact_now(int ball) const {
   return false;
 }
 
+Float3 Actor::release_offset(const FootLock& f) const {
+  const float u = std::clamp(f.release_t / std::max(options_.foot_release_s, 1e-4f), 0.0f, 1.0f);
+  return f.release_offset * (1 - u * u * (3 - 2 * u));
+}
+
 void Actor::update_feet(float dt) {
   for (int i = 0; i < foot_count_; ++i) {
     FootLock& f = feet_[i];
-    const bool now = contact_now(f.ball);
+    // A contact that continues across a switch stays planted through the transition; one that begins
+    // with the new clip waits until the blend has brought the foot to where that clip plants it.
+    const bool blending = transitioning_ && time_ < options_.transition_s;
+    const bool now = contact_now(f.ball) && (f.contact || !blending);
     if (now && !f.contact) {
-      f.anchored = false;  // anchored where the ball is when next evaluated
+      // Anchored where the ball is shown when next evaluated: still displaced by a release in
+      // progress, so the foot does not jump.
+      f.engage_offset = f.release_t >= 0 ? release_offset(f) : Float3{};
+      f.anchored = false;
       f.release_t = -1;
     } else if (!now && f.contact) {
       f.release_t = 0;
@@ -604,15 +647,14 @@ void Actor::resolve_ik() const {
       offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
       f.offset = offset;
     } else {
-      const float u = std::clamp(f.release_t / std::max(options_.foot_release_s, 1e-4f), 0.0f, 1.0f);
-      offset = f.release_offset * (1 - u * u * (3 - 2 * u));
+      offset = release_offset(f);
     }
     if (length(offset) < 1e-6f) continue;
     const Transform hip = world(f.hip), knee = world(f.knee), ankle = world(f.ankle);
     const int parent = set_->skeleton.parents[f.hip];
     const Quat parent_rot = parent >= 0 ? world(parent).rotation : start_.rotation;
     TwoBoneSolution sol;
-    const Float3 pole = knee_direction(hip.translation, knee.translation, ankle.translation);
+    const Float3 pole = knee_pole(hip.translation, knee.translation, ankle.translation, ball);
     // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
     // when the body does.
     if (!solve_two_bone(hip.translation, knee.translation, ankle.translation, ankle.translation + offset, pole, sol)) continue;

@@ -38,6 +38,15 @@ Float3 knee_direction(Float3 a, Float3 b, Float3 c) {
   return unit(ab - line * dot(ab, line));
 }
 
+Float3 knee_pole(Float3 a, Float3 b, Float3 c, Float3 ball) {
+  const Float3 line = unit(c - a), ab = b - a;
+  const Float3 bend = ab - line * dot(ab, line);
+  Float3 toes = ball - c;
+  toes.y = 0;
+  Float3 pole = bend + unit(toes) * 0.03f;
+  return length(pole) > 1e-6f ? unit(pole) : knee_direction(a, b, c);
+}
+
 bool solve_two_bone(Float3 a, Float3 b, Float3 c, Float3 target, Float3 pole, TwoBoneSolution& out, float min_bend) {
   out = {};
   if (!finite(a) || !finite(b) || !finite(c) || !finite(target) || !finite(pole)) return false;

@@ -527,13 +527,15 @@ TEST(RuntimeFootLock, PlantedFeetStayPlantedAcrossTransitionsAndCorrections) {
   // without foot locking, pushed around by corrections like the sim's keep-apart.
   auto bout = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
   ASSERT_TRUE(bout) << bout.error().format();
-  double cm[2] = {0, 0};
+  double cm[2] = {0, 0}, jitter[2] = {0, 0}, pops[2] = {0, 0};
   for (int locking = 0; locking < 2; ++locking) {
     ActorOptions o;
     o.foot_locking = locking == 1;
     auto a = assets::make_actor(bout.value(), o).value();
     ASSERT_EQ(a.foot_count(), 2);
     SlidingMeter meter;
+    MotionMeter motion(a.model().size(), 0.01f);
+    std::vector<Float3> joints(a.model().size());
     const char* actions[] = {"step_forward", "jab", "step_back", "cross", "step_left", "turn_right_small", "jab", "step_right"};
     for (int round = 0; round < 3; ++round)
       for (const char* action : actions) {
@@ -545,11 +547,22 @@ TEST(RuntimeFootLock, PlantedFeetStayPlantedAcrossTransitionsAndCorrections) {
             const Float3 p = a.world(a.foot_node(f)).translation;
             meter.add(f, a.foot_planted(f), p.x, p.z, 0.01f);
           }
+          const auto m = a.model();
+          for (size_t j = 0; j < m.size(); ++j) joints[j] = {m[j].m[12], m[j].m[13], m[j].m[14]};
+          if (k == 0) motion.mark_boundary();
+          motion.add(joints);
         }
       }
     ASSERT_GT(meter.contacts(), 10);
     cm[locking] = meter.cm_per_contact();
+    jitter[locking] = motion.jitter_rms();
+    pops[locking] = motion.worst_pop();
   }
-  std::printf("foot sliding per contact: %.2f cm unlocked, %.2f cm locked\n", cm[0], cm[1]);
-  EXPECT_LT(cm[1], cm[0] / 3);
+  std::printf("foot sliding per contact: %.2f cm unlocked, %.2f cm locked; jitter %.0f / %.0f m/s^3; worst pop %.0f / %.0f m/s^2\n",
+              cm[0], cm[1], jitter[0], jitter[1], pops[0], pops[1]);
+  EXPECT_LT(cm[1], 1.0);
+  EXPECT_LT(cm[1], cm[0] / 10);
+  // Locks blend in and out without pops: the motion is about as smooth as without them.
+  EXPECT_LT(jitter[1], 1.5 * jitter[0]);
+  EXPECT_LT(pops[1], 1.5 * pops[0]);
 }

@@ -492,7 +492,7 @@ Status lock_feet(Take& take, const std::vector<FootContact>& contacts, const Cle
       const glm::dvec3 a = w[leg.hip].translation, b = w[leg.knee].translation, c = w[leg.ankle].translation;
       const glm::dvec3 target = c + shift[s][f];
       anim::TwoBoneSolution sol;
-      const anim::Float3 pole = anim::knee_direction(f3(a), f3(b), f3(c));
+      const anim::Float3 pole = anim::knee_pole(f3(a), f3(b), f3(c), f3(w[leg.ball].translation));
       if (!anim::solve_two_bone(f3(a), f3(b), f3(c), f3(target), pole, sol)) continue;
       const glm::dquat rh = dq(sol.hip), rk = dq(sol.knee);
       const glm::dquat hip_w = glm::normalize(rh * w[leg.hip].rotation);

@@ -198,6 +198,7 @@ class Actor {
   void invalidate_local() const { ++local_epoch_, ++world_epoch_; }
   void invalidate_world() { ++world_epoch_; ik_dirty_ = true; }
   bool contact_now(int ball) const;  // the current clip has `ball` planted at time_
+  Float3 planted_shift(int clip) const;  // how far to move clip's start so its planted feet meet the locks
   void update_feet(float dt);         // after a step: engage and release locks
   void resolve_ik() const;            // the locks' IK for this step, before any evaluation uses locals
   void apply_ik(int node) const {
@@ -259,7 +260,9 @@ class Actor {
     mutable Float3 anchor, offset;   // offset: the last correction applied while planted
     Float3 release_offset;
     float release_t = -1;            // seconds since the contact ended (< 0: not releasing)
+    Float3 engage_offset;            // a release's displacement when the next contact began
   };
+  Float3 release_offset(const FootLock& f) const;  // the releasing lock's correction now
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
   mutable bool ik_dirty_ = true, in_ik_ = false;

@@ -30,6 +30,11 @@ bool solve_two_bone(Float3 a, Float3 b, Float3 c, Float3 target, Float3 pole, Tw
 // The knee's bend direction: the knee's offset from the hip-ankle line, unit (or {} when straight).
 Float3 knee_direction(Float3 a, Float3 b, Float3 c);
 
+// A pole for solve_two_bone that stays put when the leg straightens: the knee's offset from the
+// hip-ankle line, plus 3 cm towards where the foot points (ankle to ball, on the floor), so that a
+// nearly straight knee bends forwards instead of following the noise of its tiny offset.
+Float3 knee_pole(Float3 a, Float3 b, Float3 c, Float3 ball);
+
 // Rotation taking unit vector u to unit vector v (shortest arc).
 Quat rotation_between(Float3 u, Float3 v);
 
