@@ -155,7 +155,18 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
       f.hip = f.knee >= 0 ? s.skeleton.parents[f.knee] : -1;
       if (f.hip >= 0) a.feet_[a.foot_count_++] = f;
     }
-  if (a.foot_count_ > 0) a.ik_slot_.assign(n, -1);
+  if (a.foot_count_ > 0) {
+    a.ik_slot_.assign(n, -1);
+    a.ik_node_.assign(n, 0);
+    for (int i = 0; i < a.foot_count_; ++i)
+      for (int k : {a.feet_[i].hip, a.feet_[i].knee, a.feet_[i].ankle}) a.ik_node_[k] = 1;
+    a.ik_chain_.resize(n);
+    a.ik_chain_node_.resize(n);
+    // Queries below a lock's hip see its IK; the others need not wait for it.
+    a.ik_affected_.assign(n, 0);
+    for (size_t k = 0; k < n; ++k)
+      a.ik_affected_[k] = a.ik_node_[k] || (s.skeleton.parents[k] >= 0 && a.ik_affected_[s.skeleton.parents[k]]);
+  }
   // Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
   a.above_root_ = Transform{};
   a.root_ancestor_.assign(n, 0);
@@ -185,6 +196,8 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
         }
     }
   }
+  for (int p = 0; p <= kBodyPartCount; ++p)
+    for (int k : a.part_chain_[p]) a.part_has_ik_[p] = a.part_has_ik_[p] || (!a.ik_affected_.empty() && a.ik_affected_[k]);
   a.track_scratch_.reserve(2 * n);
   a.clip_ = a.choose(idle);
   a.cursor_.reset(s.clips[a.clip_]);
@@ -345,7 +358,7 @@ void Actor::evaluate_full() const {
 }
 
 void Actor::evaluate_part(int part) const {
-  resolve_ik();
+  if (part_has_ik_[part]) resolve_ik();
   const auto& chain = part_chain_[part];
   const auto& mirror = set_->body.mirror;
   // Sample the tracks of the chain's nodes not yet known this step, in one pass.
@@ -393,7 +406,7 @@ std::array<Transform, kBodyPartCount> Actor::body_parts() const {
 
 Transform Actor::world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
-  resolve_ik();
+  if (!ik_affected_.empty() && ik_affected_[node]) resolve_ik();
   if (world_stamp_[node] == world_epoch_) return world_[node];
   if (part_of_node_[node] >= 0) {
     evaluate_part(part_of_node_[node]);
@@ -445,9 +458,16 @@ void Actor::set_placement(const Placement& p) {
   const Transform target{{p.x, 0, p.z}, yaw_rotation(p.yaw)};
   start_ = target * inverse(motion_part(clip_local(clip_, set_->root, time_)));
   start_.translation.y = 0;
-  // A new place: planted feet plant again where they now are.
-  for (auto& f : feet_) f.anchored = false, f.release_t = -1;
   invalidate_world();
+  // A new place: planted feet plant again where they now are.
+  for (int i = 0; i < foot_count_; ++i) {
+    FootLock& f = feet_[i];
+    f.release_t = -1;
+    if (f.contact && options_.foot_locking) {
+      unlocked_chain(f.ball);
+      f.anchor = ik_chain_[0].translation;
+    }
+  }
 }
 
 void Actor::correct(float dx, float dz) {
@@ -460,9 +480,7 @@ void Actor::correct(float dx, float dz) {
 
 void Actor::start(int clip) {
   // The pose at the switch, and (for inertialization) just before it, relative to the old start;
-  // without the foot locks' IK, which goes on being applied on top of the blend (the locks' anchors
-  // are captured first).
-  resolve_ik();
+  // without the foot locks' IK, which goes on being applied on top of the blend.
   invalidate_local();
   blended_pose(time_, local_);
   const bool inertialize = options_.transition == TransitionMode::Inertialize;
@@ -572,7 +590,7 @@ Float3 Actor::planted_shift(int clip) const {
   const Clip& c = set_->clips[clip];
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
-    if (!f.contact || !f.anchored) continue;
+    if (!f.contact) continue;
     const int node = options_.mirror ? set_->body.mirror[f.ball] : f.ball;
     bool planted = false;
     for (const auto& e : c.events)
@@ -603,22 +621,41 @@ Float3 Actor::release_offset(const FootLock& f) const {
   return f.release_offset * (1 - u * u * (3 - 2 * u));
 }
 
+Transform Actor::unlocked_local(int k) const {
+  // The step's cache where it holds no IK; otherwise sampled (and cached, unless a lock overrides k).
+  if (local_stamp_[k] == local_epoch_ && !ik_node_[k]) return local_[k];
+  const Transform raw = blend(k, clip_local(clip_, k, time_), time_);
+  if (!ik_node_[k]) local_[k] = raw, local_stamp_[k] = local_epoch_;
+  return raw;
+}
+
+int Actor::unlocked_chain(int node) const {
+  int depth = 0;
+  for (int k = node; k >= 0; k = set_->skeleton.parents[k]) ik_chain_node_[depth++] = k;
+  Transform w = start_;
+  for (int d = depth - 1; d >= 0; --d) ik_chain_[d] = w = w * unlocked_local(ik_chain_node_[d]);
+  return depth;
+}
+
 void Actor::update_feet(float dt) {
+  // Engaging and releasing read the unlocked ball here, at the step they happen, so the locks (and
+  // so the bout) do not depend on when or whether anyone looks at the pose.
   for (int i = 0; i < foot_count_; ++i) {
     FootLock& f = feet_[i];
     // A contact that continues across a switch stays planted through the transition; one that begins
     // with the new clip waits until the blend has brought the foot to where that clip plants it.
     const bool blending = transitioning_ && time_ < options_.transition_s;
     const bool now = contact_now(f.ball) && (f.contact || !blending);
-    if (now && !f.contact) {
-      // Anchored where the ball is shown when next evaluated: still displaced by a release in
-      // progress, so the foot does not jump.
-      f.engage_offset = f.release_t >= 0 ? release_offset(f) : Float3{};
-      f.anchored = false;
-      f.release_t = -1;
-    } else if (!now && f.contact) {
-      f.release_t = 0;
-      f.release_offset = f.offset;
+    if (now != f.contact && options_.foot_locking) {
+      unlocked_chain(f.ball);
+      const Float3 ball = ik_chain_[0].translation;
+      if (now) {
+        f.anchor = ball;
+        f.release_t = -1;
+      } else {
+        f.release_t = 0;
+        f.release_offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
+      }
     } else if (f.release_t >= 0) {
       f.release_t += dt;
       if (f.release_t >= options_.foot_release_s) f.release_t = -1;
@@ -632,27 +669,27 @@ void Actor::resolve_ik() const {
   if (!ik_dirty_ || in_ik_ || foot_count_ == 0 || !options_.foot_locking) return;
   in_ik_ = true;
   ik_dirty_ = false;
-  // The unlocked pose first.
-  bool had = false;
-  for (auto& s : ik_slot_) had = had || s >= 0, s = -1;
-  if (had) invalidate_local();
-  bool any = false;
+  // The nodes the last solution overrode.
+  std::array<int, 6> changed{};
+  int n_changed = 0;
+  for (int i = 0; i < foot_count_; ++i)
+    for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle})
+      if (ik_slot_[k] >= 0) changed[n_changed++] = k, ik_slot_[k] = -1;
+  const auto world_of = [&](int depth, int node) {
+    for (int d = 0; d < depth; ++d)
+      if (ik_chain_node_[d] == node) return ik_chain_[d];
+    return Transform{};
+  };
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
     if (!f.contact && f.release_t < 0) continue;
-    const Float3 ball = world(f.ball).translation;
-    Float3 offset;
-    if (f.contact) {
-      if (!f.anchored) f.anchor = ball, f.anchored = true;
-      offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
-      f.offset = offset;
-    } else {
-      offset = release_offset(f);
-    }
+    const int depth = unlocked_chain(f.ball);
+    const Float3 ball = ik_chain_[0].translation;
+    const Float3 offset = f.contact ? Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z} : release_offset(f);
     if (length(offset) < 1e-6f) continue;
-    const Transform hip = world(f.hip), knee = world(f.knee), ankle = world(f.ankle);
+    const Transform hip = world_of(depth, f.hip), knee = world_of(depth, f.knee), ankle = world_of(depth, f.ankle);
     const int parent = set_->skeleton.parents[f.hip];
-    const Quat parent_rot = parent >= 0 ? world(parent).rotation : start_.rotation;
+    const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : start_.rotation;
     TwoBoneSolution sol;
     const Float3 pole = knee_pole(hip.translation, knee.translation, ankle.translation, ball);
     // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
@@ -663,12 +700,21 @@ void Actor::resolve_ik() const {
     ik_local_[i * 3 + 0] = normalize(conjugate(parent_rot) * hip_w);
     ik_local_[i * 3 + 1] = normalize(conjugate(hip_w) * knee_w);
     ik_local_[i * 3 + 2] = normalize(conjugate(knee_w) * ankle.rotation);
-    ik_slot_[f.hip] = static_cast<std::int8_t>(i * 3 + 0);
-    ik_slot_[f.knee] = static_cast<std::int8_t>(i * 3 + 1);
-    ik_slot_[f.ankle] = static_cast<std::int8_t>(i * 3 + 2);
-    any = true;
+    const int nodes[3] = {f.hip, f.knee, f.ankle};
+    for (int j = 0; j < 3; ++j) {
+      ik_slot_[nodes[j]] = static_cast<std::int8_t>(i * 3 + j);
+      if (std::find(changed.begin(), changed.begin() + n_changed, nodes[j]) == changed.begin() + n_changed) changed[n_changed++] = nodes[j];
+    }
   }
-  if (any) invalidate_local();
+  // The step's cached locals of every node whose override changed, brought up to date; the world
+  // transforms below them follow.
+  for (int c = 0; c < n_changed; ++c) {
+    const int k = changed[c];
+    if (local_stamp_[k] != local_epoch_) continue;
+    local_[k] = blend(k, clip_local(clip_, k, time_), time_);
+    apply_ik(k);
+  }
+  if (n_changed > 0) ++world_epoch_;
   in_ik_ = false;
 }
 

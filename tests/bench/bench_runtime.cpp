@@ -156,17 +156,20 @@ BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}});
 
 // One bout of three 3-minute rounds at 100 Hz (two default boxers, the reconstructed tree, seeded):
 // arg 0 as a headless bout queries (perception at decisions, hit tests in impact windows), arg 1
-// with both boxers' full poses and model matrices every step (what drawing them costs on top).
+// with both boxers' full poses and model matrices every step (what drawing them costs on top);
+// the second argument 0 turns the runtime foot locking off (its cost is the ratio).
 void BM_Bout(benchmark::State& state) {
   behaviour::BoxerProfile red, blue;
   blue.style = 0.9f, blue.strength = 0.9f, blue.skill = 0.5f;
   const auto tree = behaviour::IntentionTree::reconstructed_default();
   std::uint64_t seed = 1;
   long steps = 0;
+  const auto& asset = bout();  // packed once, outside the timing
   for (auto _ : state) {
     sim::BoutConfig cfg;
     cfg.seed = seed++;
-    auto b = sim::Bout::create(bout().animation, red, blue, tree, cfg).value();
+    cfg.foot_locking = state.range(1) != 0;
+    auto b = sim::Bout::create(asset.animation, red, blue, tree, cfg).value();
     while (!b.finished()) {
       b.step();
       ++steps;
@@ -178,9 +181,10 @@ void BM_Bout(benchmark::State& state) {
   }
   state.counters["steps"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
   state.counters["boxer_step_s"] = benchmark::Counter(static_cast<double>(steps) * 2, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetLabel(state.range(0) ? "with full poses every step" : "headless");
+  state.SetLabel(std::string(state.range(0) ? "with full poses every step" : "headless") +
+                 (state.range(1) ? ", feet locked" : ", no foot locking"));
 }
-BENCHMARK(BM_Bout)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Bout)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -256,17 +256,22 @@ class Actor {
   struct FootLock {
     int ball = -1, ankle = -1, knee = -1, hip = -1;
     bool contact = false;
-    mutable bool anchored = false;
-    mutable Float3 anchor, offset;   // offset: the last correction applied while planted
-    Float3 release_offset;
+    Float3 anchor;                   // where the ball is held while planted
+    Float3 release_offset;           // the correction when the contact ended, blended out
     float release_t = -1;            // seconds since the contact ended (< 0: not releasing)
-    Float3 engage_offset;            // a release's displacement when the next contact began
   };
   Float3 release_offset(const FootLock& f) const;  // the releasing lock's correction now
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
   mutable bool ik_dirty_ = true, in_ik_ = false;
   mutable std::vector<std::int8_t> ik_slot_;  // per node
+  std::vector<std::uint8_t> ik_node_;         // per node: a hip, knee or ankle a lock may override
+  mutable std::vector<Transform> ik_chain_;   // scratch: world transforms up a foot's chain
+  mutable std::vector<int> ik_chain_node_;
+  std::vector<std::uint8_t> ik_affected_;     // per node: a lock's hip, knee, ankle or below
+  std::array<bool, kBodyPartCount + 1> part_has_ik_{};
+  Transform unlocked_local(int k) const;      // node k's local transform without the locks
+  int unlocked_chain(int node) const;         // world transforms up to `node` into ik_chain_ (depth)
   mutable std::array<Quat, 6> ik_local_;
 
   std::array<ActorEvent, kMaxEvents> events_;
