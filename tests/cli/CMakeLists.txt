@@ -110,6 +110,24 @@ ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
 set_tests_properties(cli.ingest_Boxing_Toes PROPERTIES FIXTURES_SETUP "cli_glbs;bt_glb")
 set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED bt_glb)
 
+# clean (docs/clean.md): the report on the real take, JSON, the picture, inspect's motion figures,
+# and its errors (usage 2, bad input 1, nothing written).
+ringside_cli_test(clean_help ARGS clean|--help STDOUT "--filter-hz.*--lock-feet.*Exit codes")
+ringside_cli_test(clean_real ARGS clean|${OUT}/Boxing_Toes.glb|--repertoire|${CMAKE_SOURCE_DIR}/annotations/repertoire.xml|--lock-feet|--plot|${OUT}/clean.png|-o|${OUT}/bt_clean.glb
+                  STDOUT "trim +kept 1.77-30.68 s.*177 calibration pose.*filter +12.0 Hz.*jitter 6383 -> 432 m/s\\^3 \\(14.8x less\\).*punch jab_07 +peak fist speed 6.41 -> 6.17 m/s \\(-3.7%\\).*52 foot contacts.*0.00 cleaned.*0 knee flips"
+                  FILE ${OUT}/clean.png)
+ringside_cli_test(clean_json ARGS clean|${OUT}/Boxing_Toes.glb|--no-trim|--filter-hz|8|--json|-o|${OUT}/bt_clean8.glb
+                  STDOUT "\"chosen\": false.*\"cutoffHz\": 8.0.*\"trim\".*\"applied\": false" FILE ${OUT}/bt_clean8.glb)
+ringside_cli_test(clean_inspect ARGS inspect|${OUT}/bt_clean.glb
+                  STDOUT "frames +2892 at 100 Hz.*jitter [0-9]+ m/s\\^3, 52 foot contacts sliding 0.00 cm each")
+ringside_cli_test(clean_bad_hz ARGS clean|${OUT}/Boxing_Toes.glb|--filter-hz|-3|-o|${OUT}/bt_bad.glb EXIT 2
+                  STDERR "filter-hz" NO_FILE ${OUT}/bt_bad.glb)
+ringside_cli_test(clean_not_a_take ARGS clean|${CMAKE_SOURCE_DIR}/README.md|-o|${OUT}/bt_bad2.glb EXIT 1
+                  STDERR "README.md.*error" NO_FILE ${OUT}/bt_bad2.glb)
+set_tests_properties(cli.clean_real cli.clean_json cli.clean_bad_hz PROPERTIES FIXTURES_REQUIRED bt_glb)
+set_tests_properties(cli.clean_real PROPERTIES FIXTURES_SETUP bt_clean)
+set_tests_properties(cli.clean_inspect PROPERTIES FIXTURES_REQUIRED bt_clean)
+
 # lint: the shipped annotations are clean; findings are path:line:col; --json; exit codes.
 set(ANN ${CMAKE_SOURCE_DIR}/annotations)
 set(XML ${CMAKE_SOURCE_DIR}/tests/data/xml)

@@ -50,9 +50,7 @@ const Clips& clips() {
     const auto manifest = pipeline::load_manifest(rep.manifest_path()).value();
     // Cleaned as the manifest says, as pack does.
     if (const auto* mt = manifest.find("boxing_toes"); mt && mt->clean.present) {
-      pipeline::CleanOptions co;
-      co.trim = mt->clean.trim, co.continuity = mt->clean.continuity, co.filter = mt->clean.filter;
-      co.filter_hz = mt->clean.filter_hz, co.contacts = mt->clean.contacts, co.lock_feet = mt->clean.lock_feet;
+      pipeline::CleanOptions co = pipeline::clean_options(mt->clean);
       co.repertoire = &rep;
       co.take_id = mt->id;
       x.take = std::move(pipeline::clean_take(x.take, co)).value();

@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <cstdio>
-#include <cstdlib>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -35,14 +33,15 @@ int frame_count(const Take& take) {
   return static_cast<int>(std::lround(take.animations[0].duration() * take.frame_rate)) + 1;
 }
 
-Poses world_poses(const Take& take) {
+Poses world_poses(const Take& take, int animation = 0) {
   Poses p;
   p.rate = take.frame_rate;
-  const int n = frame_count(take);
+  const Animation& a = take.animations[animation];
+  const int n = static_cast<int>(std::lround(a.duration() * take.frame_rate)) + 1;
   p.world.resize(n);
   parallel_for(n, [&](int f) {
     std::vector<LocalTransform> local;
-    sample_local_pose(take, take.animations[0], f / take.frame_rate, local);
+    sample_local_pose(take, a, f / take.frame_rate, local);
     local_to_world(take, local, p.world[f]);
   });
   return p;
@@ -226,6 +225,17 @@ std::vector<PunchPeak> punch_peaks(const Take& take, const CleanOptions& o, doub
 
 }  // namespace
 
+CleanOptions clean_options(const CleanSpec& spec) {
+  CleanOptions o;
+  o.trim = spec.trim;
+  o.continuity = spec.continuity;
+  o.filter = spec.filter;
+  o.filter_hz = spec.filter_hz;
+  o.contacts = spec.contacts;
+  o.lock_feet = spec.lock_feet;
+  return o;
+}
+
 // --- trimming -----------------------------------------------------------------------------------
 
 CleanReport::Trim find_trim(const Take& take, const CleanOptions& o) {
@@ -403,10 +413,10 @@ std::vector<FootContact> detect_contacts(const Take& take, const CleanOptions& o
   return out;
 }
 
-SlidingStats measure_sliding(const Take& take, const std::vector<FootContact>& contacts) {
+SlidingStats measure_sliding(const Take& take, const std::vector<FootContact>& contacts, int animation) {
   SlidingStats st;
   if (contacts.empty()) return st;
-  const Poses p = world_poses(take);
+  const Poses p = world_poses(take, animation);
   const int n = static_cast<int>(p.frames());
   for (const auto& c : contacts) {
     const int a = std::clamp(static_cast<int>(std::lround(c.start * take.frame_rate)), 0, n - 1);
@@ -425,8 +435,8 @@ SlidingStats measure_sliding(const Take& take, const std::vector<FootContact>& c
   return st;
 }
 
-double measure_jitter(const Take& take) {
-  const Poses p = world_poses(take);
+double measure_jitter(const Take& take, int animation) {
+  const Poses p = world_poses(take, animation);
   if (p.frames() < 4) return 0;
   anim::MotionMeter meter(p.world[0].size(), static_cast<float>(1.0 / take.frame_rate));
   std::vector<anim::Float3> pos(p.world[0].size());
@@ -454,7 +464,6 @@ Status lock_feet(Take& take, const std::vector<FootContact>& contacts, const Cle
   const double rate = take.frame_rate;
   // Per foot and frame, the horizontal correction of the ball (and so of the whole foot).
   std::vector<glm::dvec3> shift[2] = {std::vector<glm::dvec3>(n, glm::dvec3(0.0)), std::vector<glm::dvec3>(n, glm::dvec3(0.0))};
-  std::vector<char> locked[2] = {std::vector<char>(n, 0), std::vector<char>(n, 0)};
   for (size_t ci = 0; ci < contacts.size(); ++ci) {
     const auto& c = contacts[ci];
     const int a = std::clamp(static_cast<int>(std::lround(c.start * rate)), 0, n - 1);
@@ -463,7 +472,6 @@ Status lock_feet(Take& take, const std::vector<FootContact>& contacts, const Cle
     for (int f = a; f <= b; ++f) {
       const glm::dvec3 at = p.world[f][c.node].translation;
       shift[c.foot][f] = {anchor.x - at.x, 0, anchor.z - at.z};
-      locked[c.foot][f] = 1;
     }
     // Blend out after the contact, faster when the same foot's next contact comes sooner.
     int next = n;
@@ -519,7 +527,6 @@ Status lock_feet(Take& take, const std::vector<FootContact>& contacts, const Cle
       }
     }
   }
-  (void)locked;
   return {};
 }
 
@@ -540,6 +547,30 @@ std::vector<FootContact> stored_contacts(const Take& take) {
     fc.start = c.value("start", 0.0);
     fc.end = c.value("end", 0.0);
     if (fc.node >= 0 && fc.end >= fc.start) out.push_back(fc);
+  }
+  return out;
+}
+
+std::vector<FootContact> clip_contacts(const Take& take, int animation) {
+  std::vector<FootContact> out;
+  const auto& ex = take.animations[animation].extras;
+  if (!ex.contains("ringside") || !ex["ringside"].is_object() || !ex["ringside"].contains("events")) return out;
+  const auto& events = ex["ringside"]["events"];
+  if (!events.is_array()) return out;
+  std::vector<int> feet;
+  for (const auto& e : events) {
+    if (!e.is_object() || e.value("type", std::string()) != "contact" || !e.contains("duration") || !e["duration"].is_number() ||
+        !e.contains("joint") || !e["joint"].is_string())
+      continue;
+    FootContact c;
+    c.node = take.find_node(e["joint"].get<std::string>());
+    if (c.node < 0) continue;
+    auto at = std::find(feet.begin(), feet.end(), c.node);
+    c.foot = at == feet.end() ? static_cast<int>(feet.size()) : static_cast<int>(at - feet.begin());
+    if (at == feet.end()) feet.push_back(c.node);
+    c.start = e.value("time", 0.0);
+    c.end = c.start + e["duration"].get<double>();
+    out.push_back(c);
   }
   return out;
 }
@@ -666,7 +697,7 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
   rep.punches = peaks;
   if (!o.filter)
     for (auto& p : rep.punches) p.after = p.before;
-  rep.jitter_after = measure_jitter(take);
+  rep.jitter_filtered = rep.jitter_after = measure_jitter(take);
 
   // 4. Contacts; 5. foot locking.
   if (o.contacts || o.lock_feet) {
@@ -697,6 +728,7 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
         {"chosen", rep.filter.chosen},
         {"evidence", rep.filter.evidence},
         {"jitterBefore", rep.jitter_before},
+        {"jitterFiltered", rep.jitter_filtered},
         {"jitterAfter", rep.jitter_after}}},
       {"lockFeet", o.lock_feet},
   };
@@ -713,9 +745,7 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
   return take;
 }
 
-}  // namespace ringside::pipeline
-
-namespace ringside::pipeline {
+// --- the picture ------------------------------------------------------------------------------
 
 Image plot_clean(const Take& before, const Take& after, const std::vector<FootContact>& contacts, double from, double to) {
   const Poses pa = world_poses(before), pb = world_poses(after);

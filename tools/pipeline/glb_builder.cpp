@@ -1,5 +1,7 @@
 #include "ringside/pipeline/glb_builder.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -55,12 +57,36 @@ int GlbBuilder::add_buffer_view_copy(std::vector<std::uint8_t> bytes, int target
   return add_buffer_view(owned_.back(), target);
 }
 
+namespace {
+
+// The shortest decimal that reads back as the same float: a float accessor's bound 0.37f is
+// written "0.37", not "0.3700000047683716" (a readers' float of either is the same number).
+double shortest_float(double v) {
+  const float f = static_cast<float>(v);
+  char buf[32];
+  for (int digits = 6; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(f));
+    const double back = std::strtod(buf, nullptr);
+    if (static_cast<float>(back) == f) return back;
+  }
+  return static_cast<double>(f);
+}
+
+nlohmann::json bounds(const std::vector<double>& v, int component_type) {
+  if (component_type != 5126) return v;
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(shortest_float(x));
+  return out;
+}
+
+}  // namespace
+
 int GlbBuilder::add_accessor(int buffer_view, size_t count, int component_type, const char* type, bool normalized,
                              const std::vector<double>* min, const std::vector<double>* max) {
   nlohmann::json acc = {{"bufferView", buffer_view}, {"componentType", component_type}, {"count", count}, {"type", type}};
   if (normalized) acc["normalized"] = true;
-  if (min) acc["min"] = *min;
-  if (max) acc["max"] = *max;
+  if (min) acc["min"] = bounds(*min, component_type);
+  if (max) acc["max"] = bounds(*max, component_type);
   auto& accs = doc_["accessors"];
   accs.push_back(std::move(acc));
   return static_cast<int>(accs.size()) - 1;

@@ -1,5 +1,7 @@
 #include "ringside/pipeline/inspect.hpp"
 
+#include "ringside/pipeline/clean.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -64,6 +66,22 @@ void summarise_take(const Take& take, Summary& s) {
   }
 }
 
+// Jitter and foot sliding of every animation (glTF inputs; a BVH is summarised as ingest reads it,
+// unfiltered, which `clean` reports).
+void measure_motion(const Take& take, Summary& s) {
+  if (!(take.frame_rate > 0)) return;
+  for (size_t i = 0; i < take.animations.size(); ++i) {
+    auto& as = s.animations[i];
+    as.jitter = measure_jitter(take, static_cast<int>(i));
+    auto contacts = clip_contacts(take, static_cast<int>(i));
+    if (contacts.empty() && i == 0) contacts = stored_contacts(take);
+    const SlidingStats st = measure_sliding(take, contacts, static_cast<int>(i));
+    as.contacts = st.contacts;
+    as.contact_s = st.seconds;
+    as.sliding_m = st.travel_m;
+  }
+}
+
 std::string thousands(std::int64_t v) {
   std::string d = std::to_string(v), out;
   int n = static_cast<int>(d.size());
@@ -98,6 +116,7 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
     if (!take) return take.error();
     s.extras = take->extras;
     summarise_take(take.value(), s);
+    if (options.motion) measure_motion(take.value(), s);
     // The mesh: structure from the JSON, counts from a real (Draco-decoding) read.
     const std::string json_text = is_glb ? (b.size() >= 20 + static_cast<size_t>(s.json_bytes) ? b.substr(20, s.json_bytes) : "") : b;
     const auto doc = nlohmann::json::parse(json_text, nullptr, false);
@@ -131,6 +150,7 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
   if (!take) return take.error();
   s.channel_count = bvh->channel_count;
   summarise_take(take.value(), s);
+  if (options.motion) measure_motion(take.value(), s);
   for (auto& j : s.joints) {
     if (j.end_site) continue;
     for (const auto& bj : bvh->joints)
@@ -170,7 +190,11 @@ std::string to_text(const Summary& s) {
     o += "    " + a.name + ": " + std::to_string(a.tracks) + " tracks (" + std::to_string(a.rotation_tracks) +
          " rotation, " + std::to_string(a.translation_tracks) + " translation), " + thousands(a.keys) + " keys, " +
          f("%.3f", a.duration) + " s, root travel " + f("%.2f", a.root_path_m) + " m path / " +
-         f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves\n";
+         f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves" +
+         (a.jitter > 0 ? ", jitter " + f("%.0f", a.jitter) + " m/s^3" : std::string()) +
+         (a.contacts ? ", " + std::to_string(a.contacts) + " foot contacts sliding " + f("%.2f", a.sliding_m * 100 / a.contacts) + " cm each"
+                     : std::string()) +
+         "\n";
   if (s.mesh.present) {
     o += "  mesh         " + (s.mesh.name.empty() ? std::string("(unnamed)") : s.mesh.name) + ": " + thousands(s.mesh.vertices) +
          " vertices, " + thousands(s.mesh.triangles) + " triangles in " + std::to_string(s.mesh.primitives) + " primitives";
@@ -228,7 +252,11 @@ nlohmann::json to_json(const Summary& s) {
                      {"duration", a.duration},
                      {"rootPathMetres", a.root_path_m},
                      {"rootNetMetres", a.root_net_m},
-                     {"dataBytes", a.data_bytes}});
+                     {"dataBytes", a.data_bytes},
+                     {"jitter", a.jitter},
+                     {"footContacts", a.contacts},
+                     {"contactSeconds", a.contact_s},
+                     {"slidingCmPerContact", a.contacts ? a.sliding_m * 100 / a.contacts : 0.0}});
   }
   j["animationCount"] = s.animations.size();
   j["trackCount"] = tracks;

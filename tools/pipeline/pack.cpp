@@ -10,6 +10,7 @@
 #include "ringside/pipeline/bvh.hpp"
 #include "ringside/pipeline/clean.hpp"
 #include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/format.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/ingest.hpp"
 #include "ringside/pipeline/lint.hpp"
@@ -112,13 +113,7 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     rep.takes.push_back(mt->id);
     // Clean it as the manifest says (docs/clean.md).
     if (mt->clean.present) {
-      CleanOptions co;
-      co.trim = mt->clean.trim;
-      co.continuity = mt->clean.continuity;
-      co.filter = mt->clean.filter;
-      co.filter_hz = mt->clean.filter_hz;
-      co.contacts = mt->clean.contacts;
-      co.lock_feet = mt->clean.lock_feet;
+      CleanOptions co = clean_options(mt->clean);
       co.repertoire = &repertoire;
       co.take_id = mt->id;
       CleanReport cr;
@@ -126,7 +121,7 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
       if (!cleaned) return at_path(cleaned.error(), mt->path);
       take = std::move(cleaned);
       rep.cleaned.push_back({mt->id, cr.trim.start, cr.trim.end, cr.filter.cutoff_hz, static_cast<int>(cr.contacts.size()),
-                             cr.jitter_before, cr.jitter_after});
+                             cr.jitter_before, cr.jitter_filtered});
     }
 
     // 3. Segment it into clips.
@@ -167,8 +162,8 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     bout.animations[i] = std::move(r.value().animation);
     bout.animations[i].extras = extras;
     bout.animations[i].extras["ringside"]["simplify"] = {{"toleranceMm", o.tolerance_mm},
-                                                          {"maxErrorMm", r.value().error.overall.max_mm},
-                                                          {"p99ErrorMm", r.value().error.overall.p99_mm}};
+                                                          {"maxErrorMm", round_to(r.value().error.overall.max_mm, 1e-4)},
+                                                          {"p99ErrorMm", round_to(r.value().error.overall.p99_mm, 1e-4)}};
     rep.max_error_mm = std::max(rep.max_error_mm, r.value().error.overall.max_mm);
     rep.max_p99_mm = std::max(rep.max_p99_mm, r.value().error.overall.p99_mm);
   }
@@ -212,6 +207,7 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
       {"kind", "bout"},
       {"formatVersion", assets::kBoutFormatVersion},
       {"motionRoot", bout.nodes[bout.root()].name},
+      {"frameRate", bout.frame_rate},  // the source rate the clips were cut at (the metrics sample at it)
       {"body", body_extras(bout, roles.value(), body.value())},
       {"repertoire", {{"path", std::filesystem::path(o.repertoire).filename().string()}, {"clips", clips}}},
       {"takes", take_ids},

@@ -224,15 +224,15 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       for (const auto& fc : contacts) {
         const double s0 = std::max(a, fc.start), s1 = std::min(b, fc.end);
         if (s1 < s0) continue;
+        // Microseconds are plenty (frames are 10 ms); a duration marks it as detected, not annotated.
         events.push_back({{"type", "contact"},
-                          {"time", s0 - a},
-                          {"duration", s1 - s0},
-                          {"joint", take.nodes[fc.node].name},
-                          {"detected", true}});
+                          {"time", round_to(s0 - a, 1e-6)},
+                          {"duration", round_to(s1 - s0, 1e-6)},
+                          {"joint", take.nodes[fc.node].name}});
       }
     }
     for (const auto& e : c.events) {
-      nlohmann::json j = {{"type", e.type}, {"time", (e.time.seconds(take.frame_rate) - start) * time_scale}};
+      nlohmann::json j = {{"type", e.type}, {"time", round_to((e.time.seconds(take.frame_rate) - start) * time_scale, 1e-6)}};
       if (!e.joint.empty()) j["joint"] = mirror_of.empty() ? e.joint : mirror_name(e.joint);
       if (!e.target.empty()) j["target"] = e.target;
       if (!e.name.empty()) j["name"] = e.name;
@@ -243,7 +243,7 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
                          {"action", c.action},
                          {"attributes", attrs},
                          {"events", events},
-                         {"rootMotion", {{"dx", m.dx}, {"dz", m.dz}, {"turnDegrees", m.turn}, {"duration", m.duration}}}};
+                         {"rootMotion", {{"dx", round_to(m.dx, 1e-6)}, {"dz", round_to(m.dz, 1e-6)}, {"turnDegrees", round_to(m.turn, 1e-4)}, {"duration", round_to(m.duration, 1e-6)}}}};
     if (c.derived) {
       nlohmann::json d = {{"from", c.from}, {"method", c.method}};
       if (c.angle) d["angle"] = *c.angle;
@@ -327,8 +327,8 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       describe(described, anim, from, mirrored, scale);
       nlohmann::json ev = nlohmann::json::array();
       for (auto e : src_events) {
-        e["time"] = e["time"].get<double>() * scale;
-        if (e.contains("duration")) e["duration"] = e["duration"].get<double>() * scale;
+        e["time"] = round_to(e["time"].get<double>() * scale, 1e-6);
+        if (e.contains("duration")) e["duration"] = round_to(e["duration"].get<double>() * scale, 1e-6);
         if (!mirrored.empty() && e.contains("joint")) e["joint"] = mirror_name(e["joint"].get<std::string>());
         ev.push_back(e);
       }

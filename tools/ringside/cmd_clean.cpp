@@ -52,7 +52,8 @@ nlohmann::json report_json(const pipeline::CleanReport& r) {
             {"noiseDeg", r.filter.noise_deg},
             {"evidence", r.filter.evidence},
             {"residuals", residuals}}},
-          {"jitter", {{"before", r.jitter_before}, {"after", r.jitter_after},
+          {"jitter", {{"before", r.jitter_before}, {"filtered", r.jitter_filtered}, {"after", r.jitter_after},
+                      {"filterFactor", r.jitter_filtered > 0 ? r.jitter_before / r.jitter_filtered : 0},
                       {"factor", r.jitter_after > 0 ? r.jitter_before / r.jitter_after : 0}}},
           {"punches", punches},
           {"contacts", r.contacts.size()},
@@ -117,8 +118,8 @@ int run_clean(const CleanArgs& a) {
   if (o.continuity) std::printf("continuity  %d hemisphere flips fixed\n", r.flips_fixed);
   if (o.filter)
     std::printf("filter      %.1f Hz zero-phase low-pass (%s): jitter %.0f -> %.0f m/s^3 (%.1fx less)\n", r.filter.cutoff_hz,
-                r.filter.evidence.c_str(), r.jitter_before, r.jitter_after,
-                r.jitter_after > 0 ? r.jitter_before / r.jitter_after : 0.0);
+                r.filter.evidence.c_str(), r.jitter_before, r.jitter_filtered,
+                r.jitter_filtered > 0 ? r.jitter_before / r.jitter_filtered : 0.0);
   for (const auto& p : r.punches)
     std::printf("  punch %-16s peak fist speed %.2f -> %.2f m/s (%+.1f%%)\n", p.clip.c_str(), p.before, p.after, p.change() * 100);
   if (o.contacts || o.lock_feet)
@@ -126,8 +127,8 @@ int run_clean(const CleanArgs& a) {
                 r.contacts.size(), r.sliding_before.seconds, r.sliding_before.cm_per_contact(), r.sliding_after.cm_per_contact(),
                 r.sliding_before.cm_per_second(), r.sliding_after.cm_per_second());
   if (o.lock_feet)
-    std::printf("lock feet   IK worst %.3f mm off target, %d unreachable frames, %d knee flips\n", r.ik_worst_error_mm,
-                r.ik_unreachable, r.knee_flips);
+    std::printf("lock feet   IK worst %.3f mm off target, %d unreachable frames, %d knee flips; jitter %.0f m/s^3 with the locks\n",
+                r.ik_worst_error_mm, r.ik_unreachable, r.knee_flips, r.jitter_after);
   std::printf("wrote %s: %zu bytes\n", a.output.c_str(), static_cast<size_t>(bytes));
   return kOk;
 }

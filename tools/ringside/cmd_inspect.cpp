@@ -10,12 +10,13 @@ namespace {
 
 struct InspectArgs {
   std::string input, up = "auto", units = "auto";
-  bool json = false;
+  bool json = false, no_motion = false;
 };
 
 int run_inspect(const InspectArgs& a) {
   using namespace ringside::pipeline;
   InspectOptions opt;
+  opt.motion = !a.no_motion;
   auto up = parse_up(a.up);
   if (!up) return report(up.error());
   auto units = parse_units(a.units);
@@ -37,6 +38,7 @@ void add_inspect(CLI::App& app, int& exit) {
   auto* cmd = app.add_subcommand("inspect", "Summarise a .bvh take or a .glb/.gltf asset");
   cmd->add_option("file", args->input, "file to summarise")->required();
   cmd->add_flag("--json", args->json, "print the summary as JSON");
+  cmd->add_flag("--no-motion", args->no_motion, "skip the jitter and foot-sliding measurements (docs/clean.md)");
   cmd->add_option("--up", args->up, "BVH only: the file's up axis (auto|x|y|z|-x|-y|-z)")->capture_default_str();
   cmd->add_option("--units", args->units, "BVH only: file units (auto|m|cm|mm|in|ft|cmu|<metres per unit>)")
       ->capture_default_str();

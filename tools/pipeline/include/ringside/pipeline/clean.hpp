@@ -9,6 +9,7 @@
 
 #include "ringside/core/error.hpp"
 #include "ringside/pipeline/annotations.hpp"
+#include "ringside/pipeline/raster.hpp"
 #include "ringside/pipeline/take.hpp"
 
 namespace ringside::pipeline {
@@ -38,6 +39,9 @@ struct CleanOptions {
   const Repertoire* repertoire = nullptr;
   std::string take_id;
 };
+
+// The options a take manifest's <clean> element asks for (pack and the main job use them).
+CleanOptions clean_options(const CleanSpec& spec);
 
 struct FootContact {
   int foot = 0;                  // 0 left, 1 right
@@ -74,7 +78,9 @@ struct CleanReport {
     double noise_deg = 0;                // residual analysis: estimated noise RMS
     std::vector<std::pair<double, double>> residuals;  // cutoff Hz, residual RMS degrees
   } filter;
-  double jitter_before = 0, jitter_after = 0;          // m/s^3, RMS over joints and frames
+  // Jitter, m/s^3 (RMS over joints and frames): the input, after the filter, and at the end (with
+  // --lock-feet the locks' pinning and catching up add some back).
+  double jitter_before = 0, jitter_filtered = 0, jitter_after = 0;
   std::vector<PunchPeak> punches;
   std::vector<FootContact> contacts;
   SlidingStats sliding_before, sliding_after;          // after: with --lock-feet
@@ -96,22 +102,19 @@ int fix_continuity(Animation& anim);
 // track, windowed-sinc FIR with reflected ends.
 void lowpass(Animation& anim, double rate, double cutoff_hz);
 std::vector<FootContact> detect_contacts(const Take& take, const CleanOptions& options);
-SlidingStats measure_sliding(const Take& take, const std::vector<FootContact>& contacts);
-double measure_jitter(const Take& take);
+// Metrics (docs/clean.md) of one animation of the take, sampled at the take's frame rate.
+SlidingStats measure_sliding(const Take& take, const std::vector<FootContact>& contacts, int animation = 0);
+double measure_jitter(const Take& take, int animation = 0);
 // Pins each contact's ball of the foot where the contact began (two-bone IK on hip-knee-ankle,
 // the foot's world orientation kept), blended out after the contact.
 Status lock_feet(Take& take, const std::vector<FootContact>& contacts, const CleanOptions& options, CleanReport& report);
 
+// A clip's foot contacts: its contact events with a duration (what segment writes from clean's).
+std::vector<FootContact> clip_contacts(const Take& take, int animation);
 // The contacts stored in a cleaned take's extras (empty when there are none).
 std::vector<FootContact> stored_contacts(const Take& take);
 // Seconds of the source take before the cleaned take's time 0 (0 when it was not trimmed).
 double trim_offset(const Take& take);
-
-}  // namespace ringside::pipeline
-
-#include "ringside/pipeline/raster.hpp"
-
-namespace ringside::pipeline {
 
 // Before/after picture over [from, to] s of the cleaned take's time (docs/clean.md): the jitteriest
 // joint's height, and one foot's ball height and horizontal speed with its contacts shaded. `before`

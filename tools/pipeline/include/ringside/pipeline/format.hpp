@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <cmath>
 #include <string>
 
 namespace ringside::pipeline {
@@ -11,5 +12,9 @@ inline std::string format_number(double v, const char* format = "%.2f") {
   std::snprintf(buf, sizeof buf, format, v);
   return buf;
 }
+
+// v rounded to a multiple of `step` (for numbers written to JSON: 0.41 rather than
+// 0.40999999999999992 where the extra digits mean nothing).
+inline double round_to(double v, double step) { return std::round(v / step) * step; }
 
 }  // namespace ringside::pipeline

@@ -31,6 +31,12 @@ struct AnimationSummary {
   double root_path_m = 0;      // horizontal (XZ) length of the root's path
   double root_net_m = 0;       // horizontal distance from the first to the last root position
   std::int64_t data_bytes = 0; // key times (each distinct array once) and values
+  // Motion quality (docs/clean.md, "Metrics"), glTF inputs: jitter (RMS third derivative of joint
+  // positions, m/s^3, at the frame rate) and the foot contacts it carries (a cleaned take's, or a
+  // clip's contact events) with their sliding.
+  double jitter = 0;
+  int contacts = 0;
+  double contact_s = 0, sliding_m = 0;
 };
 
 // A glTF's skinned mesh (bout assets), when it has one.
@@ -63,6 +69,7 @@ struct Summary {
 
 struct InspectOptions {
   IngestOptions bvh;           // how to read a BVH's axes and units
+  bool motion = true;          // measure jitter and foot sliding of every animation
 };
 
 Result<Summary> inspect_file(const std::string& path, const InspectOptions& options = {});
