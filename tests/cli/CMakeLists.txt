@@ -124,6 +124,11 @@ ringside_cli_test(clean_bad_hz ARGS clean|${OUT}/Boxing_Toes.glb|--filter-hz|-3|
                   STDERR "filter-hz" NO_FILE ${OUT}/bt_bad.glb)
 ringside_cli_test(clean_not_a_take ARGS clean|${CMAKE_SOURCE_DIR}/README.md|-o|${OUT}/bt_bad2.glb EXIT 1
                   STDERR "README.md.*error" NO_FILE ${OUT}/bt_bad2.glb)
+# Outputs that would destroy data are refused before any work (docs/index.md, "Outputs").
+ringside_cli_test(output_is_input ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/Boxing_Toes.glb EXIT 2
+                  STDERR "Boxing_Toes.glb is the input .*would destroy the source")
+ringside_cli_test(output_is_device ARGS clean|${OUT}/Boxing_Toes.glb|-o|/dev/null EXIT 2 STDERR "/dev/null is not a regular file")
+set_tests_properties(cli.output_is_input cli.output_is_device PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.clean_real cli.clean_json cli.clean_bad_hz PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.clean_real PROPERTIES FIXTURES_SETUP bt_clean)
 set_tests_properties(cli.clean_inspect PROPERTIES FIXTURES_REQUIRED bt_clean)

@@ -85,6 +85,44 @@ TEST(FileIo, AtomicWriteLeavesNothingBehindOnFailure) {
   EXPECT_EQ(read_file((dir / "ok.bin").string()).value(), "data");
 }
 
+TEST(FileIo, OutputsThatWouldDestroyDataAreRefused) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("outputs"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string source = (dir / "source.bvh").string();
+  ASSERT_TRUE(write_file_atomic(source, std::string_view("original")).ok());
+  const auto refused = [&](const std::string& out, std::initializer_list<std::string_view> inputs, ErrorKind kind,
+                           const char* words) {
+    auto st = check_output(out, inputs);
+    ASSERT_FALSE(st.ok()) << out;
+    EXPECT_EQ(st.error().kind, kind) << st.error().format();
+    EXPECT_NE(st.error().format().find(words), std::string::npos) << st.error().format();
+  };
+  refused("", {}, ErrorKind::Usage, "no output path");
+  refused(source, {source}, ErrorKind::Usage, "would destroy the source");
+  // The same file by another name (a hard link) is the same inode.
+  fs::create_hard_link(source, dir / "alias.bvh");
+  refused((dir / "alias.bvh").string(), {source}, ErrorKind::Usage, "would destroy the source");
+  fs::create_symlink(source, dir / "link.out");
+  refused((dir / "link.out").string(), {}, ErrorKind::Usage, "symbolic link");
+  refused("/dev/null", {}, ErrorKind::Usage, "not a regular file");
+  refused(dir.string(), {}, ErrorKind::Usage, "directory");
+  // write_file_atomic applies the same checks: nothing replaced, nothing left behind.
+  EXPECT_FALSE(write_file_atomic((dir / "link.out").string(), std::string_view("x")).ok());
+  EXPECT_TRUE(fs::is_symlink(dir / "link.out"));
+  EXPECT_EQ(read_file(source).value(), "original");
+  // A new file and a regular file of another name are fine.
+  EXPECT_TRUE(check_output((dir / "new.out").string(), {source}).ok());
+  // A name near NAME_MAX still writes (the temporary's name is cut to fit).
+  const std::string long_name = (dir / (std::string(249, 'a') + ".bin")).string();
+  ASSERT_TRUE(write_file_atomic(long_name, std::string_view("long")).ok());
+  EXPECT_EQ(read_file(long_name).value(), "long");
+  int temporaries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) temporaries += e.path().extension() == ".tmp";
+  EXPECT_EQ(temporaries, 0);
+}
+
 TEST(FileIo, Sha256OfKnownVectors) {
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");

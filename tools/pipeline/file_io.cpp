@@ -93,11 +93,35 @@ Result<std::string> read_file(const std::string& path) {
   return data;
 }
 
+Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
+  if (output.empty()) return Error::usage("no output path given (-o is empty)");
+  struct stat out {};
+  if (::lstat(output.c_str(), &out) != 0) {
+    if (errno == ENOENT) return {};  // a new file
+    return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
+  }
+  if (S_ISLNK(out.st_mode)) return Error::usage(output + " is a symbolic link; name the file it points to");
+  if (S_ISDIR(out.st_mode)) return Error::usage(output + " is a directory; name a file to write");
+  if (!S_ISREG(out.st_mode)) return Error::usage(output + " is not a regular file (a device or FIFO); refusing to replace it");
+  if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  for (auto in : inputs) {
+    struct stat st {};
+    if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+      return Error::usage(output + " is the input " + std::string(in) + "; writing it would destroy the source: name another output");
+  }
+  return {};
+}
+
 Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
   namespace fs = std::filesystem;
+  if (auto st = check_output(path); !st) return st;
   fs::path target(path);
   fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX.tmp")).string();
+  // ".NAME.XXXXXX.tmp" within NAME_MAX: a long name is cut (the temporary is renamed away anyway).
+  std::string base = target.filename().string();
+  constexpr size_t kExtra = 1 + 7 + 4;  // ".", ".XXXXXX", ".tmp"
+  if (base.size() + kExtra > NAME_MAX) base.resize(NAME_MAX - kExtra);
+  std::string tmpl = (dir / ("." + base + ".XXXXXX.tmp")).string();
   int fd = mkstemps(tmpl.data(), 4);
   if (fd < 0) return Error::io(path, std::string("cannot write: ") + std::strerror(errno));
   auto fail = [&](int err) {

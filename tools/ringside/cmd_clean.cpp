@@ -62,6 +62,9 @@ nlohmann::json report_json(const pipeline::CleanReport& r) {
 }
 
 int run_clean(const CleanArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
+  if (!a.plot.empty())
+    if (auto st = pipeline::check_output(a.plot, {a.input, a.output}); !st) return report(st.error());
   using namespace ringside::pipeline;
   if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) return report(Error::usage("--filter-hz must be a positive number of hertz"));
   auto take = read_take_gltf(a.input);

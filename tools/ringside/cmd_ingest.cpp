@@ -21,6 +21,7 @@ struct IngestArgs {
 };
 
 int run_ingest(const IngestArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
   using namespace ringside::pipeline;
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();

@@ -20,6 +20,7 @@ struct PackArgs {
 };
 
 int run_pack(const PackArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.repertoire, a.mesh}); !st) return report(st.error());
   using namespace ringside::pipeline;
   PackOptions o;
   o.repertoire = a.repertoire;

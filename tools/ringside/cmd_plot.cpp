@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/features.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
@@ -16,6 +17,7 @@ struct PlotArgs {
 };
 
 int run_plot(const PlotArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
   using namespace ringside::pipeline;
   auto take = read_take_gltf(a.input);
   if (!take) return report(take.error());

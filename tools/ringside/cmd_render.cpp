@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "cli.hpp"
+#include "ringside/pipeline/file_io.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/mesh_render.hpp"
 #include "ringside/skin/skinning.hpp"
@@ -23,6 +24,7 @@ struct RenderArgs {
 };
 
 int run_render(const RenderArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
   using namespace ringside::pipeline;
   auto bout = assets::load_bout(a.input);
   if (!bout) return report(bout.error());

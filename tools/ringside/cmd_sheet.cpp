@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
+#include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/contact_sheet.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
@@ -18,6 +19,7 @@ struct SheetArgs {
 };
 
 int run_sheet(const SheetArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
   using namespace ringside::pipeline;
   auto take = read_take_gltf(a.input);
   if (!take) return report(take.error());

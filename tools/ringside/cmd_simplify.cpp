@@ -25,6 +25,9 @@ nlohmann::json stats_json(const pipeline::ErrorStats& s) {
 }
 
 int run_simplify(const SimplifyArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
+  if (!a.report.empty())
+    if (auto st = pipeline::check_output(a.report, {a.input, a.output}); !st) return report(st.error());
   using namespace ringside::pipeline;
   const auto t0 = std::chrono::steady_clock::now();
   auto take = read_take_gltf(a.input);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -31,8 +32,15 @@ class MappedFile {
 // Reads a whole file; an unreadable path is an Io error "path: error: cannot read: <reason>".
 Result<std::string> read_file(const std::string& path);
 
+// Whether `output` may be written: a path is given, and it is not a symbolic link, a device, a FIFO,
+// a directory or a read-only file (each refused rather than replaced by a regular file), nor the
+// same file as any of `inputs` (same device and inode: writing would destroy the source).
+// write_file_atomic checks all but the inputs; commands call this before any work.
+Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs = {});
+
 // Writes `bytes` to `path` atomically: a temporary file beside it, flushed, then renamed over the
-// target. On any failure the temporary is removed and no file appears at `path`.
+// target. On any failure the temporary is removed and no file appears at `path`. The temporary's
+// name stays within NAME_MAX however long the target's is.
 Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
 // Same, for content given as consecutive pieces (written with writev, never concatenated).
 Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces);
