@@ -22,6 +22,21 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
+
+# Sanitizers for every library and executable (docs/reliability.md), e.g. -DRINGSIDE_SANITIZE=address,undefined.
+# Undefined behaviour stops the program (no recovery), so a test cannot pass over it.
+set(RINGSIDE_SANITIZE "" CACHE STRING "Instrument everything with these sanitizers (e.g. address,undefined)")
+if(RINGSIDE_SANITIZE)
+  add_compile_options(-fsanitize=${RINGSIDE_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RINGSIDE_SANITIZE})
+endif()
+# With RINGSIDE_BUILD_FUZZ (clang only), every library is also instrumented for libFuzzer's coverage.
+if(RINGSIDE_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RINGSIDE_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 warns falsely about std::string concatenation (GCC bug 105329).
   add_compile_options(-Wno-restrict)

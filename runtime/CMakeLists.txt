@@ -3,20 +3,21 @@
 # these, never the other way round.
 
 # Errors, the behaviour vocabulary, the seeded Rng.
-add_library(ringside_core STATIC core/error.cpp)
+add_library(ringside_core STATIC core/error.cpp core/file.cpp)
 target_include_directories(ringside_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 add_library(ringside::core ALIAS ringside_core)
 
 # tinygltf with Draco decoding, compiled once (see gltf/tinygltf_impl.cpp for why). Its include
 # folder (gltf_accessor.hpp) is visible only to targets that link it: the assets library privately,
 # and the pipeline's readers.
-add_library(ringside_tinygltf STATIC assets/gltf/tinygltf_impl.cpp)
-target_compile_options(ringside_tinygltf PRIVATE -w)
+add_library(ringside_tinygltf STATIC assets/gltf/tinygltf_impl.cpp assets/gltf/gltf_load.cpp)
+set_source_files_properties(assets/gltf/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS -w)
 target_include_directories(ringside_tinygltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf)
 # Ringside assets carry no images (materials are factors only), so stb is not compiled in.
+# Draco is decoded by gltf_load.cpp, which checks what tinygltf's decoder trusts (docs/reliability.md).
 target_compile_definitions(ringside_tinygltf PUBLIC
-  TINYGLTF_ENABLE_DRACO TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
-target_link_libraries(ringside_tinygltf PUBLIC nlohmann_json::nlohmann_json draco::draco_static)
+  TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+target_link_libraries(ringside_tinygltf PUBLIC ringside::core nlohmann_json::nlohmann_json draco::draco_static)
 add_library(ringside::tinygltf ALIAS ringside_tinygltf)
 
 # The animation core: skeleton, clip sampling, root motion, transitions, mirroring, actors, repertoire.

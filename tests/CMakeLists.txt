@@ -6,7 +6,8 @@ include(GoogleTest)
 
 # Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
 # ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
-# viewer (headless OpenGL on Mesa).
+# viewer (headless OpenGL on Mesa),
+# hostile (the generated hostile corpus, docs/reliability.md).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
 function(ringside_finish_tests)
   get_property(tests DIRECTORY PROPERTY TESTS)
@@ -111,6 +112,7 @@ gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "re
 
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+add_subdirectory(hostile)
 
 # The manifest's hashes match the installed takes.
 add_test(NAME takes.manifest_hashes COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-takes)

@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf_accessor.hpp"
+#include "gltf_load.hpp"
+#include "ringside/core/file.hpp"
 
 namespace ringside::assets {
 
@@ -26,17 +28,9 @@ using anim::Transform;
 
 Error bad(const std::string& path, const std::string& what) { return Error::input(path, 0, 0, what); }
 
+// A bout asset is self-contained: read from memory, it may name no external file (gltf_load.hpp).
 Result<tinygltf::Model> parse(std::string_view bytes, const std::string& path) {
-  tinygltf::TinyGLTF loader;
-  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);  // extras as JSON text
-  tinygltf::Model m;
-  std::string err, warn;
-  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
-  const bool ok = glb ? loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                    static_cast<unsigned>(bytes.size()))
-                      : loader.LoadASCIIFromString(&m, &err, &warn, bytes.data(), static_cast<unsigned>(bytes.size()), "");
-  if (!ok) return bad(path, "not a readable glTF file: " + err);
-  return m;
+  return load_gltf(bytes, path, GltfLoadOptions{});
 }
 
 nlohmann::json extras_of(const std::string& s) {
@@ -234,14 +228,12 @@ Result<MeshLod> read_lod(const tinygltf::Model& m, const std::string& path, int 
 }
 
 std::string read_all(const std::string& path, Status& st) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    st = Error::io(path, std::string("cannot read: ") + std::strerror(errno));
+  auto bytes = read_input_file(path);
+  if (!bytes) {
+    st = bytes.error();
     return {};
   }
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  return std::move(bytes).value();
 }
 
 }  // namespace

@@ -84,12 +84,12 @@ ringside_cli_test(error_units_undetectable ARGS ingest|${BVH}/good.bvh|-o|${OUT}
 ringside_cli_test(error_unreadable_input ARGS ingest|${BVH}/does_not_exist.bvh|-o|${OUT}/nothing.glb EXIT 3
                   STDERR "does_not_exist.bvh: error: cannot read: No such file or directory" NO_FILE ${OUT}/nothing.glb)
 ringside_cli_test(error_directory_input ARGS ingest|${BVH}|-o|${OUT}/dir.glb EXIT 3
-                  STDERR "bvh: error: cannot read: Is a directory" NO_FILE ${OUT}/dir.glb)
+                  STDERR "bvh: error: cannot read: is a directory" NO_FILE ${OUT}/dir.glb)
 ringside_cli_test(error_unwritable_output ARGS ingest|${BVH}/good.bvh|-o|${OUT}/no/such/dir/out.glb EXIT 3
                   STDERR "out.glb: error: cannot write: No such file or directory" NO_FILE ${OUT}/no/such/dir/out.glb)
 ringside_cli_test(error_inspect_missing ARGS inspect|${OUT}/missing.glb EXIT 3 STDERR "missing.glb: error: cannot read")
 ringside_cli_test(error_inspect_not_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb EXIT 1
-                  STDERR "not_gltf.glb: error: .*glTF")
+                  STDERR "not_gltf.glb:1:1: error: .*glTF")
 
 # The real takes, through the CLI.
 foreach(take Boxing_Toes 01_01 01_03)
@@ -126,8 +126,8 @@ ringside_cli_test(clean_not_a_take ARGS clean|${CMAKE_SOURCE_DIR}/README.md|-o|$
                   STDERR "README.md.*error" NO_FILE ${OUT}/bt_bad2.glb)
 # Outputs that would destroy data are refused before any work (docs/index.md, "Outputs").
 ringside_cli_test(output_is_input ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/Boxing_Toes.glb EXIT 2
-                  STDERR "Boxing_Toes.glb is the input .*would destroy the source")
-ringside_cli_test(output_is_device ARGS clean|${OUT}/Boxing_Toes.glb|-o|/dev/null EXIT 2 STDERR "/dev/null is not a regular file")
+                  STDERR "Boxing_Toes.glb: error: is the same file as the input .*would destroy the source")
+ringside_cli_test(output_is_device ARGS clean|${OUT}/Boxing_Toes.glb|-o|/dev/null EXIT 2 STDERR "/dev/null: error: is not a regular file")
 set_tests_properties(cli.output_is_input cli.output_is_device PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.clean_real cli.clean_json cli.clean_bad_hz PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.clean_real PROPERTIES FIXTURES_SETUP bt_clean)
@@ -303,7 +303,7 @@ ringside_cli_test(sim_zero_bouts ARGS sim|--assets|${MINI}/mini_bout.glb|--red|$
 ringside_cli_test(sim_bad_profile ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${XML}/bad_profile.xml|--blue|${PROF}/puncher.xml|--json|${OUT}/sim_bad.json
                   EXIT 1 STDERR "bad_profile.xml:3:3: error: profile.xsd" NO_FILE ${OUT}/sim_bad.json)
 ringside_cli_test(sim_not_a_bout ARGS sim|--assets|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--json|${OUT}/sim_nb.json
-                  EXIT 1 STDERR "not_gltf.glb: error: not a readable glTF" NO_FILE ${OUT}/sim_nb.json)
+                  EXIT 1 STDERR "not_gltf.glb:1:1: error: not a readable glTF" NO_FILE ${OUT}/sim_nb.json)
 ringside_cli_test(sim_missing_assets ARGS sim|--assets|${OUT}/no_such_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml
                   EXIT 3 STDERR "no_such_bout.glb: error: cannot read")
 ringside_cli_test(sim_learn_sharded ARGS ${SIM}|--learn|--shard|1/2|--json|${OUT}/sim_ls.json EXIT 2

@@ -1,5 +1,6 @@
 add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline ringside::assets)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline ringside::assets CLI11::CLI11)
+target_include_directories(ringside_fuzz_targets PRIVATE ${CMAKE_SOURCE_DIR}/tools/ringside)
 
 # Always: seeded mutations of the test data through every target, as a CTest case.
 add_executable(ringside_fuzz_smoke fuzz_smoke.cpp)
@@ -14,6 +15,11 @@ set_tests_properties(fuzz.smoke_gltf PROPERTIES FIXTURES_REQUIRED cli_glbs)
 add_test(NAME fuzz.smoke_gltf_meshopt COMMAND ringside_fuzz_smoke gltf 200 ${RINGSIDE_TEST_OUT}/unit/simplify_meshopt.glb)
 set_tests_properties(fuzz.smoke_gltf_meshopt PROPERTIES FIXTURES_REQUIRED unit_glbs)
 
+add_test(NAME fuzz.smoke_mesh COMMAND ringside_fuzz_smoke mesh 2000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_obj
+         ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_ply ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_off
+         ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_stl)
+add_test(NAME fuzz.smoke_numbers COMMAND ringside_fuzz_smoke numbers 20000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/values)
+
 # The bout loader: thousands of mutations of the project's mini bout asset (Draco, 3 LODs), and some
 # of the plain default bout.
 add_test(NAME fuzz.smoke_bout_mini COMMAND ringside_fuzz_smoke bout 3000 ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
@@ -26,11 +32,37 @@ ringside_finish_tests()
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
-  foreach(target bvh gltf xml bout)
+  foreach(target bvh gltf xml bout mesh numbers)
     add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
     target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
-    target_compile_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
-    target_link_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
+    # libFuzzer's main; the sanitizers come from RINGSIDE_SANITIZE, for the libraries as well.
+    target_link_options(ringside_fuzz_${target} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(ringside_fuzz_${target} PRIVATE ringside_fuzz_targets)
+  endforeach()
+  # Bounded libFuzzer runs in CI (RINGSIDE_FUZZ_SECONDS each; docs/reliability.md): seeds from the
+  # project's real files, a dictionary per format, new inputs kept in build/fuzz_corpus/TARGET.
+  set(RINGSIDE_FUZZ_SECONDS 60 CACHE STRING "Seconds of libFuzzer per target in the test suite")
+  set(_seeds_bvh ${CMAKE_SOURCE_DIR}/tests/data/bvh ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_take.bvh)
+  set(_seeds_xml ${CMAKE_SOURCE_DIR}/tests/data/xml ${CMAKE_SOURCE_DIR}/annotations/profiles
+                 ${CMAKE_SOURCE_DIR}/annotations/repertoire.xml ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
+                 ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
+  set(_seeds_gltf ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
+  set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
+  set(_seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh)
+  set(_seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers)
+  set(_dict_gltf gltf)
+  set(_dict_bout gltf)
+  foreach(target bvh gltf xml bout mesh numbers)
+    set(dict ${target})
+    if(DEFINED _dict_${target})
+      set(dict ${_dict_${target}})
+    endif()
+    set(corpus ${CMAKE_BINARY_DIR}/fuzz_corpus/${target})
+    file(MAKE_DIRECTORY ${corpus})
+    add_test(NAME fuzz.libfuzzer_${target}
+      COMMAND ringside_fuzz_${target} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096
+              -max_len=1200000 -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict
+              ${corpus} ${_seeds_${target}})
+    set_tests_properties(fuzz.libfuzzer_${target} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 900)
   endforeach()
 endif()

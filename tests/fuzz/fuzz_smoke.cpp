@@ -13,12 +13,23 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: fuzz_smoke bvh|gltf|xml|bout ITERATIONS SEED_FILE...\n");
+    std::fprintf(stderr, "usage: fuzz_smoke bvh|gltf|xml|bout|mesh|numbers ITERATIONS SEED_FILE...\n");
     return 2;
   }
   const std::string target = argv[1];
   const int iterations = std::atoi(argv[2]);
-  auto run = target == "bvh" ? &ringside::fuzz::bvh : target == "gltf" ? &ringside::fuzz::gltf : target == "bout" ? &ringside::fuzz::bout : &ringside::fuzz::xml;
+  using Target = void (*)(const std::uint8_t*, std::size_t);
+  Target run = target == "bvh"    ? &ringside::fuzz::bvh
+               : target == "gltf" ? &ringside::fuzz::gltf
+               : target == "bout" ? &ringside::fuzz::bout
+               : target == "mesh" ? &ringside::fuzz::mesh
+               : target == "numbers" ? &ringside::fuzz::numbers
+               : target == "xml"  ? &ringside::fuzz::xml
+                                  : nullptr;
+  if (!run) {
+    std::fprintf(stderr, "fuzz_smoke: error: unknown target %s\n", target.c_str());
+    return 2;
+  }
   std::mt19937 rng(1234567);
   size_t runs = 0;
   for (int f = 3; f < argc; ++f) {

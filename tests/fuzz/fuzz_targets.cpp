@@ -1,7 +1,16 @@
 #include "fuzz_targets.hpp"
 
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <string_view>
+
+#include "cli_numbers.hpp"
+#include "ringside/pipeline/mesh.hpp"
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/pipeline/annotations.hpp"
@@ -17,8 +26,8 @@ void bvh(const std::uint8_t* data, std::size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
   auto parsed = parse_bvh(text, "fuzz.bvh");
   if (!parsed) return;
-  // Keep ingest's work bounded: the reader accepts up to 1e8 frames of data that is really there.
-  if (parsed->joints.size() > 512 || parsed->motion.size() > (1u << 22)) return;
+  // No cap of its own: the reader's limits (kMaxBvhJoints, frames sized from the bytes) are what
+  // bound ingest, and the fuzzer must meet them as a user's file would.
   IngestOptions opt;
   opt.units.metres_per_unit = 0.01;  // skip unit detection failures: exercise the conversion
   opt.units.name = "cm";
@@ -54,6 +63,52 @@ void xml(const std::uint8_t* data, std::size_t size) {
   else if (kind == "profile") (void)read_profile(doc);
   else if (kind == "intentionTree") (void)read_intention_tree(doc);
   else if (kind == "takes") (void)read_manifest(doc);
+}
+
+void mesh(const std::uint8_t* data, std::size_t size) {
+  // OpenMesh reads files, and picks the reader by extension: the input's first byte picks one.
+  if (size < 1) return;
+  static const char* exts[] = {".obj", ".ply", ".off", ".stl"};
+  const std::string path = "/tmp/ringside_fuzz_mesh_" + std::to_string(::getpid()) + exts[data[0] % 4];
+  if (FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(data + 1, 1, size - 1, f);
+    std::fclose(f);
+  }
+  auto m = read_mesh_file(path);
+  std::remove(path.c_str());
+  if (!m) return;
+  // What the mesh stages rely on: every triangle names vertices that exist.
+  for (const auto& t : m->triangles)
+    for (auto i : t)
+      if (i >= m->vertices.size()) __builtin_trap();
+}
+
+void numbers(const std::uint8_t* data, std::size_t size) {
+  // Each line is one option value: through our parsers and through CLI11 with the CLI's checks.
+  std::string_view all(reinterpret_cast<const char*>(data), size);
+  for (int lines = 0; !all.empty() && lines < 16; ++lines) {
+    const size_t nl = std::min(all.find('\n'), all.size());
+    const std::string v(all.substr(0, nl));
+    all.remove_prefix(std::min(nl + 1, all.size()));
+    (void)parse_units(v);
+    (void)parse_up(v);
+    (void)parse_clip_time(v);
+    CLI::App app{"fuzz"};
+    auto* sub = app.add_subcommand("cmd");
+    double x = 0, y = 0;
+    int n = 0;
+    sub->add_option("--x", x)->check(CLI::PositiveNumber);
+    sub->add_option("--y", y)->check(CLI::Range(2.0, 50.0));
+    sub->add_option("--n", n)->check(CLI::Range(1, 100));
+    cli::require_finite_numbers(app);
+    const char* argv[] = {"fuzz", "cmd", "--x", v.c_str(), "--y", v.c_str(), "--n", v.c_str()};
+    try {
+      app.parse(8, const_cast<char**>(argv));
+      // What passes must be what the commands may rely on.
+      if (!std::isfinite(x) || !(x > 0) || !(y >= 2 && y <= 50) || n < 1 || n > 100) __builtin_trap();
+    } catch (const CLI::ParseError&) {
+    }
+  }
 }
 
 }  // namespace ringside::fuzz

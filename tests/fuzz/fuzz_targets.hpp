@@ -11,4 +11,6 @@ void bvh(const std::uint8_t* data, std::size_t size);   // parse_bvh, then inges
 void gltf(const std::uint8_t* data, std::size_t size);  // read_take_gltf_memory
 void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + schema + readers
 void bout(const std::uint8_t* data, std::size_t size);  // assets::load_bout_memory, then an actor steps
+void mesh(const std::uint8_t* data, std::size_t size);  // read_mesh_file (OpenMesh: OBJ, PLY, OFF, STL)
+void numbers(const std::uint8_t* data, std::size_t size);  // number options and values: CLI11 + our checks
 }  // namespace ringside::fuzz

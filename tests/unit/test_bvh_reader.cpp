@@ -283,14 +283,18 @@ TEST(BvhReader, ParallelParseEqualsSerialParse) {
   same(t.substr(0, t.size() * 3 / 4), false);
 }
 
-TEST(BvhReader, DeepNestingIsParsedWithoutRecursion) {
-  // 200,000 nested joints: a recursive reader would overflow its stack.
-  const int n = 200000;
-  std::string t = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
-  t.reserve(static_cast<size_t>(n) * 40);
-  for (int i = 1; i < n; ++i) t += "JOINT j\n{\nOFFSET 0 1 0\n";
-  for (int i = 0; i < n; ++i) t += "}\n";
-  t += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+TEST(BvhReader, DeepNestingIsParsedWithoutRecursionUpToTheJointLimit) {
+  // Joints nested kMaxBvhJoints deep parse (a recursive reader would need that much stack); 200,000
+  // nested joints are refused at the limit, with the line, and without recursion either.
+  auto nested = [](int n) {
+    std::string t = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    t.reserve(static_cast<size_t>(n) * 40);
+    for (int i = 1; i < n; ++i) t += "JOINT j\n{\nOFFSET 0 1 0\n";
+    for (int i = 0; i < n; ++i) t += "}\n";
+    return t + "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n";
+  };
+  const int n = static_cast<int>(kMaxBvhJoints);
+  const std::string t = nested(n);
   auto r = parse_bvh(t, "deep.bvh");
   ASSERT_TRUE(r.ok()) << r.error().format();
   EXPECT_EQ(r->joints.size(), static_cast<size_t>(n));
@@ -298,4 +302,8 @@ TEST(BvhReader, DeepNestingIsParsedWithoutRecursion) {
   auto truncated = parse_bvh(t.substr(0, t.find("MOTION") - 400), "deep.bvh");
   ASSERT_FALSE(truncated.ok());
   EXPECT_NE(truncated.error().where.message.find("unexpected end of file inside joint 'j'"), std::string::npos);
+  auto huge = parse_bvh(nested(200000), "huge.bvh");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().where.line, 3 * n + 3);  // the JOINT keyword of joint kMaxBvhJoints + 1
+  EXPECT_NE(huge.error().where.message.find("more than 4096 joints"), std::string::npos) << huge.error().format();
 }

@@ -85,7 +85,7 @@ TEST(Lint, DefaultRepertoireHasNoErrorsOnlyTheOptionalActionsTheTakeLacks) {
 TEST(Lint, TakeManifestSchemaRejectsBrokenFiles) {
   const std::string head = "<?xml version=\"1.0\"?>\n<takes>\n";
   const std::string take =
-      "  <take id=\"t\" format=\"bvh\" package=\"p\" path=\"/x.bvh\" sha256=\"%SHA%\">\n"          // 3
+      "  <take id=\"t\" format=\"bvh\" package=\"p\" path=\"/usr/share/assimp/models/BVH/x.bvh\" sha256=\"%SHA%\">\n"          // 3
       "    <source>s</source><licence spdx=\"MIT\">l</licence><upAxis value=\"%UP%\">u</upAxis>\n"  // 4
       "    <units value=\"cm\">c</units><frameRate hz=\"100\" frames=\"%FRAMES%\">r</frameRate>\n"  // 5
       "  </take>\n";

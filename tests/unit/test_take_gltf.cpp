@@ -99,7 +99,7 @@ TEST(FileIo, OutputsThatWouldDestroyDataAreRefused) {
     EXPECT_EQ(st.error().kind, kind) << st.error().format();
     EXPECT_NE(st.error().format().find(words), std::string::npos) << st.error().format();
   };
-  refused("", {}, ErrorKind::Usage, "no output path");
+  refused("", {}, ErrorKind::Usage, "output path is empty");
   refused(source, {source}, ErrorKind::Usage, "would destroy the source");
   // The same file by another name (a hard link) is the same inode.
   fs::create_hard_link(source, dir / "alias.bvh");

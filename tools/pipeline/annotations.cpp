@@ -2,6 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -96,6 +99,39 @@ Manifest read_manifest(const XmlDocument& doc) {
   return m;
 }
 
+std::vector<std::string> take_roots(const std::string& manifest_path) {
+  std::vector<std::string> roots{std::filesystem::path(manifest_path).parent_path().lexically_normal().string(),
+                                 "/usr/share/assimp/models"};
+  if (roots[0].empty()) roots[0] = ".";
+  if (const char* extra = std::getenv("RINGSIDE_TAKE_ROOTS"))
+    for (std::string_view rest(extra); !rest.empty();) {
+      const size_t colon = std::min(rest.find(':'), rest.size());
+      if (colon > 0) roots.emplace_back(rest.substr(0, colon));
+      rest.remove_prefix(std::min(colon + 1, rest.size()));
+    }
+  return roots;
+}
+
+std::string take_path_problem(const ManifestTake& t, const std::string& manifest_path) {
+  namespace fs = std::filesystem;
+  std::string ext = fs::path(t.path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".bvh") return "take '" + t.id + "': " + t.path + " is not a BVH file (a take's path must end in .bvh)";
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(t.path, ec);
+  if (ec) return "take '" + t.id + "': cannot resolve " + t.path;
+  std::string tried;
+  for (const auto& root : take_roots(manifest_path)) {
+    const fs::path r = fs::weakly_canonical(root, ec);
+    if (ec) continue;
+    const auto rel = real.lexically_relative(r);
+    if (!rel.empty() && *rel.begin() != ".." && rel.is_relative()) return {};
+    tried += (tried.empty() ? "" : ", ") + r.string();
+  }
+  return "take '" + t.id + "': " + t.path + " is outside the folders takes may come from (" + tried +
+         "; add one to RINGSIDE_TAKE_ROOTS, separated by ':')";
+}
+
 Result<Manifest> load_manifest(const std::string& path) {
   auto text = read_file(path);
   if (!text) return text.error();
@@ -105,7 +141,13 @@ Result<Manifest> load_manifest(const std::string& path) {
     findings.push_back(doc.at(doc.root(), Severity::Error, "not a take manifest (root element <" + xml_name(doc.root()) + ">)"));
   if (findings.empty()) doc.validate(schema_for("takes"), "takes.xsd", findings);
   if (!findings.empty()) return Error{ErrorKind::BadInput, findings.front()};
-  return read_manifest(doc);
+  Manifest m = read_manifest(doc);
+  for (const auto& t : m.takes)
+    if (auto why = take_path_problem(t, path); !why.empty()) {
+      Diagnostic d = doc.at_line(t.line, Severity::Error, why, "path");
+      return Error{ErrorKind::BadInput, d};
+    }
+  return m;
 }
 
 std::optional<ClipTime> parse_clip_time(const std::string& text) {

@@ -414,7 +414,8 @@ std::vector<std::pair<int, double>> influences_at(const BodyShape& body, const g
     const double u = std::clamp((f - dmin) / c, 0.0, 1.0);
     const double k = (1 - u) * (1 - u) * (1 - u);
     if (k <= 0) continue;
-    auto it = std::find_if(w.begin(), w.end(), [&](const auto& e) { return e.first == node; });
+    const int n = node;  // C++20 lambdas may not capture a structured binding in clang 14
+    auto it = std::find_if(w.begin(), w.end(), [n](const auto& e) { return e.first == n; });
     if (it == w.end()) w.emplace_back(node, k);
     else it->second += k;
   }

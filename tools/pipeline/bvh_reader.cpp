@@ -218,6 +218,9 @@ class Reader {
       const int kw_line = line_;
       auto name = rest_of_line();
       if (name.empty()) fail_at(kw, std::string(kw) + " without a name");
+      if (!valid_utf8(name)) fail_at(kw, std::string(kw) + " name is not valid UTF-8 (glTF and JSON names must be)");
+      if (file.joints.size() >= kMaxBvhJoints)
+        fail_at(kw, "more than " + std::to_string(kMaxBvhJoints) + " joints (the limit, docs/reliability.md)");
       const int index = static_cast<int>(file.joints.size());
       file.joints.push_back({});
       file.joints[index].name = std::string(name);
@@ -291,6 +294,8 @@ class Reader {
     skip_blanks();
     auto w = word();
     if (!iequals(w, "Site")) fail_at(end_kw, "expected 'End Site'");
+    if (file.end_sites.size() >= kMaxBvhJoints)
+      fail_at(end_kw, "more than " + std::to_string(kMaxBvhJoints) + " End Sites (the limit, docs/reliability.md)");
     expect_open_brace("End Site");
     skip_space();
     auto o = word();
@@ -440,6 +445,7 @@ class Reader {
     skip_blanks();
     const char* s = p_;
     int frames_line = line_;
+    const int frames_col = column_of(s);
     double frames = number("frame count");
     if (frames != std::floor(frames) || frames < 0 || frames > 1e8)
       fail_line_col(frames_line, column_of(s), "frame count must be a whole number, found " + std::string(s, p_));
@@ -450,6 +456,8 @@ class Reader {
     int time_line = line_;
     double ft = number("frame time");
     if (ft <= 0) fail_line_col(time_line, column_of(ts), "frame time must be positive, found " + std::string(ts, p_));
+    if (!(ft >= kMinFrameTime && ft <= kMaxFrameTime))
+      fail_line_col(time_line, column_of(ts), "frame time must be between 0.00001 and 10 seconds, found " + std::string(ts, p_));
     file.frame_time = ft;
     const int n = static_cast<int>(frames);
     const int cc = channel_count_;
@@ -457,6 +465,14 @@ class Reader {
     skip_blanks();
     if (p_ < end_ && *p_ != '\n' && *p_ != '\r')
       fail("unexpected text after the frame time");
+    // Size the motion from the bytes that are there, not from the header: every frame takes at least
+    // a line break, and every value a character and a separator.
+    // (Small takes go on to the precise message below, which says where the data ends.)
+    const size_t room = static_cast<size_t>(end_ - p_) / (2 * static_cast<size_t>(std::max(cc, 1))) + 1;
+    if (static_cast<size_t>(n) > room && static_cast<size_t>(n) * std::max(cc, 1) > (size_t(1) << 20))
+      fail_line_col(frames_line, frames_col,
+                    "the header declares " + std::to_string(n) + " frames, but the " + std::to_string(end_ - p_) +
+                        " bytes of motion data hold at most " + std::to_string(room) + ": truncated file?");
     file.motion.resize(static_cast<size_t>(n) * cc);
     // Large takes are parsed in two halves at once (split at a line start); the halves fill disjoint
     // rows and the first error in file order wins, so the result is the same as a serial parse.

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <vector>
 #include <unistd.h>
+#include <signal.h>
+#include <cstdlib>
 
 #include <cerrno>
 #include <cstdio>
@@ -20,27 +22,22 @@
 namespace ringside::pipeline {
 
 Result<MappedFile> MappedFile::open(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error::io(path, std::string("cannot read: ") + std::strerror(errno));
-  struct stat st;
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
-    ::close(fd);
-    return Error::io(path, std::string("cannot read: ") + std::strerror(err ? err : EINVAL));
-  }
+  size_t size = 0;
+  auto fd = open_input_file(path, size);
+  if (!fd) return fd.error();
   MappedFile f;
-  f.size_ = static_cast<size_t>(st.st_size);
+  f.size_ = size;
   if (f.size_ > 0) {
-    void* p = ::mmap(nullptr, f.size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    void* p = ::mmap(nullptr, f.size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, *fd, 0);
     if (p == MAP_FAILED) {
       int err = errno;
-      ::close(fd);
+      ::close(*fd);
       return Error::io(path, std::string("cannot read: ") + std::strerror(err));
     }
     f.data_ = static_cast<const char*>(p);
     f.mapped_ = true;
   }
-  ::close(fd);
+  ::close(*fd);
   return f;
 }
 
@@ -62,72 +59,71 @@ MappedFile::~MappedFile() {
   if (mapped_) ::munmap(const_cast<char*>(data_), size_);
 }
 
-Result<std::string> read_file(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error::io(path, std::string("cannot read: ") + std::strerror(errno));
-  struct stat st;
-  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
-    ::close(fd);
-    return Error::io(path, std::string("cannot read: ") + std::strerror(err));
-  }
-  std::string data;
-  // Regular files are read in one go into a buffer of their size; pipes and the like grow as read.
-  size_t cap = S_ISREG(st.st_mode) ? static_cast<size_t>(st.st_size) + 1 : (1 << 16);
-  data.resize(cap);
-  size_t used = 0;
-  for (;;) {
-    if (used == data.size()) data.resize(data.size() * 2);
-    ssize_t n = ::read(fd, data.data() + used, data.size() - used);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      int err = errno;
-      ::close(fd);
-      return Error::io(path, std::string("cannot read: ") + std::strerror(err));
-    }
-    if (n == 0) break;
-    used += static_cast<size_t>(n);
-  }
-  ::close(fd);
-  data.resize(used);
-  return data;
-}
+Result<std::string> read_file(const std::string& path) { return read_input_file(path); }
 
 Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
-  if (output.empty()) return Error::usage("no output path given (-o is empty)");
+  if (output.empty()) return Error::usage("the output path is empty (-o \"\"); name a file to write");
   struct stat out {};
   if (::lstat(output.c_str(), &out) != 0) {
     if (errno == ENOENT) return {};  // a new file
     return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
   }
-  if (S_ISLNK(out.st_mode)) return Error::usage(output + " is a symbolic link; name the file it points to");
-  if (S_ISDIR(out.st_mode)) return Error::usage(output + " is a directory; name a file to write");
-  if (!S_ISREG(out.st_mode)) return Error::usage(output + " is not a regular file (a device or FIFO); refusing to replace it");
+  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
+  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
+  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
   if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
   for (auto in : inputs) {
     struct stat st {};
     if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
-      return Error::usage(output + " is the input " + std::string(in) + "; writing it would destroy the source: name another output");
+      return Error::usage(output, "is the same file as the input " + std::string(in) + "; writing it would destroy the source: name another output");
   }
   return {};
 }
 
-Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
+namespace {
+
+// Removes ".BASE.PID[.XXXXXX].tmp" files in `dir` whose writer (PID) is no longer running: what a
+// run killed between creating its temporary and renaming it left behind.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& base) {
+  std::error_code ec;
+  const std::string prefix = "." + base + ".";
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= prefix.size() + 4 || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    const size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || (digits != std::string::npos && rest[digits] != '.')) continue;
+    const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      std::filesystem::remove(e.path(), ec);
+  }
+}
+
+}  // namespace
+
+// Writes `pieces` to a new temporary beside `path` and returns its name; nothing is left behind on
+// failure.
+Result<std::string> stage_temporary(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
   namespace fs = std::filesystem;
-  if (auto st = check_output(path); !st) return st;
+  if (auto st = check_output(path); !st) return st.error();
   fs::path target(path);
   fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  // ".NAME.XXXXXX.tmp" within NAME_MAX: a long name is cut (the temporary is renamed away anyway).
+  // ".NAME.PID.XXXXXX.tmp" within NAME_MAX: a long name is cut (the temporary is renamed away
+  // anyway). The PID lets a later run remove what a killed one left behind.
   std::string base = target.filename().string();
-  constexpr size_t kExtra = 1 + 7 + 4;  // ".", ".XXXXXX", ".tmp"
-  if (base.size() + kExtra > NAME_MAX) base.resize(NAME_MAX - kExtra);
-  std::string tmpl = (dir / ("." + base + ".XXXXXX.tmp")).string();
+  const std::string pid = std::to_string(::getpid());
+  const size_t extra = 1 + 1 + pid.size() + 7 + 4;  // ".", ".PID", ".XXXXXX", ".tmp"
+  if (base.size() + extra > NAME_MAX) base.resize(NAME_MAX - extra);
+  remove_stale_temporaries(dir, base);
+  std::string tmpl = (dir / ("." + base + "." + pid + ".XXXXXX.tmp")).string();
   int fd = mkstemps(tmpl.data(), 4);
   if (fd < 0) return Error::io(path, std::string("cannot write: ") + std::strerror(errno));
-  auto fail = [&](int err) {
+  auto fail = [&](int err) -> Error {
     ::close(fd);
     std::remove(tmpl.c_str());
-    return Status(Error::io(path, std::string("cannot write: ") + std::strerror(err)));
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
   };
   // writev in batches of IOV_MAX, resuming after short writes.
   std::vector<iovec> iov;
@@ -160,12 +156,48 @@ Status write_file_atomic(const std::string& path, std::span<const std::span<cons
     std::remove(tmpl.c_str());
     return Error::io(path, std::string("cannot write: ") + std::strerror(err));
   }
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+  return tmpl;
+}
+
+Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
+  auto tmp = stage_temporary(path, pieces);
+  if (!tmp) return tmp.error();
+  if (std::rename(tmp->c_str(), path.c_str()) != 0) {
     int err = errno;
-    std::remove(tmpl.c_str());
+    std::remove(tmp->c_str());
     return Error::io(path, std::string("cannot write: ") + std::strerror(err));
   }
   return {};
+}
+
+Status OutputSet::add(const std::string& path, std::string_view bytes) {
+  std::span<const std::uint8_t> one[1] = {
+      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())};
+  auto tmp = stage_temporary(path, std::span<const std::span<const std::uint8_t>>(one));
+  if (!tmp) {
+    discard();
+    return tmp.error();
+  }
+  staged_.push_back({path, std::move(tmp).value()});
+  return {};
+}
+
+Status OutputSet::commit() {
+  for (size_t i = 0; i < staged_.size(); ++i)
+    if (std::rename(staged_[i].second.c_str(), staged_[i].first.c_str()) != 0) {
+      const int err = errno;
+      const std::string failed = staged_[i].first;
+      staged_.erase(staged_.begin(), staged_.begin() + static_cast<long>(i));  // those are in place now
+      discard();
+      return Error::io(failed, std::string("cannot write: ") + std::strerror(err));
+    }
+  staged_.clear();
+  return {};
+}
+
+void OutputSet::discard() {
+  for (const auto& [target, tmp] : staged_) std::remove(tmp.c_str());
+  staged_.clear();
 }
 
 Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {

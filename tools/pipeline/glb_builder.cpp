@@ -114,7 +114,7 @@ std::string GlbBuilder::header_and_json() {
     bin_size_ += pad;
   }
   if (bin_size_) doc_["buffers"] = nlohmann::json::array({{{"byteLength", bin_size_}}});
-  std::string json = doc_.dump();
+  std::string json = doc_.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   while (json.size() % 4) json.push_back(' ');
   const std::uint32_t json_len = static_cast<std::uint32_t>(json.size());
   const std::uint32_t bin_len = static_cast<std::uint32_t>(bin_size_);

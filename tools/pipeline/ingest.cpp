@@ -49,6 +49,9 @@ std::string lower(std::string_view s) {
 
 }  // namespace
 
+// The largest length ingest writes: far beyond any capture volume, far inside float's range.
+constexpr double kMaxMetres = 1e4;
+
 Result<UnitSpec> parse_units(std::string_view text) {
   std::string t = lower(text);
   if (t == "auto") return UnitSpec{};
@@ -56,10 +59,10 @@ Result<UnitSpec> parse_units(std::string_view text) {
     if (t == u.name) return UnitSpec{u.metres, u.name};
   double v = 0;
   auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec == std::errc() && ptr == t.data() + t.size() && std::isfinite(v) && v > 0)
+  if (ec == std::errc() && ptr == t.data() + t.size() && v >= 1e-6 && v <= 1e3)
     return UnitSpec{v, std::string(text)};
   return Error::usage("--units: '" + std::string(text) +
-                      "' is not auto, m, cm, mm, in, ft, cmu or a positive number of metres per unit");
+                      "' is not auto, m, cm, mm, in, ft, cmu or a number of metres per unit from 1e-6 to 1000");
 }
 
 Result<std::optional<Axis>> parse_up(std::string_view text) {
@@ -463,6 +466,29 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
   }
   rep.standing_height_m = rep.standing_height_units * rep.metres_per_unit;
   const double s = rep.metres_per_unit;
+  // Every length that reaches the output must be a float a glTF reader accepts, and a figure's:
+  // an OFFSET or a position beyond kMaxMetres is a broken file, not a take (docs/reliability.md).
+  for (const auto& j : bvh.joints)
+    for (double v : j.offset)
+      if (!(std::abs(v * s) <= kMaxMetres))
+        return Error::input(bvh.path, j.line, 0, "joint '" + j.name + "' has an OFFSET " + fmt("%.4g", v * s) +
+                                                     " m long; lengths beyond " + fmt("%g", kMaxMetres) + " m are refused");
+  for (const auto& e : bvh.end_sites)
+    for (double v : e.offset)
+      if (!(std::abs(v * s) <= kMaxMetres))
+        return Error::input(bvh.path, e.line, 0, "End Site OFFSET " + fmt("%.4g", v * s) + " m long; lengths beyond " +
+                                                     fmt("%g", kMaxMetres) + " m are refused");
+  for (const auto& j : bvh.joints)
+    for (size_t c = 0; c < j.channels.size(); ++c) {
+      if (is_rotation(j.channels[c])) continue;
+      for (int f = 0; f < bvh.frame_count; ++f) {
+        const double v = bvh.motion[static_cast<size_t>(f) * bvh.channel_count + j.first_channel + c] * s;
+        if (!(std::abs(v) <= kMaxMetres))
+          return Error::input(bvh.path, j.line, 0, "joint '" + j.name + "': " + to_string(j.channels[c]) + " at frame " +
+                                                       std::to_string(f + 1) + " is " + fmt("%.4g", v) + " m; positions beyond " +
+                                                       fmt("%g", kMaxMetres) + " m are refused");
+      }
+    }
 
   // Facing.
   if (options.auto_facing) {

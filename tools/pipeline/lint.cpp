@@ -62,6 +62,10 @@ struct Linter {
     std::set<std::string> paths;
     for (const auto& t : m.takes) {
       if (!paths.insert(t.path).second) warning(t.line, "duplicate-path", "take '" + t.id + "' repeats the path " + t.path, "path");
+      if (auto why = take_path_problem(t, doc.path()); !why.empty()) {
+        error(t.line, "take-path", why, "path");
+        continue;  // never hash (or otherwise read) a file outside the allowed folders
+      }
       if (opt.check_hashes) check_take_file(t, t.line, "sha256");
       // Cleaning choices that cannot work on this take (docs/clean.md).
       if (t.clean.present && t.clean.filter && t.clean.filter_hz > 0 && t.frame_rate > 0 && t.clean.filter_hz >= 0.45 * t.frame_rate)
@@ -83,7 +87,12 @@ struct Linter {
     const std::string mpath = r.manifest_path();
     auto loaded = load_manifest(mpath);
     if (!loaded) {
-      error(r.line, "manifest", "cannot use the take manifest " + mpath + ": " + loaded.error().format(), "manifest");
+      // A problem inside the manifest is reported at its own file and line (what is wrong is
+      // there); a manifest that cannot be read at all, at the repertoire's manifest attribute.
+      if (loaded.error().where.line > 0)
+        add(loaded.error().where, "manifest");
+      else
+        error(r.line, "manifest", "cannot use the take manifest " + mpath + ": " + loaded.error().format(), "manifest");
     } else {
       manifest = std::move(loaded).value();
     }

@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gltf_accessor.hpp"
+#include "gltf_load.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/pack.hpp"
 #include "ringside/pipeline/skinned_mesh.hpp"
@@ -40,13 +41,12 @@ glm::dmat4 node_matrix(const tinygltf::Node& n) {
 }  // namespace
 
 Result<SkinnedMesh> read_gltf_mesh(const std::string& path, const Take& take, bool* skinned) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model m;
-  std::string err, warn;
-  const bool glb = lower_ext(path) == ".glb";
-  if (auto f = read_file(path); !f) return f.error();
-  const bool ok = glb ? loader.LoadBinaryFromFile(&m, &err, &warn, path) : loader.LoadASCIIFromFile(&m, &err, &warn, path);
-  if (!ok) return Error::input(path, 0, 0, "not a readable glTF file: " + err);
+  auto file = read_file(path);
+  if (!file) return file.error();
+  auto loaded = assets::load_gltf(file.value(), path, assets::GltfLoadOptions{assets::folder_of(path), false});
+  if (!loaded) return loaded.error();
+  const tinygltf::Model& m = loaded.value();
+  std::string err;
   // The mesh node: the first skinned one, else the first with a mesh.
   int node = -1;
   for (size_t i = 0; i < m.nodes.size() && node < 0; ++i)

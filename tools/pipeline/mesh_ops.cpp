@@ -3,8 +3,12 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
+#include <sstream>
+#include <string_view>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
@@ -14,6 +18,7 @@
 
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/mesh.hpp"
+#include "ringside/pipeline/format.hpp"
 
 namespace ringside::pipeline {
 
@@ -221,10 +226,173 @@ std::vector<glm::dvec3> vertex_normals(const TriangleMesh& m) {
   return n;
 }
 
+namespace {
+
+// OpenMesh sizes its arrays from a PLY or OFF header's counts before reading a vertex, so a 100-byte
+// file declaring 2*10^9 vertices asks for tens of gigabytes. The counts are checked against the
+// bytes that are there first: every vertex or face takes at least 2 bytes of text or 4 of binary.
+// Lines of a text file from a byte offset, with their 1-based numbers; blank lines and '#' comments
+// are skipped.
+struct LineCursor {
+  std::string_view text;
+  size_t at = 0;
+  int line = 0;
+  bool next(std::string_view& out) {
+    while (at < text.size()) {
+      const size_t nl = std::min(text.find('\n', at), text.size());
+      std::string_view l = text.substr(at, nl - at);
+      at = nl + 1;
+      ++line;
+      while (!l.empty() && (l.front() == ' ' || l.front() == '\t')) l.remove_prefix(1);
+      if (l.empty() || l.front() == '#' || l == "\r") continue;
+      out = l;
+      return true;
+    }
+    return false;
+  }
+};
+
+// OpenMesh's ASCII OFF and PLY readers take a face line's first number as its vertex count and
+// loop or allocate on it unchecked (a count of -9344273 hangs them). Every face line is checked
+// first: a count from 3 to 255, and that many indices on the line, each a whole number below the
+// vertex count (a negative or garbled index sends them past their arrays).
+Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertices, const std::string& path) {
+  std::string_view l;
+  for (double i = 0; i < skip; ++i)
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last vertex: truncated?");
+  for (double f = 0; f < faces; ++f) {
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last face: truncated?");
+    std::istringstream w{std::string(l)};
+    long k = 0;
+    if (!(w >> k) || k < 3 || k > 255)
+      return Error::input(path, c.line, 0, "a face's vertex count must be from 3 to 255, found '" + printable(std::string(l.substr(0, 20))) + "'");
+    for (long v = 0; v < k; ++v) {
+      std::string token;
+      if (!(w >> token)) return Error::input(path, c.line, 0, "the face lists fewer than its " + std::to_string(k) + " vertices");
+      char* end = nullptr;
+      const double index = std::strtod(token.c_str(), &end);
+      if (*end != '\0' || token.find_first_not_of("0123456789") != std::string::npos || !(index < vertices))
+        return Error::input(path, c.line, 0, "vertex index '" + printable(token.substr(0, 20)) + "' is not a whole number below the " +
+                                                 format_number(vertices, "%.0f") + " vertices");
+    }
+  }
+  return {};
+}
+
+Status check_mesh_header(std::string_view bytes, const std::string& path) {
+  auto too_many = [&](double count, const char* what, int line) -> Status {
+    if (count <= static_cast<double>(bytes.size()) / 2) return {};
+    return Error::input(path, line, 0, "the header declares " + format_number(count, "%.0f") + " " + what + ", but the file is " +
+                                           std::to_string(bytes.size()) + " bytes: truncated or not a mesh?");
+  };
+  std::istringstream in{std::string(bytes.substr(0, std::min<size_t>(bytes.size(), 1 << 16)))};
+  std::string line;
+  int n = 0;
+  if (bytes.substr(0, 3) == "ply") {
+    // OpenMesh's PLY header reader loops forever when the file ends inside the header, so the
+    // header is read here first: known keywords only, a known format, closed by end_header.
+    // (It also crashes on a property before any element, and on malformed lines: all refused here.)
+    static const std::set<std::string> types = {"char",  "uchar", "short", "ushort",  "int",     "uint",
+                                                "float", "double", "int8", "uint8",   "int16",   "uint16",
+                                                "int32", "uint32", "float32", "float64"};
+    bool closed = false, in_element = false, ascii = false;
+    struct Element {
+      std::string name;
+      double count;
+      bool list_first = false;
+      int properties = 0;
+    };
+    std::vector<Element> elements;
+    while (std::getline(in, line) && ++n < 1000) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::istringstream w(line);
+      std::vector<std::string> tok;
+      for (std::string t; w >> t;) tok.push_back(t);
+      const std::string kw = tok.empty() ? std::string() : tok[0];
+      auto bad_line = [&](const std::string& why) {
+        return Error::input(path, n, 0, "PLY header line '" + printable(line.substr(0, 60)) + "': " + why);
+      };
+      if (kw == "end_header" && tok.size() == 1) {
+        closed = true;
+        break;
+      }
+      if (n == 1) {
+        if (kw != "ply" || tok.size() != 1) return bad_line("a PLY file starts with the line 'ply'");
+        continue;
+      }
+      if (kw == "comment" || kw == "obj_info") continue;
+      if (kw == "format") {
+        if (tok.size() != 3 || tok[2] != "1.0" ||
+            (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+          return bad_line("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+        ascii = tok[1] == "ascii";
+        continue;
+      }
+      if (kw == "element") {
+        char* end = nullptr;
+        const double count = tok.size() == 3 ? std::strtod(tok[2].c_str(), &end) : -1;
+        if (tok.size() != 3 || *end != '\0' || !(count >= 0) || count != std::floor(count))
+          return bad_line("expected 'element NAME COUNT'");
+        if (auto st = too_many(count, (tok[1] + " elements").c_str(), n); !st) return st;
+        in_element = true;
+        elements.push_back({tok[1], count});
+        continue;
+      }
+      if (kw == "property") {
+        if (!in_element) return bad_line("a property before any element");
+        const bool list = tok.size() == 5 && tok[1] == "list" && types.count(tok[2]) && types.count(tok[3]);
+        if (!list && !(tok.size() == 3 && types.count(tok[1])))
+          return bad_line("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+        if (elements.back().properties++ == 0) elements.back().list_first = list;
+        continue;
+      }
+      return bad_line("not one of ply, format, comment, element, property, end_header");
+    }
+    if (!closed) return Error::input(path, n, 0, "the PLY header is not closed by end_header (truncated file?)");
+    if (ascii) {
+      const size_t body = bytes.find("end_header");
+      LineCursor c{bytes, bytes.find('\n', body) + 1, n};
+      double skip = 0, vertices = 0;
+      for (const auto& e : elements)
+        if (e.name == "vertex") vertices = e.count;
+      for (const auto& e : elements) {
+        if (e.name == "face" && e.list_first && e.properties == 1) {
+          if (auto st = check_ascii_faces(c, skip, e.count, vertices, path); !st) return st;
+          skip = 0;
+        } else {
+          skip += e.count;
+        }
+      }
+    }
+  } else if (bytes.find("OFF") < 8) {
+    LineCursor c{bytes};
+    std::string_view l;
+    if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
+      return Error::input(path, c.line, 0, "an OFF file starts with the line 'OFF'");
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the OFF file ends before its counts");
+    std::istringstream w{std::string(l)};
+    double v = -1, f = -1;
+    if (!(w >> v >> f) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
+      return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
+    if (auto st = too_many(v, "vertices", c.line); !st) return st;
+    if (auto st = too_many(f, "faces", c.line); !st) return st;
+    if (auto st = check_ascii_faces(c, v, f, v, path); !st) return st;
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<TriangleMesh> read_mesh_file(const std::string& path) {
-  if (auto bytes = read_file(path); !bytes) return bytes.error();  // a clear error for a missing file
+  auto bytes = read_file(path);  // a clear error for a missing file or a device
+  if (!bytes) return bytes.error();
+  if (auto st = check_mesh_header(bytes.value(), path); !st) return st.error();
   OMesh om;
   OpenMesh::IO::Options opt;
+  // OpenMesh writes its own diagnostics to stderr; ours (below) say what failed, with the path.
+  omerr().disable();
+  omlog().disable();
+  omout().disable();
   if (!OpenMesh::IO::read_mesh(om, path, opt))
     return Error::input(path, 0, 0, "cannot read the mesh (OpenMesh reads OBJ, PLY, OFF and STL; is it one?)");
   if (om.n_faces() == 0) return Error::input(path, 0, 0, "the mesh has no faces");

@@ -44,7 +44,7 @@ Result<Glb> split(std::string_view glb, const std::string& path) {
 
 std::string assemble(const nlohmann::json& j, std::string bin) {
   bin.resize(align4(bin.size()), '\0');
-  std::string json = j.dump();
+  std::string json = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   json.resize(align4(json.size()), ' ');
   std::string out;
   auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_accessor.hpp"
+#include "gltf_load.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/glb_builder.hpp"
 #include "ringside/pipeline/meshopt.hpp"
@@ -140,6 +141,65 @@ nlohmann::json parse_extras(const std::string& s) {
   return j.is_discarded() ? nlohmann::json::object() : j;
 }
 
+// The types of the Ringside extras the pipeline reads (docs/pack.md): checked once here, so that no
+// reader further on meets a string where it expects a number ("frameRate": "fast") or a non-finite
+// number. Unknown keys are left alone (other tools may add their own).
+enum class Kind { Number, String, Bool, Object, Array, NameOrObject };
+struct Expect {
+  const char* key;
+  Kind kind;
+  const Expect* members = nullptr;  // for objects, and for the objects of an array
+};
+constexpr Expect kEvent[] = {{"type", Kind::String}, {"time", Kind::Number}, {"duration", Kind::Number},
+                             {"joint", Kind::String}, {"target", Kind::String}, {nullptr, Kind::Number}};
+constexpr Expect kContact[] = {{"joint", Kind::String}, {"foot", Kind::String}, {"start", Kind::Number},
+                               {"end", Kind::Number}, {nullptr, Kind::Number}};
+constexpr Expect kTrim[] = {{"sourceStart", Kind::Number}, {"sourceEnd", Kind::Number}, {nullptr, Kind::Number}};
+constexpr Expect kClean[] = {{"contacts", Kind::Array, kContact}, {"trim", Kind::Object, kTrim}, {nullptr, Kind::Number}};
+constexpr Expect kRootMotion[] = {{"duration", Kind::Number}, {"dx", Kind::Number}, {"dz", Kind::Number},
+                                  {"turnDegrees", Kind::Number}, {nullptr, Kind::Number}};
+constexpr Expect kSource[] = {{"sha256", Kind::String}, {"path", Kind::String}, {nullptr, Kind::Number}};
+constexpr Expect kMotionRoot[] = {{"joint", Kind::String}, {"evidence", Kind::String}, {nullptr, Kind::Number}};
+constexpr Expect kRingside[] = {{"frameRate", Kind::Number},        {"formatVersion", Kind::Number},
+                                {"motionRoot", Kind::NameOrObject, kMotionRoot},
+                                {"source", Kind::Object, kSource},  {"clean", Kind::Object, kClean},
+                                {"kind", Kind::String},             {"action", Kind::String},
+                                {"events", Kind::Array, kEvent},    {"rootMotion", Kind::Object, kRootMotion},
+                                {"endSite", Kind::Bool},            {nullptr, Kind::Number}};
+
+Status check_extras(const nlohmann::json& j, const Expect* expect, const std::string& where, const std::string& path) {
+  if (!j.is_object()) return Error::input(path, 0, 0, where + " must be an object");
+  for (const Expect* e = expect; e->key; ++e) {
+    auto it = j.find(e->key);
+    if (it == j.end()) continue;
+    const std::string at = where + "." + e->key;
+    const auto& v = *it;
+    bool ok = false;
+    switch (e->kind) {
+      case Kind::Number: ok = v.is_number() && std::isfinite(v.get<double>()); break;
+      case Kind::String: ok = v.is_string(); break;
+      case Kind::Bool: ok = v.is_boolean(); break;
+      case Kind::Object: ok = v.is_object(); break;
+      case Kind::Array: ok = v.is_array(); break;
+      case Kind::NameOrObject: ok = v.is_string() || v.is_object(); break;
+    }
+    static const char* names[] = {"a finite number", "a string", "true or false", "an object", "an array",
+                                  "a name or an object"};
+    if (!ok) return Error::input(path, 0, 0, at + " must be " + names[static_cast<int>(e->kind)] + ", not " + v.type_name());
+    if (e->members && v.is_object())
+      if (auto st = check_extras(v, e->members, at, path); !st) return st;
+    if (e->members && v.is_array())
+      for (size_t i = 0; i < v.size(); ++i)
+        if (auto st = check_extras(v[i], e->members, at + "[" + std::to_string(i) + "]", path); !st) return st;
+  }
+  return {};
+}
+
+Status check_ringside(const nlohmann::json& extras, const std::string& where, const std::string& path) {
+  if (!extras.is_object() || !extras.contains("ringside")) return {};
+  return check_extras(extras["ringside"], kRingside, where + ".extras.ringside", path);
+}
+
 Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
   Take take;
   const int n = static_cast<int>(m.nodes.size());
@@ -193,6 +253,7 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
       node.rotation = {static_cast<float>(src.rotation[0]), static_cast<float>(src.rotation[1]),
                        static_cast<float>(src.rotation[2]), static_cast<float>(src.rotation[3])};
     auto extras = parse_extras(src.extras_json_string);
+    if (auto st = check_ringside(extras, "nodes[" + std::to_string(i) + "]", path); !st) return st.error();
     node.end_site = extras.contains("ringside") && extras["ringside"].value("endSite", false);
     take.nodes.push_back(std::move(node));
   }
@@ -200,6 +261,7 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
     Animation anim;
     anim.name = a.name;
     anim.extras = parse_extras(a.extras_json_string);
+    if (auto st = check_ringside(anim.extras, "animation '" + a.name + "'", path); !st) return st.error();
     for (const auto& ch : a.channels) {
       TrackPath path_kind;
       if (ch.target_path == "rotation") path_kind = TrackPath::Rotation;
@@ -233,6 +295,7 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
     take.animations.push_back(std::move(anim));
   }
   take.extras = parse_extras(m.extras_json_string);
+  if (auto st = check_ringside(take.extras, "asset", path); !st) return st.error();
   if (take.extras.contains("ringside") && take.extras["ringside"].is_object() &&
       take.extras["ringside"].contains("motionRoot")) {
     const auto& m = take.extras["ringside"]["motionRoot"];
@@ -260,22 +323,10 @@ Result<Take> read_take_gltf_memory(std::string_view bytes, const std::string& pa
     decoded = std::move(plain).value();
     bytes = decoded;
   }
-  tinygltf::TinyGLTF loader;
-  loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
-  tinygltf::Model model;
-  std::string err, warn;
-  bool ok;
-  if (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0)
-    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                     static_cast<unsigned>(bytes.size()));
-  else
-    ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                    static_cast<unsigned>(bytes.size()), "");
-  if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
-    return Error::input(path, 0, 0, "not a readable glTF 2.0 file: " + (err.empty() ? std::string("unknown error") : err));
-  }
-  return from_model(model, path);
+  // External buffers resolve in the document's folder, and only there (gltf_load.hpp).
+  auto model = assets::load_gltf(bytes, path, assets::GltfLoadOptions{assets::folder_of(path)});
+  if (!model) return model.error();
+  return from_model(model.value(), path);
 }
 
 Result<Take> read_take_gltf(const std::string& path) {

@@ -32,6 +32,47 @@ struct XmlErrorSink {
   }
 };
 
+namespace {
+
+// The first element with more than kMaxXmlAttributes attributes, as (line, column), or (0, 0).
+// libxml2 checks attributes for duplicates pairwise, so 10^5 of them take most of a minute: they are
+// refused before it sees them. Comments, CDATA and processing instructions are skipped.
+std::pair<int, int> element_with_too_many_attributes(std::string_view t) {
+  int line = 1;
+  size_t line_start = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] == '\n') { ++line; line_start = i + 1; continue; }
+    if (t[i] != '<') continue;
+    auto skip_to = [&](std::string_view end) {
+      const size_t e = t.find(end, i);
+      const size_t stop = e == std::string_view::npos ? t.size() : e + end.size();
+      for (size_t k = i; k < stop; ++k)
+        if (t[k] == '\n') { ++line; line_start = k + 1; }
+      i = stop - 1;
+    };
+    if (t.substr(i, 4) == "<!--") { skip_to("-->"); continue; }
+    if (t.substr(i, 9) == "<![CDATA[") { skip_to("]]>"); continue; }
+    if (t.substr(i, 2) == "<?" || t.substr(i, 2) == "<!") { skip_to(">"); continue; }
+    const int tag_line = line, tag_col = static_cast<int>(i - line_start) + 1;
+    int attributes = 0;
+    char quote = 0;
+    size_t k = i + 1;
+    for (; k < t.size(); ++k) {
+      const char c = t[k];
+      if (c == '\n') { ++line; line_start = k + 1; }
+      if (quote) { if (c == quote) quote = 0; continue; }
+      if (c == '"' || c == '\'') quote = c;
+      else if (c == '=') ++attributes;
+      else if (c == '>') break;
+    }
+    if (attributes > kMaxXmlAttributes) return {tag_line, tag_col};
+    i = k;
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
 XmlDocument XmlDocument::parse(std::string text, std::string path) {
   XmlDocument d;
   d.path_ = std::move(path);
@@ -43,6 +84,18 @@ XmlDocument XmlDocument::parse(std::string text, std::string path) {
     if (nl == std::string_view::npos) { d.lines_.push_back(all.substr(start)); break; }
     d.lines_.push_back(all.substr(start, nl - start));
     start = nl + 1;
+  }
+  if (d.text_.size() > kMaxXmlBytes) {
+    d.findings_.push_back({d.path_, 0, 0, Severity::Error,
+                           "is larger than the limit of " + std::to_string(kMaxXmlBytes >> 20) +
+                               " MiB for an annotation file (docs/reliability.md)"});
+    return d;
+  }
+  if (auto [line, col] = element_with_too_many_attributes(d.text_); line > 0) {
+    d.findings_.push_back({d.path_, line, col, Severity::Error,
+                           "an element with more than " + std::to_string(kMaxXmlAttributes) +
+                               " attributes (the limit for an annotation file, docs/reliability.md)"});
+    return d;
   }
   XmlErrorSink sink{&d, &d.findings_, "XML: "};
   xmlSetStructuredErrorFunc(&sink, &XmlErrorSink::handle);

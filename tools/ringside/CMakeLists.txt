@@ -4,7 +4,9 @@ target_compile_definitions(ringside PRIVATE RINGSIDE_VERSION="${PROJECT_VERSION}
 # Static libcrypto, Draco and libstdc++ for the CLI only: a pipeline stage is a short process, and
 # dynamic loading of these three costs more than ingesting a whole take (docs/ingest.md,
 # "Performance"). Libraries and tests link normally.
-target_link_options(ringside PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+if(NOT RINGSIDE_SANITIZE)  # the sanitizers' runtimes want the shared C++ library and PIE
+  target_link_options(ringside PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+endif()
 if(TARGET ringside_viewer)
   find_package(OpenEXR CONFIG REQUIRED)
   target_sources(ringside PRIVATE cmd_bout.cpp exr_frame.cpp)

@@ -14,13 +14,27 @@ enum Exit : int { kOk = 0, kBadInput = 1, kUsage = 2, kIo = 3 };
 
 inline int exit_code(const Error& e) { return static_cast<int>(e.kind); }
 
-// Prints an error as "path:line:col: error: message" to stderr and returns its exit code.
-inline int report(const Error& e) {
-  std::fprintf(stderr, "%s\n", e.format().c_str());
-  return exit_code(e);
+// The subcommand being run ("ingest", ...), set by main before parsing: errors that name no file
+// are prefixed "ringside ingest: error: ..." (docs/index.md, "Diagnostics").
+inline std::string& command_name() {
+  static std::string name;
+  return name;
 }
 
-inline void report(const Diagnostic& d) { std::fprintf(stderr, "%s\n", d.format().c_str()); }
+inline void report(const Diagnostic& d) {
+  const std::string text = d.format();
+  if (d.path.empty() && !command_name().empty())
+    std::fprintf(stderr, "ringside %s: %s\n", command_name().c_str(), text.c_str());
+  else
+    std::fprintf(stderr, "%s\n", text.c_str());
+}
+
+// Prints an error as "path:line:col: error: message" (or "ringside CMD: error: message" when it
+// names no file) to stderr and returns its exit code.
+inline int report(const Error& e) {
+  report(e.where);
+  return exit_code(e);
+}
 
 // Each subcommand registers itself and stores its exit code in `exit` when it runs.
 void add_ingest(CLI::App& app, int& exit);

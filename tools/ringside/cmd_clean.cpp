@@ -111,7 +111,7 @@ int run_clean(const CleanArgs& a) {
   if (a.json) {
     nlohmann::json j = report_json(r);
     j["output"] = {{"path", a.output}, {"bytes", bytes}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     return kOk;
   }
   if (a.quiet) return kOk;

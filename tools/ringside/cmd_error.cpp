@@ -54,7 +54,7 @@ int run_error(const ErrorArgs& a) {
     }
     j["animations"].push_back(std::move(aj));
   }
-  if (a.json) std::printf("%s\n", j.dump(2).c_str());
+  if (a.json) std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   return kOk;
 }
 

@@ -75,7 +75,7 @@ int run_ingest(const IngestArgs& a) {
     j["tracks"] = anim.tracks.size();
     j["warnings"] = nlohmann::json::array();
     for (const auto& w : rep.warnings) j["warnings"].push_back(w.format());
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else if (!a.quiet) {
     std::printf("%s: up %s (%s: %s)\n", a.input.c_str(), to_string(rep.up), rep.up_detected ? "detected" : "given",
                 rep.up_evidence.c_str());

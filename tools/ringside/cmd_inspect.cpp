@@ -26,7 +26,7 @@ int run_inspect(const InspectArgs& a) {
   auto s = inspect_file(a.input, opt);
   if (!s) return report(s.error());
   for (const auto& w : s->ingest.warnings) report(w);
-  if (a.json) std::printf("%s\n", to_json(s.value()).dump(2).c_str());
+  if (a.json) std::printf("%s\n", to_json(s.value()).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else std::fputs(to_text(s.value()).c_str(), stdout);
   return kOk;
 }

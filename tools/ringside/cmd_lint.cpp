@@ -1,5 +1,7 @@
 // ringside lint FILE.xml... [--json]
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "cli.hpp"
 #include "ringside/pipeline/lint.hpp"
@@ -20,12 +22,12 @@ int run_lint(const LintArgs& a) {
   opt.check_coverage = !a.no_coverage;
   std::vector<LintResult> results;
   int errors = 0, warnings = 0;
-  bool io_failed = false;
+  int worst = kOk, unread = 0;
   for (const auto& f : a.files) {
     auto r = lint_file(f, opt);
     if (!r) {
-      report(r.error());
-      io_failed = true;
+      worst = std::max(worst, report(r.error()));
+      ++unread;
       continue;
     }
     if (!a.json)
@@ -34,12 +36,14 @@ int run_lint(const LintArgs& a) {
     warnings += r->warnings();
     results.push_back(std::move(r).value());
   }
-  if (a.json) std::printf("%s\n", to_json(results).dump(2).c_str());
+  if (a.json) std::printf("%s\n", to_json(results).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else
-    std::fprintf(stderr, "lint: %zu file%s, %d error%s, %d warning%s\n", results.size(), results.size() == 1 ? "" : "s",
-                 errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s");
-  if (io_failed) return kIo;
-  return errors > 0 ? kBadInput : kOk;
+    // Counts what was asked, not only what could be read: "2 files, 1 unreadable, 0 errors".
+    std::fprintf(stderr, "lint: %zu file%s, %s%d error%s, %d warning%s\n", a.files.size(), a.files.size() == 1 ? "" : "s",
+                 unread ? (std::to_string(unread) + " unreadable, ").c_str() : "", errors, errors == 1 ? "" : "s",
+                 warnings, warnings == 1 ? "" : "s");
+  if (errors > 0) worst = std::max(worst, static_cast<int>(kBadInput));
+  return worst;
 }
 
 }  // namespace

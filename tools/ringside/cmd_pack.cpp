@@ -68,7 +68,7 @@ int run_pack(const PackArgs& a) {
                         {"warnings", rep.warnings.size()},
                         {"timingsMs", rep.timings_ms},
                         {"totalMs", ms}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else if (!a.quiet) {
     std::printf("wrote %s: %zu bytes (inputs %zu bytes, %.1f:1) in %.1f s\n", a.output.c_str(), out, rep.input_bytes,
                 out ? double(rep.input_bytes) / out : 0.0, ms / 1000);

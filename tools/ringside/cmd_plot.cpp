@@ -4,6 +4,7 @@
 #include "cli.hpp"
 #include "ringside/pipeline/file_io.hpp"
 #include "ringside/pipeline/features.hpp"
+#include "ringside/pipeline/format.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
 namespace ringside::cli {
@@ -30,7 +31,15 @@ int run_plot(const PlotArgs& a) {
     return report(e);
   }
   Features f = compute_features(take.value(), body.value(), a.animation);
-  const double to = a.to >= 0 ? a.to : (f.time.empty() ? 0 : f.time.back());
+  const double end = f.time.empty() ? 0 : f.time.back();
+  const double to = a.to >= 0 ? a.to : end;
+  if (a.to > end + 1e-6)
+    return report(Error::usage("--to " + format_number(a.to, "%g") + " is past the end of the take (" + format_number(end, "%.3f") + " s)"));
+  if (!(a.from >= 0 && a.from < to))
+    return report(Error::usage("--from " + format_number(a.from, "%g") + " must be at least 0 and before --to (" + format_number(to, "%.3f") + " s)"));
+  if ((to - a.from) * a.pps > 65535)
+    return report(Error::usage("the plot would be " + format_number((to - a.from) * a.pps, "%.0f") +
+                               " px wide (the limit is 65535): lower --pps or narrow --from/--to"));
   Image img = plot_features(f, a.from, to, a.pps);
   if (auto st = img.write_png(a.output); !st) return report(st.error());
   std::printf("wrote %s: %.2f-%.2f s, %dx%d px\n", a.output.c_str(), a.from, to, img.width(), img.height());

@@ -148,7 +148,7 @@ int run_segment(const SegmentArgs& a) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& an : clips->animations) list.push_back(an.extras["ringside"]);
     j["clips"] = list;
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("wrote %s: %d clips of take '%s' (%d captured, %d derived)\n", a.output.c_str(),
                 sr.captured + sr.derived, sr.take_id.c_str(), sr.captured, sr.derived);

@@ -220,7 +220,7 @@ json summarize(const json& bouts) {
   return s;
 }
 
-Status write_json(const std::string& path, const json& j) { return pipeline::write_file_atomic(path, j.dump(2) + "\n"); }
+Status write_json(const std::string& path, const json& j) { return pipeline::write_file_atomic(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"); }
 
 int run_merge(const SimArgs& a) {
   json config;
@@ -264,6 +264,14 @@ int run_sim(const SimArgs& a) {
       return report(Error::usage("--shard takes K/N with 1 <= K <= N, e.g. 2/8"));
     if (a.learn && shard_n > 1) return report(Error::usage("--shard with --learn: a learning run is sequential (each bout learns from the one before)"));
   }
+  // Outputs that cannot be written are refused before the bouts run (inputs may not be outputs).
+  for (const auto* out : {&a.json_out, &a.log_out})
+    if (!out->empty())
+      if (auto st = pipeline::check_output(*out, {a.assets, a.red, a.blue, a.tree}); !st) return report(st.error());
+  if (!a.save_dir.empty())
+    for (const char* c : {"red.xml", "blue.xml"})
+      if (auto st = pipeline::check_output((std::filesystem::path(a.save_dir) / c).string(), {a.red, a.blue}); !st)
+        return report(st.error());
   pipeline::Profile sources[2];
   auto red = load_profile(a.red, &sources[0]);
   if (!red) return report(red.error());
@@ -313,7 +321,7 @@ int run_sim(const SimArgs& a) {
           case sim::BoutEvent::Type::KO: j["event"] = "ko"; break;
           case sim::BoutEvent::Type::Round: j["event"] = "round", j["round"] = e.intention; break;
         }
-        log += j.dump() + "\n";
+        log += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
       }
     ++done;
     if (tty) std::fprintf(stderr, "\rsim: %d/%d bouts", done, (a.bouts + shard_n - 1 - (shard_k - 1)) / shard_n);
@@ -326,11 +334,13 @@ int run_sim(const SimArgs& a) {
                  {"footLocking", cfg.foot_locking}};
   json out = {{"config", config}, {"summary", summarize(per)}, {"perBout", per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
-  // Every output or none: write to temporaries first.
+  // Every output or none: each is staged as a temporary, and all are renamed into place at the end.
+  pipeline::OutputSet outputs;
   if (!a.json_out.empty())
-    if (auto st = write_json(a.json_out, out); !st) return report(st.error());
+    if (auto st = outputs.add(a.json_out, out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"); !st)
+      return report(st.error());
   if (!a.log_out.empty())
-    if (auto st = pipeline::write_file_atomic(a.log_out, log); !st) return report(st.error());
+    if (auto st = outputs.add(a.log_out, log); !st) return report(st.error());
   if (!a.save_dir.empty()) {
     // Each corner's profile again, with the learned adjustments: lint checks it, --red/--blue load it.
     for (int c = 0; c < 2; ++c) {
@@ -342,9 +352,10 @@ int run_sim(const SimArgs& a) {
         p.learning = {true, round6(l.reward_step), round6(l.punish_step), round6(l.min_alpha), round6(l.max_alpha), 0};
       }
       const auto path = (std::filesystem::path(a.save_dir) / (std::string(corner(c)) + ".xml")).string();
-      if (auto st = pipeline::write_file_atomic(path, pipeline::write_profile(p)); !st) return report(st.error());
+      if (auto st = outputs.add(path, pipeline::write_profile(p)); !st) return report(st.error());
     }
   }
+  if (auto st = outputs.commit(); !st) return report(st.error());
   if (!a.quiet) {
     const auto& s = out["summary"];
     std::printf("sim: %d bout%s (%s vs %s), %.2f s, %.1f ms per bout\n", done, done == 1 ? "" : "s", profiles[0].name.c_str(),
@@ -406,7 +417,7 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->callback([args, cmd, merge, &exit] {
     if (merge->parsed()) return;
     if (args->red.empty() || args->blue.empty()) {
-      exit = report(Error::usage("ringside sim: --red and --blue profiles are required"));
+      exit = report(Error::usage("--red and --blue profiles are required"));
       return;
     }
     exit = run_sim(*args);

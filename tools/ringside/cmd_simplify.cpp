@@ -7,6 +7,7 @@
 
 #include "cli.hpp"
 #include "ringside/pipeline/file_io.hpp"
+#include "ringside/pipeline/meshopt.hpp"
 #include "ringside/pipeline/simplify.hpp"
 #include "ringside/pipeline/take_gltf.hpp"
 
@@ -73,9 +74,25 @@ int run_simplify(const SimplifyArgs& a) {
   if (!rs.is_object()) rs = nlohmann::json::object();
   rs["simplify"] = {{"toleranceMm", a.tolerance_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt}, {"virtualPointMm", a.virtual_point_mm}};
   if (a.p99_mm > 0) rs["simplify"]["p99Mm"] = a.p99_mm;
-  if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return report(st.error());
+  // With --report, both files are written or neither (the glb is built in memory and staged).
+  pipeline::OutputSet outputs;
+  std::uintmax_t file_after = 0;
+  if (a.report.empty()) {
+    if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return report(st.error());
+    file_after = std::filesystem::file_size(a.output);
+  } else {
+    const auto plain = write_take_glb(out);
+    std::string bytes(reinterpret_cast<const char*>(plain.data()), plain.size());
+    if (a.meshopt) {
+      auto packed = encode_meshopt(bytes, a.output);
+      if (!packed) return report(packed.error());
+      bytes = std::move(packed).value();
+    }
+    file_after = bytes.size();
+    if (auto st = outputs.add(a.output, bytes); !st) return report(st.error());
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto file_before = std::filesystem::file_size(a.input), file_after = std::filesystem::file_size(a.output);
+  const auto file_before = std::filesystem::file_size(a.input);
 
   // Worst over all animations.
   ErrorStats worst;
@@ -113,11 +130,14 @@ int run_simplify(const SimplifyArgs& a) {
     }
     j["animations"].push_back(std::move(aj));
   }
-  if (!a.report.empty())
-    if (auto st = write_file_atomic(a.report, j.dump(2) + "\n"); !st) return report(st.error());
+  if (!a.report.empty()) {
+    if (auto st = outputs.add(a.report, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"); !st)
+      return report(st.error());
+    if (auto st = outputs.commit(); !st) return report(st.error());
+  }
   if (a.json) {
     j.erase("animations");
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else if (!a.quiet) {
     std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu quantized)\n", a.input.c_str(), results.size(),
                 total.tracks, total.constant_tracks, total.quantized_tracks);

@@ -4,9 +4,11 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cmath>
 #include <cstdlib>
 
 #include "cli.hpp"
+#include "cli_numbers.hpp"
 
 #ifndef RINGSIDE_VERSION
 #define RINGSIDE_VERSION "0.0.0"
@@ -56,11 +58,22 @@ int main(int argc, char** argv) {
 #ifdef RINGSIDE_HAVE_VIEWER
   ringside::cli::add_bout(app, exit);
 #endif
+  ringside::cli::require_finite_numbers(app);  // NaN and infinity pass CLI11's range checks
+  CLI::App* sub = nullptr;
+  if (argc > 1)
+    for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
+      if (s->get_name() == argv[1]) sub = s;
+  if (sub) ringside::cli::command_name() = sub->get_name();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : ringside::cli::kUsage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // Usage errors in the documented shape: what is wrong, the usage line, where help is.
+    const std::string who = sub ? "ringside " + sub->get_name() : std::string("ringside");
+    std::fprintf(stderr, "%s: error: %s\n", who.c_str(), ringside::printable(e.what()).c_str());
+    std::fprintf(stderr, "Usage: %s [OPTIONS]%s\nRun '%s --help' for the options.\n", who.c_str(),
+                 sub ? "" : " SUBCOMMAND", who.c_str());
+    return ringside::cli::kUsage;
   }
   return exit;
 }

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -29,8 +30,15 @@ struct Diagnostic {
   Severity severity = Severity::Error;
   std::string message;
 
+  // Control characters and bytes that are not UTF-8 (from a hostile file or file name) are written
+  // as \xNN, so a diagnostic can never drive the terminal or break a log's encoding.
   std::string format() const;
 };
+
+// `text` with control characters and invalid UTF-8 written as \xNN (valid UTF-8 is kept).
+std::string printable(std::string_view text);
+// Whether `text` is valid UTF-8 (what glTF and JSON strings must be).
+bool valid_utf8(std::string_view text);
 
 struct Error {
   ErrorKind kind = ErrorKind::BadInput;
@@ -46,6 +54,10 @@ struct Error {
   }
   static Error usage(std::string message) {
     return Error{ErrorKind::Usage, Diagnostic{"", 0, 0, Severity::Error, std::move(message)}};
+  }
+  // A usage error about one named file (an output that may not be written, say).
+  static Error usage(std::string path, std::string message) {
+    return Error{ErrorKind::Usage, Diagnostic{std::move(path), 0, 0, Severity::Error, std::move(message)}};
   }
   std::string format() const { return where.format(); }
 };

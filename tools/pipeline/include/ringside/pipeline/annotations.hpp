@@ -40,6 +40,14 @@ struct Manifest {
 };
 
 ManifestTake read_manifest_take(const xmlNode* take);
+
+// Folders a manifest's takes may come from: the manifest's own folder, Debian's assimp test models
+// (/usr/share/assimp/models), and those in $RINGSIDE_TAKE_ROOTS (':'-separated).
+std::vector<std::string> take_roots(const std::string& manifest_path);
+// Why `t`'s path may not be read ("" when it may): it must name a .bvh file inside one of the
+// take_roots, links resolved. Checked by lint (rule take-path) and by load_manifest, so a manifest
+// can never make a command read, hash or echo a file it was not meant to.
+std::string take_path_problem(const ManifestTake& t, const std::string& manifest_path);
 Manifest read_manifest(const XmlDocument& doc);
 // Reads, validates and returns a manifest; the first problem is the error.
 Result<Manifest> load_manifest(const std::string& path);

@@ -12,6 +12,12 @@
 
 namespace ringside::pipeline {
 
+// Limits (docs/reliability.md): real skeletons have tens to a few hundred joints, and capture runs
+// from 24 Hz to 1 kHz; a file beyond these is refused with its line, before it costs time or memory.
+inline constexpr size_t kMaxBvhJoints = 4096;
+inline constexpr double kMinFrameTime = 1e-5;  // 100 kHz
+inline constexpr double kMaxFrameTime = 10;    // one frame per 10 s
+
 enum class BvhChannel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
 
 const char* to_string(BvhChannel c);

@@ -6,8 +6,11 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "ringside/core/error.hpp"
+#include "ringside/core/file.hpp"
 
 namespace ringside::pipeline {
 
@@ -29,7 +32,9 @@ class MappedFile {
   bool mapped_ = false;
 };
 
-// Reads a whole file; an unreadable path is an Io error "path: error: cannot read: <reason>".
+// Reads a whole regular file (read_input_file): an unreadable path, a device, FIFO, socket or
+// directory is an Io error "path: error: cannot read: <reason>" (nothing is read from it, and a FIFO
+// cannot block the open); a file over kMaxInputBytes is a BadInput error.
 Result<std::string> read_file(const std::string& path);
 
 // Whether `output` may be written: a path is given, and it is not a symbolic link, a device, a FIFO,
@@ -45,6 +50,25 @@ Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> 
 // Same, for content given as consecutive pieces (written with writev, never concatenated).
 Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces);
 Status write_file_atomic(const std::string& path, std::string_view text);
+
+// Several outputs of one command, written all or none (docs/reliability.md): each add() stages a
+// temporary beside its target (checked as write_file_atomic does); commit() renames them all into
+// place. A failed add, or an OutputSet destroyed before commit, removes every temporary, so no
+// output is replaced. (A rename failing part-way through commit, which needs a full disk's worth
+// of bad luck after every byte is written, leaves the earlier outputs in place and says which.)
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet() { discard(); }
+  Status add(const std::string& path, std::string_view bytes);
+  Status commit();
+  void discard();
+
+ private:
+  std::vector<std::pair<std::string, std::string>> staged_;  // target, temporary
+};
 
 // Lower-case hexadecimal SHA-256 of the bytes.
 std::string sha256_hex(std::string_view bytes);

@@ -14,9 +14,15 @@ typedef struct _xmlNode xmlNode;
 
 namespace ringside::pipeline {
 
+// Limits on annotation XML (docs/reliability.md): the project's repertoire is ~0.1 MiB with a
+// handful of attributes per element; anything near these is not an annotation file.
+inline constexpr size_t kMaxXmlBytes = size_t(16) << 20;
+inline constexpr int kMaxXmlAttributes = 256;
+
 class XmlDocument {
  public:
-  // Parses `text`; malformed XML gives findings (severity Error) and a null root.
+  // Parses `text`; malformed XML, or XML over the limits above, gives findings (severity Error)
+  // and a null root.
   static XmlDocument parse(std::string text, std::string path);
   XmlDocument(XmlDocument&&) noexcept;
   XmlDocument& operator=(XmlDocument&&) noexcept;

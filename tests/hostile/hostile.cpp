@@ -1,0 +1,606 @@
+// The hostile corpus: inputs an attacker or a careless user would feed the CLI, generated here from
+// the project's small seeds (nothing large is committed), one case per class of failure and per
+// limit (docs/reliability.md). Each case runs `ringside` in a fresh folder under a memory limit and
+// a timeout, and checks what the user is promised:
+//   - the exit code (1 bad input, 2 usage; 0 where the input is fine and must keep working),
+//   - every error line has the shape `path[:line[:col]]: error: ...` (or `ringside CMD: error:`),
+//     and the first names the expected file; nothing else on stderr looks like a crash,
+//   - no output and no temporary file appears, and an existing output is byte-for-byte unchanged.
+// Usage: ringside_hostile --ringside PATH --source DIR --work DIR [--class NAME] [--list] [--no-limits]
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+std::string g_ringside, g_source;
+bool g_limits = true;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+void spit(const fs::path& p, const std::string& bytes) {
+  std::ofstream f(p, std::ios::binary);
+  f << bytes;
+}
+
+// A GLB split into its JSON and its binary chunk, and put back together.
+struct Glb {
+  json doc;
+  std::string bin;
+  static Glb read(const fs::path& p) {
+    const std::string b = slurp(p);
+    Glb g;
+    std::uint32_t jlen;
+    std::memcpy(&jlen, b.data() + 12, 4);
+    g.doc = json::parse(b.substr(20, jlen));
+    if (b.size() > 20 + jlen + 8) {
+      std::uint32_t blen;
+      std::memcpy(&blen, b.data() + 20 + jlen, 4);
+      g.bin = b.substr(28 + jlen, blen);
+    }
+    return g;
+  }
+  // `text` replaces the JSON chunk verbatim when given (for JSON no serializer would write).
+  std::string bytes(const std::string* text = nullptr) const {
+    std::string j = text ? *text : doc.dump();
+    while (j.size() % 4) j += ' ';
+    std::string b = bin;
+    while (b.size() % 4) b += '\0';
+    auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::uint32_t total = 12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size());
+    std::string out = "glTF" + u32(2) + u32(total) + u32(j.size()) + "JSON" + j;
+    if (!b.empty()) out += u32(b.size()) + "BIN" + std::string(1, '\0') + b;
+    return out;
+  }
+};
+
+// One hostile input: files made in `dir`, the command, and what must happen.
+struct Case {
+  std::string cls, name;
+  std::function<std::vector<std::string>(const fs::path& dir)> make;  // returns the arguments
+  int exit_code = 1;
+  std::string error_file;   // the first error line must start with this (relative to dir); "" = any
+  std::string stderr_re;    // and stderr must match this, when given
+  std::string output = "out.glb";  // must not appear (exit != 0), or must appear (exit 0)
+  bool existing = false;    // an output exists before the run and must be unchanged
+  double seconds = 20;      // wall-clock bound
+  long mib = 2048;          // address-space bound
+};
+
+struct Run {
+  int code = -1;
+  bool timed_out = false;
+  std::string err, out;
+  double seconds = 0;
+};
+
+Run run(const fs::path& dir, const std::vector<std::string>& args, double seconds, long mib) {
+  Run r;
+  const fs::path out = dir / ".stdout", err = dir / ".stderr";
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    const int in = open("/dev/null", O_RDONLY);
+    dup2(in, 0);
+    if (g_limits) {
+      rlimit as{static_cast<rlim_t>(mib) << 20, static_cast<rlim_t>(mib) << 20};
+      setrlimit(RLIMIT_AS, &as);
+    }
+    rlimit core{0, 0};
+    setrlimit(RLIMIT_CORE, &core);
+    std::vector<char*> argv{const_cast<char*>(g_ringside.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(g_ringside.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  for (;;) {
+    const pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid) break;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (t > seconds) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    usleep(5000);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+// ---- seeds -----------------------------------------------------------------------------------
+std::string src(const std::string& rel) { return g_source + "/" + rel; }
+std::string good_bvh() { return slurp(src("tests/data/bvh/good.bvh")); }
+std::string mini_bvh() { return slurp(src("tests/data/bout/mini_take.bvh")); }
+// `ringside sim` with the project's two profiles, then `extra`.
+std::vector<std::string> sim(std::vector<std::string> extra) {
+  std::vector<std::string> a{"sim", "--red", src("annotations/profiles/boxer.xml"), "--blue",
+                             src("annotations/profiles/puncher.xml")};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// The take glb, ingested once from the good BVH by the ringside under test.
+fs::path g_take_glb, g_human_glb;  // and the mini take (a whole figure), for plots
+Glb take() { return Glb::read(g_take_glb); }
+Glb bout() { return Glb::read(src("tests/data/bout/mini_bout.glb")); }
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
+  return s;
+}
+
+// A BVH hierarchy of `n` joints as siblings under the root (or a chain when `chain`), each with an
+// end site, and one motion frame.
+std::string wide_bvh(int n, bool comb) {
+  std::string s = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  for (int i = 0; i < n; ++i) {
+    s += "JOINT j" + std::to_string(i) + "\n{\nOFFSET " + (comb ? "1 0 0" : "0 1 0") + "\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    s += "End Site\n{\nOFFSET 0 1 0\n}\n";
+    if (!comb) s += "}\n";
+    else if (i + 1 < n) s += "";  // comb: the next joint nests inside this one
+  }
+  if (comb) for (int i = 0; i < n; ++i) s += "}\n";
+  s += "}\nMOTION\nFrames: 1\nFrame Time: 0.033333\n";
+  std::string line = "0 90 0 0 0 0";
+  for (int i = 0; i < n; ++i) line += " 0 0 0";
+  return s + line + "\n";
+}
+
+// The repertoire and manifest of the mini bout, copied into `dir` (manifest path edited by `edit`).
+void copy_mini_pack(const fs::path& dir, const std::string& take_path) {
+  std::string manifest = slurp(src("tests/data/bout/mini_takes.xml"));
+  manifest = replace_all(manifest, "path=\"mini_take.bvh\"", "path=\"" + take_path + "\"");
+  spit(dir / "mini_takes.xml", manifest);
+  spit(dir / "rep.xml", slurp(src("tests/data/bout/mini_repertoire.xml")));
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> v;
+  auto add = [&](Case c) { v.push_back(std::move(c)); };
+  const std::string shape_glb = "in.glb";
+
+  // ---- memory-unsafe reads of glTF ------------------------------------------------------------
+  for (const std::string cmd : {"inspect", "simplify"}) {
+    add({"gltf-memory", cmd + "_accessor_count_2_62", [cmd](const fs::path& d) {
+      Glb g = take();
+      for (auto& a : g.doc["accessors"]) if (a["type"] == "VEC4") { a["count"] = 4611686018427387904ull; break; }
+      spit(d / "in.glb", g.bytes());
+      if (cmd == "inspect") return std::vector<std::string>{"inspect", "in.glb"};
+      return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb"};
+    }, 1, "in.glb"});
+  }
+  add({"gltf-memory", "times_accessor_count_2_62", [](const fs::path& d) {
+    Glb g = take();
+    const int input = g.doc["animations"][0]["samplers"][0]["input"];
+    g.doc["accessors"][input]["count"] = 4611686018427387903ull;
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb"};
+  }, 1, "in.glb"});
+  add({"gltf-memory", "bout_accessor_count_2_62", [](const fs::path& d) {
+    Glb g = bout();
+    for (auto& a : g.doc["accessors"]) a["count"] = 4611686018427387904ull;
+    spit(d / "in.glb", g.bytes());
+    return sim({"--assets", "in.glb", "--json", "out.json"});
+  }, 1, "in.glb", "", "out.json"});
+  for (const std::string cmd : {"inspect", "sim"}) {
+    add({"gltf-memory", cmd + "_json_nested_100k", [cmd](const fs::path& d) {
+      Glb g = cmd == "sim" ? bout() : take();
+      std::string text = g.doc.dump();
+      text.insert(1, "\"extras\":" + std::string(100000, '[') + std::string(100000, ']') + ",");
+      spit(d / "in.glb", g.bytes(&text));
+      if (cmd == "inspect") return std::vector<std::string>{"inspect", "in.glb"};
+      return sim({"--assets", "in.glb", "--json", "out.json"});
+    }, 1, "in.glb", "", "out.json"});
+  }
+  add({"gltf-memory", "draco_missing_attribute", [](const fs::path& d) {
+    Glb g = bout();
+    for (auto& m : g.doc["meshes"])
+      for (auto& p : m["primitives"])
+        if (p.contains("extensions")) p["extensions"]["KHR_draco_mesh_compression"]["attributes"]["NOPE"] = 99;
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"inspect", "in.glb"};
+  }, 1, "in.glb"});
+  add({"gltf-memory", "draco_buffer_view_minus_1", [](const fs::path& d) {
+    Glb g = bout();
+    for (auto& m : g.doc["meshes"])
+      for (auto& p : m["primitives"])
+        if (p.contains("extensions")) p["extensions"]["KHR_draco_mesh_compression"]["bufferView"] = -1;
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"render", "in.glb", "-o", "out.png"};
+  }, 1, "in.glb", "", "out.png"});
+  add({"gltf-memory", "extras_wrong_type", [](const fs::path& d) {
+    Glb g = bout();
+    g.doc["extras"]["ringside"]["frameRate"] = "fast";
+    g.doc["extras"]["ringside"]["formatVersion"] = "two";
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"inspect", "in.glb", "--json"};
+  }, 1, "in.glb"});
+  add({"gltf-memory", "take_extras_wrong_type", [](const fs::path& d) {
+    Glb g = take();
+    g.doc["extras"] = {{"ringside", {{"motionRoot", 5}, {"units", {1, 2}}, {"frameRate", "fast"}}}};
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb", "--json"};
+  }, 1, "in.glb"});
+  add({"gltf-memory", "bvh_joint_name_not_utf8", [](const fs::path& d) {
+    spit(d / "in.bvh", replace_all(good_bvh(), "JOINT Spine", "JOINT Sp\xff" "ine"));
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb", "--json"};
+  }, 1, "in.bvh", "not valid UTF-8"});
+  add({"gltf-memory", "path_not_utf8", [](const fs::path& d) {
+    spit(d / "in\xff.bvh", good_bvh());
+    return std::vector<std::string>{"ingest", "in\xff.bvh", "-o", "out.glb", "--json"};
+  }, 0, "", "", "out.glb"});
+
+  // ---- files read that were never named ---------------------------------------------------------
+  auto gltf_with_uri = [](const fs::path& d, const std::string& uri) {
+    Glb g = take();
+    spit(d / "take.bin", g.bin);
+    g.doc["buffers"][0]["uri"] = uri;
+    g.bin.clear();
+    fs::create_directories(d / "sub");
+    spit(d / "sub" / "in.gltf", g.doc.dump());
+  };
+  for (const auto& [name, uri] : std::vector<std::pair<std::string, std::string>>{
+           {"uri_absolute", "/etc/passwd"}, {"uri_dotdot", "../take.bin"}, {"uri_device", "/dev/zero"},
+           {"uri_encoded_dotdot", "%2e%2e/take.bin"}, {"uri_file_scheme", "file:///etc/passwd"}}) {
+    add({"uri", name, [=](const fs::path& d) {
+      gltf_with_uri(d, uri);
+      return std::vector<std::string>{"simplify", "sub/in.gltf", "-o", "out.glb"};
+    }, 1, "sub/in.gltf", "buffer"});
+  }
+  add({"uri", "uri_relative_to_document", [=](const fs::path& d) {
+    gltf_with_uri(d, "take.bin");
+    fs::rename(d / "take.bin", d / "sub" / "take.bin");
+    return std::vector<std::string>{"simplify", "sub/in.gltf", "-o", "out.glb"};
+  }, 0, "", "", "out.glb"});
+  add({"uri", "manifest_path_outside", [](const fs::path& d) {
+    copy_mini_pack(d, "/etc/passwd");
+    return std::vector<std::string>{"lint", "mini_takes.xml"};
+  }, 1, "mini_takes.xml", "not a BVH", ""});
+  add({"uri", "manifest_path_absolute_bvh", [](const fs::path& d) {
+    copy_mini_pack(d, src("tests/data/bvh/good.bvh"));
+    return std::vector<std::string>{"lint", "mini_takes.xml"};
+  }, 1, "mini_takes.xml", "outside", ""});
+  add({"uri", "manifest_path_dotdot_pack", [](const fs::path& d) {
+    fs::create_directories(d / "a");
+    spit(d / "secret.bvh", mini_bvh());
+    copy_mini_pack(d / "a", "../secret.bvh");
+    return std::vector<std::string>{"pack", "--repertoire", "a/rep.xml", "-o", "out.glb", "--spacing-mm", "30"};
+  }, 1, "a/mini_takes.xml", "outside", "out.glb"});
+  add({"uri", "manifest_path_not_bvh", [](const fs::path& d) {
+    copy_mini_pack(d, "rep.xml");
+    return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "-o", "out.glb", "--spacing-mm", "30"};
+  }, 1, "mini_takes.xml", "BVH", "out.glb"});
+
+  // ---- outputs that destroy data ----------------------------------------------------------------
+  add({"outputs", "report_fails_after_output", [](const fs::path& d) {
+    spit(d / "in.glb", slurp(g_take_glb));
+    fs::create_directories(d / "report.json");
+    return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb", "--report", "report.json"};
+  }, 2, "", "report.json", "out.glb", true});
+  add({"outputs", "sim_log_fails_after_json", [](const fs::path& d) {
+    fs::create_directories(d / "log");
+    return sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--json", "out.json", "--log", "log", "--rounds", "1"});
+  }, 2, "", "log", "out.json", true});
+  add({"outputs", "output_is_input", [](const fs::path& d) {
+    spit(d / "out.glb", good_bvh());
+    return std::vector<std::string>{"ingest", "out.glb", "-o", "out.glb"};
+  }, 2, "", "same file", "out.glb", true});
+  add({"outputs", "stale_temporary_removed", [](const fs::path& d) {
+    spit(d / ".out.glb.123456.tmp", "left by a killed run");
+    spit(d / "in.bvh", good_bvh());
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
+  }, 0, "", "", "out.glb"});
+  add({"outputs", "name_249_characters", [](const fs::path& d) {
+    spit(d / "in.bvh", good_bvh());
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", std::string(245, 'n') + ".glb"};
+  }, 0, "", "", std::string(245, 'n') + ".glb"});
+
+  // ---- unbounded time and memory ------------------------------------------------------------------
+  add({"limits", "bvh_declares_1e8_frames", [](const fs::path& d) {
+    std::string s = good_bvh();
+    s = std::regex_replace(s, std::regex("Frames: [0-9]+"), "Frames: 100000000");
+    spit(d / "in.bvh", s);
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
+  }, 1, "in.bvh", "", "out.glb", false, 10, 512});
+  add({"limits", "bvh_1e5_sibling_joints", [](const fs::path& d) {
+    spit(d / "in.bvh", wide_bvh(100000, false));
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
+  }, 1, "in.bvh", "joints", "out.glb", false, 15, 1024});
+  add({"limits", "bvh_comb_30k_joints", [](const fs::path& d) {
+    spit(d / "in.bvh", wide_bvh(30000, true));
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
+  }, 1, "in.bvh", "", "out.glb", false, 15, 1024});
+  // Just inside the joint limit: every hierarchy pass must be linear (or close), so these finish.
+  add({"limits", "bvh_4000_sibling_joints_at_limit", [](const fs::path& d) {
+    spit(d / "in.bvh", wide_bvh(4000, false));
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb", "--units", "cm"};
+  }, 0, "", "", "out.glb", false, 15, 1024});
+  add({"limits", "bvh_comb_4000_joints_at_limit", [](const fs::path& d) {
+    spit(d / "in.bvh", wide_bvh(4000, true));
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb", "--units", "cm"};
+  }, 0, "", "", "out.glb", false, 15, 1024});
+  add({"limits", "gltf_200k_nodes_child_first", [](const fs::path& d) {
+    Glb g = take();
+    json nodes = json::array();
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      json node = {{"name", "n" + std::to_string(i)}};
+      if (i > 0) node["children"] = {i - 1};  // every node's child is listed before it
+      nodes.push_back(node);
+    }
+    g.doc["nodes"] = nodes;
+    g.doc["scenes"] = {{{"nodes", {n - 1}}}};
+    g.doc.erase("skins");
+    for (auto& a : g.doc["animations"]) for (auto& c : a["channels"]) c["target"]["node"] = 0;
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb"};
+  }, 1, "in.glb", "", "out.glb", false, 15, 1024});
+  add({"limits", "gltf_1m_nodes", [](const fs::path& d) {
+    Glb g = take();
+    for (int i = 0; i < 1000000; ++i) g.doc["nodes"].push_back(json::object());  // after the real ones
+    spit(d / "in.glb", g.bytes());
+    return std::vector<std::string>{"simplify", "in.glb", "-o", "out.glb"};
+  }, 1, "in.glb", "nodes", "out.glb", false, 15, 2048});
+  add({"limits", "dev_zero_as_input", [](const fs::path&) {
+    return std::vector<std::string>{"ingest", "/dev/zero", "-o", "out.glb"};
+  }, 3, "/dev/zero", "not a regular file", "out.glb", false, 5, 512});
+  add({"limits", "fifo_as_input", [](const fs::path& d) {
+    mkfifo((d / "in.bvh").c_str(), 0644);
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
+  }, 3, "in.bvh", "not a regular file", "out.glb", false, 5, 512});
+  add({"limits", "fifo_as_xml", [](const fs::path& d) {
+    mkfifo((d / "in.xml").c_str(), 0644);
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 3, "in.xml", "not a regular file", "", false, 5, 512});
+  add({"limits", "xml_100k_attributes", [](const fs::path& d) {
+    std::string s = "<?xml version=\"1.0\"?>\n<profile";
+    for (int i = 0; i < 100000; ++i) s += " a" + std::to_string(i) + "=\"1\"";
+    spit(d / "in.xml", s + "/>\n");
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml", "", "", false, 10, 1024});
+  add({"limits", "xml_too_large", [](const fs::path& d) {
+    std::string s = "<?xml version=\"1.0\"?>\n<!--" + std::string(80 << 20, 'x') + "-->\n<profile/>\n";
+    spit(d / "in.xml", s);
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml", "larger than", "", false, 10, 1024});
+
+  // ---- numbers that pass but should not -----------------------------------------------------------
+  auto bvh_num = [&](const std::string& name, std::function<std::string(std::string)> edit,
+                     std::vector<std::string> extra = {}) {
+    add({"numbers", name, [=](const fs::path& d) {
+      spit(d / "in.bvh", edit(good_bvh()));
+      std::vector<std::string> a{"ingest", "in.bvh", "-o", "out.glb"};
+      a.insert(a.end(), extra.begin(), extra.end());
+      return a;
+    }, 1, "in.bvh"});
+  };
+  bvh_num("motion_1e308", [](std::string s) {
+    const size_t m = s.find("Frame Time");
+    const size_t line = s.find('\n', m) + 1;
+    return s.substr(0, line) + "1e308 " + s.substr(line + s.substr(line).find(' ') + 1);
+  });
+  bvh_num("offset_1e39", [](std::string s) { return replace_all(s, "OFFSET 0 30 0", "OFFSET 0 1e39 0"); },
+          {"--units", "cm"});
+  bvh_num("frame_time_1e300", [](std::string s) {
+    return std::regex_replace(s, std::regex("Frame Time: [0-9.]+"), "Frame Time: 1e300");
+  });
+  bvh_num("frame_time_1e-300", [](std::string s) {
+    return std::regex_replace(s, std::regex("Frame Time: [0-9.]+"), "Frame Time: 1e-300");
+  });
+  add({"numbers", "units_1e300", [](const fs::path& d) {
+    spit(d / "in.bvh", good_bvh());
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb", "--units", "1e300"};
+  }, 2, "", "--units"});
+  auto opt_num = [&](const std::string& name, std::vector<std::string> args, const std::string& re) {
+    add({"numbers", name, [=](const fs::path& d) {
+      spit(d / "in.glb", slurp(g_human_glb));
+      std::vector<std::string> a = args;
+      for (auto& x : a) if (x == "BOUT") x = src("tests/data/bout/mini_bout.glb");
+      return a;
+    }, 2, "", re, "out.png"});
+  };
+  opt_num("render_time_nan", {"render", "BOUT", "--time", "nan", "-o", "out.png"}, "--time");
+  opt_num("sheet_from_nan", {"sheet", "in.glb", "--from", "nan", "-o", "out.png"}, "--from");
+  opt_num("plot_to_1e9", {"plot", "in.glb", "--to", "1e9", "-o", "out.png"}, "--to");
+  opt_num("plot_from_after_to", {"plot", "in.glb", "--from", "10", "--to", "5", "-o", "out.png"}, "--from");
+  opt_num("simplify_virtual_point_nan", {"simplify", "in.glb", "--virtual-point-mm", "nan", "-o", "out.png"},
+          "--virtual-point-mm");
+  opt_num("pack_spacing_nan", {"pack", "--repertoire", "r.xml", "--spacing-mm", "nan", "-o", "out.png"},
+          "--spacing-mm");
+  opt_num("sim_ring_inf", sim({"--assets", "BOUT", "--ring-m", "inf", "--json", "out.png"}), "--ring-m");
+  for (const auto& [ext, text] : std::vector<std::pair<std::string, std::string>>{
+           {"ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"},
+           {"off", "OFF\n2000000000 2000000000 0\n0 0 0\n"},
+           {"obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2000000000\n"}}) {
+    add({"numbers", "mesh_" + ext + "_2e9_vertices", [=](const fs::path& d) {
+      spit(d / ("in." + ext), text);
+      spit(d / "mini_take.bvh", mini_bvh());
+      copy_mini_pack(d, "mini_take.bvh");
+      return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "--mesh", "in." + ext, "-o", "out.glb"};
+    }, 1, "in." + ext, "", "out.glb", false, 30, 1536});
+  }
+
+  // Found by fuzzing mesh import: OpenMesh hangs, crashes or allocates without bound on these.
+  for (const auto& [name, ext, text] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"ply_header_unclosed", "ply", "ply\nformat ascii 1.0\nelement veat\xa0x 3\nproperty float y\n"},
+           {"ply_property_before_element", "ply", "ply\nformat ascii 1x 4\nproperty float x\nelement face 1\nend_header\n3 0 1 2\n"},
+           {"off_negative_face_count", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-981473 0 2 1\n"},
+           {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"}}) {
+    add({"limits", "mesh_" + name, [=](const fs::path& d) {
+      spit(d / ("in." + ext), text);
+      spit(d / "mini_take.bvh", mini_bvh());
+      copy_mini_pack(d, "mini_take.bvh");
+      return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "--mesh", "in." + ext, "-o", "out.glb"};
+    }, 1, "in." + ext, "", "out.glb", false, 30, 1536});
+  }
+
+  // ---- diagnostics --------------------------------------------------------------------------------
+  add({"diagnostics", "output_empty", [](const fs::path& d) {
+    spit(d / "in.bvh", good_bvh());
+    return std::vector<std::string>{"ingest", "in.bvh", "-o", ""};
+  }, 2, "", "ringside ingest: error: .*output", ""});
+  add({"diagnostics", "bvh_garbage_escaped", [](const fs::path& d) {
+    spit(d / "in.bvh", std::string("HIERARCHY\nROOT Hips\n{\n  \x1b[31mOFFSET\x01 0 0 0\n"));
+    return std::vector<std::string>{"inspect", "in.bvh"};
+  }, 1, "in.bvh", "\\\\x1b|\\\\u001b|\\\\033"});
+  add({"diagnostics", "ply_bad_no_openmesh_noise", [](const fs::path& d) {
+    spit(d / "in.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\nfoo bar\n");
+    spit(d / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(d, "mini_take.bvh");
+    return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "--mesh", "in.ply", "-o", "out.glb"};
+  }, 1, "in.ply", "", "out.glb", false, 30, 1536});
+  add({"diagnostics", "gltf_json_syntax_line_col", [](const fs::path& d) {
+    spit(d / "in.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [ {,} ]\n}\n");
+    return std::vector<std::string>{"inspect", "in.gltf"};
+  }, 1, "in.gltf:3:", ""});
+  add({"diagnostics", "lint_column", [](const fs::path& d) {
+    spit(d / "in.xml", "<?xml version=\"1.0\"?>\n<profile>\n  <bogus/>\n</profile>\n");
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml:2:1:", "in.xml:3:3: error: .*'bogus'", ""});
+  return v;
+}
+
+bool check(const Case& c, const fs::path& dir, const std::vector<std::string>& args, std::string& why) {
+  std::string before;
+  const fs::path out = c.output.empty() ? fs::path() : dir / c.output;
+  if (c.existing && !c.output.empty()) {
+    if (!fs::exists(out)) spit(out, "an existing output that must survive\n");
+    if (fs::is_regular_file(out)) before = slurp(out);
+  }
+  const Run r = run(dir, args, c.seconds, c.mib);
+  std::ostringstream w;
+  if (r.timed_out) w << "ran past " << c.seconds << " s; ";
+  if (r.code != c.exit_code) w << "exit " << r.code << ", expected " << c.exit_code << "; ";
+  static const std::regex crash("AddressSanitizer|runtime error:|terminate called|Segmentation|Aborted|bad_alloc|what\\(\\)");
+  if (std::regex_search(r.err, crash)) w << "stderr shows a crash; ";
+  // Every error line has the documented shape, and the first names the input.
+  std::istringstream lines(r.err);
+  std::string line, first;
+  static const std::regex shape("^(ringside [a-z]+|[^ ].*?(:[0-9]+(:[0-9]+)?)?): error: .+");
+  while (std::getline(lines, line)) {
+    if (line.find("error:") == std::string::npos && line.find("terminate") == std::string::npos) continue;
+    if (line.rfind("Run with --help", 0) == 0) continue;
+    if (!std::regex_match(line, shape)) w << "error line has not the shape path[:line[:col]]: error: (" << line.substr(0, 200) << "); ";
+    else if (first.empty()) first = line;
+  }
+  if (c.exit_code != 0 && first.empty()) w << "no error line; ";
+  if (!c.error_file.empty() && first.rfind(c.error_file, 0) != 0)
+    w << "first error does not name " << c.error_file << "; ";
+  if (!c.stderr_re.empty() && !std::regex_search(r.err, std::regex(c.stderr_re)))
+    w << "stderr does not match /" << c.stderr_re << "/; ";
+  if (!c.output.empty()) {
+    if (c.existing) {
+      if (!fs::is_regular_file(out) && !fs::is_directory(out)) w << "the existing output is gone; ";
+      else if (fs::is_regular_file(out) && slurp(out) != before) w << "the existing output changed; ";
+    } else if (c.exit_code != 0 && fs::exists(out)) {
+      w << "output " << c.output << " written by a failed run; ";
+    } else if (c.exit_code == 0 && !fs::exists(out)) {
+      w << "output " << c.output << " missing; ";
+    }
+  }
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() > 4 && n.rfind('.', 0) == 0 && n.substr(n.size() - 4) == ".tmp") w << "temporary " << n << " left; ";
+  }
+  why = w.str();
+  if (!why.empty()) why += "\n    stderr: " + r.err.substr(0, 600);
+  char t[64];
+  std::snprintf(t, sizeof t, "%.2f s", r.seconds);
+  if (why.empty()) why = t;
+  return w.str().empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string only, work;
+  bool list = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--ringside") g_ringside = fs::absolute(next());
+    else if (a == "--source") g_source = fs::absolute(next());
+    else if (a == "--work") work = fs::absolute(next());
+    else if (a == "--class") only = next();
+    else if (a == "--list") list = true;
+    else if (a == "--no-limits") g_limits = false;
+    else { std::cerr << "ringside_hostile: error: unknown argument " << a << "\n"; return 2; }
+  }
+  const auto all = cases();
+  if (list) {
+    std::map<std::string, int> n;
+    for (const auto& c : all) n[c.cls]++;
+    for (const auto& [k, m] : n) std::cout << k << " " << m << "\n";
+    std::cout << "total " << all.size() << "\n";
+    return 0;
+  }
+  if (g_ringside.empty() || g_source.empty() || work.empty()) {
+    std::cerr << "usage: ringside_hostile --ringside PATH --source DIR --work DIR [--class NAME] [--list] [--no-limits]\n";
+    return 2;
+  }
+  fs::remove_all(work);
+  fs::create_directories(work);
+  g_take_glb = fs::path(work) / "seed_take.glb";
+  const Run seed = run(work, {"ingest", src("tests/data/bvh/good.bvh"), "-o", g_take_glb.string(), "-q"}, 60, 4096);
+  g_human_glb = fs::path(work) / "seed_human.glb";
+  const Run human = run(work, {"ingest", src("tests/data/bout/mini_take.bvh"), "-o", g_human_glb.string(), "-q"}, 60, 4096);
+  if (seed.code != 0 || human.code != 0) {
+    std::cerr << "ringside_hostile: error: cannot ingest the seeds: " << seed.err << human.err;
+    return 1;
+  }
+  int failed = 0, ran = 0;
+  for (const auto& c : all) {
+    if (!only.empty() && c.cls != only) continue;
+    const fs::path dir = fs::path(work) / (c.cls + "." + c.name);
+    fs::create_directories(dir);
+    const auto args = c.make(dir);
+    std::string why;
+    const bool ok = check(c, dir, args, why);
+    ++ran;
+    if (!ok) ++failed;
+    std::cout << (ok ? "ok   " : "FAIL ") << c.cls << "." << c.name << ": " << why << "\n";
+  }
+  std::cout << ran - failed << " of " << ran << " hostile cases hold\n";
+  return failed ? 1 : 0;
+}
