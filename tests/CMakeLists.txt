@@ -35,12 +35,23 @@ target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${
 gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
   PROPERTIES LABELS unit TIMEOUT 120)
 
+# Sanitizer trees: processes that create a GL context run without leak detection (ASan and UBSan
+# stay on). Mesa unloads its driver (dlclose) before LeakSanitizer reports, so its per-process
+# allocations show as leaks in an "<unknown module>" that no suppression can name
+# (docs/reliability.md). Every other process keeps leak detection.
+set(RINGSIDE_GL_TEST_PROPERTIES "")
+if(RINGSIDE_SANITIZE)
+  set(RINGSIDE_GL_TEST_PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1")
+endif()
+
 # The viewer headless on Mesa (EGL surfaceless): real frames, looked at by the tests.
 if(TARGET ringside_viewer)
   add_executable(ringside_viewer_tests viewer/test_viewer.cpp)
   target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
-  gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "viewer." PROPERTIES LABELS viewer TIMEOUT 120)
+  gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "viewer."
+    PROPERTIES LABELS viewer TIMEOUT 120 ${RINGSIDE_GL_TEST_PROPERTIES})
   if(RINGSIDE_BUILD_TOOLS)
     find_package(OpenEXR CONFIG REQUIRED)
     add_executable(ringside_exr_check viewer/exr_check.cpp)
@@ -104,7 +115,7 @@ target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The pipeline's suites that use only the project's own test data are unit tests; the rest read the
 # raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
-set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
+set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Diagnostics*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT 300)
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "real." TEST_FILTER "-${_own_data}"

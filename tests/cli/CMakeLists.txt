@@ -267,6 +267,12 @@ ringside_cli_test(mini_bout_pack ARGS pack|--repertoire|${MINI}/mini_repertoire.
                   FILE ${OUT}/mini_bout.glb FIXTURE mini_bout)
 add_test(NAME cli.mini_bout_is_reproducible COMMAND ${CMAKE_COMMAND} -E compare_files ${MINI}/mini_bout.glb ${OUT}/mini_bout.glb)
 set_tests_properties(cli.mini_bout_is_reproducible PROPERTIES FIXTURES_REQUIRED mini_bout LABELS cli TIMEOUT 60)
+# Determinism across thread counts (docs/reliability.md): the pack on one thread is the same file.
+ringside_cli_test(mini_bout_pack_one_thread ARGS pack|--repertoire|${MINI}/mini_repertoire.xml|--spacing-mm|14|-q|-o|${OUT}/mini_bout_t1.glb
+                  FILE ${OUT}/mini_bout_t1.glb FIXTURE mini_bout_t1)
+set_tests_properties(cli.mini_bout_pack_one_thread PROPERTIES ENVIRONMENT RINGSIDE_THREADS=1)
+add_test(NAME cli.mini_bout_same_on_one_thread COMMAND ${CMAKE_COMMAND} -E compare_files ${MINI}/mini_bout.glb ${OUT}/mini_bout_t1.glb)
+set_tests_properties(cli.mini_bout_same_on_one_thread PROPERTIES FIXTURES_REQUIRED mini_bout_t1 LABELS cli TIMEOUT 60)
 
 # sim: headless bouts on the mini asset; determinism, shards, errors (no output file on failure).
 set(PROF ${CMAKE_SOURCE_DIR}/annotations/profiles)
@@ -275,6 +281,10 @@ ringside_cli_test(sim_help ARGS sim|--help STDOUT "--bouts.*--learn.*--shard.*Ex
 ringside_cli_test(sim_run ARGS ${SIM}|--json|${OUT}/sim_a.json|--log|${OUT}/sim_a.jsonl
                   STDOUT "sim: 4 bouts \\(Boxer vs Puncher\\).*wins +red [0-9]+, blue [0-9]+, draws [0-9]+" FILE ${OUT}/sim_a.json FIXTURE sim_a)
 ringside_cli_test(sim_run_again ARGS ${SIM}|--json|${OUT}/sim_b.json FILE ${OUT}/sim_b.json FIXTURE sim_b)
+ringside_cli_test(sim_one_thread ARGS ${SIM}|--json|${OUT}/sim_t1.json FILE ${OUT}/sim_t1.json FIXTURE sim_t1)
+set_tests_properties(cli.sim_one_thread PROPERTIES ENVIRONMENT RINGSIDE_THREADS=1)
+add_test(NAME cli.sim_same_json_on_one_thread COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_t1.json)
+set_tests_properties(cli.sim_same_json_on_one_thread PROPERTIES FIXTURES_REQUIRED "sim_a;sim_t1" LABELS cli TIMEOUT 60)
 ringside_cli_test(sim_other_seed ARGS ${SIM}|--seed|2|--json|${OUT}/sim_c.json FILE ${OUT}/sim_c.json FIXTURE sim_c)
 ringside_cli_test(sim_shard_1 ARGS ${SIM}|--shard|1/2|--json|${OUT}/sim_s1.json FILE ${OUT}/sim_s1.json FIXTURE sim_s1)
 ringside_cli_test(sim_shard_2 ARGS ${SIM}|--shard|2/2|--json|${OUT}/sim_s2.json FILE ${OUT}/sim_s2.json FIXTURE sim_s2)
@@ -362,3 +372,13 @@ if(TARGET ringside_viewer)
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)
 endif()
 ringside_finish_tests()
+
+# Processes that open GL (the bout viewer) run without leak detection in sanitizer trees (tests/CMakeLists.txt).
+if(RINGSIDE_SANITIZE)
+  get_property(_cli_tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS _cli_tests)
+    if(t MATCHES "^cli\\.bout_|^viewer\\.")
+      set_tests_properties(${t} PROPERTIES ${RINGSIDE_GL_TEST_PROPERTIES})
+    endif()
+  endforeach()
+endif()

@@ -42,14 +42,15 @@ if(RINGSIDE_BUILD_FUZZ)
   # Bounded libFuzzer runs in CI (RINGSIDE_FUZZ_SECONDS each; docs/reliability.md): seeds from the
   # project's real files, a dictionary per format, new inputs kept in build/fuzz_corpus/TARGET.
   set(RINGSIDE_FUZZ_SECONDS 60 CACHE STRING "Seconds of libFuzzer per target in the test suite")
-  set(_seeds_bvh ${CMAKE_SOURCE_DIR}/tests/data/bvh ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_take.bvh)
-  set(_seeds_xml ${CMAKE_SOURCE_DIR}/tests/data/xml ${CMAKE_SOURCE_DIR}/annotations/profiles
-                 ${CMAKE_SOURCE_DIR}/annotations/repertoire.xml ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
-                 ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
+  # libFuzzer takes folders: each target's seeds are copied into build/fuzz_seeds/TARGET.
+  file(GLOB _seeds_bvh ${CMAKE_SOURCE_DIR}/tests/data/bvh/*.bvh ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_take.bvh)
+  file(GLOB _seeds_xml ${CMAKE_SOURCE_DIR}/tests/data/xml/*.xml ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml
+       ${CMAKE_SOURCE_DIR}/annotations/repertoire.xml ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
+       ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
   set(_seeds_gltf ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
   set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
-  set(_seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh)
-  set(_seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers)
+  file(GLOB _seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
+  file(GLOB _seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/*)
   set(_dict_gltf gltf)
   set(_dict_bout gltf)
   foreach(target bvh gltf xml bout mesh numbers)
@@ -58,11 +59,15 @@ if(RINGSIDE_BUILD_FUZZ)
       set(dict ${_dict_${target}})
     endif()
     set(corpus ${CMAKE_BINARY_DIR}/fuzz_corpus/${target})
+    set(seeds ${CMAKE_BINARY_DIR}/fuzz_seeds/${target})
     file(MAKE_DIRECTORY ${corpus})
+    file(COPY ${_seeds_${target}} DESTINATION ${seeds})
     add_test(NAME fuzz.libfuzzer_${target}
       COMMAND ringside_fuzz_${target} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096
               -max_len=1200000 -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict
-              ${corpus} ${_seeds_${target}})
-    set_tests_properties(fuzz.libfuzzer_${target} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 900)
+              ${corpus} ${seeds})
+    # Crash inputs land in the build folder (artifact_prefix), not in the source tree.
+    set_tests_properties(fuzz.libfuzzer_${target} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 900
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
   endforeach()
 endif()

@@ -7,6 +7,9 @@
 //     and the first names the expected file; nothing else on stderr looks like a crash,
 //   - no output and no temporary file appears, and an existing output is byte-for-byte unchanged.
 // Usage: ringside_hostile --ringside PATH --source DIR --work DIR [--class NAME] [--list] [--no-limits]
+//                         [--time-scale X]   (time bounds times X: sanitized builds are slower)
+//        ringside_hostile ... --kill pack|sim [--moments N]     (kill tests)
+//        ringside_hostile ... --soak BOUTS                      (soak: learning bouts in one process)
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -15,6 +18,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +41,7 @@ namespace {
 
 std::string g_ringside, g_source;
 bool g_limits = true;
+double g_time_scale = 1;  // sanitized builds run several times slower
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -113,7 +118,7 @@ Run run(const fs::path& dir, const std::vector<std::string>& args, double second
     dup2(e, 2);
     const int in = open("/dev/null", O_RDONLY);
     dup2(in, 0);
-    if (g_limits) {
+    if (g_limits && mib > 0) {  // mib 0: no memory limit
       rlimit as{static_cast<rlim_t>(mib) << 20, static_cast<rlim_t>(mib) << 20};
       setrlimit(RLIMIT_AS, &as);
     }
@@ -279,9 +284,11 @@ std::vector<Case> cases() {
     fs::create_directories(d / "sub");
     spit(d / "sub" / "in.gltf", g.doc.dump());
   };
-  for (const auto& [name, uri] : std::vector<std::pair<std::string, std::string>>{
+  // (Loop variables are copied, not structured bindings: clang 14 cannot capture those.)
+  for (const auto& item : std::vector<std::pair<std::string, std::string>>{
            {"uri_absolute", "/etc/passwd"}, {"uri_dotdot", "../take.bin"}, {"uri_device", "/dev/zero"},
            {"uri_encoded_dotdot", "%2e%2e/take.bin"}, {"uri_file_scheme", "file:///etc/passwd"}}) {
+    const std::string name = item.first, uri = item.second;
     add({"uri", name, [=](const fs::path& d) {
       gltf_with_uri(d, uri);
       return std::vector<std::string>{"simplify", "sub/in.gltf", "-o", "out.glb"};
@@ -326,7 +333,7 @@ std::vector<Case> cases() {
     return std::vector<std::string>{"ingest", "out.glb", "-o", "out.glb"};
   }, 2, "", "same file", "out.glb", true});
   add({"outputs", "stale_temporary_removed", [](const fs::path& d) {
-    spit(d / ".out.glb.123456.tmp", "left by a killed run");
+    spit(d / ".out.glb.999999999.tmp", "left by a killed run");  // a PID above any pid_max
     spit(d / "in.bvh", good_bvh());
     return std::vector<std::string>{"ingest", "in.bvh", "-o", "out.glb"};
   }, 0, "", "", "out.glb"});
@@ -448,11 +455,12 @@ std::vector<Case> cases() {
   opt_num("pack_spacing_nan", {"pack", "--repertoire", "r.xml", "--spacing-mm", "nan", "-o", "out.png"},
           "--spacing-mm");
   opt_num("sim_ring_inf", sim({"--assets", "BOUT", "--ring-m", "inf", "--json", "out.png"}), "--ring-m");
-  for (const auto& [ext, text] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& item : std::vector<std::pair<std::string, std::string>>{
            {"ply", "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"},
            {"off", "OFF\n2000000000 2000000000 0\n0 0 0\n"},
            {"obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2000000000\n"}}) {
+    const std::string ext = item.first, text = item.second;
     add({"numbers", "mesh_" + ext + "_2e9_vertices", [=](const fs::path& d) {
       spit(d / ("in." + ext), text);
       spit(d / "mini_take.bvh", mini_bvh());
@@ -462,11 +470,12 @@ std::vector<Case> cases() {
   }
 
   // Found by fuzzing mesh import: OpenMesh hangs, crashes or allocates without bound on these.
-  for (const auto& [name, ext, text] : std::vector<std::tuple<std::string, std::string, std::string>>{
+  for (const auto& item : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"ply_header_unclosed", "ply", "ply\nformat ascii 1.0\nelement veat\xa0x 3\nproperty float y\n"},
            {"ply_property_before_element", "ply", "ply\nformat ascii 1x 4\nproperty float x\nelement face 1\nend_header\n3 0 1 2\n"},
            {"off_negative_face_count", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-981473 0 2 1\n"},
            {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"}}) {
+    const std::string name = std::get<0>(item), ext = std::get<1>(item), text = std::get<2>(item);
     add({"limits", "mesh_" + name, [=](const fs::path& d) {
       spit(d / ("in." + ext), text);
       spit(d / "mini_take.bvh", mini_bvh());
@@ -508,9 +517,9 @@ bool check(const Case& c, const fs::path& dir, const std::vector<std::string>& a
     if (!fs::exists(out)) spit(out, "an existing output that must survive\n");
     if (fs::is_regular_file(out)) before = slurp(out);
   }
-  const Run r = run(dir, args, c.seconds, c.mib);
+  const Run r = run(dir, args, c.seconds * g_time_scale, c.mib);
   std::ostringstream w;
-  if (r.timed_out) w << "ran past " << c.seconds << " s; ";
+  if (r.timed_out) w << "ran past " << c.seconds * g_time_scale << " s; ";
   if (r.code != c.exit_code) w << "exit " << r.code << ", expected " << c.exit_code << "; ";
   static const std::regex crash("AddressSanitizer|runtime error:|terminate called|Segmentation|Aborted|bad_alloc|what\\(\\)");
   if (std::regex_search(r.err, crash)) w << "stderr shows a crash; ";
@@ -551,11 +560,153 @@ bool check(const Case& c, const fs::path& dir, const std::vector<std::string>& a
   return w.str().empty();
 }
 
+// Kill tests (docs/reliability.md): `cmd` is run to completion once (the reference output and its
+// duration), then killed with SIGKILL at `moments` points spread over that duration and once right
+// after its temporary appears. After each kill the output is the old file or the complete new one,
+// never anything else; once the next run has started, no temporary is left.
+int kill_test(const std::string& what, const fs::path& work, int moments) {
+  const fs::path dir = work / ("kill." + what);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string out = what == "pack" ? "out.glb" : "out.json";
+  std::vector<std::string> args;
+  if (what == "pack") {
+    spit(dir / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(dir, "mini_take.bvh");
+    args = {"pack", "--repertoire", "rep.xml", "--spacing-mm", "14", "-q", "-o", out};
+  } else {
+    args = sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--bouts", "40", "--rounds", "1", "-q", "--json", out});
+  }
+  auto launch = [&]() {
+    pid_t pid = fork();
+    if (pid == 0) {
+      if (chdir(dir.c_str()) != 0) _exit(127);
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      std::vector<char*> argv{const_cast<char*>(g_ringside.c_str())};
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(g_ringside.c_str(), argv.data());
+      _exit(127);
+    }
+    return pid;
+  };
+  auto temporaries = [&]() {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      n += name.rfind("." + out + ".", 0) == 0 && name.size() > 4 && name.substr(name.size() - 4) == ".tmp";
+    }
+    return n;
+  };
+  // The reference: a full run.
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  waitpid(launch(), &status, 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cout << "FAIL kill." << what << ": the reference run failed\n";
+    return 1;
+  }
+  const std::string complete = slurp(dir / out);
+  const std::string old = "the old output, which a killed run must leave intact\n";
+  int failed = 0, kills = 0, with_temporary = 0;
+  for (int k = 0; k <= moments; ++k) {
+    spit(dir / out, old);
+    const pid_t pid = launch();
+    if (k < moments) {
+      usleep(static_cast<useconds_t>(1e6 * full * (k + 0.5) / moments));
+    } else {  // right after the temporary appears
+      for (int spin = 0; spin < 200000 && temporaries() == 0; ++spin) usleep(50);
+    }
+    const bool had_temporary = temporaries() > 0;
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    ++kills;
+    with_temporary += had_temporary || temporaries() > 0;
+    const std::string now = slurp(dir / out);
+    if (now != old && now != complete) {
+      std::cout << "FAIL kill." << what << " at moment " << k << ": the output is neither the old file nor the complete new one\n";
+      ++failed;
+    }
+    // The next run: once it has started, no temporary of the killed one is left.
+    const pid_t next = launch();
+    bool clean = false;
+    for (int spin = 0; spin < 4000 && !clean; ++spin) {
+      usleep(1000);
+      clean = temporaries() == 0;
+    }
+    kill(next, SIGKILL);
+    waitpid(next, &status, 0);
+    if (!clean) {
+      std::cout << "FAIL kill." << what << " at moment " << k << ": the killed run's temporary is still there\n";
+      ++failed;
+    }
+    for (const auto& e : fs::directory_iterator(dir))  // the second kill's own leftovers
+      if (e.path().extension() == ".tmp") fs::remove(e.path());
+  }
+  std::cout << (failed ? "FAIL " : "ok   ") << "kill." << what << ": " << kills << " kills over a " << full
+            << " s run (" << with_temporary << " with a temporary on disk), old output intact or complete each time\n";
+  return failed ? 1 : 0;
+}
+
+// The soak (docs/reliability.md): `bouts` learning bouts in one process; every adjustment finite
+// and inside the profiles' learning bounds, every number in the JSON finite, and resident memory
+// after the last bout within 10% (+2 MiB) of what it was after 10% of the bouts.
+int soak(const fs::path& work, int bouts) {
+  const fs::path dir = work / "soak";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Run r = run(dir, sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--bouts", std::to_string(bouts), "--rounds", "1",
+                             "--learn", "--json", "soak.json"}),
+                    3600, 0);  // memory is what this test measures: no limit
+  std::cout << r.out;
+  if (r.code != 0) {
+    std::cout << "FAIL soak: exit " << r.code << "\n" << r.err;
+    return 1;
+  }
+  const json j = json::parse(slurp(dir / "soak.json"), nullptr, false);
+  int failed = 0;
+  if (j.is_discarded()) { std::cout << "FAIL soak: soak.json is not JSON\n"; return 1; }
+  std::function<void(const json&)> finite = [&](const json& v) {
+    if (v.is_null()) ++failed;
+    if (v.is_number_float() && !std::isfinite(v.get<double>())) ++failed;
+    if (v.is_structured()) for (const auto& x : v) finite(x);
+  };
+  finite(j);
+  if (failed) std::cout << "FAIL soak: " << failed << " null or non-finite numbers in soak.json\n";
+  double lo = 1e9, hi = -1e9;
+  for (const auto& b : j["perBout"])
+    for (const char* c : {"red", "blue"})
+      for (const auto& [k, v] : b[c]["adjustments"].items()) {
+        lo = std::min(lo, v.get<double>());
+        hi = std::max(hi, v.get<double>());
+      }
+  if (!(lo >= 0.1 - 1e-9 && hi <= 10 + 1e-9)) {  // the profiles' (and the runtime's default) learning bounds
+    std::cout << "FAIL soak: adjustments range " << lo << " .. " << hi << ", outside the bounds 0.1 .. 10\n";
+    ++failed;
+  }
+  std::smatch m;
+  const std::regex mem("resident ([0-9.]+) MiB after [0-9]+ bouts, ([0-9.]+) MiB after [0-9]+ bouts, ([0-9.]+) MiB");
+  if (!std::regex_search(r.out, m, mem)) {
+    std::cout << "FAIL soak: no memory line in the summary\n";
+    ++failed;
+  } else if (std::stod(m[3]) > 1.1 * std::stod(m[1]) + 2) {
+    std::cout << "FAIL soak: resident memory grew from " << m[1] << " to " << m[3] << " MiB\n";
+    ++failed;
+  }
+  std::cout << (failed ? "FAIL " : "ok   ") << "soak: " << bouts << " learning bouts, adjustments " << lo << " .. " << hi
+            << ", " << r.seconds << " s\n";
+  return failed ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string only, work;
+  std::string only, work, kill_what;
   bool list = false;
+  int soak_bouts = 0, moments = 12;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -565,6 +716,10 @@ int main(int argc, char** argv) {
     else if (a == "--class") only = next();
     else if (a == "--list") list = true;
     else if (a == "--no-limits") g_limits = false;
+    else if (a == "--time-scale") g_time_scale = std::atof(next().c_str());
+    else if (a == "--kill") kill_what = next();
+    else if (a == "--moments") moments = std::atoi(next().c_str());
+    else if (a == "--soak") soak_bouts = std::atoi(next().c_str());
     else { std::cerr << "ringside_hostile: error: unknown argument " << a << "\n"; return 2; }
   }
   const auto all = cases();
@@ -579,6 +734,9 @@ int main(int argc, char** argv) {
     std::cerr << "usage: ringside_hostile --ringside PATH --source DIR --work DIR [--class NAME] [--list] [--no-limits]\n";
     return 2;
   }
+  fs::create_directories(work);
+  if (!kill_what.empty()) return kill_test(kill_what, work, moments);
+  if (soak_bouts > 0) return soak(work, soak_bouts);
   fs::remove_all(work);
   fs::create_directories(work);
   g_take_glb = fs::path(work) / "seed_take.glb";

@@ -1,6 +1,8 @@
 // take.glb round trip and byte-for-byte determinism; atomic writes.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "ringside/pipeline/bvh.hpp"
@@ -121,6 +123,73 @@ TEST(FileIo, OutputsThatWouldDestroyDataAreRefused) {
   int temporaries = 0;
   for (const auto& e : fs::directory_iterator(dir)) temporaries += e.path().extension() == ".tmp";
   EXPECT_EQ(temporaries, 0);
+}
+
+TEST(FileIo, OutputSetWritesAllOrNone) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("output_set"));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "taken");  // a directory where the second output should go
+  ASSERT_TRUE(pipeline::write_file_atomic((dir / "a.json").string(), std::string_view("old a")).ok());
+  {
+    OutputSet out;
+    ASSERT_TRUE(out.add((dir / "a.json").string(), "new a").ok());
+    EXPECT_FALSE(out.add((dir / "taken").string(), "new b").ok());  // refused: nothing may be renamed
+  }
+  EXPECT_EQ(read_file((dir / "a.json").string()).value(), "old a");
+  {
+    OutputSet out;  // destroyed before commit: nothing replaced
+    ASSERT_TRUE(out.add((dir / "a.json").string(), "new a").ok());
+  }
+  EXPECT_EQ(read_file((dir / "a.json").string()).value(), "old a");
+  OutputSet out;
+  ASSERT_TRUE(out.add((dir / "a.json").string(), "new a").ok());
+  ASSERT_TRUE(out.add((dir / "b.json").string(), "new b").ok());
+  ASSERT_TRUE(out.commit().ok());
+  EXPECT_EQ(read_file((dir / "a.json").string()).value(), "new a");
+  EXPECT_EQ(read_file((dir / "b.json").string()).value(), "new b");
+  int temporaries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) temporaries += e.path().extension() == ".tmp";
+  EXPECT_EQ(temporaries, 0);
+}
+
+TEST(FileIo, StaleTemporariesOfDeadRunsAreRemovedWhenTheNextRunStarts) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("stale"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string out = (dir / "out.glb").string();
+  // A run that died (no such PID), one still running (ours: the parent of this test), and a file
+  // that only looks similar.
+  const std::string dead = (dir / ".out.glb.999999999.abcdef.tmp").string();
+  const std::string alive = (dir / (".out.glb." + std::to_string(getppid()) + ".abcdef.tmp")).string();
+  const std::string other = (dir / ".out.glb.notes.tmp").string();
+  for (const auto& p : {dead, alive, other}) ASSERT_TRUE(write_file_atomic(p, std::string_view("x")).ok());
+  ASSERT_TRUE(check_output(out).ok());
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(other));
+}
+
+TEST(FileIo, InputsMustBeRegularFiles) {
+  for (const char* p : {"/dev/zero", "/dev/null", "/tmp"}) {
+    auto r = read_file(p);
+    ASSERT_FALSE(r.ok()) << p;
+    EXPECT_EQ(r.error().kind, ErrorKind::Io) << p;
+    EXPECT_EQ(r.error().format().rfind(std::string(p) + ": error: cannot read: ", 0), 0u) << r.error().format();
+  }
+}
+
+TEST(Diagnostics, HostileBytesArePrintedEscaped) {
+  EXPECT_EQ(printable("ok \xc3\xa9"), "ok \xc3\xa9");  // valid UTF-8 kept
+  EXPECT_EQ(printable("\x1b[31mred\x01"), "\\x1b[31mred\\x01");
+  EXPECT_EQ(printable("bad \xff\xc3"), "bad \\xff\\xc3");  // a lone byte, a cut sequence
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate is not UTF-8
+  EXPECT_TRUE(valid_utf8("Hips \xe2\x80\x94 left"));
+  EXPECT_FALSE(valid_utf8("Sp\xffine"));
+  EXPECT_FALSE(valid_utf8("\xc0\xaf"));  // overlong '/'
+  Diagnostic d{"in\xff.bvh", 3, 1, Severity::Error, "joint '\x1b[2J'"};
+  EXPECT_EQ(d.format(), "in\\xff.bvh:3:1: error: joint '\\x1b[2J'");
 }
 
 TEST(FileIo, Sha256OfKnownVectors) {

@@ -66,7 +66,8 @@ ManifestTake read_manifest_take(const xmlNode* n) {
   t.line = xml_line(n);
   for (auto* fr : xml_children(n, "frameRate")) {
     t.frame_rate = to_double(xml_attr(fr, "hz"));
-    t.frames = static_cast<int>(to_double(xml_attr(fr, "frames")));
+    const double frames = to_double(xml_attr(fr, "frames"));  // the XSD bounds it below, not above
+    t.frames = frames >= 0 && frames <= 2e9 ? static_cast<int>(frames) : 0;
   }
   for (auto* c : xml_children(n, "clean")) {
     const auto flag = [&](const char* name, bool fallback) {

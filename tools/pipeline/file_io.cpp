@@ -61,25 +61,6 @@ MappedFile::~MappedFile() {
 
 Result<std::string> read_file(const std::string& path) { return read_input_file(path); }
 
-Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
-  if (output.empty()) return Error::usage("the output path is empty (-o \"\"); name a file to write");
-  struct stat out {};
-  if (::lstat(output.c_str(), &out) != 0) {
-    if (errno == ENOENT) return {};  // a new file
-    return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
-  }
-  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
-  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
-  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
-  if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
-  for (auto in : inputs) {
-    struct stat st {};
-    if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
-      return Error::usage(output, "is the same file as the input " + std::string(in) + "; writing it would destroy the source: name another output");
-  }
-  return {};
-}
-
 namespace {
 
 // Removes ".BASE.PID[.XXXXXX].tmp" files in `dir` whose writer (PID) is no longer running: what a
@@ -101,7 +82,45 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
   }
 }
 
+// The name part of `target`'s temporaries: its file name, cut so that ".BASE.PID.XXXXXX.tmp" fits
+// within NAME_MAX.
+std::string temporary_base(const std::filesystem::path& target, const std::string& pid) {
+  std::string base = target.filename().string();
+  const size_t extra = 1 + 1 + pid.size() + 7 + 4;  // ".", ".PID", ".XXXXXX", ".tmp"
+  if (base.size() + extra > NAME_MAX) base.resize(NAME_MAX - extra);
+  return base;
+}
+
+std::filesystem::path folder_of(const std::filesystem::path& target) {
+  return target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+}
+
 }  // namespace
+
+Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
+  if (output.empty()) return Error::usage("the output path is empty (-o \"\"); name a file to write");
+  struct stat out {};
+  if (::lstat(output.c_str(), &out) != 0) {
+    if (errno == ENOENT) {  // a new file (a killed run may still have left its temporary)
+      remove_stale_temporaries(folder_of(output), temporary_base(output, std::to_string(::getpid())));
+      return {};
+    }
+    return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
+  }
+  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
+  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
+  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
+  if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  for (auto in : inputs) {
+    struct stat st {};
+    if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+      return Error::usage(output, "is the same file as the input " + std::string(in) + "; writing it would destroy the source: name another output");
+  }
+  // What a killed run left behind goes as soon as the next run starts (docs/reliability.md).
+  remove_stale_temporaries(folder_of(output), temporary_base(output, std::to_string(::getpid())));
+  return {};
+}
+
 
 // Writes `pieces` to a new temporary beside `path` and returns its name; nothing is left behind on
 // failure.
@@ -109,14 +128,11 @@ Result<std::string> stage_temporary(const std::string& path, std::span<const std
   namespace fs = std::filesystem;
   if (auto st = check_output(path); !st) return st.error();
   fs::path target(path);
-  fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  fs::path dir = folder_of(target);
   // ".NAME.PID.XXXXXX.tmp" within NAME_MAX: a long name is cut (the temporary is renamed away
   // anyway). The PID lets a later run remove what a killed one left behind.
-  std::string base = target.filename().string();
   const std::string pid = std::to_string(::getpid());
-  const size_t extra = 1 + 1 + pid.size() + 7 + 4;  // ".", ".PID", ".XXXXXX", ".tmp"
-  if (base.size() + extra > NAME_MAX) base.resize(NAME_MAX - extra);
-  remove_stale_temporaries(dir, base);
+  const std::string base = temporary_base(target, pid);
   std::string tmpl = (dir / ("." + base + "." + pid + ".XXXXXX.tmp")).string();
   int fd = mkstemps(tmpl.data(), 4);
   if (fd < 0) return Error::io(path, std::string("cannot write: ") + std::strerror(errno));

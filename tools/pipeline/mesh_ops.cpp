@@ -364,6 +364,31 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
         }
       }
     }
+  } else if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 || path.compare(path.size() - 4, 4, ".OBJ") == 0)) {
+    // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
+    // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
+    // negative ones count back from the last vertex).
+    LineCursor c{bytes};
+    std::string_view l;
+    long vertices = 0;
+    while (c.next(l)) {
+      if (l.size() > 1 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
+        ++vertices;
+        continue;
+      }
+      if (!(l.size() > 1 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t'))) continue;
+      std::istringstream w{std::string(l.substr(2))};
+      int refs = 0;
+      for (std::string token; w >> token; ++refs) {
+        const std::string head = token.substr(0, token.find('/'));
+        char* end = nullptr;
+        const long i = std::strtol(head.c_str(), &end, 10);
+        if (head.empty() || *end != '\0' || i == 0 || i > vertices || i < -vertices)
+          return Error::input(path, c.line, 0, "face vertex '" + printable(token.substr(0, 20)) + "' does not name one of the " +
+                                                   std::to_string(vertices) + " vertices listed before it");
+      }
+      if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
+    }
   } else if (bytes.find("OFF") < 8) {
     LineCursor c{bytes};
     std::string_view l;

@@ -2,6 +2,7 @@
 //              [--no-recover-punishment] [--save-adjustments DIR] [--json FILE] [--log FILE.jsonl] [--shard K/N]
 // ringside sim merge A.json B.json ... -o ALL.json
 // Headless bouts of two reactive boxers (runtime/behaviour, runtime/sim) and their statistics.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -103,6 +104,22 @@ Result<IntentionTree> load_tree(const std::string& path) {
 }
 
 double round6(double v) { return std::round(v * 1e6) / 1e6; }
+
+// Resident memory now, and the peak so far, in MiB (for the soak's stability check; stdout only,
+// so the JSON stays a function of the inputs and the seed).
+double resident_mib() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
+}
+double peak_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
 
 json adjustments_json(const std::array<float, kConditionCount>& a) {
   json j = json::object();
@@ -296,6 +313,8 @@ int run_sim(const SimArgs& a) {
   const bool tty = !a.quiet && isatty(STDERR_FILENO) && a.bouts > 1;
   const auto t0 = std::chrono::steady_clock::now();
   int done = 0;
+  const int mine = (a.bouts + shard_n - 1 - (shard_k - 1)) / shard_n;  // bouts this run plays
+  std::vector<std::pair<int, double>> resident;  // (bouts done, MiB) at 10%, 50% and 100%
   for (int i = 0; i < a.bouts; ++i) {
     if (i % shard_n != shard_k - 1) continue;
     cfg.seed = a.seed + static_cast<std::uint64_t>(i);
@@ -324,7 +343,10 @@ int run_sim(const SimArgs& a) {
         log += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
       }
     ++done;
-    if (tty) std::fprintf(stderr, "\rsim: %d/%d bouts", done, (a.bouts + shard_n - 1 - (shard_k - 1)) / shard_n);
+    for (int pct : {10, 50, 100})
+      if (done == std::max(1, (mine * pct + 99) / 100) && (resident.empty() || resident.back().first != done))
+        resident.push_back({done, resident_mib()});
+    if (tty) std::fprintf(stderr, "\rsim: %d/%d bouts", done, mine);
   }
   if (tty) std::fprintf(stderr, "\n");
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -362,6 +384,10 @@ int run_sim(const SimArgs& a) {
                 profiles[1].name.c_str(), secs, 1000 * secs / std::max(done, 1));
     std::printf("  wins    red %d, blue %d, draws %d (KO %d, decision %d)\n", s["wins"]["red"].get<int>(), s["wins"]["blue"].get<int>(),
                 s["wins"]["draw"].get<int>(), s["methods"]["ko"].get<int>(), s["methods"]["decision"].get<int>());
+    if (done >= 10) {
+      std::printf("  memory  peak RSS %.1f MiB; resident", peak_mib());
+      for (const auto& [n, mib] : resident) std::printf(" %.1f MiB after %d bouts%s", mib, n, n == done ? "\n" : ",");
+    }
     if (s.contains("motion")) {
       const auto& m = s["motion"];
       std::printf("  motion  foot locking %s: sliding %.3f cm per contact (%.0f contacts), %.3f cm/s of contact; jitter %.0f m/s^3; "
@@ -414,7 +440,7 @@ void add_sim(CLI::App& app, int& exit) {
   merge->add_option("-o,--output", args->merge_output, "merged JSON to write")->required();
   merge->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   merge->callback([args, &exit] { exit = run_merge(*args); });
-  cmd->callback([args, cmd, merge, &exit] {
+  cmd->callback([args, merge, &exit] {
     if (merge->parsed()) return;
     if (args->red.empty() || args->blue.empty()) {
       exit = report(Error::usage("--red and --blue profiles are required"));

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 
 #include "cli.hpp"
 #include "cli_numbers.hpp"
@@ -74,6 +76,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "Usage: %s [OPTIONS]%s\nRun '%s --help' for the options.\n", who.c_str(),
                  sub ? "" : " SUBCOMMAND", who.c_str());
     return ringside::cli::kUsage;
+  } catch (const std::bad_alloc&) {
+    // Last resort: every input class known to exhaust memory is refused at its root (docs/reliability.md).
+    std::fprintf(stderr, "ringside %s: error: out of memory\n", ringside::cli::command_name().c_str());
+    return ringside::cli::kBadInput;
+  } catch (const std::exception& e) {
+    // Last resort for a bug: one line and an exit code rather than std::terminate.
+    std::fprintf(stderr, "ringside %s: error: internal error: %s (please report it with the input)\n",
+                 ringside::cli::command_name().c_str(), ringside::printable(e.what()).c_str());
+    return ringside::cli::kBadInput;
   }
   return exit;
 }
