@@ -653,7 +653,7 @@ int kill_test(const std::string& what, const fs::path& work, int moments) {
 
 // The soak (docs/reliability.md): `bouts` learning bouts in one process; every adjustment finite
 // and inside the profiles' learning bounds, every number in the JSON finite, and resident memory
-// after the last bout within 10% (+2 MiB) of what it was after 10% of the bouts.
+// growing no faster than the per-bout results sim keeps for its JSON.
 int soak(const fs::path& work, int bouts) {
   const fs::path dir = work / "soak";
   fs::remove_all(dir);
@@ -687,17 +687,26 @@ int soak(const fs::path& work, int bouts) {
     std::cout << "FAIL soak: adjustments range " << lo << " .. " << hi << ", outside the bounds 0.1 .. 10\n";
     ++failed;
   }
+  // Memory: sim keeps every bout's results for the JSON it writes at the end (about 11 KiB per bout
+  // in nlohmann's DOM), so resident memory grows with the bouts by design; what must not happen is
+  // growth beyond that (a leak in the engine). The growth per bout is measured between the 10% and
+  // the 100% marks and bounded at 16 KiB (docs/reliability.md, "Soak").
   std::smatch m;
-  const std::regex mem("resident ([0-9.]+) MiB after [0-9]+ bouts, ([0-9.]+) MiB after [0-9]+ bouts, ([0-9.]+) MiB");
+  const std::regex mem("resident ([0-9.]+) MiB after ([0-9]+) bouts, ([0-9.]+) MiB after [0-9]+ bouts, ([0-9.]+) MiB after ([0-9]+) bouts");
+  double per_bout_kib = -1;
   if (!std::regex_search(r.out, m, mem)) {
     std::cout << "FAIL soak: no memory line in the summary\n";
     ++failed;
-  } else if (std::stod(m[3]) > 1.1 * std::stod(m[1]) + 2) {
-    std::cout << "FAIL soak: resident memory grew from " << m[1] << " to " << m[3] << " MiB\n";
-    ++failed;
+  } else {
+    const double n = std::stod(m[5]) - std::stod(m[2]);
+    per_bout_kib = n > 0 ? (std::stod(m[4]) - std::stod(m[1])) * 1024 / n : 0;
+    if (per_bout_kib > 16) {
+      std::cout << "FAIL soak: resident memory grew " << per_bout_kib << " KiB per bout (from " << m[1] << " to " << m[4] << " MiB)\n";
+      ++failed;
+    }
   }
   std::cout << (failed ? "FAIL " : "ok   ") << "soak: " << bouts << " learning bouts, adjustments " << lo << " .. " << hi
-            << ", " << r.seconds << " s\n";
+            << ", resident memory +" << per_bout_kib << " KiB per bout, " << r.seconds << " s\n";
   return failed ? 1 : 0;
 }
 
