@@ -36,5 +36,5 @@ if(RINGSIDE_SANITIZE)
 endif()
 add_test(NAME soak.sim_learn
   COMMAND ringside_hostile --ringside $<TARGET_FILE:ringside> --source ${CMAKE_SOURCE_DIR}
-          --work ${CMAKE_BINARY_DIR}/hostile --soak ${RINGSIDE_SOAK_BOUTS})
+          --work ${CMAKE_BINARY_DIR}/hostile --soak ${RINGSIDE_SOAK_BOUTS} ${_limits})
 set_tests_properties(soak.sim_learn PROPERTIES LABELS "cli;soak" TIMEOUT 1200)

@@ -474,7 +474,10 @@ std::vector<Case> cases() {
            {"ply_header_unclosed", "ply", "ply\nformat ascii 1.0\nelement veat\xa0x 3\nproperty float y\n"},
            {"ply_property_before_element", "ply", "ply\nformat ascii 1x 4\nproperty float x\nelement face 1\nend_header\n3 0 1 2\n"},
            {"off_negative_face_count", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-981473 0 2 1\n"},
-           {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"}}) {
+           {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"},
+           {"ply_upper_case_magic", "ply", "PLY\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"},
+           // (libFuzzer: OpenMesh reads numbers, not lines; a 4-number vertex line shifts the rest)
+           {"off_shifted_numbers", "off", "OFF\n4 2 6\n0 0 00 0\n1 0 0\n20000000001\n3 0 2 1\n3 0 1 3\n3 0 3 2 6000000000112  0 0\n"}}) {
     const std::string name = std::get<0>(item), ext = std::get<1>(item), text = std::get<2>(item);
     add({"limits", "mesh_" + name, [=](const fs::path& d) {
       spit(d / ("in." + ext), text);
@@ -697,7 +700,7 @@ int soak(const fs::path& work, int bouts) {
   if (!std::regex_search(r.out, m, mem)) {
     std::cout << "FAIL soak: no memory line in the summary\n";
     ++failed;
-  } else {
+  } else if (g_limits) {  // (under ASan, its quarantine of freed memory makes resident memory meaningless)
     const double n = std::stod(m[5]) - std::stod(m[2]);
     per_bout_kib = n > 0 ? (std::stod(m[4]) - std::stod(m[1])) * 1024 / n : 0;
     if (per_bout_kib > 16) {

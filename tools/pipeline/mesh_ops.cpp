@@ -1,6 +1,8 @@
 // The mesh work done with OpenMesh: half-edge checks, cleanup, decimation, normals and file I/O.
 #include <algorithm>
 #include <cmath>
+#include <cctype>
+#include <filesystem>
 #include <map>
 #include <numeric>
 #include <set>
@@ -256,10 +258,26 @@ struct LineCursor {
 // loop or allocate on it unchecked (a count of -9344273 hangs them). Every face line is checked
 // first: a count from 3 to 255, and that many indices on the line, each a whole number below the
 // vertex count (a negative or garbled index sends them past their arrays).
-Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertices, const std::string& path) {
+// OpenMesh reads these files as a stream of numbers, not lines, so a line with one number too many
+// or too few shifts every number after it (a vertex coordinate read as a face's vertex count): each
+// skipped line must hold exactly `tokens_per_line` numbers (0: not checked).
+Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertices, const std::string& path,
+                         int tokens_per_line = 0) {
   std::string_view l;
-  for (double i = 0; i < skip; ++i)
+  for (double i = 0; i < skip; ++i) {
     if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last vertex: truncated?");
+    if (tokens_per_line > 0) {
+      std::istringstream w{std::string(l)};
+      int n = 0;
+      for (std::string t; w >> t; ++n) {
+        char* end = nullptr;
+        (void)std::strtod(t.c_str(), &end);
+        if (*end != '\0') return Error::input(path, c.line, 0, "'" + printable(t.substr(0, 20)) + "' is not a number");
+      }
+      if (n != tokens_per_line)
+        return Error::input(path, c.line, 0, "expected " + std::to_string(tokens_per_line) + " numbers on the line, found " + std::to_string(n));
+    }
+  }
   for (double f = 0; f < faces; ++f) {
     if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last face: truncated?");
     std::istringstream w{std::string(l)};
@@ -275,6 +293,15 @@ Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertic
         return Error::input(path, c.line, 0, "vertex index '" + printable(token.substr(0, 20)) + "' is not a whole number below the " +
                                                  format_number(vertices, "%.0f") + " vertices");
     }
+    int extra = 0;  // an optional colour (3 or 4 numbers)
+    for (std::string t; w >> t; ++extra) {
+      char* end = nullptr;
+      (void)std::strtod(t.c_str(), &end);
+      if (*end != '\0') return Error::input(path, c.line, 0, "'" + printable(t.substr(0, 20)) + "' after the face's vertices is not a number");
+    }
+    if (extra != 0 && extra != 3 && extra != 4)
+      return Error::input(path, c.line, 0, "a face line holds its vertices and at most a colour (3 or 4 numbers), found " +
+                                               std::to_string(extra) + " more numbers");
   }
   return {};
 }
@@ -288,6 +315,14 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
   std::istringstream in{std::string(bytes.substr(0, std::min<size_t>(bytes.size(), 1 << 16)))};
   std::string line;
   int n = 0;
+  auto has_ext = [&](const char* e) {
+    std::string x = std::filesystem::path(path).extension().string();
+    for (auto& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return x == e;
+  };
+  // OpenMesh picks the reader by extension: a .ply is checked as PLY whatever it holds.
+  if (has_ext(".ply") && bytes.substr(0, 4) != "ply\n" && bytes.substr(0, 5) != "ply\r\n")
+    return Error::input(path, 1, 0, "a PLY file starts with the line 'ply'");
   if (bytes.substr(0, 3) == "ply") {
     // OpenMesh's PLY header reader loops forever when the file ends inside the header, so the
     // header is read here first: known keywords only, a known format, closed by end_header.
@@ -299,7 +334,7 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
     struct Element {
       std::string name;
       double count;
-      bool list_first = false;
+      bool list_first = false, has_list = false;
       int properties = 0;
     };
     std::vector<Element> elements;
@@ -344,6 +379,7 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
         if (!list && !(tok.size() == 3 && types.count(tok[1])))
           return bad_line("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
         if (elements.back().properties++ == 0) elements.back().list_first = list;
+        elements.back().has_list |= list;
         continue;
       }
       return bad_line("not one of ply, format, comment, element, property, end_header");
@@ -352,19 +388,20 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
     if (ascii) {
       const size_t body = bytes.find("end_header");
       LineCursor c{bytes, bytes.find('\n', body) + 1, n};
-      double skip = 0, vertices = 0;
+      double vertices = 0;
       for (const auto& e : elements)
         if (e.name == "vertex") vertices = e.count;
       for (const auto& e : elements) {
         if (e.name == "face" && e.list_first && e.properties == 1) {
-          if (auto st = check_ascii_faces(c, skip, e.count, vertices, path); !st) return st;
-          skip = 0;
+          if (auto st = check_ascii_faces(c, 0, e.count, vertices, path); !st) return st;
+        } else if (!e.has_list) {  // one number per property on every line
+          if (auto st = check_ascii_faces(c, e.count, 0, vertices, path, e.properties); !st) return st;
         } else {
-          skip += e.count;
+          break;  // an element with lists other than a face's: OpenMesh's own reading from here
         }
       }
     }
-  } else if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 || path.compare(path.size() - 4, 4, ".OBJ") == 0)) {
+  } else if (has_ext(".obj")) {
     // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
     // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
     // negative ones count back from the last vertex).
@@ -389,7 +426,7 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       }
       if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
     }
-  } else if (bytes.find("OFF") < 8) {
+  } else if (has_ext(".off") || bytes.find("OFF") < 8) {
     LineCursor c{bytes};
     std::string_view l;
     if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
@@ -401,7 +438,7 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
     if (auto st = too_many(v, "vertices", c.line); !st) return st;
     if (auto st = too_many(f, "faces", c.line); !st) return st;
-    if (auto st = check_ascii_faces(c, v, f, v, path); !st) return st;
+    if (auto st = check_ascii_faces(c, v, f, v, path, 3); !st) return st;
   }
   return {};
 }
