@@ -427,6 +427,20 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
     }
   } else if (has_ext(".off") || bytes.find("OFF") < 8) {
+    // OpenMesh's ASCII OFF reader does not skip '#' comments and reads raw bytes as numbers: an OFF
+    // file must be plain ASCII numbers, without comment lines (found by libFuzzer).
+    {
+      int line = 1;
+      bool at_start = true;
+      for (char ch : bytes) {
+        const auto b = static_cast<unsigned char>(ch);
+        if (at_start && ch == '#') return Error::input(path, line, 1, "comment lines are not read by the OFF importer; remove them");
+        if (b >= 0x80 || (b < 0x20 && ch != '\n' && ch != '\r' && ch != '\t'))
+          return Error::input(path, line, 0, "a byte that is not ASCII text in an OFF file");
+        at_start = ch == '\n';
+        line += ch == '\n';
+      }
+    }
     LineCursor c{bytes};
     std::string_view l;
     if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
