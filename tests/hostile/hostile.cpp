@@ -476,6 +476,7 @@ std::vector<Case> cases() {
            {"off_negative_face_count", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-981473 0 2 1\n"},
            {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"},
            {"off_comment_then_garbage", "off", "OFF\n# 4 6\n0 0 0\n0 0 \xdf\xff\xff" "0 solid3\n"},
+           {"ply_fractional_count", "ply", "ply\nformat ascii 1.0\nelement vercii 2.0\nend_header\n0 0 0\n"},
            {"ply_upper_case_magic", "ply", "PLY\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"},
            // (libFuzzer: OpenMesh reads numbers, not lines; a 4-number vertex line shifts the rest)
            {"off_shifted_numbers", "off", "OFF\n4 2 6\n0 0 00 0\n1 0 0\n20000000001\n3 0 2 1\n3 0 1 3\n3 0 3 2 6000000000112  0 0\n"}}) {

@@ -347,6 +347,9 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       auto bad_line = [&](const std::string& why) {
         return Error::input(path, n, 0, "PLY header line '" + printable(line.substr(0, 60)) + "': " + why);
       };
+      for (char ch : line)
+        if (static_cast<unsigned char>(ch) >= 0x7f || (static_cast<unsigned char>(ch) < 0x20 && ch != '\t'))
+          return bad_line("a PLY header is ASCII text");
       if (kw == "end_header" && tok.size() == 1) {
         closed = true;
         break;
@@ -366,8 +369,9 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       if (kw == "element") {
         char* end = nullptr;
         const double count = tok.size() == 3 ? std::strtod(tok[2].c_str(), &end) : -1;
-        if (tok.size() != 3 || *end != '\0' || !(count >= 0) || count != std::floor(count))
-          return bad_line("expected 'element NAME COUNT'");
+        if (tok.size() != 3 || *end != '\0' || tok[2].find_first_not_of("0123456789") != std::string::npos ||
+            !(count >= 0))
+          return bad_line("expected 'element NAME COUNT' (a whole number)");
         if (auto st = too_many(count, (tok[1] + " elements").c_str(), n); !st) return st;
         in_element = true;
         elements.push_back({tok[1], count});
