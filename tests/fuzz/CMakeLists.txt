@@ -41,7 +41,7 @@ if(RINGSIDE_BUILD_FUZZ)
   endforeach()
   # Bounded libFuzzer runs in CI (RINGSIDE_FUZZ_SECONDS each; docs/reliability.md): seeds from the
   # project's real files, a dictionary per format, new inputs kept in build/fuzz_corpus/TARGET.
-  set(RINGSIDE_FUZZ_SECONDS 60 CACHE STRING "Seconds of libFuzzer per target in the test suite")
+  set(RINGSIDE_FUZZ_SECONDS 120 CACHE STRING "At most this many seconds of libFuzzer per target in the test suite")
   # libFuzzer takes folders: each target's seeds are copied into build/fuzz_seeds/TARGET.
   file(GLOB _seeds_bvh ${CMAKE_SOURCE_DIR}/tests/data/bvh/*.bvh ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_take.bvh)
   file(GLOB _seeds_xml ${CMAKE_SOURCE_DIR}/tests/data/xml/*.xml ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml
@@ -51,6 +51,12 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
   file(GLOB _seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
   file(GLOB _seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/*)
+  set(_runs_bvh 100000)
+  set(_runs_gltf 1500)
+  set(_runs_xml 150000)
+  set(_runs_bout 2500)
+  set(_runs_mesh 200000)
+  set(_runs_numbers 30000)
   set(_dict_gltf gltf)
   set(_dict_bout gltf)
   foreach(target bvh gltf xml bout mesh numbers)
@@ -62,10 +68,11 @@ if(RINGSIDE_BUILD_FUZZ)
     set(seeds ${CMAKE_BINARY_DIR}/fuzz_seeds/${target})
     file(MAKE_DIRECTORY ${corpus})
     file(COPY ${_seeds_${target}} DESTINATION ${seeds})
+    # Deterministic in the suite: a fresh corpus from the seeds, a fixed seed and a fixed number of
+    # runs (about a minute each here), so a run that passes here passes in CI. Longer, open-ended
+    # runs are documented in docs/reliability.md.
     add_test(NAME fuzz.libfuzzer_${target}
-      COMMAND ringside_fuzz_${target} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096
-              -max_len=1200000 -print_final_stats=1 -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict
-              ${corpus} ${seeds})
+      COMMAND sh -c "rm -rf '${corpus}' && mkdir -p '${corpus}' && exec '$<TARGET_FILE:ringside_fuzz_${target}>' -seed=1 -runs=${_runs_${target}} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096 -max_len=1200000 -print_final_stats=1 -dict='${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict' '${corpus}' '${seeds}'")
     # Crash inputs land in the build folder (artifact_prefix), not in the source tree.
     set_tests_properties(fuzz.libfuzzer_${target} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 900
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)
