@@ -253,6 +253,22 @@ std::vector<Case> cases() {
     spit(d / "in.glb", g.bytes());
     return std::vector<std::string>{"render", "in.glb", "-o", "out.png"};
   }, 1, "in.glb", "", "out.png"});
+  // tinygltf checks a BIN chunk's length without its 8-byte header: 8 bytes more than the file
+  // holds were read past the end.
+  add({"gltf-memory", "glb_bin_chunk_8_bytes_long", [](const fs::path& d) {
+    std::string b = bout().bytes();
+    std::uint32_t jlen, blen;
+    std::memcpy(&jlen, b.data() + 12, 4);
+    std::memcpy(&blen, b.data() + 20 + jlen, 4);
+    blen += 8;
+    std::memcpy(b.data() + 20 + jlen, &blen, 4);
+    spit(d / "in.glb", b);
+    return sim({"--assets", "in.glb", "--json", "out.json"});
+  }, 1, "in.glb", "second GLB chunk", "out.json"});
+  add({"gltf-memory", "glb_length_not_the_file", [](const fs::path& d) {
+    spit(d / "in.glb", take().bytes() + std::string(4, '\0'));
+    return std::vector<std::string>{"inspect", "in.glb"};
+  }, 1, "in.glb", "header says"});
   add({"gltf-memory", "extras_wrong_type", [](const fs::path& d) {
     Glb g = bout();
     g.doc["extras"]["ringside"]["frameRate"] = "fast";

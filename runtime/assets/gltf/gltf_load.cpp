@@ -270,6 +270,31 @@ std::string_view give_draco_indices_a_view(std::string_view bytes, bool glb, std
   return storage;
 }
 
+// The GLB container itself: the header's length is the file's, and each chunk lies inside it.
+// tinygltf 2.8 checks the BIN chunk's length without its 8-byte header, so a BIN chunk that
+// claims up to 8 bytes more than the file holds is read past the end (found by the fuzz smoke run
+// under ASan); checking the layout here keeps such files out.
+Status check_glb_layout(std::string_view bytes, const std::string& path) {
+  auto u32 = [&](size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return static_cast<std::uint64_t>(v);
+  };
+  if (bytes.size() < 20) return bad(path, 0, 0, "not a readable glTF 2.0 file: a GLB header needs 20 bytes, the file has " + std::to_string(bytes.size()));
+  if (u32(4) != 2) return bad(path, 0, 0, "not a readable glTF 2.0 file: GLB version " + std::to_string(u32(4)) + ", expected 2");
+  if (u32(8) != bytes.size())
+    return bad(path, 0, 0, "not a readable glTF 2.0 file: the GLB header says " + std::to_string(u32(8)) +
+                               " bytes, the file has " + std::to_string(bytes.size()));
+  const std::uint64_t json_end = 20 + u32(12);
+  if (bytes.substr(16, 4) != "JSON" || json_end > bytes.size() || u32(12) % 4)
+    return bad(path, 0, 0, "not a readable glTF 2.0 file: the first GLB chunk must be JSON, a multiple of 4 bytes, inside the file");
+  if (json_end == bytes.size()) return {};
+  if (json_end + 8 > bytes.size() || bytes.substr(json_end + 4, 4) != std::string_view("BIN\0", 4) ||
+      json_end + 8 + u32(json_end) > bytes.size() || u32(json_end) % 4)
+    return bad(path, 0, 0, "not a readable glTF 2.0 file: the second GLB chunk must be BIN, a multiple of 4 bytes, inside the file");
+  return {};
+}
+
 }  // namespace
 
 std::string folder_of(const std::string& path) {
@@ -280,6 +305,8 @@ std::string folder_of(const std::string& path) {
 
 Result<tinygltf::Model> load_gltf(std::string_view bytes, const std::string& path, const GltfLoadOptions& options) {
   const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  if (glb)
+    if (auto st = check_glb_layout(bytes, path); !st) return st.error();
   const std::string_view text = json_text(bytes, glb);
   if (const size_t at = too_deep(text, kMaxJsonDepth); at != std::string_view::npos) {
     int line, col;
