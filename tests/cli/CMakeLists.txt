@@ -88,6 +88,9 @@ ringside_cli_test(error_directory_input ARGS ingest|${BVH}|-o|${OUT}/dir.glb EXI
 ringside_cli_test(error_unwritable_output ARGS ingest|${BVH}/good.bvh|-o|${OUT}/no/such/dir/out.glb EXIT 3
                   STDERR "out.glb: error: cannot write: No such file or directory" NO_FILE ${OUT}/no/such/dir/out.glb)
 ringside_cli_test(error_inspect_missing ARGS inspect|${OUT}/missing.glb EXIT 3 STDERR "missing.glb: error: cannot read")
+# The format comes from the bytes: a file that is neither says so (not a BVH parse error).
+ringside_cli_test(error_inspect_neither_bvh_nor_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_a_take.md EXIT 1
+                  STDERR "not_a_take.md: error: not a BVH or glTF file \\(it begins '# Not a take'\\); inspect reads .bvh takes and .glb/.gltf assets")
 ringside_cli_test(error_inspect_not_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb EXIT 1
                   STDERR "not_gltf.glb:1:1: error: .*glTF")
 
@@ -100,11 +103,11 @@ ringside_cli_test(ingest_boxing_toes_detects ARGS ingest|${RINGSIDE_TAKES_DIR}/B
                   STDOUT "up \\+Y \\(detected.*units cm = 0.01 m \\(detected: rest pose 173.3 units tall = 1.733 m"
                   FILE ${OUT}/bt_detect.glb FIXTURE cli_glbs)
 ringside_cli_test(inspect_bvh ARGS inspect|${RINGSIDE_TAKES_DIR}/Boxing_Toes.bvh
-                  STDOUT "joints +21 \\(\\+5 end sites\\), 66 channels.*frames +3069 at 100 Hz, 30.680 s.*height +1.733 m.*units +cm.*Hips \\[Xposition")
+                  STDOUT "bvh, [0-9,]+ bytes\\)[^a-z]+frames +3069 at 100 Hz, 30.680 s.*joints +21 \\(\\+5 end sites\\), 66 channels.*height +1.733 m.*units +cm.*Hips \\[Xposition")
 ringside_cli_test(inspect_cmu_bvh ARGS inspect|${RINGSIDE_TAKES_DIR}/01_01.bvh|--json
                   STDOUT "\"jointCount\": 31.*\"name\": \"cmu\"")
 ringside_cli_test(inspect_glb ARGS inspect|${OUT}/Boxing_Toes.glb
-                  STDOUT "glb, .*joints +21 \\(\\+5 end sites\\).*frames +3069 at 100 Hz.*1 \\(22 tracks\\).*root travel")
+                  STDOUT "glb, [^)]*\\)[^a-z]+frames +3069 at 100 Hz.*joints +21 \\(\\+5 end sites\\).*1 \\(22 tracks\\).*root travel")
 ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
                   STDOUT "\"animationCount\": 1.*\"frames\": 3069.*\"jointCount\": 21.*\"trackCount\": 22")
 set_tests_properties(cli.ingest_Boxing_Toes PROPERTIES FIXTURES_SETUP "cli_glbs;bt_glb")
@@ -240,7 +243,7 @@ ringside_cli_test(render_bout ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer.png|--
 ringside_cli_test(render_unknown_clip ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer_none.png|--clip|nope EXIT 1
                   STDERR "has no animation named 'nope'" NO_FILE ${OUT}/boxer_none.png)
 ringside_cli_test(inspect_bout ARGS inspect|${OUT}/bout.glb
-                  STDOUT "joints +21 \\(\\+5 end sites\\).*animations +36 .*mesh +boxer: [0-9,]+ vertices, 16,000 triangles in 5 primitives, skin of 21 joints, Draco, 3 levels of detail.*materials +skin hair gloves trunks shoes")
+                  STDOUT "bout.glb \\(glb, [^)]*\\)[^a-z]+clips +36, [0-9]+\\.[0-9]+ s in all \\(0\\.[0-9]+ to [0-9]\\.[0-9]+ s each\\) at 100 Hz, 792 tracks, [0-9,]+ keys[^a-z]+mesh +boxer: [0-9,]+ vertices, 16,000 triangles in 5 primitives, skin of 21 joints, Draco, 3 levels of detail[^a-z]+materials +skin hair gloves trunks shoes.*joints +21 \\(\\+5 end sites\\).*animations +36 ")
 set_tests_properties(cli.render_bout cli.render_unknown_clip cli.inspect_bout PROPERTIES FIXTURES_REQUIRED bout_glb)
 
 find_program(NODE node REQUIRED)

@@ -2,6 +2,8 @@
 
 #include "ringside/pipeline/clean.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -94,6 +96,29 @@ std::string thousands(std::int64_t v) {
 
 std::string f(const char* fmt, double v) { return format_number(v, fmt); }
 
+enum class Format { Glb, Gltf, Bvh, Unknown };
+
+// The format from the bytes: a GLB's magic, a glTF's opening brace, a BVH's HIERARCHY keyword.
+// Only when the bytes say nothing does the name decide, so that a damaged take still gets the BVH
+// reader's (or the glTF loader's) precise message.
+Format detect_format(const std::string& b, const std::string& path) {
+  if (b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0) return Format::Glb;
+  size_t i = b.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte-order mark
+  while (i < b.size() && std::isspace(static_cast<unsigned char>(b[i]))) ++i;
+  if (i < b.size() && b[i] == '{') return Format::Gltf;
+  size_t e = i;
+  while (e < b.size() && std::isalpha(static_cast<unsigned char>(b[e]))) ++e;
+  std::string word = b.substr(i, e - i);
+  for (auto& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (word == "HIERARCHY") return Format::Bvh;
+  std::string ext = path.substr(path.find_last_of("/.") == std::string::npos ? path.size() : path.find_last_of("/."));
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".glb") return Format::Glb;
+  if (ext == ".gltf") return Format::Gltf;
+  if (ext == ".bvh") return Format::Bvh;
+  return Format::Unknown;
+}
+
 }  // namespace
 
 Result<Summary> inspect_file(const std::string& path, const InspectOptions& options) {
@@ -103,10 +128,14 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
   s.path = path;
   s.file_bytes = static_cast<std::int64_t>(bytes.value().size());
   const std::string& b = bytes.value();
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  bool is_glb = b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
-  if (is_glb || ext == "gltf" || ext == ".glb") {
+  const Format format = detect_format(b, path);
+  if (format == Format::Unknown) {
+    std::string start = b.substr(0, b.find('\n') == std::string::npos ? 24 : std::min<size_t>(24, b.find('\n')));
+    return Error::input(path, 0, 0, "not a BVH or glTF file" + (start.empty() ? std::string(" (it is empty)") : " (it begins '" + start + "')") +
+                                        "; inspect reads .bvh takes and .glb/.gltf assets");
+  }
+  const bool is_glb = b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
+  if (format != Format::Bvh) {
     s.format = is_glb ? "glb" : "gltf";
     if (is_glb && b.size() >= 20) {  // chunk lengths from the GLB header
       s.json_bytes = le32(b, 12);
@@ -167,34 +196,26 @@ std::string to_text(const Summary& s) {
   o += s.path + " (" + s.format + ", " + thousands(s.file_bytes) + " bytes";
   if (s.format == "glb") o += ": JSON " + thousands(s.json_bytes) + ", BIN " + thousands(s.bin_bytes);
   o += ")\n";
-  o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
-  if (s.format == "bvh") o += ", " + std::to_string(s.channel_count) + " channels";
-  o += "\n";
-  if (!s.animations.empty()) {
+  // The whole asset first: what it holds, then its parts.
+  int tracks = 0;
+  std::int64_t keys = 0;
+  double total = 0, shortest = 0, longest = 0;
+  for (const auto& a : s.animations) {
+    tracks += a.tracks;
+    keys += a.keys;
+    total += a.duration;
+    shortest = &a == &s.animations[0] ? a.duration : std::min(shortest, a.duration);
+    longest = std::max(longest, a.duration);
+  }
+  if (s.animations.size() == 1) {  // a take: its frames are the whole asset
     const auto& a = s.animations[0];
     o += "  frames       " + std::to_string(a.frames) + " at " + f("%.6g", s.frame_rate) + " Hz, " +
          f("%.3f", a.duration) + " s\n";
+  } else if (s.animations.size() > 1) {
+    o += "  clips        " + std::to_string(s.animations.size()) + ", " + f("%.3f", total) + " s in all (" +
+         f("%.3f", shortest) + " to " + f("%.3f", longest) + " s each) at " + f("%.6g", s.frame_rate) + " Hz, " +
+         std::to_string(tracks) + " tracks, " + thousands(keys) + " keys\n";
   }
-  o += "  height       " + f("%.3f", s.standing_height_m) + " m (rest pose)\n";
-  if (s.format == "bvh") {
-    o += std::string("  up axis      ") + to_string(s.ingest.up) + (s.ingest.up_detected ? " (detected: " : " (") +
-         s.ingest.up_evidence + ")\n";
-    o += "  units        " + s.ingest.unit_name + " = " + f("%.6g", s.ingest.metres_per_unit) + " m" +
-         (s.ingest.units_detected ? " (detected: " : " (") + s.ingest.units_evidence + ")\n";
-    o += "  facing       " + s.ingest.facing_evidence + "\n";
-  }
-  int tracks = 0;
-  for (const auto& a : s.animations) tracks += a.tracks;
-  o += "  animations   " + std::to_string(s.animations.size()) + " (" + std::to_string(tracks) + " tracks)\n";
-  for (const auto& a : s.animations)
-    o += "    " + a.name + ": " + std::to_string(a.tracks) + " tracks (" + std::to_string(a.rotation_tracks) +
-         " rotation, " + std::to_string(a.translation_tracks) + " translation), " + thousands(a.keys) + " keys, " +
-         f("%.3f", a.duration) + " s, root travel " + f("%.2f", a.root_path_m) + " m path / " +
-         f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves" +
-         (a.jitter > 0 ? ", jitter " + f("%.0f", a.jitter) + " m/s^3" : std::string()) +
-         (a.contacts ? ", " + std::to_string(a.contacts) + " foot contacts sliding " + f("%.2f", a.sliding_m * 100 / a.contacts) + " cm each"
-                     : std::string()) +
-         "\n";
   if (s.mesh.present) {
     o += "  mesh         " + (s.mesh.name.empty() ? std::string("(unnamed)") : s.mesh.name) + ": " + thousands(s.mesh.vertices) +
          " vertices, " + thousands(s.mesh.triangles) + " triangles in " + std::to_string(s.mesh.primitives) + " primitives";
@@ -205,6 +226,27 @@ std::string to_text(const Summary& s) {
     for (const auto& m : s.mesh.materials) o += " " + m;
     o += "\n";
   }
+  o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
+  if (s.format == "bvh") o += ", " + std::to_string(s.channel_count) + " channels";
+  o += "\n";
+  o += "  height       " + f("%.3f", s.standing_height_m) + " m (rest pose)\n";
+  if (s.format == "bvh") {
+    o += std::string("  up axis      ") + to_string(s.ingest.up) + (s.ingest.up_detected ? " (detected: " : " (") +
+         s.ingest.up_evidence + ")\n";
+    o += "  units        " + s.ingest.unit_name + " = " + f("%.6g", s.ingest.metres_per_unit) + " m" +
+         (s.ingest.units_detected ? " (detected: " : " (") + s.ingest.units_evidence + ")\n";
+    o += "  facing       " + s.ingest.facing_evidence + "\n";
+  }
+  o += "  animations   " + std::to_string(s.animations.size()) + " (" + std::to_string(tracks) + " tracks)\n";
+  for (const auto& a : s.animations)
+    o += "    " + a.name + ": " + std::to_string(a.tracks) + " tracks (" + std::to_string(a.rotation_tracks) +
+         " rotation, " + std::to_string(a.translation_tracks) + " translation), " + thousands(a.keys) + " keys, " +
+         f("%.3f", a.duration) + " s, root travel " + f("%.2f", a.root_path_m) + " m path / " +
+         f("%.2f", a.root_net_m) + " m net, " + thousands(a.data_bytes) + " bytes of curves" +
+         (a.jitter > 0 ? ", jitter " + f("%.0f", a.jitter) + " m/s^3" : std::string()) +
+         (a.contacts ? ", " + std::to_string(a.contacts) + " foot contacts sliding " + f("%.2f", a.sliding_m * 100 / a.contacts) + " cm each"
+                     : std::string()) +
+         "\n";
   o += "  skeleton\n";
   for (const auto& j : s.joints) {
     o += std::string(4 + 2 * j.depth, ' ') + j.name;
@@ -258,7 +300,10 @@ nlohmann::json to_json(const Summary& s) {
                      {"contactSeconds", a.contact_s},
                      {"slidingCmPerContact", a.contacts ? a.sliding_m * 100 / a.contacts : 0.0}});
   }
+  double total = 0;
+  for (const auto& a : s.animations) total += a.duration;
   j["animationCount"] = s.animations.size();
+  j["totalDuration"] = total;  // seconds, over every animation
   j["trackCount"] = tracks;
   j["animations"] = std::move(anims);
   if (s.format == "bvh") {
