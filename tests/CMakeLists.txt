@@ -32,7 +32,7 @@ add_executable(ringside_runtime_tests
 target_include_directories(ringside_runtime_tests PRIVATE unit)
 target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::skin ringside::assets ringside::sim GTest::gtest_main)
 target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
-gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit."
+gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
   PROPERTIES LABELS unit TIMEOUT 120)
 
 # Sanitizer trees: processes that create a GL context run without leak detection (ASan and UBSan
@@ -50,7 +50,7 @@ if(TARGET ringside_viewer)
   add_executable(ringside_viewer_tests viewer/test_viewer.cpp)
   target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
-  gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "viewer."
+  gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."
     PROPERTIES LABELS viewer TIMEOUT 120 ${RINGSIDE_GL_TEST_PROPERTIES})
   if(RINGSIDE_BUILD_TOOLS)
     find_package(OpenEXR CONFIG REQUIRED)
@@ -116,9 +116,9 @@ target_compile_definitions(ringside_unit_tests PRIVATE
 # The pipeline's suites that use only the project's own test data are unit tests; the rest read the
 # raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
 set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Diagnostics*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
-gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
+gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT 300)
-gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
+gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT 600)
 
 add_subdirectory(cli)

@@ -106,7 +106,8 @@ class SimplifyRealTake : public ::testing::TestWithParam<Case> {};
 
 }  // namespace
 
-TEST_P(SimplifyRealTake, BoundHoldsAtEverySampleByAnIndependentRecomputation) {
+// The bound holds at every sample, by an independent recomputation (tests/support).
+TEST_P(SimplifyRealTake, BoundHoldsAtEverySample) {
   const Case c = GetParam();
   Take take = take_of(c.file);
   SimplifyOptions opt;
@@ -136,7 +137,7 @@ TEST_P(SimplifyRealTake, BoundHoldsAtEverySampleByAnIndependentRecomputation) {
   EXPECT_NEAR(ref.p99_mm, r->error.overall.p99_mm, 1e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeTakesThreeTolerances, SimplifyRealTake,
+INSTANTIATE_TEST_SUITE_P(Takes, SimplifyRealTake,  // three takes, three tolerances
                          ::testing::Values(Case{"Boxing_Toes.bvh", 0.1, true}, Case{"Boxing_Toes.bvh", 1, true},
                                            Case{"Boxing_Toes.bvh", 10, true}, Case{"Boxing_Toes.bvh", 1, false},
                                            Case{"01_01.bvh", 0.1, true}, Case{"01_01.bvh", 1, true}, Case{"01_01.bvh", 10, true},
@@ -145,8 +146,11 @@ INSTANTIATE_TEST_SUITE_P(ThreeTakesThreeTolerances, SimplifyRealTake,
                          [](const ::testing::TestParamInfo<Case>& i) {
                            std::string f = i.param.file;
                            f = f.substr(0, f.find('.'));
-                           return "T" + f + "_" + std::to_string(static_cast<int>(i.param.tolerance_mm * 10)) + "tenths_mm" +
-                                  (i.param.quantize ? "_int" : "_float");
+                           // e.g. Boxing_Toes_0p1mm_quantized (gtest names allow only letters, digits, _)
+                           const int tenths = static_cast<int>(i.param.tolerance_mm * 10 + 0.5);
+                           const std::string mm = tenths % 10 ? std::to_string(tenths / 10) + "p" + std::to_string(tenths % 10)
+                                                              : std::to_string(tenths / 10);
+                           return f + "_" + mm + "mm" + (i.param.quantize ? "_quantized" : "_float");
                          });
 
 TEST(Simplify, P99BoundIsMetToo) {
