@@ -385,3 +385,8 @@ if(RINGSIDE_SANITIZE)
     endif()
   endforeach()
 endif()
+
+# Every --help example writes under build/ (never over a committed file).
+add_test(NAME cli.help_examples_write_under_build
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside> -P ${CMAKE_CURRENT_SOURCE_DIR}/help_examples.cmake)
+set_tests_properties(cli.help_examples_write_under_build PROPERTIES LABELS cli TIMEOUT 60)

@@ -57,7 +57,7 @@ void add_plot(CLI::App& app, int& exit) {
   cmd->add_option("--to", args->to, "end, seconds (default: the end)");
   cmd->add_option("--pps", args->pps, "pixels per second")->check(CLI::Range(10, 2000))->capture_default_str();
   cmd->add_option("--animation", args->animation, "animation index")->capture_default_str();
-  cmd->footer("Example: ringside plot build/assets/take.glb --from 0 --to 15 -o features.png");
+  cmd->footer("Example: ringside plot build/assets/take.glb --from 0 --to 15 -o build/features.png");
   cmd->callback([args, &exit] { exit = run_plot(*args); });
 }
 

@@ -60,7 +60,7 @@ void add_sheet(CLI::App& app, int& exit) {
   cmd->add_option("--columns", args->columns, "drawings per row")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--height", args->height, "pixels per drawing")->check(CLI::Range(40, 1000))->capture_default_str();
   cmd->footer("Left limbs blue, right limbs red; the grid is the world floor every 0.5 m.\n"
-              "Example: ringside sheet build/assets/take.glb --from 10 --to 14 --step 0.1 -o sheet.png");
+              "Example: ringside sheet build/assets/take.glb --from 10 --to 14 --step 0.1 -o build/sheet.png");
   cmd->callback([args, &exit] { exit = run_sheet(*args); });
 }
 

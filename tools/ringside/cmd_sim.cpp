@@ -434,7 +434,7 @@ void add_sim(CLI::App& app, int& exit) {
               "2 bad usage, 3 I/O failure.\n"
               "Example: ringside sim --assets build/assets/bout.glb --red annotations/profiles/boxer.xml \\\n"
               "           --blue annotations/profiles/puncher.xml --bouts 100 --json build/sim.json\n"
-              "Shards:  ringside sim ... --bouts 1000 --shard 3/8 --json part3.json; ringside sim merge part*.json -o all.json");
+              "Shards:  ringside sim ... --bouts 1000 --shard 3/8 --json build/part3.json; ringside sim merge build/part*.json -o build/all.json");
   auto* merge = cmd->add_subcommand("merge", "Merge the --json outputs of shards into exactly what one unsharded run writes");
   merge->add_option("inputs", args->merge_inputs, "shard JSON files")->required();
   merge->add_option("-o,--output", args->merge_output, "merged JSON to write")->required();
