@@ -22,6 +22,21 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_compile_options(-Wall -Wextra)
+# CI builds treat warnings as errors (scripts/setup sets this when CI is set); a user's newer
+# compiler may warn about new things, so elsewhere warnings stay warnings.
+option(RINGSIDE_WERROR "Treat compiler warnings as errors" OFF)
+if(RINGSIDE_WERROR)
+  add_compile_options(-Werror)
+endif()
+# Every compile's and link's messages are kept per output file in logs/diagnostics, so that the
+# test build.no_compiler_warnings sees the whole tree's warnings without building it again.
+option(RINGSIDE_LOG_DIAGNOSTICS "Keep each compile's messages in logs/diagnostics (cmake/compile-logged)" ON)
+if(RINGSIDE_LOG_DIAGNOSTICS)
+  set(RINGSIDE_DIAGNOSTICS_DIR ${CMAKE_BINARY_DIR}/logs/diagnostics)
+  set(_logged ${CMAKE_SOURCE_DIR}/cmake/compile-logged ${RINGSIDE_DIAGNOSTICS_DIR} ${CMAKE_BINARY_DIR})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_logged} ${CMAKE_CXX_COMPILER_LAUNCHER})
+  set(CMAKE_CXX_LINKER_LAUNCHER ${_logged} ${CMAKE_CXX_LINKER_LAUNCHER})
+endif()
 
 # Sanitizers for every library and executable (docs/reliability.md), e.g. -DRINGSIDE_SANITIZE=address,undefined.
 # Undefined behaviour stops the program (no recovery), so a test cannot pass over it.

@@ -6,7 +6,8 @@ include(GoogleTest)
 
 # Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
 # ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
-# viewer (headless OpenGL on Mesa),
+# viewer (headless OpenGL on Mesa), build (the build tree itself: no warnings), scripts (setup and
+# the main job's own scripts),
 # hostile (the generated hostile corpus, docs/reliability.md).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
 function(ringside_finish_tests)
@@ -121,7 +122,15 @@ gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUE
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT 600)
 
+# The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
+if(RINGSIDE_LOG_DIAGNOSTICS)
+  add_test(NAME build.no_compiler_warnings
+    COMMAND ${CMAKE_COMMAND} -DDIR=${RINGSIDE_DIAGNOSTICS_DIR} -DTREE=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/build/no_warnings.cmake)
+  set_tests_properties(build.no_compiler_warnings PROPERTIES LABELS build TIMEOUT 60)
+endif()
+
 add_subdirectory(cli)
+add_subdirectory(scripts)
 add_subdirectory(fuzz)
 add_subdirectory(hostile)
 

@@ -1,0 +1,81 @@
+# The named steps of scripts/setup and scripts/sanitize (sourced, not run).
+#
+#   say "text"                      one progress line: "$WHO: text"
+#   run_step NAME "hint" cmd...     runs cmd with its output kept in $LOGS/NAME.log; when it fails,
+#                                   one line says which step, why and what to do, then the tool's
+#                                   own last lines follow, and the script exits 1
+#   build_tree NAME TREE [ARGS...]  cmake --build TREE ARGS with a progress line at every tenth of
+#                                   the way, compiler warnings and errors shown whole, and a closing
+#                                   line with the time taken and the number of warnings
+# WHO (the script's name) and LOGS (a folder) must be set first.
+
+say() { printf '%s: %s\n' "$WHO" "$*"; }
+
+# Seconds since the script started, as 1m05s.
+elapsed() { printf '%dm%02ds' $((SECONDS / 60)) $((SECONDS % 60)); }
+
+fail_step() {  # NAME HINT LOG RC
+  printf '%s: error: step %s failed (exit %s): %s (whole log: %s)\n' "$WHO" "$1" "$4" "$2" "$3" >&2
+  if [ -s "$3" ]; then
+    printf -- '--- the last lines of %s:\n' "$3" >&2
+    tail -n 25 "$3" >&2
+  fi
+  exit 1
+}
+
+run_step() {  # NAME HINT cmd...
+  local name=$1 hint=$2 log="$LOGS/$1.log" rc=0
+  shift 2
+  mkdir -p "$LOGS"
+  "$@" >"$log" 2>&1 || rc=$?
+  [ "$rc" -eq 0 ] || fail_step "$name" "$hint" "$log" "$rc"
+}
+
+build_tree() {  # NAME TREE [cmake --build arguments]
+  local name=$1 tree=$2 log="$LOGS/$1.log" rc=0 start=$SECONDS
+  shift 2
+  mkdir -p "$LOGS"
+  # Make's "[ 42%] Building CXX object dir/CMakeFiles/target.dir/file.cpp.o" lines become one line
+  # per tenth; diagnostics ("file:line:col: warning: ...", with the source lines that follow) and
+  # make's own errors pass through whole, so that they stand out.
+  set +e
+  cmake --build "$tree" -j"$(nproc)" "$@" -- --no-print-directory 2>&1 | tee "$log" | awk -v who="$WHO" -v name="$name" -v t0="$(date +%s)" '
+    BEGIN { next_step = 10; follow = 0 }
+    /^\[ *[0-9]+%\]/ {
+      follow = 0
+      p = substr($0, 2, index($0, "%") - 2) + 0
+      if (p >= next_step && p < 100) {
+        what = $NF; sub(/CMakeFiles\/[^\/]*\.dir\//, "", what); sub(/\.o$/, "", what)
+        "date +%s" | getline now; close("date +%s")
+        printf "%s: %s %3d%% (%dm%02ds) %s\n", who, name, p, (now - t0) / 60, (now - t0) % 60, what
+        fflush()
+        while (next_step <= p) next_step += 10
+      }
+      next
+    }
+    /(warning|error|note):|undefined reference|\*\*\*/ { print; fflush(); follow = 3; next }
+    follow > 0 { print; fflush(); follow--; next }
+  '
+  rc=${PIPESTATUS[0]}
+  set -e
+  local warnings
+  warnings=$(grep -c ': warning:' "$log" || true)
+  if [ "$rc" -ne 0 ]; then
+    fail_step "$name" "the build stopped: the first error above says where; fix it and rerun" "$log" "$rc"
+  fi
+  local took=$((SECONDS - start))
+  say "$name: done in $((took / 60))m$(printf '%02d' $((took % 60)))s, $warnings warning(s)$([ "$warnings" -gt 0 ] && echo " (shown above; $log)")"
+}
+
+test_tree() {  # TREE [ctest arguments]: the suite, then its compact summary (scripts/lib/ctest-summary.mjs)
+  local tree=$1 rc=0 start=$SECONDS
+  shift
+  mkdir -p "$tree/logs"
+  rm -f "$tree/logs/ctest.xml"
+  (cd "$tree" && ctest --output-on-failure --no-label-summary -j"$(nproc)" --output-junit "$PWD/logs/ctest.xml" "$@") || rc=$?
+  if [ -f "$tree/logs/ctest.xml" ] && command -v node >/dev/null 2>&1; then
+    (cd "$tree" && ctest --show-only=json-v1 "$@" >logs/ctest-tests.json 2>/dev/null) || true
+    node scripts/lib/ctest-summary.mjs "$tree" "$tree/logs/ctest.xml" "$tree/logs/ctest-tests.json" $((SECONDS - start)) || true
+  fi
+  return "$rc"
+}

@@ -1,0 +1,11 @@
+# The README's two commands themselves: what setup installs for whom, how a failed step reads, and
+# the main job's closing lines (label scripts).
+set(SCRIPTS_OUT ${RINGSIDE_TEST_OUT}/scripts)
+add_test(NAME scripts.main_job_setup_needs_no_test_tools
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup_steps.sh main-needs-no-test-tools)
+add_test(NAME scripts.npm_unreachable_names_the_step
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup_steps.sh npm-unreachable ${SCRIPTS_OUT}/npm)
+add_test(NAME scripts.main_job_lists_what_it_made
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/list_made.sh ${SCRIPTS_OUT}/list_made)
+set_tests_properties(scripts.main_job_setup_needs_no_test_tools scripts.npm_unreachable_names_the_step
+  scripts.main_job_lists_what_it_made PROPERTIES LABELS scripts TIMEOUT 120)

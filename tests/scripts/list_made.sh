@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# scripts/lib/list-made (the main job's closing lines) names every file made after the stamp with
+# its size, folds a folder of many new files into one line, and marks older files as such.
+#   tests/scripts/list_made.sh WORKDIR
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+fail() { echo "FAIL: $*" >&2; exit 1; }
+w=${1:?work dir}
+rm -rf "$w" && mkdir -p "$w/assets" "$w/frames"
+echo old >"$w/assets/kept.glb"
+touch -d '2 minutes ago' "$w/assets/kept.glb"
+touch -d '1 minute ago' "$w/stamp"
+head -c 2048 /dev/zero >"$w/assets/take.glb"
+head -c 3000 /dev/zero >"$w/assets/clips_simplified.glb"
+for i in 1 2 3 4 5 6 7; do head -c 1024 /dev/zero >"$w/frames/frame_0000$i.png"; done
+out=$(scripts/lib/list-made "$w/stamp" "$w/assets" "$w/frames" "$w/absent.mp4") || fail "list-made exited $?"
+echo "$out"
+grep -Eq "^  $w/assets/take.glb +2\.0KiB$" <<<"$out" || fail "take.glb is not listed with its size"
+grep -Eq "^  $w/assets/clips_simplified.glb +2\.9KiB$" <<<"$out" || fail "clips_simplified.glb is not listed with its size"
+grep -Eq "^  $w/frames/ +7\.0KiB  \(7 files, the last frame_00007.png\)$" <<<"$out" || fail "the frames are not one line"
+grep -Eq "^  $w/assets/kept.glb +4\.0B  \(up to date from an earlier run\)$" <<<"$out" || fail "the older file is not marked"
+grep -q "absent" <<<"$out" && fail "a path that does not exist is listed"
+[ "$(grep -c "^  " <<<"$out")" = 4 ] || fail "expected 4 lines"
+echo ok
