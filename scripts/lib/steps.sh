@@ -39,7 +39,8 @@ build_tree() {  # NAME TREE [cmake --build arguments]
   # per tenth; diagnostics ("file:line:col: warning: ...", with the source lines that follow) and
   # make's own errors pass through whole, so that they stand out.
   set +e
-  cmake --build "$tree" -j"$(nproc)" "$@" -- --no-print-directory 2>&1 | tee "$log" | awk -v who="$WHO" -v name="$name" -v t0="$(date +%s)" '
+  # (stdbuf: make writes through stdio, which a pipe would buffer into minutes-long bursts)
+  stdbuf -oL -eL cmake --build "$tree" -j"$(nproc)" "$@" -- --no-print-directory 2>&1 | tee "$log" | awk -v who="$WHO" -v name="$name" -v t0="$(date +%s)" '
     BEGIN { next_step = 10; follow = 0 }
     /^\[ *[0-9]+%\]/ {
       follow = 0
