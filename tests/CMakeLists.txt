@@ -10,6 +10,16 @@ include(GoogleTest)
 # the main job's own scripts),
 # hostile (the generated hostile corpus, docs/reliability.md).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
+# Timeouts are for a plain build; a sanitizer tree's code runs several times slower (and CI's two
+# cores run two tests at once), so there every timeout is RINGSIDE_TIMEOUT_SCALE times longer.
+if(RINGSIDE_SANITIZE)
+  set(RINGSIDE_TIMEOUT_SCALE 4)
+else()
+  set(RINGSIDE_TIMEOUT_SCALE 1)
+endif()
+foreach(_seconds 120 300 600)
+  math(EXPR RINGSIDE_TIMEOUT_${_seconds} "${_seconds} * ${RINGSIDE_TIMEOUT_SCALE}")
+endforeach()
 function(ringside_finish_tests)
   get_property(tests DIRECTORY PROPERTY TESTS)
   foreach(t IN LISTS tests)
@@ -19,8 +29,10 @@ function(ringside_finish_tests)
     endif()
     get_test_property(${t} TIMEOUT timeout)
     if(NOT timeout)
-      set_tests_properties(${t} PROPERTIES TIMEOUT 600)
+      set(timeout 600)
     endif()
+    math(EXPR timeout "${timeout} * ${RINGSIDE_TIMEOUT_SCALE}")
+    set_tests_properties(${t} PROPERTIES TIMEOUT ${timeout})
   endforeach()
 endfunction()
 
@@ -34,7 +46,7 @@ target_include_directories(ringside_runtime_tests PRIVATE unit)
 target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::skin ringside::assets ringside::sim GTest::gtest_main)
 target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
 gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
-  PROPERTIES LABELS unit TIMEOUT 120)
+  PROPERTIES LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_120})
 
 # Sanitizer trees: processes that create a GL context run without leak detection (ASan and UBSan
 # stay on). Mesa unloads its driver (dlclose) before LeakSanitizer reports, so its per-process
@@ -52,7 +64,7 @@ if(TARGET ringside_viewer)
   target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."
-    PROPERTIES LABELS viewer TIMEOUT 120 ${RINGSIDE_GL_TEST_PROPERTIES})
+    PROPERTIES LABELS viewer TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
   if(RINGSIDE_BUILD_TOOLS)
     find_package(OpenEXR CONFIG REQUIRED)
     add_executable(ringside_exr_check viewer/exr_check.cpp)
@@ -118,9 +130,9 @@ target_compile_definitions(ringside_unit_tests PRIVATE
 # raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
 set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Diagnostics*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
-  PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT 300)
+  PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_300})
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
-  PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT 600)
+  PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
 
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)

@@ -38,3 +38,4 @@ add_test(NAME soak.sim_learn
   COMMAND ringside_hostile --ringside $<TARGET_FILE:ringside> --source ${CMAKE_SOURCE_DIR}
           --work ${CMAKE_BINARY_DIR}/hostile --soak ${RINGSIDE_SOAK_BOUTS} ${_limits})
 set_tests_properties(soak.sim_learn PROPERTIES LABELS "cli;soak" TIMEOUT 1200)
+ringside_finish_tests()

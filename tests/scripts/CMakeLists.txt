@@ -9,3 +9,4 @@ add_test(NAME scripts.main_job_lists_what_it_made
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/list_made.sh ${SCRIPTS_OUT}/list_made)
 set_tests_properties(scripts.main_job_setup_needs_no_test_tools scripts.npm_unreachable_names_the_step
   scripts.main_job_lists_what_it_made PROPERTIES LABELS scripts TIMEOUT 120)
+ringside_finish_tests()
