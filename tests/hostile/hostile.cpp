@@ -492,6 +492,9 @@ std::vector<Case> cases() {
            {"off_negative_face_count", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-981473 0 2 1\n"},
            {"off_garbled_index", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 3 2-513158\n"},
            {"off_comment_then_garbage", "off", "OFF\n# 4 6\n0 0 0\n0 0 \xdf\xff\xff" "0 solid3\n"},
+           {"off_indented_comment", "off", "OFF\n         #02OFF\n\n1 0 0\n0 1 0\n04ol410\n0"},
+           {"off_letter_in_a_number", "off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2x\n"},
+           {"off_nul_bytes", "off", std::string("OFF\n4 4 63 1 2 3\n0 0 0\0\0\0\0\n1 0 0\n0 1 0\n0", 40) + std::string(120, '9') + " 0 1\n3 0 2 1\n"},
            {"ply_fractional_count", "ply", "ply\nformat ascii 1.0\nelement vercii 2.0\nend_header\n0 0 0\n"},
            {"ply_upper_case_magic", "ply", "PLY\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"},
            // (libFuzzer: OpenMesh reads numbers, not lines; a 4-number vertex line shifts the rest)

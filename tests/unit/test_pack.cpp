@@ -223,6 +223,21 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
   EXPECT_EQ(from_ply->front().vertex_count(), im.vertex_count());
   EXPECT_EQ(from_ply->front().triangle_count(), im.triangle_count());
   expect_sound_mesh(take, from_ply->front(), "imported PLY");
+
+  // And as OFF (the checks before OpenMesh's OFF reader accept a plain one).
+  const std::string off = test_out("boxer_lod1.off");
+  text = "OFF\n" + std::to_string(lod1.vertices.size()) + " " + std::to_string(lod1.triangles.size()) + " 0\n";
+  for (const auto& v : lod1.vertices) {
+    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
+    text += line;
+  }
+  for (const auto& t : lod1.triangles) text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  ASSERT_TRUE(write_file_atomic(off, text));
+  auto from_off = import_mesh(off, take, no_lods);
+  ASSERT_TRUE(from_off) << from_off.error().format();
+  EXPECT_EQ(from_off->front().vertex_count(), im.vertex_count());
+  EXPECT_EQ(from_off->front().triangle_count(), im.triangle_count());
+  expect_sound_mesh(take, from_off->front(), "imported OFF");
 }
 
 TEST(Boxer, CmuSkeletonWithFingersAndHipJoints) {

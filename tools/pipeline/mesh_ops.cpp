@@ -431,18 +431,22 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
     }
   } else if (has_ext(".off") || bytes.find("OFF") < 8) {
-    // OpenMesh's ASCII OFF reader does not skip '#' comments and reads raw bytes as numbers: an OFF
-    // file must be plain ASCII numbers, without comment lines (found by libFuzzer).
+    // OpenMesh's ASCII OFF reader does not skip '#' comments (indented or not) and reads raw bytes
+    // as numbers: after its first line an OFF file must be plain numbers and white space (found by
+    // libFuzzer: an indented comment, or a letter in a number, sized arrays from garbage).
     {
       int line = 1;
-      bool at_start = true;
-      for (char ch : bytes) {
-        const auto b = static_cast<unsigned char>(ch);
-        if (at_start && ch == '#') return Error::input(path, line, 1, "comment lines are not read by the OFF importer; remove them");
-        if (b >= 0x80 || (b < 0x20 && ch != '\n' && ch != '\r' && ch != '\t'))
-          return Error::input(path, line, 0, "a byte that is not ASCII text in an OFF file");
-        at_start = ch == '\n';
-        line += ch == '\n';
+      const size_t first_nl = std::min(bytes.find('\n'), bytes.size());
+      for (size_t i = 0; i < bytes.size(); ++i) {
+        const char ch = bytes[i];
+        if (ch == '\n') {
+          ++line;
+          continue;
+        }
+        if (i < first_nl) continue;  // the 'OFF' line, checked below
+        if (ch == '#') return Error::input(path, line, 0, "comment lines are not read by the OFF importer; remove them");
+        if (!std::isdigit(static_cast<unsigned char>(ch)) && std::string_view("+-.eE \t\r").find(ch) == std::string_view::npos)
+          return Error::input(path, line, 0, "an OFF file holds only numbers after its first line (OpenMesh reads no comments or names)");
       }
     }
     LineCursor c{bytes};
@@ -451,8 +455,10 @@ Status check_mesh_header(std::string_view bytes, const std::string& path) {
       return Error::input(path, c.line, 0, "an OFF file starts with the line 'OFF'");
     if (!c.next(l)) return Error::input(path, c.line, 0, "the OFF file ends before its counts");
     std::istringstream w{std::string(l)};
-    double v = -1, f = -1;
-    if (!(w >> v >> f) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
+    double v = -1, f = -1, e = -1;
+    std::string more;
+    // Exactly three counts: OpenMesh reads three, and a fourth would become a vertex coordinate.
+    if (!(w >> v >> f >> e) || (w >> more) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
       return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
     if (auto st = too_many(v, "vertices", c.line); !st) return st;
     if (auto st = too_many(f, "faces", c.line); !st) return st;
