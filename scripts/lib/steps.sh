@@ -31,6 +31,31 @@ run_step() {  # NAME HINT cmd...
   [ "$rc" -eq 0 ] || fail_step "$name" "$hint" "$log" "$rc"
 }
 
+# A line-by-line filter in bash, not awk: Debian's mawk reads a pipe in blocks, which held the
+# progress lines back for minutes.
+build_progress() {  # NAME < make's output
+  local next=10 follow=0 line p what start=$SECONDS
+  while IFS= read -r line; do
+    if [[ $line =~ ^\[\ *([0-9]+)%\] ]]; then
+      follow=0
+      p=${BASH_REMATCH[1]}
+      if [ "$p" -ge "$next" ] && [ "$p" -lt 100 ]; then
+        what=${line##* }
+        what=${what/CMakeFiles\/*.dir\//}
+        what=${what%.o}
+        printf '%s: %s %3d%% (%dm%02ds) %s\n' "$WHO" "$1" "$p" $(((SECONDS - start) / 60)) $(((SECONDS - start) % 60)) "$what"
+        while [ "$next" -le "$p" ]; do next=$((next + 10)); done
+      fi
+    elif [[ $line =~ (warning|error|note):|undefined\ reference|\*\*\* ]]; then
+      printf '%s\n' "$line"
+      follow=3
+    elif [ "$follow" -gt 0 ]; then
+      printf '%s\n' "$line"
+      follow=$((follow - 1))
+    fi
+  done
+}
+
 build_tree() {  # NAME TREE [cmake --build arguments]
   local name=$1 tree=$2 log="$LOGS/$1.log" rc=0 start=$SECONDS
   shift 2
@@ -39,24 +64,7 @@ build_tree() {  # NAME TREE [cmake --build arguments]
   # per tenth; diagnostics ("file:line:col: warning: ...", with the source lines that follow) and
   # make's own errors pass through whole, so that they stand out.
   set +e
-  # (stdbuf: make writes through stdio, which a pipe would buffer into minutes-long bursts)
-  stdbuf -oL -eL cmake --build "$tree" -j"$(nproc)" "$@" -- --no-print-directory 2>&1 | tee "$log" | awk -v who="$WHO" -v name="$name" -v t0="$(date +%s)" '
-    BEGIN { next_step = 10; follow = 0 }
-    /^\[ *[0-9]+%\]/ {
-      follow = 0
-      p = substr($0, 2, index($0, "%") - 2) + 0
-      if (p >= next_step && p < 100) {
-        what = $NF; sub(/CMakeFiles\/[^\/]*\.dir\//, "", what); sub(/\.o$/, "", what)
-        "date +%s" | getline now; close("date +%s")
-        printf "%s: %s %3d%% (%dm%02ds) %s\n", who, name, p, (now - t0) / 60, (now - t0) % 60, what
-        fflush()
-        while (next_step <= p) next_step += 10
-      }
-      next
-    }
-    /(warning|error|note):|undefined reference|\*\*\*/ { print; fflush(); follow = 3; next }
-    follow > 0 { print; fflush(); follow--; next }
-  '
+  cmake --build "$tree" -j"$(nproc)" "$@" -- --no-print-directory 2>&1 | tee "$log" | build_progress "$name"
   rc=${PIPESTATUS[0]}
   set -e
   local warnings
