@@ -36,8 +36,11 @@ ringside_cli_test(version ARGS --version STDOUT "^ringside [0-9]+\\.[0-9]+\\.[0-
 ringside_cli_test(ingest_help ARGS ingest|--help STDOUT "--units.*Exit codes")
 ringside_cli_test(inspect_help ARGS inspect|--help STDOUT "--json")
 ringside_cli_test(no_subcommand ARGS "" EXIT 2 STDERR "subcommand")
-ringside_cli_test(unknown_option ARGS ingest|${BVH}/good.bvh|-o|${OUT}/x.glb|--bogus EXIT 2 NO_FILE ${OUT}/x.glb)
-ringside_cli_test(missing_output ARGS ingest|${BVH}/good.bvh EXIT 2 STDERR "output.*required")
+# Usage errors: the command's name, the error, the usage line and where the options are; exit 2.
+ringside_cli_test(unknown_option ARGS ingest|${BVH}/good.bvh|-o|${OUT}/x.glb|--bogus EXIT 2 NO_FILE ${OUT}/x.glb
+                  STDERR "^ringside ingest: error: The following argument was not expected: --bogus[\r\n]+Usage: ringside ingest \\[OPTIONS\\][^\r\n]*[\r\n]+Run 'ringside ingest --help' for the options")
+ringside_cli_test(missing_output ARGS ingest|${BVH}/good.bvh EXIT 2
+                  STDERR "^ringside ingest: error: --output is required[\r\n]+Usage: ringside ingest \\[OPTIONS\\][^\r\n]*[\r\n]+Run 'ringside ingest --help' for the options")
 ringside_cli_test(bad_units ARGS ingest|${BVH}/good.bvh|-o|${OUT}/bad_units.glb|--units|furlong EXIT 2
                   STDERR "error: --units: 'furlong' is not" NO_FILE ${OUT}/bad_units.glb)
 ringside_cli_test(bad_up ARGS ingest|${BVH}/good.bvh|-o|${OUT}/bad_up.glb|--up|w EXIT 2
@@ -149,6 +152,9 @@ ringside_cli_test(lint_bad_tree ARGS lint|${XML}/bad_tree.xml EXIT 1
 ringside_cli_test(lint_json ARGS lint|${XML}/bad_tree.xml|--json EXIT 1
                   STDOUT "\"errors\": 1,.*\"code\": \"unknown-intention\",.*\"column\": 22,.*\"line\": 5")
 ringside_cli_test(lint_unreadable ARGS lint|${XML}/missing.xml EXIT 3 STDERR "missing.xml: error: cannot read")
+# The summary counts what was asked and what could not be read (not "1 file, 0 errors").
+ringside_cli_test(lint_summary_counts_unreadable ARGS lint|${CMAKE_SOURCE_DIR}/annotations/repertoire.xml|${XML}/missing.xml EXIT 3
+                  STDERR "missing.xml: error: cannot read.*lint: 2 files, 1 unreadable, 0 errors")
 
 # Pictures: contact sheet and feature plot of the real take.
 ringside_cli_test(sheet_take ARGS sheet|${OUT}/Boxing_Toes.glb|--from|2|--to|4|--step|0.5|-o|${OUT}/sheet.png
