@@ -208,16 +208,19 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
 
   // The same mesh as ASCII PLY (OpenMesh's PLY reader) imports the same way.
   const std::string ply = test_out("boxer_lod1.ply");
-  std::string text = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(lod1.vertices.size()) +
-                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                     std::to_string(lod1.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  char line[128];
-  for (const auto& v : lod1.vertices) {
-    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
-    text += line;
-  }
-  for (const auto& t : lod1.triangles) text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
-  ASSERT_TRUE(write_file_atomic(ply, text));
+  // A header, then a line per vertex and a line per face (the body of both PLY and OFF).
+  auto with_body = [&](std::string text) {
+    char line[128];
+    for (const auto& v : lod1.vertices) {
+      std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
+      text += line;
+    }
+    for (const auto& t : lod1.triangles) text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+    return text;
+  };
+  ASSERT_TRUE(write_file_atomic(ply, with_body("ply\nformat ascii 1.0\nelement vertex " + std::to_string(lod1.vertices.size()) +
+                                               "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                                               std::to_string(lod1.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n")));
   auto from_ply = import_mesh(ply, take, no_lods);
   ASSERT_TRUE(from_ply) << from_ply.error().format();
   EXPECT_EQ(from_ply->front().vertex_count(), im.vertex_count());
@@ -226,13 +229,8 @@ TEST(Boxer, BoxingToesBodyIsClosedSkinnedAndRegioned) {
 
   // And as OFF (the checks before OpenMesh's OFF reader accept a plain one).
   const std::string off = test_out("boxer_lod1.off");
-  text = "OFF\n" + std::to_string(lod1.vertices.size()) + " " + std::to_string(lod1.triangles.size()) + " 0\n";
-  for (const auto& v : lod1.vertices) {
-    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
-    text += line;
-  }
-  for (const auto& t : lod1.triangles) text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
-  ASSERT_TRUE(write_file_atomic(off, text));
+  ASSERT_TRUE(write_file_atomic(off, with_body("OFF\n" + std::to_string(lod1.vertices.size()) + " " +
+                                               std::to_string(lod1.triangles.size()) + " 0\n")));
   auto from_off = import_mesh(off, take, no_lods);
   ASSERT_TRUE(from_off) << from_off.error().format();
   EXPECT_EQ(from_off->front().vertex_count(), im.vertex_count());
