@@ -6,7 +6,7 @@ option(RINGSIDE_BUILD_TESTS  "Build the unit and CLI tests" ON)
 option(RINGSIDE_BUILD_BENCH  "Build the Google Benchmark programs" ON)
 option(RINGSIDE_BUILD_FUZZ   "Build fuzz entry points (needs clang for libFuzzer)" OFF)
 option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer (needs GL and EGL; headless on Mesa)" ON)
-# Proves the layer check once: makes a runtime library link what it must not ("gl" or "pipeline").
+# Proves the layer check once: makes a runtime library link ("gl", "pipeline") or include ("include") what it must not.
 set(RINGSIDE_LAYER_SELFTEST "" CACHE STRING "Deliberately break the layer rule (tests/layers)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -80,8 +80,17 @@ if(RINGSIDE_LAYER_SELFTEST STREQUAL "gl")
   target_link_libraries(ringside_anim PUBLIC OpenGL::GL)
 elseif(RINGSIDE_LAYER_SELFTEST STREQUAL "pipeline")
   target_link_libraries(ringside_assets PRIVATE ringside::pipeline)
+elseif(RINGSIDE_LAYER_SELFTEST STREQUAL "include")
+  # An upward include: the animation layer reaching for the bout's header.
+  file(WRITE ${CMAKE_BINARY_DIR}/layer_selftest/upward_include.cpp "#include \"ringside/sim/bout.hpp\"\n")
+  target_sources(ringside_anim PRIVATE ${CMAKE_BINARY_DIR}/layer_selftest/upward_include.cpp)
 endif()
 ringside_check_layers(${RINGSIDE_RUNTIME_LIBRARIES})
+if(TARGET ringside_viewer)
+  ringside_check_layer_includes(${RINGSIDE_RUNTIME_LIBRARIES} ringside_viewer)
+else()
+  ringside_check_layer_includes(${RINGSIDE_RUNTIME_LIBRARIES})
+endif()
 
 if(RINGSIDE_BUILD_TESTS)
   enable_testing()

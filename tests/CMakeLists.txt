@@ -83,9 +83,9 @@ add_test(NAME unit.docs_runtime_example COMMAND ringside_docs_example ${RINGSIDE
 set_tests_properties(unit.docs_runtime_example PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION "jab_01: right fist at [-0-9.]+ [-0-9.]+ [-0-9.]+ m")
 
-# The layer rule fails the configure when a runtime library links GL or the pipeline (shown once
-# each: a scratch configure of this project with RINGSIDE_LAYER_SELFTEST).
-set(_layer_kinds gl)
+# The layer rule fails the configure when a runtime library links GL or the pipeline, or includes a
+# header of a layer above it (shown once each: a scratch configure with RINGSIDE_LAYER_SELFTEST).
+set(_layer_kinds gl include)
 if(RINGSIDE_BUILD_TOOLS)
   list(APPEND _layer_kinds pipeline)  # needs the pipeline's own dependencies to configure
 endif()
@@ -95,7 +95,7 @@ foreach(kind IN LISTS _layer_kinds)
             -DRINGSIDE_LAYER_SELFTEST=${kind} -DRINGSIDE_BUILD_TESTS=OFF -DRINGSIDE_BUILD_BENCH=OFF
             -DRINGSIDE_BUILD_TOOLS=$<IF:$<STREQUAL:${kind},pipeline>,ON,OFF>)
   set_tests_properties(layers.rejects_${kind} PROPERTIES LABELS "unit;layers" TIMEOUT 120 WILL_FAIL FALSE
-    PASS_REGULAR_EXPRESSION "layer check: the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)")
+    PASS_REGULAR_EXPRESSION "layer check: (the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)|upward_include.cpp:1:[\n ]+ringside_anim[\n ]+includes[\n ]+ringside/sim/bout.hpp)")
 endforeach()
 
 if(NOT RINGSIDE_BUILD_TOOLS)
