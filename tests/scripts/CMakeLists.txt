@@ -9,4 +9,8 @@ add_test(NAME scripts.main_job_lists_what_it_made
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/list_made.sh ${SCRIPTS_OUT}/list_made)
 set_tests_properties(scripts.main_job_setup_needs_no_test_tools scripts.npm_unreachable_names_the_step
   scripts.main_job_lists_what_it_made PROPERTIES LABELS scripts TIMEOUT 120)
+# scripts/code-figures (issue 21's before/after figures) over a fixture tree and a tiny CMake project.
+add_test(NAME scripts.code_figures_measures_a_fixture
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/code_figures.sh ${SCRIPTS_OUT}/code_figures)
+set_tests_properties(scripts.code_figures_measures_a_fixture PROPERTIES LABELS scripts TIMEOUT 60)
 ringside_finish_tests()
