@@ -114,7 +114,7 @@ problems = []
 def expect(what, got, want):
     if got != want:
         problems.append(f"{what}: got {got!r}, want {want!r}")
-expect("finder", fig["finder"].startswith("Universal Ctags") if finder == "ctags" else fig["finder"].startswith("brace"), True)
+expect("finder", fig["finder"].startswith("Universal Ctags") if finder == "ctags" else "brace-matching scan" in fig["finder"], True)
 expect("largest file", fig["files"]["largest"][0], {"file": "tools/demo/long.cpp", "lines": long_lines})
 funcs = fig["functions"]
 top = funcs["largest"][0]
