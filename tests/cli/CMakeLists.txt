@@ -396,3 +396,13 @@ endif()
 add_test(NAME cli.help_examples_write_under_build
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside> -P ${CMAKE_CURRENT_SOURCE_DIR}/help_examples.cmake)
 set_tests_properties(cli.help_examples_write_under_build PROPERTIES LABELS cli TIMEOUT 60)
+
+# The refactor of issue 21 changed no behaviour: a seeded bout's --json and --log (with --motion)
+# hash as they did before it (tests/cli/pinned_output.cmake says when to update the pins).
+add_test(NAME cli.sim_output_pinned
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside>
+          "-DARGS=sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--rounds|1|--bouts|2|--seed|3|--motion|--json|${OUT}/sim_pinned.json|--log|${OUT}/sim_pinned.jsonl|-q"
+          "-DFILES=${OUT}/sim_pinned.json|${OUT}/sim_pinned.jsonl"
+          "-DHASHES=7bfb4941c95895f307b056666c37f1b6e1f5073b7daa6508619dc84f7ce1bae6|e0bc6982bcd2a062fc0d85b23abfd6975ad4ff6dd9e229086004e4da6a04bf0d"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_output.cmake)
+set_tests_properties(cli.sim_output_pinned PROPERTIES LABELS cli TIMEOUT 60)

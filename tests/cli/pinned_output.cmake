@@ -1,0 +1,28 @@
+# A refactor changes no behaviour: the same bout inputs and seed give outputs with these exact
+# hashes, pinned from the code before issue 21's split (e551880). When behaviour is meant to change,
+# update the pins in tests/cli/CMakeLists.txt in the same commit and say why.
+#   -DEXE=ringside -DARGS="a|b|c" -DFILES="out1|out2" -DHASHES="sha256 1|sha256 2"
+string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" ";" files "${FILES}")
+string(REPLACE "|" ";" hashes "${HASHES}")
+foreach(f IN LISTS files)
+  file(REMOVE "${f}")
+endforeach()
+execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the run failed (exit ${rc}): ${err}")
+endif()
+set(failed "")
+foreach(f h IN ZIP_LISTS files hashes)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "the run wrote no ${f}")
+  endif()
+  file(SHA256 "${f}" got)
+  if(NOT got STREQUAL h)
+    string(APPEND failed "\n  ${f}: sha256 ${got}, pinned ${h}")
+  endif()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "outputs differ from the pinned bout:${failed}")
+endif()
+message("the outputs match their pins")
