@@ -95,7 +95,7 @@ foreach(kind IN LISTS _layer_kinds)
             -DRINGSIDE_LAYER_SELFTEST=${kind} -DRINGSIDE_BUILD_TESTS=OFF -DRINGSIDE_BUILD_BENCH=OFF
             -DRINGSIDE_BUILD_TOOLS=$<IF:$<STREQUAL:${kind},pipeline>,ON,OFF>)
   set_tests_properties(layers.rejects_${kind} PROPERTIES LABELS "unit;layers" TIMEOUT 120 WILL_FAIL FALSE
-    PASS_REGULAR_EXPRESSION "layer check: (the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)|upward_include.cpp:1:[\n ]+ringside_anim[\n ]+includes[\n ]+ringside/sim/bout.hpp)")
+    PASS_REGULAR_EXPRESSION "layer check:[\n ]+(the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)|[^ \n]*/upward_include.cpp:1:[\n ]+ringside_anim[\n ]+includes[\n ]+ringside/sim/bout.hpp)")
 endforeach()
 
 if(NOT RINGSIDE_BUILD_TOOLS)
