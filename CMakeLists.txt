@@ -1,25 +1,39 @@
 cmake_minimum_required(VERSION 3.25)
 project(ringside VERSION 0.1.0 LANGUAGES CXX)
 
-option(RINGSIDE_BUILD_TOOLS  "Build the offline pipeline and the ringside CLI (needs CLI11, libxml2, OpenMesh, ...)" ON)
-option(RINGSIDE_BUILD_TESTS  "Build the unit and CLI tests" ON)
-option(RINGSIDE_BUILD_BENCH  "Build the Google Benchmark programs" ON)
+# As the top-level project everything is on; as a subproject (add_subdirectory, FetchContent) only
+# the runtime libraries are built, with no tests, tools or viewer, and nothing beyond Draco and
+# nlohmann_json is needed (docs/index.md, "Using the runtime in another project").
+option(RINGSIDE_BUILD_TOOLS  "Build the offline pipeline and the ringside CLI (needs CLI11, libxml2, OpenMesh, ...)" ${PROJECT_IS_TOP_LEVEL})
+option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer (needs GL and EGL; headless on Mesa)" ${PROJECT_IS_TOP_LEVEL})
+# The tests and benchmarks default on only with the tools: a runtime-only tree then needs no
+# GoogleTest (the runtime's own tests still build with -DRINGSIDE_BUILD_TESTS=ON).
+if(PROJECT_IS_TOP_LEVEL AND RINGSIDE_BUILD_TOOLS)
+  set(_ringside_tests_default ON)
+else()
+  set(_ringside_tests_default OFF)
+endif()
+option(RINGSIDE_BUILD_TESTS  "Build the unit and CLI tests (needs GoogleTest)" ${_ringside_tests_default})
+option(RINGSIDE_BUILD_BENCH  "Build the Google Benchmark programs" ${_ringside_tests_default})
 option(RINGSIDE_BUILD_FUZZ   "Build fuzz entry points (needs clang for libFuzzer)" OFF)
-option(RINGSIDE_BUILD_VIEWER "Build the OpenGL bout viewer (needs GL and EGL; headless on Mesa)" ON)
+option(RINGSIDE_INSTALL      "Generate the install rules of the runtime (cmake --install, find_package(Ringside))" ${PROJECT_IS_TOP_LEVEL})
 # Proves the layer check once: makes a runtime library link ("gl", "pipeline") or include ("include") what it must not.
 set(RINGSIDE_LAYER_SELFTEST "" CACHE STRING "Deliberately break the layer rule (tests/layers)")
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# A parent project keeps its own layout.
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()
 
 add_compile_options(-Wall -Wextra)
 # CI builds treat warnings as errors (scripts/setup sets this when CI is set); a user's newer
@@ -30,10 +44,10 @@ if(RINGSIDE_WERROR)
 endif()
 # Every compile's and link's messages are kept per output file in logs/diagnostics, so that the
 # test build.no_compiler_warnings sees the whole tree's warnings without building it again.
-option(RINGSIDE_LOG_DIAGNOSTICS "Keep each compile's messages in logs/diagnostics (cmake/compile-logged)" ON)
+option(RINGSIDE_LOG_DIAGNOSTICS "Keep each compile's messages in logs/diagnostics (cmake/compile-logged)" ${PROJECT_IS_TOP_LEVEL})
 if(RINGSIDE_LOG_DIAGNOSTICS)
-  set(RINGSIDE_DIAGNOSTICS_DIR ${CMAKE_BINARY_DIR}/logs/diagnostics)
-  set(_logged ${CMAKE_SOURCE_DIR}/cmake/compile-logged ${RINGSIDE_DIAGNOSTICS_DIR} ${CMAKE_BINARY_DIR})
+  set(RINGSIDE_DIAGNOSTICS_DIR ${PROJECT_BINARY_DIR}/logs/diagnostics)
+  set(_logged ${PROJECT_SOURCE_DIR}/cmake/compile-logged ${RINGSIDE_DIAGNOSTICS_DIR} ${PROJECT_BINARY_DIR})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${_logged} ${CMAKE_CXX_COMPILER_LAUNCHER})
   set(CMAKE_CXX_LINKER_LAUNCHER ${_logged} ${CMAKE_CXX_LINKER_LAUNCHER})
 endif()
@@ -61,11 +75,12 @@ endif()
 # Draco and nlohmann_json (through its tinygltf); the tools and tests need the rest.
 find_package(draco CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(Threads REQUIRED)
 include(cmake/LayerCheck.cmake)
 
 add_subdirectory(runtime)
+include(cmake/RingsideInstall.cmake)
 if(RINGSIDE_BUILD_TOOLS)
+  find_package(Threads REQUIRED)
   find_package(glm CONFIG REQUIRED)
   find_package(CLI11 CONFIG REQUIRED)
   # Static libcrypto for the CLI (see tools/ringside/CMakeLists.txt).

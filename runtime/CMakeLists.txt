@@ -20,7 +20,8 @@ add_library(ringside::core ALIAS ringside_core)
 # and the pipeline's readers.
 add_library(ringside_tinygltf STATIC assets/gltf/tinygltf_impl.cpp assets/gltf/gltf_load.cpp)
 set_source_files_properties(assets/gltf/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS -w)
-target_include_directories(ringside_tinygltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf)
+# (Installed as a library only: no installed header includes it.)
+target_include_directories(ringside_tinygltf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf>)
 # Ringside assets carry no images (materials are factors only), so stb is not compiled in.
 # Draco is decoded by gltf_load.cpp, which checks what tinygltf's decoder trusts (docs/reliability.md).
 target_compile_definitions(ringside_tinygltf PUBLIC

@@ -7,7 +7,7 @@ include(GoogleTest)
 # Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
 # ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
 # viewer (headless OpenGL on Mesa), build (the build tree itself: no warnings), scripts (setup and
-# the main job's own scripts),
+# the main job's own scripts), install (the installed runtime used from outside, tests/install),
 # hostile (the generated hostile corpus, docs/reliability.md).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
 # Timeouts are for a plain build; a sanitizer tree's code runs several times slower (and CI's two
@@ -97,6 +97,8 @@ foreach(kind IN LISTS _layer_kinds)
   set_tests_properties(layers.rejects_${kind} PROPERTIES LABELS "unit;layers" TIMEOUT 120 WILL_FAIL FALSE
     PASS_REGULAR_EXPRESSION "layer check:[\n ]+(the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)|[^ \n]*/upward_include.cpp:1:[\n ]+ringside_anim[\n ]+includes[\n ]+ringside/sim/bout.hpp)")
 endforeach()
+
+add_subdirectory(install)
 
 if(NOT RINGSIDE_BUILD_TOOLS)
   ringside_finish_tests()
