@@ -87,6 +87,7 @@ if(RINGSIDE_BUILD_TOOLS)
   set(OPENSSL_USE_STATIC_LIBS TRUE)
   find_package(OpenSSL REQUIRED)
   add_subdirectory(tools)
+  include(cmake/BoutAsset.cmake)
 endif()
 
 if(RINGSIDE_LAYER_SELFTEST STREQUAL "gl")
