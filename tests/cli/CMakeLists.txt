@@ -301,10 +301,11 @@ ringside_cli_test(sim_merge ARGS sim|merge|${OUT}/sim_s1.json|${OUT}/sim_s2.json
                   STDOUT "merged 4 bouts from 2 files" FILE ${OUT}/sim_merged.json FIXTURE sim_merged)
 set_tests_properties(cli.sim_merge PROPERTIES FIXTURES_REQUIRED "sim_s1;sim_s2")
 add_test(NAME cli.sim_same_seed_same_json COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_b.json)
-add_test(NAME cli.sim_other_seed_differs COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_c.json)
+# Fails when the outputs are the same and when a run failed (its output is then missing).
+add_test(NAME cli.sim_other_seed_differs COMMAND ${CMAKE_COMMAND} -DA=${OUT}/sim_a.json -DB=${OUT}/sim_c.json -P ${CMAKE_CURRENT_SOURCE_DIR}/outputs_differ.cmake)
 add_test(NAME cli.sim_shards_merge_to_the_unsharded_run COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_merged.json)
 set_tests_properties(cli.sim_same_seed_same_json PROPERTIES FIXTURES_REQUIRED "sim_a;sim_b" LABELS cli TIMEOUT 60)
-set_tests_properties(cli.sim_other_seed_differs PROPERTIES FIXTURES_REQUIRED "sim_a;sim_c" LABELS cli TIMEOUT 60 WILL_FAIL TRUE)
+set_tests_properties(cli.sim_other_seed_differs PROPERTIES FIXTURES_REQUIRED "sim_a;sim_c" LABELS cli TIMEOUT 60)
 set_tests_properties(cli.sim_shards_merge_to_the_unsharded_run PROPERTIES FIXTURES_REQUIRED "sim_a;sim_merged" LABELS cli TIMEOUT 60)
 # The shipped intention_tree.xml, read through lint and the tools, is the runtime's built-in tree.
 ringside_cli_test(sim_tree_xml ARGS ${SIM}|--tree|${ANN}/intention_tree.xml|--json|${OUT}/sim_tree.json FILE ${OUT}/sim_tree.json FIXTURE sim_tree)
@@ -339,10 +340,14 @@ set_tests_properties(cli.lint_learned cli.sim_from_learned PROPERTIES FIXTURES_R
 if(TARGET ringside_viewer)
   set(BOUT bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--frames|3|--size|160x90)
   ringside_cli_test(bout_help ARGS bout|--help STDOUT "--headless.*--frames.*--out.*--size.*Exit codes")
-  ringside_cli_test(bout_headless ARGS ${BOUT}|--out|${OUT}/frames_a STDOUT "wrote 3 frames \\(160x90\\)" FILE ${OUT}/frames_a/frame_00002.png FIXTURE frames_a)
-  ringside_cli_test(bout_headless_again ARGS ${BOUT}|--out|${OUT}/frames_b FILE ${OUT}/frames_b/frame_00002.png FIXTURE frames_b)
-  add_test(NAME cli.bout_same_command_same_frames COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_b/frame_00002.png)
-  set_tests_properties(cli.bout_same_command_same_frames PROPERTIES FIXTURES_REQUIRED "frames_a;frames_b" LABELS "cli;viewer" TIMEOUT 60)
+  ringside_cli_test(bout_headless ARGS ${BOUT}|--out|${OUT}/frames_a STDOUT "wrote 3 frames \\(160x90\\)" FILE ${OUT}/frames_a/frame_00002.png)
+  # The same command twice: every frame of two seconds of bout at the default size is the same.
+  set(BOUT_LONG bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--frames|60|--size|640x360)
+  ringside_cli_test(bout_headless_long ARGS ${BOUT_LONG}|--out|${OUT}/frames_long_a FILE ${OUT}/frames_long_a/frame_00059.png FIXTURE frames_long_a)
+  ringside_cli_test(bout_headless_long_again ARGS ${BOUT_LONG}|--out|${OUT}/frames_long_b FILE ${OUT}/frames_long_b/frame_00059.png FIXTURE frames_long_b)
+  add_test(NAME cli.bout_same_command_same_frames COMMAND ${CMAKE_COMMAND} -DA=${OUT}/frames_long_a -DB=${OUT}/frames_long_b -DCOUNT=60
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/same_frames.cmake)
+  set_tests_properties(cli.bout_same_command_same_frames PROPERTIES FIXTURES_REQUIRED "frames_long_a;frames_long_b" LABELS "cli;viewer" TIMEOUT 60)
   ringside_cli_test(bout_exr ARGS ${BOUT}|--exr|--out|${OUT}/frames_exr FILE ${OUT}/frames_exr/frame_00002.exr FIXTURE frames_exr)
   add_test(NAME cli.bout_exr_reads_back_with_depth COMMAND ringside_exr_check ${OUT}/frames_exr/frame_00002.exr 0.1 60)
   set_tests_properties(cli.bout_exr_reads_back_with_depth PROPERTIES FIXTURES_REQUIRED frames_exr LABELS "cli;viewer" TIMEOUT 60

@@ -22,8 +22,9 @@ struct Scene {
   std::unique_ptr<viewer::Renderer> renderer;
   std::unique_ptr<sim::Bout> bout;
   std::array<assets::ActorLook, 2> looks;
-  Scene() {
-    auto c = viewer::HeadlessContext::create(W, H);
+  int width = W, height = H;
+  explicit Scene(int frame_width = W, int frame_height = H) : width(frame_width), height(frame_height) {
+    auto c = viewer::HeadlessContext::create(width, height);
     if (!c) return;
     ctx = std::move(c).value();
     sim::BoutConfig cfg;
@@ -34,18 +35,18 @@ struct Scene {
     for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
     for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   }
-  viewer::Camera camera() const { return viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(W) / H); }
+  viewer::Camera camera() const { return viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(width) / height); }
   std::vector<std::uint8_t> frame() {
     ctx->bind();
-    renderer->draw(*bout, looks, camera(), W, H);
+    renderer->draw(*bout, looks, camera(), width, height);
     return ctx->read_rgba();
   }
   // Pixel of a world point (x right, y down), by the camera's matrix.
   std::pair<int, int> project(Float3 p) const {
-    const auto m = camera().view_projection(float(W) / H);
+    const auto m = camera().view_projection(float(width) / height);
     const float x = m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12], y = m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
                 w = m[3] * p.x + m[7] * p.y + m[11] * p.z + m[15];
-    return {static_cast<int>((x / w * 0.5f + 0.5f) * W), static_cast<int>((0.5f - y / w * 0.5f) * H)};
+    return {static_cast<int>((x / w * 0.5f + 0.5f) * width), static_cast<int>((0.5f - y / w * 0.5f) * height)};
   }
 };
 
@@ -97,8 +98,27 @@ TEST(Viewer, FramesChangeWhileTheBoutRuns) {
   for (size_t i = 0; i < first.size(); i += 4)
     changed += std::abs(int(first[i]) - int(later[i])) + std::abs(int(first[i + 1]) - int(later[i + 1])) > 30;
   EXPECT_GT(changed, 500u);
-  // The same bout state renders the same frame.
-  EXPECT_EQ(s.frame(), later);
+}
+
+// Two viewers of two bouts made alike render the same frames at the main job's size, frame for
+// frame across the bout (and those frames change, so a blank or frozen picture cannot pass).
+TEST(Viewer, TheSameBoutRendersTheSameFramesAtFullSize) {
+  constexpr int kWidth = 1280, kHeight = 720, kFrames = 6, kStepsBetween = 100;
+  Scene a(kWidth, kHeight), b(kWidth, kHeight);
+  if (!a.ctx || !b.ctx) GTEST_FAIL() << "no headless EGL context";
+  std::vector<std::uint8_t> previous;
+  for (int f = 0; f < kFrames; ++f) {
+    for (int i = 0; i < kStepsBetween; ++i) {
+      a.bout->step();
+      b.bout->step();
+    }
+    const auto frame = a.frame();
+    ASSERT_EQ(frame.size(), static_cast<size_t>(kWidth) * kHeight * 4);
+    EXPECT_TRUE(frame == b.frame()) << "frame " << f << " (after " << (f + 1) * kStepsBetween << " steps) differs between the two viewers";
+    EXPECT_TRUE(frame == a.frame()) << "frame " << f << " differs when drawn again";
+    EXPECT_FALSE(frame == previous) << "frame " << f << " is the same picture as the one before";
+    previous = frame;
+  }
 }
 
 TEST(Viewer, TheCpuSkinnedFrameLooksLikeTheGpuSkinnedOne) {

@@ -1,0 +1,17 @@
+# Two runs' outputs differ: -DA=path -DB=path. Fails when either is missing or empty (the run that
+# should have written it failed) and when they are the same bytes.
+foreach(f IN ITEMS "${A}" "${B}")
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "${f} was not written (its run failed?)")
+  endif()
+  file(SIZE "${f}" size)
+  if(size EQUAL 0)
+    message(FATAL_ERROR "${f} is empty")
+  endif()
+endforeach()
+file(SHA256 "${A}" a)
+file(SHA256 "${B}" b)
+if(a STREQUAL b)
+  message(FATAL_ERROR "${A} and ${B} are the same (sha256 ${a}): the two runs should differ")
+endif()
+message("${A} and ${B} differ")
