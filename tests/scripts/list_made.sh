@@ -21,4 +21,9 @@ grep -Eq "^  $w/frames/ +25\.0KiB  \(25 files, the last frame_00025.png\)$" <<<"
 grep -Eq "^  $w/assets/kept.glb +4\.0B  \(up to date from an earlier run\)$" <<<"$out" || fail "the older file is not marked"
 grep -q "absent" <<<"$out" && fail "a path that does not exist is listed"
 [ "$(grep -c "^  " <<<"$out")" = 4 ] || fail "expected 4 lines"
+# The closing line names what was made, and neither the older file nor the absent video.
+next=$(scripts/lib/next-line "$w/stamp" "$w/frames" "$w/absent.mp4" "$w/assets/kept.glb" "$w/assets/take.glb") || fail "next-line exited $?"
+echo "$next"
+[ "$next" = "run: next: open $w/frames/ and $w/assets/take.glb; docs/viewer.md has the viewer's keys, docs/index.md the rest" ] \
+  || fail "the closing line does not name exactly the frames and take.glb"
 echo ok
