@@ -1,4 +1,6 @@
-// ringside: the command-line front end. Argument parsing only; the work is in the libraries.
+// ringside: the command-line front end. Registers the subcommands (one cmd_*.cpp each), tunes the
+// heap for a short process, and turns parse errors and last-resort exceptions into the documented
+// messages and exit codes; the work is in the libraries.
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
