@@ -22,4 +22,13 @@ add_test(NAME install.consumer_runs_a_bout
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install.consumer_runs_a_bout PROPERTIES LABELS install TIMEOUT 300
   PASS_REGULAR_EXPRESSION "consumer: [0-9]+ clips, a bout of [0-9.]+ s, (red|blue|nobody) won, points [0-9.]+-[0-9.]+")
+# A runtime-only configure needs Draco and nlohmann_json and nothing else: every other package the
+# project can look for is disabled, and find_package(... REQUIRED) of a disabled one is an error.
+set(_not_for_the_runtime GTest benchmark CLI11 glm OpenSSL LibXml2 OpenMesh meshoptimizer OpenGL glfw3 PkgConfig OpenEXR Threads)
+list(TRANSFORM _not_for_the_runtime PREPEND -DCMAKE_DISABLE_FIND_PACKAGE_)
+list(TRANSFORM _not_for_the_runtime APPEND =ON)
+add_test(NAME install.runtime_only_needs_only_draco_and_json
+  COMMAND ${CMAKE_COMMAND} --fresh -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/runtime_only
+          -DRINGSIDE_BUILD_TOOLS=OFF -DRINGSIDE_BUILD_VIEWER=OFF -DRINGSIDE_LOG_DIAGNOSTICS=OFF ${_not_for_the_runtime})
+set_tests_properties(install.runtime_only_needs_only_draco_and_json PROPERTIES LABELS install TIMEOUT 120)
 ringside_finish_tests()
