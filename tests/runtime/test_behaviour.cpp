@@ -140,10 +140,16 @@ TEST(Perception, AnIncomingPunchIsSeenOnlyWithinFortyFiveDegrees) {
       const Float3 v = fist - head.translation, g = rotate(head.rotation, {0, 0, 1});
       return std::acos(std::clamp(dot(v, g) / (length(v) * length(g)), -1.0f, 1.0f)) / kDeg;
     };
-    // Turn away from the fist until the angle crosses the edge.
-    const float yaw0 = self.actor().placement().yaw;
-    float lo = yaw0, hi = yaw0 + 120 * kDeg;
-    if (angle_at(lo) > edge) GTEST_SKIP() << "the fist starts outside the cone";
+    // Face the fist first (the yaw, on a 1 degree scan, that brings it nearest the gaze), so the
+    // bisection always starts inside the cone; then turn away until the angle crosses the edge.
+    float lo = self.actor().placement().yaw;
+    for (int k = 0; k < 360; ++k) {
+      const float yaw = static_cast<float>(k) * kDeg;
+      if (angle_at(yaw) < angle_at(lo)) lo = yaw;
+    }
+    float hi = lo + 120 * kDeg;
+    ASSERT_LT(angle_at(lo), 40.0f) << "facing the fist puts it well inside the cone";
+    ASSERT_GT(angle_at(hi), 50.0f) << "turned away, the fist is well outside it";
     for (int k = 0; k < 40; ++k) {
       const float mid = 0.5f * (lo + hi);
       (angle_at(mid) < edge ? lo : hi) = mid;
