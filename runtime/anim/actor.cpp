@@ -16,10 +16,11 @@ int AnimationSet::find_clip(std::string_view name) const {
 
 ActorPolicy ActorPolicy::from_vocabulary() {
   ActorPolicy p;
+  bool idle_found = false;
   for (const auto& a : vocabulary::kActions) {
-    if (a.playback == vocabulary::Playback::Idle && p.idle_action.empty()) p.idle_action = a.name;
-    if (a.playback == vocabulary::Playback::Turn) p.turn_actions.emplace_back(a.name);
-    if (a.playback == vocabulary::Playback::Reaction) p.reaction_actions.emplace_back(a.name);
+    if (a.playback == vocabulary::Playback::Idle && !idle_found) p.idle_action = a.id, idle_found = true;
+    if (a.playback == vocabulary::Playback::Turn) p.turn_actions.push_back(a.id);
+    if (a.playback == vocabulary::Playback::Reaction) p.reaction_actions.push_back(a.id);
   }
   return p;
 }
@@ -52,8 +53,8 @@ Float3 angular_velocity(Quat a, Quat b, float dt) {
   return axis * (angle / dt);
 }
 
-bool contains(const std::vector<std::string>& v, std::string_view s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
+bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
+  return a && std::find(v.begin(), v.end(), *a) != v.end();
 }
 
 Error invalid(const std::string& what) { return Error::usage("Actor: " + what); }
@@ -113,7 +114,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
       !(options.perturbation >= 0 && std::isfinite(options.perturbation)))
     return invalid("transition_s, interrupt_step_s and perturbation must be finite and not negative");
   const int idle = s.repertoire.find_index(options.policy.idle_action);
-  if (idle < 0) return invalid("no clip performs the idle action '" + options.policy.idle_action + "'");
+  if (idle < 0) return invalid("no clip performs the idle action '" + std::string(vocabulary::action_name(options.policy.idle_action)) + "'");
   if (options.mirror) {
     if (s.body.mirror.size() != n) return invalid("mirroring needs the asset's left/right node map (ringside pack writes it)");
     for (size_t i = 0; i < n; ++i) {
@@ -130,9 +131,9 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.attributes_.assign(attribute_count(), 0.0f);
   a.idle_set_ = idle;
   for (const auto& c : s.clips)
-    a.playback_.push_back(c.action == options.policy.idle_action              ? kIdle
-                          : contains(options.policy.turn_actions, c.action)     ? kTurn
-                          : contains(options.policy.reaction_actions, c.action) ? kReaction
+    a.playback_.push_back(c.action_id == options.policy.idle_action           ? kIdle
+                          : contains(options.policy.turn_actions, c.action_id)     ? kTurn
+                          : contains(options.policy.reaction_actions, c.action_id) ? kReaction
                                                                                 : kNormal);
   for (auto* v : {&a.from_, &a.local_, &a.world_, &a.pose_, &a.sample_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
   a.local_stamp_.assign(n, 0);
@@ -215,11 +216,11 @@ int Actor::choose(int actionset) {
   return c;
 }
 
-bool Actor::set_attribute(std::string_view name, float value) {
-  const int i = attribute_index(name);
-  if (i < 0) return false;
-  attributes_[i] = value;
-  return true;
+Status Actor::set_attribute(int index, float value) {
+  if (index < 0 || index >= attribute_count())
+    return invalid("attribute " + std::to_string(index) + " is outside the " + std::to_string(attribute_count()) + " of the vocabulary");
+  attributes_[index] = value;
+  return {};
 }
 
 float Actor::progress() const {
@@ -259,9 +260,15 @@ HitTarget Actor::impact_target() const {
   return e ? e->target : HitTarget::None;
 }
 
-PerformResult Actor::perform(std::string_view action, QueueMode mode) {
+namespace {
+Error no_actionset(ActionId action) {
+  return invalid("the repertoire has no Actionset for the action '" + std::string(vocabulary::action_name(action)) + "'");
+}
+}  // namespace
+
+Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
   const int i = set_->repertoire.find_index(action);
-  if (i < 0) return PerformResult::UnknownAction;
+  if (i < 0) return no_actionset(action);
   const bool was_queued = pending_ >= 0;
   if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
   const int chosen = choose(i);
@@ -275,9 +282,9 @@ PerformResult Actor::perform(std::string_view action, QueueMode mode) {
   return was_queued ? PerformResult::Replaced : PerformResult::Queued;
 }
 
-PerformResult Actor::interrupt(std::string_view action) {
+Result<PerformResult> Actor::interrupt(ActionId action) {
   const int i = set_->repertoire.find_index(action);
-  if (i < 0) return PerformResult::UnknownAction;
+  if (i < 0) return no_actionset(action);
   const int chosen = choose(i);
   last_chosen_ = chosen;
   pending_ = -1;
@@ -285,14 +292,22 @@ PerformResult Actor::interrupt(std::string_view action) {
   return PerformResult::Started;
 }
 
-void Actor::play(int clip) {
-  if (clip < 0 || clip >= static_cast<int>(set_->clips.size())) return;
-  pending_ = -1;
-  start(clip);
+Status Actor::check_clip(int clip) const {
+  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) return {};
+  return invalid("clip " + std::to_string(clip) + " is outside the " + std::to_string(set_->clips.size()) + " clips");
 }
 
-void Actor::queue(int clip) {
-  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) pending_ = clip;
+Status Actor::play(int clip) {
+  if (auto st = check_clip(clip); !st) return st;
+  pending_ = -1;
+  start(clip);
+  return {};
+}
+
+Status Actor::queue(int clip) {
+  if (auto st = check_clip(clip); !st) return st;
+  pending_ = clip;
+  return {};
 }
 
 void Actor::emit(ActorEventType type, int clip, float time, int node, HitTarget target) {

@@ -14,6 +14,7 @@ int Skeleton::find(const std::string& name) const {
 }
 
 void Clip::build_index() {
+  action_id = vocabulary::action_id(action);
   buckets.clear();
   max_node = -1;
   indexed = true;

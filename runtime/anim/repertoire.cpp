@@ -10,7 +10,7 @@ Repertoire Repertoire::from_clips(std::span<const Clip> clips) {
     for (auto& s : r.sets_)
       if (s.action == clips[c].action) set = &s;
     if (!set) {
-      r.sets_.push_back({clips[c].action, {}, {}});
+      r.add({clips[c].action, {}, {}, {}});
       set = &r.sets_.back();
     }
     set->clips.push_back(static_cast<int>(c));
@@ -20,16 +20,18 @@ Repertoire Repertoire::from_clips(std::span<const Clip> clips) {
   return r;
 }
 
-const Actionset* Repertoire::find(std::string_view action) const {
+void Repertoire::add(Actionset set) {
+  set.id = vocabulary::action_id(set.action);
+  if (set.id && by_id_[static_cast<int>(*set.id)] < 0) by_id_[static_cast<int>(*set.id)] = static_cast<int>(sets_.size());
+  sets_.push_back(std::move(set));
+}
+
+const Actionset* Repertoire::find(ActionId action) const {
   const int i = find_index(action);
   return i < 0 ? nullptr : &sets_[i];
 }
 
-int Repertoire::find_index(std::string_view action) const {
-  for (size_t i = 0; i < sets_.size(); ++i)
-    if (sets_[i].action == action) return static_cast<int>(i);
-  return -1;
-}
+int Repertoire::find_index(ActionId action) const { return by_id_[static_cast<int>(action)]; }
 
 Status Repertoire::validate(size_t clip_count) const {
   const size_t na = static_cast<size_t>(attribute_count());

@@ -1,12 +1,14 @@
 #include "ringside/behaviour/boxer.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace ringside::behaviour {
 
 using anim::BodyPart;
 using anim::Float3;
+using vocabulary::ActionId;
 using vocabulary::ActionKind;
 
 namespace {
@@ -21,14 +23,11 @@ Float3 flat(Float3 v) {
 // Signed angle on the canvas from direction a to direction b, + to the left (towards +X from +Z).
 float signed_angle(Float3 a, Float3 b) { return std::atan2(a.z * b.x - a.x * b.z, a.x * b.x + a.z * b.z); }
 
-ActionKind kind_of(std::string_view action) {
-  const auto* a = vocabulary::find_action(action);
-  return a ? a->kind : ActionKind::Guard;
-}
+ActionKind kind_of(std::optional<ActionId> action) { return action ? vocabulary::action_info(*action).kind : ActionKind::Guard; }
 
 }  // namespace
 
-int punch_index(std::string_view action) {
+int punch_index(std::optional<ActionId> action) {
   for (int i = 0; i < 4; ++i)
     if (kPunches[i] == action) return i;
   return -1;
@@ -48,7 +47,7 @@ Status BoxerProfile::validate() const {
 }
 
 bool performer_orthodox(const anim::AnimationSet& set) {
-  if (const auto* jabs = set.repertoire.find("jab"))
+  if (const auto* jabs = set.repertoire.find(ActionId::Jab))
     for (const auto& e : set.clips[jabs->clips.front()].events)
       if (e.type == anim::EventType::Impact) return e.node == set.body.node(BodyPart::LeftFist);
   return true;
@@ -60,7 +59,7 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   if (!set) return Error::usage("Boxer: no animation set");
   if (!set->body.has_parts()) return Error::usage("Boxer: the asset has no body parts (repack it with `ringside pack`)");
   for (const auto& a : vocabulary::kActions)
-    if (a.required && !set->repertoire.find(a.name))
+    if (a.required && !set->repertoire.find(a.id))
       return Error::usage("Boxer: the asset has no clip for the required action '" + std::string(a.name) + "'");
   actor_options.mirror = profile.orthodox != performer_orthodox(*set);
   actor_options.seed = seed * 2 + 1;
@@ -72,7 +71,7 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   for (int c = 0; c < kConditionCount; ++c)
     b.generator_.adjustments()[c] = std::clamp(profile.adjustments[c], profile.learning.min_alpha, profile.learning.max_alpha);
   b.profile_ = profile;
-  for (const auto& c : set->clips) b.kinds_.push_back(kind_of(c.action));
+  for (const auto& c : set->clips) b.kinds_.push_back(kind_of(c.action_id));
   b.rng_.state = seed ^ 0xB0C5E5ull;
   b.energy_ = profile.energy.start;
   // Reach of each punch: the striking joint's largest distance on the canvas from the root.
@@ -99,7 +98,7 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
     if (best > 0) b.reach_[p] = best;
   }
   // The aim offset: from the head's gaze at the jab's start to its fist at impact, on the canvas.
-  if (const auto* jabs = set->repertoire.find("jab")) {
+  if (const auto* jabs = set->repertoire.find(ActionId::Jab)) {
     double sum = 0;
     int n = 0;
     const int head = set->body.node(BodyPart::Head);
@@ -129,13 +128,16 @@ void Boxer::add_energy(float delta) { energy_ = std::clamp(energy_ + delta, 0.0f
 
 void Boxer::update_attributes() {
   const float e = energy_ / profile_.energy.max;
-  const std::pair<const char*, float> values[] = {
-      {"skilled", profile_.skill}, {"amateur", 1 - profile_.skill}, {"offensive", profile_.style},
-      {"defensive", 1 - profile_.style}, {"powerful", profile_.strength}, {"energetic", e}, {"tired", 1 - e}};
-  for (const auto& [name, v] : values) actor_.set_attribute(name, v);
+  using vocabulary::Attribute;
+  const std::pair<Attribute, float> values[] = {
+      {Attribute::Skilled, profile_.skill},     {Attribute::Amateur, 1 - profile_.skill},
+      {Attribute::Offensive, profile_.style},   {Attribute::Defensive, 1 - profile_.style},
+      {Attribute::Powerful, profile_.strength}, {Attribute::Energetic, e},
+      {Attribute::Tired, 1 - e}};
+  for (const auto& [attribute, v] : values) actor_.set_attribute(attribute, v);
 }
 
-float Boxer::reach(std::string_view punch) const {
+float Boxer::reach(ActionId punch) const {
   const int i = punch_index(punch);
   return i < 0 ? 0 : reach_[i];
 }
@@ -206,42 +208,41 @@ std::array<float, kConditionCount> Boxer::conditions(const Perception& p) const 
 
 bool Boxer::can_act() const { return actor_.idle() || actor_.interruptible(); }
 
-anim::PerformResult Boxer::command_action(std::string_view action) {
-  // A name the repertoire lacks plays its vocabulary fallback (an optional action).
+Result<anim::PerformResult> Boxer::command_action(ActionId action) {
+  // An action the repertoire lacks plays its vocabulary fallback (an optional action).
   if (!actor_.set().repertoire.find(action))
-    if (const auto* a = vocabulary::find_action(action); a && !a->fallback.empty()) action = a->fallback;
+    if (const auto fallback = vocabulary::fallback_of(action)) action = *fallback;
   return actor_.perform(action, actor_.interruptible() ? anim::QueueMode::Replace : anim::QueueMode::Keep);
 }
 
-std::string_view Boxer::routine_action(Intention intention, const Perception& p) {
+std::optional<ActionId> Boxer::routine_action(Intention intention, const Perception& p) {
   // A mirrored actor plays every clip reflected: its "left" clips move it to its right. Routines
-  // ask for a direction; sided() names the clip that goes that way in this actor.
+  // ask for a direction; sided() picks the clip that goes that way in this actor.
   const bool mirrored = actor_.options().mirror;
-  const auto sided = [&](std::string_view left, std::string_view right, bool want_left) {
-    return (want_left != mirrored) ? left : right;
+  const auto sided = [&](ActionId left, bool want_left) {
+    return (want_left != mirrored) ? left : vocabulary::action_info(left).mirror;
   };
   const float deg = kPi / 180;
-  const auto face = [&]() -> std::string_view {
+  const auto face = [&]() -> std::optional<ActionId> {
     const bool left = p.visible ? p.angle > 0 : p.last_side > 0;
     const bool large = !p.visible || std::abs(p.angle) > 35 * deg;
-    if (p.visible && std::abs(p.angle) < 10 * deg) return {};
-    return large ? sided("turn_left_large", "turn_right_large", left) : sided("turn_left_small", "turn_right_small", left);
+    if (p.visible && std::abs(p.angle) < 10 * deg) return std::nullopt;
+    return large ? sided(ActionId::TurnLeftLarge, left) : sided(ActionId::TurnLeftSmall, left);
   };
   // Circle away from the opponent's power hand: an orthodox opponent's right is on our left, so
   // sidestep to our right (and the other way round for a southpaw).
-  const auto circle = [&]() { return sided("step_left", "step_right", !opponent_orthodox_); };
+  const auto circle = [&]() { return sided(ActionId::StepLeft, !opponent_orthodox_); };
   switch (intention) {
     case Intention::FaceOpponent: return face();
     case Intention::Approach:
-      if (p.visible && std::abs(p.angle) < 30 * deg) return "step_forward";
+      if (p.visible && std::abs(p.angle) < 30 * deg) return ActionId::StepForward;
       return face();
     case Intention::Recover:
-      return p.visible && p.distance < std::max(reach_[0], reach_[1]) + 0.4f ? std::string_view("step_back")
-                                                                           : std::string_view("recover");
+      return p.visible && p.distance < std::max(reach_[0], reach_[1]) + 0.4f ? ActionId::StepBack : ActionId::Recover;
     case Intention::Evade: {
       const float r = rng_.uniform();
-      if (r < 0.5f) return "evade";
-      if (r < 0.8f) return "step_back";
+      if (r < 0.5f) return ActionId::Evade;
+      if (r < 0.8f) return ActionId::StepBack;
       return circle();
     }
     case Intention::Attack: {
@@ -255,7 +256,7 @@ std::string_view Boxer::routine_action(Intention intention, const Perception& p)
         if (p.visible && p.distance > reach_[i] + 0.3f) w[i] = 0;  // out of this punch's range
         total += w[i];
       }
-      if (total <= 0) return "jab";
+      if (total <= 0) return ActionId::Jab;
       float r = rng_.uniform() * total;
       for (int i = 0; i < 4; ++i) {
         if (r < w[i]) return kPunches[i];
@@ -267,15 +268,15 @@ std::string_view Boxer::routine_action(Intention intention, const Perception& p)
       // The step whose direction on the canvas leads furthest from the nearest rope.
       const float yaw = actor_.placement().yaw;
       const Float3 fwd{std::sin(yaw), 0, std::cos(yaw)}, left{std::cos(yaw), 0, -std::sin(yaw)};
-      const std::pair<std::string_view, float> options[] = {
-          {"step_forward", dot(fwd, p.away_from_ropes)}, {"step_back", -dot(fwd, p.away_from_ropes)},
-          {sided("step_left", "step_right", true), dot(left, p.away_from_ropes)},
-          {sided("step_left", "step_right", false), -dot(left, p.away_from_ropes)}};
+      const std::pair<ActionId, float> options[] = {
+          {ActionId::StepForward, dot(fwd, p.away_from_ropes)}, {ActionId::StepBack, -dot(fwd, p.away_from_ropes)},
+          {sided(ActionId::StepLeft, true), dot(left, p.away_from_ropes)},
+          {sided(ActionId::StepLeft, false), -dot(left, p.away_from_ropes)}};
       return std::max_element(std::begin(options), std::end(options), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
     }
-    case Intention::Defend: return p.threat ? std::string_view("block") : std::string_view();
+    case Intention::Defend: return p.threat ? std::optional<ActionId>(ActionId::Block) : std::nullopt;
   }
-  return {};
+  return std::nullopt;
 }
 
 std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry& ring) {
@@ -285,10 +286,13 @@ std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry
   update_attributes();
   intention_ = control_ == Control::Generator ? generator_.decide(conditions(p), rng_) : commanded_;
   ++stats_.decisions;
-  const std::string_view action = routine_action(intention_, p);
+  const std::optional<ActionId> action = routine_action(intention_, p);
   // A turn that already goes where the routine wants plays on (re-starting it every 0.1 s would
   // never turn); anything else replaces what a turn has queued, at its next 0.1 s mark.
-  if (!action.empty() && !(actor_.interruptible() && actor_.action() == action)) (void)command_action(action);
+  if (action && !(actor_.interruptible() && actor_.action_id() == action)) {
+    [[maybe_unused]] const auto performed = command_action(*action);
+    assert(performed.ok());  // create() checked every required action; optional ones fall back
+  }
   return intention_;
 }
 

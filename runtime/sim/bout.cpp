@@ -1,6 +1,7 @@
 #include "ringside/sim/bout.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace ringside::sim {
@@ -8,6 +9,7 @@ namespace ringside::sim {
 using anim::BodyPart;
 using anim::Float3;
 using anim::Transform;
+using vocabulary::ActionId;
 using vocabulary::ActionKind;
 
 namespace {
@@ -105,7 +107,7 @@ void Bout::track_punch(int i) {
   if (boxers_[i].kind() != ActionKind::Punch || a.striking_node() < 0) return;
   Punch p;
   p.clip = a.clip();
-  p.type = std::max(0, behaviour::punch_index(a.action()));
+  p.type = std::max(0, behaviour::punch_index(a.action_id()));
   p.striker = a.striking_node();
   p.impact = a.impact_time();
   p.resolved = false;
@@ -131,7 +133,12 @@ void Bout::land(int attacker, int type, bool head) {
     d.stats().punishments += d.generator().learn(false) > 0;
   }
   if (d.energy() <= 0 || (damage >= config_.heavy_blow && d.tired())) knock_down(1 - attacker);
-  else d.actor().interrupt("hit_reaction");
+  else react(1 - attacker, ActionId::HitReaction);
+}
+
+void Bout::react(int i, ActionId reaction) {
+  [[maybe_unused]] const auto started = boxers_[i].actor().interrupt(reaction);
+  assert(started.ok());  // Boxer::create refuses an asset without the (required) reactions
 }
 
 void Bout::knock_down(int i) {
@@ -139,7 +146,7 @@ void Bout::knock_down(int i) {
   count_[i] = 0;
   ++boxers_[i].stats().knockdowns;
   points_[1 - i] += kKnockdownPoints;
-  boxers_[i].actor().interrupt("fall");
+  react(i, ActionId::Fall);
   emit({BoutEvent::Type::Knockdown, 0, i});
 }
 
@@ -257,13 +264,14 @@ void Bout::step() {
     Boxer& b = boxers_[i];
     count_[i] += dt;
     b.add_energy(config_.down_recovery * b.profile().energy.rest_recovery_per_second * dt);
-    const bool fallen = b.actor().action() != "fall" || b.actor().remaining() <= 0;
-    if (fallen && b.energy() >= config_.get_up_fraction * b.profile().energy.max && b.actor().action() != "get_up") {
-      b.actor().interrupt("get_up");
+    const auto action = [&b] { return b.actor().action_id(); };
+    const bool fallen = action() != ActionId::Fall || b.actor().remaining() <= 0;
+    if (fallen && b.energy() >= config_.get_up_fraction * b.profile().energy.max && action() != ActionId::GetUp) {
+      react(i, ActionId::GetUp);
       emit({BoutEvent::Type::GetUp, 0, i});
     }
-    if (b.actor().action() == "get_up" && b.actor().remaining() <= dt) down_[i] = false;
-    if (down_[i] && count_[i] >= config_.count_s && b.actor().action() != "get_up") {
+    if (action() == ActionId::GetUp && b.actor().remaining() <= dt) down_[i] = false;
+    if (down_[i] && count_[i] >= config_.count_s && action() != ActionId::GetUp) {
       emit({BoutEvent::Type::KO, 0, i});
       finish(1 - i, Method::KO);
       return;

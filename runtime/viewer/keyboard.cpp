@@ -3,16 +3,17 @@
 namespace ringside::viewer {
 
 using behaviour::Intention;
+using vocabulary::ActionId;
 
 const std::vector<KeyBinding>& default_bindings() {
   static const std::vector<KeyBinding> b = {
-      {'W', false, "step_forward", {}, "step forward"},       {'S', false, "step_back", {}, "step back"},
-      {'A', false, "step_left", {}, "step left"},             {'D', false, "step_right", {}, "step right"},
-      {'Q', false, "turn_left_small", {}, "small turn left"}, {'E', false, "turn_right_small", {}, "small turn right"},
-      {'Q', true, "turn_left_large", {}, "large turn left"},  {'E', true, "turn_right_large", {}, "large turn right"},
-      {'J', false, "jab", {}, "jab (lead hand)"},             {'K', false, "cross", {}, "cross (rear hand)"},
-      {'L', false, "hook", {}, "hook"},                       {'U', false, "uppercut", {}, "uppercut"},
-      {' ', false, "block", {}, "block"},
+      {'W', false, ActionId::StepForward, {}, "step forward"},       {'S', false, ActionId::StepBack, {}, "step back"},
+      {'A', false, ActionId::StepLeft, {}, "step left"},             {'D', false, ActionId::StepRight, {}, "step right"},
+      {'Q', false, ActionId::TurnLeftSmall, {}, "small turn left"}, {'E', false, ActionId::TurnRightSmall, {}, "small turn right"},
+      {'Q', true, ActionId::TurnLeftLarge, {}, "large turn left"},  {'E', true, ActionId::TurnRightLarge, {}, "large turn right"},
+      {'J', false, ActionId::Jab, {}, "jab (lead hand)"},             {'K', false, ActionId::Cross, {}, "cross (rear hand)"},
+      {'L', false, ActionId::Hook, {}, "hook"},                       {'U', false, ActionId::Uppercut, {}, "uppercut"},
+      {' ', false, ActionId::Block, {}, "block"},
       {'1', false, {}, Intention::FaceOpponent, "intention: face opponent"}, {'2', false, {}, Intention::Approach, "intention: approach"},
       {'3', false, {}, Intention::Recover, "intention: recover"},            {'4', false, {}, Intention::Evade, "intention: evade"},
       {'5', false, {}, Intention::Attack, "intention: attack"},              {'6', false, {}, Intention::EscapeRopes, "intention: escape ropes"},
@@ -26,25 +27,19 @@ KeyResult press_key(behaviour::Boxer& boxer, int key, bool shift, const std::vec
   for (const auto& k : bindings) {
     if (k.key != key || k.shift != shift) continue;
     r.handled = true;
-    if (k.action.empty()) {
+    if (!k.action) {
       r.intention = true;
       boxer.set_control(behaviour::Control::Intentions);
       boxer.command_intention(k.intention);
       return r;
     }
     // The user means the boxer's own left and right: a mirrored actor's "left" clips go right.
-    std::string_view action = k.action;
-    if (boxer.actor().options().mirror) {
-      static constexpr std::pair<std::string_view, std::string_view> swap[] = {
-          {"step_left", "step_right"}, {"turn_left_small", "turn_right_small"}, {"turn_left_large", "turn_right_large"}};
-      for (const auto& [l, rgt] : swap) {
-        if (action == l) { action = rgt; break; }
-        if (action == rgt) { action = l; break; }
-      }
-    }
+    const ActionId action = boxer.actor().options().mirror ? vocabulary::action_info(*k.action).mirror : *k.action;
     boxer.set_control(behaviour::Control::Actions);
     r.action = action;
-    r.perform = boxer.command_action(action);
+    auto performed = boxer.command_action(action);
+    if (performed) r.perform = *performed;
+    else r.error = performed.error();
     return r;
   }
   return r;

@@ -147,7 +147,7 @@ void hud(State& s) {
     const auto c = boxer.conditions(s.control[i] == 0 ? boxer.perception() : boxer.perceive(b.boxer(1 - i), b.config().ring));
     const auto& a = boxer.generator().adjustments();
     for (int k = 0; k < behaviour::kConditionCount; ++k)
-      ImGui::Text("%-11s c %.2f  alpha %.2f", std::string(vocabulary::kConditions[k]).c_str(), c[k], a[k]);
+      ImGui::Text("%-11s c %.2f  alpha %.2f", std::string(vocabulary::kConditions[k].name).c_str(), c[k], a[k]);
     const auto& st = boxer.stats();
     int thrown = 0, landed = 0, blocked = 0;
     for (int p = 0; p < 4; ++p) thrown += st.thrown[p], landed += st.landed_head[p] + st.landed_body[p], blocked += st.blocked[p];

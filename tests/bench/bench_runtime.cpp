@@ -99,7 +99,7 @@ void BM_Skinning(benchmark::State& state) {
   const auto& a = bout();
   const auto& lod = a.mesh->lods[0];
   Actor actor = Actor::create(a.animation).value();
-  actor.play(a.animation->find_clip("jab_01"));
+  if (!actor.play(a.animation->find_clip("jab_01"))) state.SkipWithError("no clip jab_01");
   actor.step(0.19f);
   std::vector<Float4x4> palette(a.mesh->skin_joints.size());
   (void)skin::PaletteJob{actor.model(), a.mesh->skin_joints, a.mesh->inverse_bind, palette}.run();
@@ -114,7 +114,7 @@ BENCHMARK(BM_Skinning);
 
 void BM_ActionsetChoice(benchmark::State& state) {
   const auto& set = *bout().animation;
-  const Actionset* jab = set.repertoire.find("jab");
+  const Actionset* jab = set.repertoire.find(ActionId::Jab);
   std::vector<float> attributes(attribute_count(), 0.5f);
   Rng rng;
   for (auto _ : state) benchmark::DoNotOptimize(choose_clip(*jab, attributes, rng, 0.02f));
@@ -131,11 +131,11 @@ void BM_ActorStep(benchmark::State& state) {
   ActorOptions o;
   o.transition = state.range(0) == 2 ? TransitionMode::Cut : state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
   Actor actor = Actor::create(bout().animation, o).value();
-  const char* actions[] = {"jab", "step_back", "turn_left_small", "cross", "step_forward"};
+  const ActionId actions[] = {ActionId::Jab, ActionId::StepBack, ActionId::TurnLeftSmall, ActionId::Cross, ActionId::StepForward};
   const int query = static_cast<int>(state.range(1));
   int i = 0;
   for (auto _ : state) {
-    if (actor.idle()) actor.perform(actions[i++ % 5]);
+    if (actor.idle() && !actor.perform(actions[i++ % 5])) state.SkipWithError("an action without an Actionset");
     actor.step(0.01f);
     switch (query) {
       case 1: benchmark::DoNotOptimize(actor.body_parts()); break;

@@ -11,6 +11,7 @@
 
 #include "ringside/anim/actor.hpp"
 #include "ringside/assets/bout_asset.hpp"
+#include "runtime_checks.hpp"
 
 // Allocation counter for the whole test binary: operator new counts while `g_counting` is set.
 namespace {
@@ -53,6 +54,16 @@ Actor make(ActorOptions o = {}) {
   return std::move(a).value();
 }
 
+// The mini bout's set with no Actionset for `action` (its clips stay).
+std::shared_ptr<const AnimationSet> set_without(ActionId action) {
+  auto s = std::make_shared<AnimationSet>(set());
+  Repertoire r;
+  for (const auto& a : s->repertoire.sets())
+    if (a.id != action) r.add(a);
+  s->repertoire = r;
+  return s;
+}
+
 int node(const char* name) { return set().skeleton.find(name); }
 int clip(const char* name) {
   const int c = set().find_clip(name);
@@ -67,10 +78,10 @@ Float3 reflect_x(Float3 p) { return {-p.x, p.y, p.z}; }
 TEST(Actor, CreateValidatesTheSetAndOptionsOnce) {
   EXPECT_FALSE(Actor::create(nullptr).ok());
   ActorOptions o;
-  o.policy.idle_action = "snooze";
-  auto r = Actor::create(mini().animation, o);
+  o.policy.idle_action = ActionId::Recover;
+  auto r = Actor::create(set_without(ActionId::Recover), o);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().format().find("no clip performs the idle action 'snooze'"), std::string::npos) << r.error().format();
+  EXPECT_NE(r.error().format().find("no clip performs the idle action 'recover'"), std::string::npos) << r.error().format();
   ActorOptions nan;
   nan.transition_s = std::nanf("");
   EXPECT_FALSE(Actor::create(mini().animation, nan).ok());
@@ -109,8 +120,8 @@ TEST(Actor, CreateValidatesTheSetAndOptionsOnce) {
 TEST(Actor, SetPlacementMidClipMovesTheBoxerWithoutARootJump) {
   ActorOptions o;
   Actor a = make(o), b = make(o);
-  a.play(clip("step_forward_01"));
-  b.play(clip("step_forward_01"));
+  EXPECT_OK(a.play(clip("step_forward_01")));
+  EXPECT_OK(b.play(clip("step_forward_01")));
   for (int i = 0; i < 20; ++i) a.step(0.01f), b.step(0.01f);
   const int root = set().root;
   // Setting the placement it has changes nothing.
@@ -141,7 +152,8 @@ TEST(Actor, CorrectionsDuringATransitionMoveTheWholeBoxerRigidly) {
     ActorOptions o;
     o.transition = mode;
     Actor a = make(o), b = make(o);
-    a.perform("jab"), b.perform("jab");
+    EXPECT_OK(a.perform(ActionId::Jab));
+    EXPECT_OK(b.perform(ActionId::Jab));
     for (int i = 0; i < 5; ++i) a.step(0.01f), b.step(0.01f);  // mid-blend from guard into the jab
     (void)a.model(), (void)a.world(BodyPart::Head);  // cached for this step: the correction must refresh them
     a.correct(0.03f, -0.02f);
@@ -165,8 +177,8 @@ TEST(Actor, ATransitionAfterRootMotionStartsWhereThePreviousClipEnded) {
         o.mirror = mirror;
         o.transition = mode;
         Actor a = make(o);
-        a.play(clip(first));
-        a.queue(clip("jab_01"));
+        EXPECT_OK(a.play(clip(first)));
+        EXPECT_OK(a.queue(clip("jab_01")));
         float worst = 0;
         Float3 last = a.world(BodyPart::Head).translation;
         for (int i = 0; i < 100; ++i) {
@@ -180,7 +192,7 @@ TEST(Actor, ATransitionAfterRootMotionStartsWhereThePreviousClipEnded) {
 }
 
 TEST(Actor, BodyPartWorldTransformsEqualTheFullModelPose) {
-  const char* actions[] = {"jab", "step_left", "turn_right_large", "cross", "block", "step_back", "turn_left_small"};
+  const ActionId actions[] = {ActionId::Jab, ActionId::StepLeft, ActionId::TurnRightLarge, ActionId::Cross, ActionId::Block, ActionId::StepBack, ActionId::TurnLeftSmall};
   for (bool mirror : {false, true})
     for (auto mode : {TransitionMode::Cut, TransitionMode::Crossfade, TransitionMode::Inertialize}) {
       ActorOptions o;
@@ -189,7 +201,10 @@ TEST(Actor, BodyPartWorldTransformsEqualTheFullModelPose) {
       Actor parts = make(o), full = make(o);
       double worst = 0;
       for (int i = 0; i < 600; ++i) {
-        if (parts.idle()) parts.perform(actions[(i / 7) % 7]), full.perform(actions[(i / 7) % 7]);
+        if (parts.idle()) {
+          EXPECT_OK(parts.perform(actions[(i / 7) % 7]));
+          EXPECT_OK(full.perform(actions[(i / 7) % 7]));
+        }
         parts.step(0.01f), full.step(0.01f);
         const auto model = full.model();
         // One part at a time on even steps (each its own chain), all seven at once on odd ones.
@@ -209,26 +224,67 @@ TEST(Actor, BodyPartWorldTransformsEqualTheFullModelPose) {
 
 TEST(Actor, AReactionInterruptsAPunchAndClearsTheQueue) {
   Actor a = make();
-  EXPECT_EQ(a.perform("jab"), PerformResult::Started);
+  EXPECT_EQ(a.perform(ActionId::Jab).value(), PerformResult::Started);
   a.step(0.1f);
-  EXPECT_EQ(a.perform("cross"), PerformResult::Queued);
+  EXPECT_EQ(a.perform(ActionId::Cross).value(), PerformResult::Queued);
   EXPECT_EQ(a.action(), "jab");
   EXPECT_FALSE(a.interruptible());
-  EXPECT_EQ(a.interrupt("hit_reaction"), PerformResult::Started);
+  EXPECT_EQ(a.interrupt(ActionId::HitReaction).value(), PerformResult::Started);
   EXPECT_EQ(a.action(), "hit_reaction");
   EXPECT_EQ(a.time(), 0.0f);
   EXPECT_EQ(a.queued(), -1);
-  EXPECT_EQ(a.interrupt("somersault"), PerformResult::UnknownAction);
-  EXPECT_EQ(a.action(), "hit_reaction");
+}
+
+TEST(Actor, AnActionWithoutAnActionsetIsAnErrorAndChangesNothing) {
+  Actor a = Actor::create(set_without(ActionId::Uppercut)).value();
+  EXPECT_OK(a.perform(ActionId::Jab));
+  a.step(0.1f);
+  const int clip_before = a.clip();
+  const float time_before = a.time();
+  for (auto r : {a.perform(ActionId::Uppercut), a.perform(ActionId::Uppercut, QueueMode::Replace), a.interrupt(ActionId::Uppercut)}) {
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().format().find("no Actionset for the action 'uppercut'"), std::string::npos) << r.error().format();
+  }
+  EXPECT_EQ(a.clip(), clip_before);
+  EXPECT_EQ(a.time(), time_before);
+  EXPECT_EQ(a.queued(), -1);
+}
+
+TEST(Actor, AClipIndexOutsideTheSetIsAnErrorAndChangesNothing) {
+  Actor a = make();
+  const int n = static_cast<int>(set().clips.size());
+  EXPECT_OK(a.play(clip("jab_01")));
+  EXPECT_OK(a.queue(clip("cross_01")));
+  for (int bad : {-1, n, n + 7}) {
+    const Status played = a.play(bad), queued = a.queue(bad);
+    ASSERT_FALSE(played.ok()) << bad;
+    ASSERT_FALSE(queued.ok()) << bad;
+    EXPECT_NE(played.error().format().find("outside the " + std::to_string(n) + " clips"), std::string::npos) << played.error().format();
+  }
+  EXPECT_EQ(a.clip(), clip("jab_01"));
+  EXPECT_EQ(a.queued(), clip("cross_01"));
+}
+
+TEST(Actor, AnAttributeIndexOutsideTheVocabularyIsAnError) {
+  Actor a = make();
+  EXPECT_OK(a.set_attribute(attribute_index("tired"), 0.5f));
+  EXPECT_EQ(a.attributes()[attribute_index("tired")], 0.5f);
+  a.set_attribute(vocabulary::Attribute::Skilled, 0.25f);
+  EXPECT_EQ(a.attributes()[attribute_index("skilled")], 0.25f);
+  for (int bad : {-1, attribute_count()}) {
+    const Status st = a.set_attribute(bad, 1.0f);
+    ASSERT_FALSE(st.ok()) << bad;
+    EXPECT_NE(st.error().format().find("outside the"), std::string::npos) << st.error().format();
+  }
 }
 
 TEST(Actor, ASecondActionWhileOneIsQueuedIsReportedNotReplaced) {
   Actor a = make();
-  ASSERT_EQ(a.perform("jab"), PerformResult::Started);
-  EXPECT_EQ(a.perform("cross"), PerformResult::Queued);
-  EXPECT_EQ(a.perform("step_back"), PerformResult::AlreadyQueued);
+  ASSERT_EQ(a.perform(ActionId::Jab).value(), PerformResult::Started);
+  EXPECT_EQ(a.perform(ActionId::Cross).value(), PerformResult::Queued);
+  EXPECT_EQ(a.perform(ActionId::StepBack).value(), PerformResult::AlreadyQueued);
   EXPECT_EQ(a.queued_action(), "cross");
-  EXPECT_EQ(a.perform("step_back", QueueMode::Replace), PerformResult::Replaced);
+  EXPECT_EQ(a.perform(ActionId::StepBack, QueueMode::Replace).value(), PerformResult::Replaced);
   EXPECT_EQ(a.queued_action(), "step_back");
   for (int i = 0; i < 200 && a.action() == "jab"; ++i) a.step(0.01f);
   EXPECT_EQ(a.action(), "step_back");  // the first action played to completion, then the queued one
@@ -237,7 +293,7 @@ TEST(Actor, ASecondActionWhileOneIsQueuedIsReportedNotReplaced) {
 TEST(Actor, ProgressRemainingAndTheInterruptMarkOfATurn) {
   Actor a = make();
   EXPECT_TRUE(a.idle());
-  a.play(clip("turn_left_small_01"));
+  EXPECT_OK(a.play(clip("turn_left_small_01")));
   const float d = set().clips[a.clip()].duration;
   a.step(0.13f);
   EXPECT_FALSE(a.idle());
@@ -245,7 +301,7 @@ TEST(Actor, ProgressRemainingAndTheInterruptMarkOfATurn) {
   EXPECT_NEAR(a.progress(), 0.13f / d, 1e-5);
   EXPECT_NEAR(a.remaining(), d - 0.13f, 1e-5);
   EXPECT_NEAR(a.next_interrupt_in(), 0.07f, 1e-5);
-  EXPECT_EQ(a.perform("jab"), PerformResult::Queued);
+  EXPECT_EQ(a.perform(ActionId::Jab).value(), PerformResult::Queued);
   a.step(0.05f);
   EXPECT_EQ(a.action(), "turn_left_small");
   a.step(0.03f);  // crosses the 0.2 s mark: the jab has started and run 0.01 s
@@ -258,7 +314,7 @@ TEST(Actor, PreviousPoseIsTheLastStepsPose) {
   ActorOptions o;
   o.keep_previous_pose = true;
   Actor a = make(o);
-  a.perform("cross");
+  EXPECT_OK(a.perform(ActionId::Cross));
   for (int i = 0; i < 30; ++i) {
     const std::vector<Transform> before(a.pose().begin(), a.pose().end());
     a.step(0.01f);
@@ -273,7 +329,7 @@ TEST(Actor, ImpactEventsCarryTheirTargetAndStrikingNodeMirroredToo) {
     ActorOptions o;
     o.mirror = mirror;
     Actor a = make(o);
-    a.play(clip("jab_01"));
+    EXPECT_OK(a.play(clip("jab_01")));
     int impacts = 0;
     for (int i = 0; i < 100; ++i) {
       a.step(0.01f);
@@ -292,7 +348,8 @@ TEST(Actor, AMirroredJabIsTheReflectionOfTheJab) {
   ActorOptions o, m;
   m.mirror = true;
   Actor a = make(o), b = make(m);
-  a.play(clip("jab_01")), b.play(clip("jab_01"));
+  EXPECT_OK(a.play(clip("jab_01")));
+  EXPECT_OK(b.play(clip("jab_01")));
   double worst = 0, reach = 0;
   const Float3 start = a.world(node("LeftHand")).translation;
   for (int i = 0; i < 50; ++i) {
@@ -315,7 +372,8 @@ TEST(Actor, AMirroredLeftTurnTurnsRight) {
   ActorOptions o, m;
   m.mirror = true;
   Actor a = make(o), b = make(m);
-  a.play(clip("turn_left_large_01")), b.play(clip("turn_left_large_01"));
+  EXPECT_OK(a.play(clip("turn_left_large_01")));
+  EXPECT_OK(b.play(clip("turn_left_large_01")));
   for (int i = 0; i < 69; ++i) a.step(0.01f), b.step(0.01f);
   EXPECT_GT(a.placement().yaw, 0.8f);  // about 70 degrees to the left
   EXPECT_NEAR(b.placement().yaw, -a.placement().yaw, 1e-5);
@@ -342,9 +400,9 @@ TEST(Actor, InertializationDecaysToRestAtTheEndOfTheInterval) {
   cut.transition = TransitionMode::Cut;
   Actor a = make(in), b = make(cut);
   for (Actor* x : {&a, &b}) {
-    x->play(clip("jab_01"));
+    EXPECT_OK(x->play(clip("jab_01")));
     for (int i = 0; i < 30; ++i) x->step(0.01f);
-    x->play(clip("cross_01"));
+    EXPECT_OK(x->play(clip("cross_01")));
   }
   double early = 0, late = 0;
   for (int i = 0; i < 30; ++i) {
@@ -373,15 +431,15 @@ TEST(Actor, StepsNeverAllocate) {
   for (int k = 0; k < 60; ++k) jab.tracks.push_back(tracks[k % tracks.size()]);
   jab.build_index();
   Actor a = Actor::create(wide, o).value(), b = Actor::create(wide, m).value();
-  const char* actions[] = {"jab", "step_forward", "turn_left_large", "cross", "block", "step_right"};
+  const ActionId actions[] = {ActionId::Jab, ActionId::StepForward, ActionId::TurnLeftLarge, ActionId::Cross, ActionId::Block, ActionId::StepRight};
   g_allocations = 0;
   g_counting = true;
   long steps = 0;
   for (int i = 0; i < 10000; ++i) {
     for (Actor* x : {&a, &b}) {
       if (x->idle()) (void)x->perform(actions[i % 6]);
-      else if (i % 97 == 0) (void)x->perform("step_back");
-      if (i % 1500 == 0) (void)x->interrupt("hit_reaction");
+      else if (i % 97 == 0) (void)x->perform(ActionId::StepBack);
+      if (i % 1500 == 0) (void)x->interrupt(ActionId::HitReaction);
       x->step(0.01f);
       x->correct(1e-4f, 0);
       (void)x->world(BodyPart::RightFist);

@@ -8,11 +8,14 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/sim/bout.hpp"
+#include "runtime_checks.hpp"
 
 using namespace ringside;
 using namespace ringside::behaviour;
 using anim::BodyPart;
 using anim::Float3;
+using ringside_test::name_of;
+using vocabulary::ActionId;
 
 namespace {
 
@@ -130,7 +133,7 @@ TEST(Perception, AnIncomingPunchIsSeenOnlyWithinFortyFiveDegrees) {
     place_at(self, other, gaze_of(self), 0, 1.0f);
     other.actor().set_placement({other.actor().placement().x, other.actor().placement().z,
                                  self.actor().placement().yaw + 3.14159265f});
-    ASSERT_EQ(other.actor().perform("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(other.actor().perform(ActionId::Jab).value(), anim::PerformResult::Started);
     for (int i = 0; i < 10; ++i) other.actor().step(0.01f);
     ASSERT_LT(other.actor().time(), other.actor().impact_time());
     const Float3 fist = other.actor().world(other.actor().striking_node()).translation;
@@ -173,10 +176,10 @@ TEST(Routines, FaceOpponentTurnsTheQuickerWayAndTowardsTheLastSeenSide) {
       const auto p = self.perceive(other, ring);
       ASSERT_TRUE(p.visible);
       const auto action = self.routine_action(Intention::FaceOpponent, p);
-      ASSERT_FALSE(action.empty());
-      ASSERT_EQ(self.command_action(action), anim::PerformResult::Started);
+      ASSERT_TRUE(action.has_value());
+      ASSERT_EQ(self.command_action(*action).value(), anim::PerformResult::Started);
       const auto [turn, closer] = play_out(self, other.actor().world(BodyPart::Pelvis).translation);
-      EXPECT_GT(turn, 5 * kDeg) << "opponent at +30 deg: turn left (" << action << ", orthodox " << orthodox << ")";
+      EXPECT_GT(turn, 5 * kDeg) << "opponent at +30 deg: turn left (" << name_of(action) << ", orthodox " << orthodox << ")";
     }
     {
       Boxer self = make_boxer(prof), other = make_boxer({}, 2);
@@ -187,9 +190,10 @@ TEST(Routines, FaceOpponentTurnsTheQuickerWayAndTowardsTheLastSeenSide) {
       const auto p = self.perceive(other, ring);
       ASSERT_FALSE(p.visible);
       const auto action = self.routine_action(Intention::FaceOpponent, p);
-      ASSERT_EQ(self.command_action(action), anim::PerformResult::Started);
+      ASSERT_TRUE(action.has_value());
+      ASSERT_EQ(self.command_action(*action).value(), anim::PerformResult::Started);
       const auto [turn, closer] = play_out(self, other.actor().world(BodyPart::Pelvis).translation);
-      EXPECT_LT(turn, -20 * kDeg) << "opponent at -120 deg: a large turn right (" << action << ")";
+      EXPECT_LT(turn, -20 * kDeg) << "opponent at -120 deg: a large turn right (" << name_of(action) << ")";
     }
   }
 }
@@ -207,22 +211,25 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   // Facing, no threat, away from the ropes, fresh, out of range: the generator approaches.
   ASSERT_EQ(self.generator().decide(c, rng), Intention::Approach);
   const auto step = self.routine_action(Intention::Approach, p);
-  ASSERT_EQ(self.command_action(step), anim::PerformResult::Started);
-  EXPECT_LT(play_out(self, other.actor().world(BodyPart::Pelvis).translation).second, -0.1f) << step << " comes closer";
+  ASSERT_TRUE(step.has_value());
+  ASSERT_EQ(self.command_action(*step).value(), anim::PerformResult::Started);
+  EXPECT_LT(play_out(self, other.actor().world(BodyPart::Pelvis).translation).second, -0.1f) << name_of(step) << " comes closer";
   // Close (within the jab's reach): every attack the routine picks is a punch.
-  place_at(self, other, aim, 0, self.reach("jab") - 0.1f);
+  place_at(self, other, aim, 0, self.reach(ActionId::Jab) - 0.1f);
   p = self.perceive(other, ring);
   EXPECT_GT(self.conditions(p)[int(Condition::InRange)], 0.9f);
   for (int i = 0; i < 20; ++i) {
     const auto punch = self.routine_action(Intention::Attack, p);
-    EXPECT_GE(punch_index(punch), 0) << punch;
+    EXPECT_GE(punch_index(punch), 0) << name_of(punch);
   }
   // Tired and threatened: the tree defends, and defending under a threat is a block.
   std::array<float, kConditionCount> tired_threat{1, 1, 1, 0, 1, 0};
   ASSERT_EQ(self.generator().decide(tired_threat, rng), Intention::Defend);
   Perception threat = p;
   threat.threat = true;
-  EXPECT_EQ(vocabulary::find_action(self.routine_action(Intention::Defend, threat))->kind, vocabulary::ActionKind::Block);
+  const auto defence = self.routine_action(Intention::Defend, threat);
+  ASSERT_TRUE(defence.has_value());
+  EXPECT_EQ(vocabulary::action_info(*defence).kind, vocabulary::ActionKind::Block);
   // Not tired: evade instead.
   std::array<float, kConditionCount> fresh_threat{1, 1, 0, 0, 1, 0};
   EXPECT_EQ(self.generator().decide(fresh_threat, rng), Intention::Evade);
@@ -233,10 +240,11 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   auto rp = roped.perceive(other, small);
   EXPECT_GT(roped.conditions(rp)[int(Condition::NearRopes)], 0.9f);
   const auto esc = roped.routine_action(Intention::EscapeRopes, rp);
-  ASSERT_EQ(roped.command_action(esc), anim::PerformResult::Started);
+  ASSERT_TRUE(esc.has_value());
+  ASSERT_EQ(roped.command_action(*esc).value(), anim::PerformResult::Started);
   const float x0 = roped.actor().placement().x;
   for (int i = 0; i < 100 && !roped.actor().idle(); ++i) roped.actor().step(0.01f);
-  EXPECT_LT(roped.actor().placement().x, x0 - 0.05f) << esc << " leads off the +X rope";
+  EXPECT_LT(roped.actor().placement().x, x0 - 0.05f) << name_of(esc) << " leads off the +X rope";
 }
 
 namespace {
@@ -272,7 +280,7 @@ std::vector<sim::PunchOutcome> outcomes_of(sim::Bout& b, int steps) {
 TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
   {
     auto b = facing_bout(0.8f);
-    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_TRUE(o[0] == sim::PunchOutcome::LandedHead || o[0] == sim::PunchOutcome::LandedBody);
@@ -281,15 +289,15 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
   }
   {
     auto b = facing_bout(0.8f);
-    ASSERT_EQ(b.boxer(1).command_action("block"), anim::PerformResult::Started);
-    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(1).command_action(ActionId::Block).value(), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_EQ(o[0], sim::PunchOutcome::Blocked);
   }
   {
     auto b = facing_bout(2.0f);
-    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_EQ(o[0], sim::PunchOutcome::Missed);
@@ -303,7 +311,7 @@ TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
   red.command_intention(Intention::Attack);
   for (int i = 0; i < 5 && red.actor().idle(); ++i) b.step();
   EXPECT_EQ(red.intention(), Intention::Attack);
-  EXPECT_GE(punch_index(red.actor().action()), 0) << "the attack routine threw a punch: " << red.actor().action();
+  EXPECT_GE(punch_index(red.actor().action_id()), 0) << "the attack routine threw a punch: " << red.actor().action();
   // The punch plays to completion: commanding another intention now changes nothing until it ends.
   const int punch = red.actor().clip();
   red.command_intention(Intention::Approach);
@@ -317,9 +325,9 @@ TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
 TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
   auto b = facing_bout(2.0f);  // out of reach: both miss
   auto& red = b.boxer(0);
-  ASSERT_EQ(red.command_action("jab"), anim::PerformResult::Started);
+  ASSERT_EQ(red.command_action(ActionId::Jab).value(), anim::PerformResult::Started);
   const int clip = red.actor().clip();
-  ASSERT_EQ(red.command_action("jab"), anim::PerformResult::Queued);
+  ASSERT_EQ(red.command_action(ActionId::Jab).value(), anim::PerformResult::Queued);
   ASSERT_EQ(red.actor().queued(), clip) << "the mini asset has one jab clip: the queue holds the same clip";
   std::vector<sim::PunchOutcome> o;
   for (int i = 0; i < 150; ++i) {
@@ -336,7 +344,7 @@ TEST(Bout, AnEmptyBoxerFallsAndIsCountedOutOrGetsUpInTime) {
     cfg.get_up_fraction = needed;
     auto b = facing_bout(0.8f, cfg);
     b.boxer(1).add_energy(-b.boxer(1).energy() + 1);  // one point left: the next landed punch empties him
-    ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     for (int i = 0; i < 60 && !b.down(1); ++i) b.step();
     ASSERT_TRUE(b.down(1));
     EXPECT_EQ(b.boxer(1).actor().action(), "fall");
@@ -365,7 +373,7 @@ TEST(Bout, RoundsEndInADecisionOnPointsOrADraw) {
   cfg.rounds = 2;
   cfg.round_s = 1.0f;
   auto b = facing_bout(0.8f, cfg);
-  ASSERT_EQ(b.boxer(0).command_action("jab"), anim::PerformResult::Started);  // red scores a point
+  ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);  // red scores a point
   int rounds_seen = 1;
   for (int i = 0; i < 400 && !b.finished(); ++i) {
     b.step();
@@ -416,7 +424,7 @@ TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
     BoxerProfile p;
     p.orthodox = orthodox;
     Boxer b = make_boxer(p);
-    ASSERT_EQ(b.command_action("jab"), anim::PerformResult::Started);
+    ASSERT_EQ(b.command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     EXPECT_EQ(b.actor().striking_node(), set.body.node(orthodox ? BodyPart::LeftFist : BodyPart::RightFist)) << orthodox;
   }
 }

@@ -112,7 +112,7 @@ TEST(Loader, ActorsOutliveAMovedOrDroppedAsset) {
     assets::BoutAsset moved = std::move(r.value());
     assets::BoutAsset dropped = std::move(moved);
   }  // the only BoutAsset is gone; the actor shares the animation set
-  actor->perform("jab");
+  ASSERT_TRUE(actor->perform(vocabulary::ActionId::Jab).ok());
   for (int i = 0; i < 50; ++i) actor->step(0.01f);
   EXPECT_GT(length(actor->world(anim::BodyPart::LeftFist).translation), 0.1f);
 }

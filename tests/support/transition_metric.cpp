@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace ringside::anim;
 
@@ -14,8 +15,10 @@ TransitionJumps measure_transition_jumps(const std::shared_ptr<const AnimationSe
     o.transition = mode;
     o.transition_s = blend_s;
     Actor actor = Actor::create(shared, o).value();
-    actor.play(a);
-    actor.queue(b);
+    if (!actor.play(a) || !actor.queue(b)) {  // a pair outside the clip set: not measurable
+      out.per_pair.push_back(std::numeric_limits<double>::infinity());
+      continue;
+    }
     std::vector<std::vector<Float3>> frames;  // joint positions per frame, from 3 frames before the switch
     int switched_at = -1;
     for (int f = 0; f < 1000 && (switched_at < 0 || f < switched_at + 6); ++f) {

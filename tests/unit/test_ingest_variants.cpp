@@ -365,9 +365,13 @@ TEST_F(IngestVariants, StaticRootTakePacksIntoABoutThatPlaysLikeTheOriginal) {
   // simplifications' budgets (0.25 mm each).
   auto a = assets::make_actor(original.value()).value(), b = assets::make_actor(variant.value()).value();
   double worst = 0, travel = 0;
-  const char* actions[] = {"step_forward", "jab", "step_back", "step_left", "cross", "turn_right", "step_forward"};
-  for (const char* action : actions) {
-    ASSERT_EQ(a.perform(action, anim::QueueMode::Replace), b.perform(action, anim::QueueMode::Replace)) << action;
+  using vocabulary::ActionId;
+  const ActionId actions[] = {ActionId::StepForward, ActionId::Jab, ActionId::StepBack, ActionId::StepLeft,
+                              ActionId::Cross, ActionId::TurnRightSmall, ActionId::StepForward};
+  for (const ActionId action : actions) {
+    const auto ra = a.perform(action, anim::QueueMode::Replace), rb = b.perform(action, anim::QueueMode::Replace);
+    ASSERT_TRUE(ra.ok() && rb.ok()) << vocabulary::action_name(action);
+    ASSERT_EQ(ra.value(), rb.value()) << vocabulary::action_name(action);
     for (int k = 0; k < 40; ++k) {
       a.step(1 / 60.0f);
       b.step(1 / 60.0f);

@@ -23,6 +23,7 @@
 #include "ringside/pipeline/take_gltf.hpp"
 #include "ringside/skin/skinning.hpp"
 #include "test_support.hpp"
+#include "../runtime/runtime_checks.hpp"
 #include "transition_metric.hpp"
 
 using namespace ringside;
@@ -298,8 +299,8 @@ TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
       ActorOptions o;
       o.transition = TransitionMode::Cut;
       Actor actor = make_actor(o);
-      actor.play(a);
-      actor.queue(b);
+      EXPECT_OK(actor.play(a));
+      EXPECT_OK(actor.queue(b));
       std::vector<double> step_len;
       Float3 last = actor.pose()[set.root].translation;
       int seam = -1;
@@ -342,7 +343,7 @@ TEST(RuntimeRepertoire, HandBuiltActionsetPicksTheMatrixProduct) {
   EXPECT_EQ(choose_clip(Actionset{"x", {}, {}}, attr, rng, 0), -1);
 }
 
-TEST(RuntimeRepertoire, SameSeedSameClipsAndUnknownActionsDoNothing) {
+TEST(RuntimeRepertoire, SameSeedSameClipsAndActionsWithoutActionsetAreErrors) {
   const AnimationSet& set = *clips().set;
   const auto run = [&](std::uint64_t seed) {
     ActorOptions o;
@@ -350,31 +351,38 @@ TEST(RuntimeRepertoire, SameSeedSameClipsAndUnknownActionsDoNothing) {
     o.perturbation = 1.0f;  // large, so the seed matters
     Actor actor = make_actor(o);
     std::vector<int> chosen;
-    const char* actions[] = {"jab", "step_back", "turn_left_small", "jab", "step_left"};
+    const ActionId actions[] = {ActionId::Jab, ActionId::StepBack, ActionId::TurnLeftSmall, ActionId::Jab, ActionId::StepLeft};
     for (int i = 0; i < 40; ++i) {
       for (int guard = 0; !actor.idle() && guard < 1000; ++guard) actor.step(0.01f);
-      EXPECT_EQ(actor.perform(actions[i % 5]), PerformResult::Started);
+      EXPECT_EQ(actor.perform(actions[i % 5]).value(), PerformResult::Started);
       chosen.push_back(actor.clip());
     }
     return chosen;
   };
   EXPECT_EQ(run(42), run(42));
   EXPECT_NE(run(42), run(43));
-  Actor actor = make_actor();
-  const int before = actor.clip();
-  EXPECT_EQ(actor.perform("kick"), PerformResult::UnknownAction);
-  EXPECT_EQ(actor.clip(), before);
+  {
+    auto without_jabs = std::make_shared<AnimationSet>(set);
+    without_jabs->repertoire = Repertoire{};
+    for (const auto& s : set.repertoire.sets())
+      if (s.id != ActionId::Jab) without_jabs->repertoire.add(s);
+    Actor actor = Actor::create(without_jabs).value();
+    const int before = actor.clip();
+    EXPECT_FALSE(actor.perform(ActionId::Jab).ok());
+    EXPECT_EQ(actor.clip(), before);
+  }
   // The attribute state steers the choice: fully tired, the jab is the clip weighed most tired.
-  EXPECT_FALSE(actor.set_attribute("sleepy", 1.0f));
-  ASSERT_TRUE(actor.set_attribute("tired", 1.0f));
-  const Actionset& jabs = *set.repertoire.find("jab");
+  Actor actor = make_actor();
+  EXPECT_FALSE(actor.set_attribute(attribute_count(), 1.0f).ok());
+  ASSERT_OK(actor.set_attribute(attribute_index("tired"), 1.0f));
+  const Actionset& jabs = *set.repertoire.find(ActionId::Jab);
   const int tired = attribute_index("tired");
   int most_tired = jabs.clips[0];
   float best = -1;
   for (size_t c = 0; c < jabs.clips.size(); ++c)
     if (jabs.weights[c * attribute_count() + tired] > best) best = jabs.weights[c * attribute_count() + tired], most_tired = jabs.clips[c];
   for (int guard = 0; !actor.idle() && guard < 1000; ++guard) actor.step(0.01f);
-  ASSERT_EQ(actor.perform("jab"), PerformResult::Started);
+  ASSERT_EQ(actor.perform(ActionId::Jab).value(), PerformResult::Started);
   EXPECT_EQ(actor.clip(), most_tired) << set.clips[actor.clip()].name;
 }
 
@@ -387,10 +395,10 @@ TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
   ASSERT_GE(jab, 0);
   for (float dt : {0.01f, 0.004f, 0.033f}) {
     Actor actor = make_actor(o);
-    actor.play(turn);
+    EXPECT_OK(actor.play(turn));
     for (int guard = 0; guard < 1000 && actor.time() < 0.23f; ++guard) actor.step(dt);
     const float asked = actor.time();
-    EXPECT_EQ(actor.perform("jab"), PerformResult::Queued);
+    EXPECT_EQ(actor.perform(ActionId::Jab).value(), PerformResult::Queued);
     float before = actor.time();
     for (int guard = 0; guard < 1000 && set.clips[actor.clip()].action == "turn_left_small"; ++guard) {
       before = actor.time();
@@ -404,9 +412,9 @@ TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
   }
   // A punch is not interrupted: the queued action starts when it ends.
   Actor actor = make_actor(o);
-  actor.play(jab);
+  EXPECT_OK(actor.play(jab));
   actor.step(0.1f);
-  EXPECT_EQ(actor.perform("step_back"), PerformResult::Queued);
+  EXPECT_EQ(actor.perform(ActionId::StepBack).value(), PerformResult::Queued);
   bool finished = false;
   for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
     actor.step(0.01f);
@@ -422,7 +430,7 @@ TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
   const Clip& c = set.clips[jab];
   ASSERT_FALSE(c.events.empty());
   Actor actor = make_actor();
-  actor.play(jab);
+  EXPECT_OK(actor.play(jab));
   int impacts = 0, finished = 0;
   float impact_time = -1;
   for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
@@ -466,14 +474,14 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   EXPECT_EQ(mesh.skin_joints.size(), 21u);
   EXPECT_EQ(mesh.materials.size(), 5u);
   EXPECT_EQ(mesh.lods[0].triangle_count(), 16000u);
-  EXPECT_NE(set.repertoire.find("jab"), nullptr);
+  EXPECT_NE(set.repertoire.find(ActionId::Jab), nullptr);
 
   // Two actors share the asset and keep their own state; the look starts from the materials.
   auto red = assets::make_actor(a).value(), blue = assets::make_actor(a).value();
   const auto look = assets::default_look(a);
   ASSERT_EQ(look.colours.size(), mesh.materials.size());
   EXPECT_EQ(look.colours[2], mesh.materials[2].base_color);
-  red.play(set.find_clip("jab_01"));
+  EXPECT_OK(red.play(set.find_clip("jab_01")));
   red.step(0.19f);
   EXPECT_NE(red.clip(), blue.clip());
 
@@ -534,10 +542,10 @@ TEST(RuntimeFootLock, PlantedFeetStayPlantedAcrossTransitionsAndCorrections) {
     SlidingMeter meter;
     MotionMeter motion(a.model().size(), 0.01f);
     std::vector<Float3> joints(a.model().size());
-    const char* actions[] = {"step_forward", "jab", "step_back", "cross", "step_left", "turn_right_small", "jab", "step_right"};
+    const ActionId actions[] = {ActionId::StepForward, ActionId::Jab, ActionId::StepBack, ActionId::Cross, ActionId::StepLeft, ActionId::TurnRightSmall, ActionId::Jab, ActionId::StepRight};
     for (int round = 0; round < 3; ++round)
-      for (const char* action : actions) {
-        a.perform(action, QueueMode::Replace);
+      for (const ActionId action : actions) {
+        EXPECT_OK(a.perform(action, QueueMode::Replace));
         for (int k = 0; k < 50; ++k) {
           a.step(0.01f);
           a.correct(0.002f * std::sin(k * 0.3f), 0.0015f);

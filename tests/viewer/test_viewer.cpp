@@ -8,9 +8,11 @@
 #include "ringside/skin/skinning.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
+#include "../runtime/runtime_checks.hpp"
 
 using namespace ringside;
 using anim::Float3;
+using vocabulary::ActionId;
 
 namespace {
 
@@ -122,7 +124,7 @@ TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
   Scene s;
   if (!s.ctx) GTEST_FAIL() << "no headless EGL context";
   auto& actor = s.bout->boxer(0).actor();
-  actor.perform("cross");
+  EXPECT_OK(actor.perform(ActionId::Cross));
   for (int i = 0; i < 25; ++i) s.bout->step();
   const auto& mesh = *s.asset.mesh;
   for (int lod = 0; lod < static_cast<int>(mesh.lods.size()); ++lod) {
@@ -180,7 +182,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   k = viewer::press_key(red, 'E', false);
   EXPECT_EQ(k.perform, anim::PerformResult::Started);
   for (int i = 0; i < 200 && !red.actor().idle(); ++i) bout.step();
-  EXPECT_LT(std::remainder(red.actor().placement().yaw - yaw0, 6.2831853f), -0.1f) << k.action << " turned right";
+  EXPECT_LT(std::remainder(red.actor().placement().yaw - yaw0, 6.2831853f), -0.1f) << ringside_test::name_of(k.action) << " turned right";
   // 5: the corner now acts on the attack intention by itself.
   k = viewer::press_key(red, '5', false);
   EXPECT_TRUE(k.intention);

@@ -72,7 +72,7 @@ Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* so
   b.orthodox = p.handedness != "left";
   for (const auto& a : p.adjustments)
     for (int c = 0; c < kConditionCount; ++c)
-      if (vocabulary::kConditions[c] == a.condition) b.adjustments[c] = static_cast<float>(a.alpha);
+      if (vocabulary::kConditions[c].name == a.condition) b.adjustments[c] = static_cast<float>(a.alpha);
   if (p.learning.present)
     b.learning = {static_cast<float>(p.learning.reward_step), static_cast<float>(p.learning.punish_step),
                   static_cast<float>(p.learning.min_alpha), static_cast<float>(p.learning.max_alpha)};
@@ -92,10 +92,10 @@ Result<IntentionTree> load_tree(const std::string& path) {
     m.then_child = n.then_child, m.else_child = n.else_child;
     if (n.leaf) {
       for (const auto& i : vocabulary::kIntentions)
-        if (i.name == n.name) m.intention = i.intention;
+        if (i.name == n.name) m.intention = i.id;
     } else {
       for (int c = 0; c < kConditionCount; ++c)
-        if (vocabulary::kConditions[c] == n.name) m.condition = c;
+        if (vocabulary::kConditions[c].name == n.name) m.condition = c;
     }
     out.nodes.push_back(m);
   }
@@ -123,14 +123,14 @@ double peak_mib() {
 
 json adjustments_json(const std::array<float, kConditionCount>& a) {
   json j = json::object();
-  for (int c = 0; c < kConditionCount; ++c) j[std::string(vocabulary::kConditions[c])] = round6(a[c]);
+  for (int c = 0; c < kConditionCount; ++c) j[std::string(vocabulary::kConditions[c].name)] = round6(a[c]);
   return j;
 }
 
 json boxer_json(const BoxerStats& s, const std::array<float, kConditionCount>& adj, float energy, bool learn) {
   json punches = json::object();
   for (int p = 0; p < 4; ++p)
-    punches[std::string(kPunches[p])] = {{"thrown", s.thrown[p]}, {"landedHead", s.landed_head[p]}, {"landedBody", s.landed_body[p]},
+    punches[std::string(vocabulary::action_name(kPunches[p]))] = {{"thrown", s.thrown[p]}, {"landedHead", s.landed_head[p]}, {"landedBody", s.landed_body[p]},
                                           {"blocked", s.blocked[p]}, {"missed", s.missed[p]}, {"evaded", s.evaded[p]}};
   json intentions = json::object();
   for (int i = 0; i < kIntentionCount; ++i)
@@ -331,7 +331,7 @@ int run_sim(const SimArgs& a) {
           case sim::BoutEvent::Type::Intention: j["intention"] = vocabulary::kIntentions[e.intention].name; break;
           case sim::BoutEvent::Type::Action: j["action"] = asset->animation->clips[e.clip].action, j["clip"] = asset->animation->clips[e.clip].name; break;
           case sim::BoutEvent::Type::Punch:
-            j["punch"] = kPunches[e.punch], j["outcome"] = kOutcome[static_cast<int>(e.outcome)];
+            j["punch"] = vocabulary::action_name(kPunches[e.punch]), j["outcome"] = kOutcome[static_cast<int>(e.outcome)];
             if (e.intention >= 0) j["intention"] = vocabulary::kIntentions[e.intention].name;
             if (e.damage > 0) j["damage"] = round6(e.damage);
             break;
@@ -368,7 +368,7 @@ int run_sim(const SimArgs& a) {
     for (int c = 0; c < 2; ++c) {
       auto p = sources[c];
       p.adjustments.clear();
-      for (int k = 0; k < kConditionCount; ++k) p.adjustments.push_back({std::string(vocabulary::kConditions[k]), round6(profiles[c].adjustments[k]), 0});
+      for (int k = 0; k < kConditionCount; ++k) p.adjustments.push_back({std::string(vocabulary::kConditions[k].name), round6(profiles[c].adjustments[k]), 0});
       if (!p.learning.present) {
         const auto& l = profiles[c].learning;
         p.learning = {true, round6(l.reward_step), round6(l.punish_step), round6(l.min_alpha), round6(l.max_alpha), 0};

@@ -12,11 +12,16 @@
 // relative to its placement, so a correction moves the boxer rigidly and never pops a transition.
 // With `mirror` the actor plays every clip reflected across the sagittal plane (left and right
 // swapped), so one packed asset serves both stances.
+//
+// Threads: actors on separate threads may share one AnimationSet (immutable once shared). One actor
+// is used by one thread at a time, const queries included: world(), body_parts(), pose() and model()
+// fill the actor's own per-step caches (docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -55,9 +60,9 @@ struct QuinticDecay {
 // that fills the time between actions, the turns that may be interrupted on the grid, and the
 // reactions a simulation starts with interrupt().
 struct ActorPolicy {
-  std::string idle_action;
-  std::vector<std::string> turn_actions;
-  std::vector<std::string> reaction_actions;
+  ActionId idle_action = ActionId::Guard;
+  std::vector<ActionId> turn_actions;
+  std::vector<ActionId> reaction_actions;
   static ActorPolicy from_vocabulary();
 };
 
@@ -88,12 +93,12 @@ struct ActorEvent {
   HitTarget target = HitTarget::None;  // what an impact aims at
 };
 
+// What perform() and interrupt() did (an action without an Actionset is an error, not an outcome).
 enum class PerformResult : std::uint8_t {
   Started,        // the actor was idle: the chosen clip plays now
   Queued,         // it plays when the current action ends (or, for a turn, at the next 0.1 s mark)
   AlreadyQueued,  // another action is queued already; it stays queued and this one is not
   Replaced,       // QueueMode::Replace: this one took the queued action's place
-  UnknownAction,  // no Actionset for that action: nothing happens
 };
 
 enum class QueueMode : std::uint8_t { Keep, Replace };
@@ -115,20 +120,24 @@ class Actor {
   const AnimationSet& set() const { return *set_; }
   const ActorOptions& options() const { return options_; }
 
-  // Attribute state (paper 2.1.3), by vocabulary index or name; false for an unknown name.
-  void set_attribute(int index, float value) { attributes_.at(index) = value; }
-  bool set_attribute(std::string_view name, float value);
+  // Attribute state (paper 2.1.3), by vocabulary id, or by index (an error outside the vocabulary).
+  void set_attribute(vocabulary::Attribute a, float value) { attributes_[static_cast<size_t>(a)] = value; }
+  Status set_attribute(int index, float value);
   std::span<const float> attributes() const { return attributes_; }
 
   // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
   // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
-  PerformResult perform(std::string_view action, QueueMode mode = QueueMode::Keep);
-  // Plays a clip for `action` now, whatever plays (reactions: hit_reaction, fall, get_up); clears the queue.
-  PerformResult interrupt(std::string_view action);
-  // Plays `clip` now regardless of the current action (tests, tools, a clip browser).
-  void play(int clip);
-  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the queue.
-  void queue(int clip);
+  // An error, changing nothing, when the repertoire has no Actionset for `action`.
+  Result<PerformResult> perform(ActionId action, QueueMode mode = QueueMode::Keep);
+  // Plays a clip for `action` now, whatever plays (reactions: hit_reaction, fall, get_up); clears
+  // the queue. An error, changing nothing, when the repertoire has no Actionset for `action`.
+  Result<PerformResult> interrupt(ActionId action);
+  // Plays `clip` now regardless of the current action (tests, tools, a clip browser); an error for
+  // an index outside the clip set.
+  Status play(int clip);
+  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the
+  // queue. An error for an index outside the clip set.
+  Status queue(int clip);
   void clear_queue() { pending_ = -1; }
 
   // Advances by dt seconds; events() then holds what happened during this step.
@@ -140,6 +149,7 @@ class Actor {
   // What plays.
   int clip() const { return clip_; }
   std::string_view action() const { return set_->clips[clip_].action; }
+  std::optional<ActionId> action_id() const { return set_->clips[clip_].action_id; }  // none outside the vocabulary
   float time() const { return time_; }                                  // clip time, seconds
   float remaining() const { return set_->clips[clip_].duration - time_; }
   float progress() const;                                                // 0 .. 1 through the clip
@@ -188,6 +198,7 @@ class Actor {
   enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
   Actor() = default;
   void start(int clip);
+  Status check_clip(int clip) const;
   int choose(int actionset);
   Transform clip_local(int clip, int node, float t) const;             // mirrored, root relative to start_
   void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way

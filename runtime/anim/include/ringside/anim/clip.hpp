@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "ringside/anim/math.hpp"
 #include "ringside/anim/skeleton.hpp"
 #include "ringside/core/error.hpp"
+#include "ringside/core/vocabulary.hpp"
 
 namespace ringside::anim {
 
@@ -41,6 +43,7 @@ struct ClipEvent {
 struct Clip {
   std::string name;
   std::string action;
+  std::optional<vocabulary::ActionId> action_id;  // `action` resolved (build_index): none outside the vocabulary
   float duration = 0;                   // seconds
   std::vector<Track> tracks;
   std::vector<float> times;             // all tracks' key times, track after track
@@ -53,7 +56,7 @@ struct Clip {
   bool indexed = false;                 // build_index ran and every track has keys
 
   static constexpr float kBucket = 0.01f;
-  // Builds the bucket index; call after filling tracks, times and values.
+  // Builds the bucket index and resolves action_id; call after filling tracks, times and values.
   void build_index();
 };
 

@@ -4,7 +4,9 @@
 // takes the best. Attribute names and order are the core vocabulary's (ringside/core/vocabulary.hpp).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -19,27 +21,37 @@ namespace ringside::anim {
 
 using ringside::Rng;
 using vocabulary::attribute_count;
+using vocabulary::ActionId;
 using vocabulary::attribute_index;
 
 struct Actionset {
   std::string action;
   std::vector<int> clips;        // indices into the clip set
   std::vector<float> weights;    // clips.size() x attribute_count(), row per clip
+  std::optional<ActionId> id = std::nullopt;  // `action` resolved (from_clips, add): none outside the vocabulary
 };
 
 class Repertoire {
  public:
   // One Actionset per action named by the clips, clips in clip-set order.
   static Repertoire from_clips(std::span<const Clip> clips);
-  const Actionset* find(std::string_view action) const;
-  int find_index(std::string_view action) const;  // -1 when there is no such Actionset
+  // The Actionset of a vocabulary action (an array lookup: ids were resolved when sets were added).
+  const Actionset* find(ActionId action) const;
+  int find_index(ActionId action) const;  // -1 when there is no such Actionset
   const std::vector<Actionset>& sets() const { return sets_; }
-  void add(Actionset set) { sets_.push_back(std::move(set)); }
+  // Adds a set, resolving its action's id (a second set for the same action is never found by id).
+  void add(Actionset set);
   // Every Actionset has clips, each an index below clip_count, and a full weight matrix.
   Status validate(size_t clip_count) const;
 
  private:
   std::vector<Actionset> sets_;
+  std::array<int, vocabulary::kActionCount> by_id_ = filled(-1);
+  static constexpr std::array<int, vocabulary::kActionCount> filled(int v) {
+    std::array<int, vocabulary::kActionCount> a{};
+    a.fill(v);
+    return a;
+  }
 };
 
 // The clip (an entry of set.clips) with the largest weights . attributes + perturbation * u,

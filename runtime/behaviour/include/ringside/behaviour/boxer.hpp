@@ -100,13 +100,15 @@ class Boxer {
   void set_control(Control c) { control_ = c; }
   Control control() const { return control_; }
   void command_intention(Intention i) { commanded_ = i; }            // Control::Intentions
-  anim::PerformResult command_action(std::string_view action);       // Control::Actions (and routines)
+  // Control::Actions (and routines): performs `action`, or its vocabulary fallback when the
+  // repertoire lacks it; an error when neither has an Actionset.
+  Result<anim::PerformResult> command_action(vocabulary::ActionId action);
 
   // One decision (called by the bout every decision period while the boxer can act): perceive,
   // choose an intention (generator or command), run its routine. Returns the intention acted on.
   std::optional<Intention> decide(const Boxer& opponent, const RingGeometry& ring);
   // The routine of `intention` for the current perception: the action it performs (or none).
-  std::string_view routine_action(Intention intention, const Perception& p);
+  std::optional<vocabulary::ActionId> routine_action(Intention intention, const Perception& p);
   Intention intention() const { return intention_; }
   bool can_act() const;  // idle, or in an interruptible turn
 
@@ -119,7 +121,7 @@ class Boxer {
   anim::Float3 position() const { return actor_.world(actor_.set().root).translation; }
 
   // Reach of each punch (max horizontal distance of the striking joint from the root), metres.
-  float reach(std::string_view punch) const;
+  float reach(vocabulary::ActionId punch) const;
   // Where the lead punches go relative to the head's gaze, radians (+ left), measured on the jab
   // clips at impact: a stance turns the head off the line of the punches, so facing means aiming.
   float aim_offset() const { return aim_offset_; }
@@ -144,8 +146,10 @@ class Boxer {
 // The performer's stance in the clips: orthodox when the jabs strike with the left fist.
 bool performer_orthodox(const anim::AnimationSet& set);
 
-// The punch types of the stats arrays, in the vocabulary's order (jab, cross, hook, uppercut).
-int punch_index(std::string_view action);
-inline constexpr std::string_view kPunches[4] = {"jab", "cross", "hook", "uppercut"};
+// The punch types of the stats arrays, in the vocabulary's order (jab, cross, hook, uppercut);
+// punch_index() is -1 for any other action.
+inline constexpr vocabulary::ActionId kPunches[4] = {vocabulary::ActionId::Jab, vocabulary::ActionId::Cross,
+                                                     vocabulary::ActionId::Hook, vocabulary::ActionId::Uppercut};
+int punch_index(std::optional<vocabulary::ActionId> action);
 
 }  // namespace ringside::behaviour

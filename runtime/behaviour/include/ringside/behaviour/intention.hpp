@@ -22,7 +22,7 @@ namespace ringside::behaviour {
 using vocabulary::Intention;
 inline constexpr int kConditionCount = static_cast<int>(std::size(vocabulary::kConditions));
 inline constexpr int kIntentionCount = static_cast<int>(std::size(vocabulary::kIntentions));
-enum class Condition : std::uint8_t { Facing, Threatened, Tired, NearRopes, InRange, Opening };
+using vocabulary::Condition;
 
 // The paper's adjusted confidence.
 float adjust_confidence(float c, float alpha);

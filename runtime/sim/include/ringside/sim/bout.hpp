@@ -7,6 +7,8 @@
 // attacker's energy; at zero energy, or a heavy blow when tired, the target falls and a count runs:
 // up in time with enough energy, else a KO. Rounds, rest with recovery, a decision on points.
 // docs/behaviour.md gives every rule and number. No GL, no pipeline: headless and fast.
+// Threads: bouts on separate threads may share one AnimationSet; a bout (its two boxers read each
+// other's actors while it steps) is used by one thread at a time (docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
@@ -117,6 +119,7 @@ class Bout {
   void resolve_punch(int attacker);
   void land(int attacker, int type, bool head);
   void knock_down(int i);
+  void react(int i, vocabulary::ActionId reaction);  // interrupts boxer i with a reaction
   void keep_apart();
   void emit(BoutEvent e);
   void finish(int winner, Method m);

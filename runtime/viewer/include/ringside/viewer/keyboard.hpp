@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string_view>
+#include <optional>
 #include <vector>
 
 #include "ringside/behaviour/boxer.hpp"
@@ -16,8 +17,8 @@ namespace ringside::viewer {
 struct KeyBinding {
   int key = 0;
   bool shift = false;
-  std::string_view action;                 // a direct action, or
-  behaviour::Intention intention{};        // an intention (when action is empty)
+  std::optional<vocabulary::ActionId> action;  // a direct action, or
+  behaviour::Intention intention{};           // an intention (when there is no action)
   std::string_view help;
 };
 
@@ -28,8 +29,9 @@ const std::vector<KeyBinding>& default_bindings();
 struct KeyResult {
   bool handled = false;
   bool intention = false;                        // an intention key (the corner switched to intentions)
-  anim::PerformResult perform = anim::PerformResult::UnknownAction;
-  std::string_view action;
+  std::optional<vocabulary::ActionId> action;    // the action performed (left/right resolved for the stance)
+  std::optional<anim::PerformResult> perform;    // what performing it did; none when it failed:
+  std::optional<Error> error;                    // the repertoire has no Actionset for it (nor a fallback)
 };
 
 // Applies one key press to `boxer`: an action key puts the corner on direct actions and performs
