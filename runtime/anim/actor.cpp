@@ -127,8 +127,9 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   Actor a;
   a.set_ = std::move(shared);
   a.options_ = options;
-  a.rng_.state = options.seed;
-  a.attributes_.assign(attribute_count(), 0.0f);
+  auto selector = ActionSelector::create(&a.set_->repertoire, s.clips.size(), options.seed, options.perturbation);
+  if (!selector) return selector.error();
+  a.selector_ = std::move(selector).value();
   a.idle_set_ = idle;
   for (const auto& c : s.clips)
     a.playback_.push_back(c.action_id == options.policy.idle_action           ? kIdle
@@ -210,18 +211,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   return a;
 }
 
-int Actor::choose(int actionset) {
-  const int c = choose_clip(set_->repertoire.sets()[actionset], attributes_, rng_, options_.perturbation);
-  assert(c >= 0);  // the repertoire was validated in create()
-  return c;
-}
-
-Status Actor::set_attribute(int index, float value) {
-  if (index < 0 || index >= attribute_count())
-    return invalid("attribute " + std::to_string(index) + " is outside the " + std::to_string(attribute_count()) + " of the vocabulary");
-  attributes_[index] = value;
-  return {};
-}
+int Actor::choose(int actionset) { return selector_.choose_from(actionset); }
 
 float Actor::progress() const {
   const float d = set_->clips[clip_].duration;
@@ -267,7 +257,7 @@ Error no_actionset(ActionId action) {
 }  // namespace
 
 Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
-  const int i = set_->repertoire.find_index(action);
+  const int i = selector_.find(action);
   if (i < 0) return no_actionset(action);
   const bool was_queued = pending_ >= 0;
   if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
@@ -283,7 +273,7 @@ Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
 }
 
 Result<PerformResult> Actor::interrupt(ActionId action) {
-  const int i = set_->repertoire.find_index(action);
+  const int i = selector_.find(action);
   if (i < 0) return no_actionset(action);
   const int chosen = choose(i);
   last_chosen_ = chosen;

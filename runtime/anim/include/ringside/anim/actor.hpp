@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ringside/anim/action_selector.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
 #include "ringside/anim/repertoire.hpp"
@@ -120,10 +121,12 @@ class Actor {
   const AnimationSet& set() const { return *set_; }
   const ActorOptions& options() const { return options_; }
 
-  // Attribute state (paper 2.1.3), by vocabulary id, or by index (an error outside the vocabulary).
-  void set_attribute(vocabulary::Attribute a, float value) { attributes_[static_cast<size_t>(a)] = value; }
-  Status set_attribute(int index, float value);
-  std::span<const float> attributes() const { return attributes_; }
+  // Attribute state (paper 2.1.3), by vocabulary id, or by index (an error outside the vocabulary):
+  // the actor's ActionSelector's (action_selector.hpp), which chooses its clips.
+  void set_attribute(vocabulary::Attribute a, float value) { selector_.set_attribute(a, value); }
+  Status set_attribute(int index, float value) { return selector_.set_attribute(index, value); }
+  std::span<const float> attributes() const { return selector_.attributes(); }
+  const ActionSelector& selector() const { return selector_; }
 
   // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
   // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
@@ -219,8 +222,7 @@ class Actor {
 
   std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
-  Rng rng_;
-  std::vector<float> attributes_;
+  ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
   std::vector<std::uint8_t> playback_;  // per clip
   int idle_set_ = -1;
   int clip_ = -1, pending_ = -1, last_chosen_ = -1;
