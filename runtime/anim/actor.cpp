@@ -32,27 +32,6 @@ Transform motion_part(const Transform& root) {
   return {{root.translation.x, 0, root.translation.z}, yaw_rotation(yaw_of(root.rotation))};
 }
 
-// Rotation offset as axis and angle (angle >= 0, the short way).
-void axis_angle(Quat q, Float3& axis, float& angle) {
-  if (q.w < 0) q = {-q.x, -q.y, -q.z, -q.w};
-  const float s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  angle = 2 * std::atan2(s, q.w);
-  axis = s > 1e-9f ? Float3{q.x / s, q.y / s, q.z / s} : Float3{1, 0, 0};
-}
-
-Quat from_axis_angle(Float3 axis, float angle) {
-  const float s = std::sin(angle * 0.5f);
-  return {axis.x * s, axis.y * s, axis.z * s, std::cos(angle * 0.5f)};
-}
-
-// Angular velocity (axis * rad/s) taking a to b in dt.
-Float3 angular_velocity(Quat a, Quat b, float dt) {
-  Float3 axis;
-  float angle;
-  axis_angle(b * conjugate(a), axis, angle);
-  return axis * (angle / dt);
-}
-
 bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
   return a && std::find(v.begin(), v.end(), *a) != v.end();
 }
@@ -60,33 +39,6 @@ bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
 Error invalid(const std::string& what) { return Error::usage("Actor: " + what); }
 
 }  // namespace
-
-// Per component, so the whole offset velocity is carried into the transition (Bollo's overshoot
-// clamp works on a magnitude and would drop the velocity across the offset's axis).
-void QuinticDecay::init(float x0_, float v0_, float blend) {
-  x0 = x0_;
-  v0 = v0_;
-  t1 = blend;
-  if (t1 <= 1e-6f) {
-    t1 = 0;
-    return;
-  }
-  a0 = (-8 * v0 * t1 - 20 * x0) / (t1 * t1);
-  A = -(a0 * t1 * t1 + 6 * v0 * t1 + 12 * x0) / (2 * std::pow(t1, 5.0f));
-  B = (3 * a0 * t1 * t1 + 16 * v0 * t1 + 30 * x0) / (2 * std::pow(t1, 4.0f));
-  C = -(3 * a0 * t1 * t1 + 12 * v0 * t1 + 20 * x0) / (2 * std::pow(t1, 3.0f));
-}
-
-void Actor::Decay3::init(Float3 x0, Float3 v0, float blend) {
-  c[0].init(x0.x, v0.x, blend);
-  c[1].init(x0.y, v0.y, blend);
-  c[2].init(x0.z, v0.z, blend);
-}
-
-float QuinticDecay::at(float t) const {
-  if (t >= t1) return 0;
-  return (((((A * t + B) * t + C) * t + 0.5f * a0) * t + v0) * t) + x0;
-}
 
 Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const ActorOptions& options) {
   if (!shared) return invalid("no animation set");
@@ -332,17 +284,8 @@ void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
 
 Transform Actor::blend(int node, const Transform& raw, float t) const {
   if (!transitioning_ || t >= options_.transition_s) return raw;
-  if (options_.transition == TransitionMode::Crossfade) {
-    const float u = std::clamp(t / options_.transition_s, 0.0f, 1.0f);
-    const float w = u * u * (3 - 2 * u);  // smoothstep: no velocity jump where the blend begins and ends
-    return {lerp(from_[node].translation, raw.translation, w), normalize(slerp(from_[node].rotation, raw.rotation, w))};
-  }
-  Transform out = raw;
-  const Float3 o = rot_decay_[node].at(t);
-  const float angle = length(o);
-  if (angle > 1e-9f) out.rotation = normalize(from_axis_angle(o * (1 / angle), angle) * raw.rotation);
-  if (node == set_->root) out.translation = raw.translation + move_decay_.at(t);
-  return out;
+  if (options_.transition == TransitionMode::Crossfade) return crossfade(from_[node], raw, t, options_.transition_s);
+  return inertialize(raw, rot_decay_[node], node == set_->root ? &move_decay_ : nullptr, t);
 }
 
 void Actor::blended_pose(float t, std::span<Transform> out) const {
@@ -524,17 +467,9 @@ void Actor::start(int clip) {
     clip_pose(clip, 0, tmp_a_);
     clip_pose(clip, h, local_);
     const float dt = h_old > 0 ? h_old : 1.0f;
-    for (size_t i = 0; i < from_.size(); ++i) {
-      Float3 axis;
-      float angle;
-      axis_angle(from_[i].rotation * conjugate(tmp_a_[i].rotation), axis, angle);
-      const Float3 w_old = angular_velocity(tmp_b_[i].rotation, from_[i].rotation, dt);
-      const Float3 w_new = angular_velocity(tmp_a_[i].rotation, local_[i].rotation, h);
-      rot_decay_[i].init(axis * angle, w_old - w_new, options_.transition_s);
-    }
-    const int r = set_->root;
-    const Float3 v = (from_[r].translation - tmp_b_[r].translation) * (1 / dt) - (local_[r].translation - tmp_a_[r].translation) * (1 / h);
-    move_decay_.init(from_[r].translation - tmp_a_[r].translation, v, options_.transition_s);
+    [[maybe_unused]] const Status offsets =
+        InertializeJob{from_, tmp_b_, tmp_a_, local_, dt, h, options_.transition_s, set_->root, rot_decay_, &move_decay_}.run();
+    assert(offsets.ok());  // the spans are the skeleton's length, dt and h positive (create validated the rest)
   }
   invalidate_local();
 }

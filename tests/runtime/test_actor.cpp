@@ -381,20 +381,8 @@ TEST(Actor, AMirroredLeftTurnTurnsRight) {
 }
 
 TEST(Actor, InertializationDecaysToRestAtTheEndOfTheInterval) {
-  // The quintic itself: starts at the offset with its velocity, ends with offset, velocity and
-  // acceleration zero.
-  for (float x0 : {0.5f, -0.2f, 0.0f})
-    for (float v0 : {3.0f, -1.0f, 0.0f}) {
-      QuinticDecay d;
-      d.init(x0, v0, 0.2f);
-      const float h = 1e-3f, h0 = 1e-4f;
-      EXPECT_NEAR(d.at(0), x0, 1e-6);
-      EXPECT_NEAR((d.at(h0) - d.at(0)) / h0, v0, 0.02f + 0.01f * std::abs(v0));
-      EXPECT_NEAR(d.at(0.2f), 0, 1e-6);
-      EXPECT_NEAR(d.at(0.2f - h), 0, 1e-6);        // x(t1 - h) ~ h^3: velocity zero at the end
-      EXPECT_NEAR((d.at(0.2f - h) - d.at(0.2f - 2 * h)) / h, 0, 1e-3);
-    }
-  // Through the actor: from the end of the interval the pose is the clip's own.
+  // The quintic alone is tested in test_transition.cpp. Through the actor: from the end of the
+  // interval the pose is the clip's own.
   ActorOptions in, cut;
   in.transition = TransitionMode::Inertialize;
   cut.transition = TransitionMode::Cut;

@@ -31,6 +31,7 @@
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
 #include "ringside/anim/repertoire.hpp"
+#include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
 
 namespace ringside::anim {
@@ -47,15 +48,6 @@ struct AnimationSet {
 };
 
 enum class TransitionMode : std::uint8_t { Cut, Crossfade, Inertialize };
-
-// Bollo's quintic decay of one offset component over [0, t1]: x(0) = x0, x'(0) = v0 and
-// x(t1) = x'(t1) = x''(t1) = 0, with the initial acceleration Bollo chooses. Inertialization applies
-// it per component, so the whole offset velocity is carried in.
-struct QuinticDecay {
-  float x0 = 0, v0 = 0, a0 = 0, A = 0, B = 0, C = 0, t1 = 0;
-  void init(float x0, float v0, float blend);
-  float at(float t) const;
-};
 
 // How actions play, as data (by default the core vocabulary's Playback column): the idle action
 // that fills the time between actions, the turns that may be interrupted on the grid, and the
@@ -233,18 +225,13 @@ class Actor {
   std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
   mutable SamplingCursor cursor_;
 
-  // The transition into the current clip: the pose it starts from (relative to start_), and for
-  // inertialization, per node the rotation offset (as a rotation vector) and the root's translation
-  // offset, each component decaying to zero by Bollo's quintic, starting with the offset's velocity.
-  struct Decay3 {
-    QuinticDecay c[3];
-    void init(Float3 x0, Float3 v0, float blend);
-    Float3 at(float t) const { return {c[0].at(t), c[1].at(t), c[2].at(t)}; }
-  };
+  // The transition into the current clip (transition.hpp): the pose it starts from (relative to
+  // start_), and for inertialization, per node the rotation offset (as a rotation vector) and the
+  // root's translation offset, each component decaying to zero by Bollo's quintic.
   bool transitioning_ = false;
   std::vector<Transform> from_;
-  std::vector<Decay3> rot_decay_;
-  Decay3 move_decay_;
+  std::vector<QuinticDecay3> rot_decay_;
+  QuinticDecay3 move_decay_;
 
   // Caches for the current step: local transforms (root relative to start_) and world transforms
   // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
