@@ -90,7 +90,9 @@ class Boxer {
   // from style, powerful from strength, tired rising as energy falls, energetic the other way.
   void update_attributes();
 
-  // Perception of `opponent` in `ring` (uses the body parts' world transforms only).
+  // Perception of `opponent` in `ring` (uses the body parts' world transforms only). Reading the
+  // opponent's body parts evaluates them into his actor's per-step caches (his state and what he
+  // reports do not change), so the two boxers of a bout belong to one thread (docs/runtime.md).
   Perception perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits = {});
   const Perception& perception() const { return perception_; }
   // The six confidences from perception and state (docs/behaviour.md, "Conditions").
