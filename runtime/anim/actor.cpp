@@ -1,7 +1,5 @@
 #include "ringside/anim/actor.hpp"
 
-#include "ringside/anim/foot_lock.hpp"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -410,10 +408,10 @@ void Actor::set_placement(const Placement& p) {
   // A new place: planted feet plant again where they now are.
   for (int i = 0; i < foot_count_; ++i) {
     FootLock& f = feet_[i];
-    f.release_t = -1;
-    if (f.contact && options_.foot_locking) {
+    f.lock.stop_release();
+    if (f.lock.planted() && options_.foot_locking) {
       unlocked_chain(f.ball);
-      f.anchor = ik_chain_[0].translation;
+      f.lock.replant(ik_chain_[0].translation);
     }
   }
 }
@@ -530,7 +528,7 @@ Float3 Actor::planted_shift(int clip) const {
   const Clip& c = set_->clips[clip];
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
-    if (!f.contact) continue;
+    if (!f.lock.planted()) continue;
     const int node = options_.mirror ? set_->body.mirror[f.ball] : f.ball;
     bool planted = false;
     for (const auto& e : c.events)
@@ -540,7 +538,8 @@ Float3 Actor::planted_shift(int clip) const {
     Transform w;
     for (int k = f.ball; k >= 0; k = set_->skeleton.parents[k]) w = clip_local(clip, k, 0) * w;
     const Float3 ball = (start_ * w).translation;
-    sum = sum + Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
+    const Float3 anchor = f.lock.anchor();
+    sum = sum + Float3{anchor.x - ball.x, 0, anchor.z - ball.z};
     ++count;
   }
   return count ? sum * (1.0f / count) : Float3{};
@@ -554,11 +553,6 @@ bool Actor::contact_now(int ball) const {
         time_ <= e.time + e.duration + 1e-4f)
       return true;
   return false;
-}
-
-Float3 Actor::release_offset(const FootLock& f) const {
-  const float u = std::clamp(f.release_t / std::max(options_.foot_release_s, 1e-4f), 0.0f, 1.0f);
-  return f.release_offset * (1 - u * u * (3 - 2 * u));
 }
 
 Transform Actor::unlocked_local(int k) const {
@@ -585,22 +579,14 @@ void Actor::update_feet(float dt) {
     // A contact that continues across a switch stays planted through the transition; one that begins
     // with the new clip waits until the blend has brought the foot to where that clip plants it.
     const bool blending = transitioning_ && time_ < options_.transition_s;
-    const bool now = contact_now(f.ball) && (f.contact || !blending);
-    if (now != f.contact && options_.foot_locking) {
+    const bool now = contact_now(f.ball) && (f.lock.planted() || !blending);
+    // Without foot locking the state only follows the contact (its anchor is never read).
+    Float3 ball;
+    if (f.lock.changes(now) && options_.foot_locking) {
       unlocked_chain(f.ball);
-      const Float3 ball = ik_chain_[0].translation;
-      if (now) {
-        f.anchor = ball;
-        f.release_t = -1;
-      } else {
-        f.release_t = 0;
-        f.release_offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
-      }
-    } else if (f.release_t >= 0) {
-      f.release_t += dt;
-      if (f.release_t >= options_.foot_release_s) f.release_t = -1;
+      ball = ik_chain_[0].translation;
     }
-    f.contact = now;
+    f.lock.step(now, ball, dt, options_.foot_release_s);
   }
   ik_dirty_ = true;
 }
@@ -622,24 +608,15 @@ void Actor::resolve_ik() const {
   };
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
-    if (!f.contact && f.release_t < 0) continue;
+    if (!f.lock.planted() && !f.lock.releasing()) continue;
     const int depth = unlocked_chain(f.ball);
     const Float3 ball = ik_chain_[0].translation;
-    const Float3 offset = f.contact ? Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z} : release_offset(f);
-    if (length(offset) < 1e-6f) continue;
-    const Transform hip = world_of(depth, f.hip), knee = world_of(depth, f.knee), ankle = world_of(depth, f.ankle);
+    const Float3 offset = f.lock.correction(ball, options_.foot_release_s);
     const int parent = set_->skeleton.parents[f.hip];
     const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : start_.rotation;
-    TwoBoneSolution sol;
-    const Float3 pole = knee_pole(hip.translation, knee.translation, ankle.translation, ball);
-    // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
-    // when the body does.
-    if (!solve_two_bone(hip.translation, knee.translation, ankle.translation, ankle.translation + offset, pole, sol)) continue;
-    const Quat hip_w = normalize(sol.hip * hip.rotation);
-    const Quat knee_w = normalize(sol.knee * sol.hip * knee.rotation);
-    ik_local_[i * 3 + 0] = normalize(conjugate(parent_rot) * hip_w);
-    ik_local_[i * 3 + 1] = normalize(conjugate(hip_w) * knee_w);
-    ik_local_[i * 3 + 2] = normalize(conjugate(knee_w) * ankle.rotation);
+    std::array<Quat, 3> leg;
+    if (!lock_leg(world_of(depth, f.hip), world_of(depth, f.knee), world_of(depth, f.ankle), parent_rot, ball, offset, leg)) continue;
+    std::copy(leg.begin(), leg.end(), ik_local_.begin() + i * 3);
     const int nodes[3] = {f.hip, f.knee, f.ankle};
     for (int j = 0; j < 3; ++j) {
       ik_slot_[nodes[j]] = static_cast<std::int8_t>(i * 3 + j);

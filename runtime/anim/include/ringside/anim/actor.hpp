@@ -30,6 +30,7 @@
 #include "ringside/anim/action_selector.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
+#include "ringside/anim/foot_lock_job.hpp"
 #include "ringside/anim/repertoire.hpp"
 #include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
@@ -187,7 +188,7 @@ class Actor {
   // the current clip has it planted now (locked, with foot_locking).
   int foot_count() const { return foot_count_; }
   int foot_node(int i) const { return feet_[i].ball; }
-  bool foot_planted(int i) const { return feet_[i].contact; }
+  bool foot_planted(int i) const { return feet_[i].lock.planted(); }
 
  private:
   enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
@@ -251,16 +252,12 @@ class Actor {
   mutable std::vector<Float4x4> model_;
   std::vector<Transform> previous_;
 
-  // Foot locks: per foot the ball, ankle, knee and hip, the contact state, where the lock holds the
-  // ball, and the IK's local rotations for hip, knee and ankle this step (slot foot*3 + j).
+  // Foot locks: per foot the ball, ankle, knee and hip and the lock's state (foot_lock_job.hpp),
+  // and the IK's local rotations for hip, knee and ankle this step (slot foot*3 + j).
   struct FootLock {
     int ball = -1, ankle = -1, knee = -1, hip = -1;
-    bool contact = false;
-    Float3 anchor;                   // where the ball is held while planted
-    Float3 release_offset;           // the correction when the contact ended, blended out
-    float release_t = -1;            // seconds since the contact ended (< 0: not releasing)
+    FootLockState lock;
   };
-  Float3 release_offset(const FootLock& f) const;  // the releasing lock's correction now
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
   mutable bool ik_dirty_ = true, in_ik_ = false;
