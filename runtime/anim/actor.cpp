@@ -1,7 +1,5 @@
 #include "ringside/anim/actor.hpp"
 
-#include "ringside/anim/foot_lock.hpp"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -16,10 +14,11 @@ int AnimationSet::find_clip(std::string_view name) const {
 
 ActorPolicy ActorPolicy::from_vocabulary() {
   ActorPolicy p;
+  bool idle_found = false;
   for (const auto& a : vocabulary::kActions) {
-    if (a.playback == vocabulary::Playback::Idle && p.idle_action.empty()) p.idle_action = a.name;
-    if (a.playback == vocabulary::Playback::Turn) p.turn_actions.emplace_back(a.name);
-    if (a.playback == vocabulary::Playback::Reaction) p.reaction_actions.emplace_back(a.name);
+    if (a.playback == vocabulary::Playback::Idle && !idle_found) p.idle_action = a.id, idle_found = true;
+    if (a.playback == vocabulary::Playback::Turn) p.turn_actions.push_back(a.id);
+    if (a.playback == vocabulary::Playback::Reaction) p.reaction_actions.push_back(a.id);
   }
   return p;
 }
@@ -31,61 +30,13 @@ Transform motion_part(const Transform& root) {
   return {{root.translation.x, 0, root.translation.z}, yaw_rotation(yaw_of(root.rotation))};
 }
 
-// Rotation offset as axis and angle (angle >= 0, the short way).
-void axis_angle(Quat q, Float3& axis, float& angle) {
-  if (q.w < 0) q = {-q.x, -q.y, -q.z, -q.w};
-  const float s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  angle = 2 * std::atan2(s, q.w);
-  axis = s > 1e-9f ? Float3{q.x / s, q.y / s, q.z / s} : Float3{1, 0, 0};
-}
-
-Quat from_axis_angle(Float3 axis, float angle) {
-  const float s = std::sin(angle * 0.5f);
-  return {axis.x * s, axis.y * s, axis.z * s, std::cos(angle * 0.5f)};
-}
-
-// Angular velocity (axis * rad/s) taking a to b in dt.
-Float3 angular_velocity(Quat a, Quat b, float dt) {
-  Float3 axis;
-  float angle;
-  axis_angle(b * conjugate(a), axis, angle);
-  return axis * (angle / dt);
-}
-
-bool contains(const std::vector<std::string>& v, std::string_view s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
+bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
+  return a && std::find(v.begin(), v.end(), *a) != v.end();
 }
 
 Error invalid(const std::string& what) { return Error::usage("Actor: " + what); }
 
 }  // namespace
-
-// Per component, so the whole offset velocity is carried into the transition (Bollo's overshoot
-// clamp works on a magnitude and would drop the velocity across the offset's axis).
-void QuinticDecay::init(float x0_, float v0_, float blend) {
-  x0 = x0_;
-  v0 = v0_;
-  t1 = blend;
-  if (t1 <= 1e-6f) {
-    t1 = 0;
-    return;
-  }
-  a0 = (-8 * v0 * t1 - 20 * x0) / (t1 * t1);
-  A = -(a0 * t1 * t1 + 6 * v0 * t1 + 12 * x0) / (2 * std::pow(t1, 5.0f));
-  B = (3 * a0 * t1 * t1 + 16 * v0 * t1 + 30 * x0) / (2 * std::pow(t1, 4.0f));
-  C = -(3 * a0 * t1 * t1 + 12 * v0 * t1 + 20 * x0) / (2 * std::pow(t1, 3.0f));
-}
-
-void Actor::Decay3::init(Float3 x0, Float3 v0, float blend) {
-  c[0].init(x0.x, v0.x, blend);
-  c[1].init(x0.y, v0.y, blend);
-  c[2].init(x0.z, v0.z, blend);
-}
-
-float QuinticDecay::at(float t) const {
-  if (t >= t1) return 0;
-  return (((((A * t + B) * t + C) * t + 0.5f * a0) * t + v0) * t) + x0;
-}
 
 Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const ActorOptions& options) {
   if (!shared) return invalid("no animation set");
@@ -113,7 +64,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
       !(options.perturbation >= 0 && std::isfinite(options.perturbation)))
     return invalid("transition_s, interrupt_step_s and perturbation must be finite and not negative");
   const int idle = s.repertoire.find_index(options.policy.idle_action);
-  if (idle < 0) return invalid("no clip performs the idle action '" + options.policy.idle_action + "'");
+  if (idle < 0) return invalid("no clip performs the idle action '" + std::string(vocabulary::action_name(options.policy.idle_action)) + "'");
   if (options.mirror) {
     if (s.body.mirror.size() != n) return invalid("mirroring needs the asset's left/right node map (ringside pack writes it)");
     for (size_t i = 0; i < n; ++i) {
@@ -126,13 +77,14 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   Actor a;
   a.set_ = std::move(shared);
   a.options_ = options;
-  a.rng_.state = options.seed;
-  a.attributes_.assign(attribute_count(), 0.0f);
+  auto selector = ActionSelector::create(&a.set_->repertoire, s.clips.size(), options.seed, options.perturbation);
+  if (!selector) return selector.error();
+  a.selector_ = std::move(selector).value();
   a.idle_set_ = idle;
   for (const auto& c : s.clips)
-    a.playback_.push_back(c.action == options.policy.idle_action              ? kIdle
-                          : contains(options.policy.turn_actions, c.action)     ? kTurn
-                          : contains(options.policy.reaction_actions, c.action) ? kReaction
+    a.playback_.push_back(c.action_id == options.policy.idle_action           ? kIdle
+                          : contains(options.policy.turn_actions, c.action_id)     ? kTurn
+                          : contains(options.policy.reaction_actions, c.action_id) ? kReaction
                                                                                 : kNormal);
   for (auto* v : {&a.from_, &a.local_, &a.world_, &a.pose_, &a.sample_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
   a.local_stamp_.assign(n, 0);
@@ -209,18 +161,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   return a;
 }
 
-int Actor::choose(int actionset) {
-  const int c = choose_clip(set_->repertoire.sets()[actionset], attributes_, rng_, options_.perturbation);
-  assert(c >= 0);  // the repertoire was validated in create()
-  return c;
-}
-
-bool Actor::set_attribute(std::string_view name, float value) {
-  const int i = attribute_index(name);
-  if (i < 0) return false;
-  attributes_[i] = value;
-  return true;
-}
+int Actor::choose(int actionset) { return selector_.choose_from(actionset); }
 
 float Actor::progress() const {
   const float d = set_->clips[clip_].duration;
@@ -259,9 +200,15 @@ HitTarget Actor::impact_target() const {
   return e ? e->target : HitTarget::None;
 }
 
-PerformResult Actor::perform(std::string_view action, QueueMode mode) {
-  const int i = set_->repertoire.find_index(action);
-  if (i < 0) return PerformResult::UnknownAction;
+namespace {
+Error no_actionset(ActionId action) {
+  return invalid("the repertoire has no Actionset for the action '" + std::string(vocabulary::action_name(action)) + "'");
+}
+}  // namespace
+
+Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
+  const int i = selector_.find(action);
+  if (i < 0) return no_actionset(action);
   const bool was_queued = pending_ >= 0;
   if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
   const int chosen = choose(i);
@@ -275,9 +222,9 @@ PerformResult Actor::perform(std::string_view action, QueueMode mode) {
   return was_queued ? PerformResult::Replaced : PerformResult::Queued;
 }
 
-PerformResult Actor::interrupt(std::string_view action) {
-  const int i = set_->repertoire.find_index(action);
-  if (i < 0) return PerformResult::UnknownAction;
+Result<PerformResult> Actor::interrupt(ActionId action) {
+  const int i = selector_.find(action);
+  if (i < 0) return no_actionset(action);
   const int chosen = choose(i);
   last_chosen_ = chosen;
   pending_ = -1;
@@ -285,14 +232,22 @@ PerformResult Actor::interrupt(std::string_view action) {
   return PerformResult::Started;
 }
 
-void Actor::play(int clip) {
-  if (clip < 0 || clip >= static_cast<int>(set_->clips.size())) return;
-  pending_ = -1;
-  start(clip);
+Status Actor::check_clip(int clip) const {
+  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) return {};
+  return invalid("clip " + std::to_string(clip) + " is outside the " + std::to_string(set_->clips.size()) + " clips");
 }
 
-void Actor::queue(int clip) {
-  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) pending_ = clip;
+Status Actor::play(int clip) {
+  if (auto st = check_clip(clip); !st) return st;
+  pending_ = -1;
+  start(clip);
+  return {};
+}
+
+Status Actor::queue(int clip) {
+  if (auto st = check_clip(clip); !st) return st;
+  pending_ = clip;
+  return {};
 }
 
 void Actor::emit(ActorEventType type, int clip, float time, int node, HitTarget target) {
@@ -327,17 +282,8 @@ void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
 
 Transform Actor::blend(int node, const Transform& raw, float t) const {
   if (!transitioning_ || t >= options_.transition_s) return raw;
-  if (options_.transition == TransitionMode::Crossfade) {
-    const float u = std::clamp(t / options_.transition_s, 0.0f, 1.0f);
-    const float w = u * u * (3 - 2 * u);  // smoothstep: no velocity jump where the blend begins and ends
-    return {lerp(from_[node].translation, raw.translation, w), normalize(slerp(from_[node].rotation, raw.rotation, w))};
-  }
-  Transform out = raw;
-  const Float3 o = rot_decay_[node].at(t);
-  const float angle = length(o);
-  if (angle > 1e-9f) out.rotation = normalize(from_axis_angle(o * (1 / angle), angle) * raw.rotation);
-  if (node == set_->root) out.translation = raw.translation + move_decay_.at(t);
-  return out;
+  if (options_.transition == TransitionMode::Crossfade) return crossfade(from_[node], raw, t, options_.transition_s);
+  return inertialize(raw, rot_decay_[node], node == set_->root ? &move_decay_ : nullptr, t);
 }
 
 void Actor::blended_pose(float t, std::span<Transform> out) const {
@@ -462,10 +408,10 @@ void Actor::set_placement(const Placement& p) {
   // A new place: planted feet plant again where they now are.
   for (int i = 0; i < foot_count_; ++i) {
     FootLock& f = feet_[i];
-    f.release_t = -1;
-    if (f.contact && options_.foot_locking) {
+    f.lock.stop_release();
+    if (f.lock.planted() && options_.foot_locking) {
       unlocked_chain(f.ball);
-      f.anchor = ik_chain_[0].translation;
+      f.lock.replant(ik_chain_[0].translation);
     }
   }
 }
@@ -519,17 +465,9 @@ void Actor::start(int clip) {
     clip_pose(clip, 0, tmp_a_);
     clip_pose(clip, h, local_);
     const float dt = h_old > 0 ? h_old : 1.0f;
-    for (size_t i = 0; i < from_.size(); ++i) {
-      Float3 axis;
-      float angle;
-      axis_angle(from_[i].rotation * conjugate(tmp_a_[i].rotation), axis, angle);
-      const Float3 w_old = angular_velocity(tmp_b_[i].rotation, from_[i].rotation, dt);
-      const Float3 w_new = angular_velocity(tmp_a_[i].rotation, local_[i].rotation, h);
-      rot_decay_[i].init(axis * angle, w_old - w_new, options_.transition_s);
-    }
-    const int r = set_->root;
-    const Float3 v = (from_[r].translation - tmp_b_[r].translation) * (1 / dt) - (local_[r].translation - tmp_a_[r].translation) * (1 / h);
-    move_decay_.init(from_[r].translation - tmp_a_[r].translation, v, options_.transition_s);
+    [[maybe_unused]] const Status offsets =
+        InertializeJob{from_, tmp_b_, tmp_a_, local_, dt, h, options_.transition_s, set_->root, rot_decay_, &move_decay_}.run();
+    assert(offsets.ok());  // the spans are the skeleton's length, dt and h positive (create validated the rest)
   }
   invalidate_local();
 }
@@ -590,7 +528,7 @@ Float3 Actor::planted_shift(int clip) const {
   const Clip& c = set_->clips[clip];
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
-    if (!f.contact) continue;
+    if (!f.lock.planted()) continue;
     const int node = options_.mirror ? set_->body.mirror[f.ball] : f.ball;
     bool planted = false;
     for (const auto& e : c.events)
@@ -600,7 +538,8 @@ Float3 Actor::planted_shift(int clip) const {
     Transform w;
     for (int k = f.ball; k >= 0; k = set_->skeleton.parents[k]) w = clip_local(clip, k, 0) * w;
     const Float3 ball = (start_ * w).translation;
-    sum = sum + Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
+    const Float3 anchor = f.lock.anchor();
+    sum = sum + Float3{anchor.x - ball.x, 0, anchor.z - ball.z};
     ++count;
   }
   return count ? sum * (1.0f / count) : Float3{};
@@ -614,11 +553,6 @@ bool Actor::contact_now(int ball) const {
         time_ <= e.time + e.duration + 1e-4f)
       return true;
   return false;
-}
-
-Float3 Actor::release_offset(const FootLock& f) const {
-  const float u = std::clamp(f.release_t / std::max(options_.foot_release_s, 1e-4f), 0.0f, 1.0f);
-  return f.release_offset * (1 - u * u * (3 - 2 * u));
 }
 
 Transform Actor::unlocked_local(int k) const {
@@ -645,22 +579,14 @@ void Actor::update_feet(float dt) {
     // A contact that continues across a switch stays planted through the transition; one that begins
     // with the new clip waits until the blend has brought the foot to where that clip plants it.
     const bool blending = transitioning_ && time_ < options_.transition_s;
-    const bool now = contact_now(f.ball) && (f.contact || !blending);
-    if (now != f.contact && options_.foot_locking) {
+    const bool now = contact_now(f.ball) && (f.lock.planted() || !blending);
+    // Without foot locking the state only follows the contact (its anchor is never read).
+    Float3 ball;
+    if (f.lock.changes(now) && options_.foot_locking) {
       unlocked_chain(f.ball);
-      const Float3 ball = ik_chain_[0].translation;
-      if (now) {
-        f.anchor = ball;
-        f.release_t = -1;
-      } else {
-        f.release_t = 0;
-        f.release_offset = {f.anchor.x - ball.x, 0, f.anchor.z - ball.z};
-      }
-    } else if (f.release_t >= 0) {
-      f.release_t += dt;
-      if (f.release_t >= options_.foot_release_s) f.release_t = -1;
+      ball = ik_chain_[0].translation;
     }
-    f.contact = now;
+    f.lock.step(now, ball, dt, options_.foot_release_s);
   }
   ik_dirty_ = true;
 }
@@ -682,24 +608,15 @@ void Actor::resolve_ik() const {
   };
   for (int i = 0; i < foot_count_; ++i) {
     const FootLock& f = feet_[i];
-    if (!f.contact && f.release_t < 0) continue;
+    if (!f.lock.planted() && !f.lock.releasing()) continue;
     const int depth = unlocked_chain(f.ball);
     const Float3 ball = ik_chain_[0].translation;
-    const Float3 offset = f.contact ? Float3{f.anchor.x - ball.x, 0, f.anchor.z - ball.z} : release_offset(f);
-    if (length(offset) < 1e-6f) continue;
-    const Transform hip = world_of(depth, f.hip), knee = world_of(depth, f.knee), ankle = world_of(depth, f.ankle);
+    const Float3 offset = f.lock.correction(ball, options_.foot_release_s);
     const int parent = set_->skeleton.parents[f.hip];
     const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : start_.rotation;
-    TwoBoneSolution sol;
-    const Float3 pole = knee_pole(hip.translation, knee.translation, ankle.translation, ball);
-    // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
-    // when the body does.
-    if (!solve_two_bone(hip.translation, knee.translation, ankle.translation, ankle.translation + offset, pole, sol)) continue;
-    const Quat hip_w = normalize(sol.hip * hip.rotation);
-    const Quat knee_w = normalize(sol.knee * sol.hip * knee.rotation);
-    ik_local_[i * 3 + 0] = normalize(conjugate(parent_rot) * hip_w);
-    ik_local_[i * 3 + 1] = normalize(conjugate(hip_w) * knee_w);
-    ik_local_[i * 3 + 2] = normalize(conjugate(knee_w) * ankle.rotation);
+    std::array<Quat, 3> leg;
+    if (!lock_leg(world_of(depth, f.hip), world_of(depth, f.knee), world_of(depth, f.ankle), parent_rot, ball, offset, leg)) continue;
+    std::copy(leg.begin(), leg.end(), ik_local_.begin() + i * 3);
     const int nodes[3] = {f.hip, f.knee, f.ankle};
     for (int j = 0; j < 3; ++j) {
       ik_slot_[nodes[j]] = static_cast<std::int8_t>(i * 3 + j);

@@ -12,19 +12,27 @@
 // relative to its placement, so a correction moves the boxer rigidly and never pops a transition.
 // With `mirror` the actor plays every clip reflected across the sagittal plane (left and right
 // swapped), so one packed asset serves both stances.
+//
+// Threads: actors on separate threads may share one AnimationSet (immutable once shared). One actor
+// is used by one thread at a time, const queries included: world(), body_parts(), pose() and model()
+// fill the actor's own per-step caches (docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ringside/anim/action_selector.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
+#include "ringside/anim/foot_lock_job.hpp"
 #include "ringside/anim/repertoire.hpp"
+#include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
 
 namespace ringside::anim {
@@ -42,22 +50,13 @@ struct AnimationSet {
 
 enum class TransitionMode : std::uint8_t { Cut, Crossfade, Inertialize };
 
-// Bollo's quintic decay of one offset component over [0, t1]: x(0) = x0, x'(0) = v0 and
-// x(t1) = x'(t1) = x''(t1) = 0, with the initial acceleration Bollo chooses. Inertialization applies
-// it per component, so the whole offset velocity is carried in.
-struct QuinticDecay {
-  float x0 = 0, v0 = 0, a0 = 0, A = 0, B = 0, C = 0, t1 = 0;
-  void init(float x0, float v0, float blend);
-  float at(float t) const;
-};
-
 // How actions play, as data (by default the core vocabulary's Playback column): the idle action
 // that fills the time between actions, the turns that may be interrupted on the grid, and the
 // reactions a simulation starts with interrupt().
 struct ActorPolicy {
-  std::string idle_action;
-  std::vector<std::string> turn_actions;
-  std::vector<std::string> reaction_actions;
+  ActionId idle_action = ActionId::Guard;
+  std::vector<ActionId> turn_actions;
+  std::vector<ActionId> reaction_actions;
   static ActorPolicy from_vocabulary();
 };
 
@@ -88,12 +87,12 @@ struct ActorEvent {
   HitTarget target = HitTarget::None;  // what an impact aims at
 };
 
+// What perform() and interrupt() did (an action without an Actionset is an error, not an outcome).
 enum class PerformResult : std::uint8_t {
   Started,        // the actor was idle: the chosen clip plays now
   Queued,         // it plays when the current action ends (or, for a turn, at the next 0.1 s mark)
   AlreadyQueued,  // another action is queued already; it stays queued and this one is not
   Replaced,       // QueueMode::Replace: this one took the queued action's place
-  UnknownAction,  // no Actionset for that action: nothing happens
 };
 
 enum class QueueMode : std::uint8_t { Keep, Replace };
@@ -115,20 +114,26 @@ class Actor {
   const AnimationSet& set() const { return *set_; }
   const ActorOptions& options() const { return options_; }
 
-  // Attribute state (paper 2.1.3), by vocabulary index or name; false for an unknown name.
-  void set_attribute(int index, float value) { attributes_.at(index) = value; }
-  bool set_attribute(std::string_view name, float value);
-  std::span<const float> attributes() const { return attributes_; }
+  // Attribute state (paper 2.1.3), by vocabulary id, or by index (an error outside the vocabulary):
+  // the actor's ActionSelector's (action_selector.hpp), which chooses its clips.
+  void set_attribute(vocabulary::Attribute a, float value) { selector_.set_attribute(a, value); }
+  Status set_attribute(int index, float value) { return selector_.set_attribute(index, value); }
+  std::span<const float> attributes() const { return selector_.attributes(); }
+  const ActionSelector& selector() const { return selector_; }
 
   // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
   // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
-  PerformResult perform(std::string_view action, QueueMode mode = QueueMode::Keep);
-  // Plays a clip for `action` now, whatever plays (reactions: hit_reaction, fall, get_up); clears the queue.
-  PerformResult interrupt(std::string_view action);
-  // Plays `clip` now regardless of the current action (tests, tools, a clip browser).
-  void play(int clip);
-  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the queue.
-  void queue(int clip);
+  // An error, changing nothing, when the repertoire has no Actionset for `action`.
+  Result<PerformResult> perform(ActionId action, QueueMode mode = QueueMode::Keep);
+  // Plays a clip for `action` now, whatever plays (reactions: hit_reaction, fall, get_up); clears
+  // the queue. An error, changing nothing, when the repertoire has no Actionset for `action`.
+  Result<PerformResult> interrupt(ActionId action);
+  // Plays `clip` now regardless of the current action (tests, tools, a clip browser); an error for
+  // an index outside the clip set.
+  Status play(int clip);
+  // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the
+  // queue. An error for an index outside the clip set.
+  Status queue(int clip);
   void clear_queue() { pending_ = -1; }
 
   // Advances by dt seconds; events() then holds what happened during this step.
@@ -140,6 +145,7 @@ class Actor {
   // What plays.
   int clip() const { return clip_; }
   std::string_view action() const { return set_->clips[clip_].action; }
+  std::optional<ActionId> action_id() const { return set_->clips[clip_].action_id; }  // none outside the vocabulary
   float time() const { return time_; }                                  // clip time, seconds
   float remaining() const { return set_->clips[clip_].duration - time_; }
   float progress() const;                                                // 0 .. 1 through the clip
@@ -182,12 +188,13 @@ class Actor {
   // the current clip has it planted now (locked, with foot_locking).
   int foot_count() const { return foot_count_; }
   int foot_node(int i) const { return feet_[i].ball; }
-  bool foot_planted(int i) const { return feet_[i].contact; }
+  bool foot_planted(int i) const { return feet_[i].lock.planted(); }
 
  private:
   enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
   Actor() = default;
   void start(int clip);
+  Status check_clip(int clip) const;
   int choose(int actionset);
   Transform clip_local(int clip, int node, float t) const;             // mirrored, root relative to start_
   void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way
@@ -208,8 +215,7 @@ class Actor {
 
   std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
-  Rng rng_;
-  std::vector<float> attributes_;
+  ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
   std::vector<std::uint8_t> playback_;  // per clip
   int idle_set_ = -1;
   int clip_ = -1, pending_ = -1, last_chosen_ = -1;
@@ -220,18 +226,13 @@ class Actor {
   std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
   mutable SamplingCursor cursor_;
 
-  // The transition into the current clip: the pose it starts from (relative to start_), and for
-  // inertialization, per node the rotation offset (as a rotation vector) and the root's translation
-  // offset, each component decaying to zero by Bollo's quintic, starting with the offset's velocity.
-  struct Decay3 {
-    QuinticDecay c[3];
-    void init(Float3 x0, Float3 v0, float blend);
-    Float3 at(float t) const { return {c[0].at(t), c[1].at(t), c[2].at(t)}; }
-  };
+  // The transition into the current clip (transition.hpp): the pose it starts from (relative to
+  // start_), and for inertialization, per node the rotation offset (as a rotation vector) and the
+  // root's translation offset, each component decaying to zero by Bollo's quintic.
   bool transitioning_ = false;
   std::vector<Transform> from_;
-  std::vector<Decay3> rot_decay_;
-  Decay3 move_decay_;
+  std::vector<QuinticDecay3> rot_decay_;
+  QuinticDecay3 move_decay_;
 
   // Caches for the current step: local transforms (root relative to start_) and world transforms
   // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
@@ -251,16 +252,12 @@ class Actor {
   mutable std::vector<Float4x4> model_;
   std::vector<Transform> previous_;
 
-  // Foot locks: per foot the ball, ankle, knee and hip, the contact state, where the lock holds the
-  // ball, and the IK's local rotations for hip, knee and ankle this step (slot foot*3 + j).
+  // Foot locks: per foot the ball, ankle, knee and hip and the lock's state (foot_lock_job.hpp),
+  // and the IK's local rotations for hip, knee and ankle this step (slot foot*3 + j).
   struct FootLock {
     int ball = -1, ankle = -1, knee = -1, hip = -1;
-    bool contact = false;
-    Float3 anchor;                   // where the ball is held while planted
-    Float3 release_offset;           // the correction when the contact ended, blended out
-    float release_t = -1;            // seconds since the contact ended (< 0: not releasing)
+    FootLockState lock;
   };
-  Float3 release_offset(const FootLock& f) const;  // the releasing lock's correction now
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
   mutable bool ik_dirty_ = true, in_ik_ = false;
