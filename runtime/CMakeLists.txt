@@ -15,12 +15,12 @@ add_library(ringside_core STATIC core/error.cpp core/file.cpp)
 ringside_layer_headers(ringside_core core)
 add_library(ringside::core ALIAS ringside_core)
 
-# tinygltf with Draco decoding, compiled once (see gltf/tinygltf_impl.cpp for why). Its include
-# folder (gltf_accessor.hpp) is visible only to targets that link it: the assets library privately,
-# and the pipeline's readers.
+# tinygltf with Draco decoding, compiled once (see gltf/tinygltf_impl.cpp for why). Its headers
+# (ringside/tinygltf/gltf_accessor.hpp, gltf_load.hpp) are visible only to targets that link it: the
+# assets library privately, and the pipeline's readers (mocap, rig).
 add_library(ringside_tinygltf STATIC assets/gltf/tinygltf_impl.cpp assets/gltf/gltf_load.cpp)
 set_source_files_properties(assets/gltf/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS -w)
-target_include_directories(ringside_tinygltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf)
+target_include_directories(ringside_tinygltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/assets/gltf/include)
 # Ringside assets carry no images (materials are factors only), so stb is not compiled in.
 # Draco is decoded by gltf_load.cpp, which checks what tinygltf's decoder trusts (docs/reliability.md).
 target_compile_definitions(ringside_tinygltf PUBLIC

@@ -1,2 +1,98 @@
-add_subdirectory(pipeline)
+# The offline pipeline, one library per stage over plain structs (ringside/mocap/take.hpp). Each has
+# its own include root (STAGE/include/ringside/STAGE) and links its third-party dependencies
+# PRIVATE unless its headers expose them; dependencies point one way (docs/index.md, "Layout"):
+#   infra <- mesh <- mocap <- annotations, pictures <- motion <- rig <- pack
+find_package(LibXml2 REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)  # no version file: do not ask for a version
+
+function(ringside_stage_headers target folder)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${folder}/include>)
+endfunction()
+
+# Files (atomic outputs, hashing: the only OpenSSL user), parallel loops, number formatting, the
+# GLB container writer.
+add_library(ringside_infra STATIC infra/file_io.cpp infra/parallel.cpp infra/glb_builder.cpp)
+ringside_stage_headers(ringside_infra infra)
+target_link_libraries(ringside_infra PUBLIC ringside::core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto Threads::Threads)
+add_library(ringside::infra ALIAS ringside_infra)
+
+# Triangle meshes: isosurface, OpenMesh cleanup and decimation, polygon file import, and
+# EXT_meshopt_compression: the only OpenMesh and meshoptimizer user. It sits below mocap because a
+# take's GLB may be meshopt-compressed (take_gltf calls meshopt.hpp).
+add_library(ringside_mesh STATIC mesh/isosurface.cpp mesh/mesh_ops.cpp mesh/meshopt.cpp)
+ringside_stage_headers(ringside_mesh mesh)
+target_link_libraries(ringside_mesh PUBLIC ringside::core glm::glm
+  PRIVATE ringside::infra nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer OpenMeshTools OpenMeshCore)
+add_library(ringside::mesh ALIAS ringside_mesh)
+
+# Motion capture in: the take, joint naming, poses, the BVH reader, ingest, and a take as glTF.
+add_library(ringside_mocap STATIC mocap/take.cpp mocap/naming.cpp mocap/pose.cpp mocap/bvh_reader.cpp
+  mocap/ingest.cpp mocap/take_gltf.cpp)
+ringside_stage_headers(ringside_mocap mocap)
+target_link_libraries(ringside_mocap PUBLIC ringside::core glm::glm nlohmann_json::nlohmann_json
+  PRIVATE ringside::infra ringside::mesh ringside::tinygltf)
+add_library(ringside::mocap ALIAS ringside_mocap)
+
+# The XML annotations (takes, repertoire, profiles, intention tree), their lint and the embedded
+# schemas: the only libxml2 user.
+set(SCHEMA_DIR ${CMAKE_SOURCE_DIR}/annotations/schemas)
+set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
+  COMMAND ${CMAKE_COMMAND} -DDIR=${SCHEMA_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/annotations/embed_schemas.cmake
+  DEPENDS ${SCHEMAS} ${CMAKE_CURRENT_SOURCE_DIR}/annotations/embed_schemas.cmake
+  COMMENT "Embedding the annotation schemas")
+add_library(ringside_annotations STATIC annotations/xml.cpp annotations/annotations.cpp annotations/lint.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp)
+ringside_stage_headers(ringside_annotations annotations)
+target_link_libraries(ringside_annotations PUBLIC ringside::core nlohmann_json::nlohmann_json
+  PRIVATE ringside::infra ringside::mocap LibXml2::LibXml2)
+add_library(ringside::annotations ALIAS ringside_annotations)
+
+# Pictures: the raster and its PNG output (the only stb user), mesh renders, contact sheets.
+add_library(ringside_pictures STATIC pictures/raster.cpp pictures/mesh_render.cpp pictures/contact_sheet.cpp)
+ringside_stage_headers(ringside_pictures pictures)
+target_include_directories(ringside_pictures SYSTEM PRIVATE /usr/include/stb)  # libstb-dev (no CMake package)
+target_link_libraries(ringside_pictures PUBLIC ringside::core ringside::mocap glm::glm PRIVATE ringside::infra)
+add_library(ringside::pictures ALIAS ringside_pictures)
+
+# Motion processing: body model, features, clean, segment, suggest, simplify and its error metric.
+add_library(ringside_motion STATIC motion/body.cpp motion/features.cpp motion/clean.cpp motion/segment.cpp
+  motion/suggest.cpp motion/error_metric.cpp motion/simplify.cpp)
+ringside_stage_headers(ringside_motion motion)
+target_link_libraries(ringside_motion PUBLIC ringside::core ringside::mocap ringside::annotations ringside::pictures
+  PRIVATE ringside::infra ringside::mesh ringside::anim Threads::Threads)
+add_library(ringside::motion ALIAS ringside_motion)
+
+# The boxer's skinned mesh: generated from the body model or imported and rigged, written to glTF
+# (Draco). Above motion because rigging weights come from the body model (motion/body.hpp).
+add_library(ringside_rig STATIC rig/skinned_mesh.cpp rig/mesh_gltf.cpp rig/mesh_import.cpp)
+ringside_stage_headers(ringside_rig rig)
+target_link_libraries(ringside_rig PUBLIC ringside::core ringside::infra ringside::mesh ringside::mocap ringside::motion
+  PRIVATE ringside::tinygltf draco::draco_static)
+add_library(ringside::rig ALIAS ringside_rig)
+
+# The bout asset: pack (composing every stage), inspect, replay.
+add_library(ringside_pack STATIC pack/pack.cpp pack/inspect.cpp pack/replay.cpp)
+ringside_stage_headers(ringside_pack pack)
+target_link_libraries(ringside_pack PUBLIC ringside::core ringside::rig ringside::mocap ringside::assets nlohmann_json::nlohmann_json
+  PRIVATE ringside::infra ringside::annotations ringside::motion ringside::sim)
+add_library(ringside::pack ALIAS ringside_pack)
+
+# The whole pipeline, for the CLI, benchmarks and the layer check's self-test; its include root
+# holds only forwarding headers (ringside/pipeline/X.hpp) for sources not yet moved to the stages.
+add_library(ringside_pipeline INTERFACE)
+target_include_directories(ringside_pipeline INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/include)
+target_link_libraries(ringside_pipeline INTERFACE ringside::infra ringside::mesh ringside::mocap ringside::annotations
+  ringside::pictures ringside::motion ringside::rig ringside::pack)
+add_library(ringside::pipeline ALIAS ringside_pipeline)
+
+set(RINGSIDE_PIPELINE_LIBRARIES ringside_infra ringside_mesh ringside_mocap ringside_annotations ringside_pictures
+  ringside_motion ringside_rig ringside_pack)
+# The include half of the layer rule for the stages too: a stage includes only the headers of the
+# stages (and runtime libraries) it links.
+ringside_check_layer_includes(${RINGSIDE_PIPELINE_LIBRARIES})
+
 add_subdirectory(ringside)

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gltf_accessor.hpp"
-#include "gltf_load.hpp"
+#include "ringside/tinygltf/gltf_accessor.hpp"
+#include "ringside/tinygltf/gltf_load.hpp"
 #include "ringside/core/file.hpp"
 
 namespace ringside::assets {

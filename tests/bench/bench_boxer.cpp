@@ -5,11 +5,11 @@
 
 #include <cstdlib>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/glb_builder.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/mesh_gltf.hpp"
-#include "ringside/pipeline/skinned_mesh.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/glb_builder.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/rig/mesh_gltf.hpp"
+#include "ringside/rig/skinned_mesh.hpp"
 
 using namespace ringside::pipeline;
 

@@ -10,10 +10,10 @@
 
 #include "ringside/anim/actor.hpp"
 #include "ringside/assets/bout_asset.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/pack.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/pack/pack.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "ringside/sim/bout.hpp"
 #include "ringside/skin/skinning.hpp"
 

@@ -5,9 +5,9 @@
 
 #include <cstdlib>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/simplify.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/motion/simplify.hpp"
 
 using namespace ringside::pipeline;
 

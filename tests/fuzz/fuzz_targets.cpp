@@ -10,13 +10,13 @@
 #include <string_view>
 
 #include "cli_numbers.hpp"
-#include "ringside/pipeline/mesh.hpp"
+#include "ringside/mesh/mesh.hpp"
 
 #include "ringside/assets/bout_asset.hpp"
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::fuzz {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "ringside/pipeline/bvh.hpp"
+#include "ringside/mocap/bvh.hpp"
 
 using namespace ringside;
 using namespace ringside::pipeline;

@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "ringside/anim/foot_lock.hpp"
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/clean.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/xml.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/motion/clean.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/annotations/xml.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/error_metric.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/pose.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/motion/error_metric.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/pose.hpp"
 #include "test_support.hpp"
 
 using namespace ringside::pipeline;

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/contact_sheet.hpp"
-#include "ringside/pipeline/features.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/naming.hpp"
-#include "ringside/pipeline/pose.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/pictures/contact_sheet.hpp"
+#include "ringside/motion/features.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/naming.hpp"
+#include "ringside/mocap/pose.hpp"
 #include "test_support.hpp"
 
 using namespace ringside::pipeline;

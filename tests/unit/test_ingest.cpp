@@ -1,9 +1,9 @@
 // Ingest on small hand-made skeletons: option parsing, rigidity warnings, unit detection failures.
 #include <gtest/gtest.h>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/pose.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/pose.hpp"
 
 using namespace ringside;
 using namespace ringside::pipeline;

@@ -12,12 +12,12 @@
 #include "../support/gltf_reference.hpp"
 #include "../support/reference_bvh.hpp"
 #include "ringside/assets/bout_asset.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/pack.hpp"
-#include "ringside/pipeline/segment.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/pack/pack.hpp"
+#include "ringside/motion/segment.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;

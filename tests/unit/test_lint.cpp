@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "ringside/core/vocabulary.hpp"
-#include "ringside/pipeline/lint.hpp"
+#include "ringside/annotations/lint.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;

@@ -9,12 +9,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/pack.hpp"
-#include "ringside/pipeline/pose.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/pack/pack.hpp"
+#include "ringside/mocap/pose.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside::pipeline;

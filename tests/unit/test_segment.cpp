@@ -4,14 +4,14 @@
 
 #include <cmath>
 
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/naming.hpp"
-#include "ringside/pipeline/pose.hpp"
-#include "ringside/pipeline/segment.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/naming.hpp"
+#include "ringside/mocap/pose.hpp"
+#include "ringside/motion/segment.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;
@@ -189,9 +189,9 @@ TEST(Segment, TakeNotInTheManifestIsAnError) {
   EXPECT_NE(r.error().format().find("is not in the manifest"), std::string::npos) << r.error().format();
 }
 
-#include "ringside/pipeline/features.hpp"
-#include "ringside/pipeline/lint.hpp"
-#include "ringside/pipeline/suggest.hpp"
+#include "ringside/motion/features.hpp"
+#include "ringside/annotations/lint.hpp"
+#include "ringside/motion/suggest.hpp"
 
 TEST(Suggest, FindsTheAnnotatedPunchImpactsAndDraftsALintCleanRepertoire) {
   const Take& take = boxing();

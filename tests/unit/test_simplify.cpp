@@ -7,13 +7,13 @@
 #include <cstring>
 
 #include "gltf_reference.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/meshopt.hpp"
-#include "ringside/pipeline/pose.hpp"
-#include "ringside/pipeline/segment.hpp"
-#include "ringside/pipeline/simplify.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mesh/meshopt.hpp"
+#include "ringside/mocap/pose.hpp"
+#include "ringside/motion/segment.hpp"
+#include "ringside/motion/simplify.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside::pipeline;

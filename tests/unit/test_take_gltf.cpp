@@ -5,10 +5,10 @@
 
 #include <filesystem>
 
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;

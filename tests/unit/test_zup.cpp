@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "../support/reference_bvh.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;

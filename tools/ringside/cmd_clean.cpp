@@ -4,13 +4,13 @@
 #include <filesystem>
 
 #include "cli.hpp"
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/clean.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/lint.hpp"
-#include "ringside/pipeline/segment.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
-#include "ringside/pipeline/xml.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/motion/clean.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/annotations/lint.hpp"
+#include "ringside/motion/segment.hpp"
+#include "ringside/mocap/take_gltf.hpp"
+#include "ringside/annotations/xml.hpp"
 
 namespace ringside::cli {
 

@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "cli.hpp"
-#include "ringside/pipeline/error_metric.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/motion/error_metric.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

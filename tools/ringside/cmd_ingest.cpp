@@ -5,11 +5,11 @@
 #include <thread>
 
 #include "cli.hpp"
-#include "ringside/pipeline/bvh.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/ingest.hpp"
-#include "ringside/pipeline/inspect.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/ingest.hpp"
+#include "ringside/pack/inspect.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

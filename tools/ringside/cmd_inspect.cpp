@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "cli.hpp"
-#include "ringside/pipeline/inspect.hpp"
+#include "ringside/pack/inspect.hpp"
 
 namespace ringside::cli {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "cli.hpp"
-#include "ringside/pipeline/lint.hpp"
+#include "ringside/annotations/lint.hpp"
 
 namespace ringside::cli {
 

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "cli.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/pack.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/pack/pack.hpp"
 
 namespace ringside::cli {
 

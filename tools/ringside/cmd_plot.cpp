@@ -2,10 +2,10 @@
 #include <cstdio>
 
 #include "cli.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/features.hpp"
-#include "ringside/pipeline/format.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/motion/features.hpp"
+#include "ringside/infra/format.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

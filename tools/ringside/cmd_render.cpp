@@ -8,9 +8,9 @@
 #include <glm/geometric.hpp>
 
 #include "cli.hpp"
-#include "ringside/pipeline/file_io.hpp"
+#include "ringside/infra/file_io.hpp"
 #include "ringside/assets/bout_asset.hpp"
-#include "ringside/pipeline/mesh_render.hpp"
+#include "ringside/pictures/mesh_render.hpp"
 #include "ringside/skin/skinning.hpp"
 
 namespace ringside::cli {

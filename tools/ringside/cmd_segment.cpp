@@ -4,14 +4,14 @@
 #include <map>
 
 #include "cli.hpp"
-#include "ringside/pipeline/clean.hpp"
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/lint.hpp"
-#include "ringside/pipeline/segment.hpp"
-#include "ringside/pipeline/features.hpp"
-#include "ringside/pipeline/suggest.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/motion/clean.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/annotations/lint.hpp"
+#include "ringside/motion/segment.hpp"
+#include "ringside/motion/features.hpp"
+#include "ringside/motion/suggest.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

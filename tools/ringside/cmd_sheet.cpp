@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include "cli.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/contact_sheet.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/pictures/contact_sheet.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

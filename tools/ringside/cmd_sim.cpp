@@ -18,10 +18,10 @@
 
 #include "cli.hpp"
 #include "ringside/assets/bout_asset.hpp"
-#include "ringside/pipeline/annotations.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/lint.hpp"
-#include "ringside/pipeline/xml.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/annotations/lint.hpp"
+#include "ringside/annotations/xml.hpp"
 #include "ringside/sim/bout.hpp"
 
 namespace ringside::cli {

@@ -6,10 +6,10 @@
 #include <filesystem>
 
 #include "cli.hpp"
-#include "ringside/pipeline/file_io.hpp"
-#include "ringside/pipeline/meshopt.hpp"
-#include "ringside/pipeline/simplify.hpp"
-#include "ringside/pipeline/take_gltf.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mesh/meshopt.hpp"
+#include "ringside/motion/simplify.hpp"
+#include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
 

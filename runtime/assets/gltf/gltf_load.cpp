@@ -1,4 +1,4 @@
-#include "gltf_load.hpp"
+#include "ringside/tinygltf/gltf_load.hpp"
 
 #include <climits>
 #include <cstdint>

@@ -1,0 +1,310 @@
+#include "ringside/annotations/lint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "ringside/core/vocabulary.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/mocap/bvh.hpp"
+#include "ringside/infra/file_io.hpp"
+#include "ringside/infra/format.hpp"
+
+namespace ringside::pipeline {
+
+namespace bv = ringside::vocabulary;
+
+int LintResult::errors() const {
+  int n = 0;
+  for (const auto& f : findings) n += f.where.severity == Severity::Error;
+  return n;
+}
+int LintResult::warnings() const {
+  int n = 0;
+  for (const auto& f : findings) n += f.where.severity == Severity::Warning;
+  return n;
+}
+
+namespace {
+
+struct Linter {
+  const XmlDocument& doc;
+  const LintOptions& opt;
+  LintResult& out;
+
+  void add(Diagnostic d, const char* code) { out.findings.push_back({std::move(d), code}); }
+  void error(int line, const char* code, std::string msg, const char* attr = nullptr) {
+    add(doc.at_line(line, Severity::Error, std::move(msg), attr), code);
+  }
+  void warning(int line, const char* code, std::string msg, const char* attr = nullptr) {
+    add(doc.at_line(line, Severity::Warning, std::move(msg), attr), code);
+  }
+
+  // Hashes (once per path) and compares with the manifest.
+  void check_take_file(const ManifestTake& t, int line, const char* attr) {
+    static std::map<std::string, std::string> cache;  // path -> sha256 (lint is single-threaded)
+    auto it = cache.find(t.path);
+    if (it == cache.end()) {
+      auto f = MappedFile::open(t.path);
+      it = cache.emplace(t.path, f ? sha256_hex(f->bytes()) : std::string()).first;
+    }
+    if (it->second.empty())
+      error(line, "take-missing", "take '" + t.id + "': " + t.path + " is not installed (Debian package " + t.package + ")", attr);
+    else if (it->second != t.sha256)
+      error(line, "take-hash", "take '" + t.id + "': " + t.path + " has sha256 " + it->second + ", the manifest says " + t.sha256, attr);
+  }
+
+  void manifest() {
+    Manifest m = read_manifest(doc);
+    std::set<std::string> paths;
+    for (const auto& t : m.takes) {
+      if (!paths.insert(t.path).second) warning(t.line, "duplicate-path", "take '" + t.id + "' repeats the path " + t.path, "path");
+      if (auto why = take_path_problem(t, doc.path()); !why.empty()) {
+        error(t.line, "take-path", why, "path");
+        continue;  // never hash (or otherwise read) a file outside the allowed folders
+      }
+      if (opt.check_hashes) check_take_file(t, t.line, "sha256");
+      // Cleaning choices that cannot work on this take (docs/clean.md).
+      if (t.clean.present && t.clean.filter && t.clean.filter_hz > 0 && t.frame_rate > 0 && t.clean.filter_hz >= 0.45 * t.frame_rate)
+        error(t.clean.line, "clean-filter", "take '" + t.id + "': filterHz " + format_number(t.clean.filter_hz, "%g") +
+                                                " is not below 0.45 x the take's " + format_number(t.frame_rate, "%g") +
+                                                " Hz (the filter would do nothing; omit filterHz to choose it from the noise)",
+              "filterHz");
+      if (t.clean.present && !t.clean.filter && t.clean.filter_hz > 0)
+        warning(t.clean.line, "clean-filter", "take '" + t.id + "': filterHz is set but filter=\"false\"", "filterHz");
+      if (t.clean.present && t.clean.lock_feet && !t.clean.contacts)
+        error(t.clean.line, "clean-contacts", "take '" + t.id + "': lockFeet needs the foot contacts (contacts=\"true\")", "lockFeet");
+    }
+  }
+
+  void repertoire() {
+    Repertoire r = read_repertoire(doc);
+    // The manifest it refers to.
+    Manifest manifest;
+    const std::string mpath = r.manifest_path();
+    auto loaded = load_manifest(mpath);
+    if (!loaded) {
+      // A problem inside the manifest is reported at its own file and line (what is wrong is
+      // there); a manifest that cannot be read at all, at the repertoire's manifest attribute.
+      if (loaded.error().where.line > 0)
+        add(loaded.error().where, "manifest");
+      else
+        error(r.line, "manifest", "cannot use the take manifest " + mpath + ": " + loaded.error().format(), "manifest");
+    } else {
+      manifest = std::move(loaded).value();
+    }
+    std::map<std::string, std::set<std::string>> joints_of_take;  // take id -> joint names
+    auto joints = [&](const ManifestTake& t) -> const std::set<std::string>& {
+      auto it = joints_of_take.find(t.id);
+      if (it != joints_of_take.end()) return it->second;
+      std::set<std::string> names;
+      if (auto b = read_bvh(t.path); b.ok())
+        for (const auto& j : b->joints) names.insert(j.name);
+      return joints_of_take.emplace(t.id, std::move(names)).first->second;
+    };
+    std::map<std::string, int> ids;
+    std::set<std::string> hashed;
+    for (const auto& c : r.clips) {
+      if (auto [it, fresh] = ids.emplace(c.id, c.line); !fresh)
+        error(c.line, "duplicate-id", "clip id '" + c.id + "' is already used at line " + std::to_string(it->second), "id");
+      if (!bv::is_action(c.action))
+        error(c.line, "unknown-action", "clip '" + c.id + "': action '" + c.action + "' is not in the vocabulary (docs/annotations.md)", "action");
+      std::set<std::string> seen;
+      for (const auto& a : c.attributes) {
+        if (!bv::is_attribute(a.name))
+          error(a.line, "unknown-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is not in the vocabulary", "name");
+        if (!seen.insert(a.name).second)
+          error(a.line, "duplicate-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is given twice", "name");
+        if (!std::isfinite(a.weight))
+          error(a.line, "non-finite-weight", "clip '" + c.id + "': the weight of '" + a.name + "' is not finite", "weight");
+      }
+      if (c.derived) continue;
+      const ManifestTake* take = manifest.find(c.take);
+      if (!take) {
+        if (loaded) error(c.line, "unknown-take", "clip '" + c.id + "': take '" + c.take + "' is not in " + mpath, "take");
+        continue;
+      }
+      if (opt.check_hashes && hashed.insert(take->id).second) check_take_file(*take, c.line, "take");
+      const double rate = take->frame_rate, duration = take->duration();
+      const double start = c.start.seconds(rate), end = c.end.seconds(rate);
+      if (!(start < end))
+        error(c.line, "empty-clip", "clip '" + c.id + "': start " + fmt(start) + " s is not before end " + fmt(end) + " s", "start");
+      if (end > duration + 0.5 / rate)
+        error(c.line, "clip-outside-take", "clip '" + c.id + "': end " + fmt(end) + " s is past the end of take '" + take->id +
+                                                "' (" + fmt(duration) + " s)", "end");
+      for (const auto& e : c.events) {
+        const double t = e.time.seconds(rate);
+        if (t < start - 1e-9 || t > end + 1e-9)
+          error(e.line, "event-outside-clip", "clip '" + c.id + "': " + e.type + " event at " + fmt(t) + " s lies outside the clip (" +
+                                                  fmt(start) + "-" + fmt(end) + " s)", "time");
+        if ((e.type == "impact" || e.type == "contact" || e.type == "lift") && e.joint.empty())
+          error(e.line, "event-joint", "clip '" + c.id + "': a " + e.type + " event names its joint", "type");
+        if (e.type == "impact" && e.target.empty())
+          error(e.line, "event-target", "clip '" + c.id + "': an impact event names its target (head or body)", "type");
+        if (!e.joint.empty()) {
+          const auto& names = joints(*take);
+          if (!names.empty() && !names.count(e.joint))
+            error(e.line, "unknown-joint", "clip '" + c.id + "': joint '" + e.joint + "' is not in take '" + take->id + "'", "joint");
+        }
+      }
+    }
+    // Derived clips: their source exists, no cycles, and their parameters.
+    for (const auto& c : r.clips) {
+      if (!c.derived) continue;
+      if (!r.find(c.from)) {
+        error(c.line, "unknown-source", "derived clip '" + c.id + "': no clip '" + c.from + "' to derive it from", "from");
+        continue;
+      }
+      std::set<std::string> seen{c.id};
+      std::string chain = c.id;
+      for (const ClipSpec* s = r.find(c.from); s; s = s->derived ? r.find(s->from) : nullptr) {
+        chain += " -> " + s->id;
+        if (!seen.insert(s->id).second) {
+          if (s->id == c.id) error(c.line, "derivation-cycle", "derived clip '" + c.id + "' derives from itself (" + chain + ")", "from");
+          break;
+        }
+      }
+      if (c.method == "yawWarp" && !(c.angle && std::isfinite(*c.angle)))
+        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': yawWarp needs a finite angle (degrees)", "method");
+      if (c.method == "retime" && !(c.factor && std::isfinite(*c.factor) && *c.factor > 0))
+        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': retime needs a positive factor", "method");
+      if (!c.events.empty())
+        warning(c.events.front().line, "derived-events", "derived clip '" + c.id + "': events are derived from the source clip; these are ignored");
+    }
+    if (opt.check_coverage) {
+      std::set<std::string> performed;
+      for (const auto& c : r.clips) performed.insert(c.action);
+      const bool draft = xml_attr(doc.root(), "draft") == "true" || xml_attr(doc.root(), "draft") == "1";
+      for (const auto& a : bv::kActions) {
+        if (performed.count(std::string(a.name))) continue;
+        const std::string who = std::string(a.needed_by) + (a.needed_by == "bout" ? " simulation" : " routine");
+        if (a.required)
+          add(doc.at_line(r.line, draft ? Severity::Warning : Severity::Error,
+                          "no clip performs '" + std::string(a.name) + "', which the " + who + " needs"),
+              "missing-action");
+        else
+          add(doc.at_line(r.line, Severity::Warning,
+                          "no clip performs '" + std::string(a.name) + "': the " + who + " will play '" +
+                              std::string(a.fallback) + "' instead"),
+              "optional-action");
+      }
+    }
+  }
+
+  void profile() {
+    Profile p = read_profile(doc);
+    auto finite = [&](double v, int line, const char* what, const char* attr) {
+      if (!std::isfinite(v)) error(line, "non-finite", std::string(what) + " is not finite", attr);
+    };
+    finite(p.energy.max, p.energy.line, "energy max", "max");
+    finite(p.energy.move_drain_per_second, p.energy.line, "moveDrainPerSecond", "moveDrainPerSecond");
+    finite(p.energy.punch_drain, p.energy.line, "punchDrain", "punchDrain");
+    finite(p.energy.rest_recovery_per_second, p.energy.line, "restRecoveryPerSecond", "restRecoveryPerSecond");
+    finite(p.energy.land_boost, p.energy.line, "landBoost", "landBoost");
+    if (p.energy.start > p.energy.max)
+      error(p.energy.line, "range", "energy start " + fmt(p.energy.start) + " exceeds max " + fmt(p.energy.max), "start");
+    if (!(p.energy.tired < p.energy.max))
+      error(p.energy.line, "range", "the tired threshold " + fmt(p.energy.tired) + " must lie below max " + fmt(p.energy.max), "tired");
+    if (p.learning.present) {
+      const auto& l = p.learning;
+      for (double v : {l.reward_step, l.punish_step, l.min_alpha, l.max_alpha})
+        if (!std::isfinite(v)) error(l.line, "non-finite", "a learning parameter is not finite", "rewardStep");
+      if (!(l.min_alpha <= 1 && l.max_alpha >= 1))
+        error(l.line, "range", "the adjustment bounds must hold 1 (minAlpha " + fmt(l.min_alpha) + ", maxAlpha " + fmt(l.max_alpha) + ")", "minAlpha");
+    }
+    for (const auto& a : p.adjustments) {
+      if (p.learning.present && (a.alpha < p.learning.min_alpha || a.alpha > p.learning.max_alpha))
+        error(a.line, "range", "adjustment " + fmt(a.alpha) + " lies outside the learning bounds", "alpha");
+      if (!bv::is_condition(a.condition))
+        error(a.line, "unknown-condition", "adjustment of unknown condition '" + a.condition + "'", "condition");
+      if (!std::isfinite(a.alpha)) error(a.line, "non-finite", "adjustment alpha is not finite", "alpha");
+    }
+  }
+
+  void intention_tree() {
+    IntentionTree t = read_intention_tree(doc);
+    std::set<std::string> chosen;
+    // Walk every path: names known, and no condition tested twice on one path.
+    std::vector<std::pair<int, std::vector<std::string>>> stack{{0, {}}};
+    while (!stack.empty() && !t.nodes.empty()) {
+      auto [i, path] = stack.back();
+      stack.pop_back();
+      const auto& n = t.nodes[i];
+      if (n.leaf) {
+        if (!bv::is_intention(n.name)) error(n.line, "unknown-intention", "unknown intention '" + n.name + "'", "name");
+        chosen.insert(n.name);
+        continue;
+      }
+      if (!bv::is_condition(n.name)) error(n.line, "unknown-condition", "unknown condition '" + n.name + "'", "condition");
+      else if (std::find(path.begin(), path.end(), n.name) != path.end())
+        warning(n.line, "repeated-condition", "condition '" + n.name + "' is tested again on the same path", "condition");
+      path.push_back(n.name);
+      if (n.then_child >= 0) stack.push_back({n.then_child, path});
+      if (n.else_child >= 0) stack.push_back({n.else_child, path});
+    }
+    for (const auto& i : bv::kIntentions)
+      if (!chosen.count(std::string(i.name)))
+        warning(t.nodes.empty() ? 0 : t.nodes[0].line, "unreachable-intention",
+                "intention '" + std::string(i.name) + "' is never chosen: its behaviour routine would never run");
+  }
+
+  static std::string fmt(double v) { return format_number(v, "%.3f"); }
+};
+
+}  // namespace
+
+Result<LintResult> lint_file(const std::string& path, const LintOptions& options) {
+  auto text = read_file(path);
+  if (!text) return text.error();
+  LintResult res;
+  res.path = path;
+  auto doc = XmlDocument::parse(std::move(text).value(), path);
+  for (const auto& d : doc.parse_findings()) res.findings.push_back({d, "xml"});
+  if (!doc.root()) return res;
+  res.kind = xml_name(doc.root());
+  std::string_view xsd = schema_for(res.kind);
+  if (xsd.empty()) {
+    res.findings.push_back({doc.at(doc.root(), Severity::Error,
+                                   "unknown annotation file: root element <" + res.kind +
+                                       "> (expected takes, repertoire, profile or intentionTree)"),
+                            "unknown-kind"});
+    res.kind.clear();
+    return res;
+  }
+  std::vector<Diagnostic> schema_findings;
+  static const std::map<std::string, const char*> names = {
+      {"takes", "takes.xsd"}, {"repertoire", "repertoire.xsd"}, {"profile", "profile.xsd"}, {"intentionTree", "intention_tree.xsd"}};
+  doc.validate(xsd, names.at(res.kind), schema_findings);
+  for (auto& d : schema_findings) res.findings.push_back({std::move(d), "schema"});
+  if (!schema_findings.empty()) return res;  // semantic checks assume a valid document
+  Linter l{doc, options, res};
+  if (res.kind == "takes") l.manifest();
+  else if (res.kind == "repertoire") l.repertoire();
+  else if (res.kind == "profile") l.profile();
+  else l.intention_tree();
+  return res;
+}
+
+nlohmann::json to_json(const std::vector<LintResult>& results) {
+  nlohmann::json files = nlohmann::json::array();
+  int errors = 0, warnings = 0;
+  for (const auto& r : results) {
+    nlohmann::json f = nlohmann::json::array();
+    for (const auto& x : r.findings)
+      f.push_back({{"line", x.where.line},
+                   {"column", x.where.column},
+                   {"severity", x.where.severity == Severity::Error ? "error" : x.where.severity == Severity::Warning ? "warning" : "note"},
+                   {"code", x.code},
+                   {"message", x.where.message},
+                   {"text", x.where.format()}});
+    errors += r.errors();
+    warnings += r.warnings();
+    files.push_back({{"path", r.path}, {"kind", r.kind}, {"errors", r.errors()}, {"warnings", r.warnings()}, {"findings", f}});
+  }
+  return {{"files", files}, {"errors", errors}, {"warnings", warnings}};
+}
+
+}  // namespace ringside::pipeline

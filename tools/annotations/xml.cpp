@@ -1,0 +1,223 @@
+#include "ringside/annotations/xml.hpp"
+
+#include <libxml/parser.h>
+#include <libxml/xmlschemas.h>
+
+#include <cstring>
+
+namespace ringside::pipeline {
+
+struct XmlErrorSink {
+  const XmlDocument* doc;
+  std::vector<Diagnostic>* out;
+  const char* prefix;
+
+  static void handle(void* ctx, xmlErrorPtr e) {
+    auto* self = static_cast<XmlErrorSink*>(ctx);
+    if (!e || e->level == XML_ERR_NONE) return;
+    std::string msg = e->message ? e->message : "unknown XML error";
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+    Diagnostic d;
+    d.path = self->doc->path_;
+    d.line = e->line;
+    d.column = e->int2 > 0 ? e->int2 : 0;
+    if (d.column == 0 && e->node) {
+      auto* n = static_cast<xmlNode*>(e->node);
+      if (n->type == XML_ELEMENT_NODE && n->name)
+        d.column = self->doc->column_of(d.line, "<" + std::string(reinterpret_cast<const char*>(n->name)));
+    }
+    d.severity = e->level == XML_ERR_WARNING ? Severity::Warning : Severity::Error;
+    d.message = std::string(self->prefix) + msg;
+    self->out->push_back(std::move(d));
+  }
+};
+
+namespace {
+
+// The first element with more than kMaxXmlAttributes attributes, as (line, column), or (0, 0).
+// libxml2 checks attributes for duplicates pairwise, so 10^5 of them take most of a minute: they are
+// refused before it sees them. Comments, CDATA and processing instructions are skipped.
+std::pair<int, int> element_with_too_many_attributes(std::string_view t) {
+  int line = 1;
+  size_t line_start = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] == '\n') { ++line; line_start = i + 1; continue; }
+    if (t[i] != '<') continue;
+    auto skip_to = [&](std::string_view end) {
+      const size_t e = t.find(end, i);
+      const size_t stop = e == std::string_view::npos ? t.size() : e + end.size();
+      for (size_t k = i; k < stop; ++k)
+        if (t[k] == '\n') { ++line; line_start = k + 1; }
+      i = stop - 1;
+    };
+    if (t.substr(i, 4) == "<!--") { skip_to("-->"); continue; }
+    if (t.substr(i, 9) == "<![CDATA[") { skip_to("]]>"); continue; }
+    if (t.substr(i, 2) == "<?" || t.substr(i, 2) == "<!") { skip_to(">"); continue; }
+    const int tag_line = line, tag_col = static_cast<int>(i - line_start) + 1;
+    int attributes = 0;
+    char quote = 0;
+    size_t k = i + 1;
+    for (; k < t.size(); ++k) {
+      const char c = t[k];
+      if (c == '\n') { ++line; line_start = k + 1; }
+      if (quote) { if (c == quote) quote = 0; continue; }
+      if (c == '"' || c == '\'') quote = c;
+      else if (c == '=') ++attributes;
+      else if (c == '>') break;
+    }
+    if (attributes > kMaxXmlAttributes) return {tag_line, tag_col};
+    i = k;
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+XmlDocument XmlDocument::parse(std::string text, std::string path) {
+  XmlDocument d;
+  d.path_ = std::move(path);
+  d.text_ = std::move(text);
+  std::string_view all(d.text_);
+  size_t start = 0;
+  while (start <= all.size()) {
+    size_t nl = all.find('\n', start);
+    if (nl == std::string_view::npos) { d.lines_.push_back(all.substr(start)); break; }
+    d.lines_.push_back(all.substr(start, nl - start));
+    start = nl + 1;
+  }
+  if (d.text_.size() > kMaxXmlBytes) {
+    d.findings_.push_back({d.path_, 0, 0, Severity::Error,
+                           "is larger than the limit of " + std::to_string(kMaxXmlBytes >> 20) +
+                               " MiB for an annotation file (docs/reliability.md)"});
+    return d;
+  }
+  if (auto [line, col] = element_with_too_many_attributes(d.text_); line > 0) {
+    d.findings_.push_back({d.path_, line, col, Severity::Error,
+                           "an element with more than " + std::to_string(kMaxXmlAttributes) +
+                               " attributes (the limit for an annotation file, docs/reliability.md)"});
+    return d;
+  }
+  XmlErrorSink sink{&d, &d.findings_, "XML: "};
+  xmlSetStructuredErrorFunc(&sink, &XmlErrorSink::handle);
+  // NONET: never fetch anything; no NOENT/DTDLOAD: no entity expansion or external DTDs.
+  d.doc_ = xmlReadMemory(d.text_.data(), static_cast<int>(d.text_.size()), d.path_.c_str(), nullptr,
+                         XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOWARNING);
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (!d.doc_ && d.findings_.empty())
+    d.findings_.push_back({d.path_, 0, 0, Severity::Error, "XML: not a well-formed document"});
+  return d;
+}
+
+XmlDocument::XmlDocument(XmlDocument&& o) noexcept
+    : path_(std::move(o.path_)), text_(std::move(o.text_)), lines_(std::move(o.lines_)), doc_(o.doc_),
+      findings_(std::move(o.findings_)) {
+  o.doc_ = nullptr;
+}
+
+XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
+  if (this != &o) {
+    if (doc_) xmlFreeDoc(doc_);
+    path_ = std::move(o.path_);
+    text_ = std::move(o.text_);
+    lines_ = std::move(o.lines_);
+    doc_ = o.doc_;
+    findings_ = std::move(o.findings_);
+    o.doc_ = nullptr;
+  }
+  return *this;
+}
+
+XmlDocument::~XmlDocument() {
+  if (doc_) xmlFreeDoc(doc_);
+}
+
+xmlNode* XmlDocument::root() const { return doc_ ? xmlDocGetRootElement(doc_) : nullptr; }
+
+void XmlDocument::validate(std::string_view xsd, const char* schema_name, std::vector<Diagnostic>& out) const {
+  if (!doc_) return;
+  XmlErrorSink schema_sink{this, &out, "internal schema error: "};
+  xmlSetStructuredErrorFunc(&schema_sink, &XmlErrorSink::handle);
+  xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()));
+  xmlSchemaPtr schema = pc ? xmlSchemaParse(pc) : nullptr;
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (pc) xmlSchemaFreeParserCtxt(pc);
+  if (!schema) {
+    out.push_back({path_, 0, 0, Severity::Error, std::string("cannot load the built-in schema ") + schema_name});
+    return;
+  }
+  xmlSchemaValidCtxtPtr vc = xmlSchemaNewValidCtxt(schema);
+  const std::string prefix = std::string(schema_name) + ": ";
+  XmlErrorSink sink{this, &out, prefix.c_str()};
+  xmlSchemaSetValidStructuredErrors(vc, &XmlErrorSink::handle, &sink);
+  xmlSchemaValidateDoc(vc, doc_);
+  xmlSchemaFreeValidCtxt(vc);
+  xmlSchemaFree(schema);
+}
+
+int XmlDocument::column_of(int line, std::string_view needle) const {
+  if (line <= 0 || line > static_cast<int>(lines_.size())) return 0;
+  auto at = lines_[line - 1].find(needle);
+  return at == std::string_view::npos ? 0 : static_cast<int>(at) + 1;
+}
+
+Diagnostic XmlDocument::at_line(int line, Severity s, std::string message, const char* attribute) const {
+  Diagnostic d;
+  d.path = path_;
+  d.line = line;
+  d.severity = s;
+  d.message = std::move(message);
+  if (attribute) d.column = column_of(line, std::string(attribute) + "=");
+  if (d.column == 0 && line > 0 && line <= static_cast<int>(lines_.size())) {
+    auto first = lines_[line - 1].find_first_not_of(" \t");
+    d.column = first == std::string_view::npos ? 0 : static_cast<int>(first) + 1;
+  }
+  return d;
+}
+
+Diagnostic XmlDocument::at(const xmlNode* node, Severity s, std::string message, const char* attribute) const {
+  Diagnostic d;
+  d.path = path_;
+  d.line = xml_line(node);
+  d.severity = s;
+  d.message = std::move(message);
+  if (attribute) d.column = column_of(d.line, std::string(attribute) + "=");
+  if (d.column == 0 && node && node->name) d.column = column_of(d.line, "<" + xml_name(node));
+  return d;
+}
+
+std::string xml_name(const xmlNode* n) { return n && n->name ? reinterpret_cast<const char*>(n->name) : ""; }
+
+bool xml_has(const xmlNode* n, const char* attribute) {
+  return n && xmlHasProp(n, reinterpret_cast<const xmlChar*>(attribute)) != nullptr;
+}
+
+std::string xml_attr(const xmlNode* n, const char* attribute, const std::string& fallback) {
+  if (!n) return fallback;
+  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(attribute));
+  if (!v) return fallback;
+  std::string s(reinterpret_cast<const char*>(v));
+  xmlFree(v);
+  return s;
+}
+
+std::string xml_text(const xmlNode* n) {
+  if (!n) return "";
+  xmlChar* v = xmlNodeGetContent(n);
+  if (!v) return "";
+  std::string s(reinterpret_cast<const char*>(v));
+  xmlFree(v);
+  size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::vector<xmlNode*> xml_children(const xmlNode* n, const char* name) {
+  std::vector<xmlNode*> out;
+  if (!n) return out;
+  for (xmlNode* c = n->children; c; c = c->next)
+    if (c->type == XML_ELEMENT_NODE && (!name || xml_name(c) == name)) out.push_back(c);
+  return out;
+}
+
+int xml_line(const xmlNode* n) { return n ? static_cast<int>(xmlGetLineNo(n)) : 0; }
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,244 @@
+#include "ringside/infra/file_io.hpp"
+
+#include <openssl/evp.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/uio.h>
+#include <climits>
+#include <algorithm>
+#include <vector>
+#include <unistd.h>
+#include <signal.h>
+#include <cstdlib>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <new>
+#include <utility>
+
+namespace ringside::pipeline {
+
+Result<MappedFile> MappedFile::open(const std::string& path) {
+  size_t size = 0;
+  auto fd = open_input_file(path, size);
+  if (!fd) return fd.error();
+  MappedFile f;
+  f.size_ = size;
+  if (f.size_ > 0) {
+    void* p = ::mmap(nullptr, f.size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, *fd, 0);
+    if (p == MAP_FAILED) {
+      int err = errno;
+      ::close(*fd);
+      return Error::io(path, std::string("cannot read: ") + std::strerror(err));
+    }
+    f.data_ = static_cast<const char*>(p);
+    f.mapped_ = true;
+  }
+  ::close(*fd);
+  return f;
+}
+
+MappedFile::MappedFile(MappedFile&& o) noexcept : data_(o.data_), size_(o.size_), mapped_(o.mapped_) {
+  o.data_ = nullptr;
+  o.size_ = 0;
+  o.mapped_ = false;
+}
+
+MappedFile& MappedFile::operator=(MappedFile&& o) noexcept {
+  if (this != &o) {
+    this->~MappedFile();
+    new (this) MappedFile(std::move(o));
+  }
+  return *this;
+}
+
+MappedFile::~MappedFile() {
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
+}
+
+Result<std::string> read_file(const std::string& path) { return read_input_file(path); }
+
+namespace {
+
+// Removes ".BASE.PID[.XXXXXX].tmp" files in `dir` whose writer (PID) is no longer running: what a
+// run killed between creating its temporary and renaming it left behind.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& base) {
+  std::error_code ec;
+  const std::string prefix = "." + base + ".";
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= prefix.size() + 4 || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    const size_t digits = rest.find_first_not_of("0123456789");
+    if (digits == 0 || (digits != std::string::npos && rest[digits] != '.')) continue;
+    const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      std::filesystem::remove(e.path(), ec);
+  }
+}
+
+// The name part of `target`'s temporaries: its file name, cut so that ".BASE.PID.XXXXXX.tmp" fits
+// within NAME_MAX.
+std::string temporary_base(const std::filesystem::path& target, const std::string& pid) {
+  std::string base = target.filename().string();
+  const size_t extra = 1 + 1 + pid.size() + 7 + 4;  // ".", ".PID", ".XXXXXX", ".tmp"
+  if (base.size() + extra > NAME_MAX) base.resize(NAME_MAX - extra);
+  return base;
+}
+
+std::filesystem::path folder_of(const std::filesystem::path& target) {
+  return target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+}
+
+}  // namespace
+
+Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
+  if (output.empty()) return Error::usage("the output path is empty (-o \"\"); name a file to write");
+  struct stat out {};
+  if (::lstat(output.c_str(), &out) != 0) {
+    if (errno == ENOENT) {  // a new file (a killed run may still have left its temporary)
+      remove_stale_temporaries(folder_of(output), temporary_base(output, std::to_string(::getpid())));
+      return {};
+    }
+    return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
+  }
+  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
+  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
+  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
+  if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  for (auto in : inputs) {
+    struct stat st {};
+    if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
+      return Error::usage(output, "is the same file as the input " + std::string(in) + "; writing it would destroy the source: name another output");
+  }
+  // What a killed run left behind goes as soon as the next run starts (docs/reliability.md).
+  remove_stale_temporaries(folder_of(output), temporary_base(output, std::to_string(::getpid())));
+  return {};
+}
+
+
+// Writes `pieces` to a new temporary beside `path` and returns its name; nothing is left behind on
+// failure.
+Result<std::string> stage_temporary(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
+  namespace fs = std::filesystem;
+  if (auto st = check_output(path); !st) return st.error();
+  fs::path target(path);
+  fs::path dir = folder_of(target);
+  // ".NAME.PID.XXXXXX.tmp" within NAME_MAX: a long name is cut (the temporary is renamed away
+  // anyway). The PID lets a later run remove what a killed one left behind.
+  const std::string pid = std::to_string(::getpid());
+  const std::string base = temporary_base(target, pid);
+  std::string tmpl = (dir / ("." + base + "." + pid + ".XXXXXX.tmp")).string();
+  int fd = mkstemps(tmpl.data(), 4);
+  if (fd < 0) return Error::io(path, std::string("cannot write: ") + std::strerror(errno));
+  auto fail = [&](int err) -> Error {
+    ::close(fd);
+    std::remove(tmpl.c_str());
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  };
+  // writev in batches of IOV_MAX, resuming after short writes.
+  std::vector<iovec> iov;
+  iov.reserve(pieces.size());
+  for (auto p : pieces)
+    if (!p.empty()) iov.push_back({const_cast<std::uint8_t*>(p.data()), p.size()});
+  size_t at = 0;
+  while (at < iov.size()) {
+    int n = static_cast<int>(std::min<size_t>(iov.size() - at, IOV_MAX));
+    ssize_t w = ::writev(fd, iov.data() + at, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return fail(errno);
+    }
+    size_t left = static_cast<size_t>(w);
+    while (at < iov.size() && left >= iov[at].iov_len) left -= iov[at++].iov_len;
+    if (left > 0) {
+      iov[at].iov_base = static_cast<std::uint8_t*>(iov[at].iov_base) + left;
+      iov[at].iov_len -= left;
+    }
+  }
+  // No fsync: the rename is what makes the output all-or-nothing for readers; durability across a
+  // power cut is not worth tens of milliseconds on every pipeline stage.
+  // mkstemp creates 0600; give the output the usual permissions (subject to the umask).
+  mode_t mask = ::umask(0);
+  ::umask(mask);
+  if (::fchmod(fd, 0666 & ~mask) != 0) return fail(errno);
+  if (::close(fd) != 0) {
+    int err = errno;
+    std::remove(tmpl.c_str());
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  }
+  return tmpl;
+}
+
+Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces) {
+  auto tmp = stage_temporary(path, pieces);
+  if (!tmp) return tmp.error();
+  if (std::rename(tmp->c_str(), path.c_str()) != 0) {
+    int err = errno;
+    std::remove(tmp->c_str());
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  }
+  return {};
+}
+
+Status OutputSet::add(const std::string& path, std::string_view bytes) {
+  std::span<const std::uint8_t> one[1] = {
+      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())};
+  auto tmp = stage_temporary(path, std::span<const std::span<const std::uint8_t>>(one));
+  if (!tmp) {
+    discard();
+    return tmp.error();
+  }
+  staged_.push_back({path, std::move(tmp).value()});
+  return {};
+}
+
+Status OutputSet::commit() {
+  for (size_t i = 0; i < staged_.size(); ++i)
+    if (std::rename(staged_[i].second.c_str(), staged_[i].first.c_str()) != 0) {
+      const int err = errno;
+      const std::string failed = staged_[i].first;
+      staged_.erase(staged_.begin(), staged_.begin() + static_cast<long>(i));  // those are in place now
+      discard();
+      return Error::io(failed, std::string("cannot write: ") + std::strerror(err));
+    }
+  staged_.clear();
+  return {};
+}
+
+void OutputSet::discard() {
+  for (const auto& [target, tmp] : staged_) std::remove(tmp.c_str());
+  staged_.clear();
+}
+
+Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {
+  std::span<const std::uint8_t> one[1] = {bytes};
+  return write_file_atomic(path, std::span<const std::span<const std::uint8_t>>(one));
+}
+
+Status write_file_atomic(const std::string& path, std::string_view text) {
+  return write_file_atomic(
+      path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                          text.size()));
+}
+
+std::string sha256_hex(std::string_view bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &len, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  out.reserve(len * 2);
+  for (unsigned i = 0; i < len; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,76 @@
+// Whole-file reads, atomic writes and content hashes.
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ringside/core/error.hpp"
+#include "ringside/core/file.hpp"
+
+namespace ringside::pipeline {
+
+// A read-only view of a whole file, memory-mapped (no copy; pages come from the page cache).
+class MappedFile {
+ public:
+  static Result<MappedFile> open(const std::string& path);
+  MappedFile() = default;
+  MappedFile(MappedFile&& o) noexcept;
+  MappedFile& operator=(MappedFile&& o) noexcept;
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile();
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  size_t size_ = 0;
+  bool mapped_ = false;
+};
+
+// Reads a whole regular file (read_input_file): an unreadable path, a device, FIFO, socket or
+// directory is an Io error "path: error: cannot read: <reason>" (nothing is read from it, and a FIFO
+// cannot block the open); a file over kMaxInputBytes is a BadInput error.
+Result<std::string> read_file(const std::string& path);
+
+// Whether `output` may be written: a path is given, and it is not a symbolic link, a device, a FIFO,
+// a directory or a read-only file (each refused rather than replaced by a regular file), nor the
+// same file as any of `inputs` (same device and inode: writing would destroy the source).
+// write_file_atomic checks all but the inputs; commands call this before any work.
+Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs = {});
+
+// Writes `bytes` to `path` atomically: a temporary file beside it, flushed, then renamed over the
+// target. On any failure the temporary is removed and no file appears at `path`. The temporary's
+// name stays within NAME_MAX however long the target's is.
+Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
+// Same, for content given as consecutive pieces (written with writev, never concatenated).
+Status write_file_atomic(const std::string& path, std::span<const std::span<const std::uint8_t>> pieces);
+Status write_file_atomic(const std::string& path, std::string_view text);
+
+// Several outputs of one command, written all or none (docs/reliability.md): each add() stages a
+// temporary beside its target (checked as write_file_atomic does); commit() renames them all into
+// place. A failed add, or an OutputSet destroyed before commit, removes every temporary, so no
+// output is replaced. (A rename failing part-way through commit, which needs a full disk's worth
+// of bad luck after every byte is written, leaves the earlier outputs in place and says which.)
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet() { discard(); }
+  Status add(const std::string& path, std::string_view bytes);
+  Status commit();
+  void discard();
+
+ private:
+  std::vector<std::pair<std::string, std::string>> staged_;  // target, temporary
+};
+
+// Lower-case hexadecimal SHA-256 of the bytes.
+std::string sha256_hex(std::string_view bytes);
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,504 @@
+// The mesh work done with OpenMesh: half-edge checks, cleanup, decimation, normals and file I/O.
+#include <algorithm>
+#include <cmath>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <glm/geometric.hpp>
+
+#include "ringside/infra/file_io.hpp"
+#include "ringside/mesh/mesh.hpp"
+#include "ringside/infra/format.hpp"
+
+namespace ringside::pipeline {
+
+namespace {
+
+struct Traits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+
+bool degenerate(const TriangleMesh& m, const std::array<std::uint32_t, 3>& t) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const glm::dvec3 n = glm::cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]);
+  return 0.5 * glm::length(n) < 1e-12;
+}
+
+// Builds the OpenMesh mesh; returns the number of faces it refused (non-manifold configurations).
+size_t to_openmesh(const TriangleMesh& m, OMesh& om) {
+  std::vector<OMesh::VertexHandle> vh(m.vertices.size());
+  for (size_t i = 0; i < m.vertices.size(); ++i)
+    vh[i] = om.add_vertex(OMesh::Point(m.vertices[i].x, m.vertices[i].y, m.vertices[i].z));
+  size_t rejected = 0;
+  for (const auto& t : m.triangles) {
+    if (t[0] >= vh.size() || t[1] >= vh.size() || t[2] >= vh.size() || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++rejected;
+      continue;
+    }
+    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++rejected;
+  }
+  return rejected;
+}
+
+TriangleMesh from_openmesh(const OMesh& om) {
+  TriangleMesh m;
+  std::vector<std::uint32_t> remap(om.n_vertices(), UINT32_MAX);
+  for (auto v : om.vertices()) {
+    if (om.has_vertex_status() && om.status(v).deleted()) continue;
+    remap[v.idx()] = static_cast<std::uint32_t>(m.vertices.size());
+    const auto& p = om.point(v);
+    m.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (auto f : om.faces()) {
+    if (om.has_face_status() && om.status(f).deleted()) continue;
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (auto v : om.fv_range(f)) t[k++] = remap[v.idx()];
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+// Face labels of connected pieces (through shared vertices), numbered in face order.
+std::vector<int> face_components(const TriangleMesh& m, size_t* count) {
+  std::vector<int> parent(m.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const auto& t : m.triangles) {
+    int a = find(t[0]);
+    for (int k = 1; k < 3; ++k) {
+      int b = find(t[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b), a = std::min(a, b);
+    }
+  }
+  std::map<int, int> label;
+  std::vector<int> out(m.triangles.size());
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    const int r = find(m.triangles[i][0]);
+    auto it = label.try_emplace(r, static_cast<int>(label.size())).first;
+    out[i] = it->second;
+  }
+  if (count) *count = label.size();
+  return out;
+}
+
+}  // namespace
+
+MeshCheck check_mesh(const TriangleMesh& m) {
+  MeshCheck c;
+  c.vertices = m.vertices.size();
+  c.faces = m.triangles.size();
+  for (const auto& t : m.triangles)
+    if (t[0] >= m.vertices.size() || t[1] >= m.vertices.size() || t[2] >= m.vertices.size() || degenerate(m, t))
+      ++c.degenerate_faces;
+  OMesh om;
+  c.rejected_faces = to_openmesh(m, om);
+  for (auto e : om.edges())
+    if (om.is_boundary(e)) ++c.boundary_edges;
+  for (auto v : om.vertices()) {
+    if (om.is_isolated(v)) ++c.unreferenced_vertices;
+    else if (!om.is_manifold(v)) ++c.nonmanifold_vertices;
+  }
+  bool indices_ok = true;
+  for (const auto& t : m.triangles) indices_ok = indices_ok && t[0] < m.vertices.size() && t[1] < m.vertices.size() && t[2] < m.vertices.size();
+  if (indices_ok) face_components(m, &c.components);
+  return c;
+}
+
+TriangleMesh weld_vertices(const TriangleMesh& m, double tol) {
+  // Quantize to a grid of cell `tol` and merge vertices that land in the same or a touching cell.
+  std::map<std::array<long long, 3>, std::uint32_t> cells;
+  std::vector<std::uint32_t> remap(m.vertices.size());
+  TriangleMesh out;
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    const auto& p = m.vertices[i];
+    const std::array<long long, 3> key{std::llround(p.x / tol), std::llround(p.y / tol), std::llround(p.z / tol)};
+    std::uint32_t found = UINT32_MAX;
+    for (int dx = -1; dx <= 1 && found == UINT32_MAX; ++dx)
+      for (int dy = -1; dy <= 1 && found == UINT32_MAX; ++dy)
+        for (int dz = -1; dz <= 1 && found == UINT32_MAX; ++dz) {
+          auto it = cells.find({key[0] + dx, key[1] + dy, key[2] + dz});
+          if (it != cells.end() && glm::distance(out.vertices[it->second], p) <= tol) found = it->second;
+        }
+    if (found == UINT32_MAX) {
+      found = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back(p);
+      cells.emplace(key, found);
+    }
+    remap[i] = found;
+  }
+  for (const auto& t : m.triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  out.face_labels = m.face_labels;
+  return out;
+}
+
+TriangleMesh remove_small_components(const TriangleMesh& m, size_t min_faces) {
+  size_t n = 0;
+  const auto label = face_components(m, &n);
+  std::vector<size_t> size(n, 0);
+  for (int l : label) ++size[l];
+  TriangleMesh out;
+  std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
+  for (size_t i = 0; i < m.triangles.size(); ++i) {
+    if (size[label[i]] < min_faces) continue;
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      auto& r = remap[m.triangles[i][k]];
+      if (r == UINT32_MAX) {
+        r = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back(m.vertices[m.triangles[i][k]]);
+      }
+      t[k] = r;
+    }
+    out.triangles.push_back(t);
+    if (m.face_labels.size() == m.triangles.size()) out.face_labels.push_back(m.face_labels[i]);
+  }
+  return out;
+}
+
+TriangleMesh decimate(const TriangleMesh& input, size_t target_faces) {
+  if (input.triangles.size() <= target_faces) return input;
+  const TriangleMesh& pre = input;
+  const bool labelled = pre.face_labels.size() == pre.triangles.size();
+  OMesh om;
+  to_openmesh(pre, om);
+  OpenMesh::FPropHandleT<int> label;
+  om.add_property(label);
+  om.request_vertex_status();
+  om.request_edge_status();
+  om.request_face_status();
+  for (auto f : om.faces()) om.property(label, f) = labelled ? pre.face_labels[f.idx()] : 0;
+  // Borders between labels are features: their vertices may only slide along them.
+  for (auto e : om.edges()) {
+    if (om.is_boundary(e)) continue;
+    const auto h = om.halfedge_handle(e, 0);
+    if (om.property(label, om.face_handle(h)) == om.property(label, om.opposite_face_handle(h))) continue;
+    om.status(e).set_feature(true);
+    om.status(om.to_vertex_handle(h)).set_feature(true);
+    om.status(om.from_vertex_handle(h)).set_feature(true);
+  }
+  om.request_face_normals();
+  om.update_face_normals();
+  using Decimater = OpenMesh::Decimater::DecimaterT<OMesh>;
+  Decimater dec(om);
+  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
+  dec.add(quadric);
+  dec.add(flipping);
+  dec.module(flipping).set_max_normal_deviation(60.0);
+  dec.initialize();
+  dec.decimate_to_faces(0, target_faces);
+  om.garbage_collection();
+  TriangleMesh out = from_openmesh(om);
+  if (labelled) {
+    for (auto f : om.faces()) out.face_labels.push_back(om.property(label, f));
+  }
+  return out;
+}
+
+std::vector<glm::dvec3> vertex_normals(const TriangleMesh& m) {
+  OMesh om;
+  to_openmesh(m, om);
+  om.request_face_normals();
+  om.request_vertex_normals();
+  om.update_normals();
+  std::vector<glm::dvec3> n(m.vertices.size(), glm::dvec3(0, 1, 0));
+  for (auto v : om.vertices()) {
+    const auto& q = om.normal(v);
+    glm::dvec3 d(q[0], q[1], q[2]);
+    if (glm::length(d) > 0) n[v.idx()] = glm::normalize(d);
+  }
+  return n;
+}
+
+namespace {
+
+// OpenMesh sizes its arrays from a PLY or OFF header's counts before reading a vertex, so a 100-byte
+// file declaring 2*10^9 vertices asks for tens of gigabytes. The counts are checked against the
+// bytes that are there first: every vertex or face takes at least 2 bytes of text or 4 of binary.
+// Lines of a text file from a byte offset, with their 1-based numbers; blank lines and '#' comments
+// are skipped.
+struct LineCursor {
+  std::string_view text;
+  size_t at = 0;
+  int line = 0;
+  bool next(std::string_view& out) {
+    while (at < text.size()) {
+      const size_t nl = std::min(text.find('\n', at), text.size());
+      std::string_view l = text.substr(at, nl - at);
+      at = nl + 1;
+      ++line;
+      while (!l.empty() && (l.front() == ' ' || l.front() == '\t')) l.remove_prefix(1);
+      if (l.empty() || l.front() == '#' || l == "\r") continue;
+      out = l;
+      return true;
+    }
+    return false;
+  }
+};
+
+// OpenMesh's ASCII OFF and PLY readers take a face line's first number as its vertex count and
+// loop or allocate on it unchecked (a count of -9344273 hangs them). Every face line is checked
+// first: a count from 3 to 255, and that many indices on the line, each a whole number below the
+// vertex count (a negative or garbled index sends them past their arrays).
+// OpenMesh reads these files as a stream of numbers, not lines, so a line with one number too many
+// or too few shifts every number after it (a vertex coordinate read as a face's vertex count): each
+// skipped line must hold exactly `tokens_per_line` numbers (0: not checked).
+Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertices, const std::string& path,
+                         int tokens_per_line = 0) {
+  std::string_view l;
+  for (double i = 0; i < skip; ++i) {
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last vertex: truncated?");
+    if (tokens_per_line > 0) {
+      std::istringstream w{std::string(l)};
+      int n = 0;
+      for (std::string t; w >> t; ++n) {
+        char* end = nullptr;
+        (void)std::strtod(t.c_str(), &end);
+        if (*end != '\0') return Error::input(path, c.line, 0, "'" + printable(t.substr(0, 20)) + "' is not a number");
+      }
+      if (n != tokens_per_line)
+        return Error::input(path, c.line, 0, "expected " + std::to_string(tokens_per_line) + " numbers on the line, found " + std::to_string(n));
+    }
+  }
+  for (double f = 0; f < faces; ++f) {
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the file ends before its last face: truncated?");
+    std::istringstream w{std::string(l)};
+    long k = 0;
+    if (!(w >> k) || k < 3 || k > 255)
+      return Error::input(path, c.line, 0, "a face's vertex count must be from 3 to 255, found '" + printable(std::string(l.substr(0, 20))) + "'");
+    for (long v = 0; v < k; ++v) {
+      std::string token;
+      if (!(w >> token)) return Error::input(path, c.line, 0, "the face lists fewer than its " + std::to_string(k) + " vertices");
+      char* end = nullptr;
+      const double index = std::strtod(token.c_str(), &end);
+      if (*end != '\0' || token.find_first_not_of("0123456789") != std::string::npos || !(index < vertices))
+        return Error::input(path, c.line, 0, "vertex index '" + printable(token.substr(0, 20)) + "' is not a whole number below the " +
+                                                 format_number(vertices, "%.0f") + " vertices");
+    }
+    int extra = 0;  // an optional colour (3 or 4 numbers)
+    for (std::string t; w >> t; ++extra) {
+      char* end = nullptr;
+      (void)std::strtod(t.c_str(), &end);
+      if (*end != '\0') return Error::input(path, c.line, 0, "'" + printable(t.substr(0, 20)) + "' after the face's vertices is not a number");
+    }
+    if (extra != 0 && extra != 3 && extra != 4)
+      return Error::input(path, c.line, 0, "a face line holds its vertices and at most a colour (3 or 4 numbers), found " +
+                                               std::to_string(extra) + " more numbers");
+  }
+  return {};
+}
+
+Status check_mesh_header(std::string_view bytes, const std::string& path) {
+  auto too_many = [&](double count, const char* what, int line) -> Status {
+    if (count <= static_cast<double>(bytes.size()) / 2) return {};
+    return Error::input(path, line, 0, "the header declares " + format_number(count, "%.0f") + " " + what + ", but the file is " +
+                                           std::to_string(bytes.size()) + " bytes: truncated or not a mesh?");
+  };
+  std::istringstream in{std::string(bytes.substr(0, std::min<size_t>(bytes.size(), 1 << 16)))};
+  std::string line;
+  int n = 0;
+  auto has_ext = [&](const char* e) {
+    std::string x = std::filesystem::path(path).extension().string();
+    for (auto& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return x == e;
+  };
+  // OpenMesh picks the reader by extension: a .ply is checked as PLY whatever it holds.
+  if (has_ext(".ply") && bytes.substr(0, 4) != "ply\n" && bytes.substr(0, 5) != "ply\r\n")
+    return Error::input(path, 1, 0, "a PLY file starts with the line 'ply'");
+  if (bytes.substr(0, 3) == "ply") {
+    // OpenMesh's PLY header reader loops forever when the file ends inside the header, so the
+    // header is read here first: known keywords only, a known format, closed by end_header.
+    // (It also crashes on a property before any element, and on malformed lines: all refused here.)
+    static const std::set<std::string> types = {"char",  "uchar", "short", "ushort",  "int",     "uint",
+                                                "float", "double", "int8", "uint8",   "int16",   "uint16",
+                                                "int32", "uint32", "float32", "float64"};
+    bool closed = false, in_element = false, ascii = false;
+    struct Element {
+      std::string name;
+      double count;
+      bool list_first = false, has_list = false;
+      int properties = 0;
+    };
+    std::vector<Element> elements;
+    while (std::getline(in, line) && ++n < 1000) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::istringstream w(line);
+      std::vector<std::string> tok;
+      for (std::string t; w >> t;) tok.push_back(t);
+      const std::string kw = tok.empty() ? std::string() : tok[0];
+      auto bad_line = [&](const std::string& why) {
+        return Error::input(path, n, 0, "PLY header line '" + printable(line.substr(0, 60)) + "': " + why);
+      };
+      for (char ch : line)
+        if (static_cast<unsigned char>(ch) >= 0x7f || (static_cast<unsigned char>(ch) < 0x20 && ch != '\t'))
+          return bad_line("a PLY header is ASCII text");
+      if (kw == "end_header" && tok.size() == 1) {
+        closed = true;
+        break;
+      }
+      if (n == 1) {
+        if (kw != "ply" || tok.size() != 1) return bad_line("a PLY file starts with the line 'ply'");
+        continue;
+      }
+      if (kw == "comment" || kw == "obj_info") continue;
+      if (kw == "format") {
+        if (tok.size() != 3 || tok[2] != "1.0" ||
+            (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+          return bad_line("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+        ascii = tok[1] == "ascii";
+        continue;
+      }
+      if (kw == "element") {
+        char* end = nullptr;
+        const double count = tok.size() == 3 ? std::strtod(tok[2].c_str(), &end) : -1;
+        if (tok.size() != 3 || *end != '\0' || tok[2].find_first_not_of("0123456789") != std::string::npos ||
+            !(count >= 0))
+          return bad_line("expected 'element NAME COUNT' (a whole number)");
+        if (auto st = too_many(count, (tok[1] + " elements").c_str(), n); !st) return st;
+        in_element = true;
+        elements.push_back({tok[1], count});
+        continue;
+      }
+      if (kw == "property") {
+        if (!in_element) return bad_line("a property before any element");
+        const bool list = tok.size() == 5 && tok[1] == "list" && types.count(tok[2]) && types.count(tok[3]);
+        if (!list && !(tok.size() == 3 && types.count(tok[1])))
+          return bad_line("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+        if (elements.back().properties++ == 0) elements.back().list_first = list;
+        elements.back().has_list |= list;
+        continue;
+      }
+      return bad_line("not one of ply, format, comment, element, property, end_header");
+    }
+    if (!closed) return Error::input(path, n, 0, "the PLY header is not closed by end_header (truncated file?)");
+    if (ascii) {
+      const size_t body = bytes.find("end_header");
+      LineCursor c{bytes, bytes.find('\n', body) + 1, n};
+      double vertices = 0;
+      for (const auto& e : elements)
+        if (e.name == "vertex") vertices = e.count;
+      for (const auto& e : elements) {
+        if (e.name == "face" && e.list_first && e.properties == 1) {
+          if (auto st = check_ascii_faces(c, 0, e.count, vertices, path); !st) return st;
+        } else if (!e.has_list) {  // one number per property on every line
+          if (auto st = check_ascii_faces(c, e.count, 0, vertices, path, e.properties); !st) return st;
+        } else {
+          break;  // an element with lists other than a face's: OpenMesh's own reading from here
+        }
+      }
+    }
+  } else if (has_ext(".obj")) {
+    // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
+    // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
+    // negative ones count back from the last vertex).
+    LineCursor c{bytes};
+    std::string_view l;
+    long vertices = 0;
+    while (c.next(l)) {
+      if (l.size() > 1 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
+        ++vertices;
+        continue;
+      }
+      if (!(l.size() > 1 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t'))) continue;
+      std::istringstream w{std::string(l.substr(2))};
+      int refs = 0;
+      for (std::string token; w >> token; ++refs) {
+        const std::string head = token.substr(0, token.find('/'));
+        char* end = nullptr;
+        const long i = std::strtol(head.c_str(), &end, 10);
+        if (head.empty() || *end != '\0' || i == 0 || i > vertices || i < -vertices)
+          return Error::input(path, c.line, 0, "face vertex '" + printable(token.substr(0, 20)) + "' does not name one of the " +
+                                                   std::to_string(vertices) + " vertices listed before it");
+      }
+      if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
+    }
+  } else if (has_ext(".off") || bytes.find("OFF") < 8) {
+    // OpenMesh's ASCII OFF reader does not skip '#' comments (indented or not) and reads raw bytes
+    // as numbers: after its first line an OFF file must be plain numbers and white space (found by
+    // libFuzzer: an indented comment, or a letter in a number, sized arrays from garbage).
+    {
+      int line = 1;
+      const size_t first_nl = std::min(bytes.find('\n'), bytes.size());
+      for (size_t i = 0; i < bytes.size(); ++i) {
+        const char ch = bytes[i];
+        if (ch == '\n') {
+          ++line;
+          continue;
+        }
+        if (i < first_nl) continue;  // the 'OFF' line, checked below
+        if (ch == '#') return Error::input(path, line, 0, "comment lines are not read by the OFF importer; remove them");
+        if (!std::isdigit(static_cast<unsigned char>(ch)) && std::string_view("+-.eE \t\r").find(ch) == std::string_view::npos)
+          return Error::input(path, line, 0, "an OFF file holds only numbers after its first line (OpenMesh reads no comments or names)");
+      }
+    }
+    LineCursor c{bytes};
+    std::string_view l;
+    if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
+      return Error::input(path, c.line, 0, "an OFF file starts with the line 'OFF'");
+    if (!c.next(l)) return Error::input(path, c.line, 0, "the OFF file ends before its counts");
+    std::istringstream w{std::string(l)};
+    double v = -1, f = -1, e = -1;
+    std::string more;
+    // Exactly three counts: OpenMesh reads three, and a fourth would become a vertex coordinate.
+    if (!(w >> v >> f >> e) || (w >> more) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
+      return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
+    if (auto st = too_many(v, "vertices", c.line); !st) return st;
+    if (auto st = too_many(f, "faces", c.line); !st) return st;
+    if (auto st = check_ascii_faces(c, v, f, v, path, 3); !st) return st;
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<TriangleMesh> read_mesh_file(const std::string& path) {
+  auto bytes = read_file(path);  // a clear error for a missing file or a device
+  if (!bytes) return bytes.error();
+  if (auto st = check_mesh_header(bytes.value(), path); !st) return st.error();
+  OMesh om;
+  OpenMesh::IO::Options opt;
+  // OpenMesh writes its own diagnostics to stderr; ours (below) say what failed, with the path.
+  omerr().disable();
+  omlog().disable();
+  omout().disable();
+  if (!OpenMesh::IO::read_mesh(om, path, opt))
+    return Error::input(path, 0, 0, "cannot read the mesh (OpenMesh reads OBJ, PLY, OFF and STL; is it one?)");
+  if (om.n_faces() == 0) return Error::input(path, 0, 0, "the mesh has no faces");
+  auto m = from_openmesh(om);
+  return m;
+}
+
+Status write_mesh_obj(const TriangleMesh& m, const std::string& path) {
+  std::string s;
+  s.reserve(m.vertices.size() * 40 + m.triangles.size() * 24);
+  char line[128];
+  for (const auto& v : m.vertices) {
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.x, v.y, v.z);
+    s += line;
+  }
+  for (const auto& t : m.triangles) {
+    std::snprintf(line, sizeof line, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    s += line;
+  }
+  return write_file_atomic(path, s);
+}
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,249 @@
+#include "ringside/mesh/meshopt.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+
+#include <meshoptimizer.h>
+#include <nlohmann/json.hpp>
+
+namespace ringside::pipeline {
+
+namespace {
+
+struct Glb {
+  nlohmann::json json;
+  std::string_view bin;
+};
+
+size_t align4(size_t n) { return (n + 3) & ~size_t(3); }
+
+std::uint32_t u32(std::string_view s, size_t at) {
+  std::uint32_t v;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+Result<Glb> split(std::string_view glb, const std::string& path) {
+  auto bad = [&](const std::string& why) { return Error::input(path, 0, 0, "not a valid GLB: " + why); };
+  if (glb.size() < 20 || glb.substr(0, 4) != "glTF") return bad("no glTF header");
+  if (u32(glb, 8) > glb.size()) return bad("the header's length exceeds the file");
+  const std::uint32_t json_len = u32(glb, 12);
+  if (u32(glb, 16) != 0x4E4F534Au || 20 + static_cast<size_t>(json_len) > glb.size()) return bad("the JSON chunk is malformed");
+  Glb out;
+  out.json = nlohmann::json::parse(glb.substr(20, json_len), nullptr, false);
+  if (out.json.is_discarded() || !out.json.is_object()) return bad("the JSON chunk does not parse");
+  size_t at = 20 + json_len;
+  if (at + 8 <= glb.size() && u32(glb, at + 4) == 0x004E4942u) {
+    const std::uint32_t len = u32(glb, at);
+    if (at + 8 + static_cast<size_t>(len) > glb.size()) return bad("the BIN chunk runs past the file");
+    out.bin = glb.substr(at + 8, len);
+  }
+  return out;
+}
+
+std::string assemble(const nlohmann::json& j, std::string bin) {
+  bin.resize(align4(bin.size()), '\0');
+  std::string json = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  json.resize(align4(json.size()), ' ');
+  std::string out;
+  auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  out.append("glTF");
+  put(2);
+  put(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  put(static_cast<std::uint32_t>(json.size()));
+  put(0x4E4F534Au);
+  out += json;
+  put(static_cast<std::uint32_t>(bin.size()));
+  put(0x004E4942u);
+  out += bin;
+  return out;
+}
+
+}  // namespace
+
+bool uses_meshopt(std::string_view glb) {
+  if (glb.size() < 20 || glb.substr(0, 4) != "glTF") return false;
+  const std::uint32_t json_len = u32(glb, 12);
+  if (20 + static_cast<size_t>(json_len) > glb.size()) return false;
+  return glb.substr(20, json_len).find("\"EXT_meshopt_compression\"") != std::string_view::npos;
+}
+
+Result<std::string> decode_meshopt(std::string_view glb, const std::string& path) {
+  auto parts = split(glb, path);
+  if (!parts) return parts.error();
+  nlohmann::json& j = parts->json;
+  auto bad = [&](const std::string& why) { return Error::input(path, 0, 0, "EXT_meshopt_compression: " + why); };
+  if (!j.contains("buffers") || !j["buffers"].is_array() || j["buffers"].empty()) return bad("no buffers");
+  auto& buffers = j["buffers"];
+  // The GLB's own buffer is buffer 0 (no uri); other buffers must be fallbacks with no data.
+  if (buffers[0].contains("uri")) return bad("buffer 0 is not the GLB's BIN chunk");
+  std::vector<size_t> base(buffers.size(), 0);  // where each buffer starts in the new BIN
+  std::string bin(parts->bin);
+  bin.resize(align4(bin.size()), '\0');
+  for (size_t b = 1; b < buffers.size(); ++b) {
+    const auto& buf = buffers[b];
+    const bool fallback = buf.contains("extensions") && buf["extensions"].contains("EXT_meshopt_compression") &&
+                          buf["extensions"]["EXT_meshopt_compression"].value("fallback", false);
+    if (!fallback || buf.contains("uri")) return bad("buffer " + std::to_string(b) + " has external data (only GLB with fallback buffers is read)");
+    base[b] = bin.size();
+    bin.resize(align4(bin.size() + buf.value("byteLength", size_t(0))), '\0');
+  }
+  if (j.contains("bufferViews"))
+    for (auto& view : j["bufferViews"]) {
+      const size_t b = view.value("buffer", size_t(0));
+      if (b >= buffers.size()) return bad("a bufferView names a missing buffer");
+      const size_t offset = base[b] + view.value("byteOffset", size_t(0));
+      const size_t length = view.value("byteLength", size_t(0));
+      if (offset + length > bin.size()) return bad("a bufferView runs past its buffer");
+      if (view.contains("extensions") && view["extensions"].contains("EXT_meshopt_compression")) {
+        const auto& e = view["extensions"]["EXT_meshopt_compression"];
+        const size_t src_buffer = e.value("buffer", size_t(0));
+        if (src_buffer != 0) return bad("compressed data outside the GLB's BIN chunk is not supported");
+        const size_t src_off = e.value("byteOffset", size_t(0)), src_len = e.value("byteLength", size_t(0));
+        const size_t stride = e.value("byteStride", size_t(0)), count = e.value("count", size_t(0));
+        const std::string mode = e.value("mode", std::string()), filter = e.value("filter", std::string("NONE"));
+        if (src_off + src_len > parts->bin.size()) return bad("compressed data runs past the BIN chunk");
+        if (stride == 0 || count * stride > length) return bad("count and byteStride do not fit the bufferView");
+        auto* dst = reinterpret_cast<unsigned char*>(bin.data() + offset);
+        const auto* src = reinterpret_cast<const unsigned char*>(parts->bin.data() + src_off);
+        int rc;
+        if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(dst, count, stride, src, src_len);
+        else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(dst, count, stride, src, src_len);
+        else if (mode == "INDICES") rc = meshopt_decodeIndexSequence(dst, count, stride, src, src_len);
+        else return bad("unknown mode '" + mode + "'");
+        if (rc != 0) return bad("corrupt compressed data (decoder returned " + std::to_string(rc) + ")");
+        if (filter == "OCTAHEDRAL") meshopt_decodeFilterOct(dst, count, stride);
+        else if (filter == "QUATERNION") meshopt_decodeFilterQuat(dst, count, stride);
+        else if (filter == "EXPONENTIAL") meshopt_decodeFilterExp(dst, count, stride);
+        else if (filter != "NONE") return bad("unknown filter '" + filter + "'");
+        view["extensions"].erase("EXT_meshopt_compression");
+        if (view["extensions"].empty()) view.erase("extensions");
+      }
+      view["buffer"] = 0;
+      view["byteOffset"] = offset;
+    }
+  j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
+  for (const char* list : {"extensionsUsed", "extensionsRequired"})
+    if (j.contains(list)) {
+      auto& l = j[list];
+      l.erase(std::remove(l.begin(), l.end(), "EXT_meshopt_compression"), l.end());
+      if (l.empty()) j.erase(list);
+    }
+  return assemble(j, bin);
+}
+
+std::array<float, 4> quat_lattice(const std::array<float, 4>& q, int bits) {
+  std::int16_t enc[4], dec[4];
+  meshopt_encodeFilterQuat(enc, 1, 8, bits, q.data());
+  std::memcpy(dec, enc, sizeof enc);
+  meshopt_decodeFilterQuat(dec, 1, 8);
+  std::array<float, 4> out;
+  for (int c = 0; c < 4; ++c) out[c] = std::max(dec[c] / 32767.0f, -1.0f);
+  return out;
+}
+
+namespace {
+
+// The smallest K whose filter reproduces every int16 quaternion of the view exactly, or 0.
+int lattice_bits(const std::int16_t* v, size_t count) {
+  std::vector<float> f(count * 4);
+  for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(v[i] / 32767.0f, -1.0f);
+  std::vector<std::int16_t> enc(count * 4);
+  for (int bits = 4; bits <= 16; ++bits) {
+    meshopt_encodeFilterQuat(enc.data(), count, 8, bits, f.data());
+    meshopt_decodeFilterQuat(enc.data(), count, 8);
+    bool same = true;
+    for (size_t i = 0; i < enc.size() && same; ++i) {
+      // q and -q are the same rotation: compare per quaternion up to sign.
+      const size_t q = i / 4;
+      const int sign = (enc[q * 4 + 0] == -v[q * 4 + 0] && enc[q * 4 + 1] == -v[q * 4 + 1] && enc[q * 4 + 2] == -v[q * 4 + 2] &&
+                        enc[q * 4 + 3] == -v[q * 4 + 3]) ? -1 : 1;
+      same = enc[i] == sign * v[i];
+    }
+    if (same) return bits;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Result<std::string> encode_meshopt(std::string_view glb, const std::string& path) {
+  auto parts = split(glb, path);
+  if (!parts) return parts.error();
+  nlohmann::json& j = parts->json;
+  if (!j.contains("bufferViews") || !j.contains("accessors")) return std::string(glb);
+  auto& views = j["bufferViews"];
+  // The one accessor that reads each view (views several accessors share stay uncompressed).
+  std::vector<int> reader(views.size(), -1);
+  for (size_t a = 0; a < j["accessors"].size(); ++a) {
+    const auto& acc = j["accessors"][a];
+    if (!acc.contains("bufferView") || acc.contains("sparse")) continue;
+    const size_t v = acc["bufferView"];
+    if (v < views.size()) reader[v] = reader[v] == -1 ? static_cast<int>(a) : -2;
+  }
+  std::string packed;
+  size_t fallback = 0;
+  for (size_t v = 0; v < views.size(); ++v) {
+    auto& view = views[v];
+    const size_t offset = view.value("byteOffset", size_t(0)), length = view.value("byteLength", size_t(0));
+    if (view.value("buffer", 0) != 0 || offset + length > parts->bin.size())
+      return Error::input(path, 0, 0, "bufferView " + std::to_string(v) + " is outside the BIN chunk");
+    const unsigned char* data = reinterpret_cast<const unsigned char*>(parts->bin.data()) + offset;
+    nlohmann::json ext;
+    std::vector<unsigned char> src(data, data + length);
+    size_t stride = 0, count = 0;
+    if (reader[v] >= 0 && !view.contains("byteStride")) {
+      const auto& acc = j["accessors"][reader[v]];
+      const int csize = acc["componentType"] == 5126 || acc["componentType"] == 5125 ? 4
+                        : acc["componentType"] == 5122 || acc["componentType"] == 5123 ? 2 : 1;
+      const std::string type = acc["type"];
+      const int nc = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
+      stride = static_cast<size_t>(csize) * nc;
+      count = acc["count"];
+      if (acc.value("byteOffset", size_t(0)) != 0 || stride % 4 != 0 || stride > 256 || count * stride != length) stride = 0;
+      if (stride && acc["componentType"] == 5122 && acc.value("normalized", false) && nc == 4) {
+        std::vector<std::int16_t> q(count * 4);
+        std::memcpy(q.data(), src.data(), length);
+        if (int bits = lattice_bits(q.data(), count)) {
+          std::vector<float> f(count * 4);
+          for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(q[i] / 32767.0f, -1.0f);
+          meshopt_encodeFilterQuat(src.data(), count, 8, bits, f.data());
+          ext["filter"] = "QUATERNION";
+        }
+      }
+    }
+    fallback = align4(fallback);
+    const size_t fallback_offset = fallback;
+    fallback += length;
+    packed.resize(align4(packed.size()), '\0');
+    if (stride) {
+      std::vector<unsigned char> out(meshopt_encodeVertexBufferBound(count, stride));
+      out.resize(meshopt_encodeVertexBuffer(out.data(), out.size(), src.data(), count, stride));
+      ext["buffer"] = 0;
+      ext["byteOffset"] = packed.size();
+      ext["byteLength"] = out.size();
+      ext["byteStride"] = stride;
+      ext["mode"] = "ATTRIBUTES";
+      ext["count"] = count;
+      packed.append(reinterpret_cast<const char*>(out.data()), out.size());
+      view["buffer"] = 1;
+      view["byteOffset"] = fallback_offset;
+      view["extensions"]["EXT_meshopt_compression"] = ext;
+    } else {  // stays plain, in buffer 0
+      view["byteOffset"] = packed.size();
+      packed.append(reinterpret_cast<const char*>(data), length);
+    }
+  }
+  j["buffers"] = nlohmann::json::array({{{"byteLength", packed.size()}},
+                                        {{"byteLength", std::max<size_t>(fallback, 1)},
+                                         {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}});
+  for (const char* list : {"extensionsUsed", "extensionsRequired"}) {
+    auto& l = j[list];
+    if (!l.is_array()) l = nlohmann::json::array();
+    if (std::find(l.begin(), l.end(), "EXT_meshopt_compression") == l.end()) l.push_back("EXT_meshopt_compression");
+  }
+  return assemble(j, packed);
+}
+
+}  // namespace ringside::pipeline

@@ -1,0 +1,55 @@
+// `ringside pack`: the bout asset. Lints the repertoire, ingests the takes its manifest names,
+// segments and simplifies every clip, builds (or imports and rigs) the boxer's skinned mesh, and
+// writes one glTF binary: skeleton, skinned mesh with materials and levels of detail, every clip as
+// a named animation, and the repertoire's data in extras keyed by animation name. The same inputs
+// give the same bytes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ringside/core/error.hpp"
+#include "ringside/rig/mesh_gltf.hpp"
+#include "ringside/rig/mesh_import.hpp"
+#include "ringside/rig/skinned_mesh.hpp"
+
+namespace ringside::pipeline {
+
+struct PackOptions {
+  std::string repertoire;          // repertoire XML
+  std::string mesh;                // optional: OBJ/PLY/OFF/STL or glTF to rig instead of the generated boxer
+  double tolerance_mm = 0.25;      // simplify budget per clip (docs/error_metrics.md)
+  bool quantize = true;
+  MeshWriteOptions mesh_options;
+  BoxerOptions boxer;
+  // Called as stages progress: stage name, items done, items in the stage.
+  std::function<void(const std::string&, int, int)> progress;
+};
+
+struct PackReport {
+  std::vector<Diagnostic> warnings;     // lint warnings, segment warnings
+  std::vector<std::string> takes;       // take ids ingested
+  struct Cleaned {
+    std::string take;
+    double kept_start = 0, kept_end = 0, cutoff_hz = 0;
+    int contacts = 0;
+    double jitter_before = 0, jitter_after = 0;
+  };
+  std::vector<Cleaned> cleaned;         // takes cleaned as the manifest says
+  size_t input_bytes = 0;               // take files + repertoire (+ mesh)
+  int clips = 0;
+  double max_error_mm = 0, max_p99_mm = 0;
+  size_t curve_bytes = 0;
+  size_t surface_faces = 0;             // generated body before decimation (0 when imported)
+  std::vector<size_t> lod_triangles;
+  MeshWriteStats mesh;
+  nlohmann::json timings_ms = nlohmann::json::object();
+};
+
+Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& options, PackReport* report = nullptr);
+
+}  // namespace ringside::pipeline
