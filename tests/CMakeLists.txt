@@ -134,6 +134,13 @@ gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUE
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
 
+# The sim command's reports (tools/simreport), linking only that library.
+add_executable(ringside_simreport_tests unit/test_simreport.cpp)
+target_link_libraries(ringside_simreport_tests PRIVATE ringside::simreport GTest::gtest_main)
+target_compile_definitions(ringside_simreport_tests PRIVATE RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(ringside_simreport_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
+  PROPERTIES LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_120})
+
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)
   add_test(NAME build.no_compiler_warnings

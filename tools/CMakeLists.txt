@@ -2,6 +2,7 @@
 # its own include root (STAGE/include/ringside/STAGE) and links its third-party dependencies
 # PRIVATE unless its headers expose them; dependencies point one way (docs/index.md, "Layout"):
 #   infra <- mesh <- mocap <- annotations, pictures <- motion <- rig <- pack
+# and simreport (the sim command's reports) over the runtime only.
 find_package(LibXml2 REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)  # no version file: do not ask for a version
@@ -89,8 +90,16 @@ target_link_libraries(ringside_pipeline INTERFACE ringside::infra ringside::mesh
   ringside::pictures ringside::motion ringside::rig ringside::pack)
 add_library(ringside::pipeline ALIAS ringside_pipeline)
 
+# `ringside sim`'s reports over the runtime: profile and tree XML to the runtime's structs, a bout's
+# JSON record, the summary, shard merging.
+add_library(ringside_simreport STATIC simreport/profiles.cpp simreport/report.cpp)
+ringside_stage_headers(ringside_simreport simreport)
+target_link_libraries(ringside_simreport PUBLIC ringside::core ringside::sim ringside::annotations nlohmann_json::nlohmann_json
+  PRIVATE ringside::infra)
+add_library(ringside::simreport ALIAS ringside_simreport)
+
 set(RINGSIDE_PIPELINE_LIBRARIES ringside_infra ringside_mesh ringside_mocap ringside_annotations ringside_pictures
-  ringside_motion ringside_rig ringside_pack)
+  ringside_motion ringside_rig ringside_pack ringside_simreport)
 # The include half of the layer rule for the stages too: a stage includes only the headers of the
 # stages (and runtime libraries) it links.
 ringside_check_layer_includes(${RINGSIDE_PIPELINE_LIBRARIES})

@@ -19,13 +19,12 @@
 #include "ringside/pack/replay.hpp"
 #include "ringside/annotations/xml.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/simreport/profiles.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 #include "ringside/viewer/window.hpp"
 
 namespace ringside::cli {
-
-Result<behaviour::BoxerProfile> load_sim_profile(const std::string& path, pipeline::Profile* source);  // cmd_sim.cpp
 
 namespace {
 
@@ -79,9 +78,9 @@ int run_bout(const BoutArgs& a) {
   }
   if (headless && out.empty()) return report(Error::usage("--headless needs --out DIR for the frames"));
   pipeline::Profile sources[2];
-  auto red = load_sim_profile(a.red, &sources[0]);
+  auto red = simreport::load_profile(a.red, &sources[0]);
   if (!red) return report(red.error());
-  auto blue = load_sim_profile(a.blue, &sources[1]);
+  auto blue = simreport::load_profile(a.blue, &sources[1]);
   if (!blue) return report(blue.error());
   auto asset = assets::load_bout(a.assets);
   if (!asset) return report(asset.error());

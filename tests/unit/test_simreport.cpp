@@ -1,0 +1,166 @@
+// ringside_simreport: the sim command's reports, profile conversion and shard merging, over
+// hand-made bout records and the shipped profiles.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "ringside/simreport/profiles.hpp"
+#include "ringside/simreport/report.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using namespace ringside;
+
+const std::string kSource = RINGSIDE_SOURCE_DIR;
+
+sim::BoutResult result(int winner, int thrown_red, int landed_head_red) {
+  sim::BoutResult r;
+  r.winner = winner;
+  r.method = winner < 0 ? sim::Method::Draw : sim::Method::Decision;
+  r.stats[0].thrown[0] = thrown_red;
+  r.stats[0].landed_head[0] = landed_head_red;
+  r.stats[0].time = r.stats[1].time = 10;
+  r.stats[0].energy_sum = 800, r.stats[1].energy_sum = 600;
+  return r;
+}
+
+fs::path out_dir() {
+  const fs::path dir = fs::path(RINGSIDE_TEST_OUT) / "simreport";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string write(const fs::path& path, const json& j) {
+  std::ofstream(path) << simreport::report_text(j);
+  return path.string();
+}
+
+json shard(const json& config, const json& bouts) { return {{"config", config}, {"summary", json::object()}, {"perBout", bouts}}; }
+
+TEST(SimReport, RoundsToSixDecimals) {
+  EXPECT_EQ(simreport::round6(0.1234564), 0.123456);
+  EXPECT_EQ(simreport::round6(0.1234566), 0.123457);
+  EXPECT_STREQ(simreport::corner_name(0), "red");
+  EXPECT_STREQ(simreport::corner_name(1), "blue");
+}
+
+TEST(SimReport, BoutRecordCarriesWinnerTotalsAndMotionOnlyWhenAsked) {
+  const auto j = simreport::bout_json(4, 11, result(1, 7, 3), false, false);
+  EXPECT_EQ(j["index"], 4);
+  EXPECT_EQ(j["seed"], 11);
+  EXPECT_EQ(j["winner"], "blue");
+  EXPECT_EQ(j["method"], "decision");
+  EXPECT_EQ(j["red"]["punches"]["jab"]["thrown"], 7);
+  EXPECT_EQ(j["red"]["energy"]["mean"], 80.0);
+  EXPECT_FALSE(j.contains("motion"));
+  EXPECT_FALSE(j["red"].contains("adjustments"));
+  const auto m = simreport::bout_json(4, 11, result(1, 7, 3), true, true);
+  EXPECT_TRUE(m.contains("motion"));
+  EXPECT_TRUE(m["red"].contains("adjustments"));
+}
+
+TEST(SimReport, SummaryAddsTheBoutsAndGivesRedsWinRate) {
+  const json bouts = {simreport::bout_json(0, 1, result(0, 5, 2), false, false),
+                      simreport::bout_json(1, 2, result(0, 3, 1), false, false),
+                      simreport::bout_json(2, 3, result(-1, 4, 0), false, false)};
+  const auto s = simreport::summarize(bouts);
+  EXPECT_EQ(s["bouts"], 3);
+  EXPECT_EQ(s["wins"]["red"], 2);
+  EXPECT_EQ(s["wins"]["draw"], 1);
+  EXPECT_EQ(s["methods"]["decision"], 2);
+  EXPECT_EQ(s["red"]["totals"]["thrown"], 12);
+  EXPECT_EQ(s["red"]["totals"]["landedHead"], 3);
+  EXPECT_EQ(s["blue"]["energyMean"], 60.0);
+  EXPECT_EQ(s["redWinRate"]["rate"], 1.0);  // two decided bouts, both red's
+  EXPECT_LT(s["redWinRate"]["low95"].get<double>(), 1.0);
+  EXPECT_FALSE(s.contains("motion"));
+}
+
+TEST(SimReport, MergedShardsEqualOneRun) {
+  const json config = {{"bouts", 3}, {"seed", 1}};
+  const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, false),
+             b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, false),
+             b2 = simreport::bout_json(2, 3, result(0, 4, 0), false, false);
+  json c1 = config, c2 = config;
+  c1["shard"] = "1/2", c2["shard"] = "2/2";
+  const auto dir = out_dir();
+  const auto a = write(dir / "a.json", shard(c1, json::array({b0, b2}))), b = write(dir / "b.json", shard(c2, json::array({b1})));
+  auto merged = simreport::merge_shards({a, b});
+  ASSERT_TRUE(merged) << merged.error().where.message;
+  const json all = {b0, b1, b2};
+  EXPECT_EQ(merged.value(), (json{{"config", config}, {"summary", simreport::summarize(all)}, {"perBout", all}}));
+}
+
+TEST(SimReport, MergeRefusesMissingRepeatedAndMismatchedShards) {
+  const json config = {{"bouts", 2}, {"seed", 1}};
+  const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, false), b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, false);
+  const auto dir = out_dir();
+  const auto first = write(dir / "first.json", shard(config, json::array({b0})));
+  const auto again = write(dir / "again.json", shard(config, json::array({b0})));
+  json other_config = config;
+  other_config["seed"] = 2;
+  const auto other = write(dir / "other.json", shard(other_config, json::array({b1})));
+  const auto not_sim = write(dir / "not_sim.json", json{{"hello", 1}});
+
+  auto missing = simreport::merge_shards({first});
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().where.message.find("hold 1 of the 2 bouts"), std::string::npos);
+  auto twice = simreport::merge_shards({first, again});
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error().where.message.find("holds bout 0 a second time"), std::string::npos);
+  auto mismatched = simreport::merge_shards({first, other});
+  ASSERT_FALSE(mismatched);
+  EXPECT_NE(mismatched.error().where.message.find("other settings"), std::string::npos);
+  auto foreign = simreport::merge_shards({not_sim});
+  ASSERT_FALSE(foreign);
+  EXPECT_EQ(foreign.error().kind, ErrorKind::BadInput);
+}
+
+TEST(SimReport, ShippedProfileConvertsToTheRuntimeStruct) {
+  pipeline::Profile source;
+  auto boxer = simreport::load_profile(kSource + "/annotations/profiles/boxer.xml", &source);
+  ASSERT_TRUE(boxer) << boxer.error().where.message;
+  EXPECT_EQ(boxer->name, "Boxer");
+  EXPECT_FLOAT_EQ(boxer->skill, 0.8f);
+  EXPECT_FLOAT_EQ(boxer->strength, 0.6f);
+  EXPECT_FLOAT_EQ(boxer->energy.punch_drain, 4.0f);
+  EXPECT_TRUE(boxer->orthodox);
+  EXPECT_EQ(source.name, "Boxer");
+}
+
+TEST(SimReport, ProfileThatFailsLintIsABadInputError) {
+  auto bad = simreport::load_profile(kSource + "/tests/data/xml/bad_profile.xml");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().kind, ErrorKind::BadInput);
+  auto tree_as_profile = simreport::load_profile(kSource + "/annotations/intention_tree.xml");
+  ASSERT_FALSE(tree_as_profile);
+  EXPECT_NE(tree_as_profile.error().where.message.find("is not a profile"), std::string::npos);
+}
+
+TEST(SimReport, TreeDefaultsToTheReconstructedOne) {
+  auto tree = simreport::load_tree("");
+  ASSERT_TRUE(tree);
+  EXPECT_EQ(tree->nodes.size(), behaviour::IntentionTree::reconstructed_default().nodes.size());
+  auto file = simreport::load_tree(kSource + "/annotations/intention_tree.xml");
+  ASSERT_TRUE(file) << file.error().where.message;
+  EXPECT_FALSE(file->nodes.empty());
+}
+
+TEST(SimReport, LearnedAdjustmentsReplaceTheFilesOwn) {
+  pipeline::Profile source;
+  auto boxer = simreport::load_profile(kSource + "/annotations/profiles/boxer.xml", &source);
+  ASSERT_TRUE(boxer);
+  auto learned = boxer.value();
+  learned.adjustments[0] = 1.23456789f;
+  const auto saved = simreport::with_learned_adjustments(source, learned);
+  ASSERT_EQ(saved.adjustments.size(), static_cast<size_t>(behaviour::kConditionCount));
+  EXPECT_EQ(saved.adjustments[0].alpha, simreport::round6(1.23456789f));
+  EXPECT_TRUE(saved.learning.present);
+  EXPECT_EQ(saved.name, source.name);
+}
+
+}  // namespace
