@@ -334,6 +334,19 @@ ringside_cli_test(lint_learned ARGS lint|${OUT}/learned/red.xml|${OUT}/learned/b
 ringside_cli_test(sim_from_learned ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${OUT}/learned/red.xml|--blue|${OUT}/learned/blue.xml|--rounds|1
                   STDOUT "sim: 1 bout \\(Boxer vs Puncher\\)")
 set_tests_properties(cli.lint_learned cli.sim_from_learned PROPERTIES FIXTURES_REQUIRED learned)
+# Defaults (tools/ringside/defaults.hpp): with no --red/--blue the shipped profiles, boxer vs
+# puncher, from the working directory's annotations/profiles when it has one, else from the source
+# tree; the working-directory rule is shown by a folder whose "boxer.xml" is the puncher and vice versa.
+ringside_cli_test(sim_default_profiles ARGS sim|--assets|${MINI}/mini_bout.glb|--rounds|1 STDOUT "sim: 1 bout \\(Boxer vs Puncher\\)")
+configure_file(${PROF}/puncher.xml ${OUT}/swapped/annotations/profiles/boxer.xml COPYONLY)
+configure_file(${PROF}/boxer.xml ${OUT}/swapped/annotations/profiles/puncher.xml COPYONLY)
+ringside_cli_test(sim_default_profiles_from_working_directory ARGS sim|--assets|${MINI}/mini_bout.glb|--rounds|1
+                  STDOUT "sim: 1 bout \\(Puncher vs Boxer\\)")
+set_tests_properties(cli.sim_default_profiles_from_working_directory PROPERTIES WORKING_DIRECTORY ${OUT}/swapped)
+# The default asset (build/assets/bout.glb under the working directory) missing: how to make it.
+ringside_cli_test(sim_missing_default_assets ARGS sim|--rounds|1|--json|${OUT}/sim_noasset.json EXIT 3
+                  STDERR "build/assets/bout.glb: error: no bout asset here \\(the default --assets\\); make it with scripts/setup or `ringside pack"
+                  NO_FILE ${OUT}/sim_noasset.json)
 
 # bout: the viewer headless (EGL on Mesa); the same command gives the same frames.
 if(TARGET ringside_viewer)
@@ -343,6 +356,13 @@ if(TARGET ringside_viewer)
   ringside_cli_test(bout_headless_again ARGS ${BOUT}|--out|${OUT}/frames_b FILE ${OUT}/frames_b/frame_00002.png FIXTURE frames_b)
   add_test(NAME cli.bout_same_command_same_frames COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_b/frame_00002.png)
   set_tests_properties(cli.bout_same_command_same_frames PROPERTIES FIXTURES_REQUIRED "frames_a;frames_b" LABELS "cli;viewer" TIMEOUT 60)
+  # Defaults: no --red/--blue is boxer vs puncher (the same frames as naming them); no default asset, how to make it.
+  ringside_cli_test(bout_default_profiles ARGS bout|--assets|${MINI}/mini_bout.glb|--headless|--frames|3|--size|160x90|--out|${OUT}/frames_d
+                    FILE ${OUT}/frames_d/frame_00002.png FIXTURE frames_d)
+  add_test(NAME cli.bout_default_profiles_are_boxer_and_puncher COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_d/frame_00002.png)
+  set_tests_properties(cli.bout_default_profiles_are_boxer_and_puncher PROPERTIES FIXTURES_REQUIRED "frames_a;frames_d" LABELS "cli;viewer" TIMEOUT 60)
+  ringside_cli_test(bout_missing_default_assets ARGS bout|--headless|--frames|1|--out|${OUT}/frames_noasset EXIT 3
+                    STDERR "build/assets/bout.glb: error: no bout asset here.*scripts/setup" NO_FILE ${OUT}/frames_noasset/frame_00000.png)
   ringside_cli_test(bout_exr ARGS ${BOUT}|--exr|--out|${OUT}/frames_exr FILE ${OUT}/frames_exr/frame_00002.exr FIXTURE frames_exr)
   add_test(NAME cli.bout_exr_reads_back_with_depth COMMAND ringside_exr_check ${OUT}/frames_exr/frame_00002.exr 0.1 60)
   set_tests_properties(cli.bout_exr_reads_back_with_depth PROPERTIES FIXTURES_REQUIRED frames_exr LABELS "cli;viewer" TIMEOUT 60

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "defaults.hpp"
 #include "exr_frame.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/annotations/annotations.hpp"
@@ -29,7 +30,7 @@ namespace ringside::cli {
 namespace {
 
 struct BoutArgs {
-  std::string assets = "build/assets/bout.glb", red, blue, out, size = "640x360", video, export_path;
+  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), out, size = "640x360", video, export_path;
   int frames = 60;
   std::uint64_t seed = 1;
   bool headless = false, quiet = false, exr = false, keys = false, cones = false, cpu_skinning = false;
@@ -77,6 +78,7 @@ int run_bout(const BoutArgs& a) {
     headless = true;
   }
   if (headless && out.empty()) return report(Error::usage("--headless needs --out DIR for the frames"));
+  if (auto st = check_default_assets(a.assets); !st) return report(st.error());
   pipeline::Profile sources[2];
   auto red = simreport::load_profile(a.red, &sources[0]);
   if (!red) return report(red.error());
@@ -184,8 +186,8 @@ void add_bout(CLI::App& app, int& exit) {
   auto args = std::make_shared<BoutArgs>();
   auto* cmd = app.add_subcommand("bout", "The bout viewer: two reactive boxers in the ring (a window, or headless frames)");
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
-  cmd->add_option("--red", args->red, "red corner's profile XML")->required();
-  cmd->add_option("--blue", args->blue, "blue corner's profile XML")->required();
+  cmd->add_option("--red", args->red, "red corner's profile XML (default: the shipped boxer.xml)");
+  cmd->add_option("--blue", args->blue, "blue corner's profile XML (default: the shipped puncher.xml)");
   cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
   cmd->add_flag("--cpu-skinning", args->cpu_skinning, "headless: skin on the CPU and upload each frame (the comparison of docs/viewer.md)");
   cmd->add_flag("--keys", args->keys, "the window: the red corner starts on the keyboard's action keys");

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "defaults.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/annotations/annotations.hpp"
 #include "ringside/infra/file_io.hpp"
@@ -29,7 +30,7 @@ using nlohmann::json;
 using namespace ringside::behaviour;
 
 struct SimArgs {
-  std::string assets = "build/assets/bout.glb", red, blue, tree, json_out, log_out, save_dir, shard;
+  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree, json_out, log_out, save_dir, shard;
   int bouts = 1, rounds = 3;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
@@ -212,6 +213,7 @@ void print_sim_summary(const json& s, const sim::BoutConfig& cfg, const SimInput
 int run_sim(const SimArgs& a) {
   int shard_k = 1, shard_n = 1;
   if (auto st = check_sim_args(a, shard_k, shard_n); !st) return report(st.error());
+  if (auto st = check_default_assets(a.assets); !st) return report(st.error());
   SimInputs in;
   if (auto st = load_sim_inputs(a, in); !st) return report(st.error());
   const auto cfg = bout_config(a);
@@ -229,8 +231,8 @@ void add_sim(CLI::App& app, int& exit) {
   auto args = std::make_shared<SimArgs>();
   auto* cmd = app.add_subcommand("sim", "Run headless bouts of two reactive boxers and report their statistics");
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
-  cmd->add_option("--red", args->red, "red corner's profile XML (linted first)");
-  cmd->add_option("--blue", args->blue, "blue corner's profile XML (linted first)");
+  cmd->add_option("--red", args->red, "red corner's profile XML (linted first; default: the shipped boxer.xml)");
+  cmd->add_option("--blue", args->blue, "blue corner's profile XML (linted first; default: the shipped puncher.xml)");
   cmd->add_option("--tree", args->tree, "intention tree XML (default: the reconstructed tree of annotations/intention_tree.xml)");
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest)")->capture_default_str();
@@ -257,10 +259,6 @@ void add_sim(CLI::App& app, int& exit) {
   merge->callback([args, &exit] { exit = run_merge(*args); });
   cmd->callback([args, merge, &exit] {
     if (merge->parsed()) return;
-    if (args->red.empty() || args->blue.empty()) {
-      exit = report(Error::usage("--red and --blue profiles are required"));
-      return;
-    }
     exit = run_sim(*args);
   });
 }
