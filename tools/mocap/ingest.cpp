@@ -383,48 +383,39 @@ std::string unique_name(std::string base, const std::vector<Node>& nodes) {
 
 }  // namespace
 
-Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, IngestReport* report_out) {
-  IngestReport rep;
-  rep.warnings = bvh.warnings;
-  if (bvh.joints.empty()) return Error::input(bvh.path, 0, 0, "the hierarchy has no joints");
-  if (bvh.frame_count <= 0) return Error::input(bvh.path, 0, 0, "the take has zero frames");
+namespace {
 
-  // Up axis.
-  if (options.up) {
-    rep.up = *options.up;
-    rep.up_evidence = "given with --up";
-  } else {
-    detect_up(bvh, rep);
-    rep.up_detected = true;
+// The candidate unit that makes `height_units` a human height, nearest 1.75 m; null when none does.
+const NamedUnit* human_unit(double height_units) {
+  const NamedUnit* best = nullptr;
+  for (const auto& u : kUnits) {
+    const double h = height_units * u.metres;
+    if (h >= kMinHumanHeight && h <= kMaxHumanHeight &&
+        (!best || std::abs(std::log(h / 1.75)) < std::abs(std::log(height_units * best->metres / 1.75))))
+      best = &u;
   }
-  const glm::dquat to_y = up_to_y(rep.up);
+  return best;
+}
 
-  // Units, from the figure's extent along the up axis: the rest pose's, or the posed frames' when the
-  // rest pose is not a figure or gives no human height in any unit.
-  const bool rest_degenerate = degenerate_rest(bvh, &rep.rest_pose_problem);
-  {
-    std::vector<glm::dvec3> pts;
-    std::vector<glm::dquat> rot;
-    file_space_points(bvh, nullptr, pts, rot);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& p : pts) {
-      double y = (to_y * p).y;
-      lo = std::min(lo, y);
-      hi = std::max(hi, y);
-    }
-    rep.standing_height_units = hi - lo;
+// The rest pose's extent along the up axis, in file units.
+double rest_height_units(const BvhFile& bvh, const glm::dquat& to_y) {
+  std::vector<glm::dvec3> pts;
+  std::vector<glm::dquat> rot;
+  file_space_points(bvh, nullptr, pts, rot);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : pts) {
+    double y = (to_y * p).y;
+    lo = std::min(lo, y);
+    hi = std::max(hi, y);
   }
-  const double rest_height_units = rep.standing_height_units;
-  const auto human_unit = [](double height_units) -> const NamedUnit* {
-    const NamedUnit* best = nullptr;
-    for (const auto& u : kUnits) {
-      const double h = height_units * u.metres;
-      if (h >= kMinHumanHeight && h <= kMaxHumanHeight &&
-          (!best || std::abs(std::log(h / 1.75)) < std::abs(std::log(height_units * best->metres / 1.75))))
-        best = &u;
-    }
-    return best;
-  };
+  return hi - lo;
+}
+
+// The figure's height in file units: the rest pose's, or the posed frames' when the rest pose is not
+// a figure or gives no human height in any unit.
+void measure_height(const BvhFile& bvh, const IngestOptions& options, const glm::dquat& to_y, bool rest_degenerate, double rest_height,
+                    IngestReport& rep) {
+  rep.standing_height_units = rest_height;
   const bool auto_units = !options.units.metres_per_unit;
   if (rest_degenerate || (auto_units && !human_unit(rep.standing_height_units))) {
     if (!rest_degenerate)
@@ -435,39 +426,40 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
     rep.height_source = "posed frames";
     rep.rest_pose_problem += "; measured the median height of " + std::to_string(used) + " posed frames instead";
   }
+}
+
+// Units from the measured height: the one candidate in the human band, or an error that lists what
+// each candidate gives.
+Status detect_units(const BvhFile& bvh, double rest_height, bool rest_degenerate, IngestReport& rep) {
   const std::string measured = rep.height_source == "rest pose" ? "rest pose" : "posed figure (median of sampled frames)";
-  if (options.units.metres_per_unit) {
-    rep.metres_per_unit = *options.units.metres_per_unit;
-    rep.unit_name = options.units.name;
-    rep.units_evidence = "given with --units";
-  } else {
-    rep.units_detected = true;
-    const NamedUnit* best = human_unit(rep.standing_height_units);
-    std::string tried;
-    for (const auto& u : kUnits)
-      tried += std::string(tried.empty() ? "" : ", ") + u.name + " " + fmt("%.3g m", rep.standing_height_units * u.metres);
-    const std::string heights =
-        rest_degenerate ? "the posed figure (median of sampled frames) is " + fmt("%.4g", rep.standing_height_units) +
-                              " units tall along " + to_string(rep.up) + " (" + rep.rest_pose_problem + ")"
-                        : "the rest pose is " + fmt("%.4g", rest_height_units) + " units tall along " + to_string(rep.up) +
-                              " and the posed figure " + fmt("%.4g", rep.standing_height_units) + " (median of sampled frames)";
-    if (!best)
-      return Error::input(bvh.path, 0, 0,
-                          "cannot tell the units: " + heights + ", and no candidate gives a human height of " +
-                              fmt("%.1f", kMinHumanHeight) + "-" + fmt("%.1f", kMaxHumanHeight) + " m (" + tried +
-                              "); pass --units");
-    rep.metres_per_unit = best->metres;
-    rep.unit_name = best->name;
-    rep.units_evidence = measured + " " + fmt("%.4g", rep.standing_height_units) + " units tall = " +
-                         fmt("%.3f", rep.standing_height_units * best->metres) + " m in " + best->label +
-                         ", the only candidate in the human band " + fmt("%.1f", kMinHumanHeight) + "-" +
-                         fmt("%.1f", kMaxHumanHeight) + " m";
-    if (!rep.rest_pose_problem.empty()) rep.units_evidence += " (" + rep.rest_pose_problem + ")";
-  }
-  rep.standing_height_m = rep.standing_height_units * rep.metres_per_unit;
-  const double s = rep.metres_per_unit;
-  // Every length that reaches the output must be a float a glTF reader accepts, and a figure's:
-  // an OFFSET or a position beyond kMaxMetres is a broken file, not a take (docs/reliability.md).
+  rep.units_detected = true;
+  const NamedUnit* best = human_unit(rep.standing_height_units);
+  std::string tried;
+  for (const auto& u : kUnits)
+    tried += std::string(tried.empty() ? "" : ", ") + u.name + " " + fmt("%.3g m", rep.standing_height_units * u.metres);
+  const std::string heights =
+      rest_degenerate ? "the posed figure (median of sampled frames) is " + fmt("%.4g", rep.standing_height_units) +
+                            " units tall along " + to_string(rep.up) + " (" + rep.rest_pose_problem + ")"
+                      : "the rest pose is " + fmt("%.4g", rest_height) + " units tall along " + to_string(rep.up) +
+                            " and the posed figure " + fmt("%.4g", rep.standing_height_units) + " (median of sampled frames)";
+  if (!best)
+    return Error::input(bvh.path, 0, 0,
+                        "cannot tell the units: " + heights + ", and no candidate gives a human height of " +
+                            fmt("%.1f", kMinHumanHeight) + "-" + fmt("%.1f", kMaxHumanHeight) + " m (" + tried +
+                            "); pass --units");
+  rep.metres_per_unit = best->metres;
+  rep.unit_name = best->name;
+  rep.units_evidence = measured + " " + fmt("%.4g", rep.standing_height_units) + " units tall = " +
+                       fmt("%.3f", rep.standing_height_units * best->metres) + " m in " + best->label +
+                       ", the only candidate in the human band " + fmt("%.1f", kMinHumanHeight) + "-" +
+                       fmt("%.1f", kMaxHumanHeight) + " m";
+  if (!rep.rest_pose_problem.empty()) rep.units_evidence += " (" + rep.rest_pose_problem + ")";
+  return {};
+}
+
+// Every length that reaches the output must be a float a glTF reader accepts, and a figure's:
+// an OFFSET or a position beyond kMaxMetres is a broken file, not a take (docs/reliability.md).
+Status check_lengths(const BvhFile& bvh, double s) {
   for (const auto& j : bvh.joints)
     for (double v : j.offset)
       if (!(std::abs(v * s) <= kMaxMetres))
@@ -489,20 +481,11 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
                                                        fmt("%g", kMaxMetres) + " m are refused");
       }
     }
+  return {};
+}
 
-  // Facing.
-  if (options.auto_facing) {
-    detect_facing(bvh, to_y, rest_degenerate, rep);
-  } else {
-    rep.facing_evidence = "kept as in the file (--facing keep)";
-  }
-  const glm::dquat yaw = axis_angle(1, -rep.facing_quarter_turns * 0.5 * 3.14159265358979323846);
-  const glm::dquat Q = yaw * to_y;
-  const glm::dquat Qi = glm::conjugate(Q);
-  const bool identity = Q == glm::dquat(1, 0, 0, 0);  // Y-up, facing +Z: conjugation is a no-op
-
-  Take take;
-  take.frame_rate = 1.0 / bvh.frame_time;
+// The skeleton: a node per joint, then one per End Site, offsets in metres in the output frame `Q`.
+void add_skeleton(const BvhFile& bvh, const glm::dquat& Q, double s, Take& take) {
   const int nj = static_cast<int>(bvh.joints.size());
   take.nodes.reserve(nj + bvh.end_sites.size());
   for (int i = 0; i < nj; ++i) {
@@ -523,27 +506,25 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
     n.translation = {static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.z)};
     take.nodes.push_back(std::move(n));
   }
+}
 
-  Animation anim;
-  anim.name = options.name.empty() ? std::filesystem::path(bvh.path).stem().string() : options.name;
-  const int nf = bvh.frame_count;
-  std::vector<float> times(nf);
-  for (int f = 0; f < nf; ++f) times[f] = static_cast<float>(f * bvh.frame_time);
+// Position channels, measured in metres: how far each joint's channels put it from its OFFSET,
+// and how far it travels from its first frame; and whether any of its channels changes.
+struct PositionUse {
+  double from_offset = 0, range = 0;
+  int worst_frame = 0;
+  bool varies = false;
+};
 
-  // Position channels, measured in metres: how far each joint's channels put it from its OFFSET,
-  // and how far it travels from its first frame.
-  struct PositionUse {
-    double from_offset = 0, range = 0;
-    int worst_frame = 0;
-  };
+std::vector<PositionUse> position_use(const BvhFile& bvh, double s) {
+  const int nj = static_cast<int>(bvh.joints.size()), nf = bvh.frame_count;
   std::vector<PositionUse> use(nj);
-  std::vector<bool> varies(nj, false);  // any channel of the joint changes over the take
   for (int i = 0; i < nj; ++i) {
     const auto& j = bvh.joints[i];
-    for (size_t k = 0; k < j.channels.size() && !varies[i]; ++k) {
+    for (size_t k = 0; k < j.channels.size() && !use[i].varies; ++k) {
       const int c = j.first_channel + static_cast<int>(k);
       const float v0 = bvh.frame(0)[c];
-      for (int f = 1; f < nf && !varies[i]; ++f) varies[i] = bvh.frame(f)[c] != v0;
+      for (int f = 1; f < nf && !use[i].varies; ++f) use[i].varies = bvh.frame(f)[c] != v0;
     }
     if (!j.has_position()) continue;
     const glm::dvec3 off(j.offset[0], j.offset[1], j.offset[2]), first = joint_translation(j, bvh.frame(0));
@@ -554,44 +535,58 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
       use[i].range = std::max(use[i].range, glm::length(p - first) * s);
     }
   }
-  // The motion root: the root when its positions move; otherwise the first joint whose positions move
-  // by more than 1 mm on the chain from the root down to the first branching joint (the hips), below
-  // ancestors whose channels never change (a static `Root` or `joint_Root` above `Hips`).
-  constexpr double kMovesM = 0.001, kKeepM = 1e-5;
-  {
-    int motion = 0;
-    if (!(use[0].range > kMovesM)) {
-      std::vector<int> child_count(nj, 0), only_child(nj, -1);
-      for (int i = 1; i < nj; ++i) {
-        ++child_count[bvh.joints[i].parent];
-        only_child[bvh.joints[i].parent] = i;
-      }
-      for (const auto& e : bvh.end_sites) ++child_count[e.parent];
-      for (int i = 0; child_count[i] == 1 && only_child[i] > 0 && !varies[i];) {
-        i = only_child[i];
-        if (use[i].range > kMovesM) { motion = i; break; }
-      }
+  return use;
+}
+
+constexpr double kMovesM = 0.001, kKeepM = 1e-5;
+
+// The motion root: the root when its positions move; otherwise the first joint whose positions move
+// by more than 1 mm on the chain from the root down to the first branching joint (the hips), below
+// ancestors whose channels never change (a static `Root` or `joint_Root` above `Hips`).
+int find_motion_root(const BvhFile& bvh, const std::vector<PositionUse>& use, IngestReport& rep) {
+  const int nj = static_cast<int>(bvh.joints.size());
+  int motion = 0;
+  if (!(use[0].range > kMovesM)) {
+    std::vector<int> child_count(nj, 0), only_child(nj, -1);
+    for (int i = 1; i < nj; ++i) {
+      ++child_count[bvh.joints[i].parent];
+      only_child[bvh.joints[i].parent] = i;
     }
-    rep.motion_root = motion;
-    if (motion == 0)
-      rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "'" +
-                                 (use[0].range > kMovesM ? " travels " + fmt("%.2f", use[0].range) + " m"
-                                                         : " (no joint's positions carry travel)");
-    else
-      rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "' is static; '" + bvh.joints[motion].name +
-                                 "' below it travels " + fmt("%.2f", use[motion].range) + " m";
-    take.motion_root = motion;
+    for (const auto& e : bvh.end_sites) ++child_count[e.parent];
+    for (int i = 0; child_count[i] == 1 && only_child[i] > 0 && !use[i].varies;) {
+      i = only_child[i];
+      if (use[i].range > kMovesM) { motion = i; break; }
+    }
   }
-  // The motion root's translation track (always present, so clips can carry root motion); any other
-  // joint whose position channels differ from its OFFSET keeps a translation track of its own.
+  rep.motion_root = motion;
+  if (motion == 0)
+    rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "'" +
+                               (use[0].range > kMovesM ? " travels " + fmt("%.2f", use[0].range) + " m"
+                                                       : " (no joint's positions carry travel)");
+  else
+    rep.motion_root_evidence = "the root '" + bvh.joints[0].name + "' is static; '" + bvh.joints[motion].name +
+                               "' below it travels " + fmt("%.2f", use[motion].range) + " m";
+  return motion;
+}
+
+// What became of each joint's position channels, for the take's extras.
+struct TranslationChoices {
   nlohmann::json dropped = nlohmann::json::array(), kept = nlohmann::json::array();
+};
+
+// The motion root's translation track (always present, so clips can carry root motion); any other
+// joint whose position channels differ from its OFFSET keeps a translation track of its own.
+TranslationChoices add_translation_tracks(const BvhFile& bvh, int motion_root, const std::vector<PositionUse>& use, const glm::dquat& Q,
+                                          double s, const std::vector<float>& times, Animation& anim, IngestReport& rep) {
+  TranslationChoices out;
+  const int nj = static_cast<int>(bvh.joints.size()), nf = bvh.frame_count;
   for (int i = 0; i < nj; ++i) {
     const auto& j = bvh.joints[i];
-    const bool motion_root = i == take.motion_root;
-    if (!motion_root && !j.has_position()) continue;
-    if (!motion_root && !(use[i].from_offset > kKeepM)) {
+    const bool is_motion_root = i == motion_root;
+    if (!is_motion_root && !j.has_position()) continue;
+    if (!is_motion_root && !(use[i].from_offset > kKeepM)) {
       // Position channels that repeat the OFFSET: nothing is lost by not keeping them.
-      dropped.push_back({{"joint", j.name}, {"maxDeviationMetres", use[i].from_offset}, {"frame", use[i].worst_frame + 1}});
+      out.dropped.push_back({{"joint", j.name}, {"maxDeviationMetres", use[i].from_offset}, {"frame", use[i].worst_frame + 1}});
       continue;
     }
     Track t;
@@ -604,9 +599,9 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
       for (int k = 0; k < 3; ++k) t.values[f * 3 + k] = static_cast<float>(p[k]);
     }
     anim.tracks.push_back(std::move(t));
-    if (motion_root) continue;
+    if (is_motion_root) continue;
     rep.kept_translations.push_back({j.name, use[i].from_offset, use[i].range});
-    kept.push_back({{"joint", j.name}, {"maxFromOffsetMetres", use[i].from_offset}, {"rangeMetres", use[i].range}});
+    out.kept.push_back({{"joint", j.name}, {"maxFromOffsetMetres", use[i].from_offset}, {"rangeMetres", use[i].range}});
     if (use[i].range > kMovesM)
       rep.warnings.push_back({bvh.path, j.line, 0, Severity::Warning,
                               "joint '" + j.name + "' has position channels that move (up to " +
@@ -614,51 +609,62 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
                                   fmt("%.1f", use[i].from_offset * 1000) + " mm from its OFFSET at frame " +
                                   std::to_string(use[i].worst_frame + 1) + "): kept as a translation track"});
   }
-  // Rotation tracks, one per joint with rotation channels, converted in parallel into their slots.
+  return out;
+}
+
+// One joint's rotation channels as a quaternion track in the output frame `Q`.
+void fill_rotation_track(const BvhFile& bvh, int i, const glm::dquat& Q, const std::vector<float>& times, Track& t) {
+  const auto& j = bvh.joints[i];
+  const int nf = bvh.frame_count;
+  const glm::dquat Qi = glm::conjugate(Q);
+  const bool identity = Q == glm::dquat(1, 0, 0, 0);  // Y-up, facing +Z: conjugation is a no-op
+  t.node = i;
+  t.path = TrackPath::Rotation;
+  t.times = times;
+  t.values.reserve(static_cast<size_t>(nf) * 4);
+  // The joint's rotation channels (file order): value index and axis.
+  int idx[6], axis[6], count = 0;
+  for (size_t k = 0; k < j.channels.size(); ++k)
+    if (is_rotation(j.channels[k])) {
+      idx[count] = j.first_channel + static_cast<int>(k);
+      axis[count++] = channel_axis(j.channels[k]);
+    }
+  glm::dquat prev(1, 0, 0, 0);
+  for (int f = 0; f < nf; ++f) {
+    const float* frame = bvh.frame(f);
+    glm::dquat q(1, 0, 0, 0);
+    for (int k = 0; k < count; ++k) q = mul_axis(q, axis[k], frame[idx[k]] * kDegToRad);
+    if (!identity) q = Q * q * Qi;
+    // One sign per key, continuous along the track (w >= 0 at the first key), so that component-wise
+    // consumers and slerp see no spurious flips.
+    if (f == 0 ? q.w < 0 : glm::dot(q, prev) < 0) q = -q;
+    prev = q;
+    t.values.insert(t.values.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
+                                     static_cast<float>(q.w)});
+  }
+}
+
+// Rotation tracks, one per joint with rotation channels, converted in parallel into their slots.
+void add_rotation_tracks(const BvhFile& bvh, const glm::dquat& Q, const std::vector<float>& times, Animation& anim) {
   std::vector<int> rotated;
-  for (int i = 0; i < nj; ++i)
+  for (int i = 0; i < static_cast<int>(bvh.joints.size()); ++i)
     if (bvh.joints[i].has_rotation()) rotated.push_back(i);
   const size_t first_rotation = anim.tracks.size();
   anim.tracks.resize(first_rotation + rotated.size());
-  parallel_for(static_cast<int>(rotated.size()), [&](int r) {
-    const int i = rotated[r];
-    const auto& j = bvh.joints[i];
-    Track& t = anim.tracks[first_rotation + r];
-    t.node = i;
-    t.path = TrackPath::Rotation;
-    t.times = times;
-    t.values.reserve(static_cast<size_t>(nf) * 4);
-    // The joint's rotation channels (file order): value index and axis.
-    int idx[6], axis[6], count = 0;
-    for (size_t k = 0; k < j.channels.size(); ++k)
-      if (is_rotation(j.channels[k])) {
-        idx[count] = j.first_channel + static_cast<int>(k);
-        axis[count++] = channel_axis(j.channels[k]);
-      }
-    glm::dquat prev(1, 0, 0, 0);
-    for (int f = 0; f < nf; ++f) {
-      const float* frame = bvh.frame(f);
-      glm::dquat q(1, 0, 0, 0);
-      for (int k = 0; k < count; ++k) q = mul_axis(q, axis[k], frame[idx[k]] * kDegToRad);
-      if (!identity) q = Q * q * Qi;
-      // One sign per key, continuous along the track (w >= 0 at the first key), so that component-wise
-      // consumers and slerp see no spurious flips.
-      if (f == 0 ? q.w < 0 : glm::dot(q, prev) < 0) q = -q;
-      prev = q;
-      t.values.insert(t.values.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
-                                       static_cast<float>(q.w)});
-    }
-  });
-  // Root's rest translation: its OFFSET (BVH position channels replace it when animated).
-  take.animations.push_back(std::move(anim));
+  parallel_for(static_cast<int>(rotated.size()),
+               [&](int r) { fill_rotation_track(bvh, rotated[r], Q, times, anim.tracks[first_rotation + r]); });
+}
 
+// The take's "ringside" extras: its source and every choice ingest made, with the evidence.
+nlohmann::json take_extras(const BvhFile& bvh, const IngestOptions& options, const Take& take, const IngestReport& rep,
+                           const TranslationChoices& translations) {
   nlohmann::json source = {{"path", bvh.path},
                            {"format", "bvh"},
                            {"frames", bvh.frame_count},
                            {"frameTime", bvh.frame_time},
                            {"channels", bvh.channel_count}};
   if (!options.source_sha256.empty()) source["sha256"] = options.source_sha256;
-  take.extras["ringside"] = {
+  nlohmann::json extras = {
       {"kind", "take"},
       {"formatVersion", 1},
       {"source", source},
@@ -674,10 +680,67 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
       {"facing", {{"quarterTurns", rep.facing_quarter_turns}, {"evidence", rep.facing_evidence}}},
       {"motionRoot", {{"joint", bvh.joints[take.motion_root].name}, {"evidence", rep.motion_root_evidence}}},
       {"heightSource", rep.height_source},
-      {"keptTranslations", kept},
-      {"droppedTranslations", dropped},
+      {"keptTranslations", translations.kept},
+      {"droppedTranslations", translations.dropped},
   };
-  if (!rep.rest_pose_problem.empty()) take.extras["ringside"]["restPoseProblem"] = rep.rest_pose_problem;
+  if (!rep.rest_pose_problem.empty()) extras["restPoseProblem"] = rep.rest_pose_problem;
+  return extras;
+}
+
+}  // namespace
+
+Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, IngestReport* report_out) {
+  IngestReport rep;
+  rep.warnings = bvh.warnings;
+  if (bvh.joints.empty()) return Error::input(bvh.path, 0, 0, "the hierarchy has no joints");
+  if (bvh.frame_count <= 0) return Error::input(bvh.path, 0, 0, "the take has zero frames");
+
+  // Up axis, then units from the figure's height along it.
+  if (options.up) {
+    rep.up = *options.up;
+    rep.up_evidence = "given with --up";
+  } else {
+    detect_up(bvh, rep);
+    rep.up_detected = true;
+  }
+  const glm::dquat to_y = up_to_y(rep.up);
+  const bool rest_degenerate = degenerate_rest(bvh, &rep.rest_pose_problem);
+  const double rest_height = rest_height_units(bvh, to_y);
+  measure_height(bvh, options, to_y, rest_degenerate, rest_height, rep);
+  if (options.units.metres_per_unit) {
+    rep.metres_per_unit = *options.units.metres_per_unit;
+    rep.unit_name = options.units.name;
+    rep.units_evidence = "given with --units";
+  } else if (auto st = detect_units(bvh, rest_height, rest_degenerate, rep); !st) {
+    return st.error();
+  }
+  rep.standing_height_m = rep.standing_height_units * rep.metres_per_unit;
+  const double s = rep.metres_per_unit;
+  if (auto st = check_lengths(bvh, s); !st) return st.error();
+
+  // Facing.
+  if (options.auto_facing) {
+    detect_facing(bvh, to_y, rest_degenerate, rep);
+  } else {
+    rep.facing_evidence = "kept as in the file (--facing keep)";
+  }
+  const glm::dquat yaw = axis_angle(1, -rep.facing_quarter_turns * 0.5 * 3.14159265358979323846);
+  const glm::dquat Q = yaw * to_y;
+
+  Take take;
+  take.frame_rate = 1.0 / bvh.frame_time;
+  add_skeleton(bvh, Q, s, take);
+  Animation anim;
+  anim.name = options.name.empty() ? std::filesystem::path(bvh.path).stem().string() : options.name;
+  std::vector<float> times(bvh.frame_count);
+  for (int f = 0; f < bvh.frame_count; ++f) times[f] = static_cast<float>(f * bvh.frame_time);
+  const auto use = position_use(bvh, s);
+  take.motion_root = find_motion_root(bvh, use, rep);
+  const auto translations = add_translation_tracks(bvh, take.motion_root, use, Q, s, times, anim, rep);
+  add_rotation_tracks(bvh, Q, times, anim);
+  // Root's rest translation: its OFFSET (BVH position channels replace it when animated).
+  take.animations.push_back(std::move(anim));
+  take.extras["ringside"] = take_extras(bvh, options, take, rep, translations);
   if (report_out) *report_out = std::move(rep);
   return take;
 }

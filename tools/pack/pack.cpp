@@ -51,25 +51,28 @@ void stand_on_floor(Take& take) {
   root[1] = static_cast<float>(root[1] - lo);
 }
 
-}  // namespace
-
-Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* report) {
-  PackReport local_report;
-  PackReport& rep = report ? *report : local_report;
-  const auto progress = [&](const std::string& stage, int done, int total) {
+// The stages' progress callback and their timings (PackReport::timings_ms).
+struct StageClock {
+  const PackOptions& o;
+  PackReport& rep;
+  Clock::time_point t0 = Clock::now();
+  void progress(const std::string& stage, int done, int total) const {
     if (o.progress) o.progress(stage, done, total);
-  };
-  auto t0 = Clock::now();
-  const auto lap = [&](const char* stage) {
+  }
+  void lap(const char* stage) {
     const auto t = Clock::now();
     rep.timings_ms[stage] = std::chrono::duration<double, std::milli>(t - t0).count();
     t0 = t;
-  };
-  if (!(o.tolerance_mm > 0) || !std::isfinite(o.tolerance_mm))
-    return Error::usage("--tolerance-mm must be a positive number of millimetres");
+  }
+};
 
-  // 1. Lint: an error stops the pack.
-  progress("lint", 0, 1);
+struct LintedRepertoire {
+  Repertoire repertoire;
+  Manifest manifest;
+};
+
+// 1. Lint: an error stops the pack; warnings are reported.
+Result<LintedRepertoire> lint_repertoire(const PackOptions& o, PackReport& rep) {
   auto lint = lint_file(o.repertoire);
   if (!lint) return lint.error();
   if (lint->kind != "repertoire")
@@ -82,53 +85,51 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
   if (!text) return text.error();
   rep.input_bytes += text->size();
   auto doc = XmlDocument::parse(std::move(text).value(), o.repertoire);
-  const Repertoire repertoire = read_repertoire(doc);
-  auto manifest = load_manifest(repertoire.manifest_path());
+  LintedRepertoire out{read_repertoire(doc), {}};
+  auto manifest = load_manifest(out.repertoire.manifest_path());
   if (!manifest) return manifest.error();
-  lap("lint");
+  out.manifest = std::move(manifest).value();
+  return out;
+}
 
-  // 2. Ingest every take the repertoire's captured clips use (in manifest order).
-  std::set<std::string> used;
-  for (const auto& c : repertoire.clips)
-    if (!c.derived) used.insert(c.take);
-  std::vector<const ManifestTake*> takes;
-  for (const auto& t : manifest->takes)
-    if (used.count(t.id)) takes.push_back(&t);
-  if (takes.empty()) return Error::input(o.repertoire, repertoire.line, 0, "has no captured clips: nothing to pack");
-  Take bout;
+// Ingests one take and cleans it as the manifest says (docs/clean.md).
+Result<Take> ingest_and_clean(const ManifestTake& mt, const Repertoire& repertoire, PackReport& rep) {
+  auto file = MappedFile::open(mt.path);
+  if (!file) return file.error();
+  rep.input_bytes += file->bytes().size();
+  auto bvh = parse_bvh(file->bytes(), mt.path);
+  if (!bvh) return bvh.error();
+  IngestOptions io;
+  io.source_sha256 = sha256_hex(file->bytes());
+  IngestReport ir;
+  auto take = ingest_bvh(bvh.value(), io, &ir);
+  if (!take) return at_path(take.error(), mt.path);
+  for (auto& w : ir.warnings) rep.warnings.push_back(w);
+  rep.takes.push_back(mt.id);
+  if (!mt.clean.present) return take;
+  CleanOptions co = clean_options(mt.clean);
+  co.repertoire = &repertoire;
+  co.take_id = mt.id;
+  CleanReport cr;
+  auto cleaned = clean_take(take.value(), co, &cr);
+  if (!cleaned) return at_path(cleaned.error(), mt.path);
+  rep.cleaned.push_back({mt.id, cr.trim.start, cr.trim.end, cr.filter.cutoff_hz, static_cast<int>(cr.contacts.size()),
+                         cr.jitter_before, cr.jitter_filtered});
+  return cleaned;
+}
+
+// 2.-3. Every take the repertoire's captured clips use (in manifest order), ingested, cleaned and
+// segmented into clips, all in one take with the first take's skeleton.
+Status ingest_and_segment(const LintedRepertoire& in, const std::vector<const ManifestTake*>& takes, StageClock& clock, Take& bout) {
   int done = 0;
   for (const auto* mt : takes) {
-    progress("ingest", done++, static_cast<int>(takes.size()));
-    auto file = MappedFile::open(mt->path);
-    if (!file) return file.error();
-    rep.input_bytes += file->bytes().size();
-    auto bvh = parse_bvh(file->bytes(), mt->path);
-    if (!bvh) return bvh.error();
-    IngestOptions io;
-    io.source_sha256 = sha256_hex(file->bytes());
-    IngestReport ir;
-    auto take = ingest_bvh(bvh.value(), io, &ir);
-    if (!take) return at_path(take.error(), mt->path);
-    for (auto& w : ir.warnings) rep.warnings.push_back(w);
-    rep.takes.push_back(mt->id);
-    // Clean it as the manifest says (docs/clean.md).
-    if (mt->clean.present) {
-      CleanOptions co = clean_options(mt->clean);
-      co.repertoire = &repertoire;
-      co.take_id = mt->id;
-      CleanReport cr;
-      auto cleaned = clean_take(take.value(), co, &cr);
-      if (!cleaned) return at_path(cleaned.error(), mt->path);
-      take = std::move(cleaned);
-      rep.cleaned.push_back({mt->id, cr.trim.start, cr.trim.end, cr.filter.cutoff_hz, static_cast<int>(cr.contacts.size()),
-                             cr.jitter_before, cr.jitter_filtered});
-    }
-
-    // 3. Segment it into clips.
+    clock.progress("ingest", done++, static_cast<int>(takes.size()));
+    auto take = ingest_and_clean(*mt, in.repertoire, clock.rep);
+    if (!take) return take.error();
     SegmentReport sr;
-    auto clips = segment_take(take.value(), repertoire, manifest.value(), &sr);
+    auto clips = segment_take(take.value(), in.repertoire, in.manifest, &sr);
     if (!clips) return at_path(clips.error(), mt->path);
-    for (auto& w : sr.warnings) rep.warnings.push_back(w);
+    for (auto& w : sr.warnings) clock.rep.warnings.push_back(w);
     if (bout.nodes.empty()) {
       bout.nodes = clips->nodes;
       bout.motion_root = clips->motion_root;
@@ -139,21 +140,23 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     }
     for (auto& a : clips->animations) bout.animations.push_back(std::move(a));
   }
-  progress("ingest", done, static_cast<int>(takes.size()));
-  lap("ingest+segment");
-  stand_on_floor(bout);
+  clock.progress("ingest", done, static_cast<int>(takes.size()));
+  return {};
+}
 
-  // 4. Simplify every clip under the budget (one clip per task; results in their own slots).
+// 4. Simplify every clip under the budget (one clip per task; results in their own slots).
+Status simplify_clips(const PackOptions& o, StageClock& clock, Take& bout) {
+  PackReport& rep = clock.rep;
   SimplifyOptions so;
   so.tolerance_m = o.tolerance_mm / 1000.0;
   so.quantize = o.quantize;
   std::vector<std::optional<Result<SimplifiedAnimation>>> simplified(bout.animations.size());
   std::atomic<int> finished{0};
   const int n_clips = static_cast<int>(bout.animations.size());
-  progress("simplify", 0, n_clips);
+  clock.progress("simplify", 0, n_clips);
   parallel_for(n_clips, [&](int i) {
     simplified[i].emplace(simplify_animation(bout, bout.animations[i], so));
-    progress("simplify", ++finished, n_clips);
+    clock.progress("simplify", ++finished, n_clips);
   });
   for (int i = 0; i < n_clips; ++i) {
     auto& r = *simplified[i];
@@ -168,19 +171,18 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     rep.max_p99_mm = std::max(rep.max_p99_mm, r.value().error.overall.p99_mm);
   }
   rep.clips = n_clips;
-  {
-    std::vector<const Animation*> all;
-    for (const auto& a : bout.animations) all.push_back(&a);
-    rep.curve_bytes = curve_bytes(all);
-  }
-  lap("simplify");
+  std::vector<const Animation*> all;
+  for (const auto& a : bout.animations) all.push_back(&a);
+  rep.curve_bytes = curve_bytes(all);
+  return {};
+}
 
-  // 5. The mesh.
+// 5. The mesh: the generated boxer, or --mesh imported and rigged.
+Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bout, const std::string& first_take, PackReport& rep) {
   std::vector<SkinnedMesh> lods;
-  progress("mesh", 0, 1);
   if (o.mesh.empty()) {
     auto boxer = build_boxer(bout, o.boxer);
-    if (!boxer) return at_path(boxer.error(), takes.front()->path);
+    if (!boxer) return at_path(boxer.error(), first_take);
     rep.surface_faces = boxer->surface_faces;
     lods = std::move(boxer.value().lods);
   } else {
@@ -190,20 +192,28 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     lods = std::move(imported.value());
   }
   for (const auto& l : lods) rep.lod_triangles.push_back(l.triangle_count());
-  progress("mesh", 1, 1);
-  lap("mesh");
+  return lods;
+}
 
-  // 6. Extras: the repertoire keyed by animation name, the body the runtime needs (parts, hit
-  // volumes, mirror pairs: found once, here), and how the asset was made.
+nlohmann::json cleaned_json(const PackReport& rep) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& c : rep.cleaned)
+    j.push_back({{"take", c.take}, {"keptStart", c.kept_start}, {"keptEnd", c.kept_end}, {"cutoffHz", c.cutoff_hz},
+                 {"contacts", c.contacts}, {"jitterBefore", c.jitter_before}, {"jitterAfter", c.jitter_after}});
+  return j;
+}
+
+// 6. Extras: the repertoire keyed by animation name, the body the runtime needs (parts, hit
+// volumes, mirror pairs: found once, here), and how the asset was made.
+Result<nlohmann::json> bout_extras(const PackOptions& o, const Take& bout, const std::string& first_take, const PackReport& rep) {
   auto roles = find_body_roles(bout);
-  if (!roles) return at_path(roles.error(), takes.front()->path);
+  if (!roles) return at_path(roles.error(), first_take);
   auto body = design_body(bout, roles.value());
-  if (!body) return at_path(body.error(), takes.front()->path);
+  if (!body) return at_path(body.error(), first_take);
   nlohmann::json clips = nlohmann::json::object();
   for (const auto& a : bout.animations) clips[a.name] = a.extras["ringside"];
   nlohmann::json take_ids = rep.takes;
-  bout.extras = nlohmann::json::object();
-  bout.extras["ringside"] = {
+  return nlohmann::json{
       {"kind", "bout"},
       {"formatVersion", assets::kBoutFormatVersion},
       {"motionRoot", bout.nodes[bout.root()].name},
@@ -211,26 +221,60 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
       {"body", body_extras(bout, roles.value(), body.value())},
       {"repertoire", {{"path", std::filesystem::path(o.repertoire).filename().string()}, {"clips", clips}}},
       {"takes", take_ids},
-      {"cleaned", [&] {
-         nlohmann::json j = nlohmann::json::array();
-         for (const auto& c : rep.cleaned)
-           j.push_back({{"take", c.take}, {"keptStart", c.kept_start}, {"keptEnd", c.kept_end}, {"cutoffHz", c.cutoff_hz},
-                        {"contacts", c.contacts}, {"jitterBefore", c.jitter_before}, {"jitterAfter", c.jitter_after}});
-         return j;
-       }()},
+      {"cleaned", cleaned_json(rep)},
       {"mesh", {{"source", o.mesh.empty() ? std::string("generated") : std::filesystem::path(o.mesh).filename().string()},
                 {"lodTriangles", rep.lod_triangles},
                 {"draco", o.mesh_options.draco}}},
       {"simplify", {{"toleranceMm", o.tolerance_mm}, {"quantize", o.quantize}}}};
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* report) {
+  PackReport local_report;
+  StageClock clock{o, report ? *report : local_report};
+  if (!(o.tolerance_mm > 0) || !std::isfinite(o.tolerance_mm))
+    return Error::usage("--tolerance-mm must be a positive number of millimetres");
+
+  clock.progress("lint", 0, 1);
+  auto linted = lint_repertoire(o, clock.rep);
+  if (!linted) return linted.error();
+  clock.lap("lint");
+
+  std::set<std::string> used;
+  for (const auto& c : linted->repertoire.clips)
+    if (!c.derived) used.insert(c.take);
+  std::vector<const ManifestTake*> takes;
+  for (const auto& t : linted->manifest.takes)
+    if (used.count(t.id)) takes.push_back(&t);
+  if (takes.empty()) return Error::input(o.repertoire, linted->repertoire.line, 0, "has no captured clips: nothing to pack");
+  Take bout;
+  if (auto st = ingest_and_segment(linted.value(), takes, clock, bout); !st) return st.error();
+  clock.lap("ingest+segment");
+  stand_on_floor(bout);
+
+  if (auto st = simplify_clips(o, clock, bout); !st) return st.error();
+  clock.lap("simplify");
+
+  clock.progress("mesh", 0, 1);
+  auto lods = pack_mesh(o, bout, takes.front()->path, clock.rep);
+  if (!lods) return lods.error();
+  clock.progress("mesh", 1, 1);
+  clock.lap("mesh");
+
+  auto extras = bout_extras(o, bout, takes.front()->path, clock.rep);
+  if (!extras) return extras.error();
+  bout.extras = nlohmann::json::object();
+  bout.extras["ringside"] = std::move(extras).value();
 
   // 7. Write.
-  progress("write", 0, 1);
+  clock.progress("write", 0, 1);
   GlbBuilder b;
   add_take(b, bout, /*pool=*/true);
-  if (auto st = add_skinned_mesh(b, lods, "boxer", o.mesh_options, &rep.mesh); !st) return st.error();
+  if (auto st = add_skinned_mesh(b, lods.value(), "boxer", o.mesh_options, &clock.rep.mesh); !st) return st.error();
   auto bytes = b.finish();
-  progress("write", 1, 1);
-  lap("write");
+  clock.progress("write", 1, 1);
+  clock.lap("write");
   return bytes;
 }
 
