@@ -583,18 +583,13 @@ double trim_offset(const Take& take) {
   return t.is_object() && t.contains("sourceStart") && t["sourceStart"].is_number() ? t["sourceStart"].get<double>() : 0;
 }
 
-Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* report_out) {
-  CleanReport rep;
-  if (input.animations.empty()) return Error::input("", 0, 0, "the take has no animation to clean");
-  if (!(input.frame_rate > 0)) return Error::input("", 0, 0, "the take has no frame rate");
-  if (o.filter_hz < 0 || !std::isfinite(o.filter_hz)) return Error::usage("--filter-hz must be a positive number of hertz");
-  Take take = input;
-  take.animations.resize(1);
-  Animation& anim = take.animations[0];
+namespace {
+
+// Every track keyed at the take's frames (as ingest writes them): resamples any that is not.
+void resample_to_frames(Take& take) {
   const double rate = take.frame_rate;
-  // Every track keyed at the take's frames (as ingest writes them): resample any that is not.
   const int n_in = frame_count(take);
-  for (auto& t : anim.tracks) {
+  for (auto& t : take.animations[0].tracks) {
     bool grid = static_cast<int>(t.key_count()) == n_in;
     for (size_t k = 0; grid && k < t.key_count(); ++k) grid = std::abs(t.times[k] - k / rate) < 0.25 / rate;
     if (grid) continue;
@@ -615,103 +610,87 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
     r.lattice_bits = 0;
     t = std::move(r);
   }
-  const double offset_in = trim_offset(input);
+}
 
-  // 1. Trim.
-  if (o.trim) {
-    rep.trim = find_trim(take, o);
-    if (rep.trim.applied) {
-      const int a = static_cast<int>(std::lround(rep.trim.start * rate)), b = static_cast<int>(std::lround(rep.trim.end * rate));
-      for (auto& t : anim.tracks) {
-        const int nc = components(t.path);
-        t.values = std::vector<float>(t.values.begin() + static_cast<size_t>(a) * nc, t.values.begin() + static_cast<size_t>(b + 1) * nc);
-        t.times.resize(b - a + 1);
-        for (int k = 0; k <= b - a; ++k) t.times[k] = static_cast<float>(k / rate);
-      }
-    }
-  } else {
+// 1. Trim: the calibration pose and the idle ends cut (find_trim), times starting at 0 again.
+void trim_take(Take& take, const CleanOptions& o, int n_in, CleanReport& rep) {
+  const double rate = take.frame_rate;
+  if (!o.trim) {
     rep.trim.end = rep.trim.input_duration = (n_in - 1) / rate;
     rep.trim.start_reason = rep.trim.end_reason = "not trimmed (--no-trim)";
+    return;
   }
-  const double offset = offset_in + (rep.trim.applied ? rep.trim.start : 0);
-  const Take unfiltered = take;  // the baseline the contacts' sliding is measured on
-
-  // 2. Continuity.
-  if (o.continuity) rep.flips_fixed = fix_continuity(anim);
-
-  // 3. Filter.
-  rep.jitter_before = measure_jitter(take);
-  std::vector<PunchPeak> peaks = punch_peaks(take, o, offset);
-  if (o.filter) {
-    rep.filter.applied = true;
-    double cutoff = o.filter_hz;
-    if (!(cutoff > 0)) {
-      // Residual analysis (Winter): the residual between raw and filtered rotations against the
-      // cutoff; its straight high-cutoff part extrapolates to the noise at 0 Hz, and the cutoff is
-      // where the residual falls to that noise.
-      const double nyquist = rate / 2;
-      for (double fc = 2; fc <= 0.8 * nyquist + 1e-9; fc += 2) {
-        Animation trial = anim;
-        lowpass(trial, rate, fc);
-        rep.filter.residuals.push_back({fc, rotation_residual(anim, trial)});
-      }
-      // Fit over the upper half of the cutoffs.
-      double sx = 0, sy = 0, sxx = 0, sxy = 0;
-      int m = 0;
-      for (const auto& [fc, r] : rep.filter.residuals)
-        if (fc >= 0.4 * nyquist) sx += fc, sy += r, sxx += fc * fc, sxy += fc * r, ++m;
-      const double slope = m > 1 ? (m * sxy - sx * sy) / (m * sxx - sx * sx) : 0;
-      const double noise = m > 0 ? (sy - slope * sx) / m : 0;
-      rep.filter.noise_deg = noise;
-      cutoff = rep.filter.residuals.empty() ? 0.4 * nyquist : rep.filter.residuals.back().first;
-      for (const auto& [fc, r] : rep.filter.residuals)
-        if (r <= noise) { cutoff = fc; break; }
-      rep.filter.chosen = true;
-      rep.filter.evidence = "residual analysis: noise " + format_number(noise, "%.3f") + " deg RMS (the residual's line over " +
-                            format_number(0.4 * nyquist, "%.0f") + "-" + format_number(0.8 * nyquist, "%.0f") +
-                            " Hz, at 0 Hz); the residual falls to it at " + format_number(cutoff, "%.0f") + " Hz";
-    } else {
-      rep.filter.evidence = "given with --filter-hz";
-    }
-    // Punch peaks: raise the cutoff until each changes by less than the bound.
-    const Animation raw = anim;
-    for (int guard = 0; guard < 40; ++guard) {
-      anim = raw;
-      lowpass(anim, rate, cutoff);
-      if (peaks.empty()) break;
-      const auto after = punch_peaks(take, o, offset);
-      double worst = 0;
-      std::string worst_clip;
-      for (size_t i = 0; i < after.size() && i < peaks.size(); ++i) {
-        peaks[i].after = after[i].before;
-        if (std::abs(peaks[i].change()) > worst) worst = std::abs(peaks[i].change()), worst_clip = peaks[i].clip;
-      }
-      if (worst < o.punch_bound || cutoff >= 0.45 * rate) break;
-      const double raised = cutoff * 1.25;
-      rep.filter.evidence += "; raised " + format_number(cutoff, "%.1f") + " -> " + format_number(raised, "%.1f") +
-                             " Hz (punch '" + worst_clip + "' peak changed " + format_number(worst * 100, "%.1f") + "%)";
-      cutoff = raised;
-    }
-    rep.filter.cutoff_hz = cutoff;
+  rep.trim = find_trim(take, o);
+  if (!rep.trim.applied) return;
+  const int a = static_cast<int>(std::lround(rep.trim.start * rate)), b = static_cast<int>(std::lround(rep.trim.end * rate));
+  for (auto& t : take.animations[0].tracks) {
+    const int nc = components(t.path);
+    t.values = std::vector<float>(t.values.begin() + static_cast<size_t>(a) * nc, t.values.begin() + static_cast<size_t>(b + 1) * nc);
+    t.times.resize(b - a + 1);
+    for (int k = 0; k <= b - a; ++k) t.times[k] = static_cast<float>(k / rate);
   }
-  rep.punches = peaks;
-  if (!o.filter)
-    for (auto& p : rep.punches) p.after = p.before;
-  rep.jitter_filtered = rep.jitter_after = measure_jitter(take);
+}
 
-  // 4. Contacts; 5. foot locking.
-  if (o.contacts || o.lock_feet) {
-    rep.contacts = detect_contacts(take, o);
-    rep.sliding_before = measure_sliding(unfiltered, rep.contacts);
-    rep.sliding_after = measure_sliding(take, rep.contacts);
-    if (o.lock_feet) {
-      if (auto st = lock_feet(take, rep.contacts, o, rep); !st) return st.error();
-      rep.sliding_after = measure_sliding(take, rep.contacts);
-      rep.jitter_after = measure_jitter(take);
-    }
+// Residual analysis (Winter): the residual between raw and filtered rotations against the cutoff;
+// its straight high-cutoff part extrapolates to the noise at 0 Hz, and the cutoff is where the
+// residual falls to that noise.
+double choose_cutoff(const Animation& anim, double rate, CleanReport& rep) {
+  const double nyquist = rate / 2;
+  for (double fc = 2; fc <= 0.8 * nyquist + 1e-9; fc += 2) {
+    Animation trial = anim;
+    lowpass(trial, rate, fc);
+    rep.filter.residuals.push_back({fc, rotation_residual(anim, trial)});
   }
+  // Fit over the upper half of the cutoffs.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int m = 0;
+  for (const auto& [fc, r] : rep.filter.residuals)
+    if (fc >= 0.4 * nyquist) sx += fc, sy += r, sxx += fc * fc, sxy += fc * r, ++m;
+  const double slope = m > 1 ? (m * sxy - sx * sy) / (m * sxx - sx * sx) : 0;
+  const double noise = m > 0 ? (sy - slope * sx) / m : 0;
+  rep.filter.noise_deg = noise;
+  double cutoff = rep.filter.residuals.empty() ? 0.4 * nyquist : rep.filter.residuals.back().first;
+  for (const auto& [fc, r] : rep.filter.residuals)
+    if (r <= noise) { cutoff = fc; break; }
+  rep.filter.chosen = true;
+  rep.filter.evidence = "residual analysis: noise " + format_number(noise, "%.3f") + " deg RMS (the residual's line over " +
+                        format_number(0.4 * nyquist, "%.0f") + "-" + format_number(0.8 * nyquist, "%.0f") +
+                        " Hz, at 0 Hz); the residual falls to it at " + format_number(cutoff, "%.0f") + " Hz";
+  return cutoff;
+}
 
-  // What was done, in extras.
+// 3. Filter at the given or chosen cutoff, raised until each punch peak changes by less than the
+// bound; `peaks` gets their filtered values.
+void filter_take(Take& take, const CleanOptions& o, double offset, std::vector<PunchPeak>& peaks, CleanReport& rep) {
+  Animation& anim = take.animations[0];
+  const double rate = take.frame_rate;
+  rep.filter.applied = true;
+  double cutoff = o.filter_hz;
+  if (!(cutoff > 0)) cutoff = choose_cutoff(anim, rate, rep);
+  else rep.filter.evidence = "given with --filter-hz";
+  const Animation raw = anim;
+  for (int guard = 0; guard < 40; ++guard) {
+    anim = raw;
+    lowpass(anim, rate, cutoff);
+    if (peaks.empty()) break;
+    const auto after = punch_peaks(take, o, offset);
+    double worst = 0;
+    std::string worst_clip;
+    for (size_t i = 0; i < after.size() && i < peaks.size(); ++i) {
+      peaks[i].after = after[i].before;
+      if (std::abs(peaks[i].change()) > worst) worst = std::abs(peaks[i].change()), worst_clip = peaks[i].clip;
+    }
+    if (worst < o.punch_bound || cutoff >= 0.45 * rate) break;
+    const double raised = cutoff * 1.25;
+    rep.filter.evidence += "; raised " + format_number(cutoff, "%.1f") + " -> " + format_number(raised, "%.1f") +
+                           " Hz (punch '" + worst_clip + "' peak changed " + format_number(worst * 100, "%.1f") + "%)";
+    cutoff = raised;
+  }
+  rep.filter.cutoff_hz = cutoff;
+}
+
+// What was done, for the take's extras.
+nlohmann::json clean_extras(const Take& take, const CleanOptions& o, double offset, const CleanReport& rep) {
   nlohmann::json clean = {
       {"trim",
        {{"applied", rep.trim.applied},
@@ -739,8 +718,51 @@ Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* r
   clean["sliding"] = {{"contacts", rep.sliding_before.contacts},
                       {"cmPerContactRaw", rep.sliding_before.cm_per_contact()},
                       {"cmPerContactCleaned", rep.sliding_after.cm_per_contact()}};
+  return clean;
+}
+
+}  // namespace
+
+Result<Take> clean_take(const Take& input, const CleanOptions& o, CleanReport* report_out) {
+  CleanReport rep;
+  if (input.animations.empty()) return Error::input("", 0, 0, "the take has no animation to clean");
+  if (!(input.frame_rate > 0)) return Error::input("", 0, 0, "the take has no frame rate");
+  if (o.filter_hz < 0 || !std::isfinite(o.filter_hz)) return Error::usage("--filter-hz must be a positive number of hertz");
+  Take take = input;
+  take.animations.resize(1);
+  const int n_in = frame_count(take);
+  resample_to_frames(take);
+  const double offset_in = trim_offset(input);
+
+  trim_take(take, o, n_in, rep);
+  const double offset = offset_in + (rep.trim.applied ? rep.trim.start : 0);
+  const Take unfiltered = take;  // the baseline the contacts' sliding is measured on
+
+  // 2. Continuity.
+  if (o.continuity) rep.flips_fixed = fix_continuity(take.animations[0]);
+
+  rep.jitter_before = measure_jitter(take);
+  std::vector<PunchPeak> peaks = punch_peaks(take, o, offset);
+  if (o.filter) filter_take(take, o, offset, peaks, rep);
+  rep.punches = peaks;
+  if (!o.filter)
+    for (auto& p : rep.punches) p.after = p.before;
+  rep.jitter_filtered = rep.jitter_after = measure_jitter(take);
+
+  // 4. Contacts; 5. foot locking.
+  if (o.contacts || o.lock_feet) {
+    rep.contacts = detect_contacts(take, o);
+    rep.sliding_before = measure_sliding(unfiltered, rep.contacts);
+    rep.sliding_after = measure_sliding(take, rep.contacts);
+    if (o.lock_feet) {
+      if (auto st = lock_feet(take, rep.contacts, o, rep); !st) return st.error();
+      rep.sliding_after = measure_sliding(take, rep.contacts);
+      rep.jitter_after = measure_jitter(take);
+    }
+  }
+
   if (!take.extras.contains("ringside") || !take.extras["ringside"].is_object()) take.extras["ringside"] = nlohmann::json::object();
-  take.extras["ringside"]["clean"] = clean;
+  take.extras["ringside"]["clean"] = clean_extras(take, o, offset, rep);
   if (report_out) *report_out = std::move(rep);
   return take;
 }

@@ -186,40 +186,66 @@ const ManifestTake* manifest_take_of(const Take& take, const Manifest& manifest)
   return nullptr;
 }
 
-Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifest& manifest, SegmentReport* report_out) {
-  SegmentReport report;
-  const ManifestTake* mt = manifest_take_of(take, manifest);
-  if (!mt)
-    return Error::input("", 0, 0, "the take's source is not in the manifest " + manifest.path +
-                                      " (no take there has the sha256 that ingest recorded): ingest a take the manifest lists");
-  report.take_id = mt->id;
-  if (take.animations.empty()) return Error::input("", 0, 0, "the take has no animation");
-  const Animation& source = take.animations[0];
+namespace {
 
+Error at_clip(Error e, const Repertoire& rep, const ClipSpec& c) {
+  e.where.path = rep.path;
+  e.where.line = c.line;
+  return e;
+}
+
+// Mirroring assumes a symmetric skeleton: a warning that says how far the rest pose is from one.
+void warn_if_asymmetric(const Take& take, const Repertoire& rep, const ClipSpec& c, SegmentReport& report) {
+  double worst = 0;
+  std::string worst_joint;
+  for (const auto& node : take.nodes) {
+    if (side_of(node.name) <= 0) continue;
+    int partner = take.find_node(mirror_name(node.name));
+    if (partner < 0) continue;
+    const auto& a = node.translation;
+    const auto& b = take.nodes[partner].translation;
+    double d = std::sqrt(double(a[0] + b[0]) * (a[0] + b[0]) + double(a[1] - b[1]) * (a[1] - b[1]) +
+                         double(a[2] - b[2]) * (a[2] - b[2]));
+    if (d > worst) { worst = d; worst_joint = node.name; }
+  }
+  if (worst > 1e-3)
+    report.warnings.push_back({rep.path, c.line, 0, Severity::Warning,
+                               "derived clip '" + c.id + "': the skeleton is not symmetric (the rest offsets of '" +
+                                   worst_joint + "' and its partner differ by " + std::to_string(worst * 1000).substr(0, 5) +
+                                   " mm from mirror images), so the mirror is approximate"});
+}
+
+// One take's clips in progress: the captured clips cut, then the derived ones made from them.
+struct Segmenter {
+  const Take& take;
+  const Repertoire& rep;
+  const ManifestTake& mt;
+  const Animation& source;
+  SegmentReport& report;
   Take out;
-  out.nodes = take.nodes;
-  out.motion_root = take.motion_root;
-  out.frame_rate = take.frame_rate;
-  out.extras["ringside"] = {{"kind", "clips"},
-                            {"formatVersion", 1},
-                            {"take", {{"id", mt->id}, {"sha256", mt->sha256}}},
-                            {"repertoire", rep.path}};
-  // A cleaned take starts where clean trimmed it, and carries the foot contacts it found.
-  const double offset = trim_offset(take);
-  const std::vector<FootContact> contacts = stored_contacts(take);
-  std::map<std::string, size_t> done;  // clip id -> index in out.animations
+  double offset = 0;                             // a cleaned take starts where clean trimmed it
+  std::vector<FootContact> contacts;             // ... and carries the foot contacts it found
+  std::map<std::string, size_t> done;            // clip id -> index in out.animations
   std::map<std::string, const ClipSpec*> spec_of;
-  for (const auto& c : rep.clips) spec_of[c.id] = &c;
 
-  auto describe = [&](const ClipSpec& c, Animation& anim, const ClipSpec* inherit_from, const std::string& mirror_of,
-                      double time_scale) {
-    nlohmann::json attrs = nlohmann::json::object();
-    const ClipSpec& a = (c.attributes.empty() && inherit_from) ? *inherit_from : c;
-    for (const auto& x : a.attributes) attrs[x.name] = x.weight;
+  Segmenter(const Take& t, const Repertoire& r, const ManifestTake& m, SegmentReport& sr)
+      : take(t), rep(r), mt(m), source(t.animations[0]), report(sr), offset(trim_offset(t)), contacts(stored_contacts(t)) {
+    out.nodes = take.nodes;
+    out.motion_root = take.motion_root;
+    out.frame_rate = take.frame_rate;
+    out.extras["ringside"] = {{"kind", "clips"},
+                              {"formatVersion", 1},
+                              {"take", {{"id", mt.id}, {"sha256", mt.sha256}}},
+                              {"repertoire", rep.path}};
+    for (const auto& c : rep.clips) spec_of[c.id] = &c;
+  }
+
+  // The clip's events: clean's foot contacts within a captured clip (take time = source time -
+  // offset), then the annotated ones, re-timed by `time_scale` and mirrored when `mirror_of` is set.
+  nlohmann::json clip_events(const ClipSpec& c, const std::string& mirror_of, double time_scale) const {
     nlohmann::json events = nlohmann::json::array();
     const double start = c.derived ? 0.0 : c.start.seconds(take.frame_rate);
     if (!c.derived) {
-      // Foot contacts that clean detected (take time = source time - offset), clipped to the clip.
       const double a = start - offset, b = c.end.seconds(take.frame_rate) - offset;
       for (const auto& fc : contacts) {
         const double s0 = std::max(a, fc.start), s1 = std::min(b, fc.end);
@@ -238,11 +264,20 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       if (!e.name.empty()) j["name"] = e.name;
       events.push_back(j);
     }
+    return events;
+  }
+
+  // The clip's "ringside" extras: action, attributes (a derived clip without its own inherits its
+  // source's), events, root motion, and where it came from.
+  void describe(const ClipSpec& c, Animation& anim, const ClipSpec* inherit_from, const std::string& mirror_of, double time_scale) const {
+    nlohmann::json attrs = nlohmann::json::object();
+    const ClipSpec& a = (c.attributes.empty() && inherit_from) ? *inherit_from : c;
+    for (const auto& x : a.attributes) attrs[x.name] = x.weight;
     RootMotion m = root_motion(take, anim);
     nlohmann::json rs = {{"clip", c.id},
                          {"action", c.action},
                          {"attributes", attrs},
-                         {"events", events},
+                         {"events", clip_events(c, mirror_of, time_scale)},
                          {"rootMotion", {{"dx", round_to(m.dx, 1e-6)}, {"dz", round_to(m.dz, 1e-6)}, {"turnDegrees", round_to(m.turn, 1e-4)}, {"duration", round_to(m.duration, 1e-6)}}}};
     if (c.derived) {
       nlohmann::json d = {{"from", c.from}, {"method", c.method}};
@@ -253,94 +288,96 @@ Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifes
       rs["source"] = {{"take", c.take}, {"start", c.start.seconds(take.frame_rate)}, {"end", c.end.seconds(take.frame_rate)}};
     }
     anim.extras["ringside"] = rs;
-  };
+  }
 
-  // Captured clips of this take, then derived ones (possibly chained) until no more can be made.
-  for (const auto& c : rep.clips) {
-    if (c.derived || c.take != mt->id) continue;
-    const double a = c.start.seconds(take.frame_rate) - offset, b = c.end.seconds(take.frame_rate) - offset;
-    if (a < -0.5 / take.frame_rate || b > source.duration() + 0.5 / take.frame_rate)
-      return Error::input(rep.path, c.line, 0,
-                          "clip '" + c.id + "' (" + format_number(a + offset, "%.2f") + "-" + format_number(b + offset, "%.2f") +
-                              " s) lies outside the cleaned take, which keeps " + format_number(offset, "%.2f") + "-" +
-                              format_number(offset + source.duration(), "%.2f") + " s of the source: trim less");
-    auto clip = cut_clip(take, source, std::max(0.0, a), std::min(source.duration(), b), c.id);
-    if (!clip) {
-      Error e = clip.error();
-      e.where.path = rep.path;
-      e.where.line = c.line;
-      return e;
-    }
-    describe(c, clip.value(), nullptr, "", 1.0);
-    done[c.id] = out.animations.size();
-    out.animations.push_back(std::move(clip).value());
-    ++report.captured;
-  }
-  for (bool progress = true; progress;) {
-    progress = false;
+  // Captured clips of this take, cut where the repertoire says.
+  Status cut_captured() {
     for (const auto& c : rep.clips) {
-      if (!c.derived || done.count(c.id) || !done.count(c.from)) continue;
-      const Animation& src = out.animations[done[c.from]];
-      Animation anim;
-      std::string mirrored;
-      double scale = 1;
-      // Events of a derived clip come from its source clip, re-timed or mirrored like the motion.
-      ClipSpec described = c;
-      const ClipSpec* from = spec_of[c.from];
-      described.events.clear();
-      nlohmann::json src_events = src.extras["ringside"]["events"];
-      if (c.method == "mirror") {
-        // Mirroring assumes a symmetric skeleton: say how far the rest pose is from one.
-        double worst = 0;
-        std::string worst_joint;
-        for (const auto& node : take.nodes) {
-          if (side_of(node.name) <= 0) continue;
-          int partner = take.find_node(mirror_name(node.name));
-          if (partner < 0) continue;
-          const auto& a = node.translation;
-          const auto& b = take.nodes[partner].translation;
-          double d = std::sqrt(double(a[0] + b[0]) * (a[0] + b[0]) + double(a[1] - b[1]) * (a[1] - b[1]) +
-                               double(a[2] - b[2]) * (a[2] - b[2]));
-          if (d > worst) { worst = d; worst_joint = node.name; }
-        }
-        if (worst > 1e-3)
-          report.warnings.push_back({rep.path, c.line, 0, Severity::Warning,
-                                     "derived clip '" + c.id + "': the skeleton is not symmetric (the rest offsets of '" +
-                                         worst_joint + "' and its partner differ by " + std::to_string(worst * 1000).substr(0, 5) +
-                                         " mm from mirror images), so the mirror is approximate"});
-        auto m = mirror_clip(take, src, c.id);
-        if (!m) {
-          Error e = m.error();
-          e.where.path = rep.path;
-          e.where.line = c.line;
-          return e;
-        }
-        anim = std::move(m).value();
-        mirrored = c.from;
-      } else if (c.method == "yawWarp") {
-        anim = yaw_warp_clip(take, src, c.angle.value_or(0), c.id);
-      } else {
-        scale = c.factor.value_or(1);
-        anim = retime_clip(src, scale, c.id);
-      }
-      anim.extras = nlohmann::json::object();
-      describe(described, anim, from, mirrored, scale);
-      nlohmann::json ev = nlohmann::json::array();
-      for (auto e : src_events) {
-        e["time"] = round_to(e["time"].get<double>() * scale, 1e-6);
-        if (e.contains("duration")) e["duration"] = round_to(e["duration"].get<double>() * scale, 1e-6);
-        if (!mirrored.empty() && e.contains("joint")) e["joint"] = mirror_name(e["joint"].get<std::string>());
-        ev.push_back(e);
-      }
-      anim.extras["ringside"]["events"] = ev;
+      if (c.derived || c.take != mt.id) continue;
+      const double a = c.start.seconds(take.frame_rate) - offset, b = c.end.seconds(take.frame_rate) - offset;
+      if (a < -0.5 / take.frame_rate || b > source.duration() + 0.5 / take.frame_rate)
+        return Error::input(rep.path, c.line, 0,
+                            "clip '" + c.id + "' (" + format_number(a + offset, "%.2f") + "-" + format_number(b + offset, "%.2f") +
+                                " s) lies outside the cleaned take, which keeps " + format_number(offset, "%.2f") + "-" +
+                                format_number(offset + source.duration(), "%.2f") + " s of the source: trim less");
+      auto clip = cut_clip(take, source, std::max(0.0, a), std::min(source.duration(), b), c.id);
+      if (!clip) return at_clip(clip.error(), rep, c);
+      describe(c, clip.value(), nullptr, "", 1.0);
       done[c.id] = out.animations.size();
-      out.animations.push_back(std::move(anim));
-      ++report.derived;
-      progress = true;
+      out.animations.push_back(std::move(clip).value());
+      ++report.captured;
     }
+    return {};
   }
+
+  // One derived clip from its (already made) source clip; its events come from the source clip,
+  // re-timed or mirrored like the motion.
+  Status derive(const ClipSpec& c) {
+    const Animation& src = out.animations[done[c.from]];
+    Animation anim;
+    std::string mirrored;
+    double scale = 1;
+    ClipSpec described = c;
+    const ClipSpec* from = spec_of[c.from];
+    described.events.clear();
+    nlohmann::json src_events = src.extras["ringside"]["events"];
+    if (c.method == "mirror") {
+      warn_if_asymmetric(take, rep, c, report);
+      auto m = mirror_clip(take, src, c.id);
+      if (!m) return at_clip(m.error(), rep, c);
+      anim = std::move(m).value();
+      mirrored = c.from;
+    } else if (c.method == "yawWarp") {
+      anim = yaw_warp_clip(take, src, c.angle.value_or(0), c.id);
+    } else {
+      scale = c.factor.value_or(1);
+      anim = retime_clip(src, scale, c.id);
+    }
+    anim.extras = nlohmann::json::object();
+    describe(described, anim, from, mirrored, scale);
+    nlohmann::json ev = nlohmann::json::array();
+    for (auto e : src_events) {
+      e["time"] = round_to(e["time"].get<double>() * scale, 1e-6);
+      if (e.contains("duration")) e["duration"] = round_to(e["duration"].get<double>() * scale, 1e-6);
+      if (!mirrored.empty() && e.contains("joint")) e["joint"] = mirror_name(e["joint"].get<std::string>());
+      ev.push_back(e);
+    }
+    anim.extras["ringside"]["events"] = ev;
+    done[c.id] = out.animations.size();
+    out.animations.push_back(std::move(anim));
+    ++report.derived;
+    return {};
+  }
+
+  // Derived clips (possibly chained) until no more can be made.
+  Status derive_all() {
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (const auto& c : rep.clips) {
+        if (!c.derived || done.count(c.id) || !done.count(c.from)) continue;
+        if (auto st = derive(c); !st) return st;
+        progress = true;
+      }
+    }
+    return {};
+  }
+};
+
+}  // namespace
+
+Result<Take> segment_take(const Take& take, const Repertoire& rep, const Manifest& manifest, SegmentReport* report_out) {
+  SegmentReport report;
+  const ManifestTake* mt = manifest_take_of(take, manifest);
+  if (!mt)
+    return Error::input("", 0, 0, "the take's source is not in the manifest " + manifest.path +
+                                      " (no take there has the sha256 that ingest recorded): ingest a take the manifest lists");
+  report.take_id = mt->id;
+  if (take.animations.empty()) return Error::input("", 0, 0, "the take has no animation");
+  Segmenter s(take, rep, *mt, report);
+  if (auto st = s.cut_captured(); !st) return st.error();
+  if (auto st = s.derive_all(); !st) return st.error();
   if (report_out) *report_out = std::move(report);
-  return out;
+  return std::move(s.out);
 }
 
 }  // namespace ringside::pipeline

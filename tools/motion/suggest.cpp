@@ -132,41 +132,29 @@ std::vector<ClipAttribute> measure_attributes(const Features& f, const BodyMap&,
   return out;
 }
 
-std::vector<ClipSpec> suggest_clips(const Take& take, const BodyMap& body, const Features& f, const std::string& take_id,
-                                    SuggestReport* report_out) {
+namespace {
+
+// One take's suggestion in progress: the clips found so far and the frame ranges they (and the
+// calibration and the time on the canvas) already take. Each step below finds one kind of move.
+struct Suggester {
+  const Take& take;
+  const BodyMap& body;
+  const Features& f;
+  const std::string& take_id;
   SuggestReport rep;
   std::vector<ClipSpec> clips;
-  const int n = static_cast<int>(f.size());
-  if (n < 10) return clips;
-  const double rate = f.rate;
-  auto t_of = [&](int i) { return i / rate; };
-  auto frame = [&](double t) { return std::clamp(static_cast<int>(std::lround(t * rate)), 0, n - 1); };
-  std::vector<double> heights(f.root_height);
-  std::nth_element(heights.begin(), heights.begin() + n / 2, heights.end());
-  rep.standing_height = heights[n / 2];
-  const double standing = rep.standing_height;
   std::vector<Range> taken;
+  int n = static_cast<int>(f.size());
+  double rate = f.rate;
+  double standing = 0;
 
-  // Calibration T-pose near the start: both arms straight out.
-  for (int i = 0; i < std::min(n, static_cast<int>(5 * rate)); ++i)
-    if (f.extension[0][i] > 0.95 && f.extension[1][i] > 0.95) {
-      int j = i;
-      while (j < n && (f.extension[0][j] > 0.8 || f.extension[1][j] > 0.8)) ++j;
-      rep.calibration_end = t_of(j);
-      taken.push_back({0, j});
-      break;
-    }
+  Suggester(const Take& t, const BodyMap& b, const Features& features, const std::string& id)
+      : take(t), body(b), f(features), take_id(id) {}
 
-  // Lead hand: the arm held more extended in guard (both arms bent, standing).
-  double held[2] = {0, 0};
-  for (int i = 0; i < n; ++i)
-    if (f.extension[0][i] < 0.7 && f.extension[1][i] < 0.7 && f.root_height[i] > standing - 0.15) {
-      held[0] += f.extension[0][i];
-      held[1] += f.extension[1][i];
-    }
-  rep.lead_hand = held[1] > held[0] ? 1 : 0;
+  double t_of(int i) const { return i / rate; }
+  int frame(double t) const { return std::clamp(static_cast<int>(std::lround(t * rate)), 0, n - 1); }
 
-  auto add = [&](Range r, const std::string& kind, const std::string& note) {
+  ClipSpec* add(Range r, const std::string& kind, const std::string& note) {
     ClipSpec c;
     c.action = kind;
     c.take = take_id;
@@ -176,79 +164,121 @@ std::vector<ClipSpec> suggest_clips(const Take& take, const BodyMap& body, const
     clips.push_back(c);
     taken.push_back(r);
     return &clips.back();
-  };
+  }
+
+  void measure_standing() {
+    std::vector<double> heights(f.root_height);
+    std::nth_element(heights.begin(), heights.begin() + n / 2, heights.end());
+    rep.standing_height = heights[n / 2];
+    standing = rep.standing_height;
+  }
+
+  // Calibration T-pose near the start: both arms straight out.
+  void find_calibration() {
+    for (int i = 0; i < std::min(n, static_cast<int>(5 * rate)); ++i)
+      if (f.extension[0][i] > 0.95 && f.extension[1][i] > 0.95) {
+        int j = i;
+        while (j < n && (f.extension[0][j] > 0.8 || f.extension[1][j] > 0.8)) ++j;
+        rep.calibration_end = t_of(j);
+        taken.push_back({0, j});
+        break;
+      }
+  }
+
+  // Lead hand: the arm held more extended in guard (both arms bent, standing).
+  void find_lead_hand() {
+    double held[2] = {0, 0};
+    for (int i = 0; i < n; ++i)
+      if (f.extension[0][i] < 0.7 && f.extension[1][i] < 0.7 && f.root_height[i] > standing - 0.15) {
+        held[0] += f.extension[0][i];
+        held[1] += f.extension[1][i];
+      }
+    rep.lead_hand = held[1] > held[0] ? 1 : 0;
+  }
 
   // Falls and getting up: the root drops below half the standing height, and rises again.
-  for (int i = 0; i < n; ++i) {
-    if (f.root_height[i] >= 0.5 * standing) continue;
-    int a = i;
-    while (a > 0 && f.root_height[a] < standing - 0.08) --a;
-    int low_end = i;
-    while (low_end < n - 1 && f.root_height[low_end + 1] < 0.5 * standing) ++low_end;
-    double low = *std::min_element(f.root_height.begin() + i, f.root_height.begin() + low_end + 1);
-    int b = i;
-    while (b < low_end && f.root_height[b] > low + 0.05) ++b;
-    add({a, b}, "fall", "root height " + fmt(f.root_height[a]) + " m -> " + fmt(f.root_height[b]) + " m");
-    int c = low_end;
-    while (c > b && f.root_height[c] < low + 0.05 + 0.0) --c;
-    while (c > b && f.root_height[c - 1] > low + 0.05) --c;  // start of the final rise
-    int d = low_end;
-    while (d < n - 1 && f.root_height[d] < standing - 0.08) ++d;
-    // The rise: from where the root last leaves the floor to standing again.
-    int rise = low_end;
-    while (rise > b && f.root_height[rise - 1] >= low + 0.05) --rise;
-    taken.push_back({b, rise});  // lying on the canvas: no clip
-    add({rise, d}, "get_up", "root height " + fmt(f.root_height[rise]) + " m -> " + fmt(f.root_height[d]) + " m");
-    i = d;
-  }
-
-  // Punches: extension peaks of either arm.
-  auto ext0 = smooth(f.extension[0], 2), ext1 = smooth(f.extension[1], 2);
-  const std::vector<double>* ext[2] = {&ext0, &ext1};
-  std::vector<std::pair<int, int>> peaks;  // frame, hand
-  for (int s = 0; s < 2; ++s) {
-    const auto& e = *ext[s];
-    for (int i = 1; i + 1 < n; ++i) {
-      if (!(e[i] >= 0.8 && e[i] >= e[i - 1] && e[i] > e[i + 1])) continue;
-      int lo = std::max(0, i - static_cast<int>(0.5 * rate)), hi = std::min(n - 1, i + static_cast<int>(0.6 * rate));
-      int a = static_cast<int>(std::min_element(e.begin() + lo, e.begin() + i) - e.begin());
-      int b = static_cast<int>(std::min_element(e.begin() + i, e.begin() + hi + 1) - e.begin());
-      if (e[i] - e[a] < 0.25 || e[i] - e[b] < 0.15) continue;
-      // One peak per punch: skip if a higher peak of this arm lies within 0.15 s.
-      bool higher = false;
-      for (int k = std::max(0, i - static_cast<int>(0.15 * rate)); k <= std::min(n - 1, i + static_cast<int>(0.15 * rate)); ++k)
-        if (e[k] > e[i]) higher = true;
-      if (!higher) peaks.push_back({i, s});
+  void find_falls() {
+    for (int i = 0; i < n; ++i) {
+      if (f.root_height[i] >= 0.5 * standing) continue;
+      int a = i;
+      while (a > 0 && f.root_height[a] < standing - 0.08) --a;
+      int low_end = i;
+      while (low_end < n - 1 && f.root_height[low_end + 1] < 0.5 * standing) ++low_end;
+      double low = *std::min_element(f.root_height.begin() + i, f.root_height.begin() + low_end + 1);
+      int b = i;
+      while (b < low_end && f.root_height[b] > low + 0.05) ++b;
+      add({a, b}, "fall", "root height " + fmt(f.root_height[a]) + " m -> " + fmt(f.root_height[b]) + " m");
+      int d = low_end;
+      while (d < n - 1 && f.root_height[d] < standing - 0.08) ++d;
+      // The rise: from where the root last leaves the floor to standing again.
+      int rise = low_end;
+      while (rise > b && f.root_height[rise - 1] >= low + 0.05) --rise;
+      taken.push_back({b, rise});  // lying on the canvas: no clip
+      add({rise, d}, "get_up", "root height " + fmt(f.root_height[rise]) + " m -> " + fmt(f.root_height[d]) + " m");
+      i = d;
     }
   }
-  std::sort(peaks.begin(), peaks.end());
-  for (auto [i, s] : peaks) {
-    const auto& e = *ext[s];
+
+  // The onset and end of the extension peak at `i`: the lowest extension within 0.5 s before and
+  // 0.6 s after.
+  std::pair<int, int> peak_span(const std::vector<double>& e, int i) const {
     int lo = std::max(0, i - static_cast<int>(0.5 * rate)), hi = std::min(n - 1, i + static_cast<int>(0.6 * rate));
     int a = static_cast<int>(std::min_element(e.begin() + lo, e.begin() + i) - e.begin());
     int b = static_cast<int>(std::min_element(e.begin() + i, e.begin() + hi + 1) - e.begin());
-    Range r{std::max(0, a - 3), std::min(n - 1, b + 3)};
-    if (overlaps(r, taken, 0.6)) continue;
-    // Kind of punch from the fist's path between onset and impact, in the hips' heading frame.
-    const double rise = f.fist_height[s][i] - f.fist_height[s][a];
-    const double turn = std::abs(f.heading[i] - f.heading[a]);
-    std::string kind;
-    if (rise > 0.15 && e[i] < 0.95) kind = "uppercut";
-    else if (turn > 25 && e[i] < 0.95) kind = "hook";
-    else kind = s == rep.lead_hand ? "jab" : "cross";
-    const std::string hand = s == 0 ? "left" : "right";
-    ClipSpec* c = add(r, kind, hand + " hand: extension " + fmt(e[a]) + " -> " + fmt(e[i]) + ", fist rise " + fmt(rise) +
-                                   " m, hip turn " + fmt(turn, "%.0f") + " deg");
-    ClipEvent ev;
-    ev.type = "impact";
-    ev.time = {std::round(t_of(i) * 100) / 100, false};
-    ev.joint = take.nodes[take.nodes[body.fist[s]].parent].name;  // the wrist that carries the fist
-    ev.target = f.fist_height[s][i] - f.root_height[i] >= 0.35 ? "head" : "body";
-    c->events.push_back(ev);
+    return {a, b};
+  }
+
+  // Extension peaks of either arm, one per punch, in frame order: (frame, hand).
+  std::vector<std::pair<int, int>> punch_peaks(const std::vector<double>* ext[2]) const {
+    std::vector<std::pair<int, int>> peaks;
+    for (int s = 0; s < 2; ++s) {
+      const auto& e = *ext[s];
+      for (int i = 1; i + 1 < n; ++i) {
+        if (!(e[i] >= 0.8 && e[i] >= e[i - 1] && e[i] > e[i + 1])) continue;
+        const auto [a, b] = peak_span(e, i);
+        if (e[i] - e[a] < 0.25 || e[i] - e[b] < 0.15) continue;
+        // One peak per punch: skip if a higher peak of this arm lies within 0.15 s.
+        bool higher = false;
+        for (int k = std::max(0, i - static_cast<int>(0.15 * rate)); k <= std::min(n - 1, i + static_cast<int>(0.15 * rate)); ++k)
+          if (e[k] > e[i]) higher = true;
+        if (!higher) peaks.push_back({i, s});
+      }
+    }
+    std::sort(peaks.begin(), peaks.end());
+    return peaks;
+  }
+
+  // Punches: extension peaks of either arm, with their impact event.
+  void find_punches() {
+    auto ext0 = smooth(f.extension[0], 2), ext1 = smooth(f.extension[1], 2);
+    const std::vector<double>* ext[2] = {&ext0, &ext1};
+    for (auto [i, s] : punch_peaks(ext)) {
+      const auto& e = *ext[s];
+      const auto span = peak_span(e, i);
+      const int a = span.first, b = span.second;
+      Range r{std::max(0, a - 3), std::min(n - 1, b + 3)};
+      if (overlaps(r, taken, 0.6)) continue;
+      // Kind of punch from the fist's path between onset and impact, in the hips' heading frame.
+      const double rise = f.fist_height[s][i] - f.fist_height[s][a];
+      const double turn = std::abs(f.heading[i] - f.heading[a]);
+      std::string kind;
+      if (rise > 0.15 && e[i] < 0.95) kind = "uppercut";
+      else if (turn > 25 && e[i] < 0.95) kind = "hook";
+      else kind = s == rep.lead_hand ? "jab" : "cross";
+      const std::string hand = s == 0 ? "left" : "right";
+      ClipSpec* c = add(r, kind, hand + " hand: extension " + fmt(e[a]) + " -> " + fmt(e[i]) + ", fist rise " + fmt(rise) +
+                                     " m, hip turn " + fmt(turn, "%.0f") + " deg");
+      ClipEvent ev;
+      ev.type = "impact";
+      ev.time = {std::round(t_of(i) * 100) / 100, false};
+      ev.joint = take.nodes[take.nodes[body.fist[s]].parent].name;  // the wrist that carries the fist
+      ev.target = f.fist_height[s][i] - f.root_height[i] >= 0.35 ? "head" : "body";
+      c->events.push_back(ev);
+    }
   }
 
   // Stance: the mean direction of the punches relative to the hips' heading.
-  {
+  void measure_stance() {
     double sx = 0, sz = 0;
     std::vector<LocalTransform> local, world;
     for (const auto& c : clips)
@@ -269,96 +299,126 @@ std::vector<ClipSpec> suggest_clips(const Take& take, const BodyMap& body, const
 
   // Turns: the hips' heading changes by 20 deg or more, at a peak rate of 45 deg/s or more; the turn
   // runs between the neighbouring minima of the turning rate.
-  const int tenth = static_cast<int>(0.1 * rate);
-  auto heading = smooth(f.heading, 5);
-  std::vector<double> omega(n, 0.0);
-  for (int i = 1; i < n; ++i) omega[i] = std::abs(heading[i] - heading[i - 1]) * rate;
-  omega = smooth(omega, 3);
-  for (int i = 1; i + 1 < n; ++i) {
-    if (!(omega[i] >= 45 && omega[i] >= omega[i - 1] && omega[i] > omega[i + 1])) continue;
-    const int a = local_min(omega, i, -1, static_cast<int>(0.8 * rate)), b = local_min(omega, i, +1, static_cast<int>(0.8 * rate));
-    const double delta = heading[b] - heading[a];
-    if (std::abs(delta) < 20 || b - a < 2 * tenth) continue;
-    Range r{a, b};
-    if (overlaps(r, taken, 0.3, tenth)) continue;
-    const std::string side = delta > 0 ? "left" : "right";
-    add(r, "turn_" + side + (std::abs(delta) >= 60 ? "_large" : "_small"), "heading change " + fmt(delta, "%+.0f") + " deg");
+  void find_turns() {
+    const int tenth = static_cast<int>(0.1 * rate);
+    auto heading = smooth(f.heading, 5);
+    std::vector<double> omega(n, 0.0);
+    for (int i = 1; i < n; ++i) omega[i] = std::abs(heading[i] - heading[i - 1]) * rate;
+    omega = smooth(omega, 3);
+    for (int i = 1; i + 1 < n; ++i) {
+      if (!(omega[i] >= 45 && omega[i] >= omega[i - 1] && omega[i] > omega[i + 1])) continue;
+      const int a = local_min(omega, i, -1, static_cast<int>(0.8 * rate)), b = local_min(omega, i, +1, static_cast<int>(0.8 * rate));
+      const double delta = heading[b] - heading[a];
+      if (std::abs(delta) < 20 || b - a < 2 * tenth) continue;
+      Range r{a, b};
+      if (overlaps(r, taken, 0.3, tenth)) continue;
+      const std::string side = delta > 0 ? "left" : "right";
+      add(r, "turn_" + side + (std::abs(delta) >= 60 ? "_large" : "_small"), "heading change " + fmt(delta, "%+.0f") + " deg");
+    }
   }
 
   // Steps: a peak of root speed of 0.3 m/s or more, between the neighbouring speed minima, moving the
   // root 0.08 m or more.
-  auto speed = smooth(f.root_speed, 6);
-  const Track* root_track = take.animations[0].find(take.root(), TrackPath::Translation);
-  for (int i = 1; i + 1 < n && root_track; ++i) {
-    if (!(speed[i] >= 0.3 && speed[i] >= speed[i - 1] && speed[i] > speed[i + 1])) continue;
-    const int a = local_min(speed, i, -1, static_cast<int>(0.6 * rate)), b = local_min(speed, i, +1, static_cast<int>(0.6 * rate));
-    Range r{a, b};
-    if (b - a < 2 * tenth || overlaps(r, taken, 0.3, tenth)) continue;
-    const glm::dvec3 p0(root_track->values[a * 3], 0, root_track->values[a * 3 + 2]);
-    const glm::dvec3 p1(root_track->values[b * 3], 0, root_track->values[b * 3 + 2]);
-    const glm::dvec3 d = p1 - p0;
-    if (std::hypot(d.x, d.z) < 0.08) continue;
-    // Direction, in the hips' heading frame at the step's start.
-    const double h = (f.heading[a] + rep.stance_offset) * kPi / 180;
-    const double fwd = d.x * std::sin(h) + d.z * std::cos(h), left = d.x * std::cos(h) - d.z * std::sin(h);
-    std::string kind = std::abs(fwd) >= std::abs(left) ? (fwd > 0 ? "step_forward" : "step_back")
-                                                       : (left > 0 ? "step_left" : "step_right");
-    add(r, kind, "root travel " + fmt(std::hypot(d.x, d.z)) + " m (towards the punches " + fmt(fwd, "%+.2f") + ", to their left " +
-                     fmt(left, "%+.2f") + ")");
+  void find_steps() {
+    const int tenth = static_cast<int>(0.1 * rate);
+    auto speed = smooth(f.root_speed, 6);
+    const Track* root_track = take.animations[0].find(take.root(), TrackPath::Translation);
+    for (int i = 1; i + 1 < n && root_track; ++i) {
+      if (!(speed[i] >= 0.3 && speed[i] >= speed[i - 1] && speed[i] > speed[i + 1])) continue;
+      const int a = local_min(speed, i, -1, static_cast<int>(0.6 * rate)), b = local_min(speed, i, +1, static_cast<int>(0.6 * rate));
+      Range r{a, b};
+      if (b - a < 2 * tenth || overlaps(r, taken, 0.3, tenth)) continue;
+      const glm::dvec3 p0(root_track->values[a * 3], 0, root_track->values[a * 3 + 2]);
+      const glm::dvec3 p1(root_track->values[b * 3], 0, root_track->values[b * 3 + 2]);
+      const glm::dvec3 d = p1 - p0;
+      if (std::hypot(d.x, d.z) < 0.08) continue;
+      // Direction, in the hips' heading frame at the step's start.
+      const double h = (f.heading[a] + rep.stance_offset) * kPi / 180;
+      const double fwd = d.x * std::sin(h) + d.z * std::cos(h), left = d.x * std::cos(h) - d.z * std::sin(h);
+      std::string kind = std::abs(fwd) >= std::abs(left) ? (fwd > 0 ? "step_forward" : "step_back")
+                                                         : (left > 0 ? "step_left" : "step_right");
+      add(r, kind, "root travel " + fmt(std::hypot(d.x, d.z)) + " m (towards the punches " + fmt(fwd, "%+.2f") + ", to their left " +
+                       fmt(left, "%+.2f") + ")");
+    }
   }
 
   // Guard: what is left, in pieces of 0.8-2 s with a quiet body.
-  std::sort(taken.begin(), taken.end(), [](const Range& x, const Range& y) { return x.a < y.a; });
-  auto bspeed = smooth(f.body_speed, 5);
-  int cursor = 0;
-  std::vector<Range> gaps;
-  for (const auto& t : taken) {
-    if (t.a > cursor) gaps.push_back({cursor, t.a});
-    cursor = std::max(cursor, t.b);
-  }
-  if (cursor < n - 1) gaps.push_back({cursor, n - 1});
-  for (const auto& g : gaps)
-    for (int a = g.a; a + static_cast<int>(0.8 * rate) <= g.b; a += static_cast<int>(2 * rate)) {
-      int b = std::min(g.b, a + static_cast<int>(2 * rate));
-      double mean = std::accumulate(bspeed.begin() + a, bspeed.begin() + b, 0.0) / (b - a);
-      if (mean > 0.6 || f.root_height[a] < standing - 0.15) continue;
-      add({a, b}, "guard", "mean body speed " + fmt(mean) + " m/s");
+  void find_guard() {
+    std::sort(taken.begin(), taken.end(), [](const Range& x, const Range& y) { return x.a < y.a; });
+    auto bspeed = smooth(f.body_speed, 5);
+    int cursor = 0;
+    std::vector<Range> gaps;
+    for (const auto& t : taken) {
+      if (t.a > cursor) gaps.push_back({cursor, t.a});
+      cursor = std::max(cursor, t.b);
     }
+    if (cursor < n - 1) gaps.push_back({cursor, n - 1});
+    for (const auto& g : gaps)
+      for (int a = g.a; a + static_cast<int>(0.8 * rate) <= g.b; a += static_cast<int>(2 * rate)) {
+        int b = std::min(g.b, a + static_cast<int>(2 * rate));
+        double mean = std::accumulate(bspeed.begin() + a, bspeed.begin() + b, 0.0) / (b - a);
+        if (mean > 0.6 || f.root_height[a] < standing - 0.15) continue;
+        add({a, b}, "guard", "mean body speed " + fmt(mean) + " m/s");
+      }
+  }
 
   // Foot contacts in every clip: a foot landing (height falls below 3 cm after being above 5 cm).
-  for (auto& c : clips) {
-    const int a = frame(c.start.value), b = frame(c.end.value);
-    for (int s = 0; s < 2; ++s) {
-      bool lifted = f.foot_height[s][a] > 0.05;
-      for (int i = a + 1; i <= b; ++i) {
-        if (f.foot_height[s][i] > 0.05) lifted = true;
-        if (lifted && f.foot_height[s][i] < 0.03 && f.foot_height[s][i - 1] >= 0.03) {
-          ClipEvent ev;
-          ev.type = "contact";
-          ev.time = {std::round(t_of(i) * 100) / 100, false};
-          ev.joint = take.nodes[take.nodes[body.foot[s]].parent].name;
-          c.events.push_back(ev);
-          lifted = false;
+  void add_contacts() {
+    for (auto& c : clips) {
+      const int a = frame(c.start.value), b = frame(c.end.value);
+      for (int s = 0; s < 2; ++s) {
+        bool lifted = f.foot_height[s][a] > 0.05;
+        for (int i = a + 1; i <= b; ++i) {
+          if (f.foot_height[s][i] > 0.05) lifted = true;
+          if (lifted && f.foot_height[s][i] < 0.03 && f.foot_height[s][i - 1] >= 0.03) {
+            ClipEvent ev;
+            ev.type = "contact";
+            ev.time = {std::round(t_of(i) * 100) / 100, false};
+            ev.joint = take.nodes[take.nodes[body.foot[s]].parent].name;
+            c.events.push_back(ev);
+            lifted = false;
+          }
         }
       }
+      std::sort(c.events.begin(), c.events.end(), [](const ClipEvent& x, const ClipEvent& y) { return x.time.value < y.time.value; });
     }
-    std::sort(c.events.begin(), c.events.end(), [](const ClipEvent& x, const ClipEvent& y) { return x.time.value < y.time.value; });
   }
 
   // Order by time, name by action and count, weigh.
-  std::sort(clips.begin(), clips.end(), [](const ClipSpec& x, const ClipSpec& y) { return x.start.value < y.start.value; });
-  std::map<std::string, int> count;
-  for (auto& c : clips) {
-    char id[64];
-    std::snprintf(id, sizeof id, "%s_%02d", c.action.c_str(), ++count[c.action]);
-    c.id = id;
-    MoveContext ctx;
-    if (c.action == "jab" || c.action == "cross" || c.action == "hook" || c.action == "uppercut")
-      ctx.striking_hand = striking_hand(f, c.start.value, c.end.value);
-    c.attributes = measure_attributes(f, body, c.start.value, c.end.value, c.action, ctx);
+  void name_and_weigh() {
+    std::sort(clips.begin(), clips.end(), [](const ClipSpec& x, const ClipSpec& y) { return x.start.value < y.start.value; });
+    std::map<std::string, int> count;
+    for (auto& c : clips) {
+      char id[64];
+      std::snprintf(id, sizeof id, "%s_%02d", c.action.c_str(), ++count[c.action]);
+      c.id = id;
+      MoveContext ctx;
+      if (c.action == "jab" || c.action == "cross" || c.action == "hook" || c.action == "uppercut")
+        ctx.striking_hand = striking_hand(f, c.start.value, c.end.value);
+      c.attributes = measure_attributes(f, body, c.start.value, c.end.value, c.action, ctx);
+    }
   }
-  if (report_out) *report_out = rep;
-  return clips;
+};
+
+}  // namespace
+
+std::vector<ClipSpec> suggest_clips(const Take& take, const BodyMap& body, const Features& f, const std::string& take_id,
+                                    SuggestReport* report_out) {
+  Suggester s{take, body, f, take_id};
+  if (s.n < 10) return {};
+  s.measure_standing();
+  s.find_calibration();
+  s.find_lead_hand();
+  s.find_falls();
+  s.find_punches();
+  s.measure_stance();
+  s.find_turns();
+  s.find_steps();
+  s.find_guard();
+  s.add_contacts();
+  s.name_and_weigh();
+  if (report_out) *report_out = s.rep;
+  return std::move(s.clips);
 }
 
 std::string repertoire_xml(const std::vector<ClipSpec>& clips, const std::string& manifest, bool draft,
