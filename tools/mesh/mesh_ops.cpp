@@ -306,164 +306,181 @@ Status check_ascii_faces(LineCursor& c, double skip, double faces, double vertic
   return {};
 }
 
-Status check_mesh_header(std::string_view bytes, const std::string& path) {
-  auto too_many = [&](double count, const char* what, int line) -> Status {
-    if (count <= static_cast<double>(bytes.size()) / 2) return {};
-    return Error::input(path, line, 0, "the header declares " + format_number(count, "%.0f") + " " + what + ", but the file is " +
-                                           std::to_string(bytes.size()) + " bytes: truncated or not a mesh?");
-  };
+// A count the header declares that the file's size cannot hold (each item takes 2 bytes at least).
+Status too_many(std::string_view bytes, const std::string& path, double count, const char* what, int line) {
+  if (count <= static_cast<double>(bytes.size()) / 2) return {};
+  return Error::input(path, line, 0, "the header declares " + format_number(count, "%.0f") + " " + what + ", but the file is " +
+                                         std::to_string(bytes.size()) + " bytes: truncated or not a mesh?");
+}
+
+// A PLY header's element: its count, and whether its first (or any) property is a list.
+struct PlyElement {
+  std::string name;
+  double count;
+  bool list_first = false, has_list = false;
+  int properties = 0;
+};
+
+// The body of an ASCII PLY after its header (`header_lines` long): the face and plain elements'
+// lines checked as OpenMesh will read them.
+Status check_ply_ascii_body(std::string_view bytes, const std::string& path, int header_lines, const std::vector<PlyElement>& elements) {
+  const size_t body = bytes.find("end_header");
+  LineCursor c{bytes, bytes.find('\n', body) + 1, header_lines};
+  double vertices = 0;
+  for (const auto& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  for (const auto& e : elements) {
+    if (e.name == "face" && e.list_first && e.properties == 1) {
+      if (auto st = check_ascii_faces(c, 0, e.count, vertices, path); !st) return st;
+    } else if (!e.has_list) {  // one number per property on every line
+      if (auto st = check_ascii_faces(c, e.count, 0, vertices, path, e.properties); !st) return st;
+    } else {
+      break;  // an element with lists other than a face's: OpenMesh's own reading from here
+    }
+  }
+  return {};
+}
+
+Status check_ply_header(std::string_view bytes, const std::string& path) {
   std::istringstream in{std::string(bytes.substr(0, std::min<size_t>(bytes.size(), 1 << 16)))};
   std::string line;
   int n = 0;
-  auto has_ext = [&](const char* e) {
-    std::string x = std::filesystem::path(path).extension().string();
-    for (auto& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return x == e;
-  };
-  // OpenMesh picks the reader by extension: a .ply is checked as PLY whatever it holds.
-  if (has_ext(".ply") && bytes.substr(0, 4) != "ply\n" && bytes.substr(0, 5) != "ply\r\n")
-    return Error::input(path, 1, 0, "a PLY file starts with the line 'ply'");
-  if (bytes.substr(0, 3) == "ply") {
-    // OpenMesh's PLY header reader loops forever when the file ends inside the header, so the
-    // header is read here first: known keywords only, a known format, closed by end_header.
-    // (It also crashes on a property before any element, and on malformed lines: all refused here.)
-    static const std::set<std::string> types = {"char",  "uchar", "short", "ushort",  "int",     "uint",
-                                                "float", "double", "int8", "uint8",   "int16",   "uint16",
-                                                "int32", "uint32", "float32", "float64"};
-    bool closed = false, in_element = false, ascii = false;
-    struct Element {
-      std::string name;
-      double count;
-      bool list_first = false, has_list = false;
-      int properties = 0;
+  // OpenMesh's PLY header reader loops forever when the file ends inside the header, so the
+  // header is read here first: known keywords only, a known format, closed by end_header.
+  // (It also crashes on a property before any element, and on malformed lines: all refused here.)
+  static const std::set<std::string> types = {"char",  "uchar", "short", "ushort",  "int",     "uint",
+                                              "float", "double", "int8", "uint8",   "int16",   "uint16",
+                                              "int32", "uint32", "float32", "float64"};
+  bool closed = false, in_element = false, ascii = false;
+  std::vector<PlyElement> elements;
+  while (std::getline(in, line) && ++n < 1000) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream w(line);
+    std::vector<std::string> tok;
+    for (std::string t; w >> t;) tok.push_back(t);
+    const std::string kw = tok.empty() ? std::string() : tok[0];
+    auto bad_line = [&](const std::string& why) {
+      return Error::input(path, n, 0, "PLY header line '" + printable(line.substr(0, 60)) + "': " + why);
     };
-    std::vector<Element> elements;
-    while (std::getline(in, line) && ++n < 1000) {
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      std::istringstream w(line);
-      std::vector<std::string> tok;
-      for (std::string t; w >> t;) tok.push_back(t);
-      const std::string kw = tok.empty() ? std::string() : tok[0];
-      auto bad_line = [&](const std::string& why) {
-        return Error::input(path, n, 0, "PLY header line '" + printable(line.substr(0, 60)) + "': " + why);
-      };
-      for (char ch : line)
-        if (static_cast<unsigned char>(ch) >= 0x7f || (static_cast<unsigned char>(ch) < 0x20 && ch != '\t'))
-          return bad_line("a PLY header is ASCII text");
-      if (kw == "end_header" && tok.size() == 1) {
-        closed = true;
-        break;
-      }
-      if (n == 1) {
-        if (kw != "ply" || tok.size() != 1) return bad_line("a PLY file starts with the line 'ply'");
-        continue;
-      }
-      if (kw == "comment" || kw == "obj_info") continue;
-      if (kw == "format") {
-        if (tok.size() != 3 || tok[2] != "1.0" ||
-            (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
-          return bad_line("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-        ascii = tok[1] == "ascii";
-        continue;
-      }
-      if (kw == "element") {
-        char* end = nullptr;
-        const double count = tok.size() == 3 ? std::strtod(tok[2].c_str(), &end) : -1;
-        if (tok.size() != 3 || *end != '\0' || tok[2].find_first_not_of("0123456789") != std::string::npos ||
-            !(count >= 0))
-          return bad_line("expected 'element NAME COUNT' (a whole number)");
-        if (auto st = too_many(count, (tok[1] + " elements").c_str(), n); !st) return st;
-        in_element = true;
-        elements.push_back({tok[1], count});
-        continue;
-      }
-      if (kw == "property") {
-        if (!in_element) return bad_line("a property before any element");
-        const bool list = tok.size() == 5 && tok[1] == "list" && types.count(tok[2]) && types.count(tok[3]);
-        if (!list && !(tok.size() == 3 && types.count(tok[1])))
-          return bad_line("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
-        if (elements.back().properties++ == 0) elements.back().list_first = list;
-        elements.back().has_list |= list;
-        continue;
-      }
-      return bad_line("not one of ply, format, comment, element, property, end_header");
+    for (char ch : line)
+      if (static_cast<unsigned char>(ch) >= 0x7f || (static_cast<unsigned char>(ch) < 0x20 && ch != '\t'))
+        return bad_line("a PLY header is ASCII text");
+    if (kw == "end_header" && tok.size() == 1) {
+      closed = true;
+      break;
     }
-    if (!closed) return Error::input(path, n, 0, "the PLY header is not closed by end_header (truncated file?)");
-    if (ascii) {
-      const size_t body = bytes.find("end_header");
-      LineCursor c{bytes, bytes.find('\n', body) + 1, n};
-      double vertices = 0;
-      for (const auto& e : elements)
-        if (e.name == "vertex") vertices = e.count;
-      for (const auto& e : elements) {
-        if (e.name == "face" && e.list_first && e.properties == 1) {
-          if (auto st = check_ascii_faces(c, 0, e.count, vertices, path); !st) return st;
-        } else if (!e.has_list) {  // one number per property on every line
-          if (auto st = check_ascii_faces(c, e.count, 0, vertices, path, e.properties); !st) return st;
-        } else {
-          break;  // an element with lists other than a face's: OpenMesh's own reading from here
-        }
-      }
+    if (n == 1) {
+      if (kw != "ply" || tok.size() != 1) return bad_line("a PLY file starts with the line 'ply'");
+      continue;
     }
-  } else if (has_ext(".obj")) {
-    // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
-    // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
-    // negative ones count back from the last vertex).
-    LineCursor c{bytes};
-    std::string_view l;
-    long vertices = 0;
-    while (c.next(l)) {
-      if (l.size() > 1 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
-        ++vertices;
-        continue;
-      }
-      if (!(l.size() > 1 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t'))) continue;
-      std::istringstream w{std::string(l.substr(2))};
-      int refs = 0;
-      for (std::string token; w >> token; ++refs) {
-        const std::string head = token.substr(0, token.find('/'));
-        char* end = nullptr;
-        const long i = std::strtol(head.c_str(), &end, 10);
-        if (head.empty() || *end != '\0' || i == 0 || i > vertices || i < -vertices)
-          return Error::input(path, c.line, 0, "face vertex '" + printable(token.substr(0, 20)) + "' does not name one of the " +
-                                                   std::to_string(vertices) + " vertices listed before it");
-      }
-      if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
+    if (kw == "comment" || kw == "obj_info") continue;
+    if (kw == "format") {
+      if (tok.size() != 3 || tok[2] != "1.0" ||
+          (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+        return bad_line("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      ascii = tok[1] == "ascii";
+      continue;
     }
-  } else if (has_ext(".off") || bytes.find("OFF") < 8) {
-    // OpenMesh's ASCII OFF reader does not skip '#' comments (indented or not) and reads raw bytes
-    // as numbers: after its first line an OFF file must be plain numbers and white space (found by
-    // libFuzzer: an indented comment, or a letter in a number, sized arrays from garbage).
-    {
-      int line = 1;
-      const size_t first_nl = std::min(bytes.find('\n'), bytes.size());
-      for (size_t i = 0; i < bytes.size(); ++i) {
-        const char ch = bytes[i];
-        if (ch == '\n') {
-          ++line;
-          continue;
-        }
-        if (i < first_nl) continue;  // the 'OFF' line, checked below
-        if (ch == '#') return Error::input(path, line, 0, "comment lines are not read by the OFF importer; remove them");
-        if (!std::isdigit(static_cast<unsigned char>(ch)) && std::string_view("+-.eE \t\r").find(ch) == std::string_view::npos)
-          return Error::input(path, line, 0, "an OFF file holds only numbers after its first line (OpenMesh reads no comments or names)");
-      }
+    if (kw == "element") {
+      char* end = nullptr;
+      const double count = tok.size() == 3 ? std::strtod(tok[2].c_str(), &end) : -1;
+      if (tok.size() != 3 || *end != '\0' || tok[2].find_first_not_of("0123456789") != std::string::npos ||
+          !(count >= 0))
+        return bad_line("expected 'element NAME COUNT' (a whole number)");
+      if (auto st = too_many(bytes, path, count, (tok[1] + " elements").c_str(), n); !st) return st;
+      in_element = true;
+      elements.push_back({tok[1], count});
+      continue;
     }
-    LineCursor c{bytes};
-    std::string_view l;
-    if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
-      return Error::input(path, c.line, 0, "an OFF file starts with the line 'OFF'");
-    if (!c.next(l)) return Error::input(path, c.line, 0, "the OFF file ends before its counts");
-    std::istringstream w{std::string(l)};
-    double v = -1, f = -1, e = -1;
-    std::string more;
-    // Exactly three counts: OpenMesh reads three, and a fourth would become a vertex coordinate.
-    if (!(w >> v >> f >> e) || (w >> more) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
-      return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
-    if (auto st = too_many(v, "vertices", c.line); !st) return st;
-    if (auto st = too_many(f, "faces", c.line); !st) return st;
-    if (auto st = check_ascii_faces(c, v, f, v, path, 3); !st) return st;
+    if (kw == "property") {
+      if (!in_element) return bad_line("a property before any element");
+      const bool list = tok.size() == 5 && tok[1] == "list" && types.count(tok[2]) && types.count(tok[3]);
+      if (!list && !(tok.size() == 3 && types.count(tok[1])))
+        return bad_line("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+      if (elements.back().properties++ == 0) elements.back().list_first = list;
+      elements.back().has_list |= list;
+      continue;
+    }
+    return bad_line("not one of ply, format, comment, element, property, end_header");
   }
+  if (!closed) return Error::input(path, n, 0, "the PLY header is not closed by end_header (truncated file?)");
+  if (ascii) return check_ply_ascii_body(bytes, path, n, elements);
+  return {};
+}
+
+Status check_obj_faces(std::string_view bytes, const std::string& path) {
+  // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
+  // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
+  // negative ones count back from the last vertex).
+  LineCursor c{bytes};
+  std::string_view l;
+  long vertices = 0;
+  while (c.next(l)) {
+    if (l.size() > 1 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
+      ++vertices;
+      continue;
+    }
+    if (!(l.size() > 1 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t'))) continue;
+    std::istringstream w{std::string(l.substr(2))};
+    int refs = 0;
+    for (std::string token; w >> token; ++refs) {
+      const std::string head = token.substr(0, token.find('/'));
+      char* end = nullptr;
+      const long i = std::strtol(head.c_str(), &end, 10);
+      if (head.empty() || *end != '\0' || i == 0 || i > vertices || i < -vertices)
+        return Error::input(path, c.line, 0, "face vertex '" + printable(token.substr(0, 20)) + "' does not name one of the " +
+                                                 std::to_string(vertices) + " vertices listed before it");
+    }
+    if (refs < 3) return Error::input(path, c.line, 0, "a face needs at least 3 vertices");
+  }
+  return {};
+}
+
+Status check_off(std::string_view bytes, const std::string& path) {
+  // OpenMesh's ASCII OFF reader does not skip '#' comments (indented or not) and reads raw bytes
+  // as numbers: after its first line an OFF file must be plain numbers and white space (found by
+  // libFuzzer: an indented comment, or a letter in a number, sized arrays from garbage).
+  {
+    int line = 1;
+    const size_t first_nl = std::min(bytes.find('\n'), bytes.size());
+    for (size_t i = 0; i < bytes.size(); ++i) {
+      const char ch = bytes[i];
+      if (ch == '\n') {
+        ++line;
+        continue;
+      }
+      if (i < first_nl) continue;  // the 'OFF' line, checked below
+      if (ch == '#') return Error::input(path, line, 0, "comment lines are not read by the OFF importer; remove them");
+      if (!std::isdigit(static_cast<unsigned char>(ch)) && std::string_view("+-.eE \t\r").find(ch) == std::string_view::npos)
+        return Error::input(path, line, 0, "an OFF file holds only numbers after its first line (OpenMesh reads no comments or names)");
+    }
+  }
+  LineCursor c{bytes};
+  std::string_view l;
+  if (!c.next(l) || l.substr(0, 3) != "OFF" || l.find_first_not_of(" \t\r", 3) != std::string_view::npos)
+    return Error::input(path, c.line, 0, "an OFF file starts with the line 'OFF'");
+  if (!c.next(l)) return Error::input(path, c.line, 0, "the OFF file ends before its counts");
+  std::istringstream w{std::string(l)};
+  double v = -1, f = -1, e = -1;
+  std::string more;
+  // Exactly three counts: OpenMesh reads three, and a fourth would become a vertex coordinate.
+  if (!(w >> v >> f >> e) || (w >> more) || !(v >= 0) || !(f >= 0) || v != std::floor(v) || f != std::floor(f))
+    return Error::input(path, c.line, 0, "expected the counts 'VERTICES FACES EDGES'");
+  if (auto st = too_many(bytes, path, v, "vertices", c.line); !st) return st;
+  if (auto st = too_many(bytes, path, f, "faces", c.line); !st) return st;
+  if (auto st = check_ascii_faces(c, v, f, v, path, 3); !st) return st;
+  return {};
+}
+
+Status check_mesh_header(std::string_view bytes, const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  // OpenMesh picks the reader by extension: a .ply is checked as PLY whatever it holds.
+  if (ext == ".ply" && bytes.substr(0, 4) != "ply\n" && bytes.substr(0, 5) != "ply\r\n")
+    return Error::input(path, 1, 0, "a PLY file starts with the line 'ply'");
+  if (bytes.substr(0, 3) == "ply") return check_ply_header(bytes, path);
+  if (ext == ".obj") return check_obj_faces(bytes, path);
+  if (ext == ".off" || bytes.find("OFF") < 8) return check_off(bytes, path);
   return {};
 }
 

@@ -277,72 +277,72 @@ size_t curve_bytes(const std::vector<const Animation*>& animations) {
   return bytes;
 }
 
-Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation& source, const SimplifyOptions& opt) {
-  if (!(opt.tolerance_m > 0) || !std::isfinite(opt.tolerance_m))
-    return Error::usage("the tolerance must be a positive number of millimetres");
-  if (!(opt.p99_m >= 0) || !std::isfinite(opt.p99_m)) return Error::usage("the 99th-percentile bound must be >= 0");
-  if (!(opt.virtual_point_m > 0) || !std::isfinite(opt.virtual_point_m))
-    return Error::usage("the virtual point distance must be positive");
-  if (auto st = check_animation(take, source); !st) return st.error();
+namespace {
 
-  SimplifiedAnimation best;
-  best.stats.keys_before = 0;
-  for (const auto& t : source.tracks) best.stats.keys_before += t.key_count();
-  best.stats.tracks = source.tracks.size();
-  best.stats.curve_bytes_before = curve_bytes({&source});
-  const double duration = source.duration();
-  const size_t frames = take.frame_rate > 0 ? static_cast<size_t>(std::floor(duration * take.frame_rate + 1e-6)) + 1 : 1;
-  best.stats.raw_bytes = static_cast<size_t>(take.joint_count()) * frames * 40;
-
-  const std::vector<double> reach = reaches(take, source, opt.virtual_point_m);
-  std::vector<Samples> samples(source.tracks.size());
-  for (size_t i = 0; i < samples.size(); ++i) samples[i] = samples_of(source.tracks[i]);
+// One animation's search for the fewest keys under the budget: per-track tolerances are a common
+// scale times the tolerance (over each joint's reach for rotations), the error is measured in world
+// space (measure_error).
+struct Simplifier {
+  const Take& take;
+  const Animation& source;
+  const SimplifyOptions& opt;
+  double duration;
+  std::vector<double> reach;
+  std::vector<Samples> samples;
   ErrorOptions eo;
-  eo.virtual_point_m = opt.virtual_point_m;
+  SimplifiedAnimation best;
+  int iterations = 0;
+  double pass = 0, fail = 0;  // the largest passing and smallest failing common scale so far
+  bool have = false;
 
-  auto make_track = [&](size_t i, double s) {
+  Simplifier(const Take& t, const Animation& a, const SimplifyOptions& o)
+      : take(t), source(a), opt(o), duration(a.duration()), reach(reaches(t, a, o.virtual_point_m)), samples(a.tracks.size()) {
+    for (size_t i = 0; i < samples.size(); ++i) samples[i] = samples_of(source.tracks[i]);
+    eo.virtual_point_m = opt.virtual_point_m;
+  }
+
+  Track make_track(size_t i, double s) const {
     const Track& t = source.tracks[i];
     const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
     return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
-  };
+  }
+
+  // Keeps the clip's length: some track must still end at the source's last key.
+  void keep_length(Animation& anim) const {
+    bool ends = false;
+    for (const auto& t : anim.tracks) ends = ends || t.times.back() >= duration;
+    if (ends || anim.tracks.empty()) return;
+    for (size_t i = 0; i < source.tracks.size(); ++i) {
+      const Track& src = source.tracks[i];
+      if (src.times.back() < duration) continue;
+      Track& t = anim.tracks[i];
+      const int c = components(t.path);
+      std::vector<float> v(src.values.end() - c, src.values.end());
+      if (t.storage != Storage::Float32) {
+        auto q = stored(glm::normalize(quat_of(v.data())), Encoding{t.storage, t.lattice_bits});
+        v.assign(q.begin(), q.end());
+      }
+      t.times.push_back(src.times.back());
+      t.values.insert(t.values.end(), v.begin(), v.end());
+      break;
+    }
+  }
+
   // The world-space error of a candidate track set; true when it meets the budget.
-  auto evaluate = [&](SimplifiedAnimation& out) {
+  bool evaluate(SimplifiedAnimation& out) const {
     out.animation.name = source.name;
     out.animation.extras = source.extras;
-    // Keep the clip's length: some track must still end at the source's last key.
-    bool ends = false;
-    for (const auto& t : out.animation.tracks) ends = ends || t.times.back() >= duration;
-    if (!ends && !out.animation.tracks.empty()) {
-      for (size_t i = 0; i < source.tracks.size(); ++i) {
-        const Track& src = source.tracks[i];
-        if (src.times.back() < duration) continue;
-        Track& t = out.animation.tracks[i];
-        const int c = components(t.path);
-        std::vector<float> v(src.values.end() - c, src.values.end());
-        if (t.storage != Storage::Float32) {
-          auto q = stored(glm::normalize(quat_of(v.data())), Encoding{t.storage, t.lattice_bits});
-          v.assign(q.begin(), q.end());
-        }
-        t.times.push_back(src.times.back());
-        t.values.insert(t.values.end(), v.begin(), v.end());
-        break;
-      }
-    }
+    keep_length(out.animation);
     out.error = measure_error(take, source, out.animation, eo);
     return out.error.overall.max_mm <= opt.tolerance_m * 1000 && (opt.p99_m == 0 || out.error.overall.p99_mm <= opt.p99_m * 1000);
-  };
+  }
 
-  // 1. The largest common scale that meets the budget: grow or shrink by halves, then bisect.
-  int iterations = 0;
-  double pass = 0, fail = 0;
-  std::vector<Track> kept;  // the passing tracks
-  bool have = false;
-  auto keep = [&](double s) {
+  // Every track at common scale `s` (in parallel); kept as the best when it meets the budget.
+  bool keep(double s) {
     ++iterations;
     SimplifiedAnimation trial;
     trial.animation.tracks.assign(source.tracks.size(), Track{});
     parallel_for(static_cast<int>(source.tracks.size()), [&](int i) { trial.animation.tracks[i] = make_track(i, s); });
-    kept.assign(trial.animation.tracks.begin(), trial.animation.tracks.end());
     if (evaluate(trial)) {
       pass = s;
       best.animation = std::move(trial.animation);
@@ -352,55 +352,84 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
     }
     fail = s;
     return false;
-  };
-  double s = 1.0;
-  if (keep(s)) {
-    while (iterations < 8 && keep(s *= 2)) {}
-  } else {
-    while (iterations < 40 && !keep(s /= 2)) {}
   }
-  if (!have) return Error::input("", 0, 0, "animation '" + source.name + "': no reduction meets the budget");
-  if (fail > 0)
-    for (int k = 0; k < 6; ++k) keep(std::sqrt(pass * fail));
+
+  // 1. The largest common scale that meets the budget: grow or shrink by halves, then bisect.
+  Status common_scale() {
+    double s = 1.0;
+    if (keep(s)) {
+      while (iterations < 8 && keep(s *= 2)) {}
+    } else {
+      while (iterations < 40 && !keep(s /= 2)) {}
+    }
+    if (!have) return Error::input("", 0, 0, "animation '" + source.name + "': no reduction meets the budget");
+    if (fail > 0)
+      for (int k = 0; k < 6; ++k) keep(std::sqrt(pass * fail));
+    return {};
+  }
+
+  double cost(const Track& t, size_t i) const { return track_cost(t, source.tracks[i].key_count(), opt.meshopt); }
+
   // 2. Per track: loosen one track at a time while the whole still meets the budget, the
   //    costliest tracks first (a leaf with slack takes what the hips cannot).
-  std::vector<Track> current(source.tracks.size());
-  for (size_t i = 0; i < current.size(); ++i) current[i] = make_track(i, pass);
-  std::vector<double> scale(source.tracks.size(), pass);
-  std::vector<size_t> order(source.tracks.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
-    return track_cost(current[x], source.tracks[x].key_count(), opt.meshopt) > track_cost(current[y], source.tracks[y].key_count(), opt.meshopt);
-  });
-  for (double factor : {2.0, 1.4}) {
-    for (size_t i : order) {
-      if (current[i].key_count() == 1) continue;
-      for (int step = 0; step < 3; ++step) {
-        Track candidate = make_track(i, scale[i] * factor);
-        if (track_cost(candidate, source.tracks[i].key_count(), opt.meshopt) >=
-            track_cost(current[i], source.tracks[i].key_count(), opt.meshopt))
-          break;
-        SimplifiedAnimation trial;
-        trial.animation.tracks = current;
-        trial.animation.tracks[i] = candidate;
-        ++iterations;
-        if (!evaluate(trial)) break;
-        current[i] = std::move(candidate);
-        scale[i] *= factor;
-        best.animation = std::move(trial.animation);
-        best.error = trial.error;
+  void loosen_per_track() {
+    std::vector<Track> current(source.tracks.size());
+    for (size_t i = 0; i < current.size(); ++i) current[i] = make_track(i, pass);
+    std::vector<double> scale(source.tracks.size(), pass);
+    std::vector<size_t> order(source.tracks.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return cost(current[x], x) > cost(current[y], y); });
+    for (double factor : {2.0, 1.4}) {
+      for (size_t i : order) {
+        if (current[i].key_count() == 1) continue;
+        for (int step = 0; step < 3; ++step) {
+          Track candidate = make_track(i, scale[i] * factor);
+          if (cost(candidate, i) >= cost(current[i], i)) break;
+          SimplifiedAnimation trial;
+          trial.animation.tracks = current;
+          trial.animation.tracks[i] = candidate;
+          ++iterations;
+          if (!evaluate(trial)) break;
+          current[i] = std::move(candidate);
+          scale[i] *= factor;
+          best.animation = std::move(trial.animation);
+          best.error = trial.error;
+        }
       }
     }
   }
-  best.stats.scale = pass;
-  best.stats.iterations = iterations;
+};
+
+}  // namespace
+
+Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation& source, const SimplifyOptions& opt) {
+  if (!(opt.tolerance_m > 0) || !std::isfinite(opt.tolerance_m))
+    return Error::usage("the tolerance must be a positive number of millimetres");
+  if (!(opt.p99_m >= 0) || !std::isfinite(opt.p99_m)) return Error::usage("the 99th-percentile bound must be >= 0");
+  if (!(opt.virtual_point_m > 0) || !std::isfinite(opt.virtual_point_m))
+    return Error::usage("the virtual point distance must be positive");
+  if (auto st = check_animation(take, source); !st) return st.error();
+
+  Simplifier search(take, source, opt);
+  SimplifiedAnimation& best = search.best;
+  best.stats.keys_before = 0;
+  for (const auto& t : source.tracks) best.stats.keys_before += t.key_count();
+  best.stats.tracks = source.tracks.size();
+  best.stats.curve_bytes_before = curve_bytes({&source});
+  const size_t frames = take.frame_rate > 0 ? static_cast<size_t>(std::floor(search.duration * take.frame_rate + 1e-6)) + 1 : 1;
+  best.stats.raw_bytes = static_cast<size_t>(take.joint_count()) * frames * 40;
+
+  if (auto st = search.common_scale(); !st) return st.error();
+  search.loosen_per_track();
+  best.stats.scale = search.pass;
+  best.stats.iterations = search.iterations;
   for (const auto& t : best.animation.tracks) {
     best.stats.keys_after += t.key_count();
     best.stats.constant_tracks += t.key_count() == 1;
     best.stats.quantized_tracks += t.storage != Storage::Float32;
   }
   best.stats.curve_bytes_after = curve_bytes({&best.animation});
-  return best;
+  return std::move(best);
 }
 
 }  // namespace ringside::pipeline
