@@ -207,32 +207,53 @@ glm::dvec3 spine_point_at(const BodyRoles& roles, const std::vector<glm::dvec3>&
 
 }  // namespace
 
-Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
-  const auto pos = rest_positions(take);
-  BodyShape body;
-  body.height = rest_height(take);
-  const double s = body.height / 1.75;  // proportions below are for a 1.75 m boxer
-  body.blend = 0.025 * s;
-  body.weight_falloff = 0.035 * s;
-  auto& P = body.parts;
+namespace {
 
+// The rest pose's torso, which every part below is placed by: positions, scale (for a 1.75 m
+// boxer), the hips' and shoulders' heights, and the torso frame (x to the boxer's left, y up the
+// spine, z forward).
+struct TorsoFrame {
+  const Take& take;
+  const BodyRoles& roles;
+  std::vector<glm::dvec3> pos;
+  double s = 1, shoulder_half = 0, hip_half = 0, hip_y = 0, shoulder_y = 0, spine_len = 0;
+  glm::dvec3 top_pt{0}, fwd{0};
+  glm::dmat3 torso{1};
+
+  TorsoFrame(const Take& t, const BodyRoles& r) : take(t), roles(r), pos(rest_positions(t)) {}
+};
+
+Status torso_frame(TorsoFrame& t, double height) {
+  const auto& roles = t.roles;
+  const auto& pos = t.pos;
+  const double s = t.s = height / 1.75;
   const auto& L = roles.arms[0];
   const auto& R = roles.arms[1];
   const glm::dvec3 ls = pos[L.upper], rs = pos[R.upper];
   const glm::dvec3 lh = pos[roles.legs[0].upper], rh = pos[roles.legs[1].upper];
-  const double shoulder_half = 0.5 * glm::distance(ls, rs);
-  const double hip_half = 0.5 * glm::distance(lh, rh);
-  // Torso frame: x to the boxer's left, y up the spine, z forward.
-  const double hip_y = 0.5 * (lh.y + rh.y), shoulder_y = 0.5 * (ls.y + rs.y);
-  const glm::dvec3 pelvis_pt = spine_point_at(roles, pos, hip_y), top_pt = spine_point_at(roles, pos, shoulder_y);
-  glm::dvec3 up = top_pt - pelvis_pt;
+  t.shoulder_half = 0.5 * glm::distance(ls, rs);
+  t.hip_half = 0.5 * glm::distance(lh, rh);
+  t.hip_y = 0.5 * (lh.y + rh.y), t.shoulder_y = 0.5 * (ls.y + rs.y);
+  const glm::dvec3 pelvis_pt = spine_point_at(roles, pos, t.hip_y);
+  t.top_pt = spine_point_at(roles, pos, t.shoulder_y);
+  glm::dvec3 up = t.top_pt - pelvis_pt;
   if (glm::length(up) < 0.1 * s) return Error::input("", 0, 0, "the shoulders are not above the hips in the rest pose");
   glm::dvec3 left = ls - rs;
   left -= glm::normalize(up) * glm::dot(left, glm::normalize(up));
-  const glm::dvec3 fwd = glm::normalize(glm::cross(left, up));
-  const glm::dmat3 torso = frame_y(up, fwd);
-  const double spine_len = glm::length(up);
+  t.fwd = glm::normalize(glm::cross(left, up));
+  t.torso = frame_y(up, t.fwd);
+  t.spine_len = glm::length(up);
+  return {};
+}
 
+void add_torso(const TorsoFrame& t, BodyShape& body) {
+  const auto& take = t.take;
+  const auto& roles = t.roles;
+  const auto& pos = t.pos;
+  const auto& torso = t.torso;
+  const double s = t.s, hip_half = t.hip_half, shoulder_half = t.shoulder_half, spine_len = t.spine_len, hip_y = t.hip_y,
+               shoulder_y = t.shoulder_y;
+  auto& P = body.parts;
   // Torso: pelvis (trunks), belly (trunks below the waistband), chest, shoulder girdle.
   struct Slice { double f, rx, ry, rz, fwd; BodyRegion below, above; double split; };
   const Slice slices[] = {
@@ -260,7 +281,15 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
                      roles.legs[1].lower};
   body.hit_volumes.push_back({2, pelvis_node, slice_c[0], slice_c[1], 0.5 * (mean_r(0) + mean_r(1))});
   body.hit_volumes.push_back({1, chest_node, slice_c[2], slice_c[4], (mean_r(2) + mean_r(3) + mean_r(4)) / 3});
+}
 
+void add_head(const TorsoFrame& t, BodyShape& body) {
+  const auto& roles = t.roles;
+  const auto& pos = t.pos;
+  const auto& torso = t.torso;
+  const double s = t.s, shoulder_y = t.shoulder_y;
+  const glm::dvec3 top_pt = t.top_pt;
+  auto& P = body.parts;
   // Neck and head (with jaw and nose so that the face reads from a distance; hair on top).
   const int head = roles.head;
   const glm::dvec3 head_pos = pos[head], head_tip = pos[roles.spine.back()];
@@ -273,7 +302,16 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
   body.hit_volumes.push_back({0, head, head_c, head_c, 0.093 * s});
   P.push_back(ellipsoid(head_c + torso[1] * (-0.045 * s) + torso[2] * (0.022 * s), torso, {0.058 * s, 0.050 * s, 0.068 * s}, head));
   P.push_back(ellipsoid(head_c + torso[2] * (0.086 * s) + torso[1] * (-0.008 * s), torso, {0.013 * s, 0.022 * s, 0.020 * s}, head));
+}
 
+void add_arms(const TorsoFrame& t, BodyShape& body) {
+  const auto& take = t.take;
+  const auto& roles = t.roles;
+  const auto& pos = t.pos;
+  const auto& torso = t.torso;
+  const double s = t.s;
+  const glm::dvec3 top_pt = t.top_pt, fwd = t.fwd;
+  auto& P = body.parts;
   // Arms: collar, deltoid, upper arm, forearm (cuff at the wrist), glove with a thumb.
   for (int side = 0; side < 2; ++side) {
     const auto& arm = roles.arms[side];
@@ -297,7 +335,14 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
     P.push_back(ellipsoid(glove_c + hand[2] * (0.045 * s) - d * (0.012 * s), hand, {0.028 * s, 0.040 * s, 0.030 * s}, arm.lower,
                           BodyRegion::Gloves, BodyRegion::Gloves));
   }
+}
 
+void add_legs(const TorsoFrame& t, BodyShape& body) {
+  const auto& roles = t.roles;
+  const auto& pos = t.pos;
+  const double s = t.s;
+  const glm::dvec3 fwd = t.fwd;
+  auto& P = body.parts;
   // Legs: thigh (trunks at the top), shin (boots at the bottom), shoe of heel, mid-foot and toe cap.
   for (int side = 0; side < 2; ++side) {
     const auto& leg = roles.legs[side];
@@ -329,11 +374,27 @@ Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
     body.hit_volumes.push_back({5 + side, leg.lower, ground + fdir * (-0.015 * s) + glm::dvec3(0, 0.045 * s, 0),
                                 ground + fdir * (toe_at + 0.35 * cap) + glm::dvec3(0, 0.040 * s, 0), 0.045 * s});
   }
+}
+
+}  // namespace
+
+Result<BodyShape> design_body(const Take& take, const BodyRoles& roles) {
+  TorsoFrame frame(take, roles);
+  BodyShape body;
+  body.height = rest_height(take);
+  if (auto st = torso_frame(frame, body.height); !st) return st.error();
+  const double s = frame.s;  // proportions are for a 1.75 m boxer
+  body.blend = 0.025 * s;
+  body.weight_falloff = 0.035 * s;
+  add_torso(frame, body);
+  add_head(frame, body);
+  add_arms(frame, body);
+  add_legs(frame, body);
 
   const double margin = 2 * std::max(body.blend, body.weight_falloff);
   body.lo = glm::dvec3(std::numeric_limits<double>::infinity());
   body.hi = -body.lo;
-  for (auto& p : P) {
+  for (auto& p : body.parts) {
     set_box(p, margin);
     body.lo = glm::min(body.lo, p.box_lo);
     body.hi = glm::max(body.hi, p.box_hi);

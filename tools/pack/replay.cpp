@@ -11,23 +11,51 @@
 
 namespace ringside::pipeline {
 
-Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, const ReplayRecording& rec, float h) {
-  const auto& set = *asset.animation;
-  const auto& mesh = *asset.mesh;
-  const size_t n = set.skeleton.size(), frames = rec.poses[0].size();
-  if (frames < 2 || rec.poses[1].size() != frames) return Error::usage("replay: needs at least two frames of both boxers");
-  // Both skeletons in one take: red's nodes, then blue's.
+namespace {
+
+// The recorded rotations of skeleton node `i` of corner `c` (and, for a root, its translations).
+Status add_recorded_tracks(const ReplayRecording& rec, const anim::Skeleton& skeleton, int c, size_t i, const std::vector<float>& times,
+                           Animation& anim) {
+  const size_t n = skeleton.size();
+  for (const auto& pose : rec.poses[c])
+    if (pose.size() != n) return Error::usage("replay: a recorded pose has the wrong node count");
+  Track rot;
+  rot.node = static_cast<int>(c * n + i);
+  rot.path = TrackPath::Rotation;
+  rot.times = times;
+  for (const auto& pose : rec.poses[c]) {
+    const auto& q = pose[i].rotation;
+    rot.values.insert(rot.values.end(), {q.x, q.y, q.z, q.w});
+  }
+  anim.tracks.push_back(std::move(rot));
+  if (skeleton.parents[i] < 0) {  // only the roots move; the other bones are rigid
+    Track tr;
+    tr.node = static_cast<int>(c * n + i);
+    tr.path = TrackPath::Translation;
+    tr.times = times;
+    for (const auto& pose : rec.poses[c]) {
+      const auto& t = pose[i].translation;
+      tr.values.insert(tr.values.end(), {t.x, t.y, t.z});
+    }
+    anim.tracks.push_back(std::move(tr));
+  }
+  return {};
+}
+
+// Both skeletons in one take (red's nodes, then blue's) with the recorded motion as "bout".
+Result<Take> replay_take(const anim::Skeleton& skeleton, const ReplayRecording& rec, size_t frames) {
+  const size_t n = skeleton.size();
   Take take;
   for (int c = 0; c < 2; ++c)
     for (size_t i = 0; i < n; ++i) {
       Node node;
-      node.name = rec.names[c] + "_" + set.skeleton.names[i];
-      const int p = set.skeleton.parents[i];
+      node.name = rec.names[c] + "_" + skeleton.names[i];
+      const int p = skeleton.parents[i];
       node.parent = p < 0 ? -1 : p + static_cast<int>(c * n);
-      const auto& r = set.skeleton.rest[i];
+      const auto& r = skeleton.rest[i];
       node.translation = {r.translation.x, r.translation.y, r.translation.z};
       node.rotation = {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w};
-      node.end_site = set.skeleton.end_site[i];
+      node.end_site = skeleton.end_site[i];
       take.nodes.push_back(node);
     }
   Animation anim;
@@ -35,75 +63,52 @@ Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, c
   std::vector<float> times(frames);
   for (size_t k = 0; k < frames; ++k) times[k] = static_cast<float>(k) * rec.frame_dt;
   for (int c = 0; c < 2; ++c)
-    for (size_t i = 0; i < n; ++i) {
-      for (const auto& pose : rec.poses[c])
-        if (pose.size() != n) return Error::usage("replay: a recorded pose has the wrong node count");
-      Track rot;
-      rot.node = static_cast<int>(c * n + i);
-      rot.path = TrackPath::Rotation;
-      rot.times = times;
-      for (const auto& pose : rec.poses[c]) {
-        const auto& q = pose[i].rotation;
-        rot.values.insert(rot.values.end(), {q.x, q.y, q.z, q.w});
-      }
-      anim.tracks.push_back(std::move(rot));
-      if (set.skeleton.parents[i] < 0) {  // only the roots move; the other bones are rigid
-        Track tr;
-        tr.node = static_cast<int>(c * n + i);
-        tr.path = TrackPath::Translation;
-        tr.times = times;
-        for (const auto& pose : rec.poses[c]) {
-          const auto& t = pose[i].translation;
-          tr.values.insert(tr.values.end(), {t.x, t.y, t.z});
-        }
-        anim.tracks.push_back(std::move(tr));
-      }
-    }
+    for (size_t i = 0; i < n; ++i)
+      if (auto st = add_recorded_tracks(rec, skeleton, c, i, times, anim); !st) return st.error();
   take.animations.push_back(std::move(anim));
   take.frame_rate = 1.0 / rec.frame_dt;
   take.extras = {{"ringside", {{"kind", "replay"}, {"corners", rec.names}, {"frames", frames}}}};
+  return take;
+}
 
-  GlbBuilder b;
-  add_take(b, take);
-  // Each boxer: the finest level of the shared mesh, skinned to his skeleton, in his look.
+// Corner `c`'s boxer: the finest level of the shared mesh, skinned to his skeleton (his nodes
+// start at c * n), in his look.
+SkinnedMesh corner_mesh(const assets::SkinnedMesh& mesh, const ReplayRecording& rec, int c, size_t n) {
   const auto& lod = mesh.lods.front();
-  for (int c = 0; c < 2; ++c) {
-    SkinnedMesh m;
-    const size_t nv = lod.vertex_count();
-    for (size_t v = 0; v < nv; ++v) {
-      m.positions.push_back({lod.positions[3 * v], lod.positions[3 * v + 1], lod.positions[3 * v + 2]});
-      m.normals.push_back({lod.normals[3 * v], lod.normals[3 * v + 1], lod.normals[3 * v + 2]});
-      m.uvs.push_back({0, 0});
-      std::vector<std::pair<int, double>> w;
-      for (int k = 0; k < 4; ++k)
-        if (lod.weights[4 * v + k] > 0) w.emplace_back(lod.joints[4 * v + k], lod.weights[4 * v + k]);
-      const auto q = quantize_influences(w);
-      std::array<std::uint16_t, 4> j{};
-      for (int k = 0; k < 4; ++k) j[k] = static_cast<std::uint16_t>(q.ids[k] < 0 ? 0 : q.ids[k]);
-      m.joints.push_back(j);
-      m.weights.push_back(q.weights);
-    }
-    for (const auto& p : lod.parts) m.parts.push_back({p.material, p.indices});
-    for (size_t k = 0; k < mesh.materials.size(); ++k) {
-      Material mat;
-      mat.name = rec.names[c] + "_" + mesh.materials[k].name;
-      mat.base_color = k < rec.looks[c].colours.size() ? rec.looks[c].colours[k] : mesh.materials[k].base_color;
-      mat.roughness = mesh.materials[k].roughness;
-      m.materials.push_back(mat);
-    }
-    for (size_t j = 0; j < mesh.skin_joints.size(); ++j) {
-      m.skin_joints.push_back(static_cast<int>(mesh.skin_joints[j] + c * n));
-      std::array<float, 16> ibm;
-      std::copy(mesh.inverse_bind[j].m, mesh.inverse_bind[j].m + 16, ibm.begin());
-      m.inverse_bind.push_back(ibm);
-    }
-    MeshWriteOptions opt;
-    opt.draco = false;
-    opt.lods = false;
-    if (auto st = add_skinned_mesh(b, {m}, rec.names[c] + "_boxer", opt); !st) return st.error();
-    b.doc()["skins"].back()["skeleton"] = static_cast<int>(c * n + static_cast<size_t>(set.root));
+  SkinnedMesh m;
+  const size_t nv = lod.vertex_count();
+  for (size_t v = 0; v < nv; ++v) {
+    m.positions.push_back({lod.positions[3 * v], lod.positions[3 * v + 1], lod.positions[3 * v + 2]});
+    m.normals.push_back({lod.normals[3 * v], lod.normals[3 * v + 1], lod.normals[3 * v + 2]});
+    m.uvs.push_back({0, 0});
+    std::vector<std::pair<int, double>> w;
+    for (int k = 0; k < 4; ++k)
+      if (lod.weights[4 * v + k] > 0) w.emplace_back(lod.joints[4 * v + k], lod.weights[4 * v + k]);
+    const auto q = quantize_influences(w);
+    std::array<std::uint16_t, 4> j{};
+    for (int k = 0; k < 4; ++k) j[k] = static_cast<std::uint16_t>(q.ids[k] < 0 ? 0 : q.ids[k]);
+    m.joints.push_back(j);
+    m.weights.push_back(q.weights);
   }
-  // The ring: one unskinned mesh of four coloured parts at the scene root.
+  for (const auto& p : lod.parts) m.parts.push_back({p.material, p.indices});
+  for (size_t k = 0; k < mesh.materials.size(); ++k) {
+    Material mat;
+    mat.name = rec.names[c] + "_" + mesh.materials[k].name;
+    mat.base_color = k < rec.looks[c].colours.size() ? rec.looks[c].colours[k] : mesh.materials[k].base_color;
+    mat.roughness = mesh.materials[k].roughness;
+    m.materials.push_back(mat);
+  }
+  for (size_t j = 0; j < mesh.skin_joints.size(); ++j) {
+    m.skin_joints.push_back(static_cast<int>(mesh.skin_joints[j] + c * n));
+    std::array<float, 16> ibm;
+    std::copy(mesh.inverse_bind[j].m, mesh.inverse_bind[j].m + 16, ibm.begin());
+    m.inverse_bind.push_back(ibm);
+  }
+  return m;
+}
+
+// The ring: one unskinned mesh of four coloured parts at the scene root.
+void add_ring(GlbBuilder& b, float h) {
   auto& doc = b.doc();
   nlohmann::json prims = nlohmann::json::array();
   std::vector<std::vector<float>> pos, nrm;
@@ -132,6 +137,26 @@ Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, c
   doc["meshes"].push_back({{"name", "ring"}, {"primitives", prims}});
   doc["nodes"].push_back({{"name", "ring"}, {"mesh", doc["meshes"].size() - 1}});
   doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, const ReplayRecording& rec, float h) {
+  const auto& set = *asset.animation;
+  const size_t n = set.skeleton.size(), frames = rec.poses[0].size();
+  if (frames < 2 || rec.poses[1].size() != frames) return Error::usage("replay: needs at least two frames of both boxers");
+  auto take = replay_take(set.skeleton, rec, frames);
+  if (!take) return take.error();
+  GlbBuilder b;
+  add_take(b, take.value());
+  for (int c = 0; c < 2; ++c) {
+    MeshWriteOptions opt;
+    opt.draco = false;
+    opt.lods = false;
+    if (auto st = add_skinned_mesh(b, {corner_mesh(*asset.mesh, rec, c, n)}, rec.names[c] + "_boxer", opt); !st) return st.error();
+    b.doc()["skins"].back()["skeleton"] = static_cast<int>(c * n + static_cast<size_t>(set.root));
+  }
+  add_ring(b, h);
   return b.finish();
 }
 
