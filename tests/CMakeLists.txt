@@ -122,7 +122,9 @@ add_executable(ringside_unit_tests
   unit/test_simplify.cpp
   unit/test_take_gltf.cpp
   unit/test_zup.cpp)
-target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
+# test_runtime.cpp still includes the forwarding headers of ringside/pipeline/ (the runtime branch's file).
+target_link_libraries(ringside_unit_tests PRIVATE ringside::mocap ringside::motion ringside::annotations ringside::pictures ringside::mesh
+  ringside::rig ringside::pack ringside::infra ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
 target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -82,7 +82,7 @@ target_link_libraries(ringside_pack PUBLIC ringside::core ringside::rig ringside
   PRIVATE ringside::infra ringside::annotations ringside::motion ringside::sim)
 add_library(ringside::pack ALIAS ringside_pack)
 
-# The whole pipeline, for the CLI, benchmarks and the layer check's self-test; its include root
+# The whole pipeline, for the CLI and the layer check's self-test; its include root
 # holds only forwarding headers (ringside/pipeline/X.hpp) for sources not yet moved to the stages.
 add_library(ringside_pipeline INTERFACE)
 target_include_directories(ringside_pipeline INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/include)

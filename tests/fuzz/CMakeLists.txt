@@ -1,5 +1,5 @@
 add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(ringside_fuzz_targets PUBLIC ringside::pipeline ringside::assets CLI11::CLI11)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::mocap ringside::mesh ringside::annotations ringside::assets CLI11::CLI11)
 target_include_directories(ringside_fuzz_targets PRIVATE ${CMAKE_SOURCE_DIR}/tools/ringside)
 
 # Always: seeded mutations of the test data through every target, as a CTest case.

@@ -200,30 +200,34 @@ Status check_ringside(const nlohmann::json& extras, const std::string& where, co
   return check_extras(extras["ringside"], kRingside, where + ".extras.ringside", path);
 }
 
-Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
-  Take take;
+// The skeleton's node order: parents before children (the file's order when it already is), mesh
+// leaves left out. `remap` gives each file node's index in the take (-1 when left out).
+struct NodeOrder {
+  std::vector<int> parent, order, remap;
+};
+
+Result<NodeOrder> node_order(const tinygltf::Model& m, const std::string& path) {
   const int n = static_cast<int>(m.nodes.size());
-  // Parent of each node, then a depth-first order from the roots so that parents precede children.
-  std::vector<int> parent(n, -1);
+  NodeOrder o{std::vector<int>(n, -1), {}, std::vector<int>(n, -1)};
+  auto& parent = o.parent;
+  auto& order = o.order;
   for (int i = 0; i < n; ++i)
     for (int c : m.nodes[i].children) {
       if (c < 0 || c >= n || parent[c] >= 0 || c == i)
         return Error::input(path, 0, 0, "node " + std::to_string(i) + " has an invalid or shared child " + std::to_string(c));
       parent[c] = i;
     }
-  std::vector<int> order, remap(n, -1);
   bool parents_first = true;
   for (int i = 0; i < n; ++i) parents_first = parents_first && parent[i] < i;
   if (parents_first) {  // keep the file's order (Ringside writes parents first)
-    for (int i = 0; i < n; ++i) { remap[i] = i; order.push_back(i); }
-  } else {
+    for (int i = 0; i < n; ++i) order.push_back(i);
+  } else {  // a depth-first order from the roots
     for (int r = 0; r < n; ++r) {
       if (parent[r] >= 0) continue;
       std::vector<int> stack{r};
       while (!stack.empty()) {
         int i = stack.back();
         stack.pop_back();
-        remap[i] = static_cast<int>(order.size());
         order.push_back(i);
         const auto& ch = m.nodes[i].children;
         for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
@@ -233,19 +237,20 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
   if (static_cast<int>(order.size()) != n) return Error::input(path, 0, 0, "the node hierarchy has a cycle");
   // Nodes that only place a mesh (a leaf with a mesh, like a bout asset's skinned boxer and its
   // levels of detail) are not part of the skeleton.
-  {
-    std::vector<int> kept;
-    for (int i : order)
-      if (!(m.nodes[i].mesh >= 0 && m.nodes[i].children.empty())) kept.push_back(i);
-    order = kept;
-    std::fill(remap.begin(), remap.end(), -1);
-    for (size_t k = 0; k < order.size(); ++k) remap[order[k]] = static_cast<int>(k);
-  }
-  for (int i : order) {
+  std::vector<int> kept;
+  for (int i : order)
+    if (!(m.nodes[i].mesh >= 0 && m.nodes[i].children.empty())) kept.push_back(i);
+  order = kept;
+  for (size_t k = 0; k < order.size(); ++k) o.remap[order[k]] = static_cast<int>(k);
+  return o;
+}
+
+Status add_nodes(const tinygltf::Model& m, const NodeOrder& o, const std::string& path, Take& take) {
+  for (int i : o.order) {
     const auto& src = m.nodes[i];
     Node node;
     node.name = src.name.empty() ? "node" + std::to_string(i) : src.name;
-    node.parent = parent[i] < 0 ? -1 : remap[parent[i]];
+    node.parent = o.parent[i] < 0 ? -1 : o.remap[o.parent[i]];
     if (src.translation.size() == 3)
       node.translation = {static_cast<float>(src.translation[0]), static_cast<float>(src.translation[1]),
                           static_cast<float>(src.translation[2])};
@@ -253,54 +258,64 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
       node.rotation = {static_cast<float>(src.rotation[0]), static_cast<float>(src.rotation[1]),
                        static_cast<float>(src.rotation[2]), static_cast<float>(src.rotation[3])};
     auto extras = parse_extras(src.extras_json_string);
-    if (auto st = check_ringside(extras, "nodes[" + std::to_string(i) + "]", path); !st) return st.error();
+    if (auto st = check_ringside(extras, "nodes[" + std::to_string(i) + "]", path); !st) return st;
     node.end_site = extras.contains("ringside") && extras["ringside"].value("endSite", false);
     take.nodes.push_back(std::move(node));
   }
-  for (const auto& a : m.animations) {
-    Animation anim;
-    anim.name = a.name;
-    anim.extras = parse_extras(a.extras_json_string);
-    if (auto st = check_ringside(anim.extras, "animation '" + a.name + "'", path); !st) return st.error();
-    for (const auto& ch : a.channels) {
-      TrackPath path_kind;
-      if (ch.target_path == "rotation") path_kind = TrackPath::Rotation;
-      else if (ch.target_path == "translation") path_kind = TrackPath::Translation;
-      else continue;  // scale and weights are not used by Ringside
-      if (ch.target_node < 0 || ch.target_node >= n || ch.sampler < 0 || ch.sampler >= static_cast<int>(a.samplers.size()))
-        return Error::input(path, 0, 0, "animation '" + a.name + "' has a channel with a bad node or sampler");
-      const auto& smp = a.samplers[ch.sampler];
-      if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
-        return Error::input(path, 0, 0, "animation '" + a.name + "': interpolation " + smp.interpolation +
-                                            " is not supported (LINEAR only)");
-      if (remap[ch.target_node] < 0) continue;  // animates a mesh node
-      Track t;
-      t.node = remap[ch.target_node];
-      t.path = path_kind;
-      std::string err;
-      if (!read_accessor(m, smp.input, 1, t.times, err) ||
-          !read_accessor(m, smp.output, components(path_kind), t.values, err))
-        return Error::input(path, 0, 0, "animation '" + a.name + "': " + err);
-      if (const auto& acc = m.accessors[smp.output]; path_kind == TrackPath::Rotation && acc.normalized)
-        t.storage = acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT  ? Storage::Norm16
-                    : acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ? Storage::Norm8
-                                                                        : Storage::Float32;
-      if (t.values.size() != t.times.size() * components(path_kind))
-        return Error::input(path, 0, 0, "animation '" + a.name + "': sampler input and output counts differ");
-      for (size_t k = 1; k < t.times.size(); ++k)
-        if (!(t.times[k] > t.times[k - 1]))
-          return Error::input(path, 0, 0, "animation '" + a.name + "': key times are not increasing");
-      anim.tracks.push_back(std::move(t));
-    }
-    take.animations.push_back(std::move(anim));
+  return {};
+}
+
+// One animation's rotation and translation channels as tracks (LINEAR only; channels of mesh nodes
+// and scale/weights channels are skipped).
+Result<Animation> read_animation(const tinygltf::Model& m, const tinygltf::Animation& a, const std::vector<int>& remap,
+                                 const std::string& path) {
+  const int n = static_cast<int>(m.nodes.size());
+  Animation anim;
+  anim.name = a.name;
+  anim.extras = parse_extras(a.extras_json_string);
+  if (auto st = check_ringside(anim.extras, "animation '" + a.name + "'", path); !st) return st.error();
+  for (const auto& ch : a.channels) {
+    TrackPath path_kind;
+    if (ch.target_path == "rotation") path_kind = TrackPath::Rotation;
+    else if (ch.target_path == "translation") path_kind = TrackPath::Translation;
+    else continue;  // scale and weights are not used by Ringside
+    if (ch.target_node < 0 || ch.target_node >= n || ch.sampler < 0 || ch.sampler >= static_cast<int>(a.samplers.size()))
+      return Error::input(path, 0, 0, "animation '" + a.name + "' has a channel with a bad node or sampler");
+    const auto& smp = a.samplers[ch.sampler];
+    if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
+      return Error::input(path, 0, 0, "animation '" + a.name + "': interpolation " + smp.interpolation +
+                                          " is not supported (LINEAR only)");
+    if (remap[ch.target_node] < 0) continue;  // animates a mesh node
+    Track t;
+    t.node = remap[ch.target_node];
+    t.path = path_kind;
+    std::string err;
+    if (!read_accessor(m, smp.input, 1, t.times, err) ||
+        !read_accessor(m, smp.output, components(path_kind), t.values, err))
+      return Error::input(path, 0, 0, "animation '" + a.name + "': " + err);
+    if (const auto& acc = m.accessors[smp.output]; path_kind == TrackPath::Rotation && acc.normalized)
+      t.storage = acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT  ? Storage::Norm16
+                  : acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ? Storage::Norm8
+                                                                      : Storage::Float32;
+    if (t.values.size() != t.times.size() * components(path_kind))
+      return Error::input(path, 0, 0, "animation '" + a.name + "': sampler input and output counts differ");
+    for (size_t k = 1; k < t.times.size(); ++k)
+      if (!(t.times[k] > t.times[k - 1]))
+        return Error::input(path, 0, 0, "animation '" + a.name + "': key times are not increasing");
+    anim.tracks.push_back(std::move(t));
   }
+  return anim;
+}
+
+// The asset's extras: the motion root it names, and the frame rate (else the first track's).
+Status read_take_extras(const tinygltf::Model& m, const std::string& path, Take& take) {
   take.extras = parse_extras(m.extras_json_string);
-  if (auto st = check_ringside(take.extras, "asset", path); !st) return st.error();
+  if (auto st = check_ringside(take.extras, "asset", path); !st) return st;
   if (take.extras.contains("ringside") && take.extras["ringside"].is_object() &&
       take.extras["ringside"].contains("motionRoot")) {
-    const auto& m = take.extras["ringside"]["motionRoot"];
-    const bool named = m.is_string() || (m.is_object() && m.contains("joint") && m["joint"].is_string());
-    take.motion_root = !named ? -1 : take.find_node(m.is_string() ? m.get<std::string>() : m["joint"].get<std::string>());
+    const auto& root = take.extras["ringside"]["motionRoot"];
+    const bool named = root.is_string() || (root.is_object() && root.contains("joint") && root["joint"].is_string());
+    take.motion_root = !named ? -1 : take.find_node(root.is_string() ? root.get<std::string>() : root["joint"].get<std::string>());
     if (take.motion_root < 0)
       return Error::input(path, 0, 0, "extras.ringside.motionRoot.joint does not name a node of the file");
   }
@@ -310,6 +325,20 @@ Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
     const auto& t = take.animations[0].tracks[0].times;
     take.frame_rate = (t.size() - 1) / (t.back() - t.front());
   }
+  return {};
+}
+
+Result<Take> from_model(const tinygltf::Model& m, const std::string& path) {
+  auto order = node_order(m, path);
+  if (!order) return order.error();
+  Take take;
+  if (auto st = add_nodes(m, order.value(), path, take); !st) return st.error();
+  for (const auto& a : m.animations) {
+    auto anim = read_animation(m, a, order->remap, path);
+    if (!anim) return anim.error();
+    take.animations.push_back(std::move(anim).value());
+  }
+  if (auto st = read_take_extras(m, path, take); !st) return st.error();
   return take;
 }
 

@@ -1,5 +1,5 @@
 // What `ringside sim` and `ringside bout` use when run with no options: the shipped profiles and
-// the bout asset scripts/setup packs (docs/behaviour.md, "Running bouts").
+// the bout asset scripts/setup packs (docs/behaviour.md, "`ringside sim`").
 #pragma once
 #include <filesystem>
 #include <string>
