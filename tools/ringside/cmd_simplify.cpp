@@ -25,36 +25,20 @@ nlohmann::json stats_json(const pipeline::ErrorStats& s) {
   return {{"maxMm", s.max_mm}, {"p99Mm", s.p99_mm}, {"meanMm", s.mean_mm}, {"worstTimeS", s.worst_time}};
 }
 
-int run_simplify(const SimplifyArgs& a) {
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
-  if (!a.report.empty())
-    if (auto st = pipeline::check_output(a.report, {a.input, a.output}); !st) return report(st.error());
-  using namespace ringside::pipeline;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto take = read_take_gltf(a.input);
-  if (!take) return report(take.error());
-  if (take->animations.empty()) return report(Error::input(a.input, 0, 0, "the file has no animations to simplify"));
-  if (!(take->frame_rate > 0)) return report(Error::input(a.input, 0, 0, "the source frame rate is unknown"));
-  SimplifyOptions opt;
-  opt.tolerance_m = a.tolerance_mm / 1000;
-  opt.p99_m = a.p99_mm / 1000;
-  opt.virtual_point_m = a.virtual_point_mm / 1000;
-  opt.quantize = a.quantize;
-  opt.meshopt = a.meshopt;
-  const bool progress = !a.quiet && !a.json && isatty(STDERR_FILENO) && take->animations.size() > 1;
+using namespace ringside::pipeline;
 
-  Take out = take.value();
-  std::vector<SimplifiedAnimation> results;
-  SimplifyStats total;
-  std::vector<const Animation*> before;
-  for (const auto& an : take->animations) before.push_back(&an);
-  for (size_t i = 0; i < take->animations.size(); ++i) {
-    if (progress) std::fprintf(stderr, "\rsimplifying %zu/%zu %-32s", i + 1, take->animations.size(), take->animations[i].name.c_str());
-    auto r = simplify_animation(take.value(), take->animations[i], opt);
+// Every animation simplified under the budget, into `out` (a copy of the take), with the totals.
+Status simplify_all(const SimplifyArgs& a, const Take& take, const SimplifyOptions& opt, Take& out,
+                    std::vector<SimplifiedAnimation>& results, SimplifyStats& total) {
+  const bool progress = !a.quiet && !a.json && isatty(STDERR_FILENO) && take.animations.size() > 1;
+  out = take;
+  for (size_t i = 0; i < take.animations.size(); ++i) {
+    if (progress) std::fprintf(stderr, "\rsimplifying %zu/%zu %-32s", i + 1, take.animations.size(), take.animations[i].name.c_str());
+    auto r = simplify_animation(take, take.animations[i], opt);
     if (!r) {
       Error e = r.error();
       if (e.where.path.empty() && e.kind == ErrorKind::BadInput) e.where.path = a.input;
-      return report(e);
+      return e;
     }
     out.animations[i] = r->animation;
     total.keys_before += r->stats.keys_before;
@@ -66,7 +50,8 @@ int run_simplify(const SimplifyArgs& a) {
     results.push_back(std::move(r).value());
   }
   if (progress) std::fprintf(stderr, "\r%60s\r", "");
-  std::vector<const Animation*> after;
+  std::vector<const Animation*> before, after;
+  for (const auto& an : take.animations) before.push_back(&an);
   for (const auto& an : out.animations) after.push_back(&an);
   total.curve_bytes_before = curve_bytes(before);
   total.curve_bytes_after = curve_bytes(after);
@@ -74,27 +59,29 @@ int run_simplify(const SimplifyArgs& a) {
   if (!rs.is_object()) rs = nlohmann::json::object();
   rs["simplify"] = {{"toleranceMm", a.tolerance_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt}, {"virtualPointMm", a.virtual_point_mm}};
   if (a.p99_mm > 0) rs["simplify"]["p99Mm"] = a.p99_mm;
-  // With --report, both files are written or neither (the glb is built in memory and staged).
-  pipeline::OutputSet outputs;
-  std::uintmax_t file_after = 0;
-  if (a.report.empty()) {
-    if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return report(st.error());
-    file_after = std::filesystem::file_size(a.output);
-  } else {
-    const auto plain = write_take_glb(out);
-    std::string bytes(reinterpret_cast<const char*>(plain.data()), plain.size());
-    if (a.meshopt) {
-      auto packed = encode_meshopt(bytes, a.output);
-      if (!packed) return report(packed.error());
-      bytes = std::move(packed).value();
-    }
-    file_after = bytes.size();
-    if (auto st = outputs.add(a.output, bytes); !st) return report(st.error());
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto file_before = std::filesystem::file_size(a.input);
+  return {};
+}
 
-  // Worst over all animations.
+// The output GLB: written now, or with --report staged in `outputs` (both files or neither); its size.
+Result<std::uintmax_t> write_simplified(const SimplifyArgs& a, const Take& out, pipeline::OutputSet& outputs) {
+  if (a.report.empty()) {
+    if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return st.error();
+    return std::filesystem::file_size(a.output);
+  }
+  const auto plain = write_take_glb(out);
+  std::string bytes(reinterpret_cast<const char*>(plain.data()), plain.size());
+  if (a.meshopt) {
+    auto packed = encode_meshopt(bytes, a.output);
+    if (!packed) return packed.error();
+    bytes = std::move(packed).value();
+  }
+  const std::uintmax_t size = bytes.size();
+  if (auto st = outputs.add(a.output, bytes); !st) return st.error();
+  return size;
+}
+
+// The worst error over all animations.
+ErrorStats worst_of(const std::vector<SimplifiedAnimation>& results) {
   ErrorStats worst;
   for (const auto& r : results) {
     if (r.error.overall.max_mm >= worst.max_mm) worst.worst_time = r.error.overall.worst_time;
@@ -102,34 +89,95 @@ int run_simplify(const SimplifyArgs& a) {
     worst.p99_mm = std::max(worst.p99_mm, r.error.overall.p99_mm);
     worst.mean_mm = std::max(worst.mean_mm, r.error.overall.mean_mm);
   }
+  return worst;
+}
+
+// Per animation (and per joint): keys before and after, bytes, the search, the error.
+nlohmann::json animation_json(const Take& take, const Animation& source, const SimplifiedAnimation& r) {
+  nlohmann::json aj = {{"name", r.animation.name}, {"samples", r.error.samples},
+                       {"keysBefore", r.stats.keys_before}, {"keysAfter", r.stats.keys_after},
+                       {"curveBytesAfter", r.stats.curve_bytes_after}, {"rawBytes", r.stats.raw_bytes},
+                       {"scale", r.stats.scale}, {"evaluations", r.stats.iterations},
+                       {"error", stats_json(r.error.overall)}, {"joints", nlohmann::json::array()}};
+  for (const auto& je : r.error.joints) {
+    const int node = take.find_node(je.joint);
+    size_t kb = 0, ka = 0;
+    for (const auto& t : source.tracks) kb += t.node == node ? t.key_count() : 0;
+    for (const auto& t : r.animation.tracks) ka += t.node == node ? t.key_count() : 0;
+    aj["joints"].push_back({{"joint", je.joint}, {"keysBefore", kb}, {"keysAfter", ka}, {"error", stats_json(je.stats)}});
+  }
+  return aj;
+}
+
+struct SimplifyResult {
+  SimplifyStats total;
+  ErrorStats worst;
+  std::uintmax_t file_before = 0, file_after = 0;
+  double seconds = 0;
+};
+
+nlohmann::json simplify_report(const SimplifyArgs& a, const Take& take, const std::vector<SimplifiedAnimation>& results,
+                               const SimplifyResult& s) {
+  const auto& total = s.total;
   nlohmann::json j = {
       {"input", a.input}, {"output", a.output},
       {"toleranceMm", a.tolerance_mm}, {"p99BoundMm", a.p99_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt},
       {"virtualPointMm", a.virtual_point_mm},
       {"keysBefore", total.keys_before}, {"keysAfter", total.keys_after},
       {"curveBytesBefore", total.curve_bytes_before}, {"curveBytesAfter", total.curve_bytes_after},
-      {"fileBytesBefore", file_before}, {"fileBytesAfter", file_after},
+      {"fileBytesBefore", s.file_before}, {"fileBytesAfter", s.file_after},
       {"rawBytes", total.raw_bytes},
       {"ratioCurves", static_cast<double>(total.raw_bytes) / total.curve_bytes_after},
-      {"ratioFile", static_cast<double>(total.raw_bytes) / file_after},
+      {"ratioFile", static_cast<double>(total.raw_bytes) / s.file_after},
       {"tracks", total.tracks}, {"constantTracks", total.constant_tracks}, {"quantizedTracks", total.quantized_tracks},
-      {"error", stats_json(worst)}, {"seconds", seconds},
+      {"error", stats_json(s.worst)}, {"seconds", s.seconds},
       {"animations", nlohmann::json::array()}};
-  for (const auto& r : results) {
-    nlohmann::json aj = {{"name", r.animation.name}, {"samples", r.error.samples},
-                         {"keysBefore", r.stats.keys_before}, {"keysAfter", r.stats.keys_after},
-                         {"curveBytesAfter", r.stats.curve_bytes_after}, {"rawBytes", r.stats.raw_bytes},
-                         {"scale", r.stats.scale}, {"evaluations", r.stats.iterations},
-                         {"error", stats_json(r.error.overall)}, {"joints", nlohmann::json::array()}};
-    for (const auto& je : r.error.joints) {
-      const int node = take->find_node(je.joint);
-      size_t kb = 0, ka = 0;
-      for (const auto& t : take->animations[&r - results.data()].tracks) kb += t.node == node ? t.key_count() : 0;
-      for (const auto& t : r.animation.tracks) ka += t.node == node ? t.key_count() : 0;
-      aj["joints"].push_back({{"joint", je.joint}, {"keysBefore", kb}, {"keysAfter", ka}, {"error", stats_json(je.stats)}});
-    }
-    j["animations"].push_back(std::move(aj));
-  }
+  for (size_t i = 0; i < results.size(); ++i) j["animations"].push_back(animation_json(take, take.animations[i], results[i]));
+  return j;
+}
+
+void print_simplify_summary(const SimplifyArgs& a, size_t animations, const SimplifyResult& s) {
+  const auto& total = s.total;
+  std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu quantized)\n", a.input.c_str(), animations,
+              total.tracks, total.constant_tracks, total.quantized_tracks);
+  std::printf("keys   %zu -> %zu (%.1f%%)\n", total.keys_before, total.keys_after, 100.0 * total.keys_after / total.keys_before);
+  std::printf("curves %zu -> %zu bytes; raw %zu bytes; ratio %.2f:1 (whole file %zu -> %zu bytes, %.2f:1)\n",
+              total.curve_bytes_before, total.curve_bytes_after, total.raw_bytes,
+              static_cast<double>(total.raw_bytes) / total.curve_bytes_after, static_cast<size_t>(s.file_before),
+              static_cast<size_t>(s.file_after), static_cast<double>(total.raw_bytes) / s.file_after);
+  std::printf("error  max %.4f mm, p99 %.4f mm, mean %.4f mm (budget %.4g mm, virtual points at %g mm)\n", s.worst.max_mm,
+              s.worst.p99_mm, s.worst.mean_mm, a.tolerance_mm, a.virtual_point_mm);
+  std::printf("time   %.3f s (%.1f MB/s of raw data)\nwrote %s\n", s.seconds, total.raw_bytes / 1e6 / s.seconds, a.output.c_str());
+}
+
+int run_simplify(const SimplifyArgs& a) {
+  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
+  if (!a.report.empty())
+    if (auto st = pipeline::check_output(a.report, {a.input, a.output}); !st) return report(st.error());
+  const auto t0 = std::chrono::steady_clock::now();
+  auto take = read_take_gltf(a.input);
+  if (!take) return report(take.error());
+  if (take->animations.empty()) return report(Error::input(a.input, 0, 0, "the file has no animations to simplify"));
+  if (!(take->frame_rate > 0)) return report(Error::input(a.input, 0, 0, "the source frame rate is unknown"));
+  SimplifyOptions opt;
+  opt.tolerance_m = a.tolerance_mm / 1000;
+  opt.p99_m = a.p99_mm / 1000;
+  opt.virtual_point_m = a.virtual_point_mm / 1000;
+  opt.quantize = a.quantize;
+  opt.meshopt = a.meshopt;
+
+  Take out;
+  std::vector<SimplifiedAnimation> results;
+  SimplifyResult s;
+  if (auto st = simplify_all(a, take.value(), opt, out, results, s.total); !st) return report(st.error());
+  pipeline::OutputSet outputs;
+  auto written = write_simplified(a, out, outputs);
+  if (!written) return report(written.error());
+  s.file_after = written.value();
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.file_before = std::filesystem::file_size(a.input);
+  s.worst = worst_of(results);
+  nlohmann::json j = simplify_report(a, take.value(), results, s);
   if (!a.report.empty()) {
     if (auto st = outputs.add(a.report, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"); !st)
       return report(st.error());
@@ -139,16 +187,7 @@ int run_simplify(const SimplifyArgs& a) {
     j.erase("animations");
     std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else if (!a.quiet) {
-    std::printf("%s: %zu animation(s), %zu tracks (%zu constant, %zu quantized)\n", a.input.c_str(), results.size(),
-                total.tracks, total.constant_tracks, total.quantized_tracks);
-    std::printf("keys   %zu -> %zu (%.1f%%)\n", total.keys_before, total.keys_after, 100.0 * total.keys_after / total.keys_before);
-    std::printf("curves %zu -> %zu bytes; raw %zu bytes; ratio %.2f:1 (whole file %zu -> %zu bytes, %.2f:1)\n",
-                total.curve_bytes_before, total.curve_bytes_after, total.raw_bytes,
-                static_cast<double>(total.raw_bytes) / total.curve_bytes_after, static_cast<size_t>(file_before),
-                static_cast<size_t>(file_after), static_cast<double>(total.raw_bytes) / file_after);
-    std::printf("error  max %.4f mm, p99 %.4f mm, mean %.4f mm (budget %.4g mm, virtual points at %g mm)\n", worst.max_mm,
-                worst.p99_mm, worst.mean_mm, a.tolerance_mm, a.virtual_point_mm);
-    std::printf("time   %.3f s (%.1f MB/s of raw data)\nwrote %s\n", seconds, total.raw_bytes / 1e6 / seconds, a.output.c_str());
+    print_simplify_summary(a, results.size(), s);
   }
   return kOk;
 }
