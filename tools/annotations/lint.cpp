@@ -34,6 +34,7 @@ struct Linter {
   const XmlDocument& doc;
   const LintOptions& opt;
   LintResult& out;
+  std::map<std::string, std::set<std::string>> joints_of_take;  // take id -> joint names (take_joints)
 
   void add(Diagnostic d, const char* code) { out.findings.push_back({std::move(d), code}); }
   void error(int line, const char* code, std::string msg, const char* attr = nullptr) {
@@ -80,47 +81,127 @@ struct Linter {
     }
   }
 
+  // The joint names of a take's BVH (read once per take; empty when it cannot be read).
+  const std::set<std::string>& take_joints(const ManifestTake& t) {
+    auto it = joints_of_take.find(t.id);
+    if (it != joints_of_take.end()) return it->second;
+    std::set<std::string> names;
+    if (auto b = read_bvh(t.path); b.ok())
+      for (const auto& j : b->joints) names.insert(j.name);
+    return joints_of_take.emplace(t.id, std::move(names)).first->second;
+  }
+
+  // The manifest the repertoire refers to; false (with the finding) when it cannot be used.
+  bool load_repertoire_manifest(const Repertoire& r, const std::string& mpath, Manifest& manifest) {
+    auto loaded = load_manifest(mpath);
+    if (loaded) {
+      manifest = std::move(loaded).value();
+      return true;
+    }
+    // A problem inside the manifest is reported at its own file and line (what is wrong is
+    // there); a manifest that cannot be read at all, at the repertoire's manifest attribute.
+    if (loaded.error().where.line > 0)
+      add(loaded.error().where, "manifest");
+    else
+      error(r.line, "manifest", "cannot use the take manifest " + mpath + ": " + loaded.error().format(), "manifest");
+    return false;
+  }
+
+  // A clip's id, action and attributes against the vocabulary.
+  void check_clip_names(const ClipSpec& c, std::map<std::string, int>& ids) {
+    if (auto [it, fresh] = ids.emplace(c.id, c.line); !fresh)
+      error(c.line, "duplicate-id", "clip id '" + c.id + "' is already used at line " + std::to_string(it->second), "id");
+    if (!bv::is_action(c.action))
+      error(c.line, "unknown-action", "clip '" + c.id + "': action '" + c.action + "' is not in the vocabulary (docs/annotations.md)", "action");
+    std::set<std::string> seen;
+    for (const auto& a : c.attributes) {
+      if (!bv::is_attribute(a.name))
+        error(a.line, "unknown-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is not in the vocabulary", "name");
+      if (!seen.insert(a.name).second)
+        error(a.line, "duplicate-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is given twice", "name");
+      if (!std::isfinite(a.weight))
+        error(a.line, "non-finite-weight", "clip '" + c.id + "': the weight of '" + a.name + "' is not finite", "weight");
+    }
+  }
+
+  // A captured clip's span and events against its take.
+  void check_captured_clip(const ClipSpec& c, const ManifestTake& take) {
+    const double rate = take.frame_rate, duration = take.duration();
+    const double start = c.start.seconds(rate), end = c.end.seconds(rate);
+    if (!(start < end))
+      error(c.line, "empty-clip", "clip '" + c.id + "': start " + fmt(start) + " s is not before end " + fmt(end) + " s", "start");
+    if (end > duration + 0.5 / rate)
+      error(c.line, "clip-outside-take", "clip '" + c.id + "': end " + fmt(end) + " s is past the end of take '" + take.id +
+                                              "' (" + fmt(duration) + " s)", "end");
+    for (const auto& e : c.events) {
+      const double t = e.time.seconds(rate);
+      if (t < start - 1e-9 || t > end + 1e-9)
+        error(e.line, "event-outside-clip", "clip '" + c.id + "': " + e.type + " event at " + fmt(t) + " s lies outside the clip (" +
+                                                fmt(start) + "-" + fmt(end) + " s)", "time");
+      if ((e.type == "impact" || e.type == "contact" || e.type == "lift") && e.joint.empty())
+        error(e.line, "event-joint", "clip '" + c.id + "': a " + e.type + " event names its joint", "type");
+      if (e.type == "impact" && e.target.empty())
+        error(e.line, "event-target", "clip '" + c.id + "': an impact event names its target (head or body)", "type");
+      if (!e.joint.empty()) {
+        const auto& names = take_joints(take);
+        if (!names.empty() && !names.count(e.joint))
+          error(e.line, "unknown-joint", "clip '" + c.id + "': joint '" + e.joint + "' is not in take '" + take.id + "'", "joint");
+      }
+    }
+  }
+
+  // Derived clips: their source exists, no cycles, and their parameters.
+  void check_derived_clip(const Repertoire& r, const ClipSpec& c) {
+    if (!r.find(c.from)) {
+      error(c.line, "unknown-source", "derived clip '" + c.id + "': no clip '" + c.from + "' to derive it from", "from");
+      return;
+    }
+    std::set<std::string> seen{c.id};
+    std::string chain = c.id;
+    for (const ClipSpec* s = r.find(c.from); s; s = s->derived ? r.find(s->from) : nullptr) {
+      chain += " -> " + s->id;
+      if (!seen.insert(s->id).second) {
+        if (s->id == c.id) error(c.line, "derivation-cycle", "derived clip '" + c.id + "' derives from itself (" + chain + ")", "from");
+        break;
+      }
+    }
+    if (c.method == "yawWarp" && !(c.angle && std::isfinite(*c.angle)))
+      error(c.line, "derivation-parameter", "derived clip '" + c.id + "': yawWarp needs a finite angle (degrees)", "method");
+    if (c.method == "retime" && !(c.factor && std::isfinite(*c.factor) && *c.factor > 0))
+      error(c.line, "derivation-parameter", "derived clip '" + c.id + "': retime needs a positive factor", "method");
+    if (!c.events.empty())
+      warning(c.events.front().line, "derived-events", "derived clip '" + c.id + "': events are derived from the source clip; these are ignored");
+  }
+
+  // Every action the runtime needs is performed by some clip (an error, or a warning in a draft).
+  void check_coverage(const Repertoire& r) {
+    std::set<std::string> performed;
+    for (const auto& c : r.clips) performed.insert(c.action);
+    const bool draft = xml_attr(doc.root(), "draft") == "true" || xml_attr(doc.root(), "draft") == "1";
+    for (const auto& a : bv::kActions) {
+      if (performed.count(std::string(a.name))) continue;
+      const std::string who = std::string(a.needed_by) + (a.needed_by == "bout" ? " simulation" : " routine");
+      if (a.required)
+        add(doc.at_line(r.line, draft ? Severity::Warning : Severity::Error,
+                        "no clip performs '" + std::string(a.name) + "', which the " + who + " needs"),
+            "missing-action");
+      else
+        add(doc.at_line(r.line, Severity::Warning,
+                        "no clip performs '" + std::string(a.name) + "': the " + who + " will play '" +
+                            std::string(a.fallback) + "' instead"),
+            "optional-action");
+    }
+  }
+
   void repertoire() {
     Repertoire r = read_repertoire(doc);
-    // The manifest it refers to.
     Manifest manifest;
     const std::string mpath = r.manifest_path();
-    auto loaded = load_manifest(mpath);
-    if (!loaded) {
-      // A problem inside the manifest is reported at its own file and line (what is wrong is
-      // there); a manifest that cannot be read at all, at the repertoire's manifest attribute.
-      if (loaded.error().where.line > 0)
-        add(loaded.error().where, "manifest");
-      else
-        error(r.line, "manifest", "cannot use the take manifest " + mpath + ": " + loaded.error().format(), "manifest");
-    } else {
-      manifest = std::move(loaded).value();
-    }
-    std::map<std::string, std::set<std::string>> joints_of_take;  // take id -> joint names
-    auto joints = [&](const ManifestTake& t) -> const std::set<std::string>& {
-      auto it = joints_of_take.find(t.id);
-      if (it != joints_of_take.end()) return it->second;
-      std::set<std::string> names;
-      if (auto b = read_bvh(t.path); b.ok())
-        for (const auto& j : b->joints) names.insert(j.name);
-      return joints_of_take.emplace(t.id, std::move(names)).first->second;
-    };
+    const bool loaded = load_repertoire_manifest(r, mpath, manifest);
     std::map<std::string, int> ids;
     std::set<std::string> hashed;
     for (const auto& c : r.clips) {
-      if (auto [it, fresh] = ids.emplace(c.id, c.line); !fresh)
-        error(c.line, "duplicate-id", "clip id '" + c.id + "' is already used at line " + std::to_string(it->second), "id");
-      if (!bv::is_action(c.action))
-        error(c.line, "unknown-action", "clip '" + c.id + "': action '" + c.action + "' is not in the vocabulary (docs/annotations.md)", "action");
-      std::set<std::string> seen;
-      for (const auto& a : c.attributes) {
-        if (!bv::is_attribute(a.name))
-          error(a.line, "unknown-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is not in the vocabulary", "name");
-        if (!seen.insert(a.name).second)
-          error(a.line, "duplicate-attribute", "clip '" + c.id + "': attribute '" + a.name + "' is given twice", "name");
-        if (!std::isfinite(a.weight))
-          error(a.line, "non-finite-weight", "clip '" + c.id + "': the weight of '" + a.name + "' is not finite", "weight");
-      }
+      check_clip_names(c, ids);
       if (c.derived) continue;
       const ManifestTake* take = manifest.find(c.take);
       if (!take) {
@@ -128,70 +209,11 @@ struct Linter {
         continue;
       }
       if (opt.check_hashes && hashed.insert(take->id).second) check_take_file(*take, c.line, "take");
-      const double rate = take->frame_rate, duration = take->duration();
-      const double start = c.start.seconds(rate), end = c.end.seconds(rate);
-      if (!(start < end))
-        error(c.line, "empty-clip", "clip '" + c.id + "': start " + fmt(start) + " s is not before end " + fmt(end) + " s", "start");
-      if (end > duration + 0.5 / rate)
-        error(c.line, "clip-outside-take", "clip '" + c.id + "': end " + fmt(end) + " s is past the end of take '" + take->id +
-                                                "' (" + fmt(duration) + " s)", "end");
-      for (const auto& e : c.events) {
-        const double t = e.time.seconds(rate);
-        if (t < start - 1e-9 || t > end + 1e-9)
-          error(e.line, "event-outside-clip", "clip '" + c.id + "': " + e.type + " event at " + fmt(t) + " s lies outside the clip (" +
-                                                  fmt(start) + "-" + fmt(end) + " s)", "time");
-        if ((e.type == "impact" || e.type == "contact" || e.type == "lift") && e.joint.empty())
-          error(e.line, "event-joint", "clip '" + c.id + "': a " + e.type + " event names its joint", "type");
-        if (e.type == "impact" && e.target.empty())
-          error(e.line, "event-target", "clip '" + c.id + "': an impact event names its target (head or body)", "type");
-        if (!e.joint.empty()) {
-          const auto& names = joints(*take);
-          if (!names.empty() && !names.count(e.joint))
-            error(e.line, "unknown-joint", "clip '" + c.id + "': joint '" + e.joint + "' is not in take '" + take->id + "'", "joint");
-        }
-      }
+      check_captured_clip(c, *take);
     }
-    // Derived clips: their source exists, no cycles, and their parameters.
-    for (const auto& c : r.clips) {
-      if (!c.derived) continue;
-      if (!r.find(c.from)) {
-        error(c.line, "unknown-source", "derived clip '" + c.id + "': no clip '" + c.from + "' to derive it from", "from");
-        continue;
-      }
-      std::set<std::string> seen{c.id};
-      std::string chain = c.id;
-      for (const ClipSpec* s = r.find(c.from); s; s = s->derived ? r.find(s->from) : nullptr) {
-        chain += " -> " + s->id;
-        if (!seen.insert(s->id).second) {
-          if (s->id == c.id) error(c.line, "derivation-cycle", "derived clip '" + c.id + "' derives from itself (" + chain + ")", "from");
-          break;
-        }
-      }
-      if (c.method == "yawWarp" && !(c.angle && std::isfinite(*c.angle)))
-        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': yawWarp needs a finite angle (degrees)", "method");
-      if (c.method == "retime" && !(c.factor && std::isfinite(*c.factor) && *c.factor > 0))
-        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': retime needs a positive factor", "method");
-      if (!c.events.empty())
-        warning(c.events.front().line, "derived-events", "derived clip '" + c.id + "': events are derived from the source clip; these are ignored");
-    }
-    if (opt.check_coverage) {
-      std::set<std::string> performed;
-      for (const auto& c : r.clips) performed.insert(c.action);
-      const bool draft = xml_attr(doc.root(), "draft") == "true" || xml_attr(doc.root(), "draft") == "1";
-      for (const auto& a : bv::kActions) {
-        if (performed.count(std::string(a.name))) continue;
-        const std::string who = std::string(a.needed_by) + (a.needed_by == "bout" ? " simulation" : " routine");
-        if (a.required)
-          add(doc.at_line(r.line, draft ? Severity::Warning : Severity::Error,
-                          "no clip performs '" + std::string(a.name) + "', which the " + who + " needs"),
-              "missing-action");
-        else
-          add(doc.at_line(r.line, Severity::Warning,
-                          "no clip performs '" + std::string(a.name) + "': the " + who + " will play '" +
-                              std::string(a.fallback) + "' instead"),
-              "optional-action");
-      }
-    }
+    for (const auto& c : r.clips)
+      if (c.derived) check_derived_clip(r, c);
+    if (opt.check_coverage) check_coverage(r);
   }
 
   void profile() {
@@ -280,7 +302,7 @@ Result<LintResult> lint_file(const std::string& path, const LintOptions& options
   doc.validate(xsd, names.at(res.kind), schema_findings);
   for (auto& d : schema_findings) res.findings.push_back({std::move(d), "schema"});
   if (!schema_findings.empty()) return res;  // semantic checks assume a valid document
-  Linter l{doc, options, res};
+  Linter l{doc, options, res, {}};
   if (res.kind == "takes") l.manifest();
   else if (res.kind == "repertoire") l.repertoire();
   else if (res.kind == "profile") l.profile();

@@ -64,6 +64,92 @@ pipeline::Image image_of(const std::vector<std::uint8_t>& rgba, int w, int h) {
   return img;
 }
 
+using Looks = std::array<assets::ActorLook, 2>;
+
+// The window (GLFW): until closed, or --frames frames with --screenshot.
+int show_window(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& asset, const Looks& looks, int w, int h) {
+  viewer::WindowOptions wo;
+  wo.width = w, wo.height = h;
+  wo.frames = a.screenshot.empty() ? 0 : a.frames;
+  wo.keyboard_red = a.keys;
+  wo.perception = a.cones;
+  std::vector<std::uint8_t> last;
+  viewer::WindowReport hud;
+  wo.report = &hud;
+  if (auto st = viewer::run_window(bout, asset, looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
+  if (!a.screenshot.empty() && !last.empty()) {
+    if (auto st = image_of(last, w, h).write_png(a.screenshot); !st) return report(st.error());
+    if (!a.quiet)
+      std::printf("window: %d frames, HUD %d panels (%d vertices), screenshot %s\n", a.frames, hud.hud_panels, hud.hud_vertices,
+                  a.screenshot.c_str());
+  }
+  return kOk;
+}
+
+// Headless frames into `out`, 30 per second of bout time at the fixed 10 ms step (recorded for
+// --export); the time spent drawing and reading back goes to `render_s`.
+Status render_frames(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& asset, const Looks& looks, int w, int h, float ring_half,
+                     const std::string& out, pipeline::ReplayRecording& replay, double& render_s) {
+  auto ctx = viewer::HeadlessContext::create(w, h);
+  if (!ctx) return ctx.error();
+  auto renderer = viewer::Renderer::create(asset, ring_half);
+  if (!renderer) return renderer.error();
+  (*renderer)->set_cpu_skinning(a.cpu_skinning);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return Error::io(out, "cannot create the folder: " + ec.message());
+  double frame_time = 0;
+  replay.looks = looks;
+  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  for (int f = 0; f < a.frames; ++f) {
+    while (bout.clock() < frame_time && !bout.finished()) bout.step();
+    frame_time += 1.0 / 30;
+    if (!a.export_path.empty())
+      for (int c = 0; c < 2; ++c) {
+        const auto pose = bout.boxer(c).actor().pose();
+        replay.poses[c].emplace_back(pose.begin(), pose.end());
+      }
+    const auto cam = viewer::Camera::follow(bout.boxer(0).position(), bout.boxer(1).position(), float(w) / float(h));
+    const auto t0 = std::chrono::steady_clock::now();
+    (*ctx)->bind();
+    (*renderer)->draw(bout, looks, cam, w, h);
+    const auto rgba = (*ctx)->read_rgba();  // waits for the frame
+    render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char name[32];
+    std::snprintf(name, sizeof name, a.exr ? "frame_%05d.exr" : "frame_%05d.png", f);
+    const std::string path = (std::filesystem::path(out) / name).string();
+    if (a.exr) {
+      if (auto st = write_exr_frame(path, w, h, rgba, (*ctx)->read_depth(cam.near_m, cam.far_m)); !st) return st;
+    } else if (auto st = image_of(rgba, w, h).write_png(path); !st) {
+      return st;
+    }
+    if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  return {};
+}
+
+// --video: ffmpeg (Debian's `ffmpeg`, libx264) encodes the PNG frames when it is installed.
+int encode_video(const BoutArgs& a, const std::string& out) {
+  if (a.exr) return report(Error::usage("--video encodes PNG frames: leave out --exr"));
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "ringside bout: no video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in %s\n", out.c_str());
+    return kIo;
+  }
+  const std::string tmp = a.video + ".tmp.mp4";
+  const std::string cmdline = "ffmpeg -y -loglevel error -framerate 30 -i '" + (std::filesystem::path(out) / "frame_%05d.png").string() +
+                              "' -c:v libx264 -pix_fmt yuv420p '" + tmp + "'";
+  if (std::system(cmdline.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return report(Error::io(a.video, "ffmpeg could not encode the frames"));
+  }
+  std::error_code rc;
+  std::filesystem::rename(tmp, a.video, rc);
+  if (rc) return report(Error::io(a.video, "cannot write: " + rc.message()));
+  if (!a.quiet) std::printf("wrote %s (H.264, 30 fps)\n", a.video.c_str());
+  return kOk;
+}
+
 int run_bout(const BoutArgs& a) {
   int w = 0, h = 0;
   if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 8192 || h > 8192)
@@ -90,89 +176,20 @@ int run_bout(const BoutArgs& a) {
   cfg.seed = a.seed;
   auto bout = sim::Bout::create(asset->animation, red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
   if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
-  if (!headless) {
-    const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
-    viewer::WindowOptions wo;
-    wo.width = w, wo.height = h;
-    wo.frames = a.screenshot.empty() ? 0 : a.frames;
-    wo.keyboard_red = a.keys;
-    wo.perception = a.cones;
-    std::vector<std::uint8_t> last;
-    viewer::WindowReport hud;
-    wo.report = &hud;
-    if (auto st = viewer::run_window(bout.value(), asset.value(), looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
-    if (!a.screenshot.empty() && !last.empty()) {
-      if (auto st = image_of(last, w, h).write_png(a.screenshot); !st) return report(st.error());
-      if (!a.quiet)
-        std::printf("window: %d frames, HUD %d panels (%d vertices), screenshot %s\n", a.frames, hud.hud_panels, hud.hud_vertices,
-                    a.screenshot.c_str());
-    }
-    return kOk;
-  }
-  auto ctx = viewer::HeadlessContext::create(w, h);
-  if (!ctx) return report(ctx.error());
-  auto renderer = viewer::Renderer::create(asset.value(), cfg.ring.half_size);
-  if (!renderer) return report(renderer.error());
-  (*renderer)->set_cpu_skinning(a.cpu_skinning);
-  const std::array<assets::ActorLook, 2> looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) return report(Error::io(out, "cannot create the folder: " + ec.message()));
-  // 30 frames per second of bout time at the fixed 10 ms step.
-  double frame_time = 0, render_s = 0;
+  const Looks looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
+  if (!headless) return show_window(a, bout.value(), asset.value(), looks, w, h);
+  double render_s = 0;
   pipeline::ReplayRecording replay;
-  replay.looks = looks;
-  const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  for (int f = 0; f < a.frames; ++f) {
-    while (bout->clock() < frame_time && !bout->finished()) bout->step();
-    frame_time += 1.0 / 30;
-    if (!a.export_path.empty())
-      for (int c = 0; c < 2; ++c) {
-        const auto pose = bout->boxer(c).actor().pose();
-        replay.poses[c].emplace_back(pose.begin(), pose.end());
-      }
-    const auto cam = viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(w) / float(h));
-    const auto t0 = std::chrono::steady_clock::now();
-    (*ctx)->bind();
-    (*renderer)->draw(bout.value(), looks, cam, w, h);
-    const auto rgba = (*ctx)->read_rgba();  // waits for the frame
-    render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    char name[32];
-    std::snprintf(name, sizeof name, a.exr ? "frame_%05d.exr" : "frame_%05d.png", f);
-    const std::string path = (std::filesystem::path(out) / name).string();
-    if (a.exr) {
-      if (auto st = write_exr_frame(path, w, h, rgba, (*ctx)->read_depth(cam.near_m, cam.far_m)); !st) return report(st.error());
-    } else if (auto st = image_of(rgba, w, h).write_png(path); !st) {
-      return report(st.error());
-    }
-    if (tty) std::fprintf(stderr, "\rbout: frame %d/%d", f + 1, a.frames);
-  }
-  if (tty) std::fprintf(stderr, "\n");
+  if (auto st = render_frames(a, bout.value(), asset.value(), looks, w, h, cfg.ring.half_size, out, replay, render_s); !st)
+    return report(st.error());
   if (!a.export_path.empty()) {
     auto glb = pipeline::write_replay(asset.value(), replay, cfg.ring.half_size);
     if (!glb) return report(glb.error());
     if (auto st = pipeline::write_file_atomic(a.export_path, glb.value()); !st) return report(st.error());
     if (!a.quiet) std::printf("wrote %s: the ring, both boxers and %d frames of their motion (glTF)\n", a.export_path.c_str(), a.frames);
   }
-  if (!a.video.empty()) {
-    // ffmpeg (Debian's `ffmpeg`, libx264) encodes the PNG frames when it is installed.
-    if (a.exr) return report(Error::usage("--video encodes PNG frames: leave out --exr"));
-    if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-      std::fprintf(stderr, "ringside bout: no video: ffmpeg is not installed (apt-get install ffmpeg); the PNG frames are in %s\n", out.c_str());
-      return kIo;
-    }
-    const std::string tmp = a.video + ".tmp.mp4";
-    const std::string cmdline = "ffmpeg -y -loglevel error -framerate 30 -i '" + (std::filesystem::path(out) / "frame_%05d.png").string() +
-                                "' -c:v libx264 -pix_fmt yuv420p '" + tmp + "'";
-    if (std::system(cmdline.c_str()) != 0) {
-      std::remove(tmp.c_str());
-      return report(Error::io(a.video, "ffmpeg could not encode the frames"));
-    }
-    std::error_code rc;
-    std::filesystem::rename(tmp, a.video, rc);
-    if (rc) return report(Error::io(a.video, "cannot write: " + rc.message()));
-    if (!a.quiet) std::printf("wrote %s (H.264, 30 fps)\n", a.video.c_str());
-  }
+  if (!a.video.empty())
+    if (const int code = encode_video(a, out); code != kOk) return code;
   if (!a.quiet)
     std::printf("wrote %d frames (%dx%d) to %s: %.2f s of the bout (seed %llu); rendering %.1f ms per frame (%s skinning, draw + read back)\n",
                 a.frames, w, h, out.c_str(), bout->clock(), static_cast<unsigned long long>(a.seed), 1000 * render_s / a.frames,
