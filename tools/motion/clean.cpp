@@ -238,6 +238,91 @@ CleanOptions clean_options(const CleanSpec& spec) {
 
 // --- trimming -----------------------------------------------------------------------------------
 
+namespace {
+
+// Per frame: mean joint speed relative to the hips, and whether the arms hold a calibration pose.
+// A calibration is the ritual around a T- or A-pose: arms straight throughout (hanging, rising,
+// held out to the side, lowered), so it is the run of straight-armed frames at an end of the take
+// that holds at least one frame of arms out along the shoulder line.
+struct FrameActivity {
+  std::vector<double> speed;
+  std::vector<char> straight, tpose;
+};
+
+FrameActivity frame_activity(const Take& take, const Poses& p, const BodyRoles& roles) {
+  const int n = frame_count(take);
+  const int hips = roles.spine.front();
+  FrameActivity act{std::vector<double>(n, 0.0), std::vector<char>(n, 0), std::vector<char>(n, 0)};
+  for (int f = 0; f < n; ++f) {
+    const auto& w = p.world[f];
+    if (f > 0) {
+      const auto& q = p.world[f - 1];
+      double sum = 0;
+      for (size_t i = 0; i < w.size(); ++i)
+        sum += glm::length((w[i].translation - w[hips].translation) - (q[i].translation - q[hips].translation));
+      act.speed[f] = sum / w.size() * take.frame_rate;
+    }
+    const glm::dvec3 shoulders = w[roles.arms[0].upper].translation - w[roles.arms[1].upper].translation;
+    bool all_straight = glm::length(shoulders) > 1e-6, all_out = all_straight;
+    for (int s = 0; s < 2 && all_straight; ++s) {
+      const Limb& arm = roles.arms[s];
+      const glm::dvec3 sh = w[arm.upper].translation, el = w[arm.middle].translation, wr = w[arm.lower].translation;
+      const double ext = glm::length(wr - sh) / (glm::length(el - sh) + glm::length(wr - el));
+      const glm::dvec3 dir = glm::normalize(wr - sh);
+      const double along = std::abs(glm::dot(dir, glm::normalize(shoulders)));  // 1: sideways
+      const double below = -dir.y;                                              // 1: hanging down
+      all_straight = ext > 0.9;
+      all_out = all_out && ext > 0.95 && along > 0.75 && below < 0.8;  // out to the side, 0-55 deg below horizontal
+    }
+    act.straight[f] = all_straight;
+    act.tpose[f] = all_straight && all_out;
+  }
+  act.speed[0] = n > 1 ? act.speed[1] : 0;
+  return act;
+}
+
+// The calibration frames: the straight-armed runs at either end that hold a T- or A-pose.
+std::vector<char> calibration_frames(const FrameActivity& act) {
+  const int n = static_cast<int>(act.straight.size());
+  std::vector<char> calib(n, 0);
+  int lead = 0, trail = n - 1;
+  while (lead < n && act.straight[lead]) ++lead;
+  while (trail >= 0 && act.straight[trail]) --trail;
+  if (std::any_of(act.tpose.begin(), act.tpose.begin() + lead, [](char c) { return c != 0; }))
+    std::fill(calib.begin(), calib.begin() + lead, 1);
+  if (trail + 1 < n && std::any_of(act.tpose.begin() + trail + 1, act.tpose.end(), [](char c) { return c != 0; }))
+    std::fill(calib.begin() + trail + 1, calib.end(), 1);
+  return calib;
+}
+
+// The speed averaged over frames f - half .. f + half.
+std::vector<double> smoothed(const std::vector<double>& speed, int half) {
+  const int n = static_cast<int>(speed.size());
+  std::vector<double> out(n);
+  for (int f = 0; f < n; ++f) {
+    double s = 0;
+    int c = 0;
+    for (int j = std::max(0, f - half); j <= std::min(n - 1, f + half); ++j) s += speed[j], ++c;
+    out[f] = s / c;
+  }
+  return out;
+}
+
+// Never cut into a clip the repertoire takes from this take.
+void keep_repertoire_clips(const Take& take, const CleanOptions& o, CleanReport::Trim& trim) {
+  const double source = trim_offset(take);  // clip times are the source take's
+  for (const auto& c : o.repertoire->clips) {
+    if (c.derived || c.take != o.take_id) continue;
+    const double cs = c.start.seconds(take.frame_rate) - source, ce = c.end.seconds(take.frame_rate) - source;
+    if (cs < trim.start) { trim.start = std::floor(cs * take.frame_rate + 1e-6) / take.frame_rate; trim.start_reason += "; kept from clip '" + c.id + "'"; }
+    if (ce > trim.end) { trim.end = std::ceil(ce * take.frame_rate - 1e-6) / take.frame_rate; trim.end_reason += "; kept to clip '" + c.id + "'"; }
+  }
+  trim.start = std::max(0.0, trim.start);
+  trim.end = std::min(trim.input_duration, trim.end);
+}
+
+}  // namespace
+
 CleanReport::Trim find_trim(const Take& take, const CleanOptions& o) {
   CleanReport::Trim trim;
   const int n = frame_count(take);
@@ -248,58 +333,11 @@ CleanReport::Trim find_trim(const Take& take, const CleanOptions& o) {
     trim.start_reason = trim.end_reason = "nothing trimmed (no body found)";
     return trim;
   }
-  const Poses p = world_poses(take);
-  const int hips = roles->spine.front();
-  // Per frame: mean joint speed relative to the hips, and whether the arms hold a calibration pose.
-  std::vector<double> speed(n, 0.0);
-  // A calibration is the ritual around a T- or A-pose: arms straight throughout (hanging, rising,
-  // held out to the side, lowered), so it is the run of straight-armed frames at an end of the take
-  // that holds at least one frame of arms out along the shoulder line.
-  std::vector<char> straight(n, 0), tpose(n, 0);
-  for (int f = 0; f < n; ++f) {
-    const auto& w = p.world[f];
-    if (f > 0) {
-      const auto& q = p.world[f - 1];
-      double sum = 0;
-      for (size_t i = 0; i < w.size(); ++i)
-        sum += glm::length((w[i].translation - w[hips].translation) - (q[i].translation - q[hips].translation));
-      speed[f] = sum / w.size() * take.frame_rate;
-    }
-    const glm::dvec3 shoulders = w[roles->arms[0].upper].translation - w[roles->arms[1].upper].translation;
-    bool all_straight = glm::length(shoulders) > 1e-6, all_out = all_straight;
-    for (int s = 0; s < 2 && all_straight; ++s) {
-      const Limb& arm = roles->arms[s];
-      const glm::dvec3 sh = w[arm.upper].translation, el = w[arm.middle].translation, wr = w[arm.lower].translation;
-      const double ext = glm::length(wr - sh) / (glm::length(el - sh) + glm::length(wr - el));
-      const glm::dvec3 dir = glm::normalize(wr - sh);
-      const double along = std::abs(glm::dot(dir, glm::normalize(shoulders)));  // 1: sideways
-      const double below = -dir.y;                                              // 1: hanging down
-      all_straight = ext > 0.9;
-      all_out = all_out && ext > 0.95 && along > 0.75 && below < 0.8;  // out to the side, 0-55 deg below horizontal
-    }
-    straight[f] = all_straight;
-    tpose[f] = all_straight && all_out;
-  }
-  std::vector<char> calib(n, 0);
-  {
-    int lead = 0, trail = n - 1;
-    while (lead < n && straight[lead]) ++lead;
-    while (trail >= 0 && straight[trail]) --trail;
-    if (std::any_of(tpose.begin(), tpose.begin() + lead, [](char c) { return c != 0; }))
-      std::fill(calib.begin(), calib.begin() + lead, 1);
-    if (trail + 1 < n && std::any_of(tpose.begin() + trail + 1, tpose.end(), [](char c) { return c != 0; }))
-      std::fill(calib.begin() + trail + 1, calib.end(), 1);
-  }
-  speed[0] = n > 1 ? speed[1] : 0;
+  const FrameActivity act = frame_activity(take, world_poses(take), roles.value());
+  const std::vector<char> calib = calibration_frames(act);
   // Smoothed over 0.25 s so that a still moment inside the action does not count as idle.
   const int half = std::max(1, static_cast<int>(std::lround(0.125 * take.frame_rate)));
-  std::vector<double> smooth(n);
-  for (int f = 0; f < n; ++f) {
-    double s = 0;
-    int c = 0;
-    for (int j = std::max(0, f - half); j <= std::min(n - 1, f + half); ++j) s += speed[j], ++c;
-    smooth[f] = s / c;
-  }
+  const std::vector<double> smooth = smoothed(act.speed, half);
   const auto inactive = [&](int f) { return calib[f] || smooth[f] < o.idle_speed; };
   int first = 0, last = n - 1;
   while (first < n && inactive(first)) ++first;
@@ -325,18 +363,7 @@ CleanReport::Trim find_trim(const Take& take, const CleanOptions& o) {
   trim.end = b / take.frame_rate;
   trim.start_reason = describe(0, a);
   trim.end_reason = describe(b + 1, n);
-  // Never cut into a clip the repertoire takes from this take.
-  if (o.repertoire) {
-    const double source = trim_offset(take);  // clip times are the source take's
-    for (const auto& c : o.repertoire->clips) {
-      if (c.derived || c.take != o.take_id) continue;
-      const double cs = c.start.seconds(take.frame_rate) - source, ce = c.end.seconds(take.frame_rate) - source;
-      if (cs < trim.start) { trim.start = std::floor(cs * take.frame_rate + 1e-6) / take.frame_rate; trim.start_reason += "; kept from clip '" + c.id + "'"; }
-      if (ce > trim.end) { trim.end = std::ceil(ce * take.frame_rate - 1e-6) / take.frame_rate; trim.end_reason += "; kept to clip '" + c.id + "'"; }
-    }
-    trim.start = std::max(0.0, trim.start);
-    trim.end = std::min(trim.input_duration, trim.end);
-  }
+  if (o.repertoire) keep_repertoire_clips(take, o, trim);
   trim.applied = trim.start > 0 || trim.end < trim.input_duration;
   return trim;
 }
