@@ -17,14 +17,23 @@ namespace ringside::pipeline {
 
 using assets::read_accessor;
 
-void add_take(GlbBuilder& b, const Take& take, bool pool) {
-  auto& doc = b.doc();
-  // Pooled: accessors of one component type share one bufferView (at their byteOffset), which keeps
-  // the JSON of many-clip files small. Pool 0 float, 1 int16, 2 int8.
+namespace {
+
+// Writes a take's nodes and animations into a document. Pooled: accessors of one component type
+// share one bufferView (at their byteOffset), which keeps the JSON of many-clip files small. Pool
+// 0 float, 1 int16, 2 int8.
+struct TakeWriter {
+  GlbBuilder& b;
+  nlohmann::json& doc;
+  bool pool;
   std::vector<std::uint8_t> pools[3];
-  std::vector<std::pair<int, int>> pooled;  // (accessor, pool)
-  const auto pooled_accessor = [&](int which, const void* data, size_t bytes, size_t count, int ctype, const char* type,
-                                   bool normalized, const std::vector<double>* lo, const std::vector<double>* hi) {
+  std::vector<std::pair<int, int>> pooled;            // (accessor, pool)
+  std::map<std::vector<float>, int> time_accessors;   // shared key-time arrays
+
+  TakeWriter(GlbBuilder& builder, bool pooled_views) : b(builder), doc(builder.doc()), pool(pooled_views) {}
+
+  int pooled_accessor(int which, const void* data, size_t bytes, size_t count, int ctype, const char* type, bool normalized,
+                      const std::vector<double>* lo, const std::vector<double>* hi) {
     auto& p = pools[which];
     const size_t offset = p.size();
     p.insert(p.end(), static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + bytes);
@@ -32,33 +41,53 @@ void add_take(GlbBuilder& b, const Take& take, bool pool) {
     doc["accessors"][acc]["byteOffset"] = offset;
     pooled.emplace_back(acc, which);
     return acc;
-  };
-  const auto float_accessor = [&](const std::vector<float>& v, const char* type, bool min_max) {
+  }
+
+  int float_accessor(const std::vector<float>& v, const char* type, bool min_max) {
     if (!pool) return b.add_float_accessor(v, type, min_max);
     const int nc = component_count(type);
     std::vector<double> lo(nc, 1e300), hi(nc, -1e300);
     for (size_t i = 0; i < v.size(); ++i) lo[i % nc] = std::min(lo[i % nc], double(v[i])), hi[i % nc] = std::max(hi[i % nc], double(v[i]));
     return pooled_accessor(0, v.data(), v.size() * 4, v.size() / nc, 5126, type, false, min_max ? &lo : nullptr, min_max ? &hi : nullptr);
-  };
-  nlohmann::json nodes = nlohmann::json::array();
-  std::vector<int> roots;
-  const auto children = take.child_lists(&roots);
-  for (size_t i = 0; i < take.nodes.size(); ++i) {
-    const auto& n = take.nodes[i];
-    nlohmann::json j = {{"name", n.name}};
-    if (n.translation != Vec3{0, 0, 0}) j["translation"] = n.translation;
-    if (n.rotation != Quat{0, 0, 0, 1}) j["rotation"] = n.rotation;
-    if (!children[i].empty()) j["children"] = children[i];
-    if (n.end_site) j["extras"] = {{"ringside", {{"endSite", true}}}};
-    nodes.push_back(std::move(j));
   }
-  doc["nodes"] = std::move(nodes);
-  doc["scenes"] = nlohmann::json::array({{{"nodes", roots}}});
-  doc["scene"] = 0;
 
-  std::map<std::vector<float>, int> time_accessors;  // shared key-time arrays
-  nlohmann::json anims = nlohmann::json::array();
-  for (const auto& a : take.animations) {
+  // A rotation track stored as normalized int16 or int8.
+  int normalized_rotation_accessor(const Track& t) {
+    const bool wide = t.storage == Storage::Norm16;
+    const double scale = wide ? 32767.0 : 127.0;
+    std::vector<std::uint8_t> bytes(t.values.size() * (wide ? 2 : 1));
+    for (size_t i = 0; i < t.values.size(); ++i) {
+      const long q = std::lround(std::clamp(t.values[i], -1.0f, 1.0f) * scale);
+      if (wide) {
+        const auto s = static_cast<std::int16_t>(q);
+        std::memcpy(bytes.data() + 2 * i, &s, 2);
+      } else {
+        bytes[i] = static_cast<std::uint8_t>(static_cast<std::int8_t>(q));
+      }
+    }
+    return pool ? pooled_accessor(wide ? 1 : 2, bytes.data(), bytes.size(), t.key_count(), wide ? 5122 : 5120, "VEC4", true, nullptr, nullptr)
+                : b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
+  }
+
+  void write_nodes(const Take& take) {
+    nlohmann::json nodes = nlohmann::json::array();
+    std::vector<int> roots;
+    const auto children = take.child_lists(&roots);
+    for (size_t i = 0; i < take.nodes.size(); ++i) {
+      const auto& n = take.nodes[i];
+      nlohmann::json j = {{"name", n.name}};
+      if (n.translation != Vec3{0, 0, 0}) j["translation"] = n.translation;
+      if (n.rotation != Quat{0, 0, 0, 1}) j["rotation"] = n.rotation;
+      if (!children[i].empty()) j["children"] = children[i];
+      if (n.end_site) j["extras"] = {{"ringside", {{"endSite", true}}}};
+      nodes.push_back(std::move(j));
+    }
+    doc["nodes"] = std::move(nodes);
+    doc["scenes"] = nlohmann::json::array({{{"nodes", roots}}});
+    doc["scene"] = 0;
+  }
+
+  nlohmann::json animation_json(const Animation& a) {
     nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array();
     for (const auto& t : a.tracks) {
       auto it = time_accessors.find(t.times);
@@ -69,48 +98,50 @@ void add_take(GlbBuilder& b, const Take& take, bool pool) {
         input = float_accessor(t.times, "SCALAR", true);
         time_accessors.emplace(t.times, input);
       }
-      int output;
-      if (t.storage != Storage::Float32 && t.path == TrackPath::Rotation) {
-        const bool wide = t.storage == Storage::Norm16;
-        const double scale = wide ? 32767.0 : 127.0;
-        std::vector<std::uint8_t> bytes(t.values.size() * (wide ? 2 : 1));
-        for (size_t i = 0; i < t.values.size(); ++i) {
-          const long q = std::lround(std::clamp(t.values[i], -1.0f, 1.0f) * scale);
-          if (wide) {
-            const auto s = static_cast<std::int16_t>(q);
-            std::memcpy(bytes.data() + 2 * i, &s, 2);
-          } else {
-            bytes[i] = static_cast<std::uint8_t>(static_cast<std::int8_t>(q));
-          }
-        }
-        output = pool ? pooled_accessor(wide ? 1 : 2, bytes.data(), bytes.size(), t.key_count(), wide ? 5122 : 5120, "VEC4", true, nullptr, nullptr)
-                      : b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
-      } else {
-        output = float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
-      }
+      const int output = t.storage != Storage::Float32 && t.path == TrackPath::Rotation
+                             ? normalized_rotation_accessor(t)
+                             : float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
       channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", to_string(t.path)}}}});
       samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
     }
     nlohmann::json j = {{"name", a.name}, {"samplers", samplers}, {"channels", channels}};
     if (!a.extras.empty()) j["extras"] = a.extras;
-    anims.push_back(std::move(j));
+    return j;
   }
-  if (!anims.empty()) doc["animations"] = std::move(anims);
-  if (!take.extras.empty()) doc["extras"] = take.extras;
-  if (take.root() >= 0 && doc.contains("extras") && doc["extras"].contains("ringside") &&
-      doc["extras"]["ringside"].is_object()) {
-    // A take's motionRoot is {joint, evidence}; a bout's is the name (bout format 2).
-    auto& m = doc["extras"]["ringside"]["motionRoot"];
-    if (m.is_string()) m = take.nodes[take.root()].name;
-    else {
-      if (!m.is_object()) m = nlohmann::json::object();
-      m["joint"] = take.nodes[take.root()].name;
+
+  void write_extras(const Take& take) {
+    if (!take.extras.empty()) doc["extras"] = take.extras;
+    if (take.root() >= 0 && doc.contains("extras") && doc["extras"].contains("ringside") &&
+        doc["extras"]["ringside"].is_object()) {
+      // A take's motionRoot is {joint, evidence}; a bout's is the name (bout format 2).
+      auto& m = doc["extras"]["ringside"]["motionRoot"];
+      if (m.is_string()) m = take.nodes[take.root()].name;
+      else {
+        if (!m.is_object()) m = nlohmann::json::object();
+        m["joint"] = take.nodes[take.root()].name;
+      }
     }
   }
-  int view_of[3] = {-1, -1, -1};
-  for (int k = 0; k < 3; ++k)
-    if (!pools[k].empty()) view_of[k] = b.add_buffer_view_copy(std::move(pools[k]));
-  for (const auto& [acc, which] : pooled) doc["accessors"][acc]["bufferView"] = view_of[which];
+
+  // The pools' bufferViews, and each pooled accessor pointed at its pool's.
+  void finish_pools() {
+    int view_of[3] = {-1, -1, -1};
+    for (int k = 0; k < 3; ++k)
+      if (!pools[k].empty()) view_of[k] = b.add_buffer_view_copy(std::move(pools[k]));
+    for (const auto& [acc, which] : pooled) doc["accessors"][acc]["bufferView"] = view_of[which];
+  }
+};
+
+}  // namespace
+
+void add_take(GlbBuilder& b, const Take& take, bool pool) {
+  TakeWriter w(b, pool);
+  w.write_nodes(take);
+  nlohmann::json anims = nlohmann::json::array();
+  for (const auto& a : take.animations) anims.push_back(w.animation_json(a));
+  if (!anims.empty()) w.doc["animations"] = std::move(anims);
+  w.write_extras(take);
+  w.finish_pools();
 }
 
 std::vector<std::uint8_t> write_take_glb(const Take& take) {
