@@ -128,7 +128,9 @@ add_executable(ringside_unit_tests
   unit/test_simplify.cpp
   unit/test_take_gltf.cpp
   unit/test_zup.cpp)
-target_link_libraries(ringside_unit_tests PRIVATE ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
+# test_runtime.cpp still includes the forwarding headers of ringside/pipeline/ (the runtime branch's file).
+target_link_libraries(ringside_unit_tests PRIVATE ringside::mocap ringside::motion ringside::annotations ringside::pictures ringside::mesh
+  ringside::rig ringside::pack ringside::infra ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
 target_compile_definitions(ringside_unit_tests PRIVATE
   RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
   RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -139,6 +141,13 @@ gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUE
   PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_300})
 gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
   PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
+
+# The sim command's reports (tools/simreport), linking only that library.
+add_executable(ringside_simreport_tests unit/test_simreport.cpp)
+target_link_libraries(ringside_simreport_tests PRIVATE ringside::simreport GTest::gtest_main)
+target_compile_definitions(ringside_simreport_tests PRIVATE RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(ringside_simreport_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
+  PROPERTIES LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_120})
 
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)
