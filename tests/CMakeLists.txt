@@ -36,21 +36,51 @@ function(ringside_finish_tests)
   endforeach()
 endfunction()
 
+# Tests live next to what they test: tests/LIB/ holds the tests of ringside_LIB. Its test_*.cpp files
+# build into ringside_LIB_tests, labelled "unit;LIB"; its *_real.cpp files into ringside_LIB_real_tests,
+# labelled "real;LIB". The label follows the file, never a kept list: only real executables are given
+# RINGSIDE_TAKES_DIR (tests/support/test_support.hpp's take_path), so a unit test that reached for the
+# raw takes would not compile. Real tests may also read the bout cli.pack_draco packs (fixture bout_glb).
+#   ringside_library_tests(LIB [UNIT_ONLY|REAL_ONLY] [LINK libs...] [REAL_LINK libs...])
+function(ringside_library_tests lib)
+  cmake_parse_arguments(T "UNIT_ONLY;REAL_ONLY" "" "LINK;REAL_LINK" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/test_*.cpp)
+  set(own "")
+  if(TARGET ringside::${lib})
+    set(own ringside::${lib})
+  endif()
+  set(unit_sources "")
+  set(real_sources "")
+  foreach(f IN LISTS sources)
+    if(f MATCHES "_real\\.cpp$")
+      list(APPEND real_sources ${f})
+    else()
+      list(APPEND unit_sources ${f})
+    endif()
+  endforeach()
+  set(common_definitions RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
+  if(unit_sources AND NOT T_REAL_ONLY)
+    add_executable(ringside_${lib}_tests ${unit_sources})
+    target_include_directories(ringside_${lib}_tests PRIVATE support)
+    target_link_libraries(ringside_${lib}_tests PRIVATE ${own} ${T_LINK} GTest::gtest_main)
+    target_compile_definitions(ringside_${lib}_tests PRIVATE ${common_definitions})
+    gtest_discover_tests(ringside_${lib}_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
+      PROPERTIES FIXTURES_SETUP unit_glbs LABELS "unit;${lib}" TIMEOUT ${RINGSIDE_TIMEOUT_300})
+  endif()
+  if(real_sources AND NOT T_UNIT_ONLY)
+    add_executable(ringside_${lib}_real_tests ${real_sources})
+    target_include_directories(ringside_${lib}_real_tests PRIVATE support)
+    target_link_libraries(ringside_${lib}_real_tests PRIVATE ${own} ${T_LINK} ${T_REAL_LINK} GTest::gtest_main)
+    target_compile_definitions(ringside_${lib}_real_tests PRIVATE ${common_definitions} RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
+    gtest_discover_tests(ringside_${lib}_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
+      PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS "real;${lib}" TIMEOUT ${RINGSIDE_TIMEOUT_600})
+  endif()
+endfunction()
+
 # The runtime on its own: runtime libraries and GoogleTest only, over the project's checked-in
 # mini bout asset (tests/data/bout), so these run where neither the pipeline nor the raw takes are.
-add_executable(ringside_runtime_tests
-  runtime/test_actor.cpp
-  runtime/test_loader.cpp
-  runtime/test_behaviour.cpp
-  runtime/test_threads.cpp
-  runtime/test_action_selector.cpp
-  runtime/test_transition.cpp
-  runtime/test_foot_lock_job.cpp)
-target_include_directories(ringside_runtime_tests PRIVATE unit)
-target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::skin ringside::assets ringside::sim GTest::gtest_main Threads::Threads)
-target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
-gtest_discover_tests(ringside_runtime_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
-  PROPERTIES LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_120})
+ringside_library_tests(runtime UNIT_ONLY LINK ringside::anim ringside::skin ringside::assets ringside::sim Threads::Threads)
 
 # Sanitizer trees: processes that create a GL context run without leak detection (ASan and UBSan
 # stay on). Mesa unloads its driver (dlclose) before LeakSanitizer reports, so its per-process
@@ -113,41 +143,18 @@ add_library(ringside_test_support STATIC support/reference_bvh.cpp support/gltf_
 target_include_directories(ringside_test_support PUBLIC support)
 target_link_libraries(ringside_test_support PUBLIC ringside::tinygltf ringside::anim)
 
-add_executable(ringside_unit_tests
-  unit/test_bvh_reader.cpp
-  unit/test_clean.cpp
-  unit/test_error_metric.cpp
-  unit/test_features.cpp
-  unit/test_ingest.cpp
-  unit/test_ingest_real.cpp
-  unit/test_ingest_variants.cpp
-  unit/test_lint.cpp
-  unit/test_pack.cpp
-  unit/test_runtime.cpp
-  unit/test_segment.cpp
-  unit/test_simplify.cpp
-  unit/test_take_gltf.cpp
-  unit/test_zup.cpp)
-# test_runtime.cpp still includes the forwarding headers of ringside/pipeline/ (the runtime branch's file).
-target_link_libraries(ringside_unit_tests PRIVATE ringside::mocap ringside::motion ringside::annotations ringside::pictures ringside::mesh
-  ringside::rig ringside::pack ringside::infra ringside::pipeline ringside::anim ringside::skin ringside::assets ringside_test_support GTest::gtest_main)
-target_compile_definitions(ringside_unit_tests PRIVATE
-  RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}"
-  RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# The pipeline's suites that use only the project's own test data are unit tests; the rest read the
-# raw takes (or the bout packed from them by cli.pack_draco) and are labelled real.
-set(_own_data "BvhReader*:BvhReaderErrors*:Ingest.*:IngestOptions*:Lint*:TakeGltf.NotAGltfFileIsABadInputError:FileIo*:Diagnostics*:Isosurface*:MeshCheck*:Naming*:RuntimeMath*:RuntimeRepertoire.Hand*")
-gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit." TEST_FILTER "${_own_data}"
-  PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_300})
-gtest_discover_tests(ringside_unit_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real." TEST_FILTER "-${_own_data}"
-  PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
-
-# The sim command's reports (tools/simreport), linking only that library.
-add_executable(ringside_simreport_tests unit/test_simreport.cpp)
-target_link_libraries(ringside_simreport_tests PRIVATE ringside::simreport GTest::gtest_main)
-target_compile_definitions(ringside_simreport_tests PRIVATE RINGSIDE_TEST_OUT="${RINGSIDE_TEST_OUT}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(ringside_simreport_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
-  PROPERTIES LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_120})
+ringside_library_tests(infra)
+ringside_library_tests(mesh)
+ringside_library_tests(mocap REAL_LINK ringside::infra ringside::motion ringside::pack ringside::assets ringside::anim ringside_test_support)
+ringside_library_tests(annotations LINK ringside::infra)
+ringside_library_tests(pictures REAL_LINK ringside::mocap ringside::motion)
+ringside_library_tests(motion REAL_LINK ringside::annotations ringside::infra ringside::mesh ringside::anim ringside_test_support)
+ringside_library_tests(pack REAL_LINK ringside::rig ringside::mesh ringside::infra ringside::mocap glm::glm)
+ringside_library_tests(simreport)
+# The runtime's tests that need the pipeline (clips cut from the real take, the packed bout).
+ringside_library_tests(runtime REAL_ONLY
+  REAL_LINK ringside::anim ringside::skin ringside::assets ringside::mocap ringside::motion ringside::annotations
+            ringside::pack ringside::infra ringside_test_support glm::glm)
 
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)

@@ -82,10 +82,9 @@ target_link_libraries(ringside_pack PUBLIC ringside::core ringside::rig ringside
   PRIVATE ringside::infra ringside::annotations ringside::motion ringside::sim)
 add_library(ringside::pack ALIAS ringside_pack)
 
-# The whole pipeline, for the CLI and the layer check's self-test; its include root
-# holds only forwarding headers (ringside/pipeline/X.hpp) for sources not yet moved to the stages.
+# The whole pipeline at once, for the CLI and the layer check's self-test (no headers of its own:
+# sources include the stages' headers).
 add_library(ringside_pipeline INTERFACE)
-target_include_directories(ringside_pipeline INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/include)
 target_link_libraries(ringside_pipeline INTERFACE ringside::infra ringside::mesh ringside::mocap ringside::annotations
   ringside::pictures ringside::motion ringside::rig ringside::pack)
 add_library(ringside::pipeline ALIAS ringside_pipeline)

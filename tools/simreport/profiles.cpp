@@ -44,8 +44,7 @@ Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* so
   b.energy = energy_of(p.energy);
   b.orthodox = p.handedness != "left";
   for (const auto& a : p.adjustments)
-    for (int c = 0; c < kConditionCount; ++c)
-      if (vocabulary::kConditions[c].name == a.condition) b.adjustments[c] = static_cast<float>(a.alpha);
+    if (auto c = vocabulary::condition_id(a.condition)) b.adjustments[static_cast<int>(*c)] = static_cast<float>(a.alpha);
   if (p.learning.present)
     b.learning = {static_cast<float>(p.learning.reward_step), static_cast<float>(p.learning.punish_step),
                   static_cast<float>(p.learning.min_alpha), static_cast<float>(p.learning.max_alpha)};
@@ -64,11 +63,9 @@ Result<IntentionTree> load_tree(const std::string& path) {
     m.leaf = n.leaf;
     m.then_child = n.then_child, m.else_child = n.else_child;
     if (n.leaf) {
-      for (const auto& i : vocabulary::kIntentions)
-        if (i.name == n.name) m.intention = i.id;
+      if (auto i = vocabulary::intention_id(n.name)) m.intention = *i;
     } else {
-      for (int c = 0; c < kConditionCount; ++c)
-        if (vocabulary::kConditions[c] == n.name) m.condition = c;
+      if (auto c = vocabulary::condition_id(n.name)) m.condition = static_cast<int>(*c);
     }
     out.nodes.push_back(m);
   }

@@ -197,6 +197,8 @@ constexpr const ActionInfo* find_action(std::string_view n) {
 constexpr bool is_action(std::string_view n) { return action_id(n).has_value(); }
 constexpr bool is_attribute(std::string_view n) { return detail::find_id(kAttributes, n).has_value(); }
 constexpr bool is_condition(std::string_view n) { return detail::find_id(kConditions, n).has_value(); }
+constexpr std::optional<Condition> condition_id(std::string_view n) { return detail::find_id(kConditions, n); }
+constexpr std::optional<Intention> intention_id(std::string_view n) { return detail::find_id(kIntentions, n); }
 constexpr bool is_intention(std::string_view n) { return detail::find_id(kIntentions, n).has_value(); }
 
 }  // namespace ringside::vocabulary

@@ -1,4 +1,0 @@
-// Forwarding header: the pipeline is split by stage (docs/index.md, "Layout"); include
-// ringside/pack/pack.hpp instead. Kept only for sources not yet moved to the stage headers.
-#pragma once
-#include "ringside/pack/pack.hpp"
