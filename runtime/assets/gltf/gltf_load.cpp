@@ -132,6 +132,101 @@ bool convert_points(const draco::PointAttribute& a, const draco::Mesh& mesh, int
   return true;
 }
 
+// A new buffer and bufferView holding `bytes` (tinygltf decodes each attribute into its own).
+int add_view(tinygltf::Model& m, std::vector<unsigned char> bytes) {
+  tinygltf::Buffer b;
+  b.data = std::move(bytes);
+  m.buffers.push_back(std::move(b));
+  tinygltf::BufferView bvw;
+  bvw.buffer = static_cast<int>(m.buffers.size() - 1);
+  bvw.byteOffset = 0;
+  bvw.byteLength = m.buffers.back().data.size();
+  m.bufferViews.push_back(bvw);
+  return static_cast<int>(m.bufferViews.size() - 1);
+}
+
+// The compressed mesh a primitive's extension names, decoded once per bufferView into `decoded`.
+Result<std::shared_ptr<draco::Mesh>> decoded_mesh(const tinygltf::Model& m, const tinygltf::Value& v, const std::string& path,
+                                                  const std::string& where, std::map<int, std::shared_ptr<draco::Mesh>>& decoded) {
+  const auto bv = v.Get("bufferView");
+  if (!bv.IsInt() || !v.Get("attributes").IsObject())
+    return bad(path, 0, 0, where + " needs an integer bufferView and an attributes object");
+  const int view_index = bv.Get<int>();
+  if (view_index < 0 || view_index >= static_cast<int>(m.bufferViews.size()))
+    return bad(path, 0, 0, where + " names bufferView " + std::to_string(view_index) + ", which the file lacks");
+  const auto& view = m.bufferViews[view_index];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()))
+    return bad(path, 0, 0, where + ": its bufferView names a missing buffer");
+  const auto& buf = m.buffers[view.buffer].data;
+  if (view.byteOffset > buf.size() || view.byteLength > buf.size() - view.byteOffset)
+    return bad(path, 0, 0, where + ": its bufferView lies outside its buffer");
+  auto& mesh = decoded[view_index];
+  if (!mesh) {
+    draco::DecoderBuffer in;
+    in.Init(reinterpret_cast<const char*>(buf.data() + view.byteOffset), view.byteLength);
+    draco::Decoder decoder;
+    auto r = decoder.DecodeMeshFromBuffer(&in);
+    if (!r.ok()) return bad(path, 0, 0, where + ": the compressed mesh does not decode (" + r.status().error_msg_string() + ")");
+    mesh = std::shared_ptr<draco::Mesh>(std::move(r).value());
+  }
+  return mesh;
+}
+
+// The primitive's indices accessor filled from the decoded faces, each index checked against the
+// accessor's component type.
+Status decode_indices(tinygltf::Model& m, const tinygltf::Primitive& prim, const draco::Mesh& mesh, const std::string& path,
+                      const std::string& where) {
+  if (prim.indices < 0) return {};
+  if (prim.indices >= static_cast<int>(m.accessors.size())) return bad(path, 0, 0, where + ": the indices accessor is missing");
+  auto& acc = m.accessors[prim.indices];
+  const int cs = tinygltf::GetComponentSizeInBytes(acc.componentType);
+  if (cs != 1 && cs != 2 && cs != 4) return bad(path, 0, 0, where + ": the indices have an unknown component type");
+  const size_t n = static_cast<size_t>(mesh.num_faces()) * 3;
+  std::vector<unsigned char> bytes(n * cs);
+  size_t k = 0;
+  for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c, ++k) {
+      const std::uint32_t idx = mesh.face(f)[c].value();
+      if (cs < 4 && idx >> (8 * cs)) return bad(path, 0, 0, where + ": an index does not fit the indices' component type");
+      std::memcpy(bytes.data() + k * cs, &idx, cs);  // little-endian: the low bytes
+    }
+  acc.bufferView = add_view(m, std::move(bytes));
+  acc.byteOffset = 0;
+  acc.count = n;
+  return {};
+}
+
+// One attribute's accessor filled from the decoded points in the accessor's own component type.
+Status decode_attribute(tinygltf::Model& m, const tinygltf::Primitive& prim, const draco::Mesh& mesh, const std::string& key,
+                        const tinygltf::Value& id, const std::string& path, const std::string& where) {
+  if (!id.IsInt()) return bad(path, 0, 0, where + ": attribute " + key + " needs an integer id");
+  auto pa = prim.attributes.find(key);
+  if (pa == prim.attributes.end()) return bad(path, 0, 0, where + ": attribute " + key + " is not an attribute of the primitive");
+  if (pa->second < 0 || pa->second >= static_cast<int>(m.accessors.size()))
+    return bad(path, 0, 0, where + ": attribute " + key + " names a missing accessor");
+  const draco::PointAttribute* a = mesh.GetAttributeByUniqueId(static_cast<std::uint32_t>(id.Get<int>()));
+  if (!a) return bad(path, 0, 0, where + ": attribute " + key + " names id " + std::to_string(id.Get<int>()) + ", which the compressed mesh lacks");
+  auto& acc = m.accessors[pa->second];
+  const int nc = tinygltf::GetNumComponentsInType(acc.type);
+  if (nc < 1 || nc > 16) return bad(path, 0, 0, where + ": attribute " + key + " has an unknown accessor type");
+  std::vector<unsigned char> bytes;
+  bool ok = false;
+  switch (acc.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: ok = convert_points<float>(*a, mesh, nc, bytes); break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: ok = convert_points<std::uint8_t>(*a, mesh, nc, bytes); break;
+    case TINYGLTF_COMPONENT_TYPE_BYTE: ok = convert_points<std::int8_t>(*a, mesh, nc, bytes); break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: ok = convert_points<std::uint16_t>(*a, mesh, nc, bytes); break;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: ok = convert_points<std::int16_t>(*a, mesh, nc, bytes); break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: ok = convert_points<std::uint32_t>(*a, mesh, nc, bytes); break;
+    default: break;
+  }
+  if (!ok) return bad(path, 0, 0, where + ": attribute " + key + " does not convert to its accessor's type");
+  acc.bufferView = add_view(m, std::move(bytes));
+  acc.byteOffset = 0;
+  acc.count = static_cast<size_t>(mesh.num_points());
+  return {};
+}
+
 Status decode_draco(tinygltf::Model& m, const std::string& path) {
   std::map<int, std::shared_ptr<draco::Mesh>> decoded;  // by bufferView: LODs may share none, but a view decodes once
   for (size_t mi = 0; mi < m.meshes.size(); ++mi) {
@@ -139,85 +234,12 @@ Status decode_draco(tinygltf::Model& m, const std::string& path) {
       auto ext = prim.extensions.find("KHR_draco_mesh_compression");
       if (ext == prim.extensions.end()) continue;
       const std::string where = "mesh " + std::to_string(mi) + ": KHR_draco_mesh_compression";
-      const auto& v = ext->second;
-      const auto bv = v.Get("bufferView");
-      const auto attrs = v.Get("attributes");
-      if (!bv.IsInt() || !attrs.IsObject()) return bad(path, 0, 0, where + " needs an integer bufferView and an attributes object");
-      const int view_index = bv.Get<int>();
-      if (view_index < 0 || view_index >= static_cast<int>(m.bufferViews.size()))
-        return bad(path, 0, 0, where + " names bufferView " + std::to_string(view_index) + ", which the file lacks");
-      const auto& view = m.bufferViews[view_index];
-      if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()))
-        return bad(path, 0, 0, where + ": its bufferView names a missing buffer");
-      const auto& buf = m.buffers[view.buffer].data;
-      if (view.byteOffset > buf.size() || view.byteLength > buf.size() - view.byteOffset)
-        return bad(path, 0, 0, where + ": its bufferView lies outside its buffer");
-      auto& mesh = decoded[view_index];
-      if (!mesh) {
-        draco::DecoderBuffer in;
-        in.Init(reinterpret_cast<const char*>(buf.data() + view.byteOffset), view.byteLength);
-        draco::Decoder decoder;
-        auto r = decoder.DecodeMeshFromBuffer(&in);
-        if (!r.ok()) return bad(path, 0, 0, where + ": the compressed mesh does not decode (" + r.status().error_msg_string() + ")");
-        mesh = std::shared_ptr<draco::Mesh>(std::move(r).value());
-      }
-      auto add_view = [&](std::vector<unsigned char> bytes) {
-        tinygltf::Buffer b;
-        b.data = std::move(bytes);
-        m.buffers.push_back(std::move(b));
-        tinygltf::BufferView bvw;
-        bvw.buffer = static_cast<int>(m.buffers.size() - 1);
-        bvw.byteOffset = 0;
-        bvw.byteLength = m.buffers.back().data.size();
-        m.bufferViews.push_back(bvw);
-        return static_cast<int>(m.bufferViews.size() - 1);
-      };
-      if (prim.indices >= 0) {
-        if (prim.indices >= static_cast<int>(m.accessors.size())) return bad(path, 0, 0, where + ": the indices accessor is missing");
-        auto& acc = m.accessors[prim.indices];
-        const int cs = tinygltf::GetComponentSizeInBytes(acc.componentType);
-        if (cs != 1 && cs != 2 && cs != 4) return bad(path, 0, 0, where + ": the indices have an unknown component type");
-        const size_t n = static_cast<size_t>(mesh->num_faces()) * 3;
-        std::vector<unsigned char> bytes(n * cs);
-        size_t k = 0;
-        for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
-          for (int c = 0; c < 3; ++c, ++k) {
-            const std::uint32_t idx = mesh->face(f)[c].value();
-            if (cs < 4 && idx >> (8 * cs)) return bad(path, 0, 0, where + ": an index does not fit the indices' component type");
-            std::memcpy(bytes.data() + k * cs, &idx, cs);  // little-endian: the low bytes
-          }
-        acc.bufferView = add_view(std::move(bytes));
-        acc.byteOffset = 0;
-        acc.count = n;
-      }
-      for (const auto& key : attrs.Keys()) {
-        const auto id = attrs.Get(key);
-        if (!id.IsInt()) return bad(path, 0, 0, where + ": attribute " + key + " needs an integer id");
-        auto pa = prim.attributes.find(key);
-        if (pa == prim.attributes.end()) return bad(path, 0, 0, where + ": attribute " + key + " is not an attribute of the primitive");
-        if (pa->second < 0 || pa->second >= static_cast<int>(m.accessors.size()))
-          return bad(path, 0, 0, where + ": attribute " + key + " names a missing accessor");
-        const draco::PointAttribute* a = mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id.Get<int>()));
-        if (!a) return bad(path, 0, 0, where + ": attribute " + key + " names id " + std::to_string(id.Get<int>()) + ", which the compressed mesh lacks");
-        auto& acc = m.accessors[pa->second];
-        const int nc = tinygltf::GetNumComponentsInType(acc.type);
-        if (nc < 1 || nc > 16) return bad(path, 0, 0, where + ": attribute " + key + " has an unknown accessor type");
-        std::vector<unsigned char> bytes;
-        bool ok = false;
-        switch (acc.componentType) {
-          case TINYGLTF_COMPONENT_TYPE_FLOAT: ok = convert_points<float>(*a, *mesh, nc, bytes); break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: ok = convert_points<std::uint8_t>(*a, *mesh, nc, bytes); break;
-          case TINYGLTF_COMPONENT_TYPE_BYTE: ok = convert_points<std::int8_t>(*a, *mesh, nc, bytes); break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: ok = convert_points<std::uint16_t>(*a, *mesh, nc, bytes); break;
-          case TINYGLTF_COMPONENT_TYPE_SHORT: ok = convert_points<std::int16_t>(*a, *mesh, nc, bytes); break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: ok = convert_points<std::uint32_t>(*a, *mesh, nc, bytes); break;
-          default: break;
-        }
-        if (!ok) return bad(path, 0, 0, where + ": attribute " + key + " does not convert to its accessor's type");
-        acc.bufferView = add_view(std::move(bytes));
-        acc.byteOffset = 0;
-        acc.count = static_cast<size_t>(mesh->num_points());
-      }
+      auto mesh = decoded_mesh(m, ext->second, path, where, decoded);
+      if (!mesh) return mesh.error();
+      if (auto st = decode_indices(m, prim, *mesh.value(), path, where); !st) return st;
+      const auto attrs = ext->second.Get("attributes");
+      for (const auto& key : attrs.Keys())
+        if (auto st = decode_attribute(m, prim, *mesh.value(), key, attrs.Get(key), path, where); !st) return st;
     }
   }
   return {};
