@@ -45,7 +45,8 @@ add_executable(ringside_runtime_tests
   runtime/test_threads.cpp
   runtime/test_action_selector.cpp
   runtime/test_transition.cpp
-  runtime/test_foot_lock_job.cpp)
+  runtime/test_foot_lock_job.cpp
+  runtime/test_clip_player.cpp)
 target_include_directories(ringside_runtime_tests PRIVATE unit)
 target_link_libraries(ringside_runtime_tests PRIVATE ringside::anim ringside::skin ringside::assets ringside::sim GTest::gtest_main Threads::Threads)
 target_compile_definitions(ringside_runtime_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")

@@ -6,12 +6,6 @@
 
 namespace ringside::anim {
 
-int AnimationSet::find_clip(std::string_view name) const {
-  for (size_t i = 0; i < clips.size(); ++i)
-    if (clips[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
 ActorPolicy ActorPolicy::from_vocabulary() {
   ActorPolicy p;
   bool idle_found = false;
@@ -24,11 +18,6 @@ ActorPolicy ActorPolicy::from_vocabulary() {
 }
 
 namespace {
-
-// X/Z translation and yaw of a root transform: the part of it that is root motion.
-Transform motion_part(const Transform& root) {
-  return {{root.translation.x, 0, root.translation.z}, yaw_rotation(yaw_of(root.rotation))};
-}
 
 bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
   return a && std::find(v.begin(), v.end(), *a) != v.end();
@@ -49,14 +38,12 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
     if (s.skeleton.parents[i] >= static_cast<int>(i)) return invalid("node " + std::to_string(i) + "'s parent does not precede it");
   if (s.root < 0 || static_cast<size_t>(s.root) >= n) return invalid("the root node " + std::to_string(s.root) + " is outside the skeleton");
   if (s.clips.empty()) return invalid("the animation set has no clips");
-  size_t max_tracks = 0;
   for (const auto& c : s.clips) {
     if (!c.indexed) return invalid("clip '" + c.name + "' has no index or a track without keys (Clip::build_index)");
     if (c.max_node >= static_cast<int>(n)) return invalid("clip '" + c.name + "' animates nodes the skeleton lacks");
     if (!(c.duration >= 0 && std::isfinite(c.duration))) return invalid("clip '" + c.name + "' has no finite duration");
     for (const auto& e : c.events)
       if (e.node >= static_cast<int>(n)) return invalid("clip '" + c.name + "' has an event on a node the skeleton lacks");
-    max_tracks = std::max(max_tracks, c.tracks.size());
   }
   if (auto st = s.repertoire.validate(s.clips.size()); !st) return st.error();
   if (!(options.transition_s >= 0 && std::isfinite(options.transition_s)) ||
@@ -81,18 +68,12 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   if (!selector) return selector.error();
   a.selector_ = std::move(selector).value();
   a.idle_set_ = idle;
-  for (const auto& c : s.clips)
-    a.playback_.push_back(c.action_id == options.policy.idle_action           ? kIdle
-                          : contains(options.policy.turn_actions, c.action_id)     ? kTurn
-                          : contains(options.policy.reaction_actions, c.action_id) ? kReaction
-                                                                                : kNormal);
   for (auto* v : {&a.from_, &a.local_, &a.world_, &a.pose_, &a.sample_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
   a.local_stamp_.assign(n, 0);
   a.world_stamp_.assign(n, 0);
   a.chain_.resize(n);
   a.model_.resize(n);
   a.rot_decay_.resize(n);
-  a.cursor_.key.reserve(max_tracks);  // so that reset() never allocates in step()
   // Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip.
   for (const auto& c : s.clips)
     for (const auto& e : c.events) {
@@ -151,8 +132,15 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   for (int p = 0; p <= kBodyPartCount; ++p)
     for (int k : a.part_chain_[p]) a.part_has_ik_[p] = a.part_has_ik_[p] || (!a.ik_affected_.empty() && a.ik_affected_[k]);
   a.track_scratch_.reserve(2 * n);
-  a.clip_ = a.choose(idle);
-  a.cursor_.reset(s.clips[a.clip_]);
+  std::vector<ClipPlayback> playback;
+  for (const auto& c : s.clips)
+    playback.push_back(c.action_id == options.policy.idle_action                ? ClipPlayback::Idle
+                       : contains(options.policy.turn_actions, c.action_id)     ? ClipPlayback::Turn
+                       : contains(options.policy.reaction_actions, c.action_id) ? ClipPlayback::Reaction
+                                                                                : ClipPlayback::Normal);
+  auto player = ClipPlayer::create(a.set_.get(), std::move(playback), a.choose(idle), options.interrupt_step_s, options.mirror);
+  if (!player) return player.error();
+  a.player_ = std::move(player).value();
   if (options.keep_previous_pose) {
     a.previous_.resize(n);
     const auto p = a.pose();
@@ -163,19 +151,6 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
 
 int Actor::choose(int actionset) { return selector_.choose_from(actionset); }
 
-float Actor::progress() const {
-  const float d = set_->clips[clip_].duration;
-  return d > 0 ? std::clamp(time_ / d, 0.0f, 1.0f) : 1.0f;
-}
-
-float Actor::next_interrupt_in() const {
-  const float grid = options_.interrupt_step_s;
-  if (!interruptible() || !(grid > 0)) return -1;
-  if (std::abs(time_ / grid - std::round(time_ / grid)) < 1e-4f && time_ > 0) return 0;
-  const float mark = (std::floor(time_ / grid + 1e-4f) + 1) * grid;
-  return std::min(mark, set_->clips[clip_].duration) - time_;
-}
-
 namespace {
 const ClipEvent* first_impact(const Clip& c) {
   for (const auto& e : c.events)
@@ -185,18 +160,18 @@ const ClipEvent* first_impact(const Clip& c) {
 }  // namespace
 
 float Actor::impact_time() const {
-  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  const ClipEvent* e = first_impact(set_->clips[clip()]);
   return e ? e->time : -1.0f;
 }
 
 int Actor::striking_node() const {
-  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  const ClipEvent* e = first_impact(set_->clips[clip()]);
   if (!e || e->node < 0) return -1;
   return options_.mirror ? set_->body.mirror[e->node] : e->node;
 }
 
 HitTarget Actor::impact_target() const {
-  const ClipEvent* e = first_impact(set_->clips[clip_]);
+  const ClipEvent* e = first_impact(set_->clips[clip()]);
   return e ? e->target : HitTarget::None;
 }
 
@@ -209,16 +184,17 @@ Error no_actionset(ActionId action) {
 Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
   const int i = selector_.find(action);
   if (i < 0) return no_actionset(action);
-  const bool was_queued = pending_ >= 0;
+  const bool was_queued = player_.queued() >= 0;
   if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
   const int chosen = choose(i);
   last_chosen_ = chosen;
   if (idle()) {
-    pending_ = -1;
+    player_.clear_queue();
     start(chosen);
     return PerformResult::Started;
   }
-  pending_ = chosen;
+  [[maybe_unused]] const Status queued = player_.queue(chosen);
+  assert(queued.ok());  // the selector chooses clips of the set
   return was_queued ? PerformResult::Replaced : PerformResult::Queued;
 }
 
@@ -227,51 +203,25 @@ Result<PerformResult> Actor::interrupt(ActionId action) {
   if (i < 0) return no_actionset(action);
   const int chosen = choose(i);
   last_chosen_ = chosen;
-  pending_ = -1;
+  player_.clear_queue();
   start(chosen);
   return PerformResult::Started;
 }
 
-Status Actor::check_clip(int clip) const {
-  if (clip >= 0 && clip < static_cast<int>(set_->clips.size())) return {};
-  return invalid("clip " + std::to_string(clip) + " is outside the " + std::to_string(set_->clips.size()) + " clips");
-}
-
 Status Actor::play(int clip) {
-  if (auto st = check_clip(clip); !st) return st;
-  pending_ = -1;
+  if (auto st = player_.check_clip(clip); !st) return st;
+  player_.clear_queue();
   start(clip);
   return {};
 }
 
-Status Actor::queue(int clip) {
-  if (auto st = check_clip(clip); !st) return st;
-  pending_ = clip;
-  return {};
-}
-
-void Actor::emit(ActorEventType type, int clip, float time, int node, HitTarget target) {
-  if (event_count_ >= kMaxEvents) {
-    ++dropped_events_;
-    return;
-  }
-  if (options_.mirror && node >= 0) node = set_->body.mirror[node];
-  events_[event_count_++] = {type, clip, time, node, target};
-}
+Status Actor::queue(int clip) { return player_.queue(clip); }
 
 // --- evaluation -----------------------------------------------------------------------------
 
-Transform Actor::clip_local(int clip, int node, float t) const {
-  const Clip& c = set_->clips[clip];
-  SamplingCursor* cur = cursor_.clip == &c ? &cursor_ : nullptr;
-  if (!options_.mirror) return sample_node(c, node, set_->skeleton.rest[node], t, cur);
-  const int p = set_->body.mirror[node];
-  return reflect(sample_node(c, p, set_->skeleton.rest[p], t, cur));
-}
-
 void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
   const Clip& c = set_->clips[clip];
-  SamplingCursor* cur = cursor_.clip == &c ? &cursor_ : nullptr;
+  SamplingCursor* cur = player_.cursor_for(c);
   if (!options_.mirror) {
     SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, out}.sample();
     return;
@@ -287,7 +237,7 @@ Transform Actor::blend(int node, const Transform& raw, float t) const {
 }
 
 void Actor::blended_pose(float t, std::span<Transform> out) const {
-  clip_pose(clip_, t, out);
+  clip_pose(clip(), t, out);
   if (transitioning_ && t < options_.transition_s)
     for (size_t i = 0; i < out.size(); ++i) out[i] = blend(static_cast<int>(i), out[i], t);
 }
@@ -295,7 +245,7 @@ void Actor::blended_pose(float t, std::span<Transform> out) const {
 void Actor::evaluate_full() const {
   resolve_ik();
   if (full_stamp_ == local_epoch_) return;
-  blended_pose(time_, local_);
+  blended_pose(time(), local_);
   if (!ik_slot_.empty())
     for (int i = 0; i < foot_count_; ++i)
       for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) apply_ik(k);
@@ -309,8 +259,8 @@ void Actor::evaluate_part(int part) const {
   const auto& mirror = set_->body.mirror;
   // Sample the tracks of the chain's nodes not yet known this step, in one pass.
   track_scratch_.clear();
-  const Clip& c = set_->clips[clip_];
-  for (std::uint16_t t : part_tracks_[clip_][part]) {
+  const Clip& c = set_->clips[clip()];
+  for (std::uint16_t t : part_tracks_[clip()][part]) {
     const int node = c.tracks[t].node;
     if (local_stamp_[options_.mirror ? mirror[node] : node] != local_epoch_) track_scratch_.push_back(t);
   }
@@ -322,12 +272,12 @@ void Actor::evaluate_part(int part) const {
         const int src = options_.mirror ? mirror[k] : k;
         raw[src] = rest[src];
       }
-    sample_tracks(c, track_scratch_, time_, cursor_.clip == &c ? &cursor_ : nullptr, raw);
-    const bool blending = transitioning_ && time_ < options_.transition_s;
+    sample_tracks(c, track_scratch_, time(), player_.cursor_for(c), raw);
+    const bool blending = transitioning_ && time() < options_.transition_s;
     for (std::uint16_t k : chain)
       if (local_stamp_[k] != local_epoch_) {
         if (options_.mirror) local_[k] = reflect(sample_[mirror[k]]);
-        if (blending) local_[k] = blend(k, local_[k], time_);
+        if (blending) local_[k] = blend(k, local_[k], time());
         apply_ik(k);
         local_stamp_[k] = local_epoch_;
       }
@@ -336,7 +286,7 @@ void Actor::evaluate_part(int part) const {
   for (std::uint16_t k : chain)
     if (world_stamp_[k] != world_epoch_) {
       const int p = parents[k];
-      world_[k] = (p < 0 ? start_ : world_[p]) * local_[k];
+      world_[k] = (p < 0 ? player_.clip_start() : world_[p]) * local_[k];
       world_stamp_[k] = world_epoch_;
     }
 }
@@ -364,12 +314,12 @@ Transform Actor::world(int node) const {
   while (depth > 0) {
     const int k = chain_[--depth];
     if (local_stamp_[k] != local_epoch_) {
-      local_[k] = blend(k, clip_local(clip_, k, time_), time_);
+      local_[k] = blend(k, clip_local(clip(), k, time()), time());
       apply_ik(k);
       local_stamp_[k] = local_epoch_;
     }
     const int p = set_->skeleton.parents[k];
-    world_[k] = (p < 0 ? start_ : world_[p]) * local_[k];
+    world_[k] = (p < 0 ? player_.clip_start() : world_[p]) * local_[k];
     world_stamp_[k] = world_epoch_;
   }
   return world_[node];
@@ -378,7 +328,7 @@ Transform Actor::world(int node) const {
 std::span<const Transform> Actor::pose() const {
   if (pose_stamp_ != world_epoch_) {
     evaluate_full();
-    for (size_t i = 0; i < pose_.size(); ++i) pose_[i] = set_->skeleton.parents[i] < 0 ? start_ * local_[i] : local_[i];
+    for (size_t i = 0; i < pose_.size(); ++i) pose_[i] = set_->skeleton.parents[i] < 0 ? player_.clip_start() * local_[i] : local_[i];
     pose_stamp_ = world_epoch_;
   }
   return pose_;
@@ -387,7 +337,7 @@ std::span<const Transform> Actor::pose() const {
 std::span<const Float4x4> Actor::model() const {
   if (model_stamp_ != world_epoch_) {
     evaluate_full();
-    LocalToModelJob{&set_->skeleton, local_, start_, model_}.compute();
+    LocalToModelJob{&set_->skeleton, local_, player_.clip_start(), model_}.compute();
     model_stamp_ = world_epoch_;
   }
   return model_;
@@ -396,14 +346,15 @@ std::span<const Float4x4> Actor::model() const {
 // --- placement ------------------------------------------------------------------------------
 
 Placement Actor::placement() const {
-  const Transform now = start_ * motion_part(clip_local(clip_, set_->root, time_));
+  const Transform now = player_.root_motion();
   return {now.translation.x, now.translation.z, yaw_of(now.rotation)};
 }
 
 void Actor::set_placement(const Placement& p) {
   const Transform target{{p.x, 0, p.z}, yaw_rotation(p.yaw)};
-  start_ = target * inverse(motion_part(clip_local(clip_, set_->root, time_)));
-  start_.translation.y = 0;
+  Transform start = target * inverse(motion_part(clip_local(clip(), set_->root, time())));
+  start.translation.y = 0;
+  player_.set_clip_start(start);
   invalidate_world();
   // A new place: planted feet plant again where they now are.
   for (int i = 0; i < foot_count_; ++i) {
@@ -417,8 +368,7 @@ void Actor::set_placement(const Placement& p) {
 }
 
 void Actor::correct(float dx, float dz) {
-  start_.translation.x += dx;
-  start_.translation.z += dz;
+  player_.correct(dx, dz);
   invalidate_world();
 }
 
@@ -428,23 +378,22 @@ void Actor::start(int clip) {
   // The pose at the switch, and (for inertialization) just before it, relative to the old start;
   // without the foot locks' IK, which goes on being applied on top of the blend.
   invalidate_local();
-  blended_pose(time_, local_);
+  const float time = player_.time();
+  blended_pose(time, local_);
   const bool inertialize = options_.transition == TransitionMode::Inertialize;
-  const float h_old = std::min(std::max(last_dt_, 1e-4f), time_);
-  if (inertialize && h_old > 0) blended_pose(time_ - h_old, tmp_b_);
+  const float h_old = std::min(std::max(last_dt_, 1e-4f), time);
+  if (inertialize && h_old > 0) blended_pose(time - h_old, tmp_b_);
   std::copy(local_.begin(), local_.end(), from_.begin());
   if (inertialize && !(h_old > 0)) std::copy(from_.begin(), from_.end(), tmp_b_.begin());
 
-  // The root motion so far of the clip being left becomes part of the start of the next.
-  const Transform m = motion_part(clip_local(clip_, set_->root, time_));
-  const Transform old_start = start_;
-  start_ = start_ * m;
+  // The root motion so far of the clip being left becomes part of the start of the next (the player).
+  const Transform old_start = player_.start(clip);
   // Feet planted across the switch: the next clip starts where its planted feet land on the locks'
   // anchors (the mean over both when both are planted), so chaining moves the body, not the foot.
   // Only under a blended transition, which carries the body there smoothly (a cut would jump).
   if (options_.foot_locking && options_.transition != TransitionMode::Cut && options_.transition_s > 0)
-    start_.translation = start_.translation + planted_shift(clip);
-  const Transform back = inverse(start_) * old_start;
+    player_.shift_start(planted_shift(clip));
+  const Transform back = inverse(player_.clip_start()) * old_start;
   // The kept poses, relative to the new start: the motion root moves (seen from the static frame
   // above it, if any), and so does any other top-level node; the static nodes above the root stay.
   const int r = set_->root;
@@ -454,10 +403,6 @@ void Actor::start(int clip) {
     if (set_->skeleton.parents[i] < 0 && static_cast<int>(i) != r && !root_ancestor_[i])
       from_[i] = back * from_[i], tmp_b_[i] = back * tmp_b_[i];
 
-  clip_ = clip;
-  time_ = 0;
-  ++starts_;
-  cursor_.reset(set_->clips[clip]);
   transitioning_ = options_.transition != TransitionMode::Cut && options_.transition_s > 0;
   if (inertialize && transitioning_) {
     // Offsets between the old pose and the new clip's first frame, with their velocities.
@@ -473,49 +418,14 @@ void Actor::start(int clip) {
 }
 
 void Actor::step(float dt) {
-  event_count_ = 0;
-  if (!(dt > 0)) return;
-  if (options_.keep_previous_pose) {
+  if (dt > 0 && options_.keep_previous_pose) {
     const auto p = pose();
     std::copy(p.begin(), p.end(), previous_.begin());
   }
-  last_dt_ = dt;
-  float remaining = dt;
-  for (int guard = 0; remaining > 0 && guard < 64; ++guard) {
-    const Clip& c = set_->clips[clip_];
-    const float t0 = time_;
-    float limit = c.duration;
-    const float grid = options_.interrupt_step_s;
-    const bool interrupt = pending_ >= 0 && interruptible() && grid > 0;
-    if (interrupt) {
-      const float mark = (std::floor(t0 / grid + 1e-4f) + 1) * grid;
-      if (std::abs(t0 / grid - std::round(t0 / grid)) < 1e-4f && t0 > 0) limit = t0;  // on a mark now
-      else limit = std::min(limit, mark);
-    }
-    const float t1 = std::min(t0 + remaining, limit);
-    // What float time cannot resolve any more is not worth another pass (it would spin to the guard).
-    if (t1 <= t0 && t1 < limit) break;
-    for (const auto& e : c.events)
-      if ((e.time > t0 || (t0 == 0 && e.time == 0)) && e.time <= t1)
-        emit(e.type == EventType::Impact    ? ActorEventType::Impact
-             : e.type == EventType::Contact ? ActorEventType::Contact
-                                            : ActorEventType::Other,
-             clip_, e.time, e.node, e.target);
-    remaining -= t1 - t0;
-    time_ = t1;
-    if (t1 >= c.duration) {
-      emit(ActorEventType::ActionFinished, clip_, c.duration, -1, HitTarget::None);
-      int next = pending_;
-      pending_ = -1;
-      if (next < 0) next = choose(idle_set_);
-      start(next);
-    } else if (interrupt && t1 >= limit) {
-      const int next = pending_;
-      pending_ = -1;
-      start(next);
-    }
-  }
-  if (transitioning_ && time_ >= options_.transition_s) transitioning_ = false;
+  if (dt > 0) last_dt_ = dt;
+  player_.step(dt, *this);
+  if (!(dt > 0)) return;
+  if (transitioning_ && time() >= options_.transition_s) transitioning_ = false;
   invalidate_local();
   update_feet(dt);
 }
@@ -537,7 +447,7 @@ Float3 Actor::planted_shift(int clip) const {
     // The ball at the next clip's first frame, from the new start.
     Transform w;
     for (int k = f.ball; k >= 0; k = set_->skeleton.parents[k]) w = clip_local(clip, k, 0) * w;
-    const Float3 ball = (start_ * w).translation;
+    const Float3 ball = (player_.clip_start() * w).translation;
     const Float3 anchor = f.lock.anchor();
     sum = sum + Float3{anchor.x - ball.x, 0, anchor.z - ball.z};
     ++count;
@@ -546,11 +456,11 @@ Float3 Actor::planted_shift(int clip) const {
 }
 
 bool Actor::contact_now(int ball) const {
-  const Clip& c = set_->clips[clip_];
+  const Clip& c = set_->clips[clip()];
   const int node = options_.mirror ? set_->body.mirror[ball] : ball;
   for (const auto& e : c.events)
-    if (e.type == EventType::Contact && e.duration > 0 && e.node == node && e.time <= time_ + 1e-4f &&
-        time_ <= e.time + e.duration + 1e-4f)
+    if (e.type == EventType::Contact && e.duration > 0 && e.node == node && e.time <= time() + 1e-4f &&
+        time() <= e.time + e.duration + 1e-4f)
       return true;
   return false;
 }
@@ -558,7 +468,7 @@ bool Actor::contact_now(int ball) const {
 Transform Actor::unlocked_local(int k) const {
   // The step's cache where it holds no IK; otherwise sampled (and cached, unless a lock overrides k).
   if (local_stamp_[k] == local_epoch_ && !ik_node_[k]) return local_[k];
-  const Transform raw = blend(k, clip_local(clip_, k, time_), time_);
+  const Transform raw = blend(k, clip_local(clip(), k, time()), time());
   if (!ik_node_[k]) local_[k] = raw, local_stamp_[k] = local_epoch_;
   return raw;
 }
@@ -566,7 +476,7 @@ Transform Actor::unlocked_local(int k) const {
 int Actor::unlocked_chain(int node) const {
   int depth = 0;
   for (int k = node; k >= 0; k = set_->skeleton.parents[k]) ik_chain_node_[depth++] = k;
-  Transform w = start_;
+  Transform w = player_.clip_start();
   for (int d = depth - 1; d >= 0; --d) ik_chain_[d] = w = w * unlocked_local(ik_chain_node_[d]);
   return depth;
 }
@@ -578,7 +488,7 @@ void Actor::update_feet(float dt) {
     FootLock& f = feet_[i];
     // A contact that continues across a switch stays planted through the transition; one that begins
     // with the new clip waits until the blend has brought the foot to where that clip plants it.
-    const bool blending = transitioning_ && time_ < options_.transition_s;
+    const bool blending = transitioning_ && time() < options_.transition_s;
     const bool now = contact_now(f.ball) && (f.lock.planted() || !blending);
     // Without foot locking the state only follows the contact (its anchor is never read).
     Float3 ball;
@@ -613,7 +523,7 @@ void Actor::resolve_ik() const {
     const Float3 ball = ik_chain_[0].translation;
     const Float3 offset = f.lock.correction(ball, options_.foot_release_s);
     const int parent = set_->skeleton.parents[f.hip];
-    const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : start_.rotation;
+    const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : player_.clip_start().rotation;
     std::array<Quat, 3> leg;
     if (!lock_leg(world_of(depth, f.hip), world_of(depth, f.knee), world_of(depth, f.ankle), parent_rot, ball, offset, leg)) continue;
     std::copy(leg.begin(), leg.end(), ik_local_.begin() + i * 3);
@@ -628,7 +538,7 @@ void Actor::resolve_ik() const {
   for (int c = 0; c < n_changed; ++c) {
     const int k = changed[c];
     if (local_stamp_[k] != local_epoch_) continue;
-    local_[k] = blend(k, clip_local(clip_, k, time_), time_);
+    local_[k] = blend(k, clip_local(clip(), k, time()), time());
     apply_ik(k);
   }
   if (n_changed > 0) ++world_epoch_;

@@ -28,25 +28,16 @@
 #include <vector>
 
 #include "ringside/anim/action_selector.hpp"
+#include "ringside/anim/animation_set.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
+#include "ringside/anim/clip_player.hpp"
 #include "ringside/anim/foot_lock_job.hpp"
 #include "ringside/anim/repertoire.hpp"
 #include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
 
 namespace ringside::anim {
-
-// Resources shared by actors.
-struct AnimationSet {
-  Skeleton skeleton;
-  std::vector<Clip> clips;
-  Repertoire repertoire;
-  int root = 0;  // the node that carries root motion
-  Body body;     // body parts, hit volumes, mirror map (bout assets carry them)
-
-  int find_clip(std::string_view name) const;
-};
 
 enum class TransitionMode : std::uint8_t { Cut, Crossfade, Inertialize };
 
@@ -77,16 +68,6 @@ struct ActorOptions {
   ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
-enum class ActorEventType : std::uint8_t { ActionFinished, Impact, Contact, Other };
-
-struct ActorEvent {
-  ActorEventType type = ActorEventType::Other;
-  int clip = -1;
-  float time = 0;                      // clip time of the event, seconds
-  int node = -1;                       // the striking node of an impact (mirrored for a mirrored actor)
-  HitTarget target = HitTarget::None;  // what an impact aims at
-};
-
 // What perform() and interrupt() did (an action without an Actionset is an error, not an outcome).
 enum class PerformResult : std::uint8_t {
   Started,        // the actor was idle: the chosen clip plays now
@@ -102,9 +83,9 @@ struct Placement {
   float x = 0, z = 0, yaw = 0;
 };
 
-class Actor {
+class Actor : private ClipPlayer::Switcher {
  public:
-  static constexpr int kMaxEvents = 16;
+  static constexpr int kMaxEvents = ClipPlayer::kMaxEvents;
 
   // Validates the set and options once (clips indexed and inside the skeleton, the repertoire's
   // Actionsets complete, the policy's idle action present, the mirror map complete when mirroring);
@@ -134,29 +115,29 @@ class Actor {
   // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the
   // queue. An error for an index outside the clip set.
   Status queue(int clip);
-  void clear_queue() { pending_ = -1; }
+  void clear_queue() { player_.clear_queue(); }
 
   // Advances by dt seconds; events() then holds what happened during this step.
   void step(float dt);
   void step_ms(int ms) { step(static_cast<float>(ms) / 1000.0f); }  // the paper's millisecond clock
-  std::span<const ActorEvent> events() const { return {events_.data(), static_cast<size_t>(event_count_)}; }
-  int dropped_events() const { return dropped_events_; }
+  std::span<const ActorEvent> events() const { return player_.events(); }
+  int dropped_events() const { return player_.dropped_events(); }
 
   // What plays.
-  int clip() const { return clip_; }
-  std::string_view action() const { return set_->clips[clip_].action; }
-  std::optional<ActionId> action_id() const { return set_->clips[clip_].action_id; }  // none outside the vocabulary
-  float time() const { return time_; }                                  // clip time, seconds
-  float remaining() const { return set_->clips[clip_].duration - time_; }
-  float progress() const;                                                // 0 .. 1 through the clip
-  bool idle() const { return playback_[clip_] == kIdle; }
-  bool interruptible() const { return playback_[clip_] == kTurn; }       // a queued action cuts in at the next mark
-  float next_interrupt_in() const;                                       // seconds to that mark (-1: not interruptible)
-  int queued() const { return pending_; }                                // clip, or -1
-  std::string_view queued_action() const { return pending_ < 0 ? std::string_view{} : set_->clips[pending_].action; }
+  int clip() const { return player_.clip(); }
+  std::string_view action() const { return set_->clips[clip()].action; }
+  std::optional<ActionId> action_id() const { return set_->clips[clip()].action_id; }  // none outside the vocabulary
+  float time() const { return player_.time(); }                                // clip time, seconds
+  float remaining() const { return player_.remaining(); }
+  float progress() const { return player_.progress(); }                                             // 0 .. 1 through the clip
+  bool idle() const { return player_.idle(); }
+  bool interruptible() const { return player_.interruptible(); }  // a queued action cuts in at the next mark
+  float next_interrupt_in() const { return player_.next_interrupt_in(); }                              // seconds to that mark (-1: not interruptible)
+  int queued() const { return player_.queued(); }                             // clip, or -1
+  std::string_view queued_action() const { return queued() < 0 ? std::string_view{} : set_->clips[queued()].action; }
   int last_chosen() const { return last_chosen_; }
   // How many clips have started: changes with every start, the same clip again included.
-  std::uint32_t clip_starts() const { return starts_; }
+  std::uint32_t clip_starts() const { return player_.clip_starts(); }
   // The current clip's first impact event (a punch's): clip time, striking node (mirrored for a
   // mirrored actor) and target; -1 / -1 / None when the clip has none.
   float impact_time() const;
@@ -168,7 +149,7 @@ class Actor {
   Placement placement() const;
   void set_placement(const Placement& p);
   void correct(float dx, float dz);
-  const Transform& clip_start() const { return start_; }  // where the current clip's root motion starts
+  const Transform& clip_start() const { return player_.clip_start(); }  // where the current clip's root motion starts
 
   // World transform of one node or body part, evaluating only its chain; cached for the step.
   Transform world(int node) const;
@@ -191,12 +172,13 @@ class Actor {
   bool foot_planted(int i) const { return feet_[i].lock.planted(); }
 
  private:
-  enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
   Actor() = default;
+  // ClipPlayer::Switcher: the idle action's clip, and a switch with its transition.
+  int idle_clip() override { return choose(idle_set_); }
+  void start(ClipPlayer&, int clip) override { start(clip); }
   void start(int clip);
-  Status check_clip(int clip) const;
   int choose(int actionset);
-  Transform clip_local(int clip, int node, float t) const;             // mirrored, root relative to start_
+  Transform clip_local(int clip, int node, float t) const { return player_.local(clip, node, t); }  // mirrored, root relative to the clip start
   void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way
   Transform blend(int node, const Transform& raw, float t) const;      // the transition applied at clip time t
   void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
@@ -204,27 +186,23 @@ class Actor {
   void evaluate_part(int part) const;  // one body part's chain, its tracks sampled in one pass
   void invalidate_local() const { ++local_epoch_, ++world_epoch_; }
   void invalidate_world() { ++world_epoch_; ik_dirty_ = true; }
-  bool contact_now(int ball) const;  // the current clip has `ball` planted at time_
+  bool contact_now(int ball) const;  // the current clip has `ball` planted at its time
   Float3 planted_shift(int clip) const;  // how far to move clip's start so its planted feet meet the locks
   void update_feet(float dt);         // after a step: engage and release locks
   void resolve_ik() const;            // the locks' IK for this step, before any evaluation uses locals
   void apply_ik(int node) const {
     if (!ik_slot_.empty() && ik_slot_[node] >= 0) local_[node].rotation = ik_local_[ik_slot_[node]];
   }
-  void emit(ActorEventType type, int clip, float time, int node, HitTarget target);
 
   std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
   ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
-  std::vector<std::uint8_t> playback_;  // per clip
+  mutable ClipPlayer player_;  // clip time, queue, events, root-motion chaining, the sampling cursor
   int idle_set_ = -1;
-  int clip_ = -1, pending_ = -1, last_chosen_ = -1;
-  std::uint32_t starts_ = 1;  // the first clip, chosen at creation
-  float time_ = 0, last_dt_ = 0.01f;
-  Transform start_;  // the current clip's start in the world (the placement its root motion is relative to)
+  int last_chosen_ = -1;
+  float last_dt_ = 0.01f;
   Transform above_root_;                    // rest frame of the static nodes above the motion root
   std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
-  mutable SamplingCursor cursor_;
 
   // The transition into the current clip (transition.hpp): the pose it starts from (relative to
   // start_), and for inertialization, per node the rotation offset (as a rotation vector) and the
@@ -270,9 +248,6 @@ class Actor {
   Transform unlocked_local(int k) const;      // node k's local transform without the locks
   int unlocked_chain(int node) const;         // world transforms up to `node` into ik_chain_ (depth)
   mutable std::array<Quat, 6> ik_local_;
-
-  std::array<ActorEvent, kMaxEvents> events_;
-  int event_count_ = 0, dropped_events_ = 0;
 };
 
 }  // namespace ringside::anim
