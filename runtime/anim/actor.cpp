@@ -68,11 +68,8 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   if (!selector) return selector.error();
   a.selector_ = std::move(selector).value();
   a.idle_set_ = idle;
-  for (auto* v : {&a.from_, &a.local_, &a.world_, &a.pose_, &a.sample_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
-  a.local_stamp_.assign(n, 0);
-  a.world_stamp_.assign(n, 0);
-  a.chain_.resize(n);
-  a.model_.resize(n);
+  for (auto* v : {&a.from_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
+  a.cache_ = PoseCache(n);
   a.rot_decay_.resize(n);
   // Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip.
   for (const auto& c : s.clips)
@@ -131,7 +128,6 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   }
   for (int p = 0; p <= kBodyPartCount; ++p)
     for (int k : a.part_chain_[p]) a.part_has_ik_[p] = a.part_has_ik_[p] || (!a.ik_affected_.empty() && a.ik_affected_[k]);
-  a.track_scratch_.reserve(2 * n);
   std::vector<ClipPlayback> playback;
   for (const auto& c : s.clips)
     playback.push_back(c.action_id == options.policy.idle_action                ? ClipPlayback::Idle
@@ -219,15 +215,15 @@ Status Actor::queue(int clip) { return player_.queue(clip); }
 
 // --- evaluation -----------------------------------------------------------------------------
 
-void Actor::clip_pose(int clip, float t, std::span<Transform> out) const {
+void Actor::clip_pose(int clip, float t, std::span<Transform> out) {
   const Clip& c = set_->clips[clip];
   SamplingCursor* cur = player_.cursor_for(c);
   if (!options_.mirror) {
     SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, out}.sample();
     return;
   }
-  SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, sample_}.sample();
-  for (size_t i = 0; i < out.size(); ++i) out[i] = reflect(sample_[set_->body.mirror[i]]);
+  SampleJob{&set_->skeleton, &c, t, Wrap::Clamp, cur, cache_.sample}.sample();
+  for (size_t i = 0; i < out.size(); ++i) out[i] = reflect(cache_.sample[set_->body.mirror[i]]);
 }
 
 Transform Actor::blend(int node, const Transform& raw, float t) const {
@@ -236,111 +232,128 @@ Transform Actor::blend(int node, const Transform& raw, float t) const {
   return inertialize(raw, rot_decay_[node], node == set_->root ? &move_decay_ : nullptr, t);
 }
 
-void Actor::blended_pose(float t, std::span<Transform> out) const {
+void Actor::blended_pose(float t, std::span<Transform> out) {
   clip_pose(clip(), t, out);
   if (transitioning_ && t < options_.transition_s)
     for (size_t i = 0; i < out.size(); ++i) out[i] = blend(static_cast<int>(i), out[i], t);
 }
 
-void Actor::evaluate_full() const {
+void Actor::evaluate_full() {
   resolve_ik();
-  if (full_stamp_ == local_epoch_) return;
-  blended_pose(time(), local_);
+  if (cache_.has_full()) return;
+  blended_pose(time(), cache_.local);
   if (!ik_slot_.empty())
     for (int i = 0; i < foot_count_; ++i)
       for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) apply_ik(k);
-  std::fill(local_stamp_.begin(), local_stamp_.end(), local_epoch_);
-  full_stamp_ = local_epoch_;
+  cache_.mark_full();
 }
 
-void Actor::evaluate_part(int part) const {
+void Actor::evaluate_part(int part) {
   if (part_has_ik_[part]) resolve_ik();
   const auto& chain = part_chain_[part];
   const auto& mirror = set_->body.mirror;
   // Sample the tracks of the chain's nodes not yet known this step, in one pass.
-  track_scratch_.clear();
+  cache_.tracks.clear();
   const Clip& c = set_->clips[clip()];
   for (std::uint16_t t : part_tracks_[clip()][part]) {
     const int node = c.tracks[t].node;
-    if (local_stamp_[options_.mirror ? mirror[node] : node] != local_epoch_) track_scratch_.push_back(t);
+    if (!cache_.has_local(options_.mirror ? mirror[node] : node)) cache_.tracks.push_back(t);
   }
-  if (!track_scratch_.empty() || std::any_of(chain.begin(), chain.end(), [&](int k) { return local_stamp_[k] != local_epoch_; })) {
+  if (!cache_.tracks.empty() || std::any_of(chain.begin(), chain.end(), [&](int k) { return !cache_.has_local(k); })) {
     const auto& rest = set_->skeleton.rest;
-    auto& raw = options_.mirror ? sample_ : local_;
+    auto& raw = options_.mirror ? cache_.sample : cache_.local;
     for (std::uint16_t k : chain)
-      if (local_stamp_[k] != local_epoch_) {
+      if (!cache_.has_local(k)) {
         const int src = options_.mirror ? mirror[k] : k;
         raw[src] = rest[src];
       }
-    sample_tracks(c, track_scratch_, time(), player_.cursor_for(c), raw);
+    sample_tracks(c, cache_.tracks, time(), player_.cursor_for(c), raw);
     const bool blending = transitioning_ && time() < options_.transition_s;
     for (std::uint16_t k : chain)
-      if (local_stamp_[k] != local_epoch_) {
-        if (options_.mirror) local_[k] = reflect(sample_[mirror[k]]);
-        if (blending) local_[k] = blend(k, local_[k], time());
+      if (!cache_.has_local(k)) {
+        if (options_.mirror) cache_.local[k] = reflect(cache_.sample[mirror[k]]);
+        if (blending) cache_.local[k] = blend(k, cache_.local[k], time());
         apply_ik(k);
-        local_stamp_[k] = local_epoch_;
+        cache_.local_stamp[k] = cache_.local_epoch;
       }
   }
   const auto& parents = set_->skeleton.parents;
   for (std::uint16_t k : chain)
-    if (world_stamp_[k] != world_epoch_) {
+    if (!cache_.has_world(k)) {
       const int p = parents[k];
-      world_[k] = (p < 0 ? player_.clip_start() : world_[p]) * local_[k];
-      world_stamp_[k] = world_epoch_;
+      cache_.world[k] = (p < 0 ? player_.clip_start() : cache_.world[p]) * cache_.local[k];
+      cache_.world_stamp[k] = cache_.world_epoch;
     }
 }
 
-std::array<Transform, kBodyPartCount> Actor::body_parts() const {
+std::array<Transform, kBodyPartCount> Actor::body_parts() {
   std::array<Transform, kBodyPartCount> out;
   if (!set_->body.has_parts()) return out;
   resolve_ik();
   evaluate_part(kBodyPartCount);
-  for (int p = 0; p < kBodyPartCount; ++p) out[p] = world_[set_->body.nodes[p]];
+  for (int p = 0; p < kBodyPartCount; ++p) out[p] = cache_.world[set_->body.nodes[p]];
   return out;
 }
 
-Transform Actor::world(int node) const {
+Transform Actor::world(int node) {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
   if (!ik_affected_.empty() && ik_affected_[node]) resolve_ik();
-  if (world_stamp_[node] == world_epoch_) return world_[node];
+  if (cache_.has_world(node)) return cache_.world[node];
   if (part_of_node_[node] >= 0) {
     evaluate_part(part_of_node_[node]);
-    return world_[node];
+    return cache_.world[node];
   }
   // The chain up to the first node whose world transform is known this step, then down again.
   int depth = 0;
-  for (int k = node; k >= 0 && world_stamp_[k] != world_epoch_; k = set_->skeleton.parents[k]) chain_[depth++] = k;
+  for (int k = node; k >= 0 && !cache_.has_world(k); k = set_->skeleton.parents[k]) cache_.chain[depth++] = k;
   while (depth > 0) {
-    const int k = chain_[--depth];
-    if (local_stamp_[k] != local_epoch_) {
-      local_[k] = blend(k, clip_local(clip(), k, time()), time());
+    const int k = cache_.chain[--depth];
+    if (!cache_.has_local(k)) {
+      cache_.local[k] = blend(k, clip_local(clip(), k, time()), time());
       apply_ik(k);
-      local_stamp_[k] = local_epoch_;
+      cache_.local_stamp[k] = cache_.local_epoch;
     }
     const int p = set_->skeleton.parents[k];
-    world_[k] = (p < 0 ? player_.clip_start() : world_[p]) * local_[k];
-    world_stamp_[k] = world_epoch_;
+    cache_.world[k] = (p < 0 ? player_.clip_start() : cache_.world[p]) * cache_.local[k];
+    cache_.world_stamp[k] = cache_.world_epoch;
   }
-  return world_[node];
+  return cache_.world[node];
 }
 
-std::span<const Transform> Actor::pose() const {
-  if (pose_stamp_ != world_epoch_) {
+std::span<const Transform> Actor::pose() {
+  if (!cache_.has_pose()) {
     evaluate_full();
-    for (size_t i = 0; i < pose_.size(); ++i) pose_[i] = set_->skeleton.parents[i] < 0 ? player_.clip_start() * local_[i] : local_[i];
-    pose_stamp_ = world_epoch_;
+    const Transform& start = player_.clip_start();
+    for (size_t i = 0; i < cache_.pose.size(); ++i) cache_.pose[i] = set_->skeleton.parents[i] < 0 ? start * cache_.local[i] : cache_.local[i];
+    cache_.pose_stamp = cache_.world_epoch;
   }
-  return pose_;
+  return cache_.pose;
 }
 
-std::span<const Float4x4> Actor::model() const {
-  if (model_stamp_ != world_epoch_) {
+std::span<const Float4x4> Actor::model() {
+  if (!cache_.has_model()) {
     evaluate_full();
-    LocalToModelJob{&set_->skeleton, local_, player_.clip_start(), model_}.compute();
-    model_stamp_ = world_epoch_;
+    return cache_.model_of(set_->skeleton, player_.clip_start());
   }
-  return model_;
+  return cache_.model;
+}
+
+Transform Actor::evaluated_world(int node) const {
+  assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
+  assert(!ik_dirty_ || foot_count_ == 0 || !options_.foot_locking || !ik_affected_[node]);  // the locks' IK resolved
+  if (cache_.has_world(node)) return cache_.world[node];
+  // The parent's, times the evaluated local: world()'s products in world()'s order, writing nothing.
+  assert(cache_.has_local(node));
+  const int p = set_->skeleton.parents[node];
+  return (p < 0 ? player_.clip_start() : evaluated_world(p)) * cache_.local[node];
+}
+
+std::span<const Float4x4> Actor::evaluated_model() const {
+  return cache_.has_model() ? std::span<const Float4x4>(cache_.model) : std::span<const Float4x4>();
+}
+
+std::span<const Transform> Actor::evaluated_pose() const {
+  return cache_.has_pose() ? std::span<const Transform>(cache_.pose) : std::span<const Transform>();
 }
 
 // --- placement ------------------------------------------------------------------------------
@@ -379,11 +392,11 @@ void Actor::start(int clip) {
   // without the foot locks' IK, which goes on being applied on top of the blend.
   invalidate_local();
   const float time = player_.time();
-  blended_pose(time, local_);
+  blended_pose(time, cache_.local);
   const bool inertialize = options_.transition == TransitionMode::Inertialize;
   const float h_old = std::min(std::max(last_dt_, 1e-4f), time);
   if (inertialize && h_old > 0) blended_pose(time - h_old, tmp_b_);
-  std::copy(local_.begin(), local_.end(), from_.begin());
+  std::copy(cache_.local.begin(), cache_.local.end(), from_.begin());
   if (inertialize && !(h_old > 0)) std::copy(from_.begin(), from_.end(), tmp_b_.begin());
 
   // The root motion so far of the clip being left becomes part of the start of the next (the player).
@@ -408,10 +421,10 @@ void Actor::start(int clip) {
     // Offsets between the old pose and the new clip's first frame, with their velocities.
     const float h = 0.01f;
     clip_pose(clip, 0, tmp_a_);
-    clip_pose(clip, h, local_);
+    clip_pose(clip, h, cache_.local);
     const float dt = h_old > 0 ? h_old : 1.0f;
     [[maybe_unused]] const Status offsets =
-        InertializeJob{from_, tmp_b_, tmp_a_, local_, dt, h, options_.transition_s, set_->root, rot_decay_, &move_decay_}.run();
+        InertializeJob{from_, tmp_b_, tmp_a_, cache_.local, dt, h, options_.transition_s, set_->root, rot_decay_, &move_decay_}.run();
     assert(offsets.ok());  // the spans are the skeleton's length, dt and h positive (create validated the rest)
   }
   invalidate_local();
@@ -432,7 +445,7 @@ void Actor::step(float dt) {
 
 // --- foot locking ---------------------------------------------------------------------------
 
-Float3 Actor::planted_shift(int clip) const {
+Float3 Actor::planted_shift(int clip) {
   Float3 sum;
   int count = 0;
   const Clip& c = set_->clips[clip];
@@ -465,15 +478,15 @@ bool Actor::contact_now(int ball) const {
   return false;
 }
 
-Transform Actor::unlocked_local(int k) const {
+Transform Actor::unlocked_local(int k) {
   // The step's cache where it holds no IK; otherwise sampled (and cached, unless a lock overrides k).
-  if (local_stamp_[k] == local_epoch_ && !ik_node_[k]) return local_[k];
+  if (cache_.has_local(k) && !ik_node_[k]) return cache_.local[k];
   const Transform raw = blend(k, clip_local(clip(), k, time()), time());
-  if (!ik_node_[k]) local_[k] = raw, local_stamp_[k] = local_epoch_;
+  if (!ik_node_[k]) cache_.local[k] = raw, cache_.local_stamp[k] = cache_.local_epoch;
   return raw;
 }
 
-int Actor::unlocked_chain(int node) const {
+int Actor::unlocked_chain(int node) {
   int depth = 0;
   for (int k = node; k >= 0; k = set_->skeleton.parents[k]) ik_chain_node_[depth++] = k;
   Transform w = player_.clip_start();
@@ -501,7 +514,7 @@ void Actor::update_feet(float dt) {
   ik_dirty_ = true;
 }
 
-void Actor::resolve_ik() const {
+void Actor::resolve_ik() {
   if (!ik_dirty_ || in_ik_ || foot_count_ == 0 || !options_.foot_locking) return;
   in_ik_ = true;
   ik_dirty_ = false;
@@ -537,11 +550,11 @@ void Actor::resolve_ik() const {
   // transforms below them follow.
   for (int c = 0; c < n_changed; ++c) {
     const int k = changed[c];
-    if (local_stamp_[k] != local_epoch_) continue;
-    local_[k] = blend(k, clip_local(clip(), k, time()), time());
+    if (!cache_.has_local(k)) continue;
+    cache_.local[k] = blend(k, clip_local(clip(), k, time()), time());
     apply_ik(k);
   }
-  if (n_changed > 0) ++world_epoch_;
+  if (n_changed > 0) cache_.invalidate_world();
   in_ik_ = false;
 }
 

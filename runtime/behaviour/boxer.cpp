@@ -142,6 +142,16 @@ float Boxer::reach(ActionId punch) const {
   return i < 0 ? 0 : reach_[i];
 }
 
+void Boxer::evaluate_for_opponent() {
+  actor_.world(BodyPart::Pelvis);
+  if (const int striker = incoming_striker(); striker >= 0) actor_.world(striker);
+}
+
+int Boxer::incoming_striker() const {
+  const int striker = actor_.striking_node();
+  return striker >= 0 && actor_.time() <= actor_.impact_time() + 0.05f ? striker : -1;
+}
+
 Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits) {
   Perception p;
   p.last_side = perception_.last_side;
@@ -149,7 +159,7 @@ Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, cons
   const Float3 gaze3 = rotate(head.rotation, {0, 0, 1});  // the head joint's forward, from the pose
   const Float3 gaze = flat(gaze3);
   const Float3 self = actor_.world(BodyPart::Pelvis).translation;
-  const Float3 other = opponent.actor_.world(BodyPart::Pelvis).translation;
+  const Float3 other = opponent.actor_.evaluated_world(BodyPart::Pelvis).translation;
   const Float3 to_other{other.x - head.translation.x, 0, other.z - head.translation.z};
   const float angle = signed_angle(gaze, flat(to_other));
   p.visible = std::abs(angle) <= limits.gaze_half_angle;
@@ -160,9 +170,8 @@ Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, cons
   }
   // An incoming punch: the opponent's striking joint, before its impact, within the punch cone.
   const auto& oa = opponent.actor_;
-  const int striker = oa.striking_node();
-  if (striker >= 0 && oa.time() <= oa.impact_time() + 0.05f) {
-    const Float3 fist = oa.world(striker).translation;
+  if (const int striker = opponent.incoming_striker(); striker >= 0) {
+    const Float3 fist = oa.evaluated_world(striker).translation;
     const Float3 v = fist - head.translation;
     const float d = length(v);
     const float cosang = d > 1e-6f ? dot(v, gaze3) / (d * length(gaze3)) : 1.0f;

@@ -57,7 +57,7 @@ Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const B
 }
 
 void Bout::measure(int i) {
-  const anim::Actor& a = boxers_[i].actor();
+  anim::Actor& a = boxers_[i].actor();
   for (int f = 0; f < a.foot_count(); ++f) {
     const Float3 p = a.world(a.foot_node(f)).translation;
     sliding_[i].add(f, a.foot_planted(f), p.x, p.z, config_.dt);
@@ -235,6 +235,7 @@ void Bout::step() {
     if (down_[i]) continue;
     since_decision_[i] += dt;
     if (since_decision_[i] >= config_.decision_period_s - 1e-6f && b.can_act() && !down_[1 - i]) {
+      boxers_[1 - i].evaluate_for_opponent();  // what b's perception reads of him, through const
       if (auto intent = b.decide(boxers_[1 - i], config_.ring)) {
         since_decision_[i] = 0;
         if (config_.keep_log) emit({BoutEvent::Type::Intention, 0, i, static_cast<int>(*intent)});
@@ -292,7 +293,11 @@ void Bout::step() {
   }
 }
 
-bool Bout::on_ropes(int i) const {
+void Bout::evaluate_for_drawing() {
+  for (auto& b : boxers_) (void)b.actor().model();
+}
+
+bool Bout::on_ropes(int i) {
   const Float3 p = boxers_[i].position();
   const float h = config_.ring.half_size - config_.ring.body_radius;
   return h - std::max(std::abs(p.x), std::abs(p.z)) < config_.ring.on_ropes;

@@ -300,7 +300,7 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
   glDepthMask(GL_FALSE);
   glUniform1i(unlit, 1);
   for (int i = 0; i < 2; ++i) {
-    const Float3 p = bout.boxer(i).position();
+    const Float3 p = bout.boxer(i).evaluated_position();
     glUniform4f(colour, 0, 0, 0, 0.45f);
     glUniform4f(offset, p.x, 0.003f, p.z, 0.42f);
     glBindVertexArray(m.disc.vao);
@@ -316,8 +316,8 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
   m.palette.resize(m.mesh->skin_joints.size());
   for (int i = 0; i < 2; ++i) {
     const auto& actor = bout.boxer(i).actor();
-    if (!skin::PaletteJob{actor.model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) continue;
-    const Float3 p = bout.boxer(i).position();
+    if (!skin::PaletteJob{actor.evaluated_model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) continue;
+    const Float3 p = bout.boxer(i).evaluated_position();
     const int lod = lod_for_distance(length(p - camera.eye));
     const auto& g = m.lods[lod];
     if (m.cpu_skinning) {
@@ -352,7 +352,7 @@ std::vector<float> Renderer::skin_on_gpu(const anim::Actor& actor, int lod) {
   Impl& m = *impl_;
   const auto& g = m.lods.at(lod);
   m.palette.resize(m.mesh->skin_joints.size());
-  if (!skin::PaletteJob{actor.model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) return {};
+  if (!skin::PaletteJob{actor.evaluated_model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) return {};
   glUseProgram(m.skinned);
   glUniformMatrix4fv(glGetUniformLocation(m.skinned, "u_palette"), static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, m.feedback);

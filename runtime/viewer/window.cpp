@@ -66,7 +66,7 @@ Camera camera_for(const State& s, float aspect) {
   const auto& b = *s.bout;
   if (s.view > 0) {
     // Behind the boxer's head, looking where he looks.
-    const auto head = b.boxer(s.view - 1).actor().world(anim::BodyPart::Head);
+    const auto head = b.boxer(s.view - 1).actor().evaluated_world(anim::BodyPart::Head);
     Float3 g = rotate(head.rotation, {0, 0, 1});
     g.y = 0;
     g = g * (1 / std::max(length(g), 1e-4f));
@@ -76,7 +76,7 @@ Camera camera_for(const State& s, float aspect) {
     c.fov_y_deg = 60;
     return c;
   }
-  Camera c = Camera::follow(b.boxer(0).position(), b.boxer(1).position(), aspect);
+  Camera c = Camera::follow(b.boxer(0).evaluated_position(), b.boxer(1).evaluated_position(), aspect);
   Float3 off = c.eye - c.target;
   const float r = length(off) * s.zoom;
   const float yaw = std::atan2(off.x, off.z) + s.orbit;
@@ -97,7 +97,7 @@ bool project(const std::array<float, 16>& m, Float3 p, float w, float h, ImVec2&
 void draw_cones(const State& s, const std::array<float, 16>& vp, float w, float h) {
   auto* dl = ImGui::GetBackgroundDrawList();
   for (int i = 0; i < 2; ++i) {
-    const auto head = s.bout->boxer(i).actor().world(anim::BodyPart::Head);
+    const auto head = s.bout->boxer(i).actor().evaluated_world(anim::BodyPart::Head);
     Float3 g = rotate(head.rotation, {0, 0, 1});
     g.y = 0;
     g = g * (1 / std::max(length(g), 1e-4f));
@@ -222,6 +222,7 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
       const double dt = bout.config().dt;
       for (int guard = 0; sim_debt >= dt && guard < 200 && !bout.finished(); ++guard, sim_debt -= dt) bout.step();
       if (s.step_once && !bout.finished()) bout.step(), s.step_once = false;
+      bout.evaluate_for_drawing();  // the camera, the frame and the panels read the poses through const
       // The mouse orbits the following camera.
       double mx = 0, my = 0;
       glfwGetCursorPos(win, &mx, &my);

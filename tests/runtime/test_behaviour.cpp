@@ -32,14 +32,21 @@ Boxer make_boxer(BoxerProfile p = {}, std::uint64_t seed = 1) {
   return std::move(b).value();
 }
 
-Float3 gaze_of(const Boxer& b) {
+Float3 gaze_of(Boxer& b) {
   Float3 g = rotate(b.actor().world(BodyPart::Head).rotation, {0, 0, 1});
   g.y = 0;
   return g * (1 / length(g));
 }
 
+// What `self` perceives of `other` now: `other` evaluates what perception reads of him first, as
+// the bout does before a decision.
+Perception perceive_now(Boxer& self, Boxer& other, const RingGeometry& ring) {
+  other.evaluate_for_opponent();
+  return self.perceive(other, ring);
+}
+
 // Puts `other`'s pelvis at `distance` from `self`'s head, `angle` radians left of `direction`.
-void place_at(const Boxer& self, Boxer& other, Float3 direction, float angle, float distance) {
+void place_at(Boxer& self, Boxer& other, Float3 direction, float angle, float distance) {
   const Float3 d = rotate(anim::yaw_rotation(angle), direction);
   const Float3 head = self.actor().world(BodyPart::Head).translation;
   other.actor().set_placement({head.x + d.x * distance, head.z + d.z * distance, 0});
@@ -113,7 +120,7 @@ TEST(Perception, TheOpponentIsVisibleWithinSixtyDegreesOfTheGaze) {
   const Float3 g = gaze_of(self);
   for (const auto& [deg, seen] : {std::pair{59.0f, true}, {61.0f, false}, {-59.0f, true}, {-61.0f, false}, {0.0f, true}}) {
     place_at(self, other, g, deg * kDeg, 2.0f);
-    const auto p = self.perceive(other, ring);
+    const auto p = perceive_now(self, other, ring);
     EXPECT_EQ(p.visible, seen) << deg;
     if (seen) {
       EXPECT_NEAR(p.angle + self.aim_offset(), deg * kDeg, 0.5f * kDeg) << deg;
@@ -159,7 +166,7 @@ TEST(Perception, AnIncomingPunchIsSeenOnlyWithinFortyFiveDegrees) {
     }
     const float a = angle_at(lo);
     ASSERT_NEAR(a, edge, 0.05f);
-    const auto p = self.perceive(other, ring);
+    const auto p = perceive_now(self, other, ring);
     EXPECT_EQ(p.threat, edge < 45) << "fist at " << a << " degrees";
   }
 }
@@ -173,7 +180,7 @@ TEST(Routines, FaceOpponentTurnsTheQuickerWayAndTowardsTheLastSeenSide) {
       Boxer self = make_boxer(prof), other = make_boxer({}, 2);
       const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
       place_at(self, other, aim, 30 * kDeg, 2.5f);
-      const auto p = self.perceive(other, ring);
+      const auto p = perceive_now(self, other, ring);
       ASSERT_TRUE(p.visible);
       const auto action = self.routine_action(Intention::FaceOpponent, p);
       ASSERT_TRUE(action.has_value());
@@ -185,9 +192,9 @@ TEST(Routines, FaceOpponentTurnsTheQuickerWayAndTowardsTheLastSeenSide) {
       Boxer self = make_boxer(prof), other = make_boxer({}, 2);
       const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
       place_at(self, other, aim, -50 * kDeg, 2.5f);
-      ASSERT_TRUE(self.perceive(other, ring).visible);  // seen on the right ...
+      ASSERT_TRUE(perceive_now(self, other, ring).visible);  // seen on the right ...
       place_at(self, other, aim, -120 * kDeg, 2.5f);    // ... then gone behind on that side
-      const auto p = self.perceive(other, ring);
+      const auto p = perceive_now(self, other, ring);
       ASSERT_FALSE(p.visible);
       const auto action = self.routine_action(Intention::FaceOpponent, p);
       ASSERT_TRUE(action.has_value());
@@ -203,7 +210,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   Boxer self = make_boxer(), other = make_boxer({}, 2);
   const Float3 aim = rotate(anim::yaw_rotation(self.aim_offset()), gaze_of(self));
   place_at(self, other, aim, 0, 3.0f);
-  auto p = self.perceive(other, ring);
+  auto p = perceive_now(self, other, ring);
   auto c = self.conditions(p);
   EXPECT_EQ(c[int(Condition::Facing)], 1.0f);
   EXPECT_EQ(c[int(Condition::InRange)], 0.0f);
@@ -216,7 +223,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   EXPECT_LT(play_out(self, other.actor().world(BodyPart::Pelvis).translation).second, -0.1f) << name_of(step) << " comes closer";
   // Close (within the jab's reach): every attack the routine picks is a punch.
   place_at(self, other, aim, 0, self.reach(ActionId::Jab) - 0.1f);
-  p = self.perceive(other, ring);
+  p = perceive_now(self, other, ring);
   EXPECT_GT(self.conditions(p)[int(Condition::InRange)], 0.9f);
   for (int i = 0; i < 20; ++i) {
     const auto punch = self.routine_action(Intention::Attack, p);
@@ -237,7 +244,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   Boxer roped = make_boxer();
   roped.actor().set_placement({2.6f, 0, 0});
   const RingGeometry small{3.05f, 0.3f, 0.45f};
-  auto rp = roped.perceive(other, small);
+  auto rp = perceive_now(roped, other, small);
   EXPECT_GT(roped.conditions(rp)[int(Condition::NearRopes)], 0.9f);
   const auto esc = roped.routine_action(Intention::EscapeRopes, rp);
   ASSERT_TRUE(esc.has_value());

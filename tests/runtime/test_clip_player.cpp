@@ -1,6 +1,6 @@
 // The clip player alone (no Actor) over a hand-built two-node set: clip time, the queue and the
-// interrupt grid of a turn, events and their fixed-capacity buffer, root-motion chaining, and every
-// invalid input create(), play() and queue() refuse.
+// interrupt grid of a turn, events and their fixed-capacity buffer, root-motion chaining, every
+// invalid input create(), play() and queue() refuse; and a caller-owned PoseCache beside it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ringside/anim/clip_player.hpp"
+#include "ringside/anim/pose_cache.hpp"
 #include "runtime_checks.hpp"
 
 using namespace ringside;
@@ -203,4 +204,33 @@ TEST(ClipPlayer, AClipStartsWhereItsPredecessorEnded) {
   const ClipPlayer& read_only = p;
   EXPECT_EQ(read_only.local(1, 0, 0.25f).translation.z, p.local(1, 0, 0.25f).translation.z)
       << "with or without the cursor, the same keys";
+}
+
+TEST(ClipPlayer, ACallerOwnedPoseCacheHoldsThePlayersPoseForTheStep) {
+  const auto s = two_node_set();
+  ClipPlayer p = make(*s, 1);
+  BackToStand owner;
+  PoseCache cache(s->skeleton.size());
+  EXPECT_FALSE(cache.has_full());
+  p.step(0.25f, owner);  // half the step clip: the root 0.5 m along +Z, 1 m up
+  const Clip& c = s->clips[p.clip()];
+  ASSERT_OK((SampleJob{&s->skeleton, &c, p.time(), Wrap::Clamp, p.cursor_for(c), cache.local}.run()));
+  cache.mark_full();
+  EXPECT_TRUE(cache.has_local(1));
+  const auto model = cache.model_of(s->skeleton, p.clip_start());
+  EXPECT_NEAR(model[0].m[13], 1.0f, 1e-6);
+  EXPECT_NEAR(model[0].m[14], 0.5f, 1e-6);
+  EXPECT_NEAR(model[1].m[12], 0.3f, 1e-6) << "the hand beside the root";
+  cache.local[0].translation.z = 9;  // not read again this step: the model is cached
+  EXPECT_NEAR(cache.model_of(s->skeleton, p.clip_start())[0].m[14], 0.5f, 1e-6);
+  p.correct(1, 0);
+  cache.invalidate_world();  // the start moved: the world is stale, the locals are not
+  EXPECT_TRUE(cache.has_full());
+  EXPECT_FALSE(cache.has_model());
+  EXPECT_NEAR(cache.model_of(s->skeleton, p.clip_start())[0].m[12], 1.0f, 1e-6);
+  p.step(0.1f, owner);
+  cache.invalidate_local();
+  EXPECT_FALSE(cache.has_full());
+  EXPECT_FALSE(cache.has_local(0));
+  EXPECT_FALSE(cache.has_world(0));
 }

@@ -85,3 +85,40 @@ TEST(Threads, TwoBoutsOnTwoThreadsGiveWhatTheyGiveOneAfterTheOther) {
     expect_same(sequential[i], parallel[i]);
   }
 }
+
+// With const meaning const (no mutable member, no const method that writes), two threads may read
+// one Bout, and so its Boxers and Actors, through const at once: what each reads is what one
+// reader alone reads.
+TEST(Threads, TwoThreadsReadingOneBoutThroughConstReadWhatOneReads) {
+  auto asset = assets::load_bout(RINGSIDE_MINI_BOUT);
+  ASSERT_TRUE(asset.ok()) << asset.error().format();
+  sim::BoutConfig cfg;
+  cfg.seed = 3;
+  auto created = sim::Bout::create(asset.value().animation, behaviour::BoxerProfile{}, behaviour::BoxerProfile{},
+                                   behaviour::IntentionTree::reconstructed_default(), cfg);
+  ASSERT_TRUE(created.ok()) << created.error().format();
+  sim::Bout& bout = created.value();
+  for (int i = 0; i < 150; ++i) bout.step();
+  bout.evaluate_for_drawing();
+  const sim::Bout& shared = bout;
+  const auto read = [&shared] {
+    std::vector<float> out;
+    for (int b = 0; b < 2; ++b) {
+      const anim::Actor& a = shared.boxer(b).actor();
+      for (const auto& m : a.evaluated_model()) out.insert(out.end(), m.m, m.m + 16);
+      for (int k = 0; k < static_cast<int>(a.set().skeleton.size()); ++k) out.push_back(a.evaluated_world(k).translation.x);
+      out.push_back(shared.boxer(b).evaluated_position().z);
+    }
+    return out;
+  };
+  const std::vector<float> alone = read();
+  ASSERT_FALSE(alone.empty());
+  std::vector<float> together[2];
+  {
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 2; ++i) threads.emplace_back([&together, &read, i] { together[i] = read(); });
+    for (auto& t : threads) t.join();
+  }
+  EXPECT_EQ(together[0], alone);
+  EXPECT_EQ(together[1], alone);
+}

@@ -37,8 +37,11 @@ struct Scene {
     for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
     for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   }
-  viewer::Camera camera() const { return viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(width) / height); }
+  viewer::Camera camera() const {
+    return viewer::Camera::follow(bout->boxer(0).evaluated_position(), bout->boxer(1).evaluated_position(), float(width) / height);
+  }
   std::vector<std::uint8_t> frame() {
+    bout->evaluate_for_drawing();
     ctx->bind();
     renderer->draw(*bout, looks, camera(), width, height);
     return ctx->read_rgba();
@@ -146,6 +149,7 @@ TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
   auto& actor = s.bout->boxer(0).actor();
   EXPECT_OK(actor.perform(ActionId::Cross));
   for (int i = 0; i < 25; ++i) s.bout->step();
+  (void)actor.model();  // what skin_on_gpu reads
   const auto& mesh = *s.asset.mesh;
   for (int lod = 0; lod < static_cast<int>(mesh.lods.size()); ++lod) {
     const auto gpu = s.renderer->skin_on_gpu(actor, lod);

@@ -124,6 +124,7 @@ int run_bout(const BoutArgs& a) {
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   for (int f = 0; f < a.frames; ++f) {
     while (bout->clock() < frame_time && !bout->finished()) bout->step();
+    bout->evaluate_for_drawing();
     frame_time += 1.0 / 30;
     if (!a.export_path.empty())
       for (int c = 0; c < 2; ++c) {

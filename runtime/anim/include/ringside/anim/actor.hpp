@@ -6,16 +6,17 @@
 // impact and contact events.
 //
 // Built for a simulation that steps it with dt: step() samples nothing and allocates nothing; poses
-// are evaluated on demand and cached for the step: one node's world transform (a body part for
-// perception or a hit test) evaluates only that node's chain of tracks, the whole pose only when
-// something draws. Placement can be set or corrected at any time: every pose the actor keeps is
+// are evaluated on demand into the actor's PoseCache (pose_cache.hpp) for the step: one node's world
+// transform (a body part for perception or a hit test) evaluates only that node's chain of tracks,
+// the whole pose only when something draws. Evaluating is non-const; the const API reads only. Placement can be set or corrected at any time: every pose the actor keeps is
 // relative to its placement, so a correction moves the boxer rigidly and never pops a transition.
 // With `mirror` the actor plays every clip reflected across the sagittal plane (left and right
 // swapped), so one packed asset serves both stances.
 //
-// Threads: actors on separate threads may share one AnimationSet (immutable once shared). One actor
-// is used by one thread at a time, const queries included: world(), body_parts(), pose() and model()
-// fill the actor's own per-step caches (docs/runtime.md, "Threads").
+// Threads: actors on separate threads may share one AnimationSet (immutable once shared). No const
+// method writes (the actor has no mutable member), so several threads may call const methods of one
+// actor at once; a non-const call (step, perform, world(), model(), ...) needs the actor to itself
+// (docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
@@ -33,6 +34,7 @@
 #include "ringside/anim/clip.hpp"
 #include "ringside/anim/clip_player.hpp"
 #include "ringside/anim/foot_lock_job.hpp"
+#include "ringside/anim/pose_cache.hpp"
 #include "ringside/anim/repertoire.hpp"
 #include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
@@ -83,7 +85,7 @@ struct Placement {
   float x = 0, z = 0, yaw = 0;
 };
 
-class Actor : private ClipPlayer::Switcher {
+class Actor final : private ClipPlayer::Switcher {
  public:
   static constexpr int kMaxEvents = ClipPlayer::kMaxEvents;
 
@@ -151,19 +153,30 @@ class Actor : private ClipPlayer::Switcher {
   void correct(float dx, float dz);
   const Transform& clip_start() const { return player_.clip_start(); }  // where the current clip's root motion starts
 
-  // World transform of one node or body part, evaluating only its chain; cached for the step.
-  Transform world(int node) const;
-  Transform world(BodyPart part) const { return world(set_->body.node(part)); }
+  // Evaluation (non-const: it fills the actor's PoseCache for this step). World transform of one
+  // node or body part, evaluating only its chain.
+  Transform world(int node);
+  Transform world(BodyPart part) { return world(set_->body.node(part)); }
   // All seven body parts at once (BodyPart order): their chains' tracks sampled in one pass.
-  std::array<Transform, kBodyPartCount> body_parts() const;
+  std::array<Transform, kBodyPartCount> body_parts();
   // The local pose (root node in world space, placement applied), evaluated once per step.
-  std::span<const Transform> pose() const;
+  std::span<const Transform> pose();
   // The pose at the end of the previous step (keep_previous_pose); empty otherwise.
   std::span<const Transform> previous_pose() const {
     return options_.keep_previous_pose ? std::span<const Transform>(previous_) : std::span<const Transform>();
   }
-  // World matrices of every node, cached once per step for whoever draws.
-  std::span<const Float4x4> model() const;
+  // World matrices of every node, evaluated once per step for whoever draws.
+  std::span<const Float4x4> model();
+
+  // Reading what was evaluated (const, writes nothing: several threads may read at once). A node's
+  // world transform: evaluated, or composed from the evaluated locals of its chain (the whole pose,
+  // a body part's chain); asserted in debug builds. The model matrices and pose: empty unless
+  // model() / pose() ran since the last change.
+  Transform evaluated_world(int node) const;
+  Transform evaluated_world(BodyPart part) const { return evaluated_world(set_->body.node(part)); }
+  std::span<const Float4x4> evaluated_model() const;
+  std::span<const Transform> evaluated_pose() const;
+  const PoseCache& cache() const { return cache_; }
 
   // Feet that clips plant (the nodes of their contact events): how many, which node, and whether
   // the current clip has it planted now (locked, with foot_locking).
@@ -178,26 +191,26 @@ class Actor : private ClipPlayer::Switcher {
   void start(ClipPlayer&, int clip) override { start(clip); }
   void start(int clip);
   int choose(int actionset);
-  Transform clip_local(int clip, int node, float t) const { return player_.local(clip, node, t); }  // mirrored, root relative to the clip start
-  void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way
-  Transform blend(int node, const Transform& raw, float t) const;      // the transition applied at clip time t
-  void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
-  void evaluate_full() const;
-  void evaluate_part(int part) const;  // one body part's chain, its tracks sampled in one pass
-  void invalidate_local() const { ++local_epoch_, ++world_epoch_; }
-  void invalidate_world() { ++world_epoch_; ik_dirty_ = true; }
+  Transform clip_local(int clip, int node, float t) { return player_.local(clip, node, t); }  // mirrored, root relative to the clip start
+  void clip_pose(int clip, float t, std::span<Transform> out);    // a clip's whole pose, the same way
+  Transform blend(int node, const Transform& raw, float t) const;  // the transition applied at clip time t
+  void blended_pose(float t, std::span<Transform> out);           // the current clip, blended
+  void evaluate_full();
+  void evaluate_part(int part);  // one body part's chain, its tracks sampled in one pass
+  void invalidate_local() { cache_.invalidate_local(); }
+  void invalidate_world() { cache_.invalidate_world(), ik_dirty_ = true; }
   bool contact_now(int ball) const;  // the current clip has `ball` planted at its time
-  Float3 planted_shift(int clip) const;  // how far to move clip's start so its planted feet meet the locks
-  void update_feet(float dt);         // after a step: engage and release locks
-  void resolve_ik() const;            // the locks' IK for this step, before any evaluation uses locals
-  void apply_ik(int node) const {
-    if (!ik_slot_.empty() && ik_slot_[node] >= 0) local_[node].rotation = ik_local_[ik_slot_[node]];
+  Float3 planted_shift(int clip);    // how far to move clip's start so its planted feet meet the locks
+  void update_feet(float dt);        // after a step: engage and release locks
+  void resolve_ik();                 // the locks' IK for this step, before any evaluation uses locals
+  void apply_ik(int node) {
+    if (!ik_slot_.empty() && ik_slot_[node] >= 0) cache_.local[node].rotation = ik_local_[ik_slot_[node]];
   }
 
   std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
   ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
-  mutable ClipPlayer player_;  // clip time, queue, events, root-motion chaining, the sampling cursor
+  ClipPlayer player_;         // clip time, queue, events, root-motion chaining, the sampling cursor
   int idle_set_ = -1;
   int last_chosen_ = -1;
   float last_dt_ = 0.01f;
@@ -212,12 +225,8 @@ class Actor : private ClipPlayer::Switcher {
   std::vector<QuinticDecay3> rot_decay_;
   QuinticDecay3 move_decay_;
 
-  // Caches for the current step: local transforms (root relative to start_) and world transforms
-  // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
-  mutable std::uint32_t local_epoch_ = 1, world_epoch_ = 1;
-  mutable std::uint32_t full_stamp_ = 0, pose_stamp_ = 0, model_stamp_ = 0;
-  mutable std::vector<std::uint32_t> local_stamp_, world_stamp_;
-  mutable std::vector<int> chain_;
+  // The step's evaluated transforms and the scratch evaluating them needs (pose_cache.hpp).
+  PoseCache cache_;
   // Per body part: its chain from the root (ascending, so parents first) and, per clip, the tracks
   // that animate the chain (a mirrored node's come from its partner): what perception and hit tests
   // need, sampled together, each node once per step however many parts share it.
@@ -225,9 +234,7 @@ class Actor : private ClipPlayer::Switcher {
   std::array<std::vector<std::uint16_t>, kBodyPartCount + 1> part_chain_;
   std::vector<std::array<std::vector<std::uint16_t>, kBodyPartCount + 1>> part_tracks_;  // per clip
   std::vector<std::int8_t> part_of_node_;
-  mutable std::vector<std::uint16_t> track_scratch_;
-  mutable std::vector<Transform> local_, world_, pose_, sample_, tmp_a_, tmp_b_;
-  mutable std::vector<Float4x4> model_;
+  std::vector<Transform> tmp_a_, tmp_b_;  // scratch of a switch: the new clip's first frames, the old pose before it
   std::vector<Transform> previous_;
 
   // Foot locks: per foot the ball, ankle, knee and hip and the lock's state (foot_lock_job.hpp),
@@ -238,16 +245,16 @@ class Actor : private ClipPlayer::Switcher {
   };
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
-  mutable bool ik_dirty_ = true, in_ik_ = false;
-  mutable std::vector<std::int8_t> ik_slot_;  // per node
+  bool ik_dirty_ = true, in_ik_ = false;
+  std::vector<std::int8_t> ik_slot_;          // per node
   std::vector<std::uint8_t> ik_node_;         // per node: a hip, knee or ankle a lock may override
-  mutable std::vector<Transform> ik_chain_;   // scratch: world transforms up a foot's chain
-  mutable std::vector<int> ik_chain_node_;
+  std::vector<Transform> ik_chain_;           // scratch: world transforms up a foot's chain
+  std::vector<int> ik_chain_node_;
   std::vector<std::uint8_t> ik_affected_;     // per node: a lock's hip, knee, ankle or below
   std::array<bool, kBodyPartCount + 1> part_has_ik_{};
-  Transform unlocked_local(int k) const;      // node k's local transform without the locks
-  int unlocked_chain(int node) const;         // world transforms up to `node` into ik_chain_ (depth)
-  mutable std::array<Quat, 6> ik_local_;
+  Transform unlocked_local(int k);            // node k's local transform without the locks
+  int unlocked_chain(int node);               // world transforms up to `node` into ik_chain_ (depth)
+  std::array<Quat, 6> ik_local_;
 };
 
 }  // namespace ringside::anim

@@ -90,10 +90,15 @@ class Boxer {
   // from style, powerful from strength, tired rising as energy falls, energetic the other way.
   void update_attributes();
 
-  // Perception of `opponent` in `ring` (uses the body parts' world transforms only). Reading the
-  // opponent's body parts evaluates them into his actor's per-step caches (his state and what he
-  // reports do not change), so the two boxers of a bout belong to one thread (docs/runtime.md).
+  // Perception of `opponent` in `ring` (uses the body parts' world transforms only). Reads the
+  // opponent through const only, what he evaluated: call opponent.evaluate_for_opponent() after his
+  // last change (the bout does, before each decision); nothing of his changes.
   Perception perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits = {});
+  // Evaluates (into this boxer's actor) what an opponent's perceive() reads of him: the pelvis, and
+  // the striking node of a punch before its impact.
+  void evaluate_for_opponent();
+  // That striking node, while a punch can still land (up to 50 ms after its impact time); else -1.
+  int incoming_striker() const;
   const Perception& perception() const { return perception_; }
   // The six confidences from perception and state (docs/behaviour.md, "Conditions").
   std::array<float, kConditionCount> conditions(const Perception& p) const;
@@ -119,8 +124,10 @@ class Boxer {
   // What the current clip's action does (the vocabulary's kind, cached per clip).
   vocabulary::ActionKind kind() const { return kinds_[actor_.clip()]; }
   vocabulary::ActionKind kind_of_clip(int clip) const { return kinds_[clip]; }
-  // Where the boxer stands on the canvas now (the root node's world position; y is its height).
-  anim::Float3 position() const { return actor_.world(actor_.set().root).translation; }
+  // Where the boxer stands on the canvas now (the root node's world position; y is its height):
+  // evaluated, or (const) read from what was evaluated (Bout::evaluate_for_drawing()).
+  anim::Float3 position() { return actor_.world(actor_.set().root).translation; }
+  anim::Float3 evaluated_position() const { return actor_.evaluated_world(actor_.set().root).translation; }
 
   // Reach of each punch (max horizontal distance of the striking joint from the root), metres.
   float reach(vocabulary::ActionId punch) const;

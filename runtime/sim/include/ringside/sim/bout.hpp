@@ -7,8 +7,9 @@
 // attacker's energy; at zero energy, or a heavy blow when tired, the target falls and a count runs:
 // up in time with enough energy, else a KO. Rounds, rest with recovery, a decision on points.
 // docs/behaviour.md gives every rule and number. No GL, no pipeline: headless and fast.
-// Threads: bouts on separate threads may share one AnimationSet; a bout (its two boxers read each
-// other's actors while it steps) is used by one thread at a time (docs/runtime.md, "Threads").
+// Threads: bouts on separate threads may share one AnimationSet. step() and the other non-const
+// methods need the bout to themselves; const methods write nothing, so several threads may read one
+// bout through const at once (after evaluate_for_drawing() for the poses; docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
@@ -99,7 +100,11 @@ class Bout {
   float round_time() const { return round_time_; }
   bool down(int i) const { return down_[i]; }
   // Boxer i is on the ropes: his root within `ring.on_ropes` of a rope (beyond his body radius).
-  bool on_ropes(int i) const;
+  bool on_ropes(int i);
+  // Evaluates both boxers' whole pose (model matrices), so that what draws a frame reads it through
+  // const: Actor::evaluated_model(), evaluated_world(), Boxer::evaluated_position(). Call it after
+  // the last step() and before drawing.
+  void evaluate_for_drawing();
   const std::vector<BoutEvent>& log() const { return log_; }
   // Punches the last step resolved (for tests and the viewer).
   const std::vector<BoutEvent>& step_events() const { return step_events_; }

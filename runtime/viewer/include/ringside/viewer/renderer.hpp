@@ -30,10 +30,11 @@ class Renderer {
   static Result<std::unique_ptr<Renderer>> create(const assets::BoutAsset& asset, float ring_half_size);
   ~Renderer();
 
-  // Draws one frame of the bout into the bound framebuffer (width x height pixels).
+  // Draws one frame of the bout into the bound framebuffer (width x height pixels), from the poses
+  // Bout::evaluate_for_drawing() evaluated (a boxer without an evaluated pose is not drawn).
   void draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2> looks, const Camera& camera, int width, int height);
   // GPU skinning of `lod` for an actor's model pose, read back by transform feedback: 3 floats per
-  // vertex in world space (the test against the CPU's SkinningJob).
+  // vertex in world space (the test against the CPU's SkinningJob); empty unless model() was evaluated.
   std::vector<float> skin_on_gpu(const anim::Actor& actor, int lod);
   int lod_for_distance(float metres) const;  // finest within 4.5 m, coarser beyond
   // Skin on the CPU (skin::SkinningJob, uploaded each frame) instead of in the vertex shader: the
