@@ -166,10 +166,6 @@ int Actor::striking_node() const {
   return options_.mirror ? set_->body.mirror[e->node] : e->node;
 }
 
-HitTarget Actor::impact_target() const {
-  const ClipEvent* e = first_impact(set_->clips[clip()]);
-  return e ? e->target : HitTarget::None;
-}
 
 namespace {
 Error no_actionset(ActionId action) {
@@ -183,7 +179,6 @@ Result<PerformResult> Actor::perform(ActionId action, QueueMode mode) {
   const bool was_queued = player_.queued() >= 0;
   if (!idle() && was_queued && mode == QueueMode::Keep) return PerformResult::AlreadyQueued;
   const int chosen = choose(i);
-  last_chosen_ = chosen;
   if (idle()) {
     player_.clear_queue();
     start(chosen);
@@ -198,7 +193,6 @@ Result<PerformResult> Actor::interrupt(ActionId action) {
   const int i = selector_.find(action);
   if (i < 0) return no_actionset(action);
   const int chosen = choose(i);
-  last_chosen_ = chosen;
   player_.clear_queue();
   start(chosen);
   return PerformResult::Started;
@@ -352,9 +346,6 @@ std::span<const Float4x4> Actor::evaluated_model() const {
   return cache_.has_model() ? std::span<const Float4x4>(cache_.model) : std::span<const Float4x4>();
 }
 
-std::span<const Transform> Actor::evaluated_pose() const {
-  return cache_.has_pose() ? std::span<const Transform>(cache_.pose) : std::span<const Transform>();
-}
 
 // --- placement ------------------------------------------------------------------------------
 

@@ -215,13 +215,13 @@ std::array<float, kConditionCount> Boxer::conditions(const Perception& p) const 
   return c;
 }
 
-bool Boxer::can_act() const { return actor_.idle() || actor_.interruptible(); }
+bool Boxer::can_act() const { return actor_.idle() || actor_.player().interruptible(); }
 
 Result<anim::PerformResult> Boxer::command_action(ActionId action) {
   // An action the repertoire lacks plays its vocabulary fallback (an optional action).
   if (!actor_.set().repertoire.find(action))
     if (const auto fallback = vocabulary::fallback_of(action)) action = *fallback;
-  return actor_.perform(action, actor_.interruptible() ? anim::QueueMode::Replace : anim::QueueMode::Keep);
+  return actor_.perform(action, actor_.player().interruptible() ? anim::QueueMode::Replace : anim::QueueMode::Keep);
 }
 
 std::optional<ActionId> Boxer::routine_action(Intention intention, const Perception& p) {
@@ -298,7 +298,7 @@ std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry
   const std::optional<ActionId> action = routine_action(intention_, p);
   // A turn that already goes where the routine wants plays on (re-starting it every 0.1 s would
   // never turn); anything else replaces what a turn has queued, at its next 0.1 s mark.
-  if (action && !(actor_.interruptible() && actor_.action_id() == action)) {
+  if (action && !(actor_.player().interruptible() && actor_.action_id() == action)) {
     [[maybe_unused]] const auto performed = command_action(*action);
     assert(performed.ok());  // create() checked every required action; optional ones fall back
   }

@@ -48,7 +48,7 @@ Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const B
   if (config.measure_motion) {
     for (int i = 0; i < 2; ++i) {
       b.motion_.emplace_back(set->skeleton.size(), config.dt);
-      b.motion_starts_[i] = b.boxers_[i].actor().clip_starts();
+      b.motion_starts_[i] = b.boxers_[i].actor().player().clip_starts();
     }
     b.positions_.resize(set->skeleton.size());
   }
@@ -62,9 +62,9 @@ void Bout::measure(int i) {
     const Float3 p = a.world(a.foot_node(f)).translation;
     sliding_[i].add(f, a.foot_planted(f), p.x, p.z, config_.dt);
   }
-  if (a.clip_starts() != motion_starts_[i]) {
+  if (a.player().clip_starts() != motion_starts_[i]) {
     motion_[i].mark_boundary();
-    motion_starts_[i] = a.clip_starts();
+    motion_starts_[i] = a.player().clip_starts();
   }
   const auto model = a.model();
   for (size_t k = 0; k < model.size(); ++k) positions_[k] = {model[k].m[12], model[k].m[13], model[k].m[14]};
@@ -101,8 +101,8 @@ void Bout::finish(int winner, Method m) {
 
 void Bout::track_punch(int i) {
   auto& a = boxers_[i].actor();
-  if (a.clip_starts() == last_start_[i]) return;  // the same clip playing on (a repeat counts as new)
-  last_start_[i] = a.clip_starts();
+  if (a.player().clip_starts() == last_start_[i]) return;  // the same clip playing on (a repeat counts as new)
+  last_start_[i] = a.player().clip_starts();
   if (config_.keep_log) emit({BoutEvent::Type::Action, 0, i, -1, a.clip()});
   if (boxers_[i].kind() != ActionKind::Punch || a.striking_node() < 0) return;
   Punch p;
@@ -266,12 +266,12 @@ void Bout::step() {
     count_[i] += dt;
     b.add_energy(config_.down_recovery * b.profile().energy.rest_recovery_per_second * dt);
     const auto action = [&b] { return b.actor().action_id(); };
-    const bool fallen = action() != ActionId::Fall || b.actor().remaining() <= 0;
+    const bool fallen = action() != ActionId::Fall || b.actor().player().remaining() <= 0;
     if (fallen && b.energy() >= config_.get_up_fraction * b.profile().energy.max && action() != ActionId::GetUp) {
       react(i, ActionId::GetUp);
       emit({BoutEvent::Type::GetUp, 0, i});
     }
-    if (action() == ActionId::GetUp && b.actor().remaining() <= dt) down_[i] = false;
+    if (action() == ActionId::GetUp && b.actor().player().remaining() <= dt) down_[i] = false;
     if (down_[i] && count_[i] >= config_.count_s && action() != ActionId::GetUp) {
       emit({BoutEvent::Type::KO, 0, i});
       finish(1 - i, Method::KO);

@@ -228,11 +228,11 @@ TEST(Actor, AReactionInterruptsAPunchAndClearsTheQueue) {
   a.step(0.1f);
   EXPECT_EQ(a.perform(ActionId::Cross).value(), PerformResult::Queued);
   EXPECT_EQ(a.action(), "jab");
-  EXPECT_FALSE(a.interruptible());
+  EXPECT_FALSE(a.player().interruptible());
   EXPECT_EQ(a.interrupt(ActionId::HitReaction).value(), PerformResult::Started);
   EXPECT_EQ(a.action(), "hit_reaction");
   EXPECT_EQ(a.time(), 0.0f);
-  EXPECT_EQ(a.queued(), -1);
+  EXPECT_EQ(a.player().queued(), -1);
 }
 
 TEST(Actor, AnActionWithoutAnActionsetIsAnErrorAndChangesNothing) {
@@ -247,7 +247,7 @@ TEST(Actor, AnActionWithoutAnActionsetIsAnErrorAndChangesNothing) {
   }
   EXPECT_EQ(a.clip(), clip_before);
   EXPECT_EQ(a.time(), time_before);
-  EXPECT_EQ(a.queued(), -1);
+  EXPECT_EQ(a.player().queued(), -1);
 }
 
 TEST(Actor, AClipIndexOutsideTheSetIsAnErrorAndChangesNothing) {
@@ -262,15 +262,15 @@ TEST(Actor, AClipIndexOutsideTheSetIsAnErrorAndChangesNothing) {
     EXPECT_NE(played.error().format().find("outside the " + std::to_string(n) + " clips"), std::string::npos) << played.error().format();
   }
   EXPECT_EQ(a.clip(), clip("jab_01"));
-  EXPECT_EQ(a.queued(), clip("cross_01"));
+  EXPECT_EQ(a.player().queued(), clip("cross_01"));
 }
 
 TEST(Actor, AnAttributeIndexOutsideTheVocabularyIsAnError) {
   Actor a = make();
   EXPECT_OK(a.set_attribute(attribute_index("tired"), 0.5f));
-  EXPECT_EQ(a.attributes()[attribute_index("tired")], 0.5f);
+  EXPECT_EQ(a.selector().attributes()[attribute_index("tired")], 0.5f);
   a.set_attribute(vocabulary::Attribute::Skilled, 0.25f);
-  EXPECT_EQ(a.attributes()[attribute_index("skilled")], 0.25f);
+  EXPECT_EQ(a.selector().attributes()[attribute_index("skilled")], 0.25f);
   for (int bad : {-1, attribute_count()}) {
     const Status st = a.set_attribute(bad, 1.0f);
     ASSERT_FALSE(st.ok()) << bad;
@@ -297,17 +297,17 @@ TEST(Actor, ProgressRemainingAndTheInterruptMarkOfATurn) {
   const float d = set().clips[a.clip()].duration;
   a.step(0.13f);
   EXPECT_FALSE(a.idle());
-  EXPECT_TRUE(a.interruptible());
-  EXPECT_NEAR(a.progress(), 0.13f / d, 1e-5);
-  EXPECT_NEAR(a.remaining(), d - 0.13f, 1e-5);
-  EXPECT_NEAR(a.next_interrupt_in(), 0.07f, 1e-5);
+  EXPECT_TRUE(a.player().interruptible());
+  EXPECT_NEAR(a.player().progress(), 0.13f / d, 1e-5);
+  EXPECT_NEAR(a.player().remaining(), d - 0.13f, 1e-5);
+  EXPECT_NEAR(a.player().next_interrupt_in(), 0.07f, 1e-5);
   EXPECT_EQ(a.perform(ActionId::Jab).value(), PerformResult::Queued);
   a.step(0.05f);
   EXPECT_EQ(a.action(), "turn_left_small");
   a.step(0.03f);  // crosses the 0.2 s mark: the jab has started and run 0.01 s
   EXPECT_EQ(a.action(), "jab");
   EXPECT_NEAR(a.time(), 0.01f, 1e-4);
-  EXPECT_EQ(a.next_interrupt_in(), -1.0f);
+  EXPECT_EQ(a.player().next_interrupt_in(), -1.0f);
 }
 
 TEST(Actor, PreviousPoseIsTheLastStepsPose) {
@@ -333,7 +333,7 @@ TEST(Actor, ImpactEventsCarryTheirTargetAndStrikingNodeMirroredToo) {
     int impacts = 0;
     for (int i = 0; i < 100; ++i) {
       a.step(0.01f);
-      for (const auto& e : a.events())
+      for (const auto& e : a.player().events())
         if (e.type == ActorEventType::Impact) {
           ++impacts;
           EXPECT_EQ(e.target, HitTarget::Head);

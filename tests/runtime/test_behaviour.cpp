@@ -335,7 +335,7 @@ TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
   ASSERT_EQ(red.command_action(ActionId::Jab).value(), anim::PerformResult::Started);
   const int clip = red.actor().clip();
   ASSERT_EQ(red.command_action(ActionId::Jab).value(), anim::PerformResult::Queued);
-  ASSERT_EQ(red.actor().queued(), clip) << "the mini asset has one jab clip: the queue holds the same clip";
+  ASSERT_EQ(red.actor().player().queued(), clip) << "the mini asset has one jab clip: the queue holds the same clip";
   std::vector<sim::PunchOutcome> o;
   for (int i = 0; i < 150; ++i) {
     b.step();

@@ -309,7 +309,7 @@ TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
         const Float3 now = actor.pose()[set.root].translation;
         step_len.push_back(std::hypot(now.x - last.x, now.z - last.z));
         last = now;
-        for (const auto& e : actor.events())
+        for (const auto& e : actor.player().events())
           if (seam < 0 && e.type == ActorEventType::ActionFinished) seam = f;
       }
       ASSERT_GE(seam, 2) << set.clips[a].name << " -> " << set.clips[b].name;
@@ -418,7 +418,7 @@ TEST(RuntimeActor, TurnsAreInterruptedOnlyOnTheTenthSecondGrid) {
   bool finished = false;
   for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
     actor.step(0.01f);
-    for (const auto& e : actor.events()) finished |= e.type == ActorEventType::ActionFinished;
+    for (const auto& e : actor.player().events()) finished |= e.type == ActorEventType::ActionFinished;
   }
   EXPECT_TRUE(finished);
   EXPECT_EQ(set.clips[actor.clip()].action, "step_back");
@@ -435,7 +435,7 @@ TEST(RuntimeActor, ImpactAndFinishEventsAreDeliveredOnce) {
   float impact_time = -1;
   for (int guard = 0; guard < 1000 && actor.clip() == jab; ++guard) {
     actor.step(0.01f);
-    for (const auto& e : actor.events()) {
+    for (const auto& e : actor.player().events()) {
       if (e.type == ActorEventType::Impact) ++impacts, impact_time = e.time;
       if (e.type == ActorEventType::ActionFinished) ++finished;
     }

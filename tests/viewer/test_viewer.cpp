@@ -191,7 +191,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   bool finished = false;
   for (int i = 0; i < 200 && !finished; ++i) {
     bout.step();
-    for (const auto& e : red.actor().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
+    for (const auto& e : red.actor().player().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
     if (!finished) {
       ASSERT_EQ(red.actor().queued_action(), "jab") << "step " << i;
     }
@@ -199,7 +199,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   ASSERT_TRUE(finished);
   EXPECT_EQ(red.actor().action(), "jab") << "the queued jab followed the first";
   EXPECT_LT(red.actor().time(), 0.02f);
-  EXPECT_EQ(red.actor().queued(), -1);
+  EXPECT_EQ(red.actor().player().queued(), -1);
   // E (after the jab): a small turn to the boxer's right.
   for (int i = 0; i < 200 && !red.actor().idle(); ++i) bout.step();
   const float yaw0 = red.actor().placement().yaw;

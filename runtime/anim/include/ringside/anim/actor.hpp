@@ -101,8 +101,7 @@ class Actor final : private ClipPlayer::Switcher {
   // the actor's ActionSelector's (action_selector.hpp), which chooses its clips.
   void set_attribute(vocabulary::Attribute a, float value) { selector_.set_attribute(a, value); }
   Status set_attribute(int index, float value) { return selector_.set_attribute(index, value); }
-  std::span<const float> attributes() const { return selector_.attributes(); }
-  const ActionSelector& selector() const { return selector_; }
+  const ActionSelector& selector() const { return selector_; }  // attributes(), the repertoire
 
   // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
   // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
@@ -117,41 +116,31 @@ class Actor final : private ClipPlayer::Switcher {
   // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the
   // queue. An error for an index outside the clip set.
   Status queue(int clip);
-  void clear_queue() { player_.clear_queue(); }
 
-  // Advances by dt seconds; events() then holds what happened during this step.
+  // Advances by dt seconds (the clip player's step, with this actor's transitions at its switches,
+  // then the foot locks); player().events() then holds what happened during this step.
   void step(float dt);
-  void step_ms(int ms) { step(static_cast<float>(ms) / 1000.0f); }  // the paper's millisecond clock
-  std::span<const ActorEvent> events() const { return player_.events(); }
-  int dropped_events() const { return player_.dropped_events(); }
 
-  // What plays.
+  // The clip player (clip_player.hpp), read only: the step's events, progress(), remaining(),
+  // interruptible() and next_interrupt_in() of a turn, queued(), clip_starts(), clip_start().
+  const ClipPlayer& player() const { return player_; }
+  // What plays, for the callers that ask every step.
   int clip() const { return player_.clip(); }
   std::string_view action() const { return set_->clips[clip()].action; }
   std::optional<ActionId> action_id() const { return set_->clips[clip()].action_id; }  // none outside the vocabulary
-  float time() const { return player_.time(); }                                // clip time, seconds
-  float remaining() const { return player_.remaining(); }
-  float progress() const { return player_.progress(); }                                             // 0 .. 1 through the clip
+  float time() const { return player_.time(); }  // clip time, seconds
   bool idle() const { return player_.idle(); }
-  bool interruptible() const { return player_.interruptible(); }  // a queued action cuts in at the next mark
-  float next_interrupt_in() const { return player_.next_interrupt_in(); }                              // seconds to that mark (-1: not interruptible)
-  int queued() const { return player_.queued(); }                             // clip, or -1
-  std::string_view queued_action() const { return queued() < 0 ? std::string_view{} : set_->clips[queued()].action; }
-  int last_chosen() const { return last_chosen_; }
-  // How many clips have started: changes with every start, the same clip again included.
-  std::uint32_t clip_starts() const { return player_.clip_starts(); }
-  // The current clip's first impact event (a punch's): clip time, striking node (mirrored for a
-  // mirrored actor) and target; -1 / -1 / None when the clip has none.
+  std::string_view queued_action() const { return player_.queued() < 0 ? std::string_view{} : set_->clips[player_.queued()].action; }
+  // The current clip's first impact event (a punch's): clip time and striking node (mirrored for a
+  // mirrored actor); -1 / -1 when the clip has none.
   float impact_time() const;
   int striking_node() const;
-  HitTarget impact_target() const;
 
   // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
   // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.
   Placement placement() const;
   void set_placement(const Placement& p);
   void correct(float dx, float dz);
-  const Transform& clip_start() const { return player_.clip_start(); }  // where the current clip's root motion starts
 
   // Evaluation (non-const: it fills the actor's PoseCache for this step). World transform of one
   // node or body part, evaluating only its chain.
@@ -170,12 +159,11 @@ class Actor final : private ClipPlayer::Switcher {
 
   // Reading what was evaluated (const, writes nothing: several threads may read at once). A node's
   // world transform: evaluated, or composed from the evaluated locals of its chain (the whole pose,
-  // a body part's chain); asserted in debug builds. The model matrices and pose: empty unless
-  // model() / pose() ran since the last change.
+  // a body part's chain); asserted in debug builds. The model matrices: empty unless model() ran
+  // since the last change. The cache itself (pose_cache.hpp), read only.
   Transform evaluated_world(int node) const;
   Transform evaluated_world(BodyPart part) const { return evaluated_world(set_->body.node(part)); }
   std::span<const Float4x4> evaluated_model() const;
-  std::span<const Transform> evaluated_pose() const;
   const PoseCache& cache() const { return cache_; }
 
   // Feet that clips plant (the nodes of their contact events): how many, which node, and whether
@@ -212,7 +200,6 @@ class Actor final : private ClipPlayer::Switcher {
   ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
   ClipPlayer player_;         // clip time, queue, events, root-motion chaining, the sampling cursor
   int idle_set_ = -1;
-  int last_chosen_ = -1;
   float last_dt_ = 0.01f;
   Transform above_root_;                    // rest frame of the static nodes above the motion root
   std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
