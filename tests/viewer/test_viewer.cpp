@@ -37,8 +37,11 @@ struct Scene {
     for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
     for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   }
-  viewer::Camera camera() const { return viewer::Camera::follow(bout->boxer(0).position(), bout->boxer(1).position(), float(width) / height); }
+  viewer::Camera camera() const {
+    return viewer::Camera::follow(bout->boxer(0).evaluated_position(), bout->boxer(1).evaluated_position(), float(width) / height);
+  }
   std::vector<std::uint8_t> frame() {
+    bout->evaluate_for_drawing();
     ctx->bind();
     renderer->draw(*bout, looks, camera(), width, height);
     return ctx->read_rgba();
@@ -146,6 +149,7 @@ TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
   auto& actor = s.bout->boxer(0).actor();
   EXPECT_OK(actor.perform(ActionId::Cross));
   for (int i = 0; i < 25; ++i) s.bout->step();
+  (void)actor.model();  // what skin_on_gpu reads
   const auto& mesh = *s.asset.mesh;
   for (int lod = 0; lod < static_cast<int>(mesh.lods.size()); ++lod) {
     const auto gpu = s.renderer->skin_on_gpu(actor, lod);
@@ -187,7 +191,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   bool finished = false;
   for (int i = 0; i < 200 && !finished; ++i) {
     bout.step();
-    for (const auto& e : red.actor().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
+    for (const auto& e : red.actor().player().events()) finished |= e.type == anim::ActorEventType::ActionFinished;
     if (!finished) {
       ASSERT_EQ(red.actor().queued_action(), "jab") << "step " << i;
     }
@@ -195,7 +199,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   ASSERT_TRUE(finished);
   EXPECT_EQ(red.actor().action(), "jab") << "the queued jab followed the first";
   EXPECT_LT(red.actor().time(), 0.02f);
-  EXPECT_EQ(red.actor().queued(), -1);
+  EXPECT_EQ(red.actor().player().queued(), -1);
   // E (after the jab): a small turn to the boxer's right.
   for (int i = 0; i < 200 && !red.actor().idle(); ++i) bout.step();
   const float yaw0 = red.actor().placement().yaw;

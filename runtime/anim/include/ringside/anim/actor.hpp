@@ -6,16 +6,17 @@
 // impact and contact events.
 //
 // Built for a simulation that steps it with dt: step() samples nothing and allocates nothing; poses
-// are evaluated on demand and cached for the step: one node's world transform (a body part for
-// perception or a hit test) evaluates only that node's chain of tracks, the whole pose only when
-// something draws. Placement can be set or corrected at any time: every pose the actor keeps is
+// are evaluated on demand into the actor's PoseCache (pose_cache.hpp) for the step: one node's world
+// transform (a body part for perception or a hit test) evaluates only that node's chain of tracks,
+// the whole pose only when something draws. Evaluating is non-const; the const API reads only. Placement can be set or corrected at any time: every pose the actor keeps is
 // relative to its placement, so a correction moves the boxer rigidly and never pops a transition.
 // With `mirror` the actor plays every clip reflected across the sagittal plane (left and right
 // swapped), so one packed asset serves both stances.
 //
-// Threads: actors on separate threads may share one AnimationSet (immutable once shared). One actor
-// is used by one thread at a time, const queries included: world(), body_parts(), pose() and model()
-// fill the actor's own per-step caches (docs/runtime.md, "Threads").
+// Threads: actors on separate threads may share one AnimationSet (immutable once shared). No const
+// method writes (the actor has no mutable member), so several threads may call const methods of one
+// actor at once; a non-const call (step, perform, world(), model(), ...) needs the actor to itself
+// (docs/runtime.md, "Threads").
 #pragma once
 
 #include <array>
@@ -28,25 +29,17 @@
 #include <vector>
 
 #include "ringside/anim/action_selector.hpp"
+#include "ringside/anim/animation_set.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
+#include "ringside/anim/clip_player.hpp"
 #include "ringside/anim/foot_lock_job.hpp"
+#include "ringside/anim/pose_cache.hpp"
 #include "ringside/anim/repertoire.hpp"
 #include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
 
 namespace ringside::anim {
-
-// Resources shared by actors.
-struct AnimationSet {
-  Skeleton skeleton;
-  std::vector<Clip> clips;
-  Repertoire repertoire;
-  int root = 0;  // the node that carries root motion
-  Body body;     // body parts, hit volumes, mirror map (bout assets carry them)
-
-  int find_clip(std::string_view name) const;
-};
 
 enum class TransitionMode : std::uint8_t { Cut, Crossfade, Inertialize };
 
@@ -77,16 +70,6 @@ struct ActorOptions {
   ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
-enum class ActorEventType : std::uint8_t { ActionFinished, Impact, Contact, Other };
-
-struct ActorEvent {
-  ActorEventType type = ActorEventType::Other;
-  int clip = -1;
-  float time = 0;                      // clip time of the event, seconds
-  int node = -1;                       // the striking node of an impact (mirrored for a mirrored actor)
-  HitTarget target = HitTarget::None;  // what an impact aims at
-};
-
 // What perform() and interrupt() did (an action without an Actionset is an error, not an outcome).
 enum class PerformResult : std::uint8_t {
   Started,        // the actor was idle: the chosen clip plays now
@@ -102,9 +85,9 @@ struct Placement {
   float x = 0, z = 0, yaw = 0;
 };
 
-class Actor {
+class Actor final : private ClipPlayer::Switcher {
  public:
-  static constexpr int kMaxEvents = 16;
+  static constexpr int kMaxEvents = ClipPlayer::kMaxEvents;
 
   // Validates the set and options once (clips indexed and inside the skeleton, the repertoire's
   // Actionsets complete, the policy's idle action present, the mirror map complete when mirroring);
@@ -118,8 +101,7 @@ class Actor {
   // the actor's ActionSelector's (action_selector.hpp), which chooses its clips.
   void set_attribute(vocabulary::Attribute a, float value) { selector_.set_attribute(a, value); }
   Status set_attribute(int index, float value) { return selector_.set_attribute(index, value); }
-  std::span<const float> attributes() const { return selector_.attributes(); }
-  const ActionSelector& selector() const { return selector_; }
+  const ActionSelector& selector() const { return selector_; }  // attributes(), the repertoire
 
   // Chooses a clip for `action` with the actor's seeded Rng: plays it now when idle, else queues it
   // (a second action while one is queued is refused with AlreadyQueued unless `mode` is Replace).
@@ -134,55 +116,55 @@ class Actor {
   // Plays `clip` when the current one ends (or at the next interrupt mark of a turn); replaces the
   // queue. An error for an index outside the clip set.
   Status queue(int clip);
-  void clear_queue() { pending_ = -1; }
 
-  // Advances by dt seconds; events() then holds what happened during this step.
+  // Advances by dt seconds (the clip player's step, with this actor's transitions at its switches,
+  // then the foot locks); player().events() then holds what happened during this step.
   void step(float dt);
-  void step_ms(int ms) { step(static_cast<float>(ms) / 1000.0f); }  // the paper's millisecond clock
-  std::span<const ActorEvent> events() const { return {events_.data(), static_cast<size_t>(event_count_)}; }
-  int dropped_events() const { return dropped_events_; }
 
-  // What plays.
-  int clip() const { return clip_; }
-  std::string_view action() const { return set_->clips[clip_].action; }
-  std::optional<ActionId> action_id() const { return set_->clips[clip_].action_id; }  // none outside the vocabulary
-  float time() const { return time_; }                                  // clip time, seconds
-  float remaining() const { return set_->clips[clip_].duration - time_; }
-  float progress() const;                                                // 0 .. 1 through the clip
-  bool idle() const { return playback_[clip_] == kIdle; }
-  bool interruptible() const { return playback_[clip_] == kTurn; }       // a queued action cuts in at the next mark
-  float next_interrupt_in() const;                                       // seconds to that mark (-1: not interruptible)
-  int queued() const { return pending_; }                                // clip, or -1
-  std::string_view queued_action() const { return pending_ < 0 ? std::string_view{} : set_->clips[pending_].action; }
-  int last_chosen() const { return last_chosen_; }
-  // How many clips have started: changes with every start, the same clip again included.
-  std::uint32_t clip_starts() const { return starts_; }
-  // The current clip's first impact event (a punch's): clip time, striking node (mirrored for a
-  // mirrored actor) and target; -1 / -1 / None when the clip has none.
+  // The clip player (clip_player.hpp), read only: the step's events, progress(), remaining(),
+  // interruptible() and next_interrupt_in() of a turn, queued(), clip_starts(), clip_start().
+  const ClipPlayer& player() const { return player_; }
+  // What plays, for the callers that ask every step.
+  int clip() const { return player_.clip(); }
+  std::string_view action() const { return set_->clips[clip()].action; }
+  std::optional<ActionId> action_id() const { return set_->clips[clip()].action_id; }  // none outside the vocabulary
+  float time() const { return player_.time(); }  // clip time, seconds
+  bool idle() const { return player_.idle(); }
+  std::string_view queued_action() const { return player_.queued() < 0 ? std::string_view{} : set_->clips[player_.queued()].action; }
+  // The current clip's first impact event (a punch's): clip time and striking node (mirrored for a
+  // mirrored actor); -1 / -1 when the clip has none.
   float impact_time() const;
   int striking_node() const;
-  HitTarget impact_target() const;
 
   // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
   // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.
   Placement placement() const;
   void set_placement(const Placement& p);
   void correct(float dx, float dz);
-  const Transform& clip_start() const { return start_; }  // where the current clip's root motion starts
 
-  // World transform of one node or body part, evaluating only its chain; cached for the step.
-  Transform world(int node) const;
-  Transform world(BodyPart part) const { return world(set_->body.node(part)); }
+  // Evaluation (non-const: it fills the actor's PoseCache for this step). World transform of one
+  // node or body part, evaluating only its chain.
+  Transform world(int node);
+  Transform world(BodyPart part) { return world(set_->body.node(part)); }
   // All seven body parts at once (BodyPart order): their chains' tracks sampled in one pass.
-  std::array<Transform, kBodyPartCount> body_parts() const;
+  std::array<Transform, kBodyPartCount> body_parts();
   // The local pose (root node in world space, placement applied), evaluated once per step.
-  std::span<const Transform> pose() const;
+  std::span<const Transform> pose();
   // The pose at the end of the previous step (keep_previous_pose); empty otherwise.
   std::span<const Transform> previous_pose() const {
     return options_.keep_previous_pose ? std::span<const Transform>(previous_) : std::span<const Transform>();
   }
-  // World matrices of every node, cached once per step for whoever draws.
-  std::span<const Float4x4> model() const;
+  // World matrices of every node, evaluated once per step for whoever draws.
+  std::span<const Float4x4> model();
+
+  // Reading what was evaluated (const, writes nothing: several threads may read at once). A node's
+  // world transform: evaluated, or composed from the evaluated locals of its chain (the whole pose,
+  // a body part's chain); asserted in debug builds. The model matrices: empty unless model() ran
+  // since the last change. The cache itself (pose_cache.hpp), read only.
+  Transform evaluated_world(int node) const;
+  Transform evaluated_world(BodyPart part) const { return evaluated_world(set_->body.node(part)); }
+  std::span<const Float4x4> evaluated_model() const;
+  const PoseCache& cache() const { return cache_; }
 
   // Feet that clips plant (the nodes of their contact events): how many, which node, and whether
   // the current clip has it planted now (locked, with foot_locking).
@@ -191,40 +173,36 @@ class Actor {
   bool foot_planted(int i) const { return feet_[i].lock.planted(); }
 
  private:
-  enum : std::uint8_t { kNormal, kIdle, kTurn, kReaction };
   Actor() = default;
+  // ClipPlayer::Switcher: the idle action's clip, and a switch with its transition.
+  int idle_clip() override { return choose(idle_set_); }
+  void start(ClipPlayer&, int clip) override { start(clip); }
   void start(int clip);
-  Status check_clip(int clip) const;
   int choose(int actionset);
-  Transform clip_local(int clip, int node, float t) const;             // mirrored, root relative to start_
-  void clip_pose(int clip, float t, std::span<Transform> out) const;   // a clip's whole pose, the same way
-  Transform blend(int node, const Transform& raw, float t) const;      // the transition applied at clip time t
-  void blended_pose(float t, std::span<Transform> out) const;          // the current clip, blended
-  void evaluate_full() const;
-  void evaluate_part(int part) const;  // one body part's chain, its tracks sampled in one pass
-  void invalidate_local() const { ++local_epoch_, ++world_epoch_; }
-  void invalidate_world() { ++world_epoch_; ik_dirty_ = true; }
-  bool contact_now(int ball) const;  // the current clip has `ball` planted at time_
-  Float3 planted_shift(int clip) const;  // how far to move clip's start so its planted feet meet the locks
-  void update_feet(float dt);         // after a step: engage and release locks
-  void resolve_ik() const;            // the locks' IK for this step, before any evaluation uses locals
-  void apply_ik(int node) const {
-    if (!ik_slot_.empty() && ik_slot_[node] >= 0) local_[node].rotation = ik_local_[ik_slot_[node]];
+  Transform clip_local(int clip, int node, float t) { return player_.local(clip, node, t); }  // mirrored, root relative to the clip start
+  void clip_pose(int clip, float t, std::span<Transform> out);    // a clip's whole pose, the same way
+  Transform blend(int node, const Transform& raw, float t) const;  // the transition applied at clip time t
+  void blended_pose(float t, std::span<Transform> out);           // the current clip, blended
+  void evaluate_full();
+  void evaluate_part(int part);  // one body part's chain, its tracks sampled in one pass
+  void invalidate_local() { cache_.invalidate_local(); }
+  void invalidate_world() { cache_.invalidate_world(), ik_dirty_ = true; }
+  bool contact_now(int ball) const;  // the current clip has `ball` planted at its time
+  Float3 planted_shift(int clip);    // how far to move clip's start so its planted feet meet the locks
+  void update_feet(float dt);        // after a step: engage and release locks
+  void resolve_ik();                 // the locks' IK for this step, before any evaluation uses locals
+  void apply_ik(int node) {
+    if (!ik_slot_.empty() && ik_slot_[node] >= 0) cache_.local[node].rotation = ik_local_[ik_slot_[node]];
   }
-  void emit(ActorEventType type, int clip, float time, int node, HitTarget target);
 
   std::shared_ptr<const AnimationSet> set_;
   ActorOptions options_;
   ActionSelector selector_;  // the repertoire, attributes, seeded Rng and perturbation
-  std::vector<std::uint8_t> playback_;  // per clip
+  ClipPlayer player_;         // clip time, queue, events, root-motion chaining, the sampling cursor
   int idle_set_ = -1;
-  int clip_ = -1, pending_ = -1, last_chosen_ = -1;
-  std::uint32_t starts_ = 1;  // the first clip, chosen at creation
-  float time_ = 0, last_dt_ = 0.01f;
-  Transform start_;  // the current clip's start in the world (the placement its root motion is relative to)
+  float last_dt_ = 0.01f;
   Transform above_root_;                    // rest frame of the static nodes above the motion root
   std::vector<std::uint8_t> root_ancestor_; // per node: above the motion root
-  mutable SamplingCursor cursor_;
 
   // The transition into the current clip (transition.hpp): the pose it starts from (relative to
   // start_), and for inertialization, per node the rotation offset (as a rotation vector) and the
@@ -234,12 +212,8 @@ class Actor {
   std::vector<QuinticDecay3> rot_decay_;
   QuinticDecay3 move_decay_;
 
-  // Caches for the current step: local transforms (root relative to start_) and world transforms
-  // per node, valid where their stamp equals the epoch; the full pose and model matrices likewise.
-  mutable std::uint32_t local_epoch_ = 1, world_epoch_ = 1;
-  mutable std::uint32_t full_stamp_ = 0, pose_stamp_ = 0, model_stamp_ = 0;
-  mutable std::vector<std::uint32_t> local_stamp_, world_stamp_;
-  mutable std::vector<int> chain_;
+  // The step's evaluated transforms and the scratch evaluating them needs (pose_cache.hpp).
+  PoseCache cache_;
   // Per body part: its chain from the root (ascending, so parents first) and, per clip, the tracks
   // that animate the chain (a mirrored node's come from its partner): what perception and hit tests
   // need, sampled together, each node once per step however many parts share it.
@@ -247,9 +221,7 @@ class Actor {
   std::array<std::vector<std::uint16_t>, kBodyPartCount + 1> part_chain_;
   std::vector<std::array<std::vector<std::uint16_t>, kBodyPartCount + 1>> part_tracks_;  // per clip
   std::vector<std::int8_t> part_of_node_;
-  mutable std::vector<std::uint16_t> track_scratch_;
-  mutable std::vector<Transform> local_, world_, pose_, sample_, tmp_a_, tmp_b_;
-  mutable std::vector<Float4x4> model_;
+  std::vector<Transform> tmp_a_, tmp_b_;  // scratch of a switch: the new clip's first frames, the old pose before it
   std::vector<Transform> previous_;
 
   // Foot locks: per foot the ball, ankle, knee and hip and the lock's state (foot_lock_job.hpp),
@@ -260,19 +232,16 @@ class Actor {
   };
   std::array<FootLock, 2> feet_;
   int foot_count_ = 0;
-  mutable bool ik_dirty_ = true, in_ik_ = false;
-  mutable std::vector<std::int8_t> ik_slot_;  // per node
+  bool ik_dirty_ = true, in_ik_ = false;
+  std::vector<std::int8_t> ik_slot_;          // per node
   std::vector<std::uint8_t> ik_node_;         // per node: a hip, knee or ankle a lock may override
-  mutable std::vector<Transform> ik_chain_;   // scratch: world transforms up a foot's chain
-  mutable std::vector<int> ik_chain_node_;
+  std::vector<Transform> ik_chain_;           // scratch: world transforms up a foot's chain
+  std::vector<int> ik_chain_node_;
   std::vector<std::uint8_t> ik_affected_;     // per node: a lock's hip, knee, ankle or below
   std::array<bool, kBodyPartCount + 1> part_has_ik_{};
-  Transform unlocked_local(int k) const;      // node k's local transform without the locks
-  int unlocked_chain(int node) const;         // world transforms up to `node` into ik_chain_ (depth)
-  mutable std::array<Quat, 6> ik_local_;
-
-  std::array<ActorEvent, kMaxEvents> events_;
-  int event_count_ = 0, dropped_events_ = 0;
+  Transform unlocked_local(int k);            // node k's local transform without the locks
+  int unlocked_chain(int node);               // world transforms up to `node` into ik_chain_ (depth)
+  std::array<Quat, 6> ik_local_;
 };
 
 }  // namespace ringside::anim
