@@ -1,6 +1,8 @@
 # The README's two commands themselves: what setup installs for whom, how a failed step reads, and
 # the main job's closing lines (label scripts).
-set(SCRIPTS_OUT ${RINGSIDE_TEST_OUT}/scripts)
+# Outside RINGSIDE_TEST_OUT: the main job's listing is tested on stand-in .glb files (zeros), which
+# the validator test (over every .glb in RINGSIDE_TEST_OUT) must not see.
+set(SCRIPTS_OUT ${CMAKE_BINARY_DIR}/scripts_test_out)
 add_test(NAME scripts.main_job_setup_needs_no_test_tools
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/setup_steps.sh main-needs-no-test-tools)
 add_test(NAME scripts.npm_unreachable_names_the_step
