@@ -25,11 +25,8 @@ bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
 
 Error invalid(const std::string& what) { return Error::usage("Actor: " + what); }
 
-}  // namespace
-
-Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const ActorOptions& options) {
-  if (!shared) return invalid("no animation set");
-  const AnimationSet& s = *shared;
+// What create() checks of the shared set once, so the hot paths may assert instead.
+Status validate_set(const AnimationSet& s) {
   const size_t n = s.skeleton.size();
   if (n == 0) return invalid("the skeleton has no nodes");
   if (s.skeleton.parents.size() != n || s.skeleton.rest.size() != n)
@@ -45,21 +42,48 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
     for (const auto& e : c.events)
       if (e.node >= static_cast<int>(n)) return invalid("clip '" + c.name + "' has an event on a node the skeleton lacks");
   }
-  if (auto st = s.repertoire.validate(s.clips.size()); !st) return st.error();
+  return s.repertoire.validate(s.clips.size());
+}
+
+// The options against the set: finite times, an idle clip, a complete mirror map when mirroring.
+Status validate_options(const AnimationSet& s, const ActorOptions& options) {
   if (!(options.transition_s >= 0 && std::isfinite(options.transition_s)) ||
       !(options.interrupt_step_s >= 0 && std::isfinite(options.interrupt_step_s)) ||
       !(options.perturbation >= 0 && std::isfinite(options.perturbation)))
     return invalid("transition_s, interrupt_step_s and perturbation must be finite and not negative");
-  const int idle = s.repertoire.find_index(options.policy.idle_action);
-  if (idle < 0) return invalid("no clip performs the idle action '" + std::string(vocabulary::action_name(options.policy.idle_action)) + "'");
-  if (options.mirror) {
-    if (s.body.mirror.size() != n) return invalid("mirroring needs the asset's left/right node map (ringside pack writes it)");
-    for (size_t i = 0; i < n; ++i) {
-      const int p = s.body.mirror[i];
-      if (p < 0 || static_cast<size_t>(p) >= n || s.body.mirror[p] != static_cast<int>(i))
-        return invalid("the left/right node map is not a pairing (node " + std::to_string(i) + ")");
-    }
+  if (s.repertoire.find_index(options.policy.idle_action) < 0)
+    return invalid("no clip performs the idle action '" + std::string(vocabulary::action_name(options.policy.idle_action)) + "'");
+  if (!options.mirror) return {};
+  const size_t n = s.skeleton.size();
+  if (s.body.mirror.size() != n) return invalid("mirroring needs the asset's left/right node map (ringside pack writes it)");
+  for (size_t i = 0; i < n; ++i) {
+    const int p = s.body.mirror[i];
+    if (p < 0 || static_cast<size_t>(p) >= n || s.body.mirror[p] != static_cast<int>(i))
+      return invalid("the left/right node map is not a pairing (node " + std::to_string(i) + ")");
   }
+  return {};
+}
+
+// How each clip plays, from the policy's actions (data, not names).
+std::vector<ClipPlayback> playback_of(const AnimationSet& s, const ActorPolicy& policy) {
+  std::vector<ClipPlayback> playback;
+  for (const auto& c : s.clips)
+    playback.push_back(c.action_id == policy.idle_action                ? ClipPlayback::Idle
+                       : contains(policy.turn_actions, c.action_id)     ? ClipPlayback::Turn
+                       : contains(policy.reaction_actions, c.action_id) ? ClipPlayback::Reaction
+                                                                        : ClipPlayback::Normal);
+  return playback;
+}
+
+}  // namespace
+
+Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const ActorOptions& options) {
+  if (!shared) return invalid("no animation set");
+  const AnimationSet& s = *shared;
+  if (auto st = validate_set(s); !st) return st.error();
+  if (auto st = validate_options(s, options); !st) return st.error();
+  const size_t n = s.skeleton.size();
+  const int idle = s.repertoire.find_index(options.policy.idle_action);
 
   Actor a;
   a.set_ = std::move(shared);
@@ -71,70 +95,10 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   for (auto* v : {&a.from_, &a.tmp_a_, &a.tmp_b_}) v->resize(n);
   a.cache_ = PoseCache(n);
   a.rot_decay_.resize(n);
-  // Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip.
-  for (const auto& c : s.clips)
-    for (const auto& e : c.events) {
-      if (e.type != EventType::Contact || !(e.duration > 0) || e.node < 0 || a.foot_count_ >= 2) continue;
-      bool known = false;
-      for (int i = 0; i < a.foot_count_; ++i) known = known || a.feet_[i].ball == e.node;
-      if (known) continue;
-      FootLock f;
-      f.ball = e.node;
-      f.ankle = s.skeleton.parents[f.ball];
-      f.knee = f.ankle >= 0 ? s.skeleton.parents[f.ankle] : -1;
-      f.hip = f.knee >= 0 ? s.skeleton.parents[f.knee] : -1;
-      if (f.hip >= 0) a.feet_[a.foot_count_++] = f;
-    }
-  if (a.foot_count_ > 0) {
-    a.ik_slot_.assign(n, -1);
-    a.ik_node_.assign(n, 0);
-    for (int i = 0; i < a.foot_count_; ++i)
-      for (int k : {a.feet_[i].hip, a.feet_[i].knee, a.feet_[i].ankle}) a.ik_node_[k] = 1;
-    a.ik_chain_.resize(n);
-    a.ik_chain_node_.resize(n);
-    // Queries below a lock's hip see its IK; the others need not wait for it.
-    a.ik_affected_.assign(n, 0);
-    for (size_t k = 0; k < n; ++k)
-      a.ik_affected_[k] = a.ik_node_[k] || (s.skeleton.parents[k] >= 0 && a.ik_affected_[s.skeleton.parents[k]]);
-  }
-  // Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
-  a.above_root_ = Transform{};
-  a.root_ancestor_.assign(n, 0);
-  for (int k = s.skeleton.parents[s.root]; k >= 0; k = s.skeleton.parents[k]) {
-    a.above_root_ = s.skeleton.rest[k] * a.above_root_;
-    a.root_ancestor_[k] = 1;
-  }
-  a.part_of_node_.assign(n, -1);
-  if (s.body.has_parts()) {
-    for (int p = 0; p < kBodyPartCount; ++p) {
-      auto& chain = a.part_chain_[p];
-      for (int k = s.body.nodes[p]; k >= 0; k = s.skeleton.parents[k]) chain.insert(chain.begin(), static_cast<std::uint16_t>(k));
-      a.part_of_node_[s.body.nodes[p]] = static_cast<std::int8_t>(p);
-    }
-    auto& all = a.part_chain_[kBodyPartCount];
-    for (int p = 0; p < kBodyPartCount; ++p) all.insert(all.end(), a.part_chain_[p].begin(), a.part_chain_[p].end());
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    for (const auto& c : s.clips) {
-      auto& per_part = a.part_tracks_.emplace_back();
-      for (int p = 0; p <= kBodyPartCount; ++p)
-        for (std::uint16_t node : a.part_chain_[p]) {
-          const int src = options.mirror ? s.body.mirror[node] : node;
-          for (int k = 0; k < 2; ++k)
-            if (src <= c.max_node && c.node_tracks[2 * src + k] >= 0)
-              per_part[p].push_back(static_cast<std::uint16_t>(c.node_tracks[2 * src + k]));
-        }
-    }
-  }
-  for (int p = 0; p <= kBodyPartCount; ++p)
-    for (int k : a.part_chain_[p]) a.part_has_ik_[p] = a.part_has_ik_[p] || (!a.ik_affected_.empty() && a.ik_affected_[k]);
-  std::vector<ClipPlayback> playback;
-  for (const auto& c : s.clips)
-    playback.push_back(c.action_id == options.policy.idle_action                ? ClipPlayback::Idle
-                       : contains(options.policy.turn_actions, c.action_id)     ? ClipPlayback::Turn
-                       : contains(options.policy.reaction_actions, c.action_id) ? ClipPlayback::Reaction
-                                                                                : ClipPlayback::Normal);
-  auto player = ClipPlayer::create(a.set_.get(), std::move(playback), a.choose(idle), options.interrupt_step_s, options.mirror);
+  a.find_feet();
+  a.find_static_frame_above_root();
+  a.index_body_parts();
+  auto player = ClipPlayer::create(a.set_.get(), playback_of(s, options.policy), a.choose(idle), options.interrupt_step_s, options.mirror);
   if (!player) return player.error();
   a.player_ = std::move(player).value();
   if (options.keep_previous_pose) {
@@ -143,6 +107,77 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
     std::copy(p.begin(), p.end(), a.previous_.begin());
   }
   return a;
+}
+
+// Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip,
+// and which nodes a lock's IK may override or affect.
+void Actor::find_feet() {
+  const AnimationSet& s = *set_;
+  const size_t n = s.skeleton.size();
+  for (const auto& c : s.clips)
+    for (const auto& e : c.events) {
+      if (e.type != EventType::Contact || !(e.duration > 0) || e.node < 0 || foot_count_ >= 2) continue;
+      bool known = false;
+      for (int i = 0; i < foot_count_; ++i) known = known || feet_[i].ball == e.node;
+      if (known) continue;
+      FootLock f;
+      f.ball = e.node;
+      f.ankle = s.skeleton.parents[f.ball];
+      f.knee = f.ankle >= 0 ? s.skeleton.parents[f.ankle] : -1;
+      f.hip = f.knee >= 0 ? s.skeleton.parents[f.knee] : -1;
+      if (f.hip >= 0) feet_[foot_count_++] = f;
+    }
+  if (foot_count_ == 0) return;
+  ik_slot_.assign(n, -1);
+  ik_node_.assign(n, 0);
+  for (int i = 0; i < foot_count_; ++i)
+    for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) ik_node_[k] = 1;
+  ik_chain_.resize(n);
+  ik_chain_node_.resize(n);
+  // Queries below a lock's hip see its IK; the others need not wait for it.
+  ik_affected_.assign(n, 0);
+  for (size_t k = 0; k < n; ++k) ik_affected_[k] = ik_node_[k] || (s.skeleton.parents[k] >= 0 && ik_affected_[s.skeleton.parents[k]]);
+}
+
+// Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
+void Actor::find_static_frame_above_root() {
+  const AnimationSet& s = *set_;
+  above_root_ = Transform{};
+  root_ancestor_.assign(s.skeleton.size(), 0);
+  for (int k = s.skeleton.parents[s.root]; k >= 0; k = s.skeleton.parents[k]) {
+    above_root_ = s.skeleton.rest[k] * above_root_;
+    root_ancestor_[k] = 1;
+  }
+}
+
+// Per body part its chain from the root and, per clip, the tracks that animate it (a mirrored
+// node's come from its partner); index kBodyPartCount holds the union of the seven chains.
+void Actor::index_body_parts() {
+  const AnimationSet& s = *set_;
+  part_of_node_.assign(s.skeleton.size(), -1);
+  if (s.body.has_parts()) {
+    for (int p = 0; p < kBodyPartCount; ++p) {
+      auto& chain = part_chain_[p];
+      for (int k = s.body.nodes[p]; k >= 0; k = s.skeleton.parents[k]) chain.insert(chain.begin(), static_cast<std::uint16_t>(k));
+      part_of_node_[s.body.nodes[p]] = static_cast<std::int8_t>(p);
+    }
+    auto& all = part_chain_[kBodyPartCount];
+    for (int p = 0; p < kBodyPartCount; ++p) all.insert(all.end(), part_chain_[p].begin(), part_chain_[p].end());
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    for (const auto& c : s.clips) {
+      auto& per_part = part_tracks_.emplace_back();
+      for (int p = 0; p <= kBodyPartCount; ++p)
+        for (std::uint16_t node : part_chain_[p]) {
+          const int src = options_.mirror ? s.body.mirror[node] : node;
+          for (int k = 0; k < 2; ++k)
+            if (src <= c.max_node && c.node_tracks[2 * src + k] >= 0)
+              per_part[p].push_back(static_cast<std::uint16_t>(c.node_tracks[2 * src + k]));
+        }
+    }
+  }
+  for (int p = 0; p <= kBodyPartCount; ++p)
+    for (int k : part_chain_[p]) part_has_ik_[p] = part_has_ik_[p] || (!ik_affected_.empty() && ik_affected_[k]);
 }
 
 int Actor::choose(int actionset) { return selector_.choose_from(actionset); }

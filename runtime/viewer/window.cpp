@@ -170,10 +170,8 @@ void hud(State& s) {
   ImGui::End();
 }
 
-}  // namespace
-
-Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::array<assets::ActorLook, 2>& looks,
-                  const WindowOptions& o, std::vector<std::uint8_t>* last_frame) {
+// A GL 3.3 core window with ImGui on it (on failure GLFW is terminated again).
+Result<GLFWwindow*> open_window(const WindowOptions& o, State& s) {
   if (!glfwInit()) return Error::io("viewer", "GLFW could not start (no display?)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -185,13 +183,6 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
   }
   glfwMakeContextCurrent(win);
   glfwSwapInterval(o.frames > 0 ? 0 : 1);
-  State s;
-  s.bout = &bout;
-  s.perception = o.perception;
-  if (o.keyboard_red) {
-    s.control[0] = 2;
-    bout.boxer(0).set_control(Control::Actions);
-  }
   glfwSetWindowUserPointer(win, &s);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -206,6 +197,71 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
     ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
     if (!ImGui::GetIO().WantCaptureMouse) on_scroll(w, dx, dy);
   });
+  return win;
+}
+
+void close_window(GLFWwindow* win) {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(win);
+  glfwTerminate();
+}
+
+// Steps the bout by the frame's share of simulation time: real time x speed (a fixed 1/30 s per
+// frame when counting frames, so a captured run is the same every time), unless paused; N steps once.
+void advance(State& s, sim::Bout& bout, const WindowOptions& o, double& sim_debt, double& last) {
+  const double now = glfwGetTime();
+  sim_debt += (o.frames > 0 ? 1.0 / 30 : now - last) * (s.paused ? 0.0 : s.speed);
+  last = now;
+  const double dt = bout.config().dt;
+  for (int guard = 0; sim_debt >= dt && guard < 200 && !bout.finished(); ++guard, sim_debt -= dt) bout.step();
+  if (s.step_once && !bout.finished()) bout.step(), s.step_once = false;
+  bout.evaluate_for_drawing();  // the camera, the frame and the panels read the poses through const
+}
+
+// The mouse orbits the following camera.
+void orbit_with_mouse(GLFWwindow* win, State& s) {
+  double mx = 0, my = 0;
+  glfwGetCursorPos(win, &mx, &my);
+  const bool down = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
+  if (down && s.dragging) s.orbit -= float(mx - s.last_x) * 0.005f, s.pitch += float(my - s.last_y) * 0.005f;
+  s.dragging = down, s.last_x = mx, s.last_y = my;
+}
+
+// What the last counted frame showed: the HUD's panels, and its pixels top row first.
+void capture_last(const WindowOptions& o, int w, int h, std::vector<std::uint8_t>* last_frame) {
+  if (o.report) {
+    int panels = 0;
+    for (const char* n : {"Bout", "Red", "Blue", "Keys"})
+      if (ImGuiWindow* hw = ImGui::FindWindowByName(n); hw && hw->Active) ++panels;
+    o.report->hud_panels = panels;
+    o.report->hud_vertices = ImGui::GetDrawData()->TotalVtxCount;
+  }
+  if (last_frame) {
+    std::vector<std::uint8_t> px(static_cast<size_t>(w) * h * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    last_frame->resize(px.size());
+    const size_t row = static_cast<size_t>(w) * 4;
+    for (int y = 0; y < h; ++y) std::copy_n(px.data() + (h - 1 - y) * row, row, last_frame->data() + y * row);
+  }
+}
+
+}  // namespace
+
+Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::array<assets::ActorLook, 2>& looks,
+                  const WindowOptions& o, std::vector<std::uint8_t>* last_frame) {
+  State s;
+  s.bout = &bout;
+  s.perception = o.perception;
+  if (o.keyboard_red) {
+    s.control[0] = 2;
+    bout.boxer(0).set_control(Control::Actions);
+  }
+  auto opened = open_window(o, s);
+  if (!opened) return opened.error();
+  GLFWwindow* win = opened.value();
   auto renderer = Renderer::create(asset, bout.config().ring.half_size);
   Status result;
   if (!renderer) {
@@ -214,21 +270,8 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
     double sim_debt = 0, last = glfwGetTime();
     for (int frame = 0; !glfwWindowShouldClose(win) && (o.frames == 0 || frame < o.frames); ++frame) {
       glfwPollEvents();
-      // Simulation time: real time x speed (a fixed 1/30 s per frame when counting frames, so a
-      // captured run is the same every time), unless paused; N steps once.
-      const double now = glfwGetTime();
-      sim_debt += (o.frames > 0 ? 1.0 / 30 : now - last) * (s.paused ? 0.0 : s.speed);
-      last = now;
-      const double dt = bout.config().dt;
-      for (int guard = 0; sim_debt >= dt && guard < 200 && !bout.finished(); ++guard, sim_debt -= dt) bout.step();
-      if (s.step_once && !bout.finished()) bout.step(), s.step_once = false;
-      bout.evaluate_for_drawing();  // the camera, the frame and the panels read the poses through const
-      // The mouse orbits the following camera.
-      double mx = 0, my = 0;
-      glfwGetCursorPos(win, &mx, &my);
-      const bool down = glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse;
-      if (down && s.dragging) s.orbit -= float(mx - s.last_x) * 0.005f, s.pitch += float(my - s.last_y) * 0.005f;
-      s.dragging = down, s.last_x = mx, s.last_y = my;
+      advance(s, bout, o, sim_debt, last);
+      orbit_with_mouse(win, s);
       int w = 0, h = 0;
       glfwGetFramebufferSize(win, &w, &h);
       const float aspect = h > 0 ? float(w) / float(h) : 1.0f;
@@ -242,30 +285,12 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
       hud(s);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (o.frames > 0 && frame == o.frames - 1 && o.report) {
-        int panels = 0;
-        for (const char* n : {"Bout", "Red", "Blue", "Keys"})
-          if (ImGuiWindow* hw = ImGui::FindWindowByName(n); hw && hw->Active) ++panels;
-        o.report->hud_panels = panels;
-        o.report->hud_vertices = ImGui::GetDrawData()->TotalVtxCount;
-      }
-      if (last_frame && o.frames > 0 && frame == o.frames - 1) {
-        std::vector<std::uint8_t> px(static_cast<size_t>(w) * h * 4);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-        last_frame->resize(px.size());
-        const size_t row = static_cast<size_t>(w) * 4;
-        for (int y = 0; y < h; ++y) std::copy_n(px.data() + (h - 1 - y) * row, row, last_frame->data() + y * row);
-      }
+      if (o.frames > 0 && frame == o.frames - 1) capture_last(o, w, h, last_frame);
       glfwSwapBuffers(win);
     }
   }
   if (renderer) renderer.value().reset();  // release GL objects while the context lives
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(win);
-  glfwTerminate();
+  close_window(win);
   return result;
 }
 

@@ -174,6 +174,11 @@ class Actor final : private ClipPlayer::Switcher {
 
  private:
   Actor() = default;
+  // create()'s steps over the validated set: the planted feet and their IK nodes, the static
+  // frame above the motion root, the body parts' chains and tracks.
+  void find_feet();
+  void find_static_frame_above_root();
+  void index_body_parts();
   // ClipPlayer::Switcher: the idle action's clip, and a switch with its transition.
   int idle_clip() override { return choose(idle_set_); }
   void start(ClipPlayer&, int clip) override { start(clip); }
