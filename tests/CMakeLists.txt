@@ -25,7 +25,7 @@ function(ringside_finish_tests)
   foreach(t IN LISTS tests)
     get_test_property(${t} LABELS labels)
     if(NOT labels)
-      message(FATAL_ERROR "CTest case ${t} has no label (unit, real, cli, js, fuzz, layers)")
+      message(FATAL_ERROR "CTest case ${t} has no label (see the list at the top of tests/CMakeLists.txt)")
     endif()
     get_test_property(${t} TIMEOUT timeout)
     if(NOT timeout)
@@ -37,8 +37,8 @@ function(ringside_finish_tests)
 endfunction()
 
 # Tests live next to what they test: tests/LIB/ holds the tests of ringside_LIB. Its test_*.cpp files
-# build into ringside_LIB_tests, labelled "unit;LIB"; its *_real.cpp files into ringside_LIB_real_tests,
-# labelled "real;LIB". The label follows the file, never a kept list: only real executables are given
+# build into ringside_LIB_tests, labelled unit; its *_real.cpp files into ringside_LIB_real_tests,
+# labelled real. The label follows the executable, never a kept list: only real executables are given
 # RINGSIDE_TAKES_DIR (tests/support/test_support.hpp's take_path), so a unit test that reached for the
 # raw takes would not compile. Real tests may also read the bout cli.pack_draco packs (fixture bout_glb).
 #   ringside_library_tests(LIB [UNIT_ONLY|REAL_ONLY] [LINK libs...] [REAL_LINK libs...])
@@ -66,7 +66,7 @@ function(ringside_library_tests lib)
     target_link_libraries(ringside_${lib}_tests PRIVATE ${own} ${T_LINK} GTest::gtest_main)
     target_compile_definitions(ringside_${lib}_tests PRIVATE ${common_definitions})
     gtest_discover_tests(ringside_${lib}_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
-      PROPERTIES FIXTURES_SETUP unit_glbs LABELS "unit;${lib}" TIMEOUT ${RINGSIDE_TIMEOUT_300})
+      PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_300})
   endif()
   if(real_sources AND NOT T_UNIT_ONLY)
     add_executable(ringside_${lib}_real_tests ${real_sources})
@@ -74,7 +74,7 @@ function(ringside_library_tests lib)
     target_link_libraries(ringside_${lib}_real_tests PRIVATE ${own} ${T_LINK} ${T_REAL_LINK} GTest::gtest_main)
     target_compile_definitions(ringside_${lib}_real_tests PRIVATE ${common_definitions} RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
     gtest_discover_tests(ringside_${lib}_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
-      PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS "real;${lib}" TIMEOUT ${RINGSIDE_TIMEOUT_600})
+      PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
   endif()
 endfunction()
 
@@ -127,7 +127,8 @@ foreach(kind IN LISTS _layer_kinds)
   add_test(NAME layers.rejects_${kind}
     COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_BINARY_DIR}/layer_selftest_${kind}
             -DRINGSIDE_LAYER_SELFTEST=${kind} -DRINGSIDE_BUILD_TESTS=OFF -DRINGSIDE_BUILD_BENCH=OFF
-            -DRINGSIDE_BUILD_TOOLS=$<IF:$<STREQUAL:${kind},pipeline>,ON,OFF>)
+            -DRINGSIDE_BUILD_TOOLS=$<IF:$<STREQUAL:${kind},pipeline>,ON,OFF>
+            -DRINGSIDE_BUILD_VIEWER=$<IF:$<STREQUAL:${kind},gl>,ON,OFF>)
   set_tests_properties(layers.rejects_${kind} PROPERTIES LABELS "unit;layers" TIMEOUT 120 WILL_FAIL FALSE
     PASS_REGULAR_EXPRESSION "layer check:[\n ]+(the runtime library ringside_(anim|assets) links (OpenGL::GL|ringside::pipeline)|[^ \n]*/upward_include.cpp:1:[\n ]+ringside_anim[\n ]+includes[\n ]+ringside/sim/bout.hpp)")
 endforeach()
@@ -145,10 +146,11 @@ target_link_libraries(ringside_test_support PUBLIC ringside::tinygltf ringside::
 
 ringside_library_tests(infra)
 ringside_library_tests(mesh)
-ringside_library_tests(mocap REAL_LINK ringside::infra ringside::motion ringside::pack ringside::assets ringside::anim ringside_test_support)
+ringside_library_tests(mocap REAL_LINK ringside::infra ringside::mesh ringside::motion ringside::pack ringside::assets ringside::anim ringside_test_support)
 ringside_library_tests(annotations LINK ringside::infra)
 ringside_library_tests(pictures REAL_LINK ringside::mocap ringside::motion)
 ringside_library_tests(motion REAL_LINK ringside::annotations ringside::infra ringside::mesh ringside::anim ringside_test_support)
+ringside_library_tests(rig REAL_LINK ringside::mocap ringside::mesh ringside::motion ringside::infra glm::glm)
 ringside_library_tests(pack REAL_LINK ringside::rig ringside::mesh ringside::infra ringside::mocap glm::glm)
 ringside_library_tests(simreport)
 # The runtime's tests that need the pipeline (clips cut from the real take, the packed bout).

@@ -3,13 +3,15 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/mocap/take_gltf.hpp"
-#include "test_support.hpp"
+#include "ringside/mesh/meshopt.hpp"
+#include "real_take.hpp"
 
 using namespace ringside;
 using namespace ringside::pipeline;
@@ -53,4 +55,27 @@ TEST(TakeGltf, SameInputGivesIdenticalBytes) {
   ASSERT_TRUE(file.ok());
   auto mem = write_take_glb(a.value());
   EXPECT_EQ(file.value(), std::string(mem.begin(), mem.end()));
+}
+
+// A take in EXT_meshopt_compression whose compressed stream is garbled or cut short is bad input.
+TEST(Meshopt, CorruptCompressedDataIsABadInputErrorNotACrash) {
+  Take take = ingested_take("Boxing_Toes.bvh");
+  const auto plain = write_take_glb(take);
+  auto packed = encode_meshopt({reinterpret_cast<const char*>(plain.data()), plain.size()}, "x.glb");
+  ASSERT_TRUE(packed);
+  ASSERT_TRUE(uses_meshopt(packed.value()));
+  ASSERT_TRUE(read_take_gltf_memory(packed.value(), "ok.glb"));
+  // Garbage over the compressed stream: the decoder refuses it.
+  std::string garbled = packed.value();
+  std::uint32_t json_len;
+  std::memcpy(&json_len, garbled.data() + 12, 4);
+  for (size_t i = 20 + json_len + 8; i < garbled.size(); i += 7) garbled[i] = static_cast<char>(0xA5 ^ i);
+  auto r = read_take_gltf_memory(garbled, "garbled.glb");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ringside::ErrorKind::BadInput);
+  EXPECT_NE(r.error().format().find("garbled.glb"), std::string::npos) << r.error().format();
+  // Truncated file: the BIN chunk runs past the end.
+  auto t = read_take_gltf_memory(std::string_view(packed.value()).substr(0, packed->size() - 100), "short.glb");
+  ASSERT_FALSE(t);
+  EXPECT_NE(t.error().format().find("short.glb"), std::string::npos);
 }

@@ -287,24 +287,3 @@ TEST(Simplify, MeshoptStageIsLosslessOverTheSimplifiedValues) {
   EXPECT_NEAR(e.overall.max_mm, r->error.overall.max_mm, 1e-9);
 }
 
-TEST(Meshopt, CorruptCompressedDataIsABadInputErrorNotACrash) {
-  Take take = take_of("Boxing_Toes.bvh");
-  const auto plain = write_take_glb(take);
-  auto packed = encode_meshopt({reinterpret_cast<const char*>(plain.data()), plain.size()}, "x.glb");
-  ASSERT_TRUE(packed);
-  ASSERT_TRUE(uses_meshopt(packed.value()));
-  ASSERT_TRUE(read_take_gltf_memory(packed.value(), "ok.glb"));
-  // Garbage over the compressed stream: the decoder refuses it.
-  std::string garbled = packed.value();
-  std::uint32_t json_len;
-  std::memcpy(&json_len, garbled.data() + 12, 4);
-  for (size_t i = 20 + json_len + 8; i < garbled.size(); i += 7) garbled[i] = static_cast<char>(0xA5 ^ i);
-  auto r = read_take_gltf_memory(garbled, "garbled.glb");
-  ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().kind, ringside::ErrorKind::BadInput);
-  EXPECT_NE(r.error().format().find("garbled.glb"), std::string::npos) << r.error().format();
-  // Truncated file: the BIN chunk runs past the end.
-  auto t = read_take_gltf_memory(std::string_view(packed.value()).substr(0, packed->size() - 100), "short.glb");
-  ASSERT_FALSE(t);
-  EXPECT_NE(t.error().format().find("short.glb"), std::string::npos);
-}

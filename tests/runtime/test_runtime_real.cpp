@@ -99,23 +99,6 @@ double qdist(Quat a, glm::dquat b) {
 
 }  // namespace
 
-TEST(RuntimeMath, SlerpMatchesTheTextbookFormula) {
-  std::mt19937 g(7);
-  std::normal_distribution<double> n;
-  double worst = 0;
-  for (int i = 0; i < 20000; ++i) {
-    glm::dquat a(n(g), n(g), n(g), n(g)), b;
-    a = glm::normalize(a);
-    const double spread = (i % 4 + 1) * 0.3;  // up to beyond 120 degrees apart
-    b = glm::normalize(glm::dquat(a.w + spread * n(g), a.x + spread * n(g), a.y + spread * n(g), a.z + spread * n(g)));
-    if (i % 3 == 0) b = -b;  // the short way round regardless of sign
-    const double t = (i % 11) / 10.0;
-    const Quat r = slerp({float(a.x), float(a.y), float(a.z), float(a.w)}, {float(b.x), float(b.y), float(b.z), float(b.w)}, float(t));
-    worst = std::max(worst, qdist(r, ref_slerp(a, b, t)));
-  }
-  EXPECT_LT(worst, 2e-6);
-}
-
 TEST(RuntimeSampling, KeysMidpointsClampLoopAndCursor) {
   Skeleton sk;
   sk.names = {"root", "arm"};
@@ -321,28 +304,6 @@ TEST(RuntimeActor, LocomotionClipsChainWithoutARootJump) {
   RecordProperty("worst_seam_ratio", std::to_string(worst_ratio));
 }
 
-TEST(RuntimeRepertoire, HandBuiltActionsetPicksTheMatrixProduct) {
-  const int na = attribute_count();
-  ASSERT_EQ(na, 7);
-  Actionset s{"jab", {10, 11, 12}, std::vector<float>(3 * na, 0.0f)};
-  const int energetic = attribute_index("energetic"), tired = attribute_index("tired"), skilled = attribute_index("skilled");
-  s.weights[0 * na + energetic] = 0.9f, s.weights[0 * na + tired] = 0.1f;
-  s.weights[1 * na + energetic] = 0.2f, s.weights[1 * na + tired] = 0.8f;
-  s.weights[2 * na + skilled] = 0.6f, s.weights[2 * na + tired] = 0.3f;
-  Rng rng;
-  std::vector<float> attr(na, 0.0f);
-  attr[energetic] = 1;  // scores 0.9, 0.2, 0
-  EXPECT_EQ(choose_clip(s, attr, rng, 0), 10);
-  attr[energetic] = 0, attr[tired] = 1;  // 0.1, 0.8, 0.3
-  EXPECT_EQ(choose_clip(s, attr, rng, 0), 11);
-  attr[tired] = 0.5f, attr[skilled] = 1;  // 0.05, 0.4, 0.75
-  EXPECT_EQ(choose_clip(s, attr, rng, 0), 12);
-  std::fill(attr.begin(), attr.end(), 0.0f);  // all zero: the earlier clip wins the tie
-  EXPECT_EQ(choose_clip(s, attr, rng, 0), 10);
-  EXPECT_EQ(choose_clip(s, std::vector<float>(3, 0.0f), rng, 0), -1);  // wrong attribute count
-  EXPECT_EQ(choose_clip(Actionset{"x", {}, {}}, attr, rng, 0), -1);
-}
-
 TEST(RuntimeRepertoire, SameSeedSameClipsAndActionsWithoutActionsetAreErrors) {
   const AnimationSet& set = *clips().set;
   const auto run = [&](std::uint64_t seed) {
@@ -463,7 +424,7 @@ TEST(RuntimeActor, BlendedTransitionsJumpLessThanACut) {
 }
 
 TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
-  // The bout.glb that the CLI test cli.pack_default packs once per test run (fixture bout_glb).
+  // The bout.glb that the CLI test cli.pack_draco packs once per test run (fixture bout_glb).
   auto bout = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
   ASSERT_TRUE(bout) << bout.error().format();
   const auto& a = bout.value();

@@ -1,4 +1,4 @@
-// ringside bout --assets bout.glb --red P.xml --blue P.xml --headless --frames N --out DIR [--size WxH] [--seed S]
+// ringside bout [--assets bout.glb] [--red P.xml] [--blue P.xml] [--headless --frames N --out DIR] [--size WxH] [--seed S]
 // The bout viewer: a window with the HUD and keyboard control, or headless frames (EGL on Mesa)
 // when asked or when there is no display (docs/viewer.md).
 #include <unistd.h>

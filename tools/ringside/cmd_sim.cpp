@@ -1,4 +1,4 @@
-// ringside sim --assets bout.glb --red P.xml --blue P.xml [--bouts N] [--rounds R] [--seed S] [--learn]
+// ringside sim [--assets bout.glb] [--red P.xml] [--blue P.xml] [--bouts N] [--rounds R] [--seed S] [--learn]
 //              [--no-recover-punishment] [--save-adjustments DIR] [--json FILE] [--log FILE.jsonl] [--shard K/N]
 // ringside sim merge A.json B.json ... -o ALL.json
 // Headless bouts of two reactive boxers (runtime/behaviour, runtime/sim) and their statistics.
