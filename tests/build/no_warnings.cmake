@@ -2,7 +2,9 @@
 # compile's messages in DIR (cmake/compile-logged), and all of them are empty.
 #   cmake -DDIR=<tree>/logs/diagnostics -DTREE=<tree> -P no_warnings.cmake
 file(GLOB_RECURSE objects RELATIVE "${TREE}" "${TREE}/*.o")
-list(FILTER objects EXCLUDE REGEX "CMakeFiles/[0-9.]+/|CMakeTmp|^_deps/")
+# Not the tree's own objects: CMake's compiler checks (CMakeTmp, CMakeScratch since 3.24) and the
+# scratch configures of the layer self-tests (layers.rejects_*, which may run at the same time).
+list(FILTER objects EXCLUDE REGEX "CMakeFiles/[0-9.]+/|CMakeTmp|CMakeScratch|^layer_selftest_|^_deps/")
 list(LENGTH objects object_count)
 if(object_count EQUAL 0)
   message(FATAL_ERROR "no object files under ${TREE}: is it built?")
