@@ -28,7 +28,7 @@ target_link_libraries(ringside_mesh PUBLIC ringside::core glm::glm
 add_library(ringside::mesh ALIAS ringside_mesh)
 
 # Motion capture in: the take, joint naming, poses, the BVH reader, ingest, and a take as glTF.
-add_library(ringside_mocap STATIC mocap/take.cpp mocap/naming.cpp mocap/pose.cpp mocap/bvh_reader.cpp
+add_library(ringside_mocap STATIC mocap/take.cpp mocap/naming.cpp mocap/pose.cpp mocap/bvh_reader.cpp mocap/asf_amc.cpp mocap/take_files.cpp
   mocap/ingest.cpp mocap/take_gltf.cpp)
 ringside_stage_headers(ringside_mocap mocap)
 target_link_libraries(ringside_mocap PUBLIC ringside::core glm::glm nlohmann_json::nlohmann_json

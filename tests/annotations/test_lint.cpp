@@ -2,6 +2,7 @@
 // annotations are clean.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "ringside/core/vocabulary.hpp"
@@ -222,13 +223,23 @@ TEST(Lint, RepertoireManifestAndHashes) {
     std::ifstream in(kManifest);
     std::string m((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     m.replace(m.find("ad81c1e3"), 8, "00000000");
+    // The committed CMU takes by absolute path from the copy, and a wrong hash for their skeleton.
+    const std::string cmu = source_path("assets_raw/cmu/");
+    ::setenv("RINGSIDE_TAKE_ROOTS", cmu.c_str(), 1);  // the copy is elsewhere: let it name them
+    for (const std::string attr : {"path=\"cmu/", "skeleton=\"cmu/"})
+      for (size_t at = m.find(attr); at != std::string::npos; at = m.find(attr, at + 1))
+        m.replace(at, attr.size(), attr.substr(0, attr.size() - 4) + cmu);
+    m.replace(m.find("skeletonSha256=\"eb33390b") + 16, 8, "00000000");
     std::ofstream(bad) << m;
   }
   auto r = lint_text("rm2.xml", repertoire("  <clip id=\"a\" take=\"boxing_toes\" start=\"1\" end=\"2\" action=\"jab\"/>\n", bad), opt);
   expect_finding(r, "take-hash", 3, 16, "Boxing_Toes.bvh has sha256 ad81c1e3");
   auto m = lint_file(bad);
   ASSERT_TRUE(m.ok());
-  expect_finding(m.value(), "take-hash", 9, 9, "the manifest says 00000000");
+  expect_finding(m.value(), "take-hash", 10, 9, "the manifest says 00000000");
+  expect_finding(m.value(), "take-hash", 43, 0, "13.asf has sha256 eb33390b");
+  EXPECT_EQ(m->errors(), 2) << dump(m.value());  // the AMC motions hash right
+  ::unsetenv("RINGSIDE_TAKE_ROOTS");
 }
 
 TEST(Lint, RepertoireMustCoverEveryActionTheBehaviourNeeds) {

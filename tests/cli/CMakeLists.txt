@@ -93,7 +93,7 @@ ringside_cli_test(error_unwritable_output ARGS ingest|${BVH}/good.bvh|-o|${OUT}/
 ringside_cli_test(error_inspect_missing ARGS inspect|${OUT}/missing.glb EXIT 3 STDERR "missing.glb: error: cannot read")
 # The format comes from the bytes: a file that is neither says so (not a BVH parse error).
 ringside_cli_test(error_inspect_neither_bvh_nor_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_a_take.md EXIT 1
-                  STDERR "not_a_take.md: error: not a BVH or glTF file \\(it begins '# Not a take'\\); inspect reads .bvh takes and .glb/.gltf assets")
+                  STDERR "not_a_take.md: error: not a BVH or glTF file \\(it begins '# Not a take'\\); inspect reads .bvh takes, ASF/AMC pairs and .glb/.gltf assets")
 ringside_cli_test(error_inspect_not_gltf ARGS inspect|${CMAKE_SOURCE_DIR}/tests/data/not_gltf.glb EXIT 1
                   STDERR "not_gltf.glb:1:1: error: .*glTF")
 
@@ -113,6 +113,26 @@ ringside_cli_test(inspect_glb ARGS inspect|${OUT}/Boxing_Toes.glb
                   STDOUT "glb, [^)]*\\)[^a-z]+frames +3069 at 100 Hz.*joints +21 \\(\\+5 end sites\\).*1 \\(22 tracks\\).*root travel")
 ringside_cli_test(inspect_glb_json ARGS inspect|${OUT}/Boxing_Toes.glb|--json
                   STDOUT "\"animationCount\": 1.*\"frames\": 3069.*\"jointCount\": 21.*\"trackCount\": 22")
+# CMU's ASF/AMC takes (committed in assets_raw/cmu): told apart by content, in either order.
+set(CMU ${CMAKE_SOURCE_DIR}/assets_raw/cmu)
+ringside_cli_test(ingest_asf_amc ARGS ingest|${CMU}/13.asf|${CMU}/13_17.amc|-o|${OUT}/13_17.glb
+                  STDOUT "units asf = 0.0564444 m \\(given: the ASF's :units length 0.45.*wrote .*13_17.glb: 31 joints, 4840 frames at 120 Hz \\(40.325 s\\)"
+                  FILE ${OUT}/13_17.glb FIXTURE cli_glbs)
+ringside_cli_test(ingest_amc_asf_json ARGS ingest|${CMU}/13_18.amc|${CMU}/13.asf|-o|${OUT}/13_18.glb|--json|--rate|60
+                  STDOUT "\"frameRate\": 60.0.*\"format\": \"asf/amc\".*\"frames\": 3000.*\"skeletonSha256\": \"eb33390b"
+                  FILE ${OUT}/13_18.glb FIXTURE cli_glbs)
+ringside_cli_test(inspect_asf_amc ARGS inspect|${CMU}/13_17.amc|${CMU}/13.asf|--no-motion
+                  STDOUT "asf/amc, 3,855,764 bytes\\)[^a-z]+frames +4840 at 120 Hz, 40.325 s.*joints +31 \\(\\+7 end sites\\), 62 channels.*facing +12 left/right joint pairs")
+ringside_cli_test(error_asf_without_amc ARGS ingest|${CMU}/13.asf|-o|${OUT}/asf_only.glb EXIT 2 NO_FILE ${OUT}/asf_only.glb
+                  STDERR "13.asf: error: an ASF skeleton needs its AMC motion")
+ringside_cli_test(error_inspect_amc_without_asf ARGS inspect|${CMU}/13_17.amc EXIT 2
+                  STDERR "13_17.amc: error: an AMC motion needs its ASF skeleton")
+ringside_cli_test(error_two_asf ARGS ingest|${CMU}/13.asf|${CMU}/13.asf|-o|${OUT}/two.glb EXIT 2 NO_FILE ${OUT}/two.glb
+                  STDERR "are asf and asf: two files must be an ASF skeleton and its AMC motion")
+ringside_cli_test(error_three_inputs ARGS ingest|${CMU}/13.asf|${CMU}/13_17.amc|${CMU}/13_18.amc|-o|${OUT}/three.glb EXIT 2
+                  NO_FILE ${OUT}/three.glb)
+ringside_cli_test(error_amc_rate ARGS ingest|${CMU}/13.asf|${CMU}/13_17.amc|-o|${OUT}/rate.glb|--rate|0 EXIT 2
+                  NO_FILE ${OUT}/rate.glb STDERR "--rate")
 set_tests_properties(cli.ingest_Boxing_Toes PROPERTIES FIXTURES_SETUP "cli_glbs;bt_glb")
 set_tests_properties(cli.inspect_glb cli.inspect_glb_json PROPERTIES FIXTURES_REQUIRED bt_glb)
 

@@ -8,6 +8,10 @@ target_link_libraries(ringside_fuzz_smoke PRIVATE ringside_fuzz_targets)
 file(GLOB _bvh_seeds ${CMAKE_SOURCE_DIR}/tests/data/bvh/*.bvh)
 file(GLOB _xml_seeds ${CMAKE_SOURCE_DIR}/tests/data/xml/*.xml ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml)
 add_test(NAME fuzz.smoke_bvh COMMAND ringside_fuzz_smoke bvh 3000 ${_bvh_seeds})
+# seeds/asf: a hand-written figure, and 13.asf with the first frames of 13_17.amc (CMU data: "The data
+# used in this project was obtained from mocap.cs.cmu.edu", assets_raw/cmu/README.md). ASF, NUL, AMC.
+file(GLOB _asf_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asf/*)
+add_test(NAME fuzz.smoke_asf COMMAND ringside_fuzz_smoke asf 20000 ${_asf_seeds})
 add_test(NAME fuzz.smoke_xml COMMAND ringside_fuzz_smoke xml 400 ${_xml_seeds}
          ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
 add_test(NAME fuzz.smoke_gltf COMMAND ringside_fuzz_smoke gltf 300 ${RINGSIDE_TEST_OUT}/cli/good.glb)
@@ -32,7 +36,7 @@ ringside_finish_tests()
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
-  foreach(target bvh gltf xml bout mesh numbers)
+  foreach(target bvh asf gltf xml bout mesh numbers)
     add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
     target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
     # libFuzzer's main; the sanitizers come from RINGSIDE_SANITIZE, for the libraries as well.
@@ -47,11 +51,13 @@ if(RINGSIDE_BUILD_FUZZ)
   file(GLOB _seeds_xml ${CMAKE_SOURCE_DIR}/tests/data/xml/*.xml ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml
        ${CMAKE_SOURCE_DIR}/annotations/repertoire.xml ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
        ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
+  file(GLOB _seeds_asf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asf/*)
   set(_seeds_gltf ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
   set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
   file(GLOB _seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
   file(GLOB _seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/*)
   set(_runs_bvh 100000)
+  set(_runs_asf 60000)
   set(_runs_gltf 1500)
   set(_runs_xml 150000)
   set(_runs_bout 2500)
@@ -59,7 +65,7 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_runs_numbers 30000)
   set(_dict_gltf gltf)
   set(_dict_bout gltf)
-  foreach(target bvh gltf xml bout mesh numbers)
+  foreach(target bvh asf gltf xml bout mesh numbers)
     set(dict ${target})
     if(DEFINED _dict_${target})
       set(dict ${_dict_${target}})

@@ -13,13 +13,14 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: fuzz_smoke bvh|gltf|xml|bout|mesh|numbers ITERATIONS SEED_FILE...\n");
+    std::fprintf(stderr, "usage: fuzz_smoke bvh|asf|gltf|xml|bout|mesh|numbers ITERATIONS SEED_FILE...\n");
     return 2;
   }
   const std::string target = argv[1];
   const int iterations = std::atoi(argv[2]);
   using Target = void (*)(const std::uint8_t*, std::size_t);
   Target run = target == "bvh"    ? &ringside::fuzz::bvh
+               : target == "asf"  ? &ringside::fuzz::asf
                : target == "gltf" ? &ringside::fuzz::gltf
                : target == "bout" ? &ringside::fuzz::bout
                : target == "mesh" ? &ringside::fuzz::mesh

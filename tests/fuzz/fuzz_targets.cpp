@@ -14,6 +14,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/annotations/annotations.hpp"
+#include "ringside/mocap/asf_amc.hpp"
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/mocap/take_gltf.hpp"
@@ -33,6 +34,20 @@ void bvh(const std::uint8_t* data, std::size_t size) {
   opt.units.name = "cm";
   (void)ingest_bvh(parsed.value(), opt);
   (void)ingest_bvh(parsed.value(), {});
+}
+
+void asf(const std::uint8_t* data, std::size_t size) {
+  std::string_view text(reinterpret_cast<const char*>(data), size);
+  const size_t split = text.find('\0');
+  auto skeleton = parse_asf(text.substr(0, split), "fuzz.asf");
+  if (!skeleton || split == std::string_view::npos) return;
+  auto motion = parse_amc(text.substr(split + 1), "fuzz.amc", skeleton.value());
+  if (!motion) return;
+  IngestOptions opt;
+  (void)ingest_asf_amc(skeleton.value(), motion.value(), kDefaultAmcRate, opt);
+  opt.units = {1.0, "m"};  // given units: past unit checks into the conversion
+  opt.up = Axis::PosY;
+  (void)ingest_asf_amc(skeleton.value(), motion.value(), 30, opt);
 }
 
 void gltf(const std::uint8_t* data, std::size_t size) {

@@ -8,6 +8,8 @@
 
 namespace ringside::fuzz {
 void bvh(const std::uint8_t* data, std::size_t size);   // parse_bvh, then ingest_bvh when it parses
+// parse_asf on the bytes before the first NUL, parse_amc against it on those after, then ingest
+void asf(const std::uint8_t* data, std::size_t size);
 void gltf(const std::uint8_t* data, std::size_t size);  // read_take_gltf_memory
 void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + schema + readers
 void bout(const std::uint8_t* data, std::size_t size);  // assets::load_bout_memory, then an actor steps

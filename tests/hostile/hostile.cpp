@@ -176,6 +176,34 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 
 // A BVH hierarchy of `n` joints as siblings under the root (or a chain when `chain`), each with an
 // end site, and one motion frame.
+// An ASF skeleton: a root with `n` bones, all on the root (flat) or each on the last (a chain).
+std::string wide_asf(int n, bool chain) {
+  std::string s = ":version 1.10\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n"
+                  "  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
+  for (int i = 0; i < n; ++i)
+    s += "  begin\n    name b" + std::to_string(i) + "\n    direction " + (chain ? "1 0 0" : "0 1 0") +
+         "\n    length 1\n    axis 0 0 0 XYZ\n    dof rx\n  end\n";
+  s += ":hierarchy\n  begin\n";
+  if (chain) {
+    s += "    root b0\n";
+    for (int i = 1; i < n; ++i) s += "    b" + std::to_string(i - 1) + " b" + std::to_string(i) + "\n";
+  } else {
+    s += "    root";
+    for (int i = 0; i < n; ++i) s += " b" + std::to_string(i);
+    s += "\n";
+  }
+  return s + "  end\n";
+}
+// AMC frames for wide_asf(n): every bone's one value.
+std::string wide_amc(int n, int frames) {
+  std::string s = ":FULLY-SPECIFIED\n:DEGREES\n";
+  for (int f = 1; f <= frames; ++f) {
+    s += std::to_string(f) + "\nroot 0 0 0 0 0 0\n";
+    for (int i = 0; i < n; ++i) s += "b" + std::to_string(i) + " 1\n";
+  }
+  return s;
+}
+
 std::string wide_bvh(int n, bool comb) {
   std::string s = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
   for (int i = 0; i < n; ++i) {
@@ -357,6 +385,46 @@ std::vector<Case> cases() {
     spit(d / "in.bvh", good_bvh());
     return std::vector<std::string>{"ingest", "in.bvh", "-o", std::string(245, 'n') + ".glb"};
   }, 0, "", "", std::string(245, 'n') + ".glb"});
+
+  // ---- ASF/AMC ----------------------------------------------------------------------------------
+  add({"asf", "asf_1e5_bones", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(100000, false));
+    spit(d / "in.amc", wide_amc(0, 1));
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.asf", "bones \\(the limit", "out.glb", false, 15, 1024});
+  // A chain at the bone limit: no pass may recurse or go quadratic.
+  add({"asf", "asf_chain_4000_bones_at_limit", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(4000, true));
+    spit(d / "in.amc", wide_amc(4000, 3));
+    return std::vector<std::string>{"ingest", "in.amc", "in.asf", "-o", "out.glb", "--units", "cm"};
+  }, 0, "", "", "out.glb", false, 20, 1024});
+  add({"asf", "amc_frame_number_overflow", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(2, false));
+    spit(d / "in.amc", ":DEGREES\n99999999999999999999\nroot 0 0 0 0 0 0\nb0 1\nb1 1\n");
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.amc:2:1", "frame number out of range", "out.glb"});
+  add({"asf", "amc_truncated_in_a_frame", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(2, false));
+    std::string amc = wide_amc(2, 50);
+    spit(d / "in.amc", amc.substr(0, amc.size() - 5));
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.amc:", "frame 50 does not give bone 'b1'", "out.glb"});
+  add({"asf", "asf_hierarchy_cycle", [](const fs::path& d) {
+    std::string asf = wide_asf(3, false);
+    asf = replace_all(asf, "    root b0 b1 b2\n", "    root b0\n    b1 b2\n    b2 b1\n");
+    spit(d / "in.asf", asf);
+    spit(d / "in.amc", wide_amc(3, 1));
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.asf:", "placed twice|not reached from the root", "out.glb"});
+  add({"asf", "asf_without_its_amc", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(2, false));
+    return std::vector<std::string>{"ingest", "in.asf", "-o", "out.glb"};
+  }, 2, "", "needs its AMC motion", "out.glb"});
+  add({"asf", "amc_against_another_skeleton", [](const fs::path& d) {
+    spit(d / "in.asf", wide_asf(2, false));
+    spit(d / "in.amc", wide_amc(3, 2));
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.amc:7:1", "unknown bone 'b2'", "out.glb"});
 
   // ---- unbounded time and memory ------------------------------------------------------------------
   add({"limits", "bvh_declares_1e8_frames", [](const fs::path& d) {

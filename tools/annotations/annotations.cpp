@@ -63,6 +63,8 @@ ManifestTake read_manifest_take(const xmlNode* n) {
   t.sha256 = xml_attr(n, "sha256");
   t.package = xml_attr(n, "package");
   t.format = xml_attr(n, "format");
+  t.skeleton = xml_attr(n, "skeleton");
+  t.skeleton_sha256 = xml_attr(n, "skeletonSha256");
   t.line = xml_line(n);
   for (auto* fr : xml_children(n, "frameRate")) {
     t.frame_rate = to_double(xml_attr(fr, "hz"));
@@ -93,9 +95,9 @@ Manifest read_manifest(const XmlDocument& doc) {
   for (auto* t : xml_children(doc.root(), "take")) {
     m.takes.push_back(read_manifest_take(t));
     // A relative path is relative to the manifest's folder (project-made takes live beside it).
-    auto& path = m.takes.back().path;
-    if (!path.empty() && std::filesystem::path(path).is_relative())
-      path = (std::filesystem::path(doc.path()).parent_path() / path).lexically_normal().string();
+    for (auto* path : {&m.takes.back().path, &m.takes.back().skeleton})
+      if (!path->empty() && std::filesystem::path(*path).is_relative())
+        *path = (std::filesystem::path(doc.path()).parent_path() / *path).lexically_normal().string();
   }
   return m;
 }
@@ -113,14 +115,18 @@ std::vector<std::string> take_roots(const std::string& manifest_path) {
   return roots;
 }
 
-std::string take_path_problem(const ManifestTake& t, const std::string& manifest_path) {
-  namespace fs = std::filesystem;
-  std::string ext = fs::path(t.path).extension().string();
+namespace {
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".bvh") return "take '" + t.id + "': " + t.path + " is not a BVH file (a take's path must end in .bvh)";
+  return ext;
+}
+
+std::string outside_roots_problem(const ManifestTake& t, const std::string& path, const std::string& manifest_path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path real = fs::weakly_canonical(t.path, ec);
-  if (ec) return "take '" + t.id + "': cannot resolve " + t.path;
+  const fs::path real = fs::weakly_canonical(path, ec);
+  if (ec) return "take '" + t.id + "': cannot resolve " + path;
   std::string tried;
   for (const auto& root : take_roots(manifest_path)) {
     const fs::path r = fs::weakly_canonical(root, ec);
@@ -129,8 +135,21 @@ std::string take_path_problem(const ManifestTake& t, const std::string& manifest
     if (!rel.empty() && *rel.begin() != ".." && rel.is_relative()) return {};
     tried += (tried.empty() ? "" : ", ") + r.string();
   }
-  return "take '" + t.id + "': " + t.path + " is outside the folders takes may come from (" + tried +
+  return "take '" + t.id + "': " + path + " is outside the folders takes may come from (" + tried +
          "; add one to RINGSIDE_TAKE_ROOTS, separated by ':')";
+}
+}  // namespace
+
+std::string take_path_problem(const ManifestTake& t, const std::string& manifest_path) {
+  if (t.format == "asf") {
+    if (lower_extension(t.path) != ".amc") return "take '" + t.id + "': " + t.path + " is not an AMC motion (an asf take's path must end in .amc)";
+    if (t.skeleton.empty()) return "take '" + t.id + "': an asf take names its ASF skeleton (attribute skeleton)";
+    if (lower_extension(t.skeleton) != ".asf") return "take '" + t.id + "': " + t.skeleton + " is not an ASF skeleton (skeleton must end in .asf)";
+    if (auto why = outside_roots_problem(t, t.skeleton, manifest_path); !why.empty()) return why;
+  } else if (lower_extension(t.path) != ".bvh") {
+    return "take '" + t.id + "': " + t.path + " is not a BVH file (a take's path must end in .bvh)";
+  }
+  return outside_roots_problem(t, t.path, manifest_path);
 }
 
 Result<Manifest> load_manifest(const std::string& path) {

@@ -46,16 +46,21 @@ struct Linter {
 
   // Hashes (once per path) and compares with the manifest.
   void check_take_file(const ManifestTake& t, int line, const char* attr) {
+    check_file(t, t.path, t.sha256, line, attr);
+    if (!t.skeleton.empty()) check_file(t, t.skeleton, t.skeleton_sha256, line, "skeletonSha256");
+  }
+  void check_file(const ManifestTake& t, const std::string& path, const std::string& sha256, int line, const char* attr) {
     static std::map<std::string, std::string> cache;  // path -> sha256 (lint is single-threaded)
-    auto it = cache.find(t.path);
+    auto it = cache.find(path);
     if (it == cache.end()) {
-      auto f = MappedFile::open(t.path);
-      it = cache.emplace(t.path, f ? sha256_hex(f->bytes()) : std::string()).first;
+      auto f = MappedFile::open(path);
+      it = cache.emplace(path, f ? sha256_hex(f->bytes()) : std::string()).first;
     }
+    const std::string from = t.package.empty() ? "committed in the repository" : "Debian package " + t.package;
     if (it->second.empty())
-      error(line, "take-missing", "take '" + t.id + "': " + t.path + " is not installed (Debian package " + t.package + ")", attr);
-    else if (it->second != t.sha256)
-      error(line, "take-hash", "take '" + t.id + "': " + t.path + " has sha256 " + it->second + ", the manifest says " + t.sha256, attr);
+      error(line, "take-missing", "take '" + t.id + "': " + path + " is not installed (" + from + ")", attr);
+    else if (it->second != sha256)
+      error(line, "take-hash", "take '" + t.id + "': " + path + " has sha256 " + it->second + ", the manifest says " + sha256, attr);
   }
 
   void manifest() {

@@ -1,5 +1,6 @@
 // BVH -> Take conversion. Detection rules and conventions are documented in docs/ingest.md.
 #include "ringside/mocap/ingest.hpp"
+#include "ringside/mocap/asf_amc.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -710,7 +711,7 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
   if (options.units.metres_per_unit) {
     rep.metres_per_unit = *options.units.metres_per_unit;
     rep.unit_name = options.units.name;
-    rep.units_evidence = "given with --units";
+    rep.units_evidence = options.units_evidence.empty() ? "given with --units" : options.units_evidence;
   } else if (auto st = detect_units(bvh, rest_height, rest_degenerate, rep); !st) {
     return st.error();
   }
@@ -742,6 +743,35 @@ Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, Ingest
   take.animations.push_back(std::move(anim));
   take.extras["ringside"] = take_extras(bvh, options, take, rep, translations);
   if (report_out) *report_out = std::move(rep);
+  return take;
+}
+
+Result<Take> ingest_asf_amc(const AsfSkeleton& skeleton, const AmcMotion& motion, double frame_rate,
+                            const IngestOptions& options, IngestReport* report, const std::string& skeleton_sha256) {
+  auto bvh = asf_amc_to_bvh(skeleton, motion, frame_rate);
+  if (!bvh) return bvh.error();
+  IngestOptions o = options;
+  if (o.name.empty()) o.name = std::filesystem::path(motion.path).stem().string();
+  if (!o.units.metres_per_unit) {
+    o.units.metres_per_unit = skeleton.metres_per_unit();
+    o.units.name = "asf";
+    o.units_evidence = "the ASF's :units length " + format_number(skeleton.length, "%g") + ": 1 unit = 1/" +
+                       format_number(skeleton.length, "%g") + " inch";
+  }
+  auto take = ingest_bvh(bvh.value(), o, report);
+  if (!take) return take.error();
+  auto& source = take->extras["ringside"]["source"];
+  source = {{"path", motion.path},
+            {"format", "asf/amc"},
+            {"skeleton", skeleton.path},
+            {"frames", motion.frame_count},
+            {"firstFrameNumber", motion.first_frame_number},
+            {"frameTime", bvh->frame_time},
+            {"frameRateGiven", frame_rate},
+            {"channels", motion.channel_count},
+            {"angles", motion.degrees ? "degrees" : "radians"}};
+  if (!options.source_sha256.empty()) source["sha256"] = options.source_sha256;
+  if (!skeleton_sha256.empty()) source["skeletonSha256"] = skeleton_sha256;
   return take;
 }
 

@@ -14,6 +14,17 @@ const std::pair<const char*, const char*> kPrefixes[] = {{"Left", "Right"}, {"le
 const std::pair<const char*, const char*> kSuffixes[] = {{"_L", "_R"}, {"_l", "_r"}, {".L", ".R"}, {".l", ".r"},
                                                          {"Left", "Right"}, {"_left", "_right"}};
 
+// The Acclaim/CMU spelling: a lower-case l or r glued to the bone's name ("lfemur", "rhumerus").
+// Only these bone names, so that "leg" or "root" are not read as sides.
+const char* const kAcclaimBones[] = {"hipjoint", "femur", "tibia", "foot", "toes", "clavicle", "humerus",
+                                     "radius", "wrist", "hand", "fingers", "thumb"};
+bool acclaim_side(const std::string& name, std::string& key) {
+  if (name.size() < 2 || (name[0] != 'l' && name[0] != 'r')) return false;
+  for (const char* b : kAcclaimBones)
+    if (name.compare(1, std::string::npos, b) == 0) { key = name.substr(1); return true; }
+  return false;
+}
+
 bool starts(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
 bool ends(const std::string& s, const char* x) {
   size_t n = std::strlen(x);
@@ -34,6 +45,7 @@ int side_of(const std::string& name, std::string& key) {
     key = name.substr(1);
     return name[0] == 'L' ? 1 : -1;
   }
+  if (acclaim_side(name, key)) return name[0] == 'l' ? 1 : -1;
   return 0;
 }
 
@@ -48,6 +60,8 @@ std::string mirror_name(const std::string& name) {
   }
   if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && std::isupper(static_cast<unsigned char>(name[1])))
     return (name[0] == 'L' ? "R" : "L") + name.substr(1);
+  std::string key;
+  if (acclaim_side(name, key)) return (name[0] == 'l' ? "r" : "l") + key;
   return name;
 }
 

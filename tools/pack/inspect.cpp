@@ -10,6 +10,7 @@
 #include <set>
 
 #include "ringside/mocap/bvh.hpp"
+#include "ringside/mocap/take_files.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/infra/format.hpp"
 #include "ringside/pack/pack.hpp"
@@ -132,7 +133,7 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
   if (format == Format::Unknown) {
     std::string start = b.substr(0, b.find('\n') == std::string::npos ? 24 : std::min<size_t>(24, b.find('\n')));
     return Error::input(path, 0, 0, "not a BVH or glTF file" + (start.empty() ? std::string(" (it is empty)") : " (it begins '" + start + "')") +
-                                        "; inspect reads .bvh takes and .glb/.gltf assets");
+                                        "; inspect reads .bvh takes, ASF/AMC pairs and .glb/.gltf assets");
   }
   const bool is_glb = b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
   if (format != Format::Bvh) {
@@ -191,6 +192,34 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
   return s;
 }
 
+Result<Summary> inspect_files(const std::vector<std::string>& paths, const InspectOptions& options) {
+  if (paths.size() == 1) {
+    // A lone ASF or AMC: ingest_take_files says which half is missing.
+    auto head = MappedFile::open(paths[0]);
+    const auto f = head ? detect_mocap_format(head->bytes()) : MocapFormat::Unknown;
+    if (f != MocapFormat::Asf && f != MocapFormat::Amc) return inspect_file(paths[0], options);
+  }
+  if (paths.empty() || paths.size() > 2) return Error::usage("inspect reads one file, or an ASF skeleton and its AMC motion");
+  TakeFileOptions to;
+  to.ingest = options.bvh;
+  to.amc_rate = options.amc_rate;
+  Summary s;
+  auto take = ingest_take_files(paths, to, &s.ingest);
+  if (!take) return take.error();
+  const auto& source = take->extras["ringside"]["source"];
+  s.path = source.value("skeleton", paths[0]) + " + " + source.value("path", paths[1]);
+  s.format = "asf/amc";
+  for (const auto& p : paths) {
+    std::error_code ec;
+    const auto n = std::filesystem::file_size(p, ec);
+    if (!ec) s.file_bytes += static_cast<std::int64_t>(n);
+  }
+  s.channel_count = source.value("channels", 0);
+  summarise_take(take.value(), s);
+  if (options.motion) measure_motion(take.value(), s);
+  return s;
+}
+
 std::string to_text(const Summary& s) {
   std::string o;
   o += s.path + " (" + s.format + ", " + thousands(s.file_bytes) + " bytes";
@@ -227,10 +256,10 @@ std::string to_text(const Summary& s) {
     o += "\n";
   }
   o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
-  if (s.format == "bvh") o += ", " + std::to_string(s.channel_count) + " channels";
+  if (s.from_mocap()) o += ", " + std::to_string(s.channel_count) + " channels";
   o += "\n";
   o += "  height       " + f("%.3f", s.standing_height_m) + " m (rest pose)\n";
-  if (s.format == "bvh") {
+  if (s.from_mocap()) {
     o += std::string("  up axis      ") + to_string(s.ingest.up) + (s.ingest.up_detected ? " (detected: " : " (") +
          s.ingest.up_evidence + ")\n";
     o += "  units        " + s.ingest.unit_name + " = " + f("%.6g", s.ingest.metres_per_unit) + " m" +
@@ -306,7 +335,7 @@ nlohmann::json to_json(const Summary& s) {
   j["totalDuration"] = total;  // seconds, over every animation
   j["trackCount"] = tracks;
   j["animations"] = std::move(anims);
-  if (s.format == "bvh") {
+  if (s.from_mocap()) {
     j["channelCount"] = s.channel_count;
     j["upAxis"] = {{"axis", to_string(s.ingest.up)}, {"detected", s.ingest.up_detected}, {"evidence", s.ingest.up_evidence}};
     j["units"] = {{"name", s.ingest.unit_name},

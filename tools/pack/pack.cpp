@@ -18,6 +18,7 @@
 #include "ringside/mocap/pose.hpp"
 #include "ringside/motion/segment.hpp"
 #include "ringside/motion/simplify.hpp"
+#include "ringside/mocap/take_files.hpp"
 #include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::pipeline {
@@ -94,15 +95,17 @@ Result<LintedRepertoire> lint_repertoire(const PackOptions& o, PackReport& rep) 
 
 // Ingests one take and cleans it as the manifest says (docs/clean.md).
 Result<Take> ingest_and_clean(const ManifestTake& mt, const Repertoire& repertoire, PackReport& rep) {
-  auto file = MappedFile::open(mt.path);
-  if (!file) return file.error();
-  rep.input_bytes += file->bytes().size();
-  auto bvh = parse_bvh(file->bytes(), mt.path);
-  if (!bvh) return bvh.error();
-  IngestOptions io;
-  io.source_sha256 = sha256_hex(file->bytes());
+  std::vector<std::string> files{mt.path};
+  if (mt.format == "asf") files.insert(files.begin(), mt.skeleton);
+  for (const auto& f : files) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(f, ec);
+    if (!ec) rep.input_bytes += bytes;
+  }
+  TakeFileOptions to;
+  if (mt.format == "asf" && mt.frame_rate > 0) to.amc_rate = mt.frame_rate;  // the manifest says what AMC does not
   IngestReport ir;
-  auto take = ingest_bvh(bvh.value(), io, &ir);
+  auto take = ingest_take_files(files, to, &ir);
   if (!take) return at_path(take.error(), mt.path);
   for (auto& w : ir.warnings) rep.warnings.push_back(w);
   rep.takes.push_back(mt.id);

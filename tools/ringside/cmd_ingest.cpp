@@ -1,4 +1,5 @@
 // ringside ingest IN.bvh -o take.glb [--up ...] [--units ...] [--name ...]
+// ringside ingest SKELETON.asf MOTION.amc -o take.glb [--rate 120] [...]
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "ringside/infra/file_io.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/pack/inspect.hpp"
+#include "ringside/mocap/take_files.hpp"
 #include "ringside/mocap/take_gltf.hpp"
 
 namespace ringside::cli {
@@ -16,12 +18,17 @@ namespace ringside::cli {
 namespace {
 
 struct IngestArgs {
+  std::vector<std::string> inputs;
   std::string input, output, up = "auto", units = "auto", facing = "auto", name;
+  double rate = pipeline::kDefaultAmcRate;
   bool json = false, quiet = false, strict = false, timing = false;
 };
 
-int run_ingest(const IngestArgs& a) {
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
+int run_ingest(IngestArgs a) {
+  if (a.inputs.size() > 2) return report(Error::usage("expected a BVH file, or an ASF skeleton and its AMC motion"));
+  const std::string_view second = a.inputs.size() > 1 ? std::string_view(a.inputs[1]) : std::string_view();
+  if (auto st = pipeline::check_output(a.output, {a.inputs[0], second}); !st) return report(st.error());
+  a.input = a.inputs[0];
   using namespace ringside::pipeline;
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
@@ -36,30 +43,45 @@ int run_ingest(const IngestArgs& a) {
   if (!up) return report(up.error());
   auto units = parse_units(a.units);
   if (!units) return report(units.error());
-  auto file = MappedFile::open(a.input);
-  if (!file) return report(file.error());
-  const std::string_view text = file->bytes();
-  // Hash on the second core while the first parses: both are about as long.
-  std::string sha;
-  std::thread hasher([&] { sha = sha256_hex(text); });
-  auto bvh = parse_bvh(text, a.input, {.strict = a.strict});
-  lap("parse");
-  hasher.join();
-  lap("hash");
-  if (!bvh) return report(bvh.error());
-  const int frame_count = bvh->frame_count;
-
   IngestOptions opt;
   opt.up = up.value();
   opt.units = units.value();
   opt.auto_facing = a.facing == "auto";
   opt.name = a.name;
-  opt.source_sha256 = sha;
   IngestReport rep;
-  auto take = ingest_bvh(bvh.value(), opt, &rep);
+  int frame_count = 0;
+  Result<Take> take = Error::usage("no input");
+  const auto format = [&] {
+    auto f = MappedFile::open(a.input);
+    return f ? detect_mocap_format(f->bytes()) : MocapFormat::Unknown;
+  }();
+  // One file that is not ASF or AMC goes to the BVH reader, whose errors say what is wrong in it.
+  if (a.inputs.size() == 1 && format != MocapFormat::Asf && format != MocapFormat::Amc) {
+    auto file = MappedFile::open(a.input);
+    if (!file) return report(file.error());
+    const std::string_view text = file->bytes();
+    // Hash on the second core while the first parses: both are about as long.
+    std::string sha;
+    std::thread hasher([&] { sha = sha256_hex(text); });
+    auto bvh = parse_bvh(text, a.input, {.strict = a.strict});
+    lap("parse");
+    hasher.join();
+    lap("hash");
+    if (!bvh) return report(bvh.error());
+    frame_count = bvh->frame_count;
+    opt.source_sha256 = sha;
+    take = ingest_bvh(bvh.value(), opt, &rep);
+  } else {
+    // ASF/AMC (or a usage error naming what is missing).
+    TakeFileOptions to;
+    to.ingest = opt;
+    to.amc_rate = a.rate;
+    to.strict = a.strict;
+    take = ingest_take_files(a.inputs, to, &rep);
+    if (take) frame_count = take->extras["ringside"]["source"].value("frames", 0);
+  }
   if (!take) return report(take.error());
   lap("convert");
-  bvh = BvhFile{};  // give the motion's memory back
   for (const auto& w : rep.warnings) report(w);
 
   if (auto st = write_take_glb(take.value(), a.output); !st) return report(st.error());
@@ -98,8 +120,13 @@ int run_ingest(const IngestArgs& a) {
 
 void add_ingest(CLI::App& app, int& exit) {
   auto args = std::make_shared<IngestArgs>();
-  auto* cmd = app.add_subcommand("ingest", "Convert a BVH take to a Y-up, metre-scaled glTF take (take.glb)");
-  cmd->add_option("input", args->input, "BVH file to read")->required();
+  auto* cmd = app.add_subcommand("ingest", "Convert a BVH take, or an ASF skeleton and its AMC motion, to a Y-up, metre-scaled glTF take (take.glb)");
+  cmd->add_option("input", args->inputs, "BVH file, or ASF skeleton and AMC motion (either order; told apart by content)")
+      ->required()
+      ->expected(1, 2);
+  cmd->add_option("--rate", args->rate, "AMC frame rate in Hz (AMC files do not store one)")
+      ->check(CLI::Range(0.1, 100000.0))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "glTF binary to write (written atomically)")->required();
   cmd->add_option("--up", args->up, "the file's up axis: auto|x|y|z|-x|-y|-z")->capture_default_str();
   cmd->add_option("--units", args->units, "file units: auto|m|cm|mm|in|ft|cmu|<metres per unit>")->capture_default_str();
@@ -112,7 +139,8 @@ void add_ingest(CLI::App& app, int& exit) {
   cmd->add_flag("--timing", args->timing, "print the time each stage took to stderr");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but warnings and errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
-              "Example: ringside ingest /usr/share/assimp/models/BVH/Boxing_Toes.bvh -o build/take.glb");
+              "Example: ringside ingest /usr/share/assimp/models/BVH/Boxing_Toes.bvh -o build/take.glb\n"
+              "Example: ringside ingest assets_raw/cmu/13.asf assets_raw/cmu/13_17.amc -o build/13_17.glb");
   cmd->callback([args, &exit] { exit = run_ingest(*args); });
 }
 

@@ -26,6 +26,8 @@ struct CleanSpec {
 
 struct ManifestTake {
   std::string id, path, sha256, package, format;
+  // format "asf": `path` is the AMC motion and `skeleton` its ASF skeleton (both resolved like path).
+  std::string skeleton, skeleton_sha256;
   double frame_rate = 0;
   int frames = 0;
   int line = 0;
@@ -44,7 +46,8 @@ ManifestTake read_manifest_take(const xmlNode* take);
 // Folders a manifest's takes may come from: the manifest's own folder, Debian's assimp test models
 // (/usr/share/assimp/models), and those in $RINGSIDE_TAKE_ROOTS (':'-separated).
 std::vector<std::string> take_roots(const std::string& manifest_path);
-// Why `t`'s path may not be read ("" when it may): it must name a .bvh file inside one of the
+// Why `t`'s path may not be read ("" when it may): it must name a .bvh file (format bvh) or an
+// .amc motion with its .asf skeleton (format asf) inside one of the
 // take_roots, links resolved. Checked by lint (rule take-path) and by load_manifest, so a manifest
 // can never make a command read, hash or echo a file it was not meant to.
 std::string take_path_problem(const ManifestTake& t, const std::string& manifest_path);

@@ -33,6 +33,7 @@ struct IngestOptions {
   bool auto_facing = true;         // rotate by a multiple of 90 deg about +Y so the rest pose faces +Z
   std::string name;                // animation name; default: the file's stem
   std::string source_sha256;       // stored in extras when given
+  std::string units_evidence;      // why the given units hold (default: "given with --units")
 };
 
 struct IngestReport {
@@ -71,5 +72,16 @@ inline constexpr double kMinHumanHeight = 1.2;
 inline constexpr double kMaxHumanHeight = 2.3;
 
 Result<Take> ingest_bvh(const BvhFile& bvh, const IngestOptions& options, IngestReport* report = nullptr);
+
+struct AsfSkeleton;
+struct AmcMotion;
+// ASF/AMC -> Take, through asf_amc_to_bvh and the same conversion: a take of the same shape (motion
+// root, units, facing, report, extras) as a BVH one. Units, when not given, are the ASF's own
+// (`:units length`); the animation is named after the AMC file; extras.ringside.source names both
+// files. `frame_rate` in Hz: AMC files do not store one (CMU captures at 120 Hz).
+inline constexpr double kDefaultAmcRate = 120;
+Result<Take> ingest_asf_amc(const AsfSkeleton& skeleton, const AmcMotion& motion, double frame_rate,
+                            const IngestOptions& options, IngestReport* report = nullptr,
+                            const std::string& skeleton_sha256 = {});
 
 }  // namespace ringside::pipeline

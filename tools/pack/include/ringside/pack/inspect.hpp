@@ -51,28 +51,33 @@ struct MeshSummary {
 
 struct Summary {
   std::string path;
-  std::string format;          // "bvh", "glb" or "gltf"
+  std::string format;          // "bvh", "asf/amc", "glb" or "gltf"
   std::int64_t file_bytes = 0;
   std::int64_t json_bytes = 0; // GLB chunks
   std::int64_t bin_bytes = 0;
   std::vector<JointSummary> joints;   // joints and end sites, depth-first
   int joint_count = 0;
   int end_site_count = 0;
-  int channel_count = 0;       // BVH
+  int channel_count = 0;       // BVH, ASF/AMC (values per frame)
   double frame_rate = 0;
   double standing_height_m = 0;
   std::vector<AnimationSummary> animations;
-  IngestReport ingest;         // BVH: what ingest would choose
+  IngestReport ingest;         // BVH, ASF/AMC: what ingest would choose
+  bool from_mocap() const { return format == "bvh" || format == "asf/amc"; }
   nlohmann::json extras;       // glTF root extras
   MeshSummary mesh;
 };
 
 struct InspectOptions {
-  IngestOptions bvh;           // how to read a BVH's axes and units
+  IngestOptions bvh;           // how to read a BVH's (or an ASF/AMC pair's) axes and units
+  double amc_rate = kDefaultAmcRate;  // Hz, for AMC motion
   bool motion = true;          // measure jitter and foot sliding of every animation
 };
 
 Result<Summary> inspect_file(const std::string& path, const InspectOptions& options = {});
+// One file as inspect_file, or an ASF skeleton and its AMC motion (either order; format "asf/amc",
+// read with options.bvh and options.amc_rate).
+Result<Summary> inspect_files(const std::vector<std::string>& paths, const InspectOptions& options = {});
 std::string to_text(const Summary& s);
 nlohmann::json to_json(const Summary& s);
 
