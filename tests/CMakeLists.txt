@@ -150,6 +150,7 @@ ringside_library_tests(mocap REAL_LINK ringside::infra ringside::mesh ringside::
 ringside_library_tests(annotations LINK ringside::infra)
 ringside_library_tests(pictures REAL_LINK ringside::mocap ringside::motion)
 ringside_library_tests(motion REAL_LINK ringside::annotations ringside::infra ringside::mesh ringside::anim ringside_test_support)
+ringside_library_tests(retarget LINK glm::glm REAL_LINK ringside::annotations ringside::motion ringside::infra ringside::mocap)
 ringside_library_tests(rig REAL_LINK ringside::mocap ringside::mesh ringside::motion ringside::infra glm::glm)
 ringside_library_tests(pack REAL_LINK ringside::rig ringside::mesh ringside::infra ringside::mocap glm::glm)
 ringside_library_tests(simreport)

@@ -1,7 +1,7 @@
 # The offline pipeline, one library per stage over plain structs (ringside/mocap/take.hpp). Each has
 # its own include root (STAGE/include/ringside/STAGE) and links its third-party dependencies
 # PRIVATE unless its headers expose them; dependencies point one way (docs/index.md, "Layout"):
-#   infra <- mesh <- mocap <- annotations, pictures <- motion <- rig <- pack
+#   infra <- mesh <- mocap <- annotations, pictures <- motion <- rig <- pack, and motion <- retarget
 # and simreport (the sim command's reports) over the runtime only.
 find_package(LibXml2 REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
@@ -75,6 +75,14 @@ target_link_libraries(ringside_rig PUBLIC ringside::core ringside::infra ringsid
   PRIVATE ringside::tinygltf draco::draco_static)
 add_library(ringside::rig ALIAS ringside_rig)
 
+# Retargeting between performers: a clip of one skeleton played on another (body roles, world-aligned
+# rotations, scaled root, foot locking and impact IK by the runtime's two-bone solver), measured.
+add_library(ringside_retarget STATIC retarget/retarget.cpp)
+ringside_stage_headers(ringside_retarget retarget)
+target_link_libraries(ringside_retarget PUBLIC ringside::core ringside::mocap
+  PRIVATE ringside::motion ringside::anim glm::glm nlohmann_json::nlohmann_json)
+add_library(ringside::retarget ALIAS ringside_retarget)
+
 # The bout asset: pack (composing every stage), inspect, replay.
 add_library(ringside_pack STATIC pack/pack.cpp pack/inspect.cpp pack/replay.cpp)
 ringside_stage_headers(ringside_pack pack)
@@ -86,7 +94,7 @@ add_library(ringside::pack ALIAS ringside_pack)
 # sources include the stages' headers).
 add_library(ringside_pipeline INTERFACE)
 target_link_libraries(ringside_pipeline INTERFACE ringside::infra ringside::mesh ringside::mocap ringside::annotations
-  ringside::pictures ringside::motion ringside::rig ringside::pack)
+  ringside::pictures ringside::motion ringside::retarget ringside::rig ringside::pack)
 add_library(ringside::pipeline ALIAS ringside_pipeline)
 
 # `ringside sim`'s reports over the runtime: profile and tree XML to the runtime's structs, a bout's
@@ -98,7 +106,7 @@ target_link_libraries(ringside_simreport PUBLIC ringside::core ringside::sim rin
 add_library(ringside::simreport ALIAS ringside_simreport)
 
 set(RINGSIDE_PIPELINE_LIBRARIES ringside_infra ringside_mesh ringside_mocap ringside_annotations ringside_pictures
-  ringside_motion ringside_rig ringside_pack ringside_simreport)
+  ringside_motion ringside_retarget ringside_rig ringside_pack ringside_simreport)
 # The include half of the layer rule for the stages too: a stage includes only the headers of the
 # stages (and runtime libraries) it links.
 ringside_check_layer_includes(${RINGSIDE_PIPELINE_LIBRARIES})
