@@ -222,8 +222,8 @@ TEST(Retarget, LongerLegsOfOtherProportionsKeepFeetPlanted) {
   const auto& m = held.clips[0];
   std::printf("legs %.3fx: foot slide source %.2f mm, unlocked %.2f mm, locked %.2f mm; knee flips %d\n", m.leg_scale,
               m.source_foot_slide_m * 1000, loose.clips[0].max_foot_slide_m * 1000, m.max_foot_slide_m * 1000, m.knee_flips);
-  // Leg length: the root's rest height above the feet's lowest point (the toes, 2 cm up).
-  EXPECT_NEAR(m.leg_scale, (synthetic::hips_height(tall) - 0.02) / (synthetic::hips_height(s) - 0.02), 1e-6);
+  // Leg length: the hip joints' rest height (5 cm under the root) above the feet's lowest point (the toes, 2 cm up).
+  EXPECT_NEAR(m.leg_scale, (synthetic::hips_height(tall) - 0.07) / (synthetic::hips_height(s) - 0.07), 1e-6);
   EXPECT_EQ(m.contacts, 2);
   EXPECT_LT(m.source_foot_slide_m, 1e-3);
   EXPECT_GT(loose.clips[0].max_foot_slide_m, 0.01);  // the proportions alone make the feet slide...

@@ -31,9 +31,14 @@ struct Skeleton {
   const Take* take = nullptr;
   BodyRoles roles;
   Pose rest_local, rest_world;
-  double leg_length = 0;       // rest height of the root above the feet's lowest point
+  double leg_length = 0;       // rest height of the pelvis centre (between the hips) above the feet's lowest point
   double arm_length[2] = {0, 0};
 };
+
+// Where the legs leave the body: the midpoint of the two hip joints (the legs' upper joints).
+glm::dvec3 pelvis_centre(const BodyRoles& roles, const std::vector<LocalTransform>& world) {
+  return (world[roles.legs[0].upper].translation + world[roles.legs[1].upper].translation) * 0.5;
+}
 
 Result<Skeleton> skeleton_of(const Take& take, const std::string& which) {
   auto roles = find_body_roles(take);
@@ -47,10 +52,11 @@ Result<Skeleton> skeleton_of(const Take& take, const std::string& which) {
   s.roles = std::move(roles).value();
   rest_local_pose(take, s.rest_local);
   local_to_world(take, s.rest_local, s.rest_world);
-  double floor = s.rest_world[s.roles.spine.front()].translation.y;
+  const double pelvis = pelvis_centre(s.roles, s.rest_world).y;
+  double floor = pelvis;
   for (const auto& leg : s.roles.legs)
     for (int n : leg.chain) floor = std::min(floor, s.rest_world[n].translation.y);
-  s.leg_length = s.rest_world[s.roles.spine.front()].translation.y - floor;
+  s.leg_length = pelvis - floor;
   for (int a = 0; a < 2; ++a) {
     const Limb& l = s.roles.arms[a];
     s.arm_length[a] = glm::distance(s.rest_world[l.upper].translation, s.rest_world[l.middle].translation) +
@@ -256,15 +262,16 @@ void put(Track& t, size_t k, const glm::dquat& q) {
 glm::dquat get(const Track& t, size_t k) { return glm::dquat(t.values[k * 4 + 3], t.values[k * 4], t.values[k * 4 + 1], t.values[k * 4 + 2]); }
 
 // The transfer itself, frame by frame: paired joints take the source's world rotation away from
-// its rest applied to their aligned rest; the others keep their rest rotation; the root's position
-// is the source's scaled by the legs about the floor and the clip's start.
+// its rest applied to their aligned rest; the others keep their rest rotation; the root is placed
+// so that the pelvis centre (between the hips) follows the source's, scaled by the legs about the
+// floor and the clip's start.
 Animation transfer(const Skeleton& src, const Skeleton& tgt, const Pairing& p, const Frames& sf, double leg_scale, const Animation& clip) {
   const Take& target = *tgt.take;
   const size_t n = target.nodes.size(), frames = sf.size();
   const auto align = rest_alignment(src, tgt, p);
-  const int root_t = tgt.roles.spine.front(), root_s = src.roles.spine.front();
+  const int root_t = tgt.roles.spine.front();
   const double floor = clip_floor(src, sf);
-  const glm::dvec3 start = sf.world[0][root_s].translation;
+  const glm::dvec3 start = pelvis_centre(src.roles, sf.world[0]);
   Animation out;
   out.name = clip.name;
   std::vector<float> times(frames);
@@ -288,15 +295,15 @@ Animation transfer(const Skeleton& src, const Skeleton& tgt, const Pairing& p, c
       else
         w[j].rotation = up.rotation * tgt.rest_local[j].rotation;
       if (track_of[j] >= 0) put(out.tracks[track_of[j]], k, glm::conjugate(up.rotation) * w[j].rotation);
-      if (static_cast<int>(j) == root_t) {
-        const glm::dvec3 at = ws[root_s].translation;
-        w[j].translation = {start.x + leg_scale * (at.x - start.x), floor + leg_scale * (at.y - floor), start.z + leg_scale * (at.z - start.z)};
-        const glm::dvec3 local = glm::conjugate(up.rotation) * (w[j].translation - up.translation);
-        for (int c = 0; c < 3; ++c) root_track.values[k * 3 + c] = static_cast<float>(local[c]);
-      } else {
-        w[j].translation = up.translation + up.rotation * tgt.rest_local[j].translation;
-      }
+      // The root at the origin for now: placed below once the pelvis centre is known.
+      w[j].translation = static_cast<int>(j) == root_t ? glm::dvec3(0.0) : up.translation + up.rotation * tgt.rest_local[j].translation;
     }
+    const glm::dvec3 at = pelvis_centre(src.roles, ws);
+    const glm::dvec3 goal(start.x + leg_scale * (at.x - start.x), floor + leg_scale * (at.y - floor), start.z + leg_scale * (at.z - start.z));
+    const int parent = target.nodes[root_t].parent;
+    const LocalTransform up = parent >= 0 ? w[parent] : LocalTransform{};
+    const glm::dvec3 local = glm::conjugate(up.rotation) * (goal - pelvis_centre(tgt.roles, w) - up.translation);
+    for (int c = 0; c < 3; ++c) root_track.values[k * 3 + c] = static_cast<float>(local[c]);
   }
   out.tracks.push_back(std::move(root_track));
   return out;
