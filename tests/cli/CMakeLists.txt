@@ -176,6 +176,24 @@ set_tests_properties(cli.segment_test_repertoire PROPERTIES FIXTURES_REQUIRED bt
 set_tests_properties(cli.segment_lint_errors PROPERTIES FIXTURES_REQUIRED bt_glb)
 set_tests_properties(cli.inspect_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
 
+# retarget (docs/retarget.md): help, bad inputs (a skeleton without arms, an unknown clip: exit 1,
+# nothing written), and the test repertoire's clips played on the CMU skeleton of 01_01.
+ringside_cli_test(retarget_help ARGS retarget|--help STDOUT "--clip.*--no-lock-feet.*--json.*docs/retarget.md.*Exit codes")
+ringside_cli_test(retarget_no_arms ARGS retarget|${OUT}/clips.glb|${OUT}/good.glb|-o|${OUT}/rt_no_arms.glb EXIT 1
+                  STDERR "good.glb: error: the target skeleton: cannot find the left arm in the skeleton" NO_FILE ${OUT}/rt_no_arms.glb)
+ringside_cli_test(retarget_unknown_clip ARGS retarget|${OUT}/clips.glb|${OUT}/01_01.glb|-o|${OUT}/rt_nope.glb|--clip|nope EXIT 1
+                  STDERR "clips.glb: error: has no clip named 'nope'" NO_FILE ${OUT}/rt_nope.glb)
+ringside_cli_test(retarget_real ARGS retarget|${OUT}/clips.glb|${OUT}/01_01.glb|-o|${OUT}/clips_on_cmu.glb
+                  STDOUT "mapping 23 joints.*RightWrist +-> RightHand +right arm lower.*at rest LHipJoint.*punch_a +0.888x.*wrote .*clips_on_cmu.glb: 9 clips over the skeleton"
+                  FILE ${OUT}/clips_on_cmu.glb FIXTURE cli_glbs)
+ringside_cli_test(retarget_json ARGS retarget|${OUT}/clips.glb|${OUT}/01_01.glb|-o|${OUT}/clips_on_cmu_json.glb|--clip|punch_a|--json
+                  STDOUT "\"clips\": .*\"clip\": \"punch_a\".*\"elbowFlips\": 0.*\"glovePathError\": [0-9.e-]+.*\"kneeFlips\": 0"
+                  FILE ${OUT}/clips_on_cmu_json.glb)
+set_tests_properties(cli.ingest_good PROPERTIES FIXTURES_SETUP "cli_glbs;good_glb")
+set_tests_properties(cli.ingest_01_01 PROPERTIES FIXTURES_SETUP "cli_glbs;cmu_glb")
+set_tests_properties(cli.retarget_no_arms PROPERTIES FIXTURES_REQUIRED "clips_glb;good_glb")
+set_tests_properties(cli.retarget_unknown_clip cli.retarget_real cli.retarget_json PROPERTIES FIXTURES_REQUIRED "clips_glb;cmu_glb")
+
 # The default repertoire: lint, segment, and its weights are exactly what the tool measures.
 ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 2 warnings")
 ringside_cli_test(segment_default ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/default_clips.glb

@@ -1,4 +1,4 @@
-add_executable(ringside main.cpp cmd_ingest.cpp cmd_clean.cpp cmd_inspect.cpp cmd_lint.cpp cmd_sheet.cpp cmd_plot.cpp cmd_segment.cpp cmd_simplify.cpp cmd_error.cpp cmd_pack.cpp cmd_render.cpp cmd_sim.cpp)
+add_executable(ringside main.cpp cmd_ingest.cpp cmd_clean.cpp cmd_inspect.cpp cmd_lint.cpp cmd_sheet.cpp cmd_plot.cpp cmd_segment.cpp cmd_simplify.cpp cmd_error.cpp cmd_retarget.cpp cmd_pack.cpp cmd_render.cpp cmd_sim.cpp)
 target_link_libraries(ringside PRIVATE ringside::pipeline ringside::simreport ringside::assets ringside::skin ringside::sim CLI11::CLI11 Threads::Threads)
 # The source tree, where sim and bout find the shipped profiles when the working directory has none.
 target_compile_definitions(ringside PRIVATE RINGSIDE_VERSION="${PROJECT_VERSION}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -46,6 +46,7 @@ void add_plot(CLI::App& app, int& exit);
 void add_segment(CLI::App& app, int& exit);
 void add_simplify(CLI::App& app, int& exit);
 void add_error(CLI::App& app, int& exit);
+void add_retarget(CLI::App& app, int& exit);
 void add_pack(CLI::App& app, int& exit);
 void add_render(CLI::App& app, int& exit);
 void add_sim(CLI::App& app, int& exit);

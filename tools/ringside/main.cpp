@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   ringside::cli::add_segment(app, exit);
   ringside::cli::add_simplify(app, exit);
   ringside::cli::add_error(app, exit);
+  ringside::cli::add_retarget(app, exit);
   ringside::cli::add_pack(app, exit);
   ringside::cli::add_render(app, exit);
   ringside::cli::add_sim(app, exit);
