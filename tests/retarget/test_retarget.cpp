@@ -285,7 +285,6 @@ TEST(Retarget, ATakeWithoutLimbsIsRefused) {
   auto r = retarget_clip(body, wobble(body), stick, plain());
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().format().find("the target skeleton: cannot find the left arm"), std::string::npos) << r.error().format();
-  Take stick_clip = stick;
   auto s = retarget_clip(stick, wobble(stick), body, plain());
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().format().find("the source skeleton: "), std::string::npos) << s.error().format();
