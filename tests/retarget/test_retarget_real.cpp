@@ -10,6 +10,7 @@
 
 #include "ringside/annotations/annotations.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/mocap/take_files.hpp"
 #include "ringside/mocap/take_gltf.hpp"
 #include "ringside/motion/clean.hpp"
 #include "ringside/motion/segment.hpp"
@@ -163,4 +164,23 @@ TEST(RetargetReal, PunchesPlayOnACmuSkeletonOfOtherProportions) {
   std::printf("other proportions, without the IK: worst foot slide %.2f mm, worst glove error %.2f%% over %d clips\n",
               worst_free_slide * 1000, worst_free_glove * 100, n);
   EXPECT_GE(n, 19);
+}
+
+// Onto CMU subject 13 himself (ASF/AMC, committed in assets_raw/cmu): every clip of the default
+// repertoire, the reactions and falls the CMU takes lack included, with the same figures.
+TEST(RetargetReal, EveryDefaultClipPlaysOnCmuSubject13) {
+  const Take& bt = boxing_clips();
+  auto s13 = ingest_take_files({source_path("assets_raw/cmu/13.asf"), source_path("assets_raw/cmu/13_17.amc")}, {});
+  ASSERT_TRUE(s13.ok()) << s13.error().format();
+  int n = 0, impacts = 0;
+  for (const auto& clip : bt.animations) {
+    RetargetReport r;
+    auto out = retarget_clip(bt, clip, s13.value(), {}, &r);
+    ASSERT_TRUE(out.ok()) << clip.name << ": " << out.error().format();
+    expect_figures(r.clips[0], "->13");
+    impacts += r.clips[0].impacts;
+    ++n;
+  }
+  EXPECT_EQ(n, static_cast<int>(bt.animations.size()));
+  EXPECT_GE(impacts, 9);
 }
