@@ -77,7 +77,7 @@ add_library(ringside::rig ALIAS ringside_rig)
 
 # Retargeting between performers: a clip of one skeleton played on another (body roles, world-aligned
 # rotations, scaled root, foot locking and impact IK by the runtime's two-bone solver), measured.
-add_library(ringside_retarget STATIC retarget/retarget.cpp)
+add_library(ringside_retarget STATIC retarget/retarget.cpp retarget/borrow.cpp)
 ringside_stage_headers(ringside_retarget retarget)
 target_link_libraries(ringside_retarget PUBLIC ringside::core ringside::mocap
   PRIVATE ringside::motion ringside::anim glm::glm nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ringside/mocap/pose.hpp"
+#include "ringside/retarget/borrow.hpp"
 #include "ringside/retarget/retarget.hpp"
 #include "synthetic_humanoid.hpp"
 
@@ -293,4 +294,64 @@ TEST(Retarget, ATakeWithoutLimbsIsRefused) {
   auto n = retarget_clip(no_rate, wobble(body), body, plain());
   ASSERT_FALSE(n.ok());
   EXPECT_NE(n.error().format().find("no frame rate"), std::string::npos);
+}
+
+// borrow_missing_actions: what one performer lacks comes from the first who has it, flagged.
+namespace {
+Animation acting(const Take& take, const std::string& name, const std::string& action) {
+  Animation a = wobble(take);
+  a.name = name;
+  a.extras["ringside"]["action"] = action;
+  return a;
+}
+int count_action(const Take& t, const std::string& action) {
+  int n = 0;
+  for (const auto& a : t.animations) n += a.extras["ringside"].value("action", std::string()) == action;
+  return n;
+}
+}  // namespace
+
+TEST(Borrow, EachPerformerGetsTheActionsOnlyOthersHaveFlaggedAndNeverLentOn) {
+  Shape tall, short_armed, third;
+  tall.thigh = 0.5;
+  short_armed.upper_arm = 0.24;
+  third.spine = 3;
+  Take a = humanoid(tall), b = humanoid(short_armed), c = humanoid(third);
+  a.animations = {acting(a, "jab_01", "jab"), acting(a, "jab_02", "jab"), acting(a, "guard_01", "guard")};
+  b.animations = {acting(b, "guard_01", "guard"), acting(b, "fall_01", "fall")};
+  std::vector<PerformerClips> p{{"a", &a}, {"b", &b}, {"c", &c}};
+  BorrowReport report;
+  ASSERT_TRUE(borrow_missing_actions(p, {}, &report).ok());
+  // a lacks fall (from b); b lacks jab (from a); c lacks all three: jab and guard from a, fall from b.
+  EXPECT_EQ(count_action(a, "fall"), 1);
+  EXPECT_EQ(count_action(b, "jab"), 2);
+  EXPECT_EQ(count_action(b, "guard"), 1);  // b's own: nothing borrowed for what he has
+  EXPECT_EQ(count_action(c, "jab"), 2);
+  EXPECT_EQ(count_action(c, "guard"), 1);
+  EXPECT_EQ(count_action(c, "fall"), 1);
+  EXPECT_EQ(report.clips.size(), 1u + 2u + 4u);
+  for (const auto& clip : c.animations) {
+    const auto& r = clip.extras["ringside"]["retargeted"];
+    const std::string act = clip.extras["ringside"]["action"];
+    EXPECT_EQ(r["from"], act == "fall" ? "b" : "a") << clip.name;  // from the first who captured it
+    EXPECT_TRUE(r["metrics"].contains("gloveError"));
+  }
+  // b's own guard_01 is not borrowed onto b; a's guard_01 borrowed onto c keeps its name.
+  EXPECT_FALSE(b.animations[0].extras["ringside"].contains("retargeted"));
+  EXPECT_EQ(c.animations.size(), 4u);
+}
+
+TEST(Borrow, ANameTakenIsSuffixedAndAMissingTakeIsAnError) {
+  Take a = humanoid(Shape{}), b = humanoid(Shape{});
+  a.animations = {acting(a, "x_01", "jab")};
+  b.animations = {acting(b, "x_01", "guard")};
+  std::vector<PerformerClips> p{{"a", &a}, {"b", &b}};
+  ASSERT_TRUE(borrow_missing_actions(p, {}).ok());
+  ASSERT_EQ(b.animations.size(), 2u);
+  EXPECT_EQ(b.animations[1].name, "x_01_from_a");
+  EXPECT_EQ(a.animations[1].name, "x_01_from_b");
+  std::vector<PerformerClips> broken{{"a", &a}, {"nobody", nullptr}};
+  auto st = borrow_missing_actions(broken, {});
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().format().find("'nobody' has no take"), std::string::npos);
 }
