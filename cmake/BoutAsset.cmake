@@ -18,6 +18,10 @@ foreach(_entry IN LISTS _entries)
   if(_entry MATCHES "id=\"([^\"]+)\"" AND CMAKE_MATCH_1 IN_LIST _used AND _entry MATCHES "path=\"([^\"]+)\"")
     cmake_path(ABSOLUTE_PATH CMAKE_MATCH_1 BASE_DIRECTORY ${PROJECT_SOURCE_DIR}/assets_raw OUTPUT_VARIABLE _take)
     list(APPEND _takes ${_take})
+    if(_entry MATCHES "skeleton=\"([^\"]+)\"")  # an ASF/AMC take's skeleton
+      cmake_path(ABSOLUTE_PATH CMAKE_MATCH_1 BASE_DIRECTORY ${PROJECT_SOURCE_DIR}/assets_raw OUTPUT_VARIABLE _take)
+      list(APPEND _takes ${_take})
+    endif()
   endif()
 endforeach()
 
