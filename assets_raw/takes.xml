@@ -4,7 +4,7 @@
      test suite). Schema: annotations/schemas/takes.xsd. What is "known" below was read from the
      files' headers and confirmed by `ringside ingest` auto-detection (docs/ingest.md). -->
 <takes>
-  <take id="boxing_toes" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
+  <take id="boxing_toes" performer="boxing_toes" format="bvh" package="assimp-testmodels" packageVersion="5.2.5~ds0-1"
         path="/usr/share/assimp/models/BVH/Boxing_Toes.bvh"
         sha256="ad81c1e3bb2349cb8ea5ac5d753b8a199fce9182bf9015bcc45c2f0414bc99af" bytes="2655671">
     <source>assimp test models (test/models/BVH/Boxing_Toes.bvh), as packaged by Debian</source>

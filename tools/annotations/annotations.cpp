@@ -63,6 +63,7 @@ ManifestTake read_manifest_take(const xmlNode* n) {
   t.sha256 = xml_attr(n, "sha256");
   t.package = xml_attr(n, "package");
   t.format = xml_attr(n, "format");
+  t.performer = xml_has(n, "performer") ? xml_attr(n, "performer") : t.id;
   t.line = xml_line(n);
   for (auto* fr : xml_children(n, "frameRate")) {
     t.frame_rate = to_double(xml_attr(fr, "hz"));
@@ -231,6 +232,7 @@ Profile read_profile(const XmlDocument& doc) {
     else if (k == "style") p.style = to_double(xml_text(n));
     else if (k == "strength") p.strength = to_double(xml_text(n));
     else if (k == "handedness") p.handedness = xml_text(n);
+    else if (k == "performer") p.performer = xml_text(n);
     else if (k == "energy") {
       p.energy.max = to_double(xml_attr(n, "max"));
       p.energy.start = xml_has(n, "start") ? to_double(xml_attr(n, "start")) : p.energy.max;
@@ -286,6 +288,7 @@ std::string write_profile(const Profile& p) {
     x << " " << c << "=\"" << (it == p.colours.end() ? std::string("#808080") : xml_escape(it->second)) << "\"";
   }
   x << "/>\n";
+  if (!p.performer.empty()) x << "  <performer>" << xml_escape(p.performer) << "</performer>\n";
   if (p.learning.present)
     x << "  <learning rewardStep=\"" << num(p.learning.reward_step) << "\" punishStep=\"" << num(p.learning.punish_step)
       << "\" minAlpha=\"" << num(p.learning.min_alpha) << "\" maxAlpha=\"" << num(p.learning.max_alpha) << "\"/>\n";

@@ -25,6 +25,7 @@ struct BoxerProfile {
           land_boost = 8, tired = 30;
   } energy;
   bool orthodox = true;  // right-handed: left side forward, jabs with the left (paper, appendix A)
+  std::string performer;  // the bout asset's performer this boxer plays ("" = the asset's first)
   std::array<float, kConditionCount> adjustments{1, 1, 1, 1, 1, 1};
   LearningParams learning;
   Status validate() const;

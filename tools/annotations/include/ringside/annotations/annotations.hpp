@@ -26,6 +26,7 @@ struct CleanSpec {
 
 struct ManifestTake {
   std::string id, path, sha256, package, format;
+  std::string performer;  // who performed it (the attribute; absent: the take's id)
   double frame_rate = 0;
   int frames = 0;
   int line = 0;
@@ -99,6 +100,7 @@ Repertoire read_repertoire(const XmlDocument& doc);
 
 struct Profile {
   std::string name, archetype, handedness;
+  std::string performer;  // <performer>: the bout asset's performer id ("" = the asset's first)
   double skill = 0, style = 0, strength = 0;
   struct Energy {
     double max = 0, start = 0, move_drain_per_second = 0, punch_drain = 0, rest_recovery_per_second = 0,
