@@ -62,8 +62,9 @@ const nlohmann::json& ringside_of(const nlohmann::json& extras) {
   return r && r->is_object() ? *r : empty;
 }
 
-// Skeleton nodes: every node except mesh-only leaves; file order must put parents first.
-Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::string& path, anim::Skeleton& sk) {
+// Skeleton nodes: every node except mesh-only leaves (with `root` >= 0: those of root's subtree, one
+// performer's); file order must put parents first.
+Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::string& path, anim::Skeleton& sk, int root = -1) {
   const int n = static_cast<int>(m.nodes.size());
   std::vector<int> parent(n, -1), remap(n, -1);
   for (int i = 0; i < n; ++i)
@@ -71,12 +72,15 @@ Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::stri
       if (c < 0 || c >= n || parent[c] >= 0) return bad(path, "node " + std::to_string(i) + " has a bad or shared child");
       parent[c] = i;
     }
+  if (root >= n) return bad(path, "a performer's root node " + std::to_string(root) + " is not in the file");
+  if (root >= 0 && parent[root] >= 0) return bad(path, "a performer's root node " + std::to_string(root) + " has a parent");
   for (int i = 0; i < n; ++i) {
     const auto& node = m.nodes[i];
     if (node.mesh >= static_cast<int>(m.meshes.size()) || node.skin >= static_cast<int>(m.skins.size()))
       return bad(path, "node " + std::to_string(i) + " names a mesh or skin the file lacks");
     if (node.mesh >= 0 && node.children.empty()) continue;
     if (parent[i] >= i) return bad(path, "node " + std::to_string(i) + " comes before its parent (not a Ringside file?)");
+    if (root >= 0 && i != root && (parent[i] < 0 || remap[parent[i]] < 0)) continue;  // not his (parents come first)
     remap[i] = static_cast<int>(sk.size());
     sk.names.push_back(node.name);
     sk.parents.push_back(static_cast<std::int16_t>(parent[i] < 0 ? -1 : remap[parent[i]]));
@@ -97,10 +101,20 @@ Result<std::vector<int>> read_skeleton(const tinygltf::Model& m, const std::stri
   return remap;
 }
 
-Status read_clips(const tinygltf::Model& m, const std::string& path, const std::vector<int>& remap, anim::AnimationSet& set) {
-  for (const auto& a : m.animations) {
+// The animations `which` (all when null) as the set's clips; a name starting with `prefix` loses it.
+Status read_clips(const tinygltf::Model& m, const std::string& path, const std::vector<int>& remap, anim::AnimationSet& set,
+                  const std::vector<int>* which = nullptr, const std::string& prefix = {}) {
+  std::vector<int> all;
+  if (!which) {
+    for (size_t k = 0; k < m.animations.size(); ++k) all.push_back(static_cast<int>(k));
+    which = &all;
+  }
+  for (int index : *which) {
+    if (index < 0 || index >= static_cast<int>(m.animations.size()))
+      return bad(path, "a performer names animation " + std::to_string(index) + ", which the file lacks");
+    const auto& a = m.animations[index];
     anim::Clip clip;
-    clip.name = a.name;
+    clip.name = !prefix.empty() && a.name.rfind(prefix, 0) == 0 ? a.name.substr(prefix.size()) : a.name;
     const auto ex = extras_of(a.extras_json_string);
     const auto& rs = ringside_of(ex);
     clip.action = str(rs, "action");
@@ -268,7 +282,7 @@ Result<anim::Float3> vec3(const nlohmann::json& j, const char* key, const std::s
 // extras.ringside.body: parts and hit volumes by node name, the left/right pairs (ringside pack).
 Status read_body(const nlohmann::json& rs, const std::string& path, anim::AnimationSet& set) {
   const auto* body = member(rs, "body");
-  if (!body || !body->is_object()) return bad(path, "has no extras.ringside.body (body parts, hit volumes, mirror map): repack it");
+  if (!body || !body->is_object()) return bad(path, "a performer has no body (body parts, hit volumes, mirror map): repack it");
   const auto node_of = [&](const std::string& name, const char* what) -> Result<int> {
     const int n = set.skeleton.find(name);
     if (n < 0) return bad(path, std::string("extras.ringside.body: ") + what + " names '" + name + "', which is not a skeleton node");
@@ -326,30 +340,19 @@ Status read_body(const nlohmann::json& rs, const std::string& path, anim::Animat
 
 }  // namespace
 
-Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& path) {
-  auto parsed = parse(bytes, path);
-  if (!parsed) return parsed.error();
-  const auto& m = parsed.value();
-  const auto root_extras = extras_of(m.extras_json_string);
-  const auto& rs = ringside_of(root_extras);
-  if (str(rs, "kind") != "bout")
-    return bad(path, "not a bout asset (no extras.ringside.kind \"bout\"): make one with `ringside pack`");
-  const int version = static_cast<int>(num(rs, "formatVersion", 0));
-  if (version != kBoutFormatVersion)
-    return bad(path, "bout asset format version " + std::to_string(version) + " is not the one this runtime reads (" +
-                         std::to_string(kBoutFormatVersion) + "): repack it with `ringside pack`");
-  BoutAsset out;
-  out.format_version = version;
-  std::vector<int> remap;
-  auto set = animation_set(m, path, &remap);
-  if (!set) return set.error();
-  if (auto st = read_body(rs, path, set.value()); !st) return st.error();
+namespace {
+
+int integer(const nlohmann::json& j, const char* key) {
+  const auto* v = member(j, key);
+  return v && v->is_number_integer() ? static_cast<int>(std::clamp<std::int64_t>(v->get<std::int64_t>(), -1, 1 << 30)) : -1;
+}
+
+// One performer's skinned mesh: the node `node` (his, with a skin on his skeleton; its MSFT_lod ids
+// are the coarser levels), the materials his primitives use, in file order.
+Result<std::shared_ptr<SkinnedMesh>> read_mesh(const tinygltf::Model& m, const std::string& path, int node, const std::vector<int>& remap) {
   auto mesh = std::make_shared<SkinnedMesh>();
-  // The mesh node: the scene's skinned mesh node; its MSFT_lod ids are the coarser levels.
-  int node = -1;
-  for (size_t i = 0; i < m.nodes.size() && node < 0; ++i)
-    if (m.nodes[i].mesh >= 0 && m.nodes[i].skin >= 0) node = static_cast<int>(i);
-  if (node < 0) return bad(path, "has no skinned mesh node");
+  if (node < 0 || node >= static_cast<int>(m.nodes.size()) || m.nodes[node].mesh < 0 || m.nodes[node].skin < 0)
+    return bad(path, "has no skinned mesh node" + (node >= 0 ? " " + std::to_string(node) : std::string()));
   const auto& gn = m.nodes[node];
   const auto& skin = m.skins[gn.skin];  // node.skin was range-checked with the skeleton
   std::vector<float> ibm;
@@ -366,15 +369,6 @@ Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& pa
     Float4x4 f;
     std::copy(ibm.begin() + j * 16, ibm.begin() + (j + 1) * 16, f.m);
     mesh->inverse_bind.push_back(f);
-  }
-  for (const auto& gm : m.materials) {
-    Material mat;
-    mat.name = gm.name;
-    const auto& bc = gm.pbrMetallicRoughness.baseColorFactor;
-    for (size_t k = 0; k < 4 && k < bc.size(); ++k) mat.base_color[k] = std::clamp(static_cast<float>(bc[k]), 0.0f, 1.0f);
-    mat.metallic = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.metallicFactor), 0.0f, 1.0f);
-    mat.roughness = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.roughnessFactor), 0.0f, 1.0f);
-    mesh->materials.push_back(mat);
   }
   std::vector<int> lod_meshes{gn.mesh};
   if (auto it = gn.extensions.find("MSFT_lod"); it != gn.extensions.end() && it->second.Has("ids")) {
@@ -395,9 +389,95 @@ Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& pa
       if (j >= mesh->skin_joints.size()) return bad(path, "a JOINTS_0 index is outside the skin");
     mesh->lods.push_back(std::move(lod.value()));
   }
-  out.animation = std::make_shared<const anim::AnimationSet>(std::move(set.value()));
-  out.mesh = std::move(mesh);
+  // The materials his parts use, renumbered in file order.
+  std::vector<int> local(m.materials.size(), -1);
+  for (const auto& lod : mesh->lods)
+    for (const auto& part : lod.parts)
+      if (part.material < static_cast<int>(local.size())) local[part.material] = 0;
+  for (size_t k = 0; k < m.materials.size(); ++k) {
+    if (local[k] < 0 && !m.materials.empty()) continue;
+    local[k] = static_cast<int>(mesh->materials.size());
+    const auto& gm = m.materials[k];
+    Material mat;
+    mat.name = gm.name;
+    const auto& bc = gm.pbrMetallicRoughness.baseColorFactor;
+    for (size_t c = 0; c < 4 && c < bc.size(); ++c) mat.base_color[c] = std::clamp(static_cast<float>(bc[c]), 0.0f, 1.0f);
+    mat.metallic = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.metallicFactor), 0.0f, 1.0f);
+    mat.roughness = std::clamp(static_cast<float>(gm.pbrMetallicRoughness.roughnessFactor), 0.0f, 1.0f);
+    mesh->materials.push_back(mat);
+  }
+  for (auto& lod : mesh->lods)
+    for (auto& part : lod.parts) part.material = part.material < static_cast<int>(local.size()) ? std::max(local[part.material], 0) : 0;
+  return mesh;
+}
+
+// One entry of extras.ringside.performers: his skeleton (the subtree of his root), motion root,
+// clips (prefix "<id>/" dropped from their names), body and mesh.
+Result<Performer> read_performer(const tinygltf::Model& m, const std::string& path, const nlohmann::json& entry, size_t count) {
+  Performer out;
+  out.id = str(entry, "id");
+  if (out.id.empty()) return bad(path, "an entry of extras.ringside.performers has no id");
+  const std::string where = "performer '" + out.id + "': ";
+  anim::AnimationSet set;
+  auto remap = read_skeleton(m, path, set.skeleton, integer(entry, "root"));
+  if (!remap) return remap.error();
+  const std::string motion_root = str(entry, "motionRoot");
+  set.root = set.skeleton.find(motion_root);
+  if (set.root < 0) return bad(path, where + "motionRoot names '" + motion_root + "', which is not one of his nodes");
+  std::vector<int> clips;
+  if (const auto* c = member(entry, "clips"); c && c->is_array())
+    for (const auto& v : *c) clips.push_back(v.is_number_integer() ? static_cast<int>(std::clamp<std::int64_t>(v.get<std::int64_t>(), -1, 1 << 30)) : -1);
+  if (clips.empty()) return bad(path, where + "has no clips");
+  if (auto st = read_clips(m, path, remap.value(), set, &clips, count > 1 ? out.id + "/" : std::string()); !st) return st.error();
+  if (auto st = read_body(entry, path, set); !st) return st.error();
+  auto mesh = read_mesh(m, path, integer(entry, "mesh"), remap.value());
+  if (!mesh) return mesh.error();
+  out.animation = std::make_shared<const anim::AnimationSet>(std::move(set));
+  out.mesh = std::move(mesh).value();
   return out;
+}
+
+}  // namespace
+
+Result<BoutAsset> load_bout_memory(std::string_view bytes, const std::string& path) {
+  auto parsed = parse(bytes, path);
+  if (!parsed) return parsed.error();
+  const auto& m = parsed.value();
+  const auto root_extras = extras_of(m.extras_json_string);
+  const auto& rs = ringside_of(root_extras);
+  if (str(rs, "kind") != "bout")
+    return bad(path, "not a bout asset (no extras.ringside.kind \"bout\"): make one with `ringside pack`");
+  const int version = static_cast<int>(num(rs, "formatVersion", 0));
+  if (version != kBoutFormatVersion)
+    return bad(path, "bout asset format version " + std::to_string(version) + " is not the one this runtime reads (" +
+                         std::to_string(kBoutFormatVersion) + "): repack it with `ringside pack`");
+  BoutAsset out;
+  out.format_version = version;
+  const auto* list = member(rs, "performers");
+  if (!list || !list->is_array() || list->empty()) return bad(path, "has no extras.ringside.performers: repack it with `ringside pack`");
+  if (list->size() > 16) return bad(path, "has more than 16 performers");
+  for (const auto& entry : *list) {
+    auto p = read_performer(m, path, entry, list->size());
+    if (!p) return p.error();
+    if (out.find(p->id)) return bad(path, "performer '" + p->id + "' is listed twice");
+    out.performers.push_back(std::move(p).value());
+  }
+  return out;
+}
+
+const Performer* BoutAsset::find(std::string_view id) const {
+  for (const auto& p : performers)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+Result<const Performer*> BoutAsset::performer(std::string_view id) const {
+  if (performers.empty()) return Error::usage("the bout asset has no performers");
+  if (id.empty()) return &performers.front();
+  if (const auto* p = find(id)) return p;
+  std::string ids;
+  for (const auto& p : performers) ids += (ids.empty() ? "" : ", ") + p.id;
+  return Error::input("", 0, 0, "the bout asset has no performer '" + std::string(id) + "' (it has " + ids + ")");
 }
 
 Result<BoutAsset> load_bout(const std::string& path) {
@@ -407,14 +487,14 @@ Result<BoutAsset> load_bout(const std::string& path) {
   return load_bout_memory(bytes, path);
 }
 
-ActorLook default_look(const BoutAsset& asset) {
+ActorLook default_look(const Performer& performer) {
   ActorLook look;
-  for (const auto& m : asset.mesh->materials) look.colours.push_back(m.base_color);
+  for (const auto& m : performer.mesh->materials) look.colours.push_back(m.base_color);
   return look;
 }
 
-Result<anim::Actor> make_actor(const BoutAsset& asset, const anim::ActorOptions& options) {
-  return anim::Actor::create(asset.animation, options);
+Result<anim::Actor> make_actor(const Performer& performer, const anim::ActorOptions& options) {
+  return anim::Actor::create(performer.animation, options);
 }
 
 }  // namespace ringside::assets

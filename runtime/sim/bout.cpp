@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <span>
 
 namespace ringside::sim {
 
@@ -33,6 +34,11 @@ float segment_distance(Float3 p, Float3 a, Float3 b) {
 
 Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& red, const BoxerProfile& blue,
                           const behaviour::IntentionTree& tree, const BoutConfig& config) {
+  return create(std::array<std::shared_ptr<const anim::AnimationSet>, 2>{set, set}, red, blue, tree, config);
+}
+
+Result<Bout> Bout::create(std::array<std::shared_ptr<const anim::AnimationSet>, 2> sets, const BoxerProfile& red,
+                          const BoxerProfile& blue, const behaviour::IntentionTree& tree, const BoutConfig& config) {
   if (!(config.dt > 0 && config.dt <= 0.1f) || config.rounds < 1 || !(config.round_s > 0) || !(config.rest_s >= 0) ||
       !(config.ring.half_size > 2 * config.ring.body_radius) || !(config.ring.body_radius > 0))
     return Error::usage("bout: dt in (0, 0.1] s, at least one round of positive length, a ring wider than two boxers");
@@ -41,16 +47,17 @@ Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const B
   anim::ActorOptions actor_options;
   actor_options.foot_locking = config.foot_locking;
   for (int i = 0; i < 2; ++i) {
-    auto boxer = Boxer::create(set, i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i), actor_options);
+    if (!sets[i]) return Error::usage(std::string("bout: no animation set for the ") + (i == 0 ? "red" : "blue") + " corner");
+    auto boxer = Boxer::create(sets[i], i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i), actor_options);
     if (!boxer) return boxer.error();
     b.boxers_.push_back(std::move(boxer).value());
   }
   if (config.measure_motion) {
     for (int i = 0; i < 2; ++i) {
-      b.motion_.emplace_back(set->skeleton.size(), config.dt);
+      b.motion_.emplace_back(sets[i]->skeleton.size(), config.dt);
       b.motion_starts_[i] = b.boxers_[i].actor().player().clip_starts();
     }
-    b.positions_.resize(set->skeleton.size());
+    b.positions_.resize(std::max(sets[0]->skeleton.size(), sets[1]->skeleton.size()));
   }
   b.start_round();
   return b;
@@ -68,7 +75,7 @@ void Bout::measure(int i) {
   }
   const auto model = a.model();
   for (size_t k = 0; k < model.size(); ++k) positions_[k] = {model[k].m[12], model[k].m[13], model[k].m[14]};
-  motion_[i].add(positions_);
+  motion_[i].add(std::span<const Float3>(positions_.data(), model.size()));  // his skeleton's joints
 }
 
 void Bout::emit(BoutEvent e) {

@@ -162,11 +162,16 @@ std::array<float, 16> multiply(const std::array<float, 16>& a, const std::array<
 
 }  // namespace
 
-struct Renderer::Impl {
-  const assets::BoutAsset* asset = nullptr;
+// One performer's mesh on the GPU: his levels of detail.
+struct SkinnedGpuMesh {
   std::shared_ptr<const assets::SkinnedMesh> mesh;
-  GLuint skinned = 0, flat = 0;
   std::vector<SkinnedLod> lods;
+};
+
+struct Renderer::Impl {
+  std::vector<SkinnedGpuMesh> meshes;  // each performer's once
+  std::array<int, 2> corner_mesh{0, 0};  // red's and blue's in `meshes`
+  GLuint skinned = 0, flat = 0;
   StaticMesh canvas, apron, posts, ropes, floor, disc;
   GLuint feedback = 0;
   std::vector<anim::Float4x4> palette;
@@ -200,18 +205,12 @@ std::array<float, 16> Camera::view_projection(float aspect) const {
   return multiply(proj, view);
 }
 
-Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asset, float h) {
-  std::unique_ptr<Renderer> r(new Renderer);
-  r->impl_ = std::make_unique<Impl>();
-  Impl& m = *r->impl_;
-  m.asset = &asset;
-  m.mesh = asset.mesh;
-  if (m.mesh->skin_joints.size() > 64) return Error::input("viewer", 0, 0, "the skin has more than 64 joints (the shader's palette)");
-  std::string log;
-  m.skinned = link(kSkinnedVs, kFs, true, log);
-  m.flat = link(kStaticVs, kFs, false, log);
-  if (!m.skinned || !m.flat) return Error::io("viewer", "the shaders do not build: " + log);
-  for (const auto& lod : m.mesh->lods) {
+namespace {
+
+// Uploads a mesh's levels of detail: GPU-skinned arrays, and the buffers the CPU path fills.
+std::vector<SkinnedLod> upload_lods(const assets::SkinnedMesh& mesh) {
+  std::vector<SkinnedLod> out;
+  for (const auto& lod : mesh.lods) {
     SkinnedLod g;
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
@@ -246,7 +245,38 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asse
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[4]);
     g.vertices = static_cast<GLsizei>(lod.vertex_count());
-    m.lods.push_back(std::move(g));
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const assets::BoutAsset& asset, float h) {
+  if (asset.performers.empty()) return Error::usage("viewer: the bout asset has no performers");
+  return create(std::array<const assets::Performer*, 2>{&asset.performers.front(), &asset.performers.front()}, h);
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create(std::array<const assets::Performer*, 2> corners, float h) {
+  std::unique_ptr<Renderer> r(new Renderer);
+  r->impl_ = std::make_unique<Impl>();
+  Impl& m = *r->impl_;
+  for (const auto* c : corners)
+    if (!c || !c->mesh || c->mesh->lods.empty()) return Error::usage("viewer: a corner has no performer with a mesh");
+    else if (c->mesh->skin_joints.size() > 64)
+      return Error::input("viewer", 0, 0, "performer '" + c->id + "': the skin has more than 64 joints (the shader's palette)");
+  std::string log;
+  m.skinned = link(kSkinnedVs, kFs, true, log);
+  m.flat = link(kStaticVs, kFs, false, log);
+  if (!m.skinned || !m.flat) return Error::io("viewer", "the shaders do not build: " + log);
+  for (int i = 0; i < 2; ++i) {
+    const auto& mesh = corners[i]->mesh;
+    auto it = std::find_if(m.meshes.begin(), m.meshes.end(), [&](const SkinnedGpuMesh& g) { return g.mesh == mesh; });
+    if (it == m.meshes.end()) {
+      m.meshes.push_back({mesh, upload_lods(*mesh)});
+      it = m.meshes.end() - 1;
+    }
+    m.corner_mesh[i] = static_cast<int>(it - m.meshes.begin());
   }
   // The ring (sim/ring_mesh.hpp, shared with replays) and a floor around it.
   Geometry canvas, apron, posts, ropes, floor, disc;
@@ -264,8 +294,8 @@ Renderer::~Renderer() = default;
 
 void Renderer::set_cpu_skinning(bool on) { impl_->cpu_skinning = on; }
 
-int Renderer::lod_for_distance(float metres) const {
-  const int last = static_cast<int>(impl_->lods.size()) - 1;
+int Renderer::lod_for_distance(float metres, int corner) const {
+  const int last = static_cast<int>(impl_->meshes[impl_->corner_mesh[corner & 1]].lods.size()) - 1;
   return std::min(last, metres < 4.5f ? 0 : metres < 9 ? 1 : 2);
 }
 
@@ -308,20 +338,22 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
   }
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  // The boxers: one shared mesh, each with its own palette and look; the level of detail by distance.
+  // The boxers: each his performer's mesh with his own palette and look; the level of detail by distance.
   glUseProgram(m.skinned);
   glUniformMatrix4fv(glGetUniformLocation(m.skinned, "u_view_proj"), 1, GL_FALSE, vp.data());
   const GLint scol = glGetUniformLocation(m.skinned, "u_colour"), spal = glGetUniformLocation(m.skinned, "u_palette");
   glUniform1i(glGetUniformLocation(m.skinned, "u_unlit"), 0);
-  m.palette.resize(m.mesh->skin_joints.size());
   for (int i = 0; i < 2; ++i) {
+    const auto& gm = m.meshes[m.corner_mesh[i]];
+    const auto& mesh = *gm.mesh;
+    m.palette.resize(mesh.skin_joints.size());
     const auto& actor = bout.boxer(i).actor();
-    if (!skin::PaletteJob{actor.evaluated_model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) continue;
+    if (!skin::PaletteJob{actor.evaluated_model(), mesh.skin_joints, mesh.inverse_bind, m.palette}.run()) continue;
     const Float3 p = bout.boxer(i).evaluated_position();
-    const int lod = lod_for_distance(length(p - camera.eye));
-    const auto& g = m.lods[lod];
+    const int lod = lod_for_distance(length(p - camera.eye), i);
+    const auto& g = gm.lods[lod];
     if (m.cpu_skinning) {
-      const auto& l = m.mesh->lods[lod];
+      const auto& l = mesh.lods[lod];
       m.cpu_positions.resize(l.positions.size());
       m.cpu_normals.resize(l.normals.size());
       if (!skin::SkinningJob{m.palette, l.positions, l.normals, l.joints, l.weights, m.cpu_positions, m.cpu_normals}.run()) continue;
@@ -348,11 +380,12 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
   glBindVertexArray(0);
 }
 
-std::vector<float> Renderer::skin_on_gpu(const anim::Actor& actor, int lod) {
+std::vector<float> Renderer::skin_on_gpu(const anim::Actor& actor, int lod, int corner) {
   Impl& m = *impl_;
-  const auto& g = m.lods.at(lod);
-  m.palette.resize(m.mesh->skin_joints.size());
-  if (!skin::PaletteJob{actor.evaluated_model(), m.mesh->skin_joints, m.mesh->inverse_bind, m.palette}.run()) return {};
+  const auto& gm = m.meshes.at(m.corner_mesh.at(corner));
+  const auto& g = gm.lods.at(lod);
+  m.palette.resize(gm.mesh->skin_joints.size());
+  if (!skin::PaletteJob{actor.evaluated_model(), gm.mesh->skin_joints, gm.mesh->inverse_bind, m.palette}.run()) return {};
   glUseProgram(m.skinned);
   glUniformMatrix4fv(glGetUniformLocation(m.skinned, "u_palette"), static_cast<GLsizei>(m.palette.size()), GL_FALSE, m.palette.front().m);
   glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, m.feedback);

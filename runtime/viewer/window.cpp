@@ -250,7 +250,7 @@ void capture_last(const WindowOptions& o, int w, int h, std::vector<std::uint8_t
 
 }  // namespace
 
-Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::array<assets::ActorLook, 2>& looks,
+Status run_window(sim::Bout& bout, std::array<const assets::Performer*, 2> corners, const std::array<assets::ActorLook, 2>& looks,
                   const WindowOptions& o, std::vector<std::uint8_t>* last_frame) {
   State s;
   s.bout = &bout;
@@ -262,7 +262,7 @@ Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::ar
   auto opened = open_window(o, s);
   if (!opened) return opened.error();
   GLFWwindow* win = opened.value();
-  auto renderer = Renderer::create(asset, bout.config().ring.half_size);
+  auto renderer = Renderer::create(corners, bout.config().ring.half_size);
   Status result;
   if (!renderer) {
     result = renderer.error();

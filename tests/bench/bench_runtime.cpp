@@ -88,8 +88,8 @@ void sample_and_model(benchmark::State& state, const AnimationSet& set, bool ran
 
 void BM_TakeSequential(benchmark::State& s) { sample_and_model(s, take_set(), false); }
 void BM_TakeRandomSeek(benchmark::State& s) { sample_and_model(s, take_set(), true); }
-void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, *bout().animation, false); }
-void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, *bout().animation, true); }
+void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, *bout().performers[0].animation, false); }
+void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, *bout().performers[0].animation, true); }
 BENCHMARK(BM_TakeSequential);
 BENCHMARK(BM_TakeRandomSeek);
 BENCHMARK(BM_BoutClipsSequential);
@@ -98,8 +98,8 @@ BENCHMARK(BM_BoutClipsRandomSeek);
 void BM_Skinning(benchmark::State& state) {
   const auto& a = bout();
   const auto& lod = a.mesh->lods[0];
-  Actor actor = Actor::create(a.animation).value();
-  if (!actor.play(a.animation->find_clip("jab_01"))) state.SkipWithError("no clip jab_01");
+  Actor actor = Actor::create(a.performers[0].animation).value();
+  if (!actor.play(a.performers[0].animation->find_clip("jab_01"))) state.SkipWithError("no clip jab_01");
   actor.step(0.19f);
   std::vector<Float4x4> palette(a.mesh->skin_joints.size());
   (void)skin::PaletteJob{actor.model(), a.mesh->skin_joints, a.mesh->inverse_bind, palette}.run();
@@ -113,7 +113,7 @@ void BM_Skinning(benchmark::State& state) {
 BENCHMARK(BM_Skinning);
 
 void BM_ActionsetChoice(benchmark::State& state) {
-  const auto& set = *bout().animation;
+  const auto& set = *bout().performers[0].animation;
   const Actionset* jab = set.repertoire.find(ActionId::Jab);
   std::vector<float> attributes(attribute_count(), 0.5f);
   Rng rng;
@@ -130,7 +130,7 @@ BENCHMARK(BM_ActionsetChoice);
 void BM_ActorStep(benchmark::State& state) {
   ActorOptions o;
   o.transition = state.range(0) == 2 ? TransitionMode::Cut : state.range(0) ? TransitionMode::Inertialize : TransitionMode::Crossfade;
-  Actor actor = Actor::create(bout().animation, o).value();
+  Actor actor = Actor::create(bout().performers[0].animation, o).value();
   const ActionId actions[] = {ActionId::Jab, ActionId::StepBack, ActionId::TurnLeftSmall, ActionId::Cross, ActionId::StepForward};
   const int query = static_cast<int>(state.range(1));
   int i = 0;
@@ -169,7 +169,7 @@ void BM_Bout(benchmark::State& state) {
     sim::BoutConfig cfg;
     cfg.seed = seed++;
     cfg.foot_locking = state.range(1) != 0;
-    auto b = sim::Bout::create(asset.animation, red, blue, tree, cfg).value();
+    auto b = sim::Bout::create(asset.performers[0].animation, red, blue, tree, cfg).value();
     while (!b.finished()) {
       b.step();
       ++steps;

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", a.error().format().c_str());
     return 1;
   }
-  const auto& set = *a->animation;
+  const auto& set = *a->performers[0].animation;
   std::vector<std::pair<int, int>> pairs, moves;
   for (size_t i = 0; i < set.clips.size(); ++i)
     for (size_t j = 0; j < set.clips.size(); ++j) {
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::printf("%-22s %8s %8s %8s\n", "pairs / method", "max", "median", "mean");
   for (const auto* group : {&pairs, &moves}) {
     for (auto mode : {anim::TransitionMode::Cut, anim::TransitionMode::Crossfade, anim::TransitionMode::Inertialize}) {
-      const auto j = measure_transition_jumps(a->animation, *group, mode, blend);
+      const auto j = measure_transition_jumps(a->performers[0].animation, *group, mode, blend);
       const char* m = mode == anim::TransitionMode::Cut ? "cut" : mode == anim::TransitionMode::Crossfade ? "crossfade" : "inertialization";
       std::printf("%-6s %-15s %8.2f %8.2f %8.2f   (%zu pairs)\n", group == &pairs ? "all" : "loco", m, j.max, j.median, j.mean, group->size());
     }

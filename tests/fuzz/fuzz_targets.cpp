@@ -43,7 +43,7 @@ void bout(const std::uint8_t* data, std::size_t size) {
   // The runtime's loader, then a few frames of an actor over whatever loaded.
   auto asset = assets::load_bout_memory(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.glb");
   if (!asset) return;
-  auto actor = assets::make_actor(asset.value());
+  auto actor = assets::make_actor(asset.value().performers[0]);
   if (!actor) return;
   for (int i = 0; i < 5; ++i) {
     actor->step(0.05f);

@@ -357,13 +357,13 @@ TEST_F(IngestVariants, StaticRootTakePacksIntoABoutThatPlaysLikeTheOriginal) {
   // The default bout, packed from the original take by cli.pack_draco.
   auto original = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
   ASSERT_TRUE(original.ok()) << original.error().format();
-  const auto& vs = *variant->animation;
+  const auto& vs = *variant->performers[0].animation;
   EXPECT_EQ(vs.skeleton.names[0], "Root");
   EXPECT_EQ(vs.skeleton.names[vs.root], "Hips");
 
   // The same actions played by both: every body part and the placement agree within the two
   // simplifications' budgets (0.25 mm each).
-  auto a = assets::make_actor(original.value()).value(), b = assets::make_actor(variant.value()).value();
+  auto a = assets::make_actor(original.value().performers[0]).value(), b = assets::make_actor(variant.value().performers[0]).value();
   double worst = 0, travel = 0;
   using vocabulary::ActionId;
   const ActionId actions[] = {ActionId::StepForward, ActionId::Jab, ActionId::StepBack, ActionId::StepLeft,

@@ -46,10 +46,10 @@ const assets::BoutAsset& mini() {
   }();
   return a;
 }
-const AnimationSet& set() { return *mini().animation; }
+const AnimationSet& set() { return *mini().performers[0].animation; }
 
 Actor make(ActorOptions o = {}) {
-  auto a = Actor::create(mini().animation, o);
+  auto a = Actor::create(mini().performers[0].animation, o);
   EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().format());
   return std::move(a).value();
 }
@@ -84,7 +84,7 @@ TEST(Actor, CreateValidatesTheSetAndOptionsOnce) {
   EXPECT_NE(r.error().format().find("no clip performs the idle action 'recover'"), std::string::npos) << r.error().format();
   ActorOptions nan;
   nan.transition_s = std::nanf("");
-  EXPECT_FALSE(Actor::create(mini().animation, nan).ok());
+  EXPECT_FALSE(Actor::create(mini().performers[0].animation, nan).ok());
 
   auto broken = std::make_shared<AnimationSet>(set());
   broken->clips[3].indexed = false;

@@ -27,7 +27,7 @@ const assets::BoutAsset& mini() {
 }
 
 Boxer make_boxer(BoxerProfile p = {}, std::uint64_t seed = 1) {
-  auto b = Boxer::create(mini().animation, p, IntentionTree::reconstructed_default(), seed);
+  auto b = Boxer::create(mini().performers[0].animation, p, IntentionTree::reconstructed_default(), seed);
   EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().format());
   return std::move(b).value();
 }
@@ -259,7 +259,7 @@ namespace {
 // A bout with both corners on direct actions, red's aim on blue at `distance`.
 sim::Bout facing_bout(float distance, sim::BoutConfig cfg = {}) {
   cfg.ring.half_size = 20;
-  auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
   for (int i = 0; i < 2; ++i) b.boxer(i).set_control(Control::Actions);
   Boxer& red = b.boxer(0);
   Boxer& blue = b.boxer(1);
@@ -401,7 +401,7 @@ TEST(Bout, RoundsEndInADecisionOnPointsOrADraw) {
 
 TEST(Bout, TheRingKnowsABoxerIsOnTheRopes) {
   sim::BoutConfig cfg;  // the 6.1 m ring
-  auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
   EXPECT_FALSE(b.on_ropes(0));
   b.boxer(0).actor().set_placement({2.6f, 0, 0});
   EXPECT_TRUE(b.on_ropes(0));
@@ -412,7 +412,7 @@ TEST(Bout, TheRingKnowsABoxerIsOnTheRopes) {
 }
 
 TEST(Bout, AnAssetWithoutARequiredActionIsRefused) {
-  auto set = std::make_shared<anim::AnimationSet>(*mini().animation);
+  auto set = std::make_shared<anim::AnimationSet>(*mini().performers[0].animation);
   for (auto& c : set->clips)
     if (c.action == "fall") c.action = "fall_over";  // no Actionset "fall" any more
   set->repertoire = anim::Repertoire::from_clips(set->clips);
@@ -421,11 +421,11 @@ TEST(Bout, AnAssetWithoutARequiredActionIsRefused) {
   EXPECT_NE(b.error().format().find("no clip for the required action 'fall'"), std::string::npos) << b.error().format();
   BoxerProfile bad;
   bad.skill = 1.5f;
-  EXPECT_FALSE(Boxer::create(mini().animation, bad, IntentionTree::reconstructed_default(), 1).ok());
+  EXPECT_FALSE(Boxer::create(mini().performers[0].animation, bad, IntentionTree::reconstructed_default(), 1).ok());
 }
 
 TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
-  const auto& set = *mini().animation;
+  const auto& set = *mini().performers[0].animation;
   ASSERT_TRUE(performer_orthodox(set));  // the mini take's boxer leads with the left
   for (bool orthodox : {true, false}) {
     BoxerProfile p;
@@ -443,7 +443,7 @@ TEST(Bout, SameSeedSameBoutAnotherSeedDiffers) {
     cfg.round_s = 40;
     cfg.seed = seed;
     cfg.learn = true;
-    auto b = sim::Bout::create(mini().animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
     const auto r = b.run();
     return std::tuple{r.points, r.stats[0].thrown, r.stats[1].hits_taken, r.adjustments, r.stats[0].decisions};
   };
@@ -462,7 +462,7 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
   int bouts = 0, punches = 0;
   for (std::uint64_t seed = 1; seed <= 1000; ++seed, ++bouts) {
     cfg.seed = seed;
-    auto b = sim::Bout::create(mini().animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
+    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
     while (!b.finished()) {
       b.step();
       const Float3 p0 = b.boxer(0).position(), p1 = b.boxer(1).position();  // the roots as drawn

@@ -73,6 +73,7 @@ std::string load_edited(const std::function<void(json&)>& edit) {
 }
 
 json& ringside_extras(json& doc) { return doc["extras"]["ringside"]; }
+json& performer_extras(json& doc) { return doc["extras"]["ringside"]["performers"][0]; }
 
 int plain_animation_accessor(const json& doc) { return doc["animations"][0]["samplers"][0]["input"].get<int>(); }
 
@@ -81,10 +82,10 @@ int plain_animation_accessor(const json& doc) { return doc["animations"][0]["sam
 TEST(Loader, MiniBoutCarriesTheBodyTheRuntimeNeeds) {
   auto r = assets::load_bout(RINGSIDE_MINI_BOUT);
   ASSERT_TRUE(r.ok()) << r.error().format();
-  const auto& set = *r->animation;
+  const auto& set = *r->performers[0].animation;
   EXPECT_EQ(r->format_version, assets::kBoutFormatVersion);
   EXPECT_EQ(set.clips.size(), 16u);
-  EXPECT_EQ(r->mesh->lods.size(), 3u);
+  EXPECT_EQ(r->performers[0].mesh->lods.size(), 3u);
   EXPECT_EQ(set.skeleton.names[set.root], "Hips");
   const char* expect[] = {"Head", "Chest", "Hips", "LeftHand", "RightHand", "LeftFoot", "RightFoot"};
   for (int p = 0; p < anim::kBodyPartCount; ++p) EXPECT_EQ(set.skeleton.names[set.body.nodes[p]], expect[p]) << p;
@@ -106,7 +107,7 @@ TEST(Loader, MiniBoutCarriesTheBodyTheRuntimeNeeds) {
 TEST(Loader, ActorsOutliveAMovedOrDroppedAsset) {
   auto r = assets::load_bout(RINGSIDE_MINI_BOUT);
   ASSERT_TRUE(r.ok());
-  auto actor = assets::make_actor(r.value());
+  auto actor = assets::make_actor(r.value().performers[0]);
   ASSERT_TRUE(actor.ok());
   {
     assets::BoutAsset moved = std::move(r.value());
@@ -140,13 +141,18 @@ TEST(Loader, HostileEditsAreClearErrors) {
       {"old format version", [](json& d) { ringside_extras(d)["formatVersion"] = 1; }, "format version 1 is not the one"},
       {"format version of the wrong type", [](json& d) { ringside_extras(d)["formatVersion"] = "two"; }, "format version 0"},
       {"kind of the wrong type", [](json& d) { ringside_extras(d)["kind"] = 3; }, "not a bout asset"},
-      {"body part naming no node", [](json& d) { ringside_extras(d)["body"]["parts"]["head"] = "Tail"; },
+      {"body part naming no node", [](json& d) { performer_extras(d)["body"]["parts"]["head"] = "Tail"; },
        "head names 'Tail', which is not a skeleton node"},
-      {"no hit volumes", [](json& d) { ringside_extras(d)["body"]["hitVolumes"] = json::array(); }, "no hit volumes"},
-      {"mirror pair of the wrong shape", [](json& d) { ringside_extras(d)["body"]["mirror"][0] = "LeftArm"; }, "pair of node names"},
+      {"no hit volumes", [](json& d) { performer_extras(d)["body"]["hitVolumes"] = json::array(); }, "no hit volumes"},
+      {"mirror pair of the wrong shape", [](json& d) { performer_extras(d)["body"]["mirror"][0] = "LeftArm"; }, "pair of node names"},
       {"a node paired twice",
-       [](json& d) { ringside_extras(d)["body"]["mirror"].push_back({"LeftArm", "Head"}); }, "paired twice"},
-      {"motion root naming no node", [](json& d) { ringside_extras(d)["motionRoot"] = "Nowhere"; }, "motionRoot names 'Nowhere'"},
+       [](json& d) { performer_extras(d)["body"]["mirror"].push_back({"LeftArm", "Head"}); }, "paired twice"},
+      {"motion root naming no node", [](json& d) { performer_extras(d)["motionRoot"] = "Nowhere"; }, "motionRoot names 'Nowhere'"},
+      {"no performers", [](json& d) { ringside_extras(d).erase("performers"); }, "has no extras.ringside.performers"},
+      {"a performer's root with a parent", [](json& d) { performer_extras(d)["root"] = 1; }, "has a parent"},
+      {"a performer's clip out of range", [](json& d) { performer_extras(d)["clips"].push_back(999); }, "names animation 999"},
+      {"a performer's mesh node without a mesh", [](json& d) { performer_extras(d)["mesh"] = 0; }, "has no skinned mesh node 0"},
+      {"a performer listed twice", [](json& d) { ringside_extras(d)["performers"].push_back(performer_extras(d)); }, "listed twice"},
       {"a zero rest rotation", [](json& d) { d["nodes"][1]["rotation"] = {0, 0, 0, 0}; }, "has a zero rotation"},
       {"attribute weight of the wrong type",
        [](json& d) { d["animations"][0]["extras"]["ringside"]["attributes"]["skilled"] = "very"; }, ""},

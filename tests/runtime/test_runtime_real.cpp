@@ -428,7 +428,7 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   auto bout = assets::load_bout(RINGSIDE_TEST_OUT "/cli/bout.glb");
   ASSERT_TRUE(bout) << bout.error().format();
   const auto& a = bout.value();
-  const AnimationSet& set = *a.animation;
+  const AnimationSet& set = *a.performers[0].animation;
   const assets::SkinnedMesh& mesh = *a.mesh;
   EXPECT_EQ(set.clips.size(), 36u);
   EXPECT_EQ(mesh.lods.size(), 3u);
@@ -438,8 +438,8 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   EXPECT_NE(set.repertoire.find(ActionId::Jab), nullptr);
 
   // Two actors share the asset and keep their own state; the look starts from the materials.
-  auto red = assets::make_actor(a).value(), blue = assets::make_actor(a).value();
-  const auto look = assets::default_look(a);
+  auto red = assets::make_actor(a.performers[0]).value(), blue = assets::make_actor(a.performers[0]).value();
+  const auto look = assets::default_look(a.performers[0]);
   ASSERT_EQ(look.colours.size(), mesh.materials.size());
   EXPECT_EQ(look.colours[2], mesh.materials[2].base_color);
   EXPECT_OK(red.play(set.find_clip("jab_01")));
@@ -498,7 +498,7 @@ TEST(RuntimeFootLock, PlantedFeetStayPlantedAcrossTransitionsAndCorrections) {
   for (int locking = 0; locking < 2; ++locking) {
     ActorOptions o;
     o.foot_locking = locking == 1;
-    auto a = assets::make_actor(bout.value(), o).value();
+    auto a = assets::make_actor(bout.value().performers[0], o).value();
     ASSERT_EQ(a.foot_count(), 2);
     SlidingMeter meter;
     MotionMeter motion(a.model().size(), 0.01f);

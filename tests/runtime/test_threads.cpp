@@ -69,7 +69,7 @@ void expect_same(const BoutRecord& a, const BoutRecord& b) {
 TEST(Threads, TwoBoutsOnTwoThreadsGiveWhatTheyGiveOneAfterTheOther) {
   auto asset = assets::load_bout(RINGSIDE_MINI_BOUT);
   ASSERT_TRUE(asset.ok()) << asset.error().format();
-  const std::shared_ptr<const anim::AnimationSet> set = asset.value().animation;
+  const std::shared_ptr<const anim::AnimationSet> set = asset.value().performers[0].animation;
   const std::uint64_t seeds[2] = {7, 8};
 
   BoutRecord sequential[2], parallel[2];
@@ -94,7 +94,7 @@ TEST(Threads, TwoThreadsReadingOneBoutThroughConstReadWhatOneReads) {
   ASSERT_TRUE(asset.ok()) << asset.error().format();
   sim::BoutConfig cfg;
   cfg.seed = 3;
-  auto created = sim::Bout::create(asset.value().animation, behaviour::BoxerProfile{}, behaviour::BoxerProfile{},
+  auto created = sim::Bout::create(asset.value().performers[0].animation, behaviour::BoxerProfile{}, behaviour::BoxerProfile{},
                                    behaviour::IntentionTree::reconstructed_default(), cfg);
   ASSERT_TRUE(created.ok()) << created.error().format();
   sim::Bout& bout = created.value();

@@ -30,10 +30,10 @@ struct Scene {
     if (!c) return;
     ctx = std::move(c).value();
     sim::BoutConfig cfg;
-    bout = std::make_unique<sim::Bout>(std::move(sim::Bout::create(asset.animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value());
+    bout = std::make_unique<sim::Bout>(std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value());
     renderer = std::move(viewer::Renderer::create(asset, cfg.ring.half_size)).value();
     // Each corner in one pure colour, so a pixel tells whose it is.
-    looks = {assets::default_look(asset), assets::default_look(asset)};
+    looks = {assets::default_look(asset.performers[0]), assets::default_look(asset.performers[0])};
     for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
     for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   }
@@ -150,7 +150,7 @@ TEST(Viewer, GpuSkinningMatchesTheCpuSkinningJob) {
   EXPECT_OK(actor.perform(ActionId::Cross));
   for (int i = 0; i < 25; ++i) s.bout->step();
   (void)actor.model();  // what skin_on_gpu reads
-  const auto& mesh = *s.asset.mesh;
+  const auto& mesh = *s.asset.performers[0].mesh;
   for (int lod = 0; lod < static_cast<int>(mesh.lods.size()); ++lod) {
     const auto gpu = s.renderer->skin_on_gpu(actor, lod);
     const auto& l = mesh.lods[lod];
@@ -171,7 +171,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   auto asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
   sim::BoutConfig cfg;
   cfg.ring.half_size = 20;
-  auto bout = std::move(sim::Bout::create(asset.animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
   auto& red = bout.boxer(0);
   bout.boxer(1).set_control(behaviour::Control::Actions);  // blue stands still
   // J: the jab starts.

@@ -98,6 +98,51 @@ std::string f(const char* fmt, double v) { return format_number(v, fmt); }
 
 enum class Format { Glb, Gltf, Bvh, Unknown };
 
+// The performers of a bout asset: each one's nodes (his root's subtree, mesh leaves left out), his
+// skin, and his clips by action with how each was made.
+void summarise_performers(const nlohmann::json& doc, const Take& take, Summary& s) {
+  if (!s.extras.contains("ringside") || !s.extras["ringside"].is_object()) return;
+  const auto& list = s.extras["ringside"].value("performers", nlohmann::json::array());
+  if (!list.is_array() || !doc.contains("nodes") || !doc["nodes"].is_array()) return;
+  const auto& nodes = doc["nodes"];
+  for (const auto& e : list) {
+    if (!e.is_object()) continue;
+    PerformerSummary p;
+    p.id = e.value("id", std::string());
+    p.stance = e.value("stance", std::string());
+    const int root = e.contains("root") && e["root"].is_number_integer() ? e["root"].get<int>() : -1;
+    std::vector<int> stack;
+    if (root >= 0 && root < static_cast<int>(nodes.size())) stack.push_back(root);
+    for (size_t guard = 0; !stack.empty() && guard <= nodes.size(); ++guard) {
+      const auto& n = nodes[stack.back()];
+      stack.pop_back();
+      if (!n.is_object() || (n.contains("mesh") && !n.contains("children"))) continue;
+      const bool end = n.contains("extras") && n["extras"].is_object() && n["extras"].contains("ringside") &&
+                       n["extras"]["ringside"].is_object() && n["extras"]["ringside"].value("endSite", false);
+      ++(end ? p.end_sites : p.joints);
+      for (const auto& c : n.value("children", nlohmann::json::array()))
+        if (c.is_number_integer() && c.get<int>() >= 0 && c.get<int>() < static_cast<int>(nodes.size())) stack.push_back(c.get<int>());
+    }
+    const int mesh = e.contains("mesh") && e["mesh"].is_number_integer() ? e["mesh"].get<int>() : -1;
+    if (mesh >= 0 && mesh < static_cast<int>(nodes.size()) && nodes[mesh].contains("skin") && doc.contains("skins")) {
+      const auto& skins = doc["skins"];
+      const auto skin = nodes[mesh]["skin"];
+      if (skin.is_number_integer() && skin.get<int>() >= 0 && skin.get<int>() < static_cast<int>(skins.size()))
+        p.skin_joints = static_cast<int>(skins[skin.get<int>()].value("joints", nlohmann::json::array()).size());
+    }
+    for (const auto& c : e.value("clips", nlohmann::json::array())) {
+      if (!c.is_number_integer() || c.get<int>() < 0 || c.get<int>() >= static_cast<int>(take.animations.size())) continue;
+      const auto& a = take.animations[c.get<int>()];
+      const auto& rs = a.extras.contains("ringside") && a.extras["ringside"].is_object() ? a.extras["ringside"] : nlohmann::json::object();
+      const std::string action = rs.contains("action") && rs["action"].is_string() ? rs["action"].get<std::string>() : "(none)";
+      auto it = std::find_if(p.actions.begin(), p.actions.end(), [&](const auto& x) { return x.first == action; });
+      if (it == p.actions.end()) it = p.actions.insert(p.actions.end(), {action, {}});
+      it->second.push_back({a.name, rs.contains("derived"), rs.contains("retargeted")});
+    }
+    s.performers.push_back(std::move(p));
+  }
+}
+
 // The format from the bytes: a GLB's magic, a glTF's opening brace, a BVH's HIERARCHY keyword.
 // Only when the bytes say nothing does the name decide, so that a damaged take still gets the BVH
 // reader's (or the glTF loader's) precise message.
@@ -149,6 +194,7 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
     // The mesh: structure from the JSON, counts from a real (Draco-decoding) read.
     const std::string json_text = is_glb ? (b.size() >= 20 + static_cast<size_t>(s.json_bytes) ? b.substr(20, s.json_bytes) : "") : b;
     const auto doc = nlohmann::json::parse(json_text, nullptr, false);
+    if (!doc.is_discarded()) summarise_performers(doc, take.value(), s);
     if (!doc.is_discarded() && doc.contains("meshes") && doc["meshes"].is_array() && !doc["meshes"].empty()) {
       bool skinned = false;
       auto mesh = read_gltf_mesh(path, take.value(), &skinned);
@@ -191,6 +237,12 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
   return s;
 }
 
+int PerformerSummary::clip_count() const {
+  int n = 0;
+  for (const auto& a : actions) n += static_cast<int>(a.second.size());
+  return n;
+}
+
 std::string to_text(const Summary& s) {
   std::string o;
   o += s.path + " (" + s.format + ", " + thousands(s.file_bytes) + " bytes";
@@ -225,6 +277,18 @@ std::string to_text(const Summary& s) {
     o += "\n  materials   ";
     for (const auto& m : s.mesh.materials) o += " " + m;
     o += "\n";
+  }
+  if (!s.performers.empty()) o += "  performers   " + std::to_string(s.performers.size()) + "\n";
+  for (const auto& p : s.performers) {
+    o += "    " + p.id + ": " + (p.stance.empty() ? std::string("stance unknown") : p.stance) + ", " + std::to_string(p.joints) +
+         " joints (+" + std::to_string(p.end_sites) + " end sites), skin of " + std::to_string(p.skin_joints) + " joints, " +
+         std::to_string(p.clip_count()) + " clips\n";
+    for (const auto& [action, clips] : p.actions) {
+      o += "      " + action + ":";
+      for (const auto& c : clips)
+        o += " " + c.name + (c.retargeted ? " (retargeted)" : c.derived ? " (derived)" : "");
+      o += "\n";
+    }
   }
   o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
   if (s.format == "bvh") o += ", " + std::to_string(s.channel_count) + " channels";
@@ -320,6 +384,19 @@ nlohmann::json to_json(const Summary& s) {
     j["mesh"] = {{"name", s.mesh.name},         {"vertices", s.mesh.vertices}, {"triangles", s.mesh.triangles},
                  {"primitives", s.mesh.primitives}, {"levels", s.mesh.levels},   {"skinJoints", s.mesh.skin_joints},
                  {"draco", s.mesh.draco},         {"materials", s.mesh.materials}};
+  if (!s.performers.empty()) {
+    nlohmann::json ps = nlohmann::json::array();
+    for (const auto& p : s.performers) {
+      nlohmann::json actions = nlohmann::json::object();
+      for (const auto& [action, clips] : p.actions) {
+        auto& list = actions[action] = nlohmann::json::array();
+        for (const auto& c : clips) list.push_back({{"name", c.name}, {"derived", c.derived}, {"retargeted", c.retargeted}});
+      }
+      ps.push_back({{"id", p.id}, {"stance", p.stance}, {"joints", p.joints}, {"endSites", p.end_sites},
+                    {"skinJoints", p.skin_joints}, {"clips", p.clip_count()}, {"actions", actions}});
+    }
+    j["performers"] = std::move(ps);
+  }
   if (!s.extras.empty()) j["extras"] = s.extras;
   return j;
 }

@@ -19,6 +19,7 @@
 #include "ringside/motion/segment.hpp"
 #include "ringside/motion/simplify.hpp"
 #include "ringside/mocap/take_gltf.hpp"
+#include "ringside/core/vocabulary.hpp"
 
 namespace ringside::pipeline {
 
@@ -61,7 +62,7 @@ struct StageClock {
   }
   void lap(const char* stage) {
     const auto t = Clock::now();
-    rep.timings_ms[stage] = std::chrono::duration<double, std::milli>(t - t0).count();
+    rep.timings_ms[stage] = rep.timings_ms.value(stage, 0.0) + std::chrono::duration<double, std::milli>(t - t0).count();
     t0 = t;
   }
 };
@@ -118,8 +119,8 @@ Result<Take> ingest_and_clean(const ManifestTake& mt, const Repertoire& repertoi
   return cleaned;
 }
 
-// 2.-3. Every take the repertoire's captured clips use (in manifest order), ingested, cleaned and
-// segmented into clips, all in one take with the first take's skeleton.
+// 2.-3. Every take of one performer the repertoire's captured clips use (in manifest order),
+// ingested, cleaned and segmented into clips, all in one take with his first take's skeleton.
 Status ingest_and_segment(const LintedRepertoire& in, const std::vector<const ManifestTake*>& takes, StageClock& clock, Take& bout) {
   int done = 0;
   for (const auto* mt : takes) {
@@ -136,7 +137,7 @@ Status ingest_and_segment(const LintedRepertoire& in, const std::vector<const Ma
       bout.frame_rate = clips->frame_rate;
     } else if (!same_skeleton(bout, clips.value())) {
       return Error::input(mt->path, 0, 0, "its skeleton differs from the first take's (" + takes.front()->id +
-                                              "): one bout asset holds one skeleton");
+                                              ") of performer '" + mt->performer + "': one performer has one skeleton");
     }
     for (auto& a : clips->animations) bout.animations.push_back(std::move(a));
   }
@@ -170,20 +171,22 @@ Status simplify_clips(const PackOptions& o, StageClock& clock, Take& bout) {
     rep.max_error_mm = std::max(rep.max_error_mm, r.value().error.overall.max_mm);
     rep.max_p99_mm = std::max(rep.max_p99_mm, r.value().error.overall.p99_mm);
   }
-  rep.clips = n_clips;
+  rep.clips += n_clips;
   std::vector<const Animation*> all;
   for (const auto& a : bout.animations) all.push_back(&a);
-  rep.curve_bytes = curve_bytes(all);
+  rep.curve_bytes += curve_bytes(all);
   return {};
 }
 
 // 5. The mesh: the generated boxer, or --mesh imported and rigged.
-Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bout, const std::string& first_take, PackReport& rep) {
+Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bout, const std::string& first_take, PackReport& rep,
+                                           PackReport::Performer& mine) {
   std::vector<SkinnedMesh> lods;
   if (o.mesh.empty()) {
     auto boxer = build_boxer(bout, o.boxer);
     if (!boxer) return at_path(boxer.error(), first_take);
-    rep.surface_faces = boxer->surface_faces;
+    mine.surface_faces = boxer->surface_faces;
+    if (rep.performers.size() == 1) rep.surface_faces = boxer->surface_faces;
     lods = std::move(boxer.value().lods);
   } else {
     if (auto f = read_file(o.mesh); f) rep.input_bytes += f->size();
@@ -191,7 +194,8 @@ Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bou
     if (!imported) return at_path(imported.error(), o.mesh);
     lods = std::move(imported.value());
   }
-  for (const auto& l : lods) rep.lod_triangles.push_back(l.triangle_count());
+  for (const auto& l : lods) mine.lod_triangles.push_back(l.triangle_count());
+  if (rep.performers.size() == 1) rep.lod_triangles = mine.lod_triangles;
   return lods;
 }
 
@@ -203,22 +207,133 @@ nlohmann::json cleaned_json(const PackReport& rep) {
   return j;
 }
 
-// 6. Extras: the repertoire keyed by animation name, the body the runtime needs (parts, hit
-// volumes, mirror pairs: found once, here), and how the asset was made.
-Result<nlohmann::json> bout_extras(const PackOptions& o, const Take& bout, const std::string& first_take, const PackReport& rep) {
-  auto roles = find_body_roles(bout);
+// One performer's part of the asset: his takes, his skeleton and clips (a Take), his mesh, his
+// body description (found once, here: parts, hit volumes, mirror pairs) and captured stance.
+struct PerformerPack {
+  std::string id;
+  std::vector<const ManifestTake*> takes;
+  Take take;
+  std::vector<SkinnedMesh> lods;   // skin joints are his Take's nodes (offset when written)
+  nlohmann::json body;
+  std::string stance;              // "orthodox" or "southpaw"
+  int motion_root = 0;             // in his Take (kept when the Takes are combined)
+  double frame_rate = 0;
+};
+
+// The performers of the repertoire's captured clips, in manifest order of their first take, each
+// with his takes in manifest order.
+std::vector<PerformerPack> group_by_performer(const LintedRepertoire& in) {
+  std::set<std::string> used;
+  for (const auto& c : in.repertoire.clips)
+    if (!c.derived) used.insert(c.take);
+  std::vector<PerformerPack> out;
+  for (const auto& t : in.manifest.takes) {
+    if (!used.count(t.id)) continue;
+    auto it = std::find_if(out.begin(), out.end(), [&](const PerformerPack& p) { return p.id == t.performer; });
+    if (it == out.end()) {
+      out.push_back({});
+      out.back().id = t.performer;
+      it = out.end() - 1;
+    }
+    it->takes.push_back(&t);
+  }
+  return out;
+}
+
+// The stance the clips were captured in, as the runtime reads it (behaviour's performer_orthodox):
+// orthodox when the first jab's impact is on the left fist's node, else southpaw.
+std::string captured_stance(const PerformerPack& p) {
+  const std::string jab(vocabulary::kActions[static_cast<int>(vocabulary::ActionId::Jab)].name);
+  const std::string left_fist = p.body.contains("parts") ? p.body["parts"].value("leftFist", std::string()) : std::string();
+  for (const auto& a : p.take.animations) {
+    const auto& rs = a.extras.contains("ringside") ? a.extras["ringside"] : nlohmann::json::object();
+    if (rs.value("action", std::string()) != jab || !rs.contains("events")) continue;
+    for (const auto& e : rs["events"])
+      if (e.value("type", std::string()) == "impact") return e.value("joint", std::string()) == left_fist ? "orthodox" : "southpaw";
+    break;
+  }
+  return "orthodox";
+}
+
+Status describe_body(PerformerPack& p) {
+  const std::string& first_take = p.takes.front()->path;
+  auto roles = find_body_roles(p.take);
   if (!roles) return at_path(roles.error(), first_take);
-  auto body = design_body(bout, roles.value());
+  auto body = design_body(p.take, roles.value());
   if (!body) return at_path(body.error(), first_take);
+  p.body = body_extras(p.take, roles.value(), body.value());
+  p.stance = captured_stance(p);
+  return {};
+}
+
+// The animation name of a performer's clip: the clip id when the asset has one performer, else
+// "<performer>/<clip id>" (a retargeted clip may share its source's id; docs/pack.md).
+std::string animation_name(const std::string& performer, const std::string& clip, size_t performers) {
+  return performers == 1 ? clip : performer + "/" + clip;
+}
+
+// All performers in one Take: each one's nodes after the ones before (parents offset), his clips'
+// tracks on his nodes. With one performer it is his take, unchanged.
+Take combine(std::vector<PerformerPack>& performers, std::vector<int>& node_offset) {
+  if (performers.size() == 1) {
+    node_offset = {0};
+    return std::move(performers.front().take);
+  }
+  Take all;
+  all.motion_root = performers.front().take.root();
+  all.frame_rate = performers.front().take.frame_rate;
+  for (auto& p : performers) {
+    const int offset = static_cast<int>(all.nodes.size());
+    node_offset.push_back(offset);
+    for (auto n : p.take.nodes) {
+      if (n.parent >= 0) n.parent += offset;
+      all.nodes.push_back(std::move(n));
+    }
+    for (auto& a : p.take.animations) {
+      a.name = animation_name(p.id, a.name, performers.size());
+      for (auto& t : a.tracks) t.node += offset;
+      all.animations.push_back(std::move(a));
+    }
+  }
+  return all;
+}
+
+// 6. Extras: the repertoire keyed by animation name, the performers (skeleton root, skin, mesh node,
+// stance, body, clips; docs/pack.md), the first performer's motion root and rate at the top (what
+// readers of one skeleton use), and how the asset was made.
+nlohmann::json bout_extras(const PackOptions& o, const Take& bout, const std::vector<PerformerPack>& performers,
+                           const std::vector<int>& node_offset, const std::vector<int>& clip_counts, const PackReport& rep) {
   nlohmann::json clips = nlohmann::json::object();
   for (const auto& a : bout.animations) clips[a.name] = a.extras["ringside"];
+  nlohmann::json list = nlohmann::json::array();
+  int first_clip = 0;
+  for (size_t k = 0; k < performers.size(); ++k) {
+    const auto& p = performers[k];
+    std::vector<int> anims(clip_counts[k]);
+    for (int c = 0; c < clip_counts[k]; ++c) anims[c] = first_clip + c;
+    first_clip += clip_counts[k];
+    nlohmann::json takes = nlohmann::json::array();
+    for (const auto* t : p.takes) takes.push_back(t->id);
+    const int root = node_offset[k];  // his nodes' first: the root of his hierarchy
+    list.push_back({{"id", p.id},
+                    {"root", root},
+                    {"motionRoot", bout.nodes[node_offset[k] + p.motion_root].name},
+                    {"frameRate", p.frame_rate},
+                    {"skin", static_cast<int>(k)},
+                    {"mesh", -1},  // his mesh node, set when it is written
+                    {"stance", p.stance},
+                    {"takes", takes},
+                    {"body", p.body},
+                    {"clips", anims},
+                    {"lodTriangles", rep.performers[k].lod_triangles}});
+  }
   nlohmann::json take_ids = rep.takes;
   return nlohmann::json{
       {"kind", "bout"},
       {"formatVersion", assets::kBoutFormatVersion},
       {"motionRoot", bout.nodes[bout.root()].name},
       {"frameRate", bout.frame_rate},  // the source rate the clips were cut at (the metrics sample at it)
-      {"body", body_extras(bout, roles.value(), body.value())},
+      {"performers", list},
       {"repertoire", {{"path", std::filesystem::path(o.repertoire).filename().string()}, {"clips", clips}}},
       {"takes", take_ids},
       {"cleaned", cleaned_json(rep)},
@@ -226,6 +341,35 @@ Result<nlohmann::json> bout_extras(const PackOptions& o, const Take& bout, const
                 {"lodTriangles", rep.lod_triangles},
                 {"draco", o.mesh_options.draco}}},
       {"simplify", {{"toleranceMm", o.tolerance_mm}, {"quantize", o.quantize}}}};
+}
+
+// 2.-5. for one performer: his takes ingested and segmented, the rest pose on the floor, his clips
+// simplified, his body and mesh.
+Status pack_performer(const PackOptions& o, const LintedRepertoire& linted, StageClock& clock, PerformerPack& p) {
+  clock.rep.performers.push_back({p.id, {}, 0, {}, 0, {}});
+  if (auto st = ingest_and_segment(linted, p.takes, clock, p.take); !st) return st;
+  stand_on_floor(p.take);
+  p.motion_root = p.take.root();
+  p.frame_rate = p.take.frame_rate;
+  // Hook (the retarget stage): clips for the actions this performer lacks, retargeted from another
+  // performer's (retarget_clip(source_take, clip, target_take, options, report)), are appended to
+  // p.take.animations here, each with extras.ringside.retargeted = {"from": performer, "clip": id};
+  // from here on they are his clips like any other (simplified, listed, loaded).
+  clock.lap("ingest+segment");
+  if (auto st = simplify_clips(o, clock, p.take); !st) return st;
+  clock.lap("simplify");
+  auto& mine = clock.rep.performers.back();
+  mine.clips = static_cast<int>(p.take.animations.size());
+  for (const auto* t : p.takes) mine.takes.push_back(t->id);
+  if (auto st = describe_body(p); !st) return st;
+  mine.stance = p.stance;
+  clock.progress("mesh", 0, 1);
+  auto lods = pack_mesh(o, p.take, p.takes.front()->path, clock.rep, mine);
+  if (!lods) return lods.error();
+  p.lods = std::move(lods).value();
+  clock.progress("mesh", 1, 1);
+  clock.lap("mesh");
+  return {};
 }
 
 }  // namespace
@@ -241,37 +385,35 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
   if (!linted) return linted.error();
   clock.lap("lint");
 
-  std::set<std::string> used;
-  for (const auto& c : linted->repertoire.clips)
-    if (!c.derived) used.insert(c.take);
-  std::vector<const ManifestTake*> takes;
-  for (const auto& t : linted->manifest.takes)
-    if (used.count(t.id)) takes.push_back(&t);
-  if (takes.empty()) return Error::input(o.repertoire, linted->repertoire.line, 0, "has no captured clips: nothing to pack");
-  Take bout;
-  if (auto st = ingest_and_segment(linted.value(), takes, clock, bout); !st) return st.error();
-  clock.lap("ingest+segment");
-  stand_on_floor(bout);
+  auto performers = group_by_performer(linted.value());
+  if (performers.empty()) return Error::input(o.repertoire, linted->repertoire.line, 0, "has no captured clips: nothing to pack");
+  if (performers.size() > 1 && !o.mesh.empty())
+    return Error::usage("--mesh with several performers (" + performers.front().id + ", " + performers[1].id +
+                        ", ...): an imported mesh fits one skeleton; leave --mesh out to generate each one's");
+  for (auto& p : performers)
+    if (auto st = pack_performer(o, linted.value(), clock, p); !st) return st.error();
 
-  if (auto st = simplify_clips(o, clock, bout); !st) return st.error();
-  clock.lap("simplify");
-
-  clock.progress("mesh", 0, 1);
-  auto lods = pack_mesh(o, bout, takes.front()->path, clock.rep);
-  if (!lods) return lods.error();
-  clock.progress("mesh", 1, 1);
-  clock.lap("mesh");
-
-  auto extras = bout_extras(o, bout, takes.front()->path, clock.rep);
-  if (!extras) return extras.error();
+  std::vector<int> clip_counts, node_offset;
+  for (const auto& p : performers) clip_counts.push_back(static_cast<int>(p.take.animations.size()));
+  Take bout = combine(performers, node_offset);
   bout.extras = nlohmann::json::object();
-  bout.extras["ringside"] = std::move(extras).value();
+  bout.extras["ringside"] = bout_extras(o, bout, performers, node_offset, clip_counts, clock.rep);
 
-  // 7. Write.
+  // 7. Write: the nodes of every performer, then each one's skin and mesh (with his levels of
+  // detail), the skin's joints on his nodes and its skeleton his root.
   clock.progress("write", 0, 1);
   GlbBuilder b;
   add_take(b, bout, /*pool=*/true);
-  if (auto st = add_skinned_mesh(b, lods.value(), "boxer", o.mesh_options, &clock.rep.mesh); !st) return st.error();
+  for (size_t k = 0; k < performers.size(); ++k) {
+    auto& p = performers[k];
+    for (auto& l : p.lods)
+      for (auto& j : l.skin_joints) j += node_offset[k];
+    const int mesh_node = static_cast<int>(b.doc()["nodes"].size());
+    const std::string name = performers.size() == 1 ? std::string("boxer") : p.id + "_boxer";
+    if (auto st = add_skinned_mesh(b, p.lods, name, o.mesh_options, &clock.rep.mesh); !st) return st.error();
+    b.doc()["skins"].back()["skeleton"] = node_offset[k];
+    b.doc()["extras"]["ringside"]["performers"][k]["mesh"] = mesh_node;
+  }
   auto bytes = b.finish();
   clock.progress("write", 1, 1);
   clock.lap("write");

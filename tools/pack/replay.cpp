@@ -13,14 +13,15 @@ namespace ringside::pipeline {
 
 namespace {
 
-// The recorded rotations of skeleton node `i` of corner `c` (and, for a root, its translations).
-Status add_recorded_tracks(const ReplayRecording& rec, const anim::Skeleton& skeleton, int c, size_t i, const std::vector<float>& times,
-                           Animation& anim) {
+// The recorded rotations of skeleton node `i` of corner `c` (his nodes start at `first`; for a
+// root, its translations too).
+Status add_recorded_tracks(const ReplayRecording& rec, const anim::Skeleton& skeleton, int c, size_t first, size_t i,
+                           const std::vector<float>& times, Animation& anim) {
   const size_t n = skeleton.size();
   for (const auto& pose : rec.poses[c])
     if (pose.size() != n) return Error::usage("replay: a recorded pose has the wrong node count");
   Track rot;
-  rot.node = static_cast<int>(c * n + i);
+  rot.node = static_cast<int>(first + i);
   rot.path = TrackPath::Rotation;
   rot.times = times;
   for (const auto& pose : rec.poses[c]) {
@@ -30,7 +31,7 @@ Status add_recorded_tracks(const ReplayRecording& rec, const anim::Skeleton& ske
   anim.tracks.push_back(std::move(rot));
   if (skeleton.parents[i] < 0) {  // only the roots move; the other bones are rigid
     Track tr;
-    tr.node = static_cast<int>(c * n + i);
+    tr.node = static_cast<int>(first + i);
     tr.path = TrackPath::Translation;
     tr.times = times;
     for (const auto& pose : rec.poses[c]) {
@@ -42,38 +43,42 @@ Status add_recorded_tracks(const ReplayRecording& rec, const anim::Skeleton& ske
   return {};
 }
 
-// Both skeletons in one take (red's nodes, then blue's) with the recorded motion as "bout".
-Result<Take> replay_take(const anim::Skeleton& skeleton, const ReplayRecording& rec, size_t frames) {
-  const size_t n = skeleton.size();
+// Both skeletons in one take (red's nodes, then blue's; each his own performer's) with the recorded
+// motion as "bout". first[c] is where corner c's nodes start.
+Result<Take> replay_take(std::array<const anim::Skeleton*, 2> skeletons, const ReplayRecording& rec, size_t frames,
+                         std::array<size_t, 2>& first) {
   Take take;
-  for (int c = 0; c < 2; ++c)
-    for (size_t i = 0; i < n; ++i) {
+  for (int c = 0; c < 2; ++c) {
+    const auto& skeleton = *skeletons[c];
+    first[c] = take.nodes.size();
+    for (size_t i = 0; i < skeleton.size(); ++i) {
       Node node;
       node.name = rec.names[c] + "_" + skeleton.names[i];
       const int p = skeleton.parents[i];
-      node.parent = p < 0 ? -1 : p + static_cast<int>(c * n);
+      node.parent = p < 0 ? -1 : p + static_cast<int>(first[c]);
       const auto& r = skeleton.rest[i];
       node.translation = {r.translation.x, r.translation.y, r.translation.z};
       node.rotation = {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w};
       node.end_site = skeleton.end_site[i];
       take.nodes.push_back(node);
     }
+  }
   Animation anim;
   anim.name = "bout";
   std::vector<float> times(frames);
   for (size_t k = 0; k < frames; ++k) times[k] = static_cast<float>(k) * rec.frame_dt;
   for (int c = 0; c < 2; ++c)
-    for (size_t i = 0; i < n; ++i)
-      if (auto st = add_recorded_tracks(rec, skeleton, c, i, times, anim); !st) return st.error();
+    for (size_t i = 0; i < skeletons[c]->size(); ++i)
+      if (auto st = add_recorded_tracks(rec, *skeletons[c], c, first[c], i, times, anim); !st) return st.error();
   take.animations.push_back(std::move(anim));
   take.frame_rate = 1.0 / rec.frame_dt;
   take.extras = {{"ringside", {{"kind", "replay"}, {"corners", rec.names}, {"frames", frames}}}};
   return take;
 }
 
-// Corner `c`'s boxer: the finest level of the shared mesh, skinned to his skeleton (his nodes
-// start at c * n), in his look.
-SkinnedMesh corner_mesh(const assets::SkinnedMesh& mesh, const ReplayRecording& rec, int c, size_t n) {
+// Corner `c`'s boxer: the finest level of his performer's mesh, skinned to his skeleton (his nodes
+// start at `first`), in his look.
+SkinnedMesh corner_mesh(const assets::SkinnedMesh& mesh, const ReplayRecording& rec, int c, size_t first) {
   const auto& lod = mesh.lods.front();
   SkinnedMesh m;
   const size_t nv = lod.vertex_count();
@@ -99,7 +104,7 @@ SkinnedMesh corner_mesh(const assets::SkinnedMesh& mesh, const ReplayRecording& 
     m.materials.push_back(mat);
   }
   for (size_t j = 0; j < mesh.skin_joints.size(); ++j) {
-    m.skin_joints.push_back(static_cast<int>(mesh.skin_joints[j] + c * n));
+    m.skin_joints.push_back(static_cast<int>(mesh.skin_joints[j] + first));
     std::array<float, 16> ibm;
     std::copy(mesh.inverse_bind[j].m, mesh.inverse_bind[j].m + 16, ibm.begin());
     m.inverse_bind.push_back(ibm);
@@ -141,23 +146,32 @@ void add_ring(GlbBuilder& b, float h) {
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, const ReplayRecording& rec, float h) {
-  const auto& set = *asset.animation;
-  const size_t n = set.skeleton.size(), frames = rec.poses[0].size();
+Result<std::vector<std::uint8_t>> write_replay(std::array<const assets::Performer*, 2> corners, const ReplayRecording& rec, float h) {
+  for (const auto* p : corners)
+    if (!p || !p->animation || !p->mesh || p->mesh->lods.empty()) return Error::usage("replay: a corner has no performer with a mesh");
+  const size_t frames = rec.poses[0].size();
   if (frames < 2 || rec.poses[1].size() != frames) return Error::usage("replay: needs at least two frames of both boxers");
-  auto take = replay_take(set.skeleton, rec, frames);
+  std::array<size_t, 2> first{};
+  auto take = replay_take({&corners[0]->animation->skeleton, &corners[1]->animation->skeleton}, rec, frames, first);
   if (!take) return take.error();
   GlbBuilder b;
   add_take(b, take.value());
+  std::array<SkinnedMesh, 2> meshes;  // referenced by the builder until finish()
   for (int c = 0; c < 2; ++c) {
     MeshWriteOptions opt;
     opt.draco = false;
     opt.lods = false;
-    if (auto st = add_skinned_mesh(b, {corner_mesh(*asset.mesh, rec, c, n)}, rec.names[c] + "_boxer", opt); !st) return st.error();
-    b.doc()["skins"].back()["skeleton"] = static_cast<int>(c * n + static_cast<size_t>(set.root));
+    meshes[c] = corner_mesh(*corners[c]->mesh, rec, c, first[c]);
+    if (auto st = add_skinned_mesh(b, {meshes[c]}, rec.names[c] + "_boxer", opt); !st) return st.error();
+    b.doc()["skins"].back()["skeleton"] = static_cast<int>(first[c] + static_cast<size_t>(corners[c]->animation->root));
   }
   add_ring(b, h);
   return b.finish();
+}
+
+Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, const ReplayRecording& rec, float h) {
+  if (asset.performers.empty()) return Error::usage("replay: the bout asset has no performers");
+  return write_replay({&asset.performers.front(), &asset.performers.front()}, rec, h);
 }
 
 }  // namespace ringside::pipeline

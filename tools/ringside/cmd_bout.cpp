@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "corners.hpp"
 #include "defaults.hpp"
 #include "exr_frame.hpp"
 #include "ringside/assets/bout_asset.hpp"
@@ -31,6 +32,7 @@ namespace {
 
 struct BoutArgs {
   std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), out, size = "640x360", video, export_path;
+  std::array<std::string, 2> performers;  // --red-performer, --blue-performer
   int frames = 60;
   std::uint64_t seed = 1;
   bool headless = false, quiet = false, exr = false, keys = false, cones = false, cpu_skinning = false;
@@ -42,11 +44,11 @@ float srgb_to_linear(unsigned v) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-// A corner's look: the asset's materials, recoloured by the profile where it names the material.
-assets::ActorLook look_of(const assets::BoutAsset& asset, const pipeline::Profile& p) {
-  auto look = assets::default_look(asset);
-  for (size_t m = 0; m < asset.mesh->materials.size(); ++m) {
-    auto it = p.colours.find(asset.mesh->materials[m].name);
+// A corner's look: his performer's materials, recoloured by the profile where it names the material.
+assets::ActorLook look_of(const assets::Performer& performer, const pipeline::Profile& p) {
+  auto look = assets::default_look(performer);
+  for (size_t m = 0; m < performer.mesh->materials.size(); ++m) {
+    auto it = p.colours.find(performer.mesh->materials[m].name);
     unsigned rgb = 0;
     if (it != p.colours.end() && std::sscanf(it->second.c_str(), "#%6x", &rgb) == 1)
       look.colours[m] = {srgb_to_linear(rgb >> 16), srgb_to_linear((rgb >> 8) & 255), srgb_to_linear(rgb & 255), 1};
@@ -67,7 +69,7 @@ pipeline::Image image_of(const std::vector<std::uint8_t>& rgba, int w, int h) {
 using Looks = std::array<assets::ActorLook, 2>;
 
 // The window (GLFW): until closed, or --frames frames with --screenshot.
-int show_window(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& asset, const Looks& looks, int w, int h) {
+int show_window(const BoutArgs& a, sim::Bout& bout, const Corners& corners, const Looks& looks, int w, int h) {
   viewer::WindowOptions wo;
   wo.width = w, wo.height = h;
   wo.frames = a.screenshot.empty() ? 0 : a.frames;
@@ -76,7 +78,7 @@ int show_window(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& ass
   std::vector<std::uint8_t> last;
   viewer::WindowReport hud;
   wo.report = &hud;
-  if (auto st = viewer::run_window(bout, asset, looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
+  if (auto st = viewer::run_window(bout, corners, looks, wo, a.screenshot.empty() ? nullptr : &last); !st) return report(st.error());
   if (!a.screenshot.empty() && !last.empty()) {
     if (auto st = image_of(last, w, h).write_png(a.screenshot); !st) return report(st.error());
     if (!a.quiet)
@@ -88,11 +90,11 @@ int show_window(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& ass
 
 // Headless frames into `out`, 30 per second of bout time at the fixed 10 ms step (recorded for
 // --export); the time spent drawing and reading back goes to `render_s`.
-Status render_frames(const BoutArgs& a, sim::Bout& bout, const assets::BoutAsset& asset, const Looks& looks, int w, int h, float ring_half,
+Status render_frames(const BoutArgs& a, sim::Bout& bout, const Corners& corners, const Looks& looks, int w, int h, float ring_half,
                      const std::string& out, pipeline::ReplayRecording& replay, double& render_s) {
   auto ctx = viewer::HeadlessContext::create(w, h);
   if (!ctx) return ctx.error();
-  auto renderer = viewer::Renderer::create(asset, ring_half);
+  auto renderer = viewer::Renderer::create(corners, ring_half);
   if (!renderer) return renderer.error();
   (*renderer)->set_cpu_skinning(a.cpu_skinning);
   std::error_code ec;
@@ -175,16 +177,18 @@ int run_bout(const BoutArgs& a) {
   if (!asset) return report(asset.error());
   sim::BoutConfig cfg;
   cfg.seed = a.seed;
-  auto bout = sim::Bout::create(asset->animation, red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
+  auto corners = corner_performers(asset.value(), a.assets, a.performers, {&red.value(), &blue.value()});
+  if (!corners) return report(corners.error());
+  auto bout = sim::Bout::create(corner_sets(corners.value()), red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
   if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
-  const Looks looks = {look_of(asset.value(), sources[0]), look_of(asset.value(), sources[1])};
-  if (!headless) return show_window(a, bout.value(), asset.value(), looks, w, h);
+  const Looks looks = {look_of(*corners.value()[0], sources[0]), look_of(*corners.value()[1], sources[1])};
+  if (!headless) return show_window(a, bout.value(), corners.value(), looks, w, h);
   double render_s = 0;
   pipeline::ReplayRecording replay;
-  if (auto st = render_frames(a, bout.value(), asset.value(), looks, w, h, cfg.ring.half_size, out, replay, render_s); !st)
+  if (auto st = render_frames(a, bout.value(), corners.value(), looks, w, h, cfg.ring.half_size, out, replay, render_s); !st)
     return report(st.error());
   if (!a.export_path.empty()) {
-    auto glb = pipeline::write_replay(asset.value(), replay, cfg.ring.half_size);
+    auto glb = pipeline::write_replay(corners.value(), replay, cfg.ring.half_size);
     if (!glb) return report(glb.error());
     if (auto st = pipeline::write_file_atomic(a.export_path, glb.value()); !st) return report(st.error());
     if (!a.quiet) std::printf("wrote %s: the ring, both boxers and %d frames of their motion (glTF)\n", a.export_path.c_str(), a.frames);
@@ -206,6 +210,8 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
   cmd->add_option("--red", args->red, "red corner's profile XML (default: the shipped boxer.xml)");
   cmd->add_option("--blue", args->blue, "blue corner's profile XML (default: the shipped puncher.xml)");
+  cmd->add_option("--red-performer", args->performers[0], "the performer red plays (an id `ringside inspect BOUT.glb` lists; default: the profile's, else the asset's first)");
+  cmd->add_option("--blue-performer", args->performers[1], "the performer blue plays (default: the profile's <performer>, else the asset's first)");
   cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
   cmd->add_flag("--cpu-skinning", args->cpu_skinning, "headless: skin on the CPU and upload each frame (the comparison of docs/viewer.md)");
   cmd->add_flag("--keys", args->keys, "the window: the red corner starts on the keyboard's action keys");

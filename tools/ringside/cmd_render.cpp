@@ -1,4 +1,4 @@
-// ringside render BOUT.glb -o boxer.png [--clip NAME] [--time S]: pictures of the packed boxer drawn
+// ringside render BOUT.glb -o boxer.png [--clip NAME] [--time S] [--performer ID]: pictures of the packed boxer drawn
 // through the runtime (load_bout, SampleJob, LocalToModelJob, PaletteJob, SkinningJob), so what is
 // shown is what the runtime plays, not a second path through the pipeline.
 #include <algorithm>
@@ -18,7 +18,7 @@ namespace ringside::cli {
 namespace {
 
 struct RenderArgs {
-  std::string input, output, clip;
+  std::string input, output, clip, performer;
   double time = -1;
   int size = 420;
 };
@@ -28,8 +28,10 @@ int run_render(const RenderArgs& a) {
   using namespace ringside::pipeline;
   auto bout = assets::load_bout(a.input);
   if (!bout) return report(bout.error());
-  const anim::AnimationSet& set = *bout->animation;
-  const assets::SkinnedMesh& mesh = *bout->mesh;
+  auto performer = bout->performer(a.performer);
+  if (!performer) return report(Error::input(a.input, 0, 0, performer.error().where.message));
+  const anim::AnimationSet& set = *performer.value()->animation;
+  const assets::SkinnedMesh& mesh = *performer.value()->mesh;
   const assets::MeshLod& lod = mesh.lods.front();
   // The posed frame: the clip asked for, else the first jab at its impact, else none.
   int clip = -1;
@@ -98,6 +100,7 @@ void add_render(CLI::App& app, int& exit) {
   cmd->add_option("input", args->input, "bout asset from `ringside pack` (Draco or plain)")->required();
   cmd->add_option("-o,--output", args->output, "PNG to write")->required();
   cmd->add_option("--clip", args->clip, "animation to pose (default: the first jab)");
+  cmd->add_option("--performer", args->performer, "the performer to draw (default: the asset's first)");
   cmd->add_option("--time", args->time, "seconds into the clip (default: its impact event, else its middle)");
   cmd->add_option("--size", args->size, "pixels per view")->check(CLI::Range(64, 4096))->capture_default_str();
   cmd->footer("A software rasteriser (no GPU) over the runtime's skinning. Example: ringside render build/assets/bout.glb -o build/boxer.png");

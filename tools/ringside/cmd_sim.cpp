@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "corners.hpp"
 #include "defaults.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/annotations/annotations.hpp"
@@ -31,6 +32,7 @@ using namespace ringside::behaviour;
 
 struct SimArgs {
   std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree, json_out, log_out, save_dir, shard;
+  std::array<std::string, 2> performers;  // --red-performer, --blue-performer
   int bouts = 1, rounds = 3;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
@@ -90,6 +92,7 @@ struct SimInputs {
   BoxerProfile profiles[2];
   IntentionTree tree;
   assets::BoutAsset asset;
+  Corners corners{};  // the performer each corner plays (into `asset`)
 };
 
 Status load_sim_inputs(const SimArgs& a, SimInputs& in) {
@@ -104,6 +107,9 @@ Status load_sim_inputs(const SimArgs& a, SimInputs& in) {
   in.profiles[0] = std::move(red).value(), in.profiles[1] = std::move(blue).value();
   in.tree = std::move(tree).value();
   in.asset = std::move(asset).value();
+  auto corners = corner_performers(in.asset, a.assets, a.performers, {&in.profiles[0], &in.profiles[1]});
+  if (!corners) return corners.error();
+  in.corners = corners.value();
   return {};
 }
 
@@ -137,15 +143,17 @@ Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cf
   for (int i = 0; i < a.bouts; ++i) {
     if (i % shard_n != shard_k - 1) continue;
     cfg.seed = a.seed + static_cast<std::uint64_t>(i);
-    auto bout = sim::Bout::create(in.asset.animation, in.profiles[0], in.profiles[1], in.tree, cfg);
+    auto bout = sim::Bout::create(corner_sets(in.corners), in.profiles[0], in.profiles[1], in.tree, cfg);
     if (!bout) return Error::input(a.assets, 0, 0, bout.error().where.message);
     const auto r = bout->run();
     run.per.push_back(simreport::bout_json(i, cfg.seed, r, a.learn, a.motion));
+    // Statistics per performer where the asset has several (one performer: the records as before).
+    if (in.asset.performers.size() > 1) simreport::tag_performers(run.per.back(), {in.corners[0]->id, in.corners[1]->id});
     if (a.learn)  // the next bout starts from what this one learned
       for (int c = 0; c < 2; ++c) in.profiles[c].adjustments = r.adjustments[c];
     if (cfg.keep_log)
       for (const auto& e : bout->log())
-        run.log += simreport::event_json(e, i, *in.asset.animation).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+        run.log += simreport::event_json(e, i, *in.corners[e.boxer]->animation).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
     ++run.done;
     for (int pct : {10, 50, 100})
       if (run.done == std::max(1, (mine * pct + 99) / 100) && (run.resident.empty() || run.resident.back().first != run.done))
@@ -164,6 +172,7 @@ json sim_report(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& i
                  {"footLocking", cfg.foot_locking}};
   json out = {{"config", config}, {"summary", simreport::summarize(run.per)}, {"perBout", run.per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
+  if (in.asset.performers.size() > 1) out["config"]["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
   return out;
 }
 
@@ -233,6 +242,8 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
   cmd->add_option("--red", args->red, "red corner's profile XML (linted first; default: the shipped boxer.xml)");
   cmd->add_option("--blue", args->blue, "blue corner's profile XML (linted first; default: the shipped puncher.xml)");
+  cmd->add_option("--red-performer", args->performers[0], "the performer red plays (an id `ringside inspect BOUT.glb` lists; default: the profile's <performer>, else the asset's first)");
+  cmd->add_option("--blue-performer", args->performers[1], "the performer blue plays (default: the profile's <performer>, else the asset's first)");
   cmd->add_option("--tree", args->tree, "intention tree XML (default: the reconstructed tree of annotations/intention_tree.xml)");
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest)")->capture_default_str();

@@ -72,6 +72,30 @@ json corner_summary(const json& bouts, const char* c) {
   return {{"totals", t}, {"intentionShare", share}, {"energyMean", round6(energy_mean)}};
 }
 
+// Per performer, over every corner he played (records tagged by tag_performers): corners played,
+// wins, and the totals of corner_summary.
+json performer_summary(const json& bouts) {
+  json out = json::object();
+  for (const auto& b : bouts)
+    for (const char* c : {"red", "blue"}) {
+      if (!b[c].contains("performer")) continue;
+      const std::string id = b[c]["performer"].get<std::string>();
+      if (!out.contains(id))
+        out[id] = {{"corners", 0}, {"wins", 0},
+                   {"totals", {{"thrown", 0}, {"landedHead", 0}, {"landedBody", 0}, {"blocked", 0}, {"missed", 0}, {"evaded", 0},
+                               {"hitsTaken", 0}, {"knockdowns", 0}}}};
+      auto& p = out[id];
+      p["corners"] = p["corners"].get<long>() + 1;
+      if (b["winner"].get<std::string>() == c) p["wins"] = p["wins"].get<long>() + 1;
+      auto& t = p["totals"];
+      for (const auto& [punch, v] : b[c]["punches"].items())
+        for (const auto& [k, n] : v.items()) t[k] = t[k].get<long>() + n.get<long>();
+      t["hitsTaken"] = t["hitsTaken"].get<long>() + b[c]["hitsTaken"].get<long>();
+      t["knockdowns"] = t["knockdowns"].get<long>() + b[c]["knockdowns"].get<long>();
+    }
+  return out;
+}
+
 // Motion quality over every boxer of every bout: foot sliding per contact and per second of
 // contact, mean jitter, transition pops.
 json motion_summary(const json& bouts) {
@@ -153,9 +177,14 @@ json summarize(const json& bouts) {
     s["methods"][b["method"].get<std::string>()] = s["methods"][b["method"].get<std::string>()].get<int>() + 1;
   }
   if (!bouts.empty() && bouts[0].contains("motion")) s["motion"] = motion_summary(bouts);
+  if (!bouts.empty() && bouts[0]["red"].contains("performer")) s["byPerformer"] = performer_summary(bouts);
   const double decided = s["wins"]["red"].get<int>() + s["wins"]["blue"].get<int>();
   if (decided > 0) s["redWinRate"] = win_rate(s["wins"]["red"].get<int>(), decided);
   return s;
+}
+
+void tag_performers(json& record, const std::array<std::string, 2>& performers) {
+  for (int c = 0; c < 2; ++c) record[corner_name(c)]["performer"] = performers[c];
 }
 
 json event_json(const sim::BoutEvent& e, int bout, const anim::AnimationSet& animation) {

@@ -20,14 +20,14 @@ int main(int argc, char** argv) {
   config.rounds = 1;
   config.round_s = 20;
   config.seed = 7;
-  auto bout = sim::Bout::create(asset->animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), config);
+  auto bout = sim::Bout::create(asset->performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), config);
   if (!bout) {
     std::fprintf(stderr, "%s\n", bout.error().format().c_str());
     return 1;
   }
   const sim::BoutResult result = bout->run();
   const char* winner = result.winner == 0 ? "red" : result.winner == 1 ? "blue" : "nobody";
-  std::printf("consumer: %zu clips, a bout of %.2f s, %s won, points %.1f-%.1f\n", asset->animation->clips.size(), result.time,
+  std::printf("consumer: %zu clips, a bout of %.2f s, %s won, points %.1f-%.1f\n", asset->performers[0].animation->clips.size(), result.time,
               winner, result.points[0], result.points[1]);
   return 0;
 }

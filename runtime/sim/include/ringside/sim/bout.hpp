@@ -83,7 +83,11 @@ struct BoutResult {
 
 class Bout {
  public:
-  // Red and blue over one shared asset.
+  // Red and blue, each over his own performer's set (sets[0] red, sets[1] blue; they may be one set,
+  // or two skeletons: perception and contact read each boxer's own body).
+  static Result<Bout> create(std::array<std::shared_ptr<const anim::AnimationSet>, 2> sets, const BoxerProfile& red,
+                             const BoxerProfile& blue, const behaviour::IntentionTree& tree, const BoutConfig& config);
+  // Red and blue over one shared set.
   static Result<Bout> create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& red, const BoxerProfile& blue,
                              const behaviour::IntentionTree& tree, const BoutConfig& config);
 

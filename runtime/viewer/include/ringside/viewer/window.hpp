@@ -32,9 +32,10 @@ struct WindowOptions {
 // True when a display is there to open a window on ($DISPLAY or $WAYLAND_DISPLAY).
 bool display_available();
 
-// Runs the viewer over `bout` until closed (or `frames` frames); the last frame's pixels (RGBA, top
-// row first) go to `last_frame` when given. An error when no window can be opened.
-Status run_window(sim::Bout& bout, const assets::BoutAsset& asset, const std::array<assets::ActorLook, 2>& looks,
+// Runs the viewer over `bout` until closed (or `frames` frames), each corner drawn with his
+// performer's mesh; the last frame's pixels (RGBA, top row first) go to `last_frame` when given. An
+// error when no window can be opened.
+Status run_window(sim::Bout& bout, std::array<const assets::Performer*, 2> corners, const std::array<assets::ActorLook, 2>& looks,
                   const WindowOptions& options, std::vector<std::uint8_t>* last_frame = nullptr);
 
 }  // namespace ringside::viewer

@@ -49,6 +49,21 @@ struct MeshSummary {
   std::vector<std::string> materials;
 };
 
+// One performer of a bout asset (extras.ringside.performers): his skeleton, stance and clips by
+// action. A derived clip is one the repertoire made from another (mirrored, yaw-warped, retimed:
+// extras.ringside.derived); a retargeted one came from another performer's skeleton
+// (extras.ringside.retargeted, set by the retarget stage).
+struct PerformerSummary {
+  std::string id, stance;
+  int joints = 0, end_sites = 0, skin_joints = 0;
+  struct Clip {
+    std::string name;
+    bool derived = false, retargeted = false;
+  };
+  std::vector<std::pair<std::string, std::vector<Clip>>> actions;  // action -> clips, in first-clip order
+  int clip_count() const;
+};
+
 struct Summary {
   std::string path;
   std::string format;          // "bvh", "glb" or "gltf"
@@ -65,6 +80,7 @@ struct Summary {
   IngestReport ingest;         // BVH: what ingest would choose
   nlohmann::json extras;       // glTF root extras
   MeshSummary mesh;
+  std::vector<PerformerSummary> performers;  // bout assets
 };
 
 struct InspectOptions {

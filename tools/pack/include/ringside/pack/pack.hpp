@@ -1,8 +1,9 @@
-// `ringside pack`: the bout asset. Lints the repertoire, ingests the takes its manifest names,
-// segments and simplifies every clip, builds (or imports and rigs) the boxer's skinned mesh, and
-// writes one glTF binary: skeleton, skinned mesh with materials and levels of detail, every clip as
-// a named animation, and the repertoire's data in extras keyed by animation name. The same inputs
-// give the same bytes.
+// `ringside pack`: the bout asset. Lints the repertoire, groups its captured clips by their takes'
+// performer (the manifest's performer=, else the take's id), and per performer ingests his takes,
+// segments and simplifies his clips and builds (or imports and rigs) his skinned mesh; writes one
+// glTF binary: each performer's skeleton, skinned mesh with materials and levels of detail and
+// clips as named animations, extras.ringside.performers describing them, and the repertoire's data
+// in extras keyed by animation name (docs/pack.md). The same inputs give the same bytes.
 #pragma once
 
 #include <cstdint>
@@ -45,8 +46,17 @@ struct PackReport {
   double max_error_mm = 0, max_p99_mm = 0;
   size_t curve_bytes = 0;
   size_t surface_faces = 0;             // generated body before decimation (0 when imported)
-  std::vector<size_t> lod_triangles;
-  MeshWriteStats mesh;
+  std::vector<size_t> lod_triangles;   // the first performer's mesh
+  MeshWriteStats mesh;                  // all meshes
+  struct Performer {
+    std::string id;
+    std::vector<std::string> takes;
+    int clips = 0;
+    std::vector<size_t> lod_triangles;
+    size_t surface_faces = 0;
+    std::string stance;                 // captured: "orthodox" or "southpaw"
+  };
+  std::vector<Performer> performers;    // in the asset's order (the manifest's, by first take)
   nlohmann::json timings_ms = nlohmann::json::object();
 };
 

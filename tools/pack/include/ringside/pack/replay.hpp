@@ -21,6 +21,10 @@ struct ReplayRecording {
   std::array<std::vector<std::vector<anim::Transform>>, 2> poses;
 };
 
+// Each corner with his performer's skeleton and mesh (corners[0] red, [1] blue; one performer or two).
+Result<std::vector<std::uint8_t>> write_replay(std::array<const assets::Performer*, 2> corners, const ReplayRecording& recording,
+                                               float ring_half_size);
+// Both corners as the asset's first performer.
 Result<std::vector<std::uint8_t>> write_replay(const assets::BoutAsset& asset, const ReplayRecording& recording, float ring_half_size);
 
 }  // namespace ringside::pipeline

@@ -2,6 +2,7 @@
 // records only, so merged shards summarise exactly as one run does), an event log line, and the
 // merging of shards (docs/sim.md).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,10 +22,16 @@ const char* corner_name(int corner);  // "red" or "blue"
 // One bout's record in "perBout"; `motion` adds the motion quality measures.
 nlohmann::json bout_json(int index, std::uint64_t seed, const sim::BoutResult& result, bool learn, bool motion);
 
+// Tags a bout record with the performer each corner played ("red"/"blue" . "performer"); the
+// summary of tagged records adds "byPerformer" (corners played, wins, totals per performer id).
+// `ringside sim` tags them when the asset has more than one performer.
+void tag_performers(nlohmann::json& record, const std::array<std::string, 2>& performers);
+
 // The "summary" of a list of bout records.
 nlohmann::json summarize(const nlohmann::json& bouts);
 
-// One event of bout `bout` as a --log line's JSON object (clip names from `animation`).
+// One event of bout `bout` as a --log line's JSON object (clip names from `animation`: the set of
+// the event's boxer).
 nlohmann::json event_json(const sim::BoutEvent& event, int bout, const anim::AnimationSet& animation);
 
 // The --json outputs of shards merged into exactly what one unsharded run writes: the same config
