@@ -97,12 +97,12 @@ BENCHMARK(BM_BoutClipsRandomSeek);
 
 void BM_Skinning(benchmark::State& state) {
   const auto& a = bout();
-  const auto& lod = a.mesh->lods[0];
+  const auto& lod = a.performers[0].mesh->lods[0];
   Actor actor = Actor::create(a.performers[0].animation).value();
   if (!actor.play(a.performers[0].animation->find_clip("jab_01"))) state.SkipWithError("no clip jab_01");
   actor.step(0.19f);
-  std::vector<Float4x4> palette(a.mesh->skin_joints.size());
-  (void)skin::PaletteJob{actor.model(), a.mesh->skin_joints, a.mesh->inverse_bind, palette}.run();
+  std::vector<Float4x4> palette(a.performers[0].mesh->skin_joints.size());
+  (void)skin::PaletteJob{actor.model(), a.performers[0].mesh->skin_joints, a.performers[0].mesh->inverse_bind, palette}.run();
   std::vector<float> op(lod.positions.size()), on(lod.normals.size());
   for (auto _ : state) {
     (void)skin::SkinningJob{palette, lod.positions, lod.normals, lod.joints, lod.weights, op, on}.run();

@@ -429,7 +429,7 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   ASSERT_TRUE(bout) << bout.error().format();
   const auto& a = bout.value();
   const AnimationSet& set = *a.performers[0].animation;
-  const assets::SkinnedMesh& mesh = *a.mesh;
+  const assets::SkinnedMesh& mesh = *a.performers[0].mesh;
   EXPECT_EQ(set.clips.size(), 36u);
   EXPECT_EQ(mesh.lods.size(), 3u);
   EXPECT_EQ(mesh.skin_joints.size(), 21u);

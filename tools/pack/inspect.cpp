@@ -210,6 +210,17 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
             s.mesh.name = n.value("name", "");
             break;
           }
+        // A bout of several performers: the line is the first performer's mesh (each one's is listed with him).
+        if (!s.performers.empty()) {
+          s.mesh.skin_joints = s.performers.front().skin_joints;
+          for (const auto& n : doc.value("nodes", nlohmann::json::array()))
+            if (n.contains("mesh") && n.contains("skin")) {
+              s.mesh.levels = 1;
+              if (n.contains("extensions") && n["extensions"].contains("MSFT_lod"))
+                s.mesh.levels += static_cast<int>(n["extensions"]["MSFT_lod"].value("ids", nlohmann::json::array()).size());
+              break;
+            }
+        }
         const auto& m0 = doc["meshes"][0];
         s.mesh.primitives = static_cast<int>(m0.value("primitives", nlohmann::json::array()).size());
         for (const auto& e : doc.value("extensionsUsed", nlohmann::json::array()))
