@@ -100,6 +100,12 @@ if(TARGET ringside_viewer)
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."
     PROPERTIES LABELS viewer TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
   if(RINGSIDE_BUILD_TOOLS)
+    # Two performers: the asset cli.duo_bout_pack packs from a raw take (labelled real).
+    add_executable(ringside_viewer_real_tests viewer/test_viewer_performers_real.cpp)
+    target_link_libraries(ringside_viewer_real_tests PRIVATE ringside::viewer GTest::gtest_main)
+    target_compile_definitions(ringside_viewer_real_tests PRIVATE RINGSIDE_DUO_BOUT="${RINGSIDE_TEST_OUT}/cli/duo_bout.glb")
+    gtest_discover_tests(ringside_viewer_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
+      PROPERTIES FIXTURES_REQUIRED duo_bout LABELS "real;viewer" TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
     find_package(OpenEXR CONFIG REQUIRED)
     add_executable(ringside_exr_check viewer/exr_check.cpp)
     target_link_libraries(ringside_exr_check PRIVATE OpenEXR::OpenEXR)
@@ -156,7 +162,7 @@ ringside_library_tests(simreport)
 # The runtime's tests that need the pipeline (clips cut from the real take, the packed bout).
 ringside_library_tests(runtime REAL_ONLY
   REAL_LINK ringside::anim ringside::skin ringside::assets ringside::mocap ringside::motion ringside::annotations
-            ringside::pack ringside::infra ringside_test_support glm::glm)
+            ringside::pack ringside::infra ringside::sim ringside_test_support glm::glm)
 
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)

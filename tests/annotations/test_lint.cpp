@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "ringside/core/vocabulary.hpp"
+#include "ringside/annotations/annotations.hpp"
 #include "ringside/annotations/lint.hpp"
+#include "ringside/annotations/xml.hpp"
 #include "test_support.hpp"
 
 using namespace ringside;
@@ -103,6 +105,34 @@ TEST(Lint, TakeManifestSchemaRejectsBrokenFiles) {
   expect_finding(lint_text("m1.xml", make("abc", "+Y", "10"), opt), "schema", 3, 0, "sha256");
   expect_finding(lint_text("m2.xml", make(sha, "up", "10"), opt), "schema", 4, 0, "value");
   expect_finding(lint_text("m3.xml", make(sha, "+Y", "0"), opt), "schema", 5, 0, "frames");
+}
+
+// A take's performer (performer="ID"): optional, an id like the take's, the take's id when absent.
+TEST(Lint, TakePerformerDefaultsToTheTakesId) {
+  const std::string doc =
+      "<?xml version=\"1.0\"?>\n<takes>\n"
+      "  <take id=\"t\" %PERFORMER% format=\"bvh\" package=\"p\" path=\"/usr/share/assimp/models/BVH/x.bvh\" sha256=\"" +
+      std::string(64, 'a') +
+      "\">\n"  // 3
+      "    <source>s</source><licence spdx=\"MIT\">l</licence><upAxis value=\"+Y\">u</upAxis>\n"
+      "    <units value=\"cm\">c</units><frameRate hz=\"100\" frames=\"10\">r</frameRate>\n"
+      "  </take>\n</takes>\n";
+  const auto with = [&](const std::string& attr) {
+    std::string d = doc;
+    d.replace(d.find("%PERFORMER%"), 11, attr);
+    return d;
+  };
+  LintOptions opt;
+  opt.check_hashes = false;
+  EXPECT_EQ(lint_text("p0.xml", with(""), opt).findings.size(), 0u);
+  EXPECT_EQ(lint_text("p1.xml", with("performer=\"cmu13\""), opt).findings.size(), 0u);
+  expect_finding(lint_text("p2.xml", with("performer=\"CMU 13\""), opt), "schema", 3, 0, "performer");
+  const auto read = [&](const std::string& text) {
+    auto x = XmlDocument::parse(text, "m.xml");
+    return read_manifest(x).takes.at(0).performer;
+  };
+  EXPECT_EQ(read(with("")), "t");
+  EXPECT_EQ(read(with("performer=\"cmu13\"")), "cmu13");
 }
 
 TEST(Lint, MalformedXml) {

@@ -405,6 +405,40 @@ if(TARGET ringside_viewer)
   endif()
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)
 endif()
+
+# Two performers in one bout (docs/pack.md, "Performers"): the mini boxer and CMU subject 1's 31-joint
+# skeleton (tests/data/bout/duo_repertoire.xml over the raw take 01_01.bvh), packed here. inspect
+# lists both with their clips per action, the derived one flagged; a seeded sim with one performer per
+# corner runs, reports per performer and gives the same outputs twice; an unknown performer is an
+# input error; render draws the second; the viewer's frames and replay carry both skeletons.
+ringside_cli_test(duo_bout_pack ARGS pack|--repertoire|${MINI}/duo_repertoire.xml|--spacing-mm|14|-q|-o|${OUT}/duo_bout.glb
+                  FILE ${OUT}/duo_bout.glb FIXTURE duo_bout)
+ringside_cli_test(duo_inspect_lists_both_performers ARGS inspect|${OUT}/duo_bout.glb
+                  STDOUT "performers   2[\r\n]+    mini: orthodox, 21 joints \\(\\+5 end sites\\), skin of 21 joints, 16 clips.*    cmu01: [a-z]+, 31 joints \\(\\+7 end sites\\), skin of 31 joints, 16 clips[\r\n]+      guard: cmu01/cmu_guard_01 cmu01/cmu_guard_02 \\(derived\\)")
+set(DUO_SIM sim|--assets|${OUT}/duo_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--blue-performer|cmu01|--rounds|1|--bouts|2|--seed|3|--motion)
+ringside_cli_test(duo_sim_a ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_a.json|--log|${OUT}/duo_sim_a.jsonl FILE ${OUT}/duo_sim_a.json FIXTURE duo_sim_a)
+ringside_cli_test(duo_sim_b ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_b.json|--log|${OUT}/duo_sim_b.jsonl FILE ${OUT}/duo_sim_b.json FIXTURE duo_sim_b)
+add_test(NAME cli.duo_sim_is_deterministic COMMAND ${CMAKE_COMMAND} -DA=${OUT}/duo_sim_a.json -DB=${OUT}/duo_sim_b.json
+         -DLOG_A=${OUT}/duo_sim_a.jsonl -DLOG_B=${OUT}/duo_sim_b.jsonl -P ${CMAKE_CURRENT_SOURCE_DIR}/duo_sim_check.cmake)
+set_tests_properties(cli.duo_sim_is_deterministic PROPERTIES FIXTURES_REQUIRED "duo_sim_a;duo_sim_b" LABELS cli TIMEOUT 60)
+ringside_cli_test(duo_sim_unknown_performer ARGS sim|--assets|${OUT}/duo_bout.glb|--red-performer|nobody|--json|${OUT}/duo_sim_bad.json EXIT 1
+                  STDERR "duo_bout.glb: error: red corner \\(--red-performer\\): the bout asset has no performer 'nobody' \\(it has mini, cmu01\\)"
+                  NO_FILE ${OUT}/duo_sim_bad.json)
+ringside_cli_test(duo_render_second_performer ARGS render|${OUT}/duo_bout.glb|--performer|cmu01|--clip|cmu_jab_01|-o|${OUT}/duo_cmu01.png
+                  FILE ${OUT}/duo_cmu01.png)
+set_tests_properties(cli.duo_inspect_lists_both_performers cli.duo_sim_a cli.duo_sim_b cli.duo_sim_unknown_performer
+                     cli.duo_render_second_performer PROPERTIES FIXTURES_REQUIRED duo_bout)
+if(TARGET ringside_viewer)
+  ringside_cli_test(duo_bout_export ARGS bout|--assets|${OUT}/duo_bout.glb|--blue-performer|cmu01|--headless|--frames|3|--size|160x90|--out|${OUT}/frames_duo|--export|${OUT}/replay_duo.glb
+                    STDOUT "wrote .*replay_duo.glb: the ring, both boxers and 3 frames" FILE ${OUT}/replay_duo.glb FIXTURE replay_duo_glb)
+  set_tests_properties(cli.duo_bout_export PROPERTIES FIXTURES_REQUIRED duo_bout)
+  add_test(NAME gltf_validator.replay_duo COMMAND ${NODE} ${JS}/validate.mjs --no-warnings ${OUT}/replay_duo.glb)
+  set_tests_properties(gltf_validator.replay_duo PROPERTIES FIXTURES_REQUIRED replay_duo_glb LABELS "js;viewer" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "replay_duo.glb: 0 errors, 0 warnings")
+  add_test(NAME loaders.three_plays_the_duo_replay COMMAND ${NODE} ${JS}/replay_check.mjs ${OUT}/replay_duo.glb)
+  set_tests_properties(loaders.three_plays_the_duo_replay PROPERTIES FIXTURES_REQUIRED replay_duo_glb LABELS "js;viewer" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "three: 2 skinned boxers \\(21 and 31 bones\\), ring present, 1 animation: bout 0.0667 s")
+endif()
 ringside_finish_tests()
 
 # Processes that open GL (the bout viewer) run without leak detection in sanitizer trees (tests/CMakeLists.txt).

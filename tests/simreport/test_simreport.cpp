@@ -164,3 +164,44 @@ TEST(SimReport, LearnedAdjustmentsReplaceTheFilesOwn) {
 }
 
 }  // namespace
+
+// A profile names its performer (<performer>): read into the runtime struct, written back, linted.
+TEST(SimReport, ProfilePerformerIsReadAndWrittenBack) {
+  pipeline::Profile source;
+  auto boxer = simreport::load_profile(kSource + "/annotations/profiles/boxer.xml", &source);
+  ASSERT_TRUE(boxer) << boxer.error().where.message;
+  EXPECT_EQ(boxer->performer, "");  // none named: the asset's first
+  source.performer = "cmu13";
+  const auto path = (out_dir() / "with_performer.xml").string();
+  std::ofstream(path) << pipeline::write_profile(source);
+  auto back = simreport::load_profile(path);
+  ASSERT_TRUE(back) << back.error().where.message;
+  EXPECT_EQ(back->performer, "cmu13");
+  source.performer = "Not An Id";
+  std::ofstream(path) << pipeline::write_profile(source);
+  EXPECT_FALSE(simreport::load_profile(path)) << "the schema's id pattern";
+}
+
+// Records tagged with their corners' performers give the summary's byPerformer; untagged ones
+// (a one-performer asset) give the summary as before.
+TEST(SimReport, StatisticsPerPerformer) {
+  json per = json::array();
+  per.push_back(simreport::bout_json(0, 1, result(0, 10, 4), false, false));
+  per.push_back(simreport::bout_json(1, 2, result(1, 6, 1), false, false));
+  EXPECT_FALSE(simreport::summarize(per).contains("byPerformer"));
+  simreport::tag_performers(per[0], {"mini", "cmu01"});
+  simreport::tag_performers(per[1], {"cmu01", "mini"});
+  const auto s = simreport::summarize(per);
+  ASSERT_TRUE(s.contains("byPerformer"));
+  const auto& mini = s["byPerformer"]["mini"];
+  const auto& cmu = s["byPerformer"]["cmu01"];
+  EXPECT_EQ(mini["corners"], 2);
+  EXPECT_EQ(cmu["corners"], 2);
+  EXPECT_EQ(mini["wins"], 2);  // red won bout 0 and blue bout 1: mini both times
+  EXPECT_EQ(cmu["wins"], 0);
+  EXPECT_EQ(mini["totals"]["thrown"], 10);  // red in bout 0 threw 10; as blue in bout 1, none
+  EXPECT_EQ(cmu["totals"]["thrown"], 6);
+  EXPECT_EQ(mini["totals"]["landedHead"], 4);
+  EXPECT_EQ(cmu["totals"]["landedHead"], 1);
+  EXPECT_EQ(per[0]["blue"]["performer"], "cmu01");
+}
