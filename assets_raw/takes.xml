@@ -39,7 +39,7 @@
     <skeleton joints="31" endSites="7" rotationOrder="ZYX"/>
     <description>Playground: climbing and walking on a jungle gym.</description>
   </take>
-  <take id="cmu_13_17" format="asf" path="cmu/13_17.amc" sha256="f024bfe30728fb01debc868c011df16be5d8cca95e8a734dfe00c59722c4cfd1" bytes="3848500"
+  <take id="cmu_13_17" format="asf" performer="cmu13" path="cmu/13_17.amc" sha256="f024bfe30728fb01debc868c011df16be5d8cca95e8a734dfe00c59722c4cfd1" bytes="3848500"
         skeleton="cmu/13.asf" skeletonSha256="eb33390bcbccb739d7622bd583fd9be55020868f68689aa6f2060ad688df10dc">
     <source>CMU Graphics Lab Motion Capture Database, subject 13 trial 17 ("boxing"), ASF/AMC as CMU publishes them</source>
     <licence spdx="LicenseRef-CMU-mocap">"free for use in research projects. You may include this data in commercially-sold products, but you may not resell this data directly, even in converted form." Acknowledgement: "The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217."</licence>
@@ -50,7 +50,7 @@
     <description>Shadow boxing, orthodox guard (left foot forward): footwork, rear straights, lead hooks, uppercuts, a few jabs.</description>
     <clean/>
   </take>
-  <take id="cmu_13_18" format="asf" path="cmu/13_18.amc" sha256="46f4cddbc8e7a3585d4e887bec6ccc5dc7e71382ad41e28607ff4ebd9b115cb8" bytes="2388498"
+  <take id="cmu_13_18" format="asf" performer="cmu13" path="cmu/13_18.amc" sha256="46f4cddbc8e7a3585d4e887bec6ccc5dc7e71382ad41e28607ff4ebd9b115cb8" bytes="2388498"
         skeleton="cmu/13.asf" skeletonSha256="eb33390bcbccb739d7622bd583fd9be55020868f68689aa6f2060ad688df10dc">
     <source>CMU Graphics Lab Motion Capture Database, subject 13 trial 18 ("boxing"), ASF/AMC as CMU publishes them</source>
     <licence spdx="LicenseRef-CMU-mocap">"free for use in research projects. You may include this data in commercially-sold products, but you may not resell this data directly, even in converted form." Acknowledgement: "The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217."</licence>

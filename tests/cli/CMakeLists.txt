@@ -452,7 +452,11 @@ endif()
 ringside_cli_test(duo_bout_pack ARGS pack|--repertoire|${MINI}/duo_repertoire.xml|--spacing-mm|14|-q|-o|${OUT}/duo_bout.glb
                   FILE ${OUT}/duo_bout.glb FIXTURE duo_bout)
 ringside_cli_test(duo_inspect_lists_both_performers ARGS inspect|${OUT}/duo_bout.glb
-                  STDOUT "performers   2[\r\n]+    mini: orthodox, 21 joints \\(\\+5 end sites\\), skin of 21 joints, 16 clips.*    cmu01: [a-z]+, 31 joints \\(\\+7 end sites\\), skin of 31 joints, 16 clips[\r\n]+      guard: cmu01/cmu_guard_01 cmu01/cmu_guard_02 \\(derived\\)")
+                  STDOUT "performers   2[\r\n]+    mini: orthodox, 21 joints \\(\\+5 end sites\\), skin of 21 joints, 16 clips.*    cmu01: [a-z]+, 31 joints \\(\\+7 end sites\\), skin of 31 joints, 16 clips[\r\n]+      guard: cmu01/cmu_guard_01 cmu01/cmu_guard_02 \\(derived\\).*      block: cmu01/block_01 \\(retargeted\\)[\r\n]+      hit_reaction: cmu01/hit_reaction_01 \\(retargeted\\)")
+# What cmu01 lacks is borrowed from mini by retargeting, with its figures (docs/retarget.md).
+ringside_cli_test(duo_bout_pack_reports_retargeted ARGS pack|--repertoire|${MINI}/duo_repertoire.xml|--spacing-mm|14|--json|-o|${OUT}/duo_bout_json.glb
+                  STDOUT "\"performers\": .*\"id\": \"cmu01\".*\"retargeted\": 4.*\"retargeted\": .*\"action\": \"block\".*\"from\": \"mini\".*\"gloveError\": [0-9.e-]+.*\"performer\": \"cmu01\""
+                  FILE ${OUT}/duo_bout_json.glb)
 set(DUO_SIM sim|--assets|${OUT}/duo_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--blue-performer|cmu01|--rounds|1|--bouts|2|--seed|3|--motion)
 ringside_cli_test(duo_sim_a ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_a.json|--log|${OUT}/duo_sim_a.jsonl FILE ${OUT}/duo_sim_a.json FIXTURE duo_sim_a)
 ringside_cli_test(duo_sim_b ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_b.json|--log|${OUT}/duo_sim_b.jsonl FILE ${OUT}/duo_sim_b.json FIXTURE duo_sim_b)

@@ -18,6 +18,7 @@
 #include "ringside/mocap/pose.hpp"
 #include "ringside/motion/segment.hpp"
 #include "ringside/motion/simplify.hpp"
+#include "ringside/retarget/borrow.hpp"
 #include "ringside/mocap/take_files.hpp"
 #include "ringside/mocap/take_gltf.hpp"
 #include "ringside/core/vocabulary.hpp"
@@ -346,22 +347,38 @@ nlohmann::json bout_extras(const PackOptions& o, const Take& bout, const std::ve
       {"simplify", {{"toleranceMm", o.tolerance_mm}, {"quantize", o.quantize}}}};
 }
 
-// 2.-5. for one performer: his takes ingested and segmented, the rest pose on the floor, his clips
-// simplified, his body and mesh.
-Status pack_performer(const PackOptions& o, const LintedRepertoire& linted, StageClock& clock, PerformerPack& p) {
-  clock.rep.performers.push_back({p.id, {}, 0, {}, 0, {}});
+// 2.-3. for one performer: his takes ingested and segmented, the rest pose on the floor.
+Status cut_performer(const LintedRepertoire& linted, StageClock& clock, PerformerPack& p) {
+  clock.rep.performers.push_back({p.id, {}, 0, {}, 0, {}, 0});
   if (auto st = ingest_and_segment(linted, p.takes, clock, p.take); !st) return st;
   stand_on_floor(p.take);
   p.motion_root = p.take.root();
   p.frame_rate = p.take.frame_rate;
-  // Hook (the retarget stage): clips for the actions this performer lacks, retargeted from another
-  // performer's (retarget_clip(source_take, clip, target_take, options, report)), are appended to
-  // p.take.animations here, each with extras.ringside.retargeted = {"from": performer, "clip": id};
-  // from here on they are his clips like any other (simplified, listed, loaded).
-  clock.lap("ingest+segment");
+  return {};
+}
+
+// 3b. The actions a performer's takes lack, borrowed from another performer's clips by retargeting
+// (docs/retarget.md, "Borrowing"); from here on they are his clips like any other (simplified,
+// listed, loaded), flagged extras.ringside.retargeted.
+Status borrow_actions(std::vector<PerformerPack>& performers, PackReport& rep) {
+  if (performers.size() < 2) return {};
+  std::vector<PerformerClips> clips;
+  for (auto& p : performers) clips.push_back({p.id, &p.take});
+  BorrowReport borrowed;
+  if (auto st = borrow_missing_actions(clips, {}, &borrowed); !st) return st;
+  for (const auto& b : borrowed.clips) {
+    rep.retargeted.push_back({b.performer, b.from, b.clip, b.action, b.metrics.max_foot_slide_m, b.metrics.glove_path_error,
+                              b.metrics.knee_flips, b.metrics.elbow_flips, b.metrics.contacts, b.metrics.impacts});
+    for (auto& m : rep.performers)
+      if (m.id == b.performer) ++m.retargeted;
+  }
+  return {};
+}
+
+// 4.-5. for one performer: his clips simplified, his body and mesh.
+Status finish_performer(const PackOptions& o, StageClock& clock, PerformerPack& p, PackReport::Performer& mine) {
   if (auto st = simplify_clips(o, clock, p.take); !st) return st;
   clock.lap("simplify");
-  auto& mine = clock.rep.performers.back();
   mine.clips = static_cast<int>(p.take.animations.size());
   for (const auto* t : p.takes) mine.takes.push_back(t->id);
   if (auto st = describe_body(p); !st) return st;
@@ -394,7 +411,14 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
     return Error::usage("--mesh with several performers (" + performers.front().id + ", " + performers[1].id +
                         ", ...): an imported mesh fits one skeleton; leave --mesh out to generate each one's");
   for (auto& p : performers)
-    if (auto st = pack_performer(o, linted.value(), clock, p); !st) return st.error();
+    if (auto st = cut_performer(linted.value(), clock, p); !st) return st.error();
+  clock.lap("ingest+segment");
+  clock.progress("retarget", 0, 1);
+  if (auto st = borrow_actions(performers, clock.rep); !st) return st.error();
+  clock.progress("retarget", 1, 1);
+  clock.lap("retarget");
+  for (size_t k = 0; k < performers.size(); ++k)
+    if (auto st = finish_performer(o, clock, performers[k], clock.rep.performers[k]); !st) return st.error();
 
   std::vector<int> clip_counts, node_offset;
   for (const auto& p : performers) clip_counts.push_back(static_cast<int>(p.take.animations.size()));

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -65,6 +66,22 @@ int run_pack(const PackArgs& a) {
                                           {"cutoffHz", x.cutoff_hz}, {"contacts", x.contacts}});
                            return c;
                          }()},
+                        {"performers", [&] {
+                           nlohmann::json c = nlohmann::json::array();
+                           for (const auto& x : rep.performers)
+                             c.push_back({{"id", x.id}, {"takes", x.takes}, {"clips", x.clips}, {"retargeted", x.retargeted},
+                                          {"stance", x.stance}});
+                           return c;
+                         }()},
+                        {"retargeted", [&] {
+                           nlohmann::json c = nlohmann::json::array();
+                           for (const auto& x : rep.retargeted)
+                             c.push_back({{"performer", x.performer}, {"from", x.from}, {"clip", x.clip}, {"action", x.action},
+                                          {"maxFootSlideM", x.max_foot_slide_m}, {"gloveError", x.glove_error},
+                                          {"kneeFlips", x.knee_flips}, {"elbowFlips", x.elbow_flips},
+                                          {"contacts", x.contacts}, {"impacts", x.impacts}});
+                           return c;
+                         }()},
                         {"warnings", rep.warnings.size()},
                         {"timingsMs", rep.timings_ms},
                         {"totalMs", ms}};
@@ -77,10 +94,32 @@ int run_pack(const PackArgs& a) {
     for (const auto& c : rep.cleaned)
       std::printf("  cleaned   %s: kept %.2f-%.2f s, %.1f Hz low-pass (jitter %.0f -> %.0f m/s^3), %d foot contacts\n",
                   c.take.c_str(), c.kept_start, c.kept_end, c.cutoff_hz, c.jitter_before, c.jitter_after, c.contacts);
-    std::printf("  mesh      %s, %zu bytes%s, levels of detail:", a.mesh.empty() ? "generated boxer" : a.mesh.c_str(),
-                rep.mesh.vertex_bytes, a.no_draco ? "" : " (Draco)");
-    for (auto t : rep.lod_triangles) std::printf(" %zu", t);
-    std::printf(" triangles\n");
+    std::printf("  mesh      %s, %zu bytes%s", a.mesh.empty() ? "generated boxer" : a.mesh.c_str(), rep.mesh.vertex_bytes,
+                a.no_draco ? "" : " (Draco)");
+    if (!rep.lod_triangles.empty()) {
+      std::printf(", levels of detail:");
+      for (auto t : rep.lod_triangles) std::printf(" %zu", t);
+      std::printf(" triangles");
+    }
+    std::printf("\n");
+    if (rep.performers.size() > 1)
+      for (const auto& p : rep.performers)
+      {
+        std::printf("  performer %s (%s): %d clips, %d of them retargeted from another performer; mesh levels:", p.id.c_str(),
+                    p.stance.c_str(), p.clips, p.retargeted);
+        for (auto t : p.lod_triangles) std::printf(" %zu", t);
+        std::printf(" triangles\n");
+      }
+    double slide = 0, glove = 0;
+    int flips = 0;
+    for (const auto& r : rep.retargeted) {
+      slide = std::max(slide, r.max_foot_slide_m);
+      glove = std::max(glove, r.glove_error);
+      flips += r.knee_flips + r.elbow_flips;
+    }
+    if (!rep.retargeted.empty())
+      std::printf("  retargeted %zu clips: worst foot slide %.2f mm per contact, worst glove error %.2f%% of an arm at impact, %d knee/elbow flips\n",
+                  rep.retargeted.size(), slide * 1000, glove * 100, flips);
   }
   return kOk;
 }

@@ -2,7 +2,8 @@
 <repertoire version="1" manifest="duo_takes.xml">
   <description>The two-performer tests' repertoire: the mini boxer's clips (mini_repertoire.xml) and, for the
     second performer (cmu01, CMU subject 1's playground take), one window of 01_01.bvh labelled per
-    action the bout needs, and a mirrored guard. A fixture for the plumbing, not boxing.</description>
+    action the bout needs but block, hit_reaction, fall and get_up (pack borrows those from the mini
+    boxer by retargeting), and a mirrored guard. A fixture for the plumbing, not boxing.</description>
   <clip id="guard_01" take="mini" start="0.000" end="1.000" action="guard">
     <attribute name="skilled" weight="1" source="the project's synthetic boxer: one clip per action"/>
     <attribute name="energetic" weight="1" source="the project's synthetic boxer: one clip per action"/>
@@ -83,10 +84,6 @@
     <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
     <event type="impact" time="3.400" joint="RightHand" target="head"/>
   </clip>
-  <clip id="cmu_block_01" take="cmu_01_01" start="4.000" end="4.800" action="block">
-    <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
-    <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
-  </clip>
   <clip id="cmu_step_forward_01" take="cmu_01_01" start="5.000" end="5.800" action="step_forward">
     <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
     <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
@@ -116,18 +113,6 @@
     <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
   </clip>
   <clip id="cmu_turn_right_large_01" take="cmu_01_01" start="12.000" end="12.800" action="turn_right_large">
-    <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
-    <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
-  </clip>
-  <clip id="cmu_hit_reaction_01" take="cmu_01_01" start="13.000" end="13.800" action="hit_reaction">
-    <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
-    <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
-  </clip>
-  <clip id="cmu_fall_01" take="cmu_01_01" start="14.000" end="14.800" action="fall">
-    <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
-    <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
-  </clip>
-  <clip id="cmu_get_up_01" take="cmu_01_01" start="15.000" end="15.800" action="get_up">
     <attribute name="skilled" weight="1" source="a test fixture: one clip per action"/>
     <attribute name="energetic" weight="1" source="a test fixture: one clip per action"/>
   </clip>

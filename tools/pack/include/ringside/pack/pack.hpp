@@ -55,8 +55,16 @@ struct PackReport {
     std::vector<size_t> lod_triangles;
     size_t surface_faces = 0;
     std::string stance;                 // captured: "orthodox" or "southpaw"
+    int retargeted = 0;                 // of his clips, borrowed from another performer
   };
   std::vector<Performer> performers;    // in the asset's order (the manifest's, by first take)
+  // Clips borrowed by retargeting (docs/retarget.md): who plays it, whose capture, and its figures.
+  struct Retargeted {
+    std::string performer, from, clip, action;
+    double max_foot_slide_m = 0, glove_error = 0;
+    int knee_flips = 0, elbow_flips = 0, contacts = 0, impacts = 0;
+  };
+  std::vector<Retargeted> retargeted;
   nlohmann::json timings_ms = nlohmann::json::object();
 };
 
