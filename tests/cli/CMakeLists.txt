@@ -457,6 +457,10 @@ ringside_cli_test(duo_inspect_lists_both_performers ARGS inspect|${OUT}/duo_bout
 ringside_cli_test(duo_bout_pack_reports_retargeted ARGS pack|--repertoire|${MINI}/duo_repertoire.xml|--spacing-mm|14|--json|-o|${OUT}/duo_bout_json.glb
                   STDOUT "\"performers\": .*\"id\": \"cmu01\".*\"retargeted\": 4.*\"retargeted\": .*\"action\": \"block\".*\"from\": \"mini\".*\"gloveError\": [0-9.e-]+.*\"performer\": \"cmu01\""
                   FILE ${OUT}/duo_bout_json.glb)
+add_test(NAME cli.duo_retargeted_clips_within_the_figures
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside> -DASSET=${OUT}/duo_bout.glb -DOUT=${OUT}/duo_bout.inspect.json -DMIN=4
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/retarget_figures.cmake)
+set_tests_properties(cli.duo_retargeted_clips_within_the_figures PROPERTIES FIXTURES_REQUIRED duo_bout LABELS cli TIMEOUT 120)
 set(DUO_SIM sim|--assets|${OUT}/duo_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--blue-performer|cmu01|--rounds|1|--bouts|2|--seed|3|--motion)
 ringside_cli_test(duo_sim_a ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_a.json|--log|${OUT}/duo_sim_a.jsonl FILE ${OUT}/duo_sim_a.json FIXTURE duo_sim_a)
 ringside_cli_test(duo_sim_b ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_b.json|--log|${OUT}/duo_sim_b.jsonl FILE ${OUT}/duo_sim_b.json FIXTURE duo_sim_b)
