@@ -8,6 +8,7 @@
   <strength>0.6</strength>
   <energy max="100" start="100" moveDrainPerSecond="1.5" punchDrain="4.0" restRecoveryPerSecond="6.0"
           landBoost="8.0" tired="30"/>
-  <handedness>right</handedness>
+  <handedness>captured</handedness>
   <colours skin="#e0ac69" trunks="#c0392b" gloves="#f5f5f5" shoes="#f5f5f5"/>
+  <performer>cmu13</performer>
 </profile>

@@ -9,6 +9,7 @@
   <strength>0.4</strength>
   <energy max="100" start="100" moveDrainPerSecond="1.0" punchDrain="3.0" restRecoveryPerSecond="7.0"
           landBoost="6.0" tired="30"/>
-  <handedness>right</handedness>
+  <handedness>captured</handedness>
   <colours skin="#8d5524" trunks="#1f4e9c" gloves="#c0392b" shoes="#202020"/>
+  <performer>cmu13</performer>
 </profile>

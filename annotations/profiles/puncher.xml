@@ -9,6 +9,7 @@
   <strength>0.95</strength>
   <energy max="100" start="100" moveDrainPerSecond="2.0" punchDrain="6.0" restRecoveryPerSecond="5.0"
           landBoost="12.0" tired="35"/>
-  <handedness>right</handedness>
+  <handedness>captured</handedness>
   <colours skin="#c68642" trunks="#111111" gloves="#d4ac0d" shoes="#111111"/>
+  <performer>boxing_toes</performer>
 </profile>

@@ -61,7 +61,9 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   for (const auto& a : vocabulary::kActions)
     if (a.required && !set->repertoire.find(a.id))
       return Error::usage("Boxer: the asset has no clip for the required action '" + std::string(a.name) + "'");
-  actor_options.mirror = profile.orthodox != performer_orthodox(*set);
+  BoxerProfile resolved = profile;
+  if (profile.captured_stance) resolved.orthodox = performer_orthodox(*set);
+  actor_options.mirror = resolved.orthodox != performer_orthodox(*set);
   actor_options.seed = seed * 2 + 1;
   auto actor = anim::Actor::create(set, actor_options);
   if (!actor) return actor.error();
@@ -70,7 +72,7 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   Boxer b(std::move(actor).value(), std::move(gen).value());
   for (int c = 0; c < kConditionCount; ++c)
     b.generator_.adjustments()[c] = std::clamp(profile.adjustments[c], profile.learning.min_alpha, profile.learning.max_alpha);
-  b.profile_ = profile;
+  b.profile_ = resolved;
   for (const auto& c : set->clips) b.kinds_.push_back(kind_of(c.action_id));
   b.rng_.state = seed ^ 0xB0C5E5ull;
   b.energy_ = profile.energy.start;

@@ -436,6 +436,20 @@ TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
   }
 }
 
+// Handedness "captured": the performer's own stance, whatever `orthodox` said; no clip mirrored.
+TEST(Bout, ACapturedStanceIsThePerformersOwn) {
+  const auto& set = *mini().performers[0].animation;
+  for (bool orthodox : {true, false}) {
+    BoxerProfile p;
+    p.orthodox = orthodox;
+    p.captured_stance = true;
+    Boxer b = make_boxer(p);
+    EXPECT_EQ(b.profile().orthodox, performer_orthodox(set)) << orthodox;
+    ASSERT_EQ(b.command_action(ActionId::Jab).value(), anim::PerformResult::Started);
+    EXPECT_EQ(b.actor().striking_node(), set.body.node(BodyPart::LeftFist)) << "the mini boxer's own lead, " << orthodox;
+  }
+}
+
 TEST(Bout, SameSeedSameBoutAnotherSeedDiffers) {
   const auto run = [](std::uint64_t seed) {
     sim::BoutConfig cfg;

@@ -170,13 +170,14 @@ TEST(SimReport, ProfilePerformerIsReadAndWrittenBack) {
   pipeline::Profile source;
   auto boxer = simreport::load_profile(kSource + "/annotations/profiles/boxer.xml", &source);
   ASSERT_TRUE(boxer) << boxer.error().where.message;
-  EXPECT_EQ(boxer->performer, "");  // none named: the asset's first
-  source.performer = "cmu13";
+  EXPECT_EQ(boxer->performer, "cmu13");  // the shipped boxer is CMU subject 13
+  EXPECT_TRUE(boxer->captured_stance);     // handedness "captured"
+  source.performer = "boxing_toes";
   const auto path = (out_dir() / "with_performer.xml").string();
   std::ofstream(path) << pipeline::write_profile(source);
   auto back = simreport::load_profile(path);
   ASSERT_TRUE(back) << back.error().where.message;
-  EXPECT_EQ(back->performer, "cmu13");
+  EXPECT_EQ(back->performer, "boxing_toes");
   source.performer = "Not An Id";
   std::ofstream(path) << pipeline::write_profile(source);
   EXPECT_FALSE(simreport::load_profile(path)) << "the schema's id pattern";

@@ -1,6 +1,7 @@
 // Which performer of the bout asset each corner plays (`ringside sim` and `ringside bout`):
-// --red-performer/--blue-performer when given, else the profile's <performer>, else the asset's
-// first performer.
+// --red-performer/--blue-performer when given (an id the asset lacks is an error), else the
+// profile's <performer> when the asset has him, else the asset's first performer: a profile says
+// whom it prefers to be, and plays on whatever body an asset of other performers offers.
 #pragma once
 
 #include <array>
@@ -19,7 +20,8 @@ inline Result<Corners> corner_performers(const assets::BoutAsset& asset, const s
                                          const std::array<const behaviour::BoxerProfile*, 2>& profiles) {
   Corners out{};
   for (int c = 0; c < 2; ++c) {
-    const std::string& id = !flags[c].empty() ? flags[c] : profiles[c]->performer;
+    std::string id = !flags[c].empty() ? flags[c] : profiles[c]->performer;
+    if (flags[c].empty() && !asset.find(id)) id.clear();
     auto p = asset.performer(id);
     if (!p) {
       const char* from = !flags[c].empty() ? (c == 0 ? "--red-performer" : "--blue-performer") : "the profile's <performer>";

@@ -43,6 +43,7 @@ Result<BoxerProfile> load_profile(const std::string& path, pipeline::Profile* so
   b.skill = static_cast<float>(p.skill), b.style = static_cast<float>(p.style), b.strength = static_cast<float>(p.strength);
   b.energy = energy_of(p.energy);
   b.orthodox = p.handedness != "left";
+  b.captured_stance = p.handedness == "captured";
   b.performer = p.performer;
   for (const auto& a : p.adjustments)
     if (auto c = vocabulary::condition_id(a.condition)) b.adjustments[static_cast<int>(*c)] = static_cast<float>(a.alpha);

@@ -25,6 +25,9 @@ struct BoxerProfile {
           land_boost = 8, tired = 30;
   } energy;
   bool orthodox = true;  // right-handed: left side forward, jabs with the left (paper, appendix A)
+  // Stand as the performer was captured (handedness "captured"): `orthodox` is then his, and no clip
+  // is mirrored. Resolved by Boxer::create; profile() reports the stance taken.
+  bool captured_stance = false;
   std::string performer;  // the bout asset's performer this boxer plays ("" = the asset's first)
   std::array<float, kConditionCount> adjustments{1, 1, 1, 1, 1, 1};
   LearningParams learning;
