@@ -104,6 +104,7 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
     const auto ex = extras_of(a.extras_json_string);
     const auto& rs = ringside_of(ex);
     clip.action = str(rs, "action");
+    clip.hand = str(rs, "hand");
     clip.attributes.assign(anim::attribute_count(), 0.0f);
     if (const auto* attrs = member(rs, "attributes"); attrs && attrs->is_object())
       for (const auto& [k, v] : attrs->items())

@@ -243,7 +243,7 @@ TEST(Lint, RepertoireManifestAndHashes) {
 }
 
 TEST(Lint, RepertoireMustCoverEveryActionTheBehaviourNeeds) {
-  auto r = lint_text("rc.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\"/>\n"));
+  auto r = lint_text("rc.xml", repertoire("  <clip id=\"jab_1\" take=\"boxing_toes\" start=\"10\" end=\"11\" action=\"jab\" hand=\"lead\"/>\n"));
   int required = 0, optional = 0;
   for (const auto& a : vocabulary::kActions) (a.required ? required : optional)++;
   EXPECT_EQ(r.errors(), required - 1) << dump(r);  // jab is there
@@ -258,4 +258,37 @@ TEST(Lint, UnreadableFileIsAnIoError) {
   auto r = lint_file("/nonexistent/profile.xml");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::Io);
+}
+
+// The punching hand (`hand`, data): a jab by the rear hand, a cross by the lead, a punch in a finished
+// repertoire without its hand and a hand on a move that is not a punch are warnings; the schema
+// takes only lead and rear.
+TEST(Lint, PunchHandsAreLeadForJabsAndRearForCrosses) {
+  LintOptions opt;
+  opt.check_hashes = false;
+  opt.check_coverage = false;
+  const std::string clips =
+      "  <clip id=\"a\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"jab\" hand=\"rear\"/>\n"     // 3
+      "  <clip id=\"b\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"cross\" hand=\"lead\"/>\n"   // 4
+      "  <clip id=\"c\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"hook\"/>\n"                  // 5
+      "  <clip id=\"d\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"guard\" hand=\"lead\"/>\n"   // 6
+      "  <clip id=\"e\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"jab\" hand=\"lead\"/>\n"     // 7
+      "  <clip id=\"f\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"cross\" hand=\"rear\"/>\n"   // 8
+      "  <clip id=\"g\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"uppercut\" hand=\"rear\"/>\n";  // 9
+  auto r = lint_text("hands.xml", repertoire(clips), opt);
+  EXPECT_EQ(r.errors(), 0) << dump(r);
+  expect_finding(r, "hand", 3, 0, "a jab is thrown by the lead hand", Severity::Warning);
+  expect_finding(r, "hand", 4, 0, "a cross is thrown by the rear hand", Severity::Warning);
+  expect_finding(r, "hand", 5, 0, "names its hand", Severity::Warning);
+  expect_finding(r, "hand", 6, 0, "not a punch", Severity::Warning);
+  int hand_findings = 0;
+  for (const auto& f : r.findings) hand_findings += f.code == "hand";
+  EXPECT_EQ(hand_findings, 4) << dump(r);  // lines 7-9 are right
+  // A draft need not name its hands yet.
+  std::string draft = repertoire(clips);
+  draft.replace(draft.find("\">\n"), 3, "\" draft=\"true\">\n");
+  auto d = lint_text("hands_draft.xml", draft, opt);
+  for (const auto& f : d.findings) EXPECT_FALSE(f.code == "hand" && f.where.line == 5) << f.where.format();
+  auto bad = lint_text("hands_bad.xml", repertoire("  <clip id=\"a\" take=\"boxing_toes\" start=\"3\" end=\"4\" action=\"jab\" hand=\"left\"/>\n"), opt);
+  expect_finding(bad, "schema", 3, 0, "hand");
 }

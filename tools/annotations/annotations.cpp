@@ -216,6 +216,7 @@ Repertoire read_repertoire(const XmlDocument& doc) {
       if (xml_has(c, "factor")) s.factor = to_double(xml_attr(c, "factor"));
     } else {
       s.take = xml_attr(c, "take");
+      s.hand = xml_attr(c, "hand");
       s.start = parse_clip_time(xml_attr(c, "start")).value_or(ClipTime{});
       s.end = parse_clip_time(xml_attr(c, "end")).value_or(ClipTime{});
     }

@@ -129,6 +129,23 @@ struct Linter {
     }
   }
 
+  // A punch's hand (data, the clip's `hand`): a jab is the lead hand's, a cross the rear's; a punch
+  // in a finished repertoire says which hand throws it. (The hand is not measured against the
+  // impact joint's side: the stance is not in the manifest.)
+  void check_hand(const ClipSpec& c, bool draft) {
+    const bool punch = c.action == "jab" || c.action == "cross" || c.action == "hook" || c.action == "uppercut";
+    if (!punch) {
+      if (!c.hand.empty()) warning(c.line, "hand", "clip '" + c.id + "': hand=\"" + c.hand + "\" on a " + c.action + ", which is not a punch", "hand");
+      return;
+    }
+    if (c.action == "jab" && c.hand == "rear")
+      warning(c.line, "hand", "clip '" + c.id + "': a jab is thrown by the lead hand, not the rear (a rear straight is a cross)", "hand");
+    else if (c.action == "cross" && c.hand == "lead")
+      warning(c.line, "hand", "clip '" + c.id + "': a cross is thrown by the rear hand, not the lead (a lead straight is a jab)", "hand");
+    else if (c.hand.empty() && !c.derived && !draft)
+      warning(c.line, "hand", "clip '" + c.id + "': a " + c.action + " names its hand (hand=\"lead\" or \"rear\")", "id");
+  }
+
   // A captured clip's span and events against its take.
   void check_captured_clip(const ClipSpec& c, const ManifestTake& take) {
     const double rate = take.frame_rate, duration = take.duration();
@@ -205,8 +222,10 @@ struct Linter {
     const bool loaded = load_repertoire_manifest(r, mpath, manifest);
     std::map<std::string, int> ids;
     std::set<std::string> hashed;
+    const bool draft = xml_attr(doc.root(), "draft") == "true" || xml_attr(doc.root(), "draft") == "1";
     for (const auto& c : r.clips) {
       check_clip_names(c, ids);
+      check_hand(c, draft);
       if (c.derived) continue;
       const ManifestTake* take = manifest.find(c.take);
       if (!take) {

@@ -279,6 +279,13 @@ struct Segmenter {
                          {"attributes", attrs},
                          {"events", clip_events(c, mirror_of, time_scale)},
                          {"rootMotion", {{"dx", round_to(m.dx, 1e-6)}, {"dz", round_to(m.dz, 1e-6)}, {"turnDegrees", round_to(m.turn, 1e-4)}, {"duration", round_to(m.duration, 1e-6)}}}};
+    // The punching hand (lead or rear), a derived clip's from its captured source.
+    const ClipSpec* h = &c;
+    for (int depth = 0; h && h->hand.empty() && h->derived && depth < 64; ++depth) {
+      auto it = spec_of.find(h->from);
+      h = it == spec_of.end() ? nullptr : it->second;
+    }
+    if (h && !h->hand.empty()) rs["hand"] = h->hand;
     if (c.derived) {
       nlohmann::json d = {{"from", c.from}, {"method", c.method}};
       if (c.angle) d["angle"] = *c.angle;

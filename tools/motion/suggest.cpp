@@ -268,6 +268,7 @@ struct Suggester {
       const std::string hand = s == 0 ? "left" : "right";
       ClipSpec* c = add(r, kind, hand + " hand: extension " + fmt(e[a]) + " -> " + fmt(e[i]) + ", fist rise " + fmt(rise) +
                                      " m, hip turn " + fmt(turn, "%.0f") + " deg");
+      c->hand = s == rep.lead_hand ? "lead" : "rear";
       ClipEvent ev;
       ev.type = "impact";
       ev.time = {std::round(t_of(i) * 100) / 100, false};
@@ -295,6 +296,32 @@ struct Suggester {
         if (len > 1e-6) { sz += fwd / len; sx += left / len; }
       }
     rep.stance_offset = (sx == 0 && sz == 0) ? 0.0 : std::atan2(sx, sz) * 180 / kPi;
+  }
+
+  // Lead hand, again, from the feet once the punches' direction is known: the side of the foot that
+  // stands further towards the punches (mean over standing frames) leads. It overrides the guard
+  // measure when the two disagree (a square, frontal guard holds both arms alike), and the straight
+  // punches are renamed: the lead hand's jab, the rear hand's cross.
+  void find_lead_foot() {
+    if (clips.empty() || body.foot[0] < 0 || body.foot[1] < 0) return;
+    std::vector<LocalTransform> local, world;
+    double ahead = 0;
+    for (int i = 0; i < n; i += 2) {
+      if (f.root_height[i] < standing - 0.15) continue;
+      sample_local_pose(take, take.animations[0], f.time[i], local);
+      local_to_world(take, local, world);
+      const glm::dvec3 d = world[body.foot[0]].translation - world[body.foot[1]].translation;
+      const double h = (f.heading[i] + rep.stance_offset) * kPi / 180;
+      ahead += d.x * std::sin(h) + d.z * std::cos(h);
+    }
+    const int lead = ahead > 0 ? 0 : 1;
+    if (lead == rep.lead_hand) return;
+    rep.lead_hand = lead;
+    for (auto& c : clips) {
+      if (c.hand.empty()) continue;
+      c.hand = c.hand == "lead" ? "rear" : "lead";
+      if (c.action == "jab" || c.action == "cross") c.action = c.hand == "lead" ? "jab" : "cross";
+    }
   }
 
   // Turns: the hips' heading changes by 20 deg or more, at a peak rate of 45 deg/s or more; the turn
@@ -412,6 +439,7 @@ std::vector<ClipSpec> suggest_clips(const Take& take, const BodyMap& body, const
   s.find_falls();
   s.find_punches();
   s.measure_stance();
+  s.find_lead_foot();
   s.find_turns();
   s.find_steps();
   s.find_guard();
@@ -434,7 +462,8 @@ std::string repertoire_xml(const std::vector<ClipSpec>& clips, const std::string
       if (c.factor) o += " factor=\"" + fmt(*c.factor, "%g") + "\"";
     } else {
       o += "  <clip id=\"" + c.id + "\" take=\"" + c.take + "\" start=\"" + t(c.start) + "\" end=\"" + t(c.end) +
-           "\" action=\"" + c.action + "\"";
+           "\" action=\"" + c.action + "\"" +
+           (c.hand.empty() ? "" : " hand=\"" + c.hand + "\"");
     }
     if (c.attributes.empty() && c.events.empty() && c.note.empty()) {
       o += "/>\n";

@@ -1,4 +1,5 @@
 // ringside segment TAKE.glb --repertoire R.xml -o clips.glb
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -41,6 +42,15 @@ int run_suggest(const SegmentArgs& a) {
   Features f = compute_features(take.value(), body.value());
   SuggestReport sr;
   auto clips = suggest_clips(take.value(), body.value(), f, take_id, &sr);
+  // Repertoire times are the source take's: a cleaned take starts where clean trimmed it.
+  if (const double offset = trim_offset(take.value()); offset > 0) {
+    auto shift = [offset](ClipTime& t) { t.value = std::round((t.value + offset) * 100) / 100; };
+    for (auto& c : clips) {
+      shift(c.start);
+      shift(c.end);
+      for (auto& e : c.events) shift(e.time);
+    }
+  }
   // The draft's manifest path is written relative to the draft's folder.
   namespace fs = std::filesystem;
   std::string rel = fs::relative(fs::absolute(a.manifest), fs::absolute(fs::path(a.output)).parent_path()).string();
@@ -74,12 +84,18 @@ int run_weigh(const SegmentArgs& a) {
     return kBadInput;
   }
   Repertoire rep = read_repertoire(doc);
+  // Only the clips of this take are weighed (a repertoire may hold several takes: weigh it once per
+  // take); the others are written back as they are.
+  auto manifest = load_manifest(rep.manifest_path());
+  if (!manifest) return report(manifest.error());
+  const ManifestTake* mt = manifest_take_of(take.value(), manifest.value());
+  if (!mt) return report(Error::input(a.input, 0, 0, "its source is not in the manifest " + rep.manifest_path()));
   auto body = find_body(take.value());
   if (!body) return report(body.error());
   Features f = compute_features(take.value(), body.value());
   int weighed = 0;
   for (auto& c : rep.clips) {
-    if (c.derived) continue;
+    if (c.derived || c.take != mt->id) continue;
     MoveContext ctx;
     const double offset = trim_offset(take.value());  // a cleaned take starts where it was trimmed
     const double start = c.start.seconds(take->frame_rate) - offset, end = c.end.seconds(take->frame_rate) - offset;
@@ -101,7 +117,7 @@ int run_weigh(const SegmentArgs& a) {
   const bool draft = xml_attr(doc.root(), "draft") == "true";
   if (auto st = write_file_atomic(a.output, repertoire_xml(rep.clips, rep.manifest, draft, description)); !st)
     return report(st.error());
-  std::printf("wrote %s: measured the attributes of %d clips\n", a.output.c_str(), weighed);
+  std::printf("wrote %s: measured the attributes of %d clips of take '%s'\n", a.output.c_str(), weighed, mt->id.c_str());
   return kOk;
 }
 

@@ -43,6 +43,7 @@ struct ClipEvent {
 struct Clip {
   std::string name;
   std::string action;
+  std::string hand;  // punches: "lead" or "rear" (the repertoire's `hand`), else empty
   std::optional<vocabulary::ActionId> action_id;  // `action` resolved (build_index): none outside the vocabulary
   float duration = 0;                   // seconds
   std::vector<Track> tracks;

@@ -77,6 +77,8 @@ struct ClipEvent {
 
 struct ClipSpec {
   std::string id, action;
+  // Punches: "lead" or "rear" (the `hand` attribute); empty when not given. Derived clips inherit it.
+  std::string hand;
   bool derived = false;
   // Captured clips.
   std::string take;
