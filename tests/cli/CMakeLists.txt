@@ -215,7 +215,7 @@ set_tests_properties(cli.retarget_no_arms PROPERTIES FIXTURES_REQUIRED "clips_gl
 set_tests_properties(cli.retarget_unknown_clip cli.retarget_real cli.retarget_json PROPERTIES FIXTURES_REQUIRED "clips_glb;cmu_glb")
 
 # The default repertoire: lint, segment, and its weights are exactly what the tool measures.
-ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 2 warnings")
+ringside_cli_test(lint_repertoire ARGS lint|${ANN}/repertoire.xml STDERR "lint: 1 file, 0 errors, 1 warning")
 ringside_cli_test(segment_default ARGS segment|${OUT}/Boxing_Toes.glb|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/default_clips.glb
                   STDOUT "wrote .*default_clips.glb: 36 clips of take 'boxing_toes' \\(35 captured, 1 derived\\)"
                   FILE ${OUT}/default_clips.glb)
