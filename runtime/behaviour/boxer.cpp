@@ -46,10 +46,23 @@ Status BoxerProfile::validate() const {
   return {};
 }
 
+namespace {
+// Whether one node is the other or below it: an impact may be named on the wrist, the hand or the
+// knuckles, and the body's fist on another joint of the same arm.
+bool on_one_chain(const anim::Skeleton& s, int a, int b) {
+  if (a < 0 || b < 0) return false;
+  for (int n = a; n >= 0; n = s.parents[n])
+    if (n == b) return true;
+  for (int n = b; n >= 0; n = s.parents[n])
+    if (n == a) return true;
+  return false;
+}
+}  // namespace
+
 bool performer_orthodox(const anim::AnimationSet& set) {
   if (const auto* jabs = set.repertoire.find(ActionId::Jab))
     for (const auto& e : set.clips[jabs->clips.front()].events)
-      if (e.type == anim::EventType::Impact) return e.node == set.body.node(BodyPart::LeftFist);
+      if (e.type == anim::EventType::Impact) return on_one_chain(set.skeleton, e.node, set.body.node(BodyPart::LeftFist));
   return true;
 }
 

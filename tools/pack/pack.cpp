@@ -245,15 +245,19 @@ std::vector<PerformerPack> group_by_performer(const LintedRepertoire& in) {
 }
 
 // The stance the clips were captured in, as the runtime reads it (behaviour's performer_orthodox):
-// orthodox when the first jab's impact is on the left fist's node, else southpaw.
-std::string captured_stance(const PerformerPack& p) {
+// orthodox when the first jab's impact is on the left arm (any joint of its chain: the wrist, the
+// hand or the knuckles, whichever the repertoire names), else southpaw.
+std::string captured_stance(const PerformerPack& p, const BodyRoles& roles) {
   const std::string jab(vocabulary::kActions[static_cast<int>(vocabulary::ActionId::Jab)].name);
-  const std::string left_fist = p.body.contains("parts") ? p.body["parts"].value("leftFist", std::string()) : std::string();
   for (const auto& a : p.take.animations) {
     const auto& rs = a.extras.contains("ringside") ? a.extras["ringside"] : nlohmann::json::object();
     if (rs.value("action", std::string()) != jab || !rs.contains("events")) continue;
-    for (const auto& e : rs["events"])
-      if (e.value("type", std::string()) == "impact") return e.value("joint", std::string()) == left_fist ? "orthodox" : "southpaw";
+    for (const auto& e : rs["events"]) {
+      if (e.value("type", std::string()) != "impact") continue;
+      const int node = p.take.find_node(e.value("joint", std::string()));
+      const auto& left = roles.arms[0].chain;
+      return std::find(left.begin(), left.end(), node) != left.end() ? "orthodox" : "southpaw";
+    }
     break;
   }
   return "orthodox";
@@ -266,7 +270,7 @@ Status describe_body(PerformerPack& p) {
   auto body = design_body(p.take, roles.value());
   if (!body) return at_path(body.error(), first_take);
   p.body = body_extras(p.take, roles.value(), body.value());
-  p.stance = captured_stance(p);
+  p.stance = captured_stance(p, roles.value());
   return {};
 }
 
