@@ -268,18 +268,25 @@ set_tests_properties(cli.error_reads_gltfpack_meshopt PROPERTIES FIXTURES_REQUIR
 # (three.js with draco3d, assimp) agree with ringside inspect; the render draws it.
 ringside_cli_test(pack_help ARGS pack|--help STDOUT "--repertoire.*--mesh.*--tolerance-mm.*--no-draco.*Exit codes")
 ringside_cli_test(pack_draco ARGS pack|--repertoire|${ANN}/repertoire.xml|-o|${OUT}/bout.glb
-                  STDOUT "wrote .*bout.glb: [0-9]+ bytes .*clips +36 from 1 take.*error max 0\\.2[0-5][0-9] mm.*\\(Draco\\), levels of detail: 16000 5000 1500"
+                  STDOUT "wrote .*bout.glb: [0-9]+ bytes .*clips +122 from 3 take.*error max 0\\.2[0-5][0-9] mm.*\\(Draco\\).*performer boxing_toes \\(southpaw\\): 43 clips, 7 of them retargeted from another performer; mesh levels: 16000 5000 1500 triangles.*performer cmu13 \\(orthodox\\): 79 clips, 5 of them retargeted.*retargeted 12 clips: worst foot slide 0\\.[0-9]+ mm per contact, worst glove error [0-4]\\.[0-9]+% of an arm at impact, 0 knee/elbow flips"
                   FILE ${OUT}/bout.glb)
 ringside_cli_test(pack_plain ARGS pack|--repertoire|${ANN}/repertoire.xml|--no-draco|-o|${OUT}/bout_plain.glb|--json
-                  STDOUT "\"clips\": 36.*\"draco\": false" FILE ${OUT}/bout_plain.glb)
+                  STDOUT "\"clips\": 122.*\"draco\": false" FILE ${OUT}/bout_plain.glb)
 set_tests_properties(cli.pack_draco PROPERTIES FIXTURES_SETUP "cli_glbs;bout_glb")
 set_tests_properties(cli.pack_plain PROPERTIES FIXTURES_SETUP "cli_glbs;bout_plain_glb")
+# Every clip the default bout borrows between its two performers, within the figures.
+add_test(NAME cli.bout_retargeted_clips_within_the_figures
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside> -DASSET=${OUT}/bout_plain.glb -DOUT=${OUT}/bout_plain.retarget.json -DMIN=12
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/retarget_figures.cmake)
+set_tests_properties(cli.bout_retargeted_clips_within_the_figures PROPERTIES FIXTURES_REQUIRED bout_plain_glb LABELS cli TIMEOUT 120)
 ringside_cli_test(pack_missing_repertoire ARGS pack|--repertoire|${OUT}/missing.xml|-o|${OUT}/bout_missing.glb EXIT 3
                   STDERR "missing.xml: error: cannot" NO_FILE ${OUT}/bout_missing.glb)
 ringside_cli_test(pack_not_a_repertoire ARGS pack|--repertoire|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml|-o|${OUT}/bout_takes.glb EXIT 1
                   STDERR "takes.xml.*error: is not a repertoire" NO_FILE ${OUT}/bout_takes.glb)
-ringside_cli_test(pack_bad_mesh ARGS pack|--repertoire|${ANN}/repertoire.xml|--mesh|${BVH}/good.bvh|-o|${OUT}/bout_badmesh.glb EXIT 1
+ringside_cli_test(pack_bad_mesh ARGS pack|--repertoire|${CMAKE_SOURCE_DIR}/tests/data/bout/mini_repertoire.xml|--mesh|${BVH}/good.bvh|-o|${OUT}/bout_badmesh.glb EXIT 1
                   STDERR "good.bvh.*error: cannot read the mesh" NO_FILE ${OUT}/bout_badmesh.glb)
+ringside_cli_test(pack_mesh_several_performers ARGS pack|--repertoire|${ANN}/repertoire.xml|--mesh|${BVH}/good.bvh|-o|${OUT}/bout_mesh2.glb EXIT 2
+                  STDERR "--mesh with several performers \\(boxing_toes, cmu13, ...\\): an imported mesh fits one skeleton" NO_FILE ${OUT}/bout_mesh2.glb)
 ringside_cli_test(pack_zero_tolerance ARGS pack|--repertoire|${ANN}/repertoire.xml|--tolerance-mm|0|-o|${OUT}/bout_zero.glb EXIT 2
                   STDERR "tolerance-mm" NO_FILE ${OUT}/bout_zero.glb)
 ringside_cli_test(render_bout ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer.png|--size|200
@@ -287,7 +294,7 @@ ringside_cli_test(render_bout ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer.png|--
 ringside_cli_test(render_unknown_clip ARGS render|${OUT}/bout.glb|-o|${OUT}/boxer_none.png|--clip|nope EXIT 1
                   STDERR "has no animation named 'nope'" NO_FILE ${OUT}/boxer_none.png)
 ringside_cli_test(inspect_bout ARGS inspect|${OUT}/bout.glb
-                  STDOUT "bout.glb \\(glb, [^)]*\\)[^a-z]+clips +36, [0-9]+\\.[0-9]+ s in all \\(0\\.[0-9]+ to [0-9]\\.[0-9]+ s each\\) at 100 Hz, 792 tracks, [0-9,]+ keys[^a-z]+mesh +boxer: [0-9,]+ vertices, 16,000 triangles in 5 primitives, skin of 21 joints, Draco, 3 levels of detail[^a-z]+materials +skin hair gloves trunks shoes.*joints +21 \\(\\+5 end sites\\).*animations +36 ")
+                  STDOUT "bout.glb \\(glb, [^)]*\\)[^a-z]+clips +122, [0-9]+\\.[0-9]+ s in all \\(0\\.[0-9]+ to [0-9]\\.[0-9]+ s each\\) at 100 Hz, [0-9]+ tracks, [0-9,]+ keys[^a-z]+mesh +boxing_toes_boxer: [0-9,]+ vertices, 16,000 triangles in 5 primitives, skin of 21 joints, Draco, 3 levels of detail[^a-z]+materials +skin hair gloves trunks shoes[^a-z]+performers +2[^a-z]+boxing_toes: southpaw, 21 joints \\(\\+5 end sites\\), skin of 21 joints, 43 clips.*uppercut: boxing_toes/cmu_uppercut_01 \\(retargeted\\).*cmu13: orthodox, 31 joints \\(\\+7 end sites\\), skin of 31 joints, 79 clips.*block: cmu13/block_01 \\(retargeted\\).*clips per action \\(captured\\+derived\\+retargeted\\)[^a-z]+boxing_toes +cmu13 +captured in all[^a-z]+guard +1\\+0\\+0 +2\\+0\\+0 +3.*jab +7\\+0\\+0 +6\\+0\\+0 +13[^a-z]+cross +1\\+0\\+0 +10\\+0\\+0 +11[^a-z]+hook +1\\+0\\+0 +5\\+0\\+0 +6[^a-z]+uppercut +0\\+0\\+7 +7\\+0\\+0 +7.*joints +52 \\(\\+12 end sites\\).*animations +122 ")
 set_tests_properties(cli.render_bout cli.render_unknown_clip cli.inspect_bout PROPERTIES FIXTURES_REQUIRED bout_glb)
 
 find_program(NODE node REQUIRED)
@@ -298,9 +305,9 @@ add_test(NAME loaders.three_draco_agrees_with_inspect
 add_test(NAME loaders.three_and_assimp_plain_agree_with_inspect
   COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout_plain.glb' --json > '${OUT}/bout_plain.inspect.json' && '${ASSIMP}' dump '${OUT}/bout_plain.glb' '${OUT}/bout_plain.assimp.xml' >/dev/null && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout_plain.inspect.json' --three '${OUT}/bout_plain.glb' --assimp-dump '${OUT}/bout_plain.assimp.xml'")
 set_tests_properties(loaders.three_draco_agrees_with_inspect PROPERTIES FIXTURES_REQUIRED bout_glb LABELS js TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations")
+  PASS_REGULAR_EXPRESSION "three: 52 joints, 122 animations")
 set_tests_properties(loaders.three_and_assimp_plain_agree_with_inspect PROPERTIES FIXTURES_REQUIRED bout_plain_glb LABELS js TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "three: 21 joints, 36 animations.*assimp: 21 joints, 36 animations")
+  PASS_REGULAR_EXPRESSION "three: 52 joints, 122 animations.*assimp: 52 joints, 122 animations")
 # The validator over both, explicitly (gltf_validator.test_outputs also covers them).
 add_test(NAME gltf_validator.bout_draco_and_plain
   COMMAND ${NODE} ${JS}/validate.mjs --no-warnings ${OUT}/bout.glb ${OUT}/bout_plain.glb)

@@ -84,10 +84,13 @@ function compare(loader, got) {
   loader.setDRACOLoader(new NodeDracoLoader(await draco3d.createDecoderModule({})));
   const gltf = await new Promise((resolve, reject) =>
     loader.parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));
-  let joints = 0, vertices = 0;
+  // Joints: the bones of every skin (a bout asset has one skin per performer, its levels of detail
+  // sharing it), each bone once.
+  const bones = new Set();
+  let vertices = 0;
   gltf.scene.traverse((o) => {
     if (o.isSkinnedMesh) {
-      joints = Math.max(joints, o.skeleton.bones.length);
+      for (const b of o.skeleton.bones) bones.add(b);
       vertices += o.geometry.attributes.position.count;
       const w = o.geometry.attributes.skinWeight;
       for (let i = 0; i < w.count; ++i) {
@@ -96,7 +99,7 @@ function compare(loader, got) {
       }
     }
   });
-  compare('three', { joints, animations: gltf.animations.length, vertices,
+  compare('three', { joints: bones.size, animations: gltf.animations.length, vertices,
                      durations: Object.fromEntries(gltf.animations.map((a) => [a.name, a.duration])) });
 }
 

@@ -5,6 +5,8 @@
 // every joint and bone tip must be where the raw BVH numbers of the original put it, within 0.1 mm.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -346,11 +348,18 @@ TEST_F(IngestVariants, StaticRootTakePacksIntoABoutThatPlaysLikeTheOriginal) {
   replace(manifest, "ad81c1e3bb2349cb8ea5ac5d753b8a199fce9182bf9015bcc45c2f0414bc99af", sha256_hex(text));
   replace(manifest, "bytes=\"2655671\"", "bytes=\"" + std::to_string(text.size()) + "\"");
   replace(repertoire, "manifest=\"../assets_raw/takes.xml\"", "manifest=\"takes.xml\"");
+  // The committed CMU takes by absolute path from the copy (their folder allowed as a take root).
+  const std::string cmu = source_path("assets_raw/cmu/");
+  for (const std::string attr : {"path=\"cmu/", "skeleton=\"cmu/"})
+    for (size_t at = manifest.find(attr); at != std::string::npos; at = manifest.find(attr, at + 1))
+      manifest.replace(at, attr.size(), attr.substr(0, attr.size() - 4) + cmu);
+  ::setenv("RINGSIDE_TAKE_ROOTS", cmu.c_str(), 1);
   std::ofstream(dir + "/takes.xml") << manifest;
   std::ofstream(dir + "/repertoire.xml") << repertoire;
   PackOptions o;
   o.repertoire = dir + "/repertoire.xml";
   auto bytes = pack_bout(o);
+  ::unsetenv("RINGSIDE_TAKE_ROOTS");
   ASSERT_TRUE(bytes.ok()) << bytes.error().format();
   auto variant = assets::load_bout_memory({reinterpret_cast<const char*>(bytes->data()), bytes->size()}, "rerooted");
   ASSERT_TRUE(variant.ok()) << variant.error().format();

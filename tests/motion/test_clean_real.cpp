@@ -63,7 +63,7 @@ TEST(CleanTrim, NeverCutsIntoAClip) {
   const auto trim = find_trim(take, o);
   double first = 1e9, last = 0;
   for (const auto& c : repertoire().clips)
-    if (!c.derived) first = std::min(first, c.start.seconds(100)), last = std::max(last, c.end.seconds(100));
+    if (!c.derived && c.take == "boxing_toes") first = std::min(first, c.start.seconds(100)), last = std::max(last, c.end.seconds(100));
   EXPECT_LE(trim.start, first + 1e-9);
   EXPECT_GE(trim.end, last - 1e-9);
 }

@@ -272,9 +272,12 @@ TEST(CmuClips, SegmentCutsEveryCmuClipFromTheCleanedTakes) {
       got.insert(a.name);
       const auto& rs = a.extras["ringside"];
       const std::string action = rs["action"].get<std::string>();
-      if (is_punch(action)) EXPECT_TRUE(rs.contains("hand")) << a.name << ": the hand is carried into the clip";
-      if (action.rfind("step_", 0) == 0)
+      if (is_punch(action)) {
+        EXPECT_TRUE(rs.contains("hand")) << a.name << ": the hand is carried into the clip";
+      }
+      if (action.rfind("step_", 0) == 0) {
         EXPECT_GE(std::hypot(rs["rootMotion"]["dx"].get<double>(), rs["rootMotion"]["dz"].get<double>()), 0.05) << a.name;
+      }
     }
   }
   EXPECT_EQ(got, want);
@@ -292,7 +295,9 @@ TEST(CmuClips, SuggestFindsTheOrthodoxLeadHandFromTheFeet) {
   for (const auto& x : clips) {
     if (x.action == "jab") { EXPECT_EQ(x.hand, "lead") << x.id; ++jabs; }
     if (x.action == "cross") { EXPECT_EQ(x.hand, "rear") << x.id; ++crosses; }
-    if (x.action == "hook" || x.action == "uppercut") EXPECT_FALSE(x.hand.empty()) << x.id;
+    if (x.action == "hook" || x.action == "uppercut") {
+      EXPECT_FALSE(x.hand.empty()) << x.id;
+    }
   }
   EXPECT_GT(jabs, 0);
   EXPECT_GT(crosses, 0);

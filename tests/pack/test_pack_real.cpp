@@ -33,14 +33,22 @@ TEST(Pack, DracoMatchesPlainAndOutputIsDeterministic) {
   const std::string dpath = test_out("bout.glb"), ppath = test_out("bout_plain.glb");
   ASSERT_TRUE(write_file_atomic(dpath, draco.value()));
   ASSERT_TRUE(write_file_atomic(ppath, plain.value()));
-  EXPECT_EQ(rd.clips, 36);
+  // Two performers: Boxing_Toes' 36 clips and 7 uppercuts borrowed from CMU subject 13, his 74 and
+  // the 5 actions his takes lack borrowed from Boxing_Toes.
+  EXPECT_EQ(rd.clips, 122);
+  ASSERT_EQ(rd.performers.size(), 2u);
+  EXPECT_EQ(rd.performers[0].clips, 43);
+  EXPECT_EQ(rd.performers[0].retargeted, 7);
+  EXPECT_EQ(rd.performers[1].clips, 79);
+  EXPECT_EQ(rd.performers[1].retargeted, 5);
+  EXPECT_EQ(rd.retargeted.size(), 12u);
   EXPECT_LE(rd.max_error_mm, 0.25 + 1e-9);
 
   // The skeleton and clips read back; mesh nodes are not joints; extras are keyed by animation name.
   auto take = read_take_gltf(dpath);
   ASSERT_TRUE(take) << take.error().format();
-  EXPECT_EQ(take->joint_count(), 21);
-  ASSERT_EQ(take->animations.size(), 36u);
+  EXPECT_EQ(take->joint_count(), 21 + 31);
+  ASSERT_EQ(take->animations.size(), 122u);
   const auto& rep = take->extras["ringside"]["repertoire"]["clips"];
   for (const auto& a : take->animations) {
     ASSERT_TRUE(rep.contains(a.name)) << a.name;

@@ -430,7 +430,7 @@ TEST(RuntimeAssets, BoutLoadsAndSkinningMatchesAReferenceLoop) {
   const auto& a = bout.value();
   const AnimationSet& set = *a.performers[0].animation;
   const assets::SkinnedMesh& mesh = *a.performers[0].mesh;
-  EXPECT_EQ(set.clips.size(), 36u);
+  EXPECT_EQ(set.clips.size(), 43u);  // Boxing_Toes' 36 and CMU subject 13's 7 uppercuts, retargeted
   EXPECT_EQ(mesh.lods.size(), 3u);
   EXPECT_EQ(mesh.skin_joints.size(), 21u);
   EXPECT_EQ(mesh.materials.size(), 5u);

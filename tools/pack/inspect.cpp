@@ -9,6 +9,7 @@
 #include <cstring>
 #include <set>
 
+#include "ringside/core/vocabulary.hpp"
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/mocap/take_files.hpp"
 #include "ringside/infra/file_io.hpp"
@@ -283,6 +284,44 @@ int PerformerSummary::clip_count() const {
   return n;
 }
 
+// Clips per action (rows) and performer (columns), each cell
+// "captured+derived+retargeted", and the captured total across performers.
+std::string clips_per_action_table(const std::vector<PerformerSummary>& performers) {
+  std::vector<std::string> actions;
+  for (const auto& p : performers)
+    for (const auto& a : p.actions)
+      if (std::find(actions.begin(), actions.end(), a.first) == actions.end()) actions.push_back(a.first);
+  // In the vocabulary's order (guard, block, steps, turns, punches, ...); names it lacks last.
+  const auto rank = [](const std::string& a) {
+    const auto id = vocabulary::action_id(a);
+    return id ? static_cast<int>(*id) : vocabulary::kActionCount;
+  };
+  std::stable_sort(actions.begin(), actions.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+  char buf[64];
+  std::string o = "  clips per action (captured+derived+retargeted)\n    " + std::string(18, ' ');
+  for (const auto& p : performers) {
+    std::snprintf(buf, sizeof buf, "%-14s", p.id.c_str());
+    o += buf;
+  }
+  o += "captured in all\n";
+  for (const auto& action : actions) {
+    std::snprintf(buf, sizeof buf, "    %-18s", action.c_str());
+    o += buf;
+    int captured_all = 0;
+    for (const auto& p : performers) {
+      int c = 0, d = 0, r = 0;
+      for (const auto& a : p.actions)
+        if (a.first == action)
+          for (const auto& clip : a.second) (clip.retargeted ? r : clip.derived ? d : c)++;
+      captured_all += c;
+      std::snprintf(buf, sizeof buf, "%-14s", (std::to_string(c) + "+" + std::to_string(d) + "+" + std::to_string(r)).c_str());
+      o += buf;
+    }
+    o += std::to_string(captured_all) + "\n";
+  }
+  return o;
+}
+
 std::string to_text(const Summary& s) {
   std::string o;
   o += s.path + " (" + s.format + ", " + thousands(s.file_bytes) + " bytes";
@@ -330,6 +369,7 @@ std::string to_text(const Summary& s) {
       o += "\n";
     }
   }
+  if (s.performers.size() > 1) o += clips_per_action_table(s.performers);
   o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
   if (s.from_mocap()) o += ", " + std::to_string(s.channel_count) + " channels";
   o += "\n";
