@@ -474,6 +474,9 @@ ringside_cli_test(duo_sim_b ARGS ${DUO_SIM}|--json|${OUT}/duo_sim_b.json|--log|$
 add_test(NAME cli.duo_sim_is_deterministic COMMAND ${CMAKE_COMMAND} -DA=${OUT}/duo_sim_a.json -DB=${OUT}/duo_sim_b.json
          -DLOG_A=${OUT}/duo_sim_a.jsonl -DLOG_B=${OUT}/duo_sim_b.jsonl -P ${CMAKE_CURRENT_SOURCE_DIR}/duo_sim_check.cmake)
 set_tests_properties(cli.duo_sim_is_deterministic PROPERTIES FIXTURES_REQUIRED "duo_sim_a;duo_sim_b" LABELS cli TIMEOUT 60)
+ringside_cli_test(duo_sim_text_per_performer ARGS sim|--assets|${OUT}/duo_bout.glb|--blue-performer|cmu01|--rounds|1|--bouts|2|--seed|3
+                  STDOUT "  red     thrown.*  blue    thrown.*  cmu01 +2 corners, [0-2] wins: thrown [0-9]+, landed head [0-9]+, body [0-9]+, hits taken [0-9]+, knockdowns [0-9]+[\r\n]+  mini +2 corners")
+set_tests_properties(cli.duo_sim_text_per_performer PROPERTIES FIXTURES_REQUIRED duo_bout)
 ringside_cli_test(duo_sim_unknown_performer ARGS sim|--assets|${OUT}/duo_bout.glb|--red-performer|nobody|--json|${OUT}/duo_sim_bad.json EXIT 1
                   STDERR "duo_bout.glb: error: red corner \\(--red-performer\\): the bout asset has no performer 'nobody' \\(it has mini, cmu01\\)"
                   NO_FILE ${OUT}/duo_sim_bad.json)

@@ -23,9 +23,11 @@ TEST(Pack, DracoMatchesPlainAndOutputIsDeterministic) {
   PackReport rd;
   auto draco = pack_bout(o, &rd);
   ASSERT_TRUE(draco) << draco.error().format();
-  auto again = pack_bout(o);
-  ASSERT_TRUE(again);
-  EXPECT_TRUE(draco.value() == again.value()) << "two packs of the same inputs differ";
+  // The CLI's pack of the same inputs (cli.pack_draco, fixture bout_glb), in another process: the
+  // same bytes (one pack fewer here: the two-performer bout takes a while under the sanitizers).
+  auto again = read_file(RINGSIDE_TEST_OUT "/cli/bout.glb");
+  ASSERT_TRUE(again) << again.error().format();
+  EXPECT_TRUE(std::string(draco->begin(), draco->end()) == again.value()) << "two packs of the same inputs differ";
   o.mesh_options.draco = false;
   auto plain = pack_bout(o);
   ASSERT_TRUE(plain);

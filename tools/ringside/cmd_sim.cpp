@@ -217,6 +217,14 @@ void print_sim_summary(const json& s, const sim::BoutConfig& cfg, const SimInput
                 t["thrown"].get<long>(), t["landedHead"].get<long>(), t["landedBody"].get<long>(), t["blocked"].get<long>(),
                 t["missed"].get<long>() + t["evaded"].get<long>(), t["evaded"].get<long>(), t["knockdowns"].get<long>());
   }
+  // Two performers: the same figures per performer (whichever corner he fought in).
+  if (s.contains("byPerformer"))
+    for (const auto& [id, p] : s["byPerformer"].items()) {
+      const auto& t = p["totals"];
+      std::printf("  %-12s %d corners, %d wins: thrown %ld, landed head %ld, body %ld, hits taken %ld, knockdowns %ld\n", id.c_str(),
+                  p["corners"].get<int>(), p["wins"].get<int>(), t["thrown"].get<long>(), t["landedHead"].get<long>(),
+                  t["landedBody"].get<long>(), t["hitsTaken"].get<long>(), t["knockdowns"].get<long>());
+    }
 }
 
 int run_sim(const SimArgs& a) {
