@@ -355,3 +355,37 @@ TEST(Borrow, ANameTakenIsSuffixedAndAMissingTakeIsAnError) {
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().format().find("'nobody' has no take"), std::string::npos);
 }
+
+// Between opposite stances the lent clip is mirrored first: a southpaw's step to his left is an
+// orthodox boxer's step to his right, its events on the partner joints.
+TEST(Borrow, OppositeStancesLendTheMirroredClip) {
+  Take a = humanoid(Shape{}), b = humanoid(Shape{});
+  Animation step = acting(a, "step_left_01", "step_left");
+  step.extras["ringside"]["events"] = nlohmann::json::array({{{"type", "contact"}, {"time", 0.5}, {"joint", "LeftToes"}}});
+  a.animations = {step};
+  b.animations = {acting(b, "guard_01", "guard")};
+  Take a_same = a, b_same = b;
+  std::vector<PerformerClips> same{{"a", &a_same, true}, {"b", &b_same, true}};
+  ASSERT_TRUE(borrow_missing_actions(same, {}).ok());
+  EXPECT_EQ(count_action(b_same, "step_left"), 1);  // same stance: lent as it is
+  EXPECT_FALSE(b_same.animations[1].extras["ringside"]["retargeted"]["mirrored"].get<bool>());
+  std::vector<PerformerClips> opposite{{"a", &a, false}, {"b", &b, true}};
+  ASSERT_TRUE(borrow_missing_actions(opposite, {}).ok());
+  // a's step to his left, from the other stance, is b's step to his right.
+  EXPECT_EQ(count_action(b, "step_left"), 0);
+  ASSERT_EQ(count_action(b, "step_right"), 1);
+  const auto& lent = b.animations[1];
+  EXPECT_TRUE(lent.extras["ringside"]["retargeted"]["mirrored"].get<bool>());
+  EXPECT_EQ(lent.extras["ringside"]["events"][0]["joint"], "RightToes");
+  EXPECT_EQ(count_action(a, "guard"), 1);  // and b's guard is a's, mirrored
+  // The mirrored motion: the source's left hip drives the target's right one.
+  const int src_left = a.find_node("LeftUpLeg"), dst_right = b.find_node("RightUpLeg");
+  const Track* in = a.animations[0].find(src_left, TrackPath::Rotation);
+  const Track* out = lent.find(dst_right, TrackPath::Rotation);
+  ASSERT_TRUE(in && out);
+  const auto qi = to_dquat({in->values[40], in->values[41], in->values[42], in->values[43]});
+  const auto qo = to_dquat({out->values[40], out->values[41], out->values[42], out->values[43]});
+  EXPECT_NEAR(qo.x, qi.x, 1e-3);
+  EXPECT_NEAR(qo.y, -qi.y, 1e-3);
+  EXPECT_NEAR(qo.z, -qi.z, 1e-3);
+}

@@ -270,7 +270,6 @@ Status describe_body(PerformerPack& p) {
   auto body = design_body(p.take, roles.value());
   if (!body) return at_path(body.error(), first_take);
   p.body = body_extras(p.take, roles.value(), body.value());
-  p.stance = captured_stance(p, roles.value());
   return {};
 }
 
@@ -358,6 +357,10 @@ Status cut_performer(const LintedRepertoire& linted, StageClock& clock, Performe
   stand_on_floor(p.take);
   p.motion_root = p.take.root();
   p.frame_rate = p.take.frame_rate;
+  // His captured stance, from his own clips (before any are borrowed).
+  auto roles = find_body_roles(p.take);
+  if (!roles) return at_path(roles.error(), p.takes.front()->path);
+  p.stance = captured_stance(p, roles.value());
   return {};
 }
 
@@ -367,7 +370,7 @@ Status cut_performer(const LintedRepertoire& linted, StageClock& clock, Performe
 Status borrow_actions(std::vector<PerformerPack>& performers, PackReport& rep) {
   if (performers.size() < 2) return {};
   std::vector<PerformerClips> clips;
-  for (auto& p : performers) clips.push_back({p.id, &p.take});
+  for (auto& p : performers) clips.push_back({p.id, &p.take, p.stance == "orthodox"});
   BorrowReport borrowed;
   if (auto st = borrow_missing_actions(clips, {}, &borrowed); !st) return st;
   for (const auto& b : borrowed.clips) {

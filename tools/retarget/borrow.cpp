@@ -3,6 +3,10 @@
 #include <cmath>
 #include <set>
 
+#include "ringside/core/vocabulary.hpp"
+#include "ringside/mocap/naming.hpp"
+#include "ringside/motion/segment.hpp"
+
 namespace ringside::pipeline {
 
 namespace {
@@ -18,6 +22,27 @@ bool has_name(const Take& t, const std::string& name) {
   for (const auto& a : t.animations)
     if (a.name == name) return true;
   return false;
+}
+
+// The clip as the other stance throws it: tracks mirrored, its action the vocabulary's mirror, its
+// events on the partner joints.
+Result<Animation> mirrored(const Take& source, const Animation& clip) {
+  auto m = mirror_clip(source, clip, clip.name);
+  if (!m) return m.error();
+  auto& rs = m->extras["ringside"];
+  if (const auto id = vocabulary::action_id(action_of(clip)))
+    rs["action"] = std::string(vocabulary::action_name(vocabulary::action_info(*id).mirror));
+  if (rs.contains("events") && rs["events"].is_array())
+    for (auto& e : rs["events"])
+      if (e.is_object() && e.contains("joint") && e["joint"].is_string()) e["joint"] = mirror_name(e["joint"].get<std::string>());
+  return m;
+}
+
+// The action a performer's clip gives another: its own, or its mirror between opposite stances.
+std::string provided_action(const std::string& act, bool mirror) {
+  if (!mirror) return act;
+  const auto id = vocabulary::action_id(act);
+  return id ? std::string(vocabulary::action_name(vocabulary::action_info(*id).mirror)) : act;
 }
 
 }  // namespace
@@ -38,16 +63,21 @@ Status borrow_missing_actions(std::vector<PerformerClips>& performers, const Ret
     for (size_t j = 0; j < performers.size(); ++j) {
       if (j == i) continue;
       const Take& source = *performers[j].take;
+      const bool mirror = performers[j].orthodox != performers[i].orthodox;
       for (size_t k = 0; k < own[j]; ++k) {
         const Animation& clip = source.animations[k];
-        const std::string act = action_of(clip);
+        const std::string act = provided_action(action_of(clip), mirror);
         if (act.empty() || has[i].count(act)) continue;
         // Only the first performer who has the action lends it.
         bool earlier = false;
-        for (size_t e = 0; e < j && !earlier; ++e) earlier = e != i && has[e].count(act);
+        for (size_t e = 0; e < j && !earlier; ++e)
+          earlier = e != i && has[e].count(provided_action(act, performers[e].orthodox != performers[i].orthodox));
         if (earlier) continue;
+        Result<Animation> in = clip;
+        if (mirror) in = mirrored(source, clip);
+        if (!in) return in.error();
         RetargetReport r;
-        auto out = retarget_clip(source, clip, target, options, &r);
+        auto out = retarget_clip(source, in.value(), target, options, &r);
         if (!out) return out.error();
         Animation a = std::move(out).value();
         if (has_name(target, a.name)) a.name += "_from_" + performers[j].id;
@@ -55,6 +85,7 @@ Status borrow_missing_actions(std::vector<PerformerClips>& performers, const Ret
         auto& flag = a.extras["ringside"]["retargeted"];
         flag["from"] = performers[j].id;
         flag["clip"] = clip.name;
+        flag["mirrored"] = mirror;  // thrown from the other stance: its source clip mirrored first
         auto micro = [](double v) { return std::round(v * 1e6) / 1e6; };  // stable bytes
         flag["metrics"] = {{"maxFootSlideM", micro(m.max_foot_slide_m)}, {"sourceFootSlideM", micro(m.source_foot_slide_m)},
                            {"gloveError", micro(m.glove_path_error)},    {"kneeFlips", m.knee_flips},

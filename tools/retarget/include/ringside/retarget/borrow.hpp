@@ -13,10 +13,12 @@
 
 namespace ringside::pipeline {
 
-// One performer: his skeleton and clips (Take::animations, as segment cuts them).
+// One performer: his skeleton and clips (Take::animations, as segment cuts them), and the stance
+// they were captured in.
 struct PerformerClips {
   std::string id;
   Take* take = nullptr;
+  bool orthodox = true;
 };
 
 struct BorrowedClip {
@@ -37,6 +39,9 @@ struct BorrowReport {
 // the performer has one of that name already (then "<name>_from_<performer>"); their
 // extras.ringside.retargeted = {from: source performer, clip: source clip, legScale, metrics}.
 // Only captured and derived clips count as having an action: a borrowed one is never lent on.
+// Between performers of opposite stances a clip is mirrored first (mirror_clip; its action becomes
+// the vocabulary's mirror, step_left a step_right, its events' joints their partners), so that a
+// southpaw's borrowed punch is thrown from his own stance, with his own lead and rear hands.
 Status borrow_missing_actions(std::vector<PerformerClips>& performers, const RetargetOptions& options,
                               BorrowReport* report = nullptr);
 
