@@ -254,6 +254,7 @@ TEST(CmuClips, EveryStrikeGuardAndStepHasThreeCapturedClipsAcrossThePerformers) 
     EXPECT_GE(total(a), 3) << a;
     steps += total(a);
   }
+  EXPECT_GE(steps, 12);
   EXPECT_GE(count["jab"]["cmu_13"] + count["cross"]["cmu_13"] + count["hook"]["cmu_13"] + count["uppercut"]["cmu_13"], 12);
 }
 
