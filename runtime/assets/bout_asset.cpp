@@ -420,7 +420,10 @@ Result<Performer> read_performer(const tinygltf::Model& m, const std::string& pa
   if (out.id.empty()) return bad(path, "an entry of extras.ringside.performers has no id");
   const std::string where = "performer '" + out.id + "': ";
   anim::AnimationSet set;
-  auto remap = read_skeleton(m, path, set.skeleton, integer(entry, "root"));
+  // With several performers, each must say where his nodes start (-1 would take everyone's).
+  const int root = integer(entry, "root");
+  if (count > 1 && root < 0) return bad(path, where + "has no root node (extras.ringside.performers[].root)");
+  auto remap = read_skeleton(m, path, set.skeleton, root);
   if (!remap) return remap.error();
   const std::string motion_root = str(entry, "motionRoot");
   set.root = set.skeleton.find(motion_root);

@@ -416,6 +416,13 @@ std::vector<Case> cases() {
     spit(d / "in.amc", wide_amc(3, 1));
     return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
   }, 1, "in.asf:", "placed twice|not reached from the root", "out.glb"});
+  // Bones defined after the hierarchy placed the others (the reader sized its lists then).
+  add({"asf", "asf_bonedata_after_hierarchy", [](const fs::path& d) {
+    std::string asf = wide_asf(2, false) + ":bonedata\n  begin\n    name late\n    direction 0 1 0\n    length 1\n  end\n";
+    spit(d / "in.asf", asf);
+    spit(d / "in.amc", wide_amc(2, 1));
+    return std::vector<std::string>{"ingest", "in.asf", "in.amc", "-o", "out.glb"};
+  }, 1, "in.asf:", ":bonedata after :hierarchy", "out.glb"});
   add({"asf", "asf_without_its_amc", [](const fs::path& d) {
     spit(d / "in.asf", wide_asf(2, false));
     return std::vector<std::string>{"ingest", "in.asf", "-o", "out.glb"};

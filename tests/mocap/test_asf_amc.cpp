@@ -139,6 +139,17 @@ TEST(AsfReader, RefusesBrokenSkeletonsWithLineAndColumn) {
   expect_asf_error(asf().substr(0, asf().find(":hierarchy")), 43, 1, "no :hierarchy section");
   expect_asf_error(replace(asf(), "  end\r\n", "  end\r\n  oops\r\n"), 25, 3, "expected 'begin' of a bone");
   expect_asf_error("", 1, 1, "no :root section");
+  expect_asf_error(asf() + ":bonedata\r\n", 49, 1, ":bonedata after :hierarchy");
+  expect_asf_error(replace(asf(), "id 3", "id 1e300"), 17, 9, "a bone id must be a whole number");
+}
+
+// A skeleton whose root has no values: a "root" line would stand in for a missing bone.
+TEST(AmcReader, ARootLineIsRefusedWhenTheRootHasNoValues) {
+  auto s = parse_asf(replace(asf(), "   order TX TY TZ RX RY RZ\r\n", ""), "t.asf");
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  auto m = parse_amc("1\nroot\nspine 1 2 3\nlthigh 1 2 3\n", "t.amc", s.value());
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().format().find("t.amc:2:1: error: the root has no values"), std::string::npos) << m.error().format();
 }
 
 TEST(AmcReader, ReadsFramesWhateverTheBoneOrder) {
@@ -175,6 +186,7 @@ TEST(AmcReader, RefusesBrokenMotionWithLineAndColumn) {
   expect_amc_error(replace(a, "2\r\nroot", ":DEGREES\r\n2\r\nroot"), 9, 1, "header line ':DEGREES' after the first frame");
   expect_amc_error(replace(a, ":DEGREES", ":GRADIANS"), 3, 1, "unknown AMC header");
   expect_amc_error(":FULLY-SPECIFIED\r\n:DEGREES\r\n", 2, 1, "the motion has no frames");
+  expect_amc_error(replace(a, "1\r\nroot", "2147483647\r\nroot"), 4, 1, "frame number out of range");
 }
 
 TEST(MocapFormat, ToldApartByContent) {
@@ -189,11 +201,17 @@ TEST(MocapFormat, ToldApartByContent) {
 
 // The take of the little figure against the Acclaim forward kinematics: a bone's world rotation is
 // its parent's times C * M * C^-1, and it ends its length along its direction from where it starts.
-TEST(AsfIngest, MatchesAReferenceForwardKinematicsAtEveryJointAndFrame) {
-  auto s = parse_asf(asf(), "t.asf");
-  ASSERT_TRUE(s.ok());
-  auto m = parse_amc(amc(), "t.amc", s.value());
-  ASSERT_TRUE(m.ok());
+namespace {
+// Per frame, the logical root values (tx, ty, tz, rx, ry, rz) give the root's world rotation and
+// position; the bones' values follow (spine rz ry rx, lthigh rx ry rz, lshin rx).
+using RootRotation = M3 (*)(const double* v);
+using RootPosition = std::array<double, 3> (*)(const double* v);
+
+void expect_reference(const std::string& asf_text, const std::string& amc_text, RootRotation root_rotation, RootPosition root_position) {
+  auto s = parse_asf(asf_text, "t.asf");
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  auto m = parse_amc(amc_text, "t.amc", s.value());
+  ASSERT_TRUE(m.ok()) << m.error().format();
   IngestOptions o;
   o.up = Axis::PosY;
   o.auto_facing = false;
@@ -215,15 +233,16 @@ TEST(AsfIngest, MatchesAReferenceForwardKinematicsAtEveryJointAndFrame) {
     const double* v = values[f];
     std::map<std::string, M3> W;
     std::map<std::string, std::array<double, 3>> start, end;
-    const M3 root = xyz(v[3], v[4], v[5]);
-    const std::array<double, 3> root_pos{v[0], v[1], v[2]};
-    const std::map<std::string, std::array<double, 3>> angles{
-        {"spine", {v[8], v[7], v[6]}}, {"lthigh", {v[9], v[10], v[11]}}, {"lshin", {v[12], 0, 0}}};
+    const M3 root = root_rotation(v);
+    const std::array<double, 3> root_pos = root_position(v);
+    // Each bone's rotations in its dof line's order: spine rz ry rx, lthigh rx ry rz, lshin rx.
+    const std::map<std::string, M3> motion{{"spine", applied_in_order({2, 1, 0}, {v[6], v[7], v[8]})},
+                                           {"lthigh", applied_in_order({0, 1, 2}, {v[9], v[10], v[11]})},
+                                           {"lshin", rot(0, v[12])}};
     for (const auto& b : bones) {
       const M3 parent = b.parent ? W[b.parent] : root;
       const M3 C = xyz(b.axis[0], b.axis[1], b.axis[2]);
-      const auto& a = angles.at(b.name);
-      W[b.name] = mul(parent, mul(C, mul(xyz(a[0], a[1], a[2]), transpose(C))));
+      W[b.name] = mul(parent, mul(C, mul(motion.at(b.name), transpose(C))));
       start[b.name] = b.parent ? end[b.parent] : root_pos;
       auto d = apply(W[b.name], {b.dir[0] * b.len, b.dir[1] * b.len, b.dir[2] * b.len});
       for (int i = 0; i < 3; ++i) end[b.name][i] = start[b.name][i] + d[i];
@@ -242,6 +261,28 @@ TEST(AsfIngest, MatchesAReferenceForwardKinematicsAtEveryJointAndFrame) {
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(world[kids[0]].translation[i], end[leaf][i] * k, 1e-6) << leaf << " tip";
     }
   }
+}
+}  // namespace
+
+TEST(AsfIngest, MatchesAReferenceForwardKinematicsAtEveryJointAndFrame) {
+  expect_reference(asf(), amc(), [](const double* v) { return applied_in_order({0, 1, 2}, {v[3], v[4], v[5]}); },
+                   [](const double* v) { return std::array<double, 3>{v[0], v[1], v[2]}; });
+}
+
+// The root's order line orders its values and its rotations; its preset orientation (in the axis
+// line's order) and position offset all its motion: W = O * M, p = position + O * T.
+TEST(AsfIngest, TheRootsOrderAndPresetsFollowTheSpecification) {
+  std::string a = replace(asf(), "   order TX TY TZ RX RY RZ\r\n   axis XYZ\r\n   position 0 0 0\r\n   orientation 0 0 0\r\n",
+                          "   order TZ RZ TX RY TY RX\r\n   axis ZYX\r\n   position 1 2 3\r\n   orientation 10 20 30\r\n");
+  std::string m = replace(amc(), "root 1 15 2 10 20 30", "root 2 30 1 20 15 10");
+  m = replace(m, "root 1.5 15.2 2.5 -15 35 80", "root 2.5 80 1.5 35 15.2 -15");
+  expect_reference(
+      a, m,
+      [](const double* v) { return mul(applied_in_order({2, 1, 0}, {30, 20, 10}), applied_in_order({2, 1, 0}, {v[5], v[4], v[3]})); },
+      [](const double* v) {
+        const auto t = apply(applied_in_order({2, 1, 0}, {30, 20, 10}), {v[0], v[1], v[2]});
+        return std::array<double, 3>{1 + t[0], 2 + t[1], 3 + t[2]};
+      });
 }
 
 TEST(AsfIngest, RefusesAMotionReadAgainstAnotherSkeletonAndABadRate) {

@@ -119,11 +119,12 @@ void reference_pose(const std::vector<RefBone>& bones, const Frame& f, std::map<
   W["root"] = xyz(r[3], r[4], r[5]);
   end["root"] = {r[0], r[1], r[2]};
   for (const auto& b : bones) {
-    std::array<double, 3> a{0, 0, 0};
+    // The bone's rotations applied in its dof line's order, about fixed axes.
+    M3 M = rot(0, 0);
     auto it = f.find(b.name);
-    for (size_t i = 0; i < b.dofs.size(); ++i) a[b.dofs[i][1] - 'x'] = it->second.at(i);
+    for (size_t i = 0; i < b.dofs.size(); ++i) M = mul(rot(b.dofs[i][1] - 'x', it->second.at(i)), M);
     const M3 C = xyz(b.axis[0], b.axis[1], b.axis[2]);
-    W[b.name] = mul(W[b.parent], mul(C, mul(xyz(a[0], a[1], a[2]), transpose(C))));
+    W[b.name] = mul(W[b.parent], mul(C, mul(M, transpose(C))));
     start[b.name] = end[b.parent];
     const auto d = apply(W[b.name], {b.dir[0] * b.length, b.dir[1] * b.length, b.dir[2] * b.length});
     for (int i = 0; i < 3; ++i) end[b.name][i] = start[b.name][i] + d[i];
@@ -195,7 +196,7 @@ namespace {
 // 01_01.bvh as an ASF/AMC pair. A BVH joint becomes a bone starting where the joint is; its vector
 // to its children (or its End Site) becomes its direction and length. Where children start at
 // different offsets, each gets a dof-less bone of its own from the joint. Every bone gets a random
-// axis (C), its AMC values are C^-1 * L * C in XYZ angles, in a shuffled dof order.
+// axis (C) and a shuffled dof order; its AMC values are the angles of C^-1 * L * C in that order.
 struct Written {
   std::string asf, amc;
 };
@@ -298,9 +299,9 @@ Written write_as_asf_amc(const BvhFile& bvh, unsigned seed) {
       const float* c = v + bvh.joints[b.joint].first_channel;
       const M3 C = xyz(b.axis[0], b.axis[1], b.axis[2]);
       const M3 M = mul(transpose(C), mul(xyz(c[2], c[1], c[0]), C));
-      const auto a = xyz_angles(M);
-      std::snprintf(buf, sizeof buf, "%s %.12g %.12g %.12g\r\n", b.name.c_str(), a[b.dof_order[0]], a[b.dof_order[1]],
-                    a[b.dof_order[2]]);
+      // The dof line's order is the order the rotations are applied in: decompose M in it.
+      const auto a = angles_in_order(M, {b.dof_order[0], b.dof_order[1], b.dof_order[2]});
+      std::snprintf(buf, sizeof buf, "%s %.12g %.12g %.12g\r\n", b.name.c_str(), a[0], a[1], a[2]);
       amc += buf;
     }
   }

@@ -249,12 +249,7 @@ TEST(CmuClips, EveryStrikeGuardAndStepHasThreeCapturedClipsAcrossThePerformers) 
     return n;
   };
   for (const char* a : {"jab", "cross", "hook", "uppercut", "guard"}) EXPECT_GE(total(a), 3) << a;
-  int steps = 0;
-  for (const char* a : {"step_forward", "step_back", "step_left", "step_right"}) {
-    EXPECT_GE(total(a), 3) << a;
-    steps += total(a);
-  }
-  EXPECT_GE(steps, 12);
+  for (const char* a : {"step_forward", "step_back", "step_left", "step_right"}) EXPECT_GE(total(a), 3) << a;
   EXPECT_GE(count["jab"]["cmu_13"] + count["cross"]["cmu_13"] + count["hook"]["cmu_13"] + count["uppercut"]["cmu_13"], 12);
 }
 

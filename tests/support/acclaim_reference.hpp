@@ -51,3 +51,22 @@ inline std::array<double, 3> apply(const M3& a, const std::array<double, 3>& v) 
   for (int i = 0; i < 3; ++i) r[i] = a.m[i][0] * v[0] + a.m[i][1] * v[1] + a.m[i][2] * v[2];
   return r;
 }
+
+// Rotations applied in the order given, about fixed axes: {(x, a), (z, b)} is Rz(b) * Rx(a).
+inline M3 applied_in_order(const std::array<int, 3>& axes, const std::array<double, 3>& deg) {
+  M3 r = rot(0, 0);
+  for (int i = 0; i < 3; ++i) r = mul(rot(axes[i], deg[i]), r);
+  return r;
+}
+
+// The angles of `r` for applied_in_order(axes, angles): conjugated by the signed permutation that
+// takes axes[0], axes[1], axes[2] to x, y, +-z (a proper rotation), the order is x, y, z.
+inline std::array<double, 3> angles_in_order(const M3& r, const std::array<int, 3>& axes) {
+  const bool even = (axes[0] + 1) % 3 == axes[1];
+  M3 p{};
+  p.m[0][axes[0]] = 1;
+  p.m[1][axes[1]] = 1;
+  p.m[2][axes[2]] = even ? 1 : -1;
+  const auto a = xyz_angles(mul(p, mul(r, transpose(p))));
+  return {a[0], a[1], even ? a[2] : -a[2]};
+}

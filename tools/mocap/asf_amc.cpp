@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include <glm/gtc/quaternion.hpp>
@@ -247,7 +248,9 @@ void parse_bone(LineReader& in, AsfSkeleton& s, std::unordered_map<std::string, 
       in.fail_at_line(b.line, "bone block opened here has no 'end'");
     if (iequals(key.text, "id")) {
       in.expect_count(2, "id");
-      b.id = static_cast<int>(in.number(1, "a bone id"));
+      const double id = in.number(1, "a bone id");
+      if (!(std::abs(id) <= 1e9) || id != std::floor(id)) in.fail(in.at(1), "a bone id must be a whole number");
+      b.id = static_cast<int>(id);
     } else if (iequals(key.text, "name")) {
       in.expect_count(2, "name");
       b.name = std::string(in.at(1).text);
@@ -359,6 +362,8 @@ AsfSkeleton parse_asf_text(std::string_view text, const std::string& path) {
       have_root = true;
       parse_root(in, s);
     } else if (iequals(key.text, ":bonedata")) {
+      // The hierarchy names bones: they must all be defined before it.
+      if (have_hierarchy) in.fail(key, ":bonedata after :hierarchy (bones must be defined before the hierarchy places them)");
       have_bones = true;
       parse_bonedata(in, s, by_name);
     } else if (iequals(key.text, ":hierarchy")) {
@@ -449,6 +454,7 @@ AmcMotion parse_amc_text(std::string_view text, const std::string& path, const A
       int f = 0;
       auto [ptr, ec] = std::from_chars(key.text.data(), key.text.data() + key.text.size(), f);
       if (ec != std::errc()) in.fail(key, "frame number out of range");
+      if (f == std::numeric_limits<int>::max()) in.fail(key, "frame number out of range");
       if (m.frame_count == 0) {
         m.first_frame_number = f;
         m.first_frame_line = in.line();
@@ -467,6 +473,8 @@ AmcMotion parse_amc_text(std::string_view text, const std::string& path, const A
     if (m.frame_count == 0) in.fail(key, "expected a frame number before '" + std::string(key.text) + "'");
     int b = nb;
     size_t count = s.root_order.size();
+    if (key.text == "root" && s.root_order.empty())
+      in.fail(key, "the root has no values in this skeleton (its :root has no order line)");
     if (key.text != "root") {
       auto it = by_name.find(key.text);
       if (it == by_name.end()) in.fail(key, "unknown bone '" + std::string(key.text) + "' (not in " + s.path + ")");
@@ -558,14 +566,18 @@ Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& s, const AmcMotion& m, double 
   out.first_frame_line = m.first_frame_line;
 
   // Joints: the root, then a joint per bone at its start; a bone's vector offsets its children.
-  const bool root_rotates = std::any_of(s.root_order.begin(), s.root_order.end(), [](AsfDof d) { return is_rotation(d); });
+  // The root's preset orientation O and position offset all of its motion: W = O * M, p = position
+  // + O * T (zero in every file BodyBuilder writes).
+  const glm::dquat O = euler(s.root_orientation, s.root_axis, s.degrees);
+  const bool root_turned = std::abs(O.w) < 1 - 1e-15;
+  const bool root_rotates = root_turned || std::any_of(s.root_order.begin(), s.root_order.end(), [](AsfDof d) { return is_rotation(d); });
+  const bool root_moves = std::any_of(s.root_order.begin(), s.root_order.end(), [](AsfDof d) { return is_translation(d); });
   BvhJoint root;
   root.name = "root";
   root.offset = s.root_position;
   root.line = s.root_line;
-  for (AsfDof d : {AsfDof::Tx, AsfDof::Ty, AsfDof::Tz})
-    if (std::find(s.root_order.begin(), s.root_order.end(), d) != s.root_order.end())
-      root.channels.push_back(static_cast<BvhChannel>(static_cast<int>(d)));
+  if (root_moves)
+    for (auto c : {BvhChannel::Xposition, BvhChannel::Yposition, BvhChannel::Zposition}) root.channels.push_back(c);
   if (root_rotates)
     for (auto c : {BvhChannel::Zrotation, BvhChannel::Yrotation, BvhChannel::Xrotation}) root.channels.push_back(c);
   out.joints.push_back(root);
@@ -600,29 +612,41 @@ Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& s, const AmcMotion& m, double 
   }
   out.channel_count = c;
 
-  // Per frame: each joint's rotation C * M * C^-1 in the skeleton's axes, as Z, Y, X degrees.
+  // Per frame: each bone's rotation C * M * C^-1 in the skeleton's axes (M composed in its dof
+  // line's order, C in its axis line's), the root's O * M (M in its order line's), as Z, Y, X degrees.
   struct Source {
     int first = 0;                       // first AMC value
     std::vector<AsfDof> dofs;
-    AsfAxisOrder order{};
+    AsfAxisOrder order{};                // M's order: the rotation dofs as listed, then the others
     glm::dquat C{1, 0, 0, 0}, C_inv{1, 0, 0, 0};
+  };
+  const auto motion_order = [](const std::vector<AsfDof>& dofs) {
+    AsfAxisOrder o{};
+    int n = 0;
+    unsigned seen = 0;
+    for (AsfDof d : dofs)
+      if (is_rotation(d)) { o[n++] = static_cast<int>(d) % 3; seen |= 1u << (static_cast<int>(d) % 3); }
+    for (int a = 0; a < 3; ++a)
+      if (!(seen & (1u << a))) o[n++] = a;
+    return o;
   };
   std::vector<Source> src(nb + 1);
   src[0].dofs = s.root_order;
-  src[0].order = s.root_axis;
-  src[0].C = euler(s.root_orientation, s.root_axis, s.degrees);
+  src[0].order = motion_order(s.root_order);
+  src[0].C = O;  // W = O * M (C_inv stays the identity)
   int v = static_cast<int>(s.root_order.size());
   for (int b = 0; b < nb; ++b) {
     auto& x = src[b + 1];
     x.first = v;
     x.dofs = s.bones[b].dofs;
-    x.order = s.bones[b].axis_order;
+    x.order = motion_order(x.dofs);
     x.C = euler(s.bones[b].axis, s.bones[b].axis_order, s.degrees);
+    x.C_inv = glm::conjugate(x.C);
     v += static_cast<int>(x.dofs.size());
   }
-  for (auto& x : src) x.C_inv = glm::conjugate(x.C);
   out.motion.assign(static_cast<size_t>(out.frame_count) * out.channel_count, 0.0f);
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const glm::dvec3 base(s.root_position[0], s.root_position[1], s.root_position[2]);
   for (int f = 0; f < m.frame_count; ++f) {
     const float* in = m.frame(f);
     float* o = out.motion.data() + static_cast<size_t>(f) * out.channel_count;
@@ -630,17 +654,18 @@ Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& s, const AmcMotion& m, double 
       const auto& x = src[j];
       const auto& joint = out.joints[j];
       std::array<double, 3> angles{0, 0, 0};
-      std::array<double, 3> position = s.root_position;
-      bool rotates = false;
+      glm::dvec3 t(0.0);
       for (size_t d = 0; d < x.dofs.size(); ++d) {
         const int axis = static_cast<int>(x.dofs[d]) % 3;
-        if (is_rotation(x.dofs[d])) { angles[axis] = in[x.first + d]; rotates = true; }
-        else position[axis] = in[x.first + d];
+        if (is_rotation(x.dofs[d])) angles[axis] = in[x.first + d];
+        else t[axis] = in[x.first + d];
       }
       int k = joint.first_channel;
-      for (auto ch : joint.channels)
-        if (!is_rotation(ch)) o[k++] = static_cast<float>(position[channel_axis(ch)]);
-      if (!rotates) continue;
+      if (j == 0 && root_moves) {
+        const glm::dvec3 p = base + O * t;
+        for (int a = 0; a < 3; ++a) o[k++] = static_cast<float>(p[a]);
+      }
+      if (joint.channels.size() == static_cast<size_t>(k - joint.first_channel)) continue;  // no rotation channels
       const glm::dquat L = x.C * euler(angles, x.order, m.degrees) * x.C_inv;
       const auto zyx = zyx_angles(L);
       for (double a : zyx) o[k++] = static_cast<float>(a * kDeg);

@@ -59,7 +59,13 @@ void summarise_take(const Take& take, Summary& s) {
       as.data_bytes += static_cast<std::int64_t>(t.values.size() * 4);
       if (times.insert(t.times).second) as.data_bytes += static_cast<std::int64_t>(t.times.size() * 4);
     }
-    if (const Track* root = a.find(take.root(), TrackPath::Translation); root && !root->values.empty()) {
+    // The travel of the animation's motion root: the take's, else (a bout of several performers,
+    // each animation on its performer's nodes) the shallowest node the animation translates.
+    const Track* root = a.find(take.root(), TrackPath::Translation);
+    for (const auto& t : a.tracks)
+      if (!root && t.path == TrackPath::Translation) root = &t;
+      else if (root && root->node != take.root() && t.path == TrackPath::Translation && depth[t.node] < depth[root->node]) root = &t;
+    if (root && !root->values.empty()) {
       const auto& v = root->values;
       const size_t n = root->key_count();
       for (size_t k = 1; k < n; ++k)
@@ -196,7 +202,12 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
     // The mesh: structure from the JSON, counts from a real (Draco-decoding) read.
     const std::string json_text = is_glb ? (b.size() >= 20 + static_cast<size_t>(s.json_bytes) ? b.substr(20, s.json_bytes) : "") : b;
     const auto doc = nlohmann::json::parse(json_text, nullptr, false);
-    if (!doc.is_discarded()) summarise_performers(doc, take.value(), s);
+    // The performers' description is the asset's own JSON: a wrong type there is the file's fault.
+    try {
+      if (!doc.is_discarded()) summarise_performers(doc, take.value(), s);
+    } catch (const nlohmann::json::exception& e) {
+      return Error::input(path, 0, 0, std::string("malformed extras.ringside.performers or its skins and meshes: ") + e.what());
+    }
     if (!doc.is_discarded() && doc.contains("meshes") && doc["meshes"].is_array() && !doc["meshes"].empty()) {
       bool skinned = false;
       auto mesh = read_gltf_mesh(path, take.value(), &skinned);

@@ -190,7 +190,7 @@ Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bou
     auto boxer = build_boxer(bout, o.boxer);
     if (!boxer) return at_path(boxer.error(), first_take);
     mine.surface_faces = boxer->surface_faces;
-    if (rep.performers.size() == 1) rep.surface_faces = boxer->surface_faces;
+    if (&mine == &rep.performers.front()) rep.surface_faces = boxer->surface_faces;  // the first performer's
     lods = std::move(boxer.value().lods);
   } else {
     if (auto f = read_file(o.mesh); f) rep.input_bytes += f->size();
@@ -199,7 +199,7 @@ Result<std::vector<SkinnedMesh>> pack_mesh(const PackOptions& o, const Take& bou
     lods = std::move(imported.value());
   }
   for (const auto& l : lods) mine.lod_triangles.push_back(l.triangle_count());
-  if (rep.performers.size() == 1) rep.lod_triangles = mine.lod_triangles;
+  if (&mine == &rep.performers.front()) rep.lod_triangles = mine.lod_triangles;
   return lods;
 }
 
@@ -244,9 +244,19 @@ std::vector<PerformerPack> group_by_performer(const LintedRepertoire& in) {
   return out;
 }
 
+// Whether one node is the other or below it (the runtime's rule in behaviour's performer_orthodox).
+bool on_one_chain(const Take& t, int a, int b) {
+  if (a < 0 || b < 0) return false;
+  for (int n = a; n >= 0; n = t.nodes[n].parent)
+    if (n == b) return true;
+  for (int n = b; n >= 0; n = t.nodes[n].parent)
+    if (n == a) return true;
+  return false;
+}
+
 // The stance the clips were captured in, as the runtime reads it (behaviour's performer_orthodox):
-// orthodox when the first jab's impact is on the left arm (any joint of its chain: the wrist, the
-// hand or the knuckles, whichever the repertoire names), else southpaw.
+// orthodox when the first jab's impact joint lies on the left arm's chain through the wrist (the
+// wrist, the hand or the knuckles, whichever the repertoire names), else southpaw.
 std::string captured_stance(const PerformerPack& p, const BodyRoles& roles) {
   const std::string jab(vocabulary::kActions[static_cast<int>(vocabulary::ActionId::Jab)].name);
   for (const auto& a : p.take.animations) {
@@ -255,8 +265,7 @@ std::string captured_stance(const PerformerPack& p, const BodyRoles& roles) {
     for (const auto& e : rs["events"]) {
       if (e.value("type", std::string()) != "impact") continue;
       const int node = p.take.find_node(e.value("joint", std::string()));
-      const auto& left = roles.arms[0].chain;
-      return std::find(left.begin(), left.end(), node) != left.end() ? "orthodox" : "southpaw";
+      return on_one_chain(p.take, node, roles.arms[0].lower) ? "orthodox" : "southpaw";
     }
     break;
   }

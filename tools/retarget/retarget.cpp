@@ -401,6 +401,9 @@ void reach_impact(const Skeleton& src, const Skeleton& tgt, const Frames& sf, co
   const Limb& l = tgt.roles.arms[imp.arm];
   Track* tr[3];
   for (int i = 0; i < 3; ++i) tr[i] = const_cast<Track*>(anim.find(i == 0 ? l.upper : i == 1 ? l.middle : l.lower, TrackPath::Rotation));
+  // An arm whose lower joint is its tip (an End Site, no hand joint) has no track to turn the hand
+  // with: the glove is left as the transfer put it.
+  if (!tr[0] || !tr[1] || !tr[2]) return;
   const long k0 = std::max(0L, std::lround((imp.time - blend) * sf.rate));
   const long k1 = std::min(static_cast<long>(sf.size()) - 1, std::lround((imp.time + blend) * sf.rate));
   Pose local, w;

@@ -34,7 +34,9 @@ struct AsfBone {
   double length = 0;                   // file length units
   std::array<double, 3> axis{};        // the bone's local frame as Euler angles, file angle units
   AsfAxisOrder axis_order{0, 1, 2};
-  std::vector<AsfDof> dofs;            // in the order an AMC line gives their values
+  // In the order an AMC line gives their values, which is also the order the rotations are applied
+  // (about fixed axes: "rx ry rz" is Rz * Ry * Rx); `axis_order` orders only the axis frame C.
+  std::vector<AsfDof> dofs;
   int line = 0;                        // line of the bone's `begin`
 };
 
@@ -44,10 +46,11 @@ struct AsfSkeleton {
   double mass = 1;
   double length = 1;                   // `:units length`: file lengths are inches times this
   bool degrees = true;                 // `:units angle deg` (or `rad`)
-  std::vector<AsfDof> root_order;      // `:root order`: the root's AMC values, in order
-  AsfAxisOrder root_axis{0, 1, 2};     // `:root axis`: the order of the root's rotations
-  std::array<double, 3> root_position{};
-  std::array<double, 3> root_orientation{};
+  // `:root order`: the root's AMC values, in order, and the order its rotations are applied.
+  std::vector<AsfDof> root_order;
+  AsfAxisOrder root_axis{0, 1, 2};     // `:root axis`: the order of the preset orientation's rotations
+  std::array<double, 3> root_position{};     // preset offsets of all the root's motion: p = position + O * T
+  std::array<double, 3> root_orientation{};  // O, and W = O * M
   int root_line = 0;
   std::vector<AsfBone> bones;          // parents precede children (in `:hierarchy` order)
 
@@ -89,7 +92,8 @@ Result<AmcMotion> read_amc(const std::string& path, const AsfSkeleton& skeleton)
 // The pair as a BVH hierarchy with channels in the skeleton's (global) axes: a joint per bone at the
 // bone's start (the root first), each bone's length along its direction as its children's OFFSET
 // and as an End Site on leaves, and per frame the bone's rotation C * M * C^-1 (C its axis, M its
-// AMC rotation) as Z, Y, X rotation channels in degrees. `frame_rate` in Hz (AMC files do not say).
+// AMC rotation, composed in its dof line's order) as Z, Y, X rotation channels in degrees; the root's
+// O * M with its preset offsets. `frame_rate` in Hz (AMC files do not say).
 Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& skeleton, const AmcMotion& motion, double frame_rate);
 
 }  // namespace ringside::pipeline
