@@ -105,7 +105,7 @@ if(TARGET ringside_viewer)
     target_link_libraries(ringside_viewer_real_tests PRIVATE ringside::viewer GTest::gtest_main)
     target_compile_definitions(ringside_viewer_real_tests PRIVATE RINGSIDE_DUO_BOUT="${RINGSIDE_TEST_OUT}/cli/duo_bout.glb")
     gtest_discover_tests(ringside_viewer_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
-      PROPERTIES FIXTURES_REQUIRED duo_bout LABELS "real;viewer" TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
+      PROPERTIES FIXTURES_REQUIRED duo_bout LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})  # one label: CMake 3.25 cannot pass a list here
     find_package(OpenEXR CONFIG REQUIRED)
     add_executable(ringside_exr_check viewer/exr_check.cpp)
     target_link_libraries(ringside_exr_check PRIVATE OpenEXR::OpenEXR)

@@ -13,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "ringside/infra/file_io.hpp"
+#include "ringside/infra/format.hpp"
 
 namespace ringside::pipeline {
 
@@ -44,17 +45,6 @@ struct Fail {
   Error error;
 };
 
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
 // Lines of the text (LF, CRLF or lone CR), each cut into tokens; '#' starts a comment line.
 class LineReader {
  public:
@@ -71,9 +61,13 @@ class LineReader {
       const char* s = p_;
       while (p_ < end_ && *p_ != '\n' && *p_ != '\r') ++p_;
       const char* e = p_;
-      if (p_ < end_ && *p_ == '\r') ++p_;
-      if (p_ < end_ && p_[-1] == '\r' && *p_ == '\n') ++p_;
-      else if (p_ < end_ && *p_ == '\n') ++p_;
+      // LF, CRLF or a lone CR ends the line.
+      if (p_ < end_ && *p_ == '\r') {
+        ++p_;
+        if (p_ < end_ && *p_ == '\n') ++p_;
+      } else if (p_ < end_ && *p_ == '\n') {
+        ++p_;
+      }
       tokens_.clear();
       for (const char* q = s; q < e;) {
         while (q < e && (*q == ' ' || *q == '\t' || *q == '\f' || *q == '\v')) ++q;

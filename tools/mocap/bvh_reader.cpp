@@ -10,6 +10,7 @@
 
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/infra/format.hpp"
 #include "ringside/infra/parallel.hpp"
 
 namespace ringside::pipeline {
@@ -66,17 +67,6 @@ const char* parse_plain_decimal(const char* p, const char* end, double& out) {
 struct ParseError {
   Error error;
 };
-
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
 
 class Reader {
  public:
