@@ -348,6 +348,17 @@ TEST_F(IngestVariants, StaticRootTakePacksIntoABoutThatPlaysLikeTheOriginal) {
   replace(manifest, "ad81c1e3bb2349cb8ea5ac5d753b8a199fce9182bf9015bcc45c2f0414bc99af", sha256_hex(text));
   replace(manifest, "bytes=\"2655671\"", "bytes=\"" + std::to_string(text.size()) + "\"");
   replace(repertoire, "manifest=\"../assets_raw/takes.xml\"", "manifest=\"takes.xml\"");
+  // Boxing_Toes' clips only: the comparison is of his performer, and a one-performer pack is a
+  // fraction of the two-performer one under the sanitizers.
+  for (size_t at = repertoire.find("  <clip id="); at != std::string::npos; at = repertoire.find("  <clip id=", at)) {
+    const size_t end = repertoire.find("</clip>\n", at);
+    ASSERT_NE(end, std::string::npos);
+    const size_t tag_end = repertoire.find('>', at);
+    if (repertoire.substr(at, tag_end - at).find("take=\"cmu_13_") != std::string::npos)
+      repertoire.erase(at, end + 8 - at);
+    else
+      at = end;
+  }
   // The committed CMU takes by absolute path from the copy (their folder allowed as a take root).
   const std::string cmu = source_path("assets_raw/cmu/");
   for (const std::string attr : {"path=\"cmu/", "skeleton=\"cmu/"})
