@@ -66,6 +66,33 @@ bool performer_orthodox(const anim::AnimationSet& set) {
   return true;
 }
 
+float measure_aim_offset(const anim::AnimationSet& set) {
+  // From the head's gaze at the jab's start to its fist at impact, on the canvas, over the jabs.
+  const auto* jabs = set.repertoire.find(ActionId::Jab);
+  if (!jabs) return 0;
+  std::vector<anim::Transform> local(set.skeleton.size());
+  std::vector<anim::Float4x4> model(set.skeleton.size());
+  double sum = 0;
+  int n = 0;
+  const int head = set.body.node(BodyPart::Head);
+  for (int c : jabs->clips) {
+    const auto& clip = set.clips[c];
+    for (const auto& e : clip.events) {
+      if (e.type != anim::EventType::Impact || e.node < 0) continue;
+      anim::SampleJob{&set.skeleton, &clip, 0, anim::Wrap::Clamp, nullptr, local}.sample();
+      anim::LocalToModelJob{&set.skeleton, local, {}, model}.compute();
+      const Float3 gaze = flat({model[head].m[8], model[head].m[9], model[head].m[10]});
+      anim::SampleJob{&set.skeleton, &clip, e.time, anim::Wrap::Clamp, nullptr, local}.sample();
+      anim::LocalToModelJob{&set.skeleton, local, {}, model}.compute();
+      const Float3 to_fist = flat({model[e.node].m[12] - model[head].m[12], 0, model[e.node].m[14] - model[head].m[14]});
+      sum += signed_angle(gaze, to_fist);
+      ++n;
+      break;
+    }
+  }
+  return n ? static_cast<float>(sum / n) : 0.0f;
+}
+
 Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& profile,
                             const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options) {
   if (auto st = profile.validate(); !st) return st.error();
@@ -112,29 +139,8 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
     }
     if (best > 0) b.reach_[p] = best;
   }
-  // The aim offset: from the head's gaze at the jab's start to its fist at impact, on the canvas.
-  if (const auto* jabs = set->repertoire.find(ActionId::Jab)) {
-    double sum = 0;
-    int n = 0;
-    const int head = set->body.node(BodyPart::Head);
-    for (int c : jabs->clips) {
-      const auto& clip = set->clips[c];
-      for (const auto& e : clip.events) {
-        if (e.type != anim::EventType::Impact || e.node < 0) continue;
-        anim::SampleJob{&set->skeleton, &clip, 0, anim::Wrap::Clamp, nullptr, local}.sample();
-        anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
-        const Float3 gaze = flat({model[head].m[8], model[head].m[9], model[head].m[10]});
-        anim::SampleJob{&set->skeleton, &clip, e.time, anim::Wrap::Clamp, nullptr, local}.sample();
-        anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
-        const Float3 to_fist = flat({model[e.node].m[12] - model[head].m[12], 0, model[e.node].m[14] - model[head].m[14]});
-        sum += signed_angle(gaze, to_fist);
-        ++n;
-        break;
-      }
-    }
-    // A mirrored actor's punches go the other way off its gaze.
-    if (n) b.aim_offset_ = static_cast<float>(sum / n) * (b.actor_.options().mirror ? -1.0f : 1.0f);
-  }
+  // A mirrored actor's punches go the other way off its gaze.
+  b.aim_offset_ = measure_aim_offset(*set) * (b.actor_.options().mirror ? -1.0f : 1.0f);
   b.update_attributes();
   return b;
 }

@@ -81,7 +81,7 @@ void Bout::measure(int i) {
 void Bout::emit(BoutEvent e) {
   e.time = clock_;
   if (config_.keep_log) log_.push_back(e);
-  if (e.type == BoutEvent::Type::Punch) step_events_.push_back(e);
+  step_events_.push_back(e);
 }
 
 void Bout::start_round() {
@@ -121,6 +121,7 @@ void Bout::track_punch(int i) {
   punch_[i] = p;
   boxers_[i].add_energy(-boxers_[i].profile().energy.punch_drain);
   ++boxers_[i].stats().thrown[p.type];
+  emit({BoutEvent::Type::Throw, 0, i, static_cast<int>(boxers_[i].intention()), p.clip, p.type});
 }
 
 void Bout::land(int attacker, int type, bool head) {

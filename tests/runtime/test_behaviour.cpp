@@ -277,7 +277,8 @@ std::vector<sim::PunchOutcome> outcomes_of(sim::Bout& b, int steps) {
   std::vector<sim::PunchOutcome> out;
   for (int i = 0; i < steps; ++i) {
     b.step();
-    for (const auto& e : b.step_events()) out.push_back(e.outcome);
+    for (const auto& e : b.step_events())
+      if (e.type == sim::BoutEvent::Type::Punch) out.push_back(e.outcome);
   }
   return out;
 }
@@ -339,7 +340,8 @@ TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
   std::vector<sim::PunchOutcome> o;
   for (int i = 0; i < 150; ++i) {
     b.step();
-    for (const auto& e : b.step_events()) o.push_back(e.outcome);
+    for (const auto& e : b.step_events())
+      if (e.type == sim::BoutEvent::Type::Punch) o.push_back(e.outcome);
   }
   EXPECT_EQ(red.stats().thrown[0], 2);
   EXPECT_EQ(o.size(), 2u);

@@ -201,6 +201,7 @@ json event_json(const sim::BoutEvent& e, int bout, const anim::AnimationSet& ani
     case sim::BoutEvent::Type::GetUp: j["event"] = "getUp"; break;
     case sim::BoutEvent::Type::KO: j["event"] = "ko"; break;
     case sim::BoutEvent::Type::Round: j["event"] = "round", j["round"] = e.intention; break;
+    case sim::BoutEvent::Type::Throw: j["event"] = "throw", j["punch"] = vocabulary::action_name(kPunches[e.punch]); break;
   }
   return j;
 }

@@ -158,6 +158,9 @@ class Boxer {
 
 // The performer's stance in the clips: orthodox when the jabs strike with the left fist.
 bool performer_orthodox(const anim::AnimationSet& set);
+// Where his lead punches go off his head's gaze in the clips (unmirrored), radians + left: the mean
+// over the jab clips of the angle from the gaze at the clip's start to the fist at impact.
+float measure_aim_offset(const anim::AnimationSet& set);
 
 // The punch types of the stats arrays, in the vocabulary's order (jab, cross, hook, uppercut);
 // punch_index() is -1 for any other action.

@@ -59,7 +59,8 @@ enum class PunchOutcome : std::uint8_t { LandedHead, LandedBody, Blocked, Missed
 enum class Method : std::uint8_t { KO, Decision, Draw };
 
 struct BoutEvent {
-  enum class Type : std::uint8_t { Intention, Action, Punch, Knockdown, GetUp, KO, Round } type = Type::Action;
+  // Throw: a punch started (its outcome follows as a Punch event, unless the clip is cut short).
+  enum class Type : std::uint8_t { Intention, Action, Punch, Knockdown, GetUp, KO, Round, Throw } type = Type::Action;
   double time = 0;   // bout clock, seconds of fighting
   int boxer = 0;     // 0 red, 1 blue
   int intention = -1;
@@ -110,7 +111,8 @@ class Bout {
   // the last step() and before drawing.
   void evaluate_for_drawing();
   const std::vector<BoutEvent>& log() const { return log_; }
-  // Punches the last step resolved (for tests and the viewer).
+  // The last step's events (for meters, tests and the viewer): every type, with or without keep_log
+  // (Intention and Action events only with keep_log).
   const std::vector<BoutEvent>& step_events() const { return step_events_; }
 
  private:
