@@ -49,7 +49,7 @@ add_library(ringside::assets ALIAS ringside_assets)
 
 # The reactive boxer (paper 2.2): state, perception, conditions, the intention generator and its
 # learning, the seven routines, the control interface.
-add_library(ringside_behaviour STATIC behaviour/intention.cpp behaviour/boxer.cpp)
+add_library(ringside_behaviour STATIC behaviour/intention.cpp behaviour/boxer.cpp behaviour/tuning.cpp)
 ringside_layer_headers(ringside_behaviour behaviour)
 target_link_libraries(ringside_behaviour PUBLIC ringside::anim)
 add_library(ringside::behaviour ALIAS ringside_behaviour)

@@ -6,8 +6,8 @@
   <skill>0.8</skill>
   <style>0.5</style>
   <strength>0.6</strength>
-  <energy max="100" start="100" moveDrainPerSecond="1.5" punchDrain="4.0" restRecoveryPerSecond="6.0"
-          landBoost="8.0" tired="30"/>
+  <energy max="100" start="100" moveDrainPerSecond="0.5" punchDrain="1.2" restRecoveryPerSecond="2.0"
+          landBoost="3.0" tired="30"/>
   <handedness>captured</handedness>
   <colours skin="#e0ac69" trunks="#c0392b" gloves="#f5f5f5" shoes="#f5f5f5"/>
   <performer>cmu13</performer>

@@ -7,8 +7,8 @@
   <skill>0.75</skill>
   <style>0.2</style>
   <strength>0.4</strength>
-  <energy max="100" start="100" moveDrainPerSecond="1.0" punchDrain="3.0" restRecoveryPerSecond="7.0"
-          landBoost="6.0" tired="30"/>
+  <energy max="100" start="100" moveDrainPerSecond="0.35" punchDrain="0.9" restRecoveryPerSecond="2.2"
+          landBoost="2.5" tired="30"/>
   <handedness>captured</handedness>
   <colours skin="#8d5524" trunks="#1f4e9c" gloves="#c0392b" shoes="#202020"/>
   <performer>cmu13</performer>

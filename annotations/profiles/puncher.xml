@@ -7,8 +7,8 @@
   <skill>0.5</skill>
   <style>0.9</style>
   <strength>0.95</strength>
-  <energy max="100" start="100" moveDrainPerSecond="2.0" punchDrain="6.0" restRecoveryPerSecond="5.0"
-          landBoost="12.0" tired="35"/>
+  <energy max="100" start="100" moveDrainPerSecond="0.45" punchDrain="1.5" restRecoveryPerSecond="2.0"
+          landBoost="4.0" tired="30"/>
   <handedness>captured</handedness>
   <colours skin="#c68642" trunks="#111111" gloves="#d4ac0d" shoes="#111111"/>
   <performer>boxing_toes</performer>

@@ -94,8 +94,10 @@ float measure_aim_offset(const anim::AnimationSet& set) {
 }
 
 Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& profile,
-                            const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options) {
+                            const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options,
+                            const BehaviourTuning& tuning) {
   if (auto st = profile.validate(); !st) return st.error();
+  if (auto st = tuning.validate(); !st) return st.error();
   if (!set) return Error::usage("Boxer: no animation set");
   if (!set->body.has_parts()) return Error::usage("Boxer: the asset has no body parts (repack it with `ringside pack`)");
   for (const auto& a : vocabulary::kActions)
@@ -113,22 +115,33 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
   for (int c = 0; c < kConditionCount; ++c)
     b.generator_.adjustments()[c] = std::clamp(profile.adjustments[c], profile.learning.min_alpha, profile.learning.max_alpha);
   b.profile_ = resolved;
+  b.tuning_ = tuning;
   for (const auto& c : set->clips) b.kinds_.push_back(kind_of(c.action_id));
+  for (const auto& v : set->body.volumes) {
+    if (v.part == BodyPart::LeftFist && v.radius > 0) b.glove_radius_ = v.radius;
+    if (v.part == BodyPart::Head && v.radius > 0) b.head_radius_ = b.opponent_head_radius_ = v.radius;
+  }
   b.rng_.state = seed ^ 0xB0C5E5ull;
   b.energy_ = profile.energy.start;
   // Reach of each punch: the striking joint's largest distance on the canvas from the root.
   std::vector<anim::Transform> local(set->skeleton.size());
   std::vector<anim::Float4x4> model(set->skeleton.size());
+  const int pelvis = set->body.node(BodyPart::Pelvis);
   for (int p = 0; p < 4; ++p) {
     const auto* s = set->repertoire.find(kPunches[p]);
     if (!s) continue;
     float best = 0;
+    std::vector<float> at_impact;
     for (int c : s->clips) {
       const auto& clip = set->clips[c];
       int node = -1;
+      float impact = -1;
       for (const auto& e : clip.events)
-        if (e.type == anim::EventType::Impact) node = e.node;
+        if (e.type == anim::EventType::Impact) node = e.node, impact = e.time;
       if (node < 0) continue;
+      anim::SampleJob{&set->skeleton, &clip, impact, anim::Wrap::Clamp, nullptr, local}.sample();
+      anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
+      at_impact.push_back(std::hypot(model[node].m[12] - model[pelvis].m[12], model[node].m[14] - model[pelvis].m[14]));
       for (float t = 0; t <= clip.duration; t += 0.01f) {
         anim::SampleJob{&set->skeleton, &clip, t, anim::Wrap::Clamp, nullptr, local}.sample();
         anim::LocalToModelJob{&set->skeleton, local, {}, model}.compute();
@@ -138,6 +151,11 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
       }
     }
     if (best > 0) b.reach_[p] = best;
+    if (!at_impact.empty()) {
+      std::sort(at_impact.begin(), at_impact.end());
+      b.impact_reach_[p] = at_impact[at_impact.size() / 2];
+      b.has_punch_[p] = true;
+    }
   }
   // A mirrored actor's punches go the other way off its gaze.
   b.aim_offset_ = measure_aim_offset(*set) * (b.actor_.options().mirror ? -1.0f : 1.0f);
@@ -207,31 +225,56 @@ Perception Boxer::perceive(const Boxer& opponent, const RingGeometry& ring, cons
   p.rope_distance = d[k] - ring.body_radius;
   p.away_from_ropes = away[k];
   if (p.visible) {
-    float open = 0.25f;
+    const auto& o = tuning_.openness;
+    float open = o.guard;
     switch (opponent.kind()) {
-      case ActionKind::Reaction: open = 1.0f; break;
-      case ActionKind::Punch: open = oa.time() > oa.impact_time() ? 0.8f : 0.4f; break;
-      case ActionKind::Recover: open = 0.8f; break;
-      case ActionKind::Step: case ActionKind::Turn: case ActionKind::Evade: open = 0.5f; break;
-      case ActionKind::Block: open = 0.05f; break;
-      case ActionKind::Guard: open = 0.25f; break;
+      case ActionKind::Reaction: open = o.reaction; break;
+      case ActionKind::Punch: open = oa.time() > oa.impact_time() ? o.punch_after_impact : o.punch_before_impact; break;
+      case ActionKind::Recover: open = o.recover; break;
+      case ActionKind::Step: case ActionKind::Turn: case ActionKind::Evade: open = o.moving; break;
+      case ActionKind::Block: open = o.block; break;
+      case ActionKind::Guard: open = o.guard; break;
     }
-    p.opponent_openness = clamp01(open + 0.2f * (1 - opponent.energy_ / opponent.profile_.energy.max));
+    p.opponent_openness = clamp01(open + o.tired_bonus * (1 - opponent.energy_ / opponent.profile_.energy.max));
+    // Range: his head's stand-out towards us, his strike distance against us, his place in the ring.
+    const Float3 oh = oa.evaluated_world(BodyPart::Head).translation;
+    const Float3 to_self = flat({self.x - other.x, 0, self.z - other.z});
+    p.head_ahead = dot(Float3{oh.x - other.x, 0, oh.z - other.z}, to_self);
+    opponent_head_radius_ = opponent.head_radius_;
+    float longest = 0;
+    for (int t = 0; t < 4; ++t)
+      if (opponent.has_punch_[t]) longest = std::max(longest, opponent.impact_reach_[t]);
+    p.opponent_strike = longest + opponent.glove_radius_ + head_radius_;
+    const float od[4] = {h - other.x, h + other.x, h - other.z, h + other.z};
+    const int ok = static_cast<int>(std::min_element(od, od + 4) - od);
+    p.opponent_rope_distance = od[ok] - ring.body_radius;
+    p.opponent_escape = flat({-other.x, 0, -other.z});
   }
   perception_ = p;
   return p;
 }
 
+float Boxer::strike_distance(int t) const {
+  return impact_reach_[t] + glove_radius_ + opponent_head_radius_ + std::max(0.0f, perception_.head_ahead);
+}
+
+float Boxer::longest_strike() const {
+  float best = 0;
+  for (int t = 0; t < 4; ++t)
+    if (has_punch_[t]) best = std::max(best, strike_distance(t));
+  return best;
+}
+
 std::array<float, kConditionCount> Boxer::conditions(const Perception& p) const {
   std::array<float, kConditionCount> c{};
   const float deg = kPi / 180;
-  c[int(Condition::Facing)] = p.visible ? clamp01((40 * deg - std::abs(p.angle)) / (30 * deg)) : 0.0f;
-  c[int(Condition::Threatened)] = p.threat ? clamp01((1.2f - p.threat_distance) / 0.6f) : 0.0f;
+  const auto& t = tuning_;
+  c[int(Condition::Facing)] = p.visible ? t.facing_deg(std::abs(p.angle) / deg) : 0.0f;
+  c[int(Condition::Threatened)] = p.threat ? t.threat_m(p.threat_distance) : 0.0f;
   const float T = profile_.energy.tired;
-  c[int(Condition::Tired)] = T > 0 ? clamp01((1.25f * T - energy_) / (0.5f * T)) : 0.0f;
-  c[int(Condition::NearRopes)] = clamp01((0.9f - p.rope_distance) / 0.6f);
-  const float reach = std::max(reach_[0], reach_[1]) + 0.15f;  // fist reach plus the opponent's head offset
-  c[int(Condition::InRange)] = p.visible ? clamp01((reach + 0.15f - p.distance) / 0.3f) : 0.0f;
+  c[int(Condition::Tired)] = T > 0 ? t.tired_fraction(energy_ / T) : 0.0f;
+  c[int(Condition::NearRopes)] = t.ropes_m(p.rope_distance);
+  c[int(Condition::InRange)] = p.visible ? t.range_beyond_m(p.distance - longest_strike()) : 0.0f;
   c[int(Condition::Opening)] = p.visible ? p.opponent_openness : 0.0f;
   return c;
 }
@@ -245,55 +288,103 @@ Result<anim::PerformResult> Boxer::command_action(ActionId action) {
   return actor_.perform(action, actor_.player().interruptible() ? anim::QueueMode::Replace : anim::QueueMode::Keep);
 }
 
-std::optional<ActionId> Boxer::routine_action(Intention intention, const Perception& p) {
-  // A mirrored actor plays every clip reflected: its "left" clips move it to its right. Routines
-  // ask for a direction; sided() picks the clip that goes that way in this actor.
-  const bool mirrored = actor_.options().mirror;
-  const auto sided = [&](ActionId left, bool want_left) {
-    return (want_left != mirrored) ? left : vocabulary::action_info(left).mirror;
-  };
+ActionId Boxer::sided(ActionId left, bool want_left) const {
+  // A mirrored actor plays every clip reflected: its "left" clips move it to its right.
+  return (want_left != actor_.options().mirror) ? left : vocabulary::action_info(left).mirror;
+}
+
+std::optional<ActionId> Boxer::face(const Perception& p, float tolerance_deg) {
   const float deg = kPi / 180;
-  const auto face = [&]() -> std::optional<ActionId> {
-    const bool left = p.visible ? p.angle > 0 : p.last_side > 0;
-    const bool large = !p.visible || std::abs(p.angle) > 35 * deg;
-    if (p.visible && std::abs(p.angle) < 10 * deg) return std::nullopt;
-    return large ? sided(ActionId::TurnLeftLarge, left) : sided(ActionId::TurnLeftSmall, left);
-  };
+  const bool left = p.visible ? p.angle > 0 : p.last_side > 0;
+  if (p.visible && std::abs(p.angle) < tolerance_deg * deg) return std::nullopt;
+  const bool large = !p.visible || std::abs(p.angle) > 35 * deg;
+  return large ? sided(ActionId::TurnLeftLarge, left) : sided(ActionId::TurnLeftSmall, left);
+}
+
+Float3 Boxer::side_of() {
+  // His left on the canvas: the line of his punches turned a quarter to the left.
+  const anim::Transform head = actor_.world(BodyPart::Head);
+  const Float3 line = rotate(anim::yaw_rotation(aim_offset_ + kPi / 2), flat(rotate(head.rotation, {0, 0, 1})));
+  return line;
+}
+
+std::optional<ActionId> Boxer::keep_range(const Perception& p) {
+  const float deg = kPi / 180;
+  if (!p.visible || std::abs(p.angle) > 25 * deg) return face(p, 10);
+  const auto& f = tuning_.footwork;
+  // Where he wants to stand: just outside his own longest strike, further out the more defensive he
+  // is (an out-fighter denies range), and never inside the opponent's strike unless he means to punch.
+  const float stand = longest_strike() + f.stand_off_m * (1.5f - profile_.style);
+  // Backing up near the ropes would pin him there: he circles off instead.
+  const bool backed_up = p.rope_distance < f.cut_off_m;
+  if (p.distance < f.too_close * longest_strike()) return backed_up ? sided(ActionId::StepLeft, dot(side_of(), p.away_from_ropes) > 0) : ActionId::StepBack;
+  if (p.distance > stand + f.band_m) return ActionId::StepForward;
+  if (p.distance < stand - f.band_m && !backed_up) return ActionId::StepBack;
+  if (!backed_up && rng_.uniform() >= f.circle_share) return face(p, 15);
+  // Circle: away from the opponent's power hand, or, when he is near the ropes, towards where he
+  // would escape (cutting off the ring).
+  bool left = !opponent_orthodox_;
+  if (backed_up) left = dot(side_of(), p.away_from_ropes) > 0;
+  else if (p.opponent_rope_distance < f.cut_off_m) left = dot(side_of(), p.opponent_escape) > 0;
+  return sided(ActionId::StepLeft, left);
+}
+
+std::optional<ActionId> Boxer::attack(const Perception& p) {
+  const float deg = kPi / 180;
+  if (!p.visible || std::abs(p.angle) > 30 * deg) return face(p, 10);
+  const auto& k = tuning_.punches;
+  const auto& f = tuning_.footwork;
+  if (p.distance < f.too_close * longest_strike()) return keep_range(p);  // smothered: make room first
+  // Stochastic choice by distance and state (paper 2.2.3, appendix A): power punches from strong
+  // boxers, jabs from light hitters and tired ones; only punches that reach, with a step in at most.
+  float w[4];
+  float total = 0;
+  for (int t = 0; t < 4; ++t) {
+    w[t] = has_punch_[t] ? k.base[t] + k.power[t] * profile_.strength : 0.0f;
+    if (t == 0) w[t] *= (1 + k.light_jab * (1 - profile_.strength)) * (tired() ? 2.0f : 1.0f);
+    if (p.distance > strike_distance(t) + f.step_in_m) w[t] = 0;
+    total += w[t];
+  }
+  if (total <= 0) return keep_range(p);
+  float r = rng_.uniform() * total;
+  int t = 0;
+  while (t < 3 && r >= w[t]) r -= w[t++];
+  // Out of this punch's distance: step in, the punch follows the step.
+  if (p.distance > strike_distance(t) + 0.03f) {
+    follow_up_ = kPunches[t];
+    return ActionId::StepForward;
+  }
+  // A combination (jab-cross, double jab, hook off the jab, cross-hook), or a step out after it.
+  const float u = rng_.uniform();
+  if (u < k.combination_share * (0.5f + profile_.style)) {
+    static constexpr int kNext[4][3] = {{1, 0, 2}, {2, 0, 2}, {1, 3, 0}, {2, 1, 2}};
+    const int next = kNext[t][static_cast<int>(rng_.uniform() * 2.999f)];
+    if (has_punch_[next]) follow_up_ = kPunches[next];
+  } else if (u < k.combination_share * (0.5f + profile_.style) + k.step_out_share * (1 - profile_.style)) {
+    follow_up_ = ActionId::StepBack;
+  }
+  return kPunches[t];
+}
+
+std::optional<ActionId> Boxer::routine_action(Intention intention, const Perception& p) {
+  follow_up_.reset();
   // Circle away from the opponent's power hand: an orthodox opponent's right is on our left, so
   // sidestep to our right (and the other way round for a southpaw).
   const auto circle = [&]() { return sided(ActionId::StepLeft, !opponent_orthodox_); };
+  const auto& f = tuning_.footwork;
   switch (intention) {
-    case Intention::FaceOpponent: return face();
-    case Intention::Approach:
-      if (p.visible && std::abs(p.angle) < 30 * deg) return ActionId::StepForward;
-      return face();
+    case Intention::FaceOpponent: return face(p, 10);
+    case Intention::Approach: return keep_range(p);
     case Intention::Recover:
-      return p.visible && p.distance < std::max(reach_[0], reach_[1]) + 0.4f ? ActionId::StepBack : ActionId::Recover;
+      // Out of his reach first, then rest.
+      return p.visible && p.distance < p.opponent_strike + 0.3f ? std::optional<ActionId>(ActionId::StepBack) : ActionId::Recover;
     case Intention::Evade: {
       const float r = rng_.uniform();
       if (r < 0.5f) return ActionId::Evade;
       if (r < 0.8f) return ActionId::StepBack;
       return circle();
     }
-    case Intention::Attack: {
-      // Stochastic choice by distance and state: jabs from afar and when tired, power punches from
-      // strong boxers up close (paper 2.2.3, appendix A).
-      float w[4] = {1.0f + (1 - profile_.strength) + 0.5f * (1 - profile_.style), 0.5f + profile_.strength,
-                    0.2f + profile_.strength, 0.1f + 0.8f * profile_.strength};
-      if (tired()) w[0] *= 2;
-      float total = 0;
-      for (int i = 0; i < 4; ++i) {
-        if (p.visible && p.distance > reach_[i] + 0.3f) w[i] = 0;  // out of this punch's range
-        total += w[i];
-      }
-      if (total <= 0) return ActionId::Jab;
-      float r = rng_.uniform() * total;
-      for (int i = 0; i < 4; ++i) {
-        if (r < w[i]) return kPunches[i];
-        r -= w[i];
-      }
-      return kPunches[0];
-    }
+    case Intention::Attack: return attack(p);
     case Intention::EscapeRopes: {
       // The step whose direction on the canvas leads furthest from the nearest rope.
       const float yaw = actor_.placement().yaw;
@@ -304,7 +395,10 @@ std::optional<ActionId> Boxer::routine_action(Intention intention, const Percept
           {sided(ActionId::StepLeft, false), -dot(left, p.away_from_ropes)}};
       return std::max_element(std::begin(options), std::end(options), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
     }
-    case Intention::Defend: return p.threat ? std::optional<ActionId>(ActionId::Block) : std::nullopt;
+    case Intention::Defend:
+      if (p.threat) return ActionId::Block;
+      if (p.visible && p.distance < f.too_close * longest_strike()) return ActionId::StepBack;  // clinches are brief
+      return keep_range(p);
   }
   return std::nullopt;
 }
@@ -322,8 +416,26 @@ std::optional<Intention> Boxer::decide(const Boxer& opponent, const RingGeometry
   if (action && !(actor_.player().interruptible() && actor_.action_id() == action)) {
     [[maybe_unused]] const auto performed = command_action(*action);
     assert(performed.ok());  // create() checked every required action; optional ones fall back
+    // The routine's second action (a combination's next punch, a step out) plays when this ends.
+    if (follow_up_ && !actor_.player().interruptible()) (void)command_action(*follow_up_);
   }
   return intention_;
+}
+
+std::optional<ActionId> Boxer::walk_to(Float3 target, float arrive_m, Float3 look_at) {
+  if (!can_act()) return std::nullopt;
+  const anim::Transform head = actor_.world(BodyPart::Head);
+  const Float3 self = actor_.world(BodyPart::Pelvis).translation;
+  const Float3 line = rotate(anim::yaw_rotation(aim_offset_), flat(rotate(head.rotation, {0, 0, 1})));
+  const bool arrived = std::hypot(target.x - self.x, target.z - self.z) < arrive_m;
+  const Float3 goal = arrived ? look_at : target;
+  Perception p;
+  p.visible = true;
+  p.angle = signed_angle(line, flat({goal.x - self.x, 0, goal.z - self.z}));
+  std::optional<ActionId> action = face(p, arrived ? 20 : 15);
+  if (!action && !arrived) action = ActionId::StepForward;
+  if (action && !(actor_.player().interruptible() && actor_.action_id() == action)) (void)command_action(*action);
+  return action;
 }
 
 void Boxer::account(float dt) {

@@ -16,12 +16,13 @@ using vocabulary::ActionKind;
 namespace {
 
 constexpr float kPi = 3.14159265f;
-// Energy a landed punch drains, by type (jab, cross, hook, uppercut), before the attacker's
-// strength factor (0.5 + strength) and the head factor; points a landed punch scores.
-constexpr float kDamage[4] = {4, 8, 10, 12};
-constexpr float kHeadFactor = 1.25f;
-constexpr double kPoints[4] = {1, 2, 2, 3};
-constexpr double kKnockdownPoints = 5;
+
+// Body contact pushes bodies apart: heads, torsos and legs. Arms and gloves do not push (a punch
+// that meets the body is the punch's business: aimed, landed or not).
+bool pushes(CapsuleGroup a, CapsuleGroup b) {
+  const auto body = [](CapsuleGroup g) { return g == CapsuleGroup::Head || g == CapsuleGroup::Torso || g == CapsuleGroup::Leg; };
+  return body(a) && body(b);
+}
 
 float segment_distance(Float3 p, Float3 a, Float3 b) {
   const Float3 ab = b - a;
@@ -37,20 +38,48 @@ Result<Bout> Bout::create(std::shared_ptr<const anim::AnimationSet> set, const B
   return create(std::array<std::shared_ptr<const anim::AnimationSet>, 2>{set, set}, red, blue, tree, config);
 }
 
+Status BoutRules::validate() const {
+  const auto nonneg = [](float v) { return v >= 0 && std::isfinite(v); };
+  for (float v : {decision_period_s, impact_window_s, head_factor, energy_per_damage, knockdown_points, hurt_gain, body_factor, tired_factor, count_s,
+                  rise_min_s, rise_max_s, counted_out_base, counted_out_per_knockdown, counted_out_hurt, down_recovery,
+                  heavy_reaction_damage, block_cone_deg, contact_period_s, neutral_corner_inset_m})
+    if (!nonneg(v)) return Error::usage("bout rules: every number must be finite and not negative");
+  for (int t = 0; t < 4; ++t)
+    if (!nonneg(damage[t]) || !nonneg(points[t]) || !(knockdown_chance[t] >= 0 && knockdown_chance[t] <= 1))
+      return Error::usage("bout rules: damage and points not negative, knockdown chances in [0, 1]");
+  if (!(rise_min_s <= rise_max_s && rise_max_s < count_s)) return Error::usage("bout rules: riseMin <= riseMax < the count");
+  if (!(hurt_rest_healing >= 0 && hurt_rest_healing <= 1)) return Error::usage("bout rules: hurtRestHealing lies in [0, 1]");
+  if (knockdowns_stop < 0) return Error::usage("bout rules: knockdownsStop is a count (0: no such rule)");
+  if (!(decision_period_s > 0)) return Error::usage("bout rules: the decision period must be positive");
+  return {};
+}
+
 Result<Bout> Bout::create(std::array<std::shared_ptr<const anim::AnimationSet>, 2> sets, const BoxerProfile& red,
                           const BoxerProfile& blue, const behaviour::IntentionTree& tree, const BoutConfig& config) {
   if (!(config.dt > 0 && config.dt <= 0.1f) || config.rounds < 1 || !(config.round_s > 0) || !(config.rest_s >= 0) ||
       !(config.ring.half_size > 2 * config.ring.body_radius) || !(config.ring.body_radius > 0))
     return Error::usage("bout: dt in (0, 0.1] s, at least one round of positive length, a ring wider than two boxers");
+  if (auto st = config.rules.validate(); !st) return st.error();
   Bout b;
   b.config_ = config;
+  b.rng_.state = config.seed ^ 0xB0B7ull;
   anim::ActorOptions actor_options;
   actor_options.foot_locking = config.foot_locking;
   for (int i = 0; i < 2; ++i) {
     if (!sets[i]) return Error::usage(std::string("bout: no animation set for the ") + (i == 0 ? "red" : "blue") + " corner");
-    auto boxer = Boxer::create(sets[i], i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i), actor_options);
+    auto boxer = Boxer::create(sets[i], i == 0 ? red : blue, tree, config.seed * 2 + static_cast<std::uint64_t>(i), actor_options,
+                               config.tuning);
     if (!boxer) return boxer.error();
     b.boxers_.push_back(std::move(boxer).value());
+    // Only what pushes: heads, torsos and legs (arms and gloves are the punches' business).
+    b.bodies_[i] = BodyCapsules::build(*sets[i]);
+    auto& caps = b.bodies_[i].capsules;
+    caps.erase(std::remove_if(caps.begin(), caps.end(), [](const BodyCapsule& c) { return !pushes(c.group, c.group); }), caps.end());
+    b.bodies_[i].nodes.clear();
+    for (const auto& c : caps)
+      for (int n : {c.node, c.node_b})
+        if (n >= 0 && std::find(b.bodies_[i].nodes.begin(), b.bodies_[i].nodes.end(), n) == b.bodies_[i].nodes.end())
+          b.bodies_[i].nodes.push_back(n);
   }
   if (config.measure_motion) {
     for (int i = 0; i < 2; ++i) {
@@ -96,7 +125,9 @@ void Bout::start_round() {
     down_[i] = false;
     punch_[i].resolved = true;
     since_decision_[i] = 1e9f;
+    round_knockdowns_[i] = 0;
   }
+  since_contact_ = 1;  // the corners are a cut: resolve at once
   emit({BoutEvent::Type::Round, 0, 0, round_});
 }
 
@@ -127,12 +158,17 @@ void Bout::track_punch(int i) {
 void Bout::land(int attacker, int type, bool head) {
   Boxer& a = boxers_[attacker];
   Boxer& d = boxers_[1 - attacker];
-  const float damage = kDamage[type] * (0.5f + a.profile().strength) * (head ? kHeadFactor : 1.0f);
-  d.add_energy(-damage);
+  const auto& rules = config_.rules;
+  const float strength = 0.5f + a.profile().strength;
+  const float damage = rules.damage[type] * strength * (head ? rules.head_factor : 1.0f);
+  const int target = 1 - attacker;
+  const bool tired = d.tired();
+  d.add_energy(-damage * rules.energy_per_damage);
+  hurt_[target] += damage;
   a.add_energy(a.profile().energy.land_boost);
   (head ? a.stats().landed_head : a.stats().landed_body)[type]++;
   ++d.stats().hits_taken;
-  points_[attacker] += kPoints[type];
+  points_[attacker] += rules.points[type];
   BoutEvent e{BoutEvent::Type::Punch, 0, attacker, static_cast<int>(a.intention()), punch_[attacker].clip, type,
               head ? PunchOutcome::LandedHead : PunchOutcome::LandedBody, damage};
   emit(e);
@@ -140,8 +176,11 @@ void Bout::land(int attacker, int type, bool head) {
     a.stats().rewards += a.generator().learn(true) > 0;
     d.stats().punishments += d.generator().learn(false) > 0;
   }
-  if (d.energy() <= 0 || (damage >= config_.heavy_blow && d.tired())) knock_down(1 - attacker);
-  else react(1 - attacker, ActionId::HitReaction);
+  // A knockdown is a matter of chance: the punch, the puncher's strength, what the target has taken.
+  const float chance = rules.knockdown_chance[type] * strength * (head ? 1.0f : rules.body_factor) *
+                       (1 + rules.hurt_gain * hurt_[target] / d.profile().energy.max) * (tired ? rules.tired_factor : 1.0f);
+  if (rng_.uniform() < chance) knock_down(target);
+  else if (damage >= rules.heavy_reaction_damage) react(target, ActionId::HitReaction);
 }
 
 void Bout::react(int i, ActionId reaction) {
@@ -150,12 +189,26 @@ void Bout::react(int i, ActionId reaction) {
 }
 
 void Bout::knock_down(int i) {
+  const auto& rules = config_.rules;
+  Boxer& b = boxers_[i];
   down_[i] = true;
   count_[i] = 0;
-  ++boxers_[i].stats().knockdowns;
-  points_[1 - i] += kKnockdownPoints;
+  // Whether he beats the count, and when he rises, are decided now (seeded): the more knockdowns and
+  // the more he has taken, the likelier he stays down.
+  const float out = rules.counted_out_base + rules.counted_out_per_knockdown * b.stats().knockdowns +
+                    rules.counted_out_hurt * hurt_[i] / b.profile().energy.max;
+  stays_down_[i] = rng_.uniform() < out;
+  rise_at_[i] = rules.rise_min_s + (rules.rise_max_s - rules.rise_min_s) * rng_.uniform();
+  ++b.stats().knockdowns;
+  ++round_knockdowns_[i];
+  points_[1 - i] += rules.knockdown_points;
+  punch_[0].resolved = punch_[1].resolved = true;
   react(i, ActionId::Fall);
   emit({BoutEvent::Type::Knockdown, 0, i});
+  if (rules.knockdowns_stop > 0 && round_knockdowns_[i] >= rules.knockdowns_stop) {
+    emit({BoutEvent::Type::KO, 0, i});
+    finish(1 - i, Method::TKO);
+  }
 }
 
 void Bout::resolve_punch(int attacker) {
@@ -168,9 +221,10 @@ void Bout::resolve_punch(int attacker) {
   }
   const float t = a.actor().time();
   const ActionKind dk = d.kind();
-  if (t < p.impact - config_.impact_window_s) return;
+  const float window = config_.rules.impact_window_s;
+  if (t < p.impact - window) return;
   if (dk == ActionKind::Evade || dk == ActionKind::Step) p.evaded = true;
-  if (t > p.impact + config_.impact_window_s) {  // the window passed: a miss
+  if (t > p.impact + window) {  // the window passed: a miss
     p.resolved = true;
     (p.evaded ? a.stats().evaded : a.stats().missed)[p.type]++;
     emit({BoutEvent::Type::Punch, 0, attacker, static_cast<int>(a.intention()), p.clip, p.type,
@@ -202,7 +256,7 @@ void Bout::resolve_punch(int attacker) {
     const Float3 g = rotate(dh.rotation, {0, 0, 1});
     const Float3 to_a = a.actor().world(BodyPart::Head).translation - dh.translation;
     const float ang = std::atan2(g.z * to_a.x - g.x * to_a.z, g.x * to_a.x + g.z * to_a.z);
-    if (std::abs(ang) <= 60 * kPi / 180) {
+    if (std::abs(ang) <= config_.rules.block_cone_deg * kPi / 180) {
       a.stats().blocked[p.type]++;
       emit({BoutEvent::Type::Punch, 0, attacker, static_cast<int>(a.intention()), p.clip, p.type, PunchOutcome::Blocked});
       if (config_.learn) {
@@ -215,22 +269,109 @@ void Bout::resolve_punch(int attacker) {
   land(attacker, p.type, hit == static_cast<int>(BodyPart::Head));
 }
 
+void Bout::place_capsules(int i) {
+  if (capsules_placed_[i]) return;
+  anim::Actor& a = boxers_[i].actor();
+  bodies_[i].place([&a](int node) { return a.world(node); }, capsules_[i]);
+  capsules_placed_[i] = true;
+  const Float3 r = boxers_[i].position();
+  float e = 0;
+  for (const auto& c : capsules_[i])
+    for (const Float3& p : {c.a, c.b}) e = std::max(e, std::hypot(p.x - r.x, p.z - r.z) + c.radius);
+  extent_[i] = e;
+}
+
 void Bout::keep_apart() {
   const auto& ring = config_.ring;
-  const float lim = ring.half_size - ring.body_radius;
-  Float3 p[2] = {boxers_[0].position(), boxers_[1].position()};
-  // Apart: each pushed back half the overlap along the line between them.
-  const float dx = p[1].x - p[0].x, dz = p[1].z - p[0].z, d = std::hypot(dx, dz), min_d = 2 * ring.body_radius;
-  if (d < min_d) {
-    const float ux = d > 1e-6f ? dx / d : 1.0f, uz = d > 1e-6f ? dz / d : 0.0f, push = 0.5f * (min_d - d);
-    boxers_[0].actor().correct(-ux * push, -uz * push);
-    boxers_[1].actor().correct(ux * push, uz * push);
-    p[0].x -= ux * push, p[0].z -= uz * push, p[1].x += ux * push, p[1].z += uz * push;
-  }
-  // Inside the ropes.
+  // The roots inside the ropes every step; bodies at the contact rate (30 Hz): a body moves a
+  // centimetre or two between two checks.
   for (int i = 0; i < 2; ++i) {
-    const float cx = std::clamp(p[i].x, -lim, lim) - p[i].x, cz = std::clamp(p[i].z, -lim, lim) - p[i].z;
+    const Float3 p = boxers_[i].position();
+    const float lim = ring.half_size - ring.body_radius;
+    const float cx = std::clamp(p.x, -lim, lim) - p.x, cz = std::clamp(p.z, -lim, lim) - p.z;
     if (cx != 0 || cz != 0) boxers_[i].actor().correct(cx, cz);
+  }
+  since_contact_ += config_.dt;
+  if (since_contact_ < config_.rules.contact_period_s - 1e-6f) return;
+  since_contact_ = 0;
+  capsules_placed_ = {false, false};
+  const Float3 p0 = boxers_[0].position(), p1 = boxers_[1].position();
+  const float d = std::hypot(p1.x - p0.x, p1.z - p0.z);
+  // Broad phase: the bodies' reaches when last placed, with room for what they move till the next.
+  const float broad = extent_[0] + extent_[1] + 0.15f;
+  // Body to body: heads, torsos and legs never interpenetrate. The deepest overlap is pushed apart
+  // on the canvas, shared by how freely each can move: a boxer in mid-step (no foot planted) takes
+  // most of it; planted feet stay where they are (the foot locks hold them while the body moves).
+  if (d < broad && !bodies_[0].capsules.empty() && !bodies_[1].capsules.empty()) {
+    place_capsules(0), place_capsules(1);
+    const Overlap o = deepest_overlap(capsules_[0], capsules_[1], pushes);
+    if (o.depth > 0) {
+      float free[2];
+      for (int i = 0; i < 2; ++i) {
+        const auto& a = boxers_[i].actor();
+        int planted = 0;
+        for (int f = 0; f < a.foot_count(); ++f) planted += a.foot_planted(f);
+        free[i] = down_[i] ? 0.05f : planted == 0 ? 1.0f : planted == 1 ? 0.5f : 0.25f;
+      }
+      // The normal from the overlap's points, or the line between the hips when they coincide.
+      Float3 n = o.normal;
+      if (std::abs(n.x) + std::abs(n.z) < 1e-3f && d > 1e-6f) n = Float3{(p1.x - p0.x) / d, 0, (p1.z - p0.z) / d};
+      const float push = o.depth + 0.002f, total = free[0] + free[1];
+      boxers_[0].actor().correct(-n.x * push * free[0] / total, -n.z * push * free[0] / total);
+      boxers_[1].actor().correct(n.x * push * free[1] / total, n.z * push * free[1] / total);
+      capsules_placed_ = {false, false};
+    }
+  }
+  // Inside the ropes: the whole body, not only the root (near a rope, every capsule's extent).
+  for (int i = 0; i < 2; ++i) {
+    const Float3 p = boxers_[i].position();
+    float cx = 0, cz = 0;
+    if (ring.half_size - std::max(std::abs(p.x), std::abs(p.z)) < 1.0f && !bodies_[i].capsules.empty()) {
+      place_capsules(i);
+      float over[4] = {0, 0, 0, 0};  // past +x, -x, +z, -z
+      for (const auto& c : capsules_[i])
+        for (const Float3& e : {c.a, c.b}) {
+          over[0] = std::max(over[0], e.x + c.radius - ring.half_size), over[1] = std::max(over[1], -e.x + c.radius - ring.half_size);
+          over[2] = std::max(over[2], e.z + c.radius - ring.half_size), over[3] = std::max(over[3], -e.z + c.radius - ring.half_size);
+        }
+      if (over[0] > 0) cx = std::min(cx, -over[0]);
+      if (over[1] > 0) cx = std::max(cx, over[1]);
+      if (over[2] > 0) cz = std::min(cz, -over[2]);
+      if (over[3] > 0) cz = std::max(cz, over[3]);
+    }
+    if (cx != 0 || cz != 0) boxers_[i].actor().correct(cx, cz), capsules_placed_[i] = false;
+  }
+}
+
+void Bout::to_neutral_corner(int i) {
+  // The neutral corner farther from the downed boxer (red's corner is -X -Z, blue's +X +Z).
+  const float c = config_.ring.half_size - config_.rules.neutral_corner_inset_m;
+  const Float3 down = boxers_[1 - i].position();
+  const Float3 a{c, 0, -c}, b{-c, 0, c};
+  const Float3 corner = std::hypot(a.x - down.x, a.z - down.z) > std::hypot(b.x - down.x, b.z - down.z) ? a : b;
+  boxers_[i].walk_to(corner, 0.4f, down);
+}
+
+void Bout::count(int i) {
+  const auto& rules = config_.rules;
+  Boxer& b = boxers_[i];
+  count_[i] += config_.dt;
+  b.add_energy(rules.down_recovery * b.profile().energy.rest_recovery_per_second * config_.dt);
+  const auto action = b.actor().action_id();
+  // He rises from the floor at his count (held on the canvas until then), unless he stays down.
+  if (!stays_down_[i] && action == ActionId::Fall && count_[i] >= rise_at_[i]) {
+    react(i, ActionId::GetUp);
+    emit({BoutEvent::Type::GetUp, 0, i});
+    return;
+  }
+  if (action == ActionId::GetUp && b.actor().player().remaining() <= config_.dt) {
+    down_[i] = false;
+    since_decision_[0] = since_decision_[1] = 1e9f;  // both fight on at once
+    return;
+  }
+  if (count_[i] >= rules.count_s && action != ActionId::GetUp) {
+    emit({BoutEvent::Type::KO, 0, i});
+    finish(1 - i, Method::KO);
   }
 }
 
@@ -242,18 +383,25 @@ void Bout::step() {
     Boxer& b = boxers_[i];
     if (down_[i]) continue;
     since_decision_[i] += dt;
-    if (since_decision_[i] >= config_.decision_period_s - 1e-6f && b.can_act() && !down_[1 - i]) {
-      boxers_[1 - i].evaluate_for_opponent();  // what b's perception reads of him, through const
-      if (auto intent = b.decide(boxers_[1 - i], config_.ring)) {
-        since_decision_[i] = 0;
-        if (config_.keep_log) emit({BoutEvent::Type::Intention, 0, i, static_cast<int>(*intent)});
-        if (config_.learn && config_.recover_punishment && *intent == behaviour::Intention::Recover && !b.tired())
-          b.stats().punishments += b.generator().learn(false) > 0;
-      }
+    if (since_decision_[i] < config_.rules.decision_period_s - 1e-6f || !b.can_act()) continue;
+    if (down_[1 - i]) {  // the other is down: to a neutral corner
+      to_neutral_corner(i);
+      since_decision_[i] = 0;
+      continue;
+    }
+    boxers_[1 - i].evaluate_for_opponent();  // what b's perception reads of him, through const
+    if (auto intent = b.decide(boxers_[1 - i], config_.ring)) {
+      since_decision_[i] = 0;
+      if (config_.keep_log) emit({BoutEvent::Type::Intention, 0, i, static_cast<int>(*intent)});
+      if (config_.learn && config_.recover_punishment && *intent == behaviour::Intention::Recover && !b.tired())
+        b.stats().punishments += b.generator().learn(false) > 0;
     }
   }
   for (int i = 0; i < 2; ++i) {
-    boxers_[i].actor().step(dt);
+    anim::Actor& a = boxers_[i].actor();
+    // A fallen boxer stays on the canvas: the fall holds its last frame until he rises.
+    const bool lying = down_[i] && a.action_id() == ActionId::Fall && a.player().remaining() <= dt;
+    if (!lying) a.step(dt);
     boxers_[i].account(dt);
     track_punch(i);
   }
@@ -265,27 +413,12 @@ void Bout::step() {
     if (std::hypot(a.x - b.x, a.z - b.z) > 1.5f)
       for (auto& x : boxers_) x.stats().apart_time += dt;
   }
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < 2 && !finished_; ++i)
     if (!down_[i] && !down_[1 - i]) resolve_punch(i);
-  // Knockdowns: the count runs while the boxer rests on the canvas; up with enough energy in time.
-  for (int i = 0; i < 2; ++i) {
-    if (!down_[i]) continue;
-    Boxer& b = boxers_[i];
-    count_[i] += dt;
-    b.add_energy(config_.down_recovery * b.profile().energy.rest_recovery_per_second * dt);
-    const auto action = [&b] { return b.actor().action_id(); };
-    const bool fallen = action() != ActionId::Fall || b.actor().player().remaining() <= 0;
-    if (fallen && b.energy() >= config_.get_up_fraction * b.profile().energy.max && action() != ActionId::GetUp) {
-      react(i, ActionId::GetUp);
-      emit({BoutEvent::Type::GetUp, 0, i});
-    }
-    if (action() == ActionId::GetUp && b.actor().player().remaining() <= dt) down_[i] = false;
-    if (down_[i] && count_[i] >= config_.count_s && action() != ActionId::GetUp) {
-      emit({BoutEvent::Type::KO, 0, i});
-      finish(1 - i, Method::KO);
-      return;
-    }
-  }
+  if (finished_) return;
+  for (int i = 0; i < 2 && !finished_; ++i)
+    if (down_[i]) count(i);
+  if (finished_) return;
   clock_ += dt;
   round_time_ += dt;
   if (round_time_ >= config_.round_s - 1e-6f) {
@@ -295,8 +428,12 @@ void Bout::step() {
       else finish(diff > 0 ? 0 : 1, Method::Decision);
       return;
     }
-    // The rest: both recover for rest_s (at their rest rate), then the next round from the corners.
-    for (auto& b : boxers_) b.add_energy(b.profile().energy.rest_recovery_per_second * config_.rest_s);
+    // The rest: both recover for rest_s (at their rest rate) and heal part of their hurt, then the
+    // next round from the corners.
+    for (int i = 0; i < 2; ++i) {
+      boxers_[i].add_energy(boxers_[i].profile().energy.rest_recovery_per_second * config_.rest_s);
+      hurt_[i] *= 1 - config_.rules.hurt_rest_healing;
+    }
     start_round();
   }
 }

@@ -224,6 +224,8 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   // Close (within the jab's reach): every attack the routine picks is a punch.
   place_at(self, other, aim, 0, self.reach(ActionId::Jab) - 0.1f);
   p = perceive_now(self, other, ring);
+  place_at(self, other, aim, 0, self.strike_distance(0) - 0.03f);  // within the jab's strike distance
+  p = perceive_now(self, other, ring);
   EXPECT_GT(self.conditions(p)[int(Condition::InRange)], 0.9f);
   for (int i = 0; i < 20; ++i) {
     const auto punch = self.routine_action(Intention::Attack, p);
@@ -242,7 +244,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   EXPECT_EQ(self.generator().decide(fresh_threat, rng), Intention::Evade);
   // Near the ropes: the escape step leads away from them.
   Boxer roped = make_boxer();
-  roped.actor().set_placement({2.6f, 0, 0});
+  roped.actor().set_placement({2.7f, 0, 0});
   const RingGeometry small{3.05f, 0.3f, 0.45f};
   auto rp = perceive_now(roped, other, small);
   EXPECT_GT(roped.conditions(rp)[int(Condition::NearRopes)], 0.9f);
@@ -292,7 +294,17 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_TRUE(o[0] == sim::PunchOutcome::LandedHead || o[0] == sim::PunchOutcome::LandedBody);
-    EXPECT_LT(b.boxer(1).energy(), b.boxer(1).profile().energy.start) << "the target's energy drains";
+    EXPECT_EQ(b.boxer(1).stats().hits_taken, 1);
+    EXPECT_GT(b.hurt(1), 0.0f) << "the target is hurt";
+    EXPECT_EQ(b.boxer(1).actor().action(), "guard") << "a light jab does not interrupt him";
+  }
+  {
+    sim::BoutConfig heavy;
+    heavy.rules.heavy_reaction_damage = 0;  // every landed punch is heavy: the hit reaction plays whole
+    auto b = facing_bout(0.8f, heavy);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
+    const auto o = outcomes_of(b, 60);
+    ASSERT_EQ(o.size(), 1u);
     EXPECT_EQ(b.boxer(1).actor().action(), "hit_reaction");
   }
   {
@@ -313,7 +325,9 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
 }
 
 TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
-  auto b = facing_bout(0.6f);
+  sim::BoutConfig cfg;
+  cfg.tuning.footwork.too_close = 0.3f;  // 0.6 m is close for the mini boxers
+  auto b = facing_bout(0.6f, cfg);
   Boxer& red = b.boxer(0);
   red.set_control(Control::Intentions);
   red.command_intention(Intention::Attack);
@@ -326,8 +340,12 @@ TEST(Bout, ACornerDrivenByIntentionsActsThemOutByTheSameRules) {
   b.step();
   EXPECT_EQ(red.actor().clip(), punch);
   for (int i = 0; i < 200 && red.actor().clip() == punch; ++i) b.step();
-  for (int i = 0; i < 30 && red.actor().action() != "step_forward"; ++i) b.step();
+  // (A combination's second punch or a step out may follow first: queued by the attack.)
+  for (int i = 0; i < 300 && red.intention() != Intention::Approach; ++i) b.step();
   EXPECT_EQ(red.intention(), Intention::Approach);
+  const auto kind = vocabulary::action_info(*red.actor().action_id()).kind;
+  EXPECT_TRUE(kind == vocabulary::ActionKind::Step || kind == vocabulary::ActionKind::Turn || kind == vocabulary::ActionKind::Guard)
+      << "approaching is footwork: " << red.actor().action();
 }
 
 TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
@@ -347,28 +365,36 @@ TEST(Bout, TheSameClipTwiceInARowIsTwoPunches) {
   EXPECT_EQ(o.size(), 2u);
 }
 
-TEST(Bout, AnEmptyBoxerFallsAndIsCountedOutOrGetsUpInTime) {
+TEST(Bout, AKnockedDownBoxerStaysDownThroughTheCountAndIsCountedOutOrRises) {
   for (float needed : {0.9f, 0.02f}) {
     sim::BoutConfig cfg;
-    cfg.get_up_fraction = needed;
+    cfg.rules.knockdown_chance = {1, 1, 1, 1};  // the next landed punch drops him
+    cfg.rules.body_factor = 1;
+    cfg.rules.counted_out_base = needed > 0.5f ? 1.0f : 0.0f, cfg.rules.counted_out_hurt = 0, cfg.rules.counted_out_per_knockdown = 0;
     auto b = facing_bout(0.8f, cfg);
-    b.boxer(1).add_energy(-b.boxer(1).energy() + 1);  // one point left: the next landed punch empties him
     ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     for (int i = 0; i < 60 && !b.down(1); ++i) b.step();
     ASSERT_TRUE(b.down(1));
     EXPECT_EQ(b.boxer(1).actor().action(), "fall");
     EXPECT_EQ(b.boxer(1).stats().knockdowns, 1);
     bool got_up = false;
+    float lying_height = 1e9f;
     for (int i = 0; i < 1200 && !b.finished(); ++i) {
       b.step();
       got_up |= b.boxer(1).actor().action() == "get_up";
+      // Until he rises he is on the canvas: the fall's last frame held, never the idle guard.
+      if (!got_up && b.down(1)) {
+        ASSERT_EQ(b.boxer(1).actor().action(), "fall") << "step " << i;
+        if (b.boxer(1).actor().player().remaining() <= cfg.dt) lying_height = std::min(lying_height, b.boxer(1).actor().world(anim::BodyPart::Head).translation.y);
+      }
       if (got_up && !b.down(1)) break;
     }
+    EXPECT_LT(lying_height, 0.8f) << "his head near the canvas while he is down";
     if (needed > 0.5f) {
       EXPECT_TRUE(b.finished()) << "counted out";
       EXPECT_EQ(b.result().winner, 0);
       EXPECT_EQ(b.result().method, sim::Method::KO);
-      EXPECT_NEAR(b.result().time, 0.3 + cfg.count_s, 0.3) << "the count ran its 10 s";
+      EXPECT_NEAR(b.result().time, 0.3 + cfg.rules.count_s, 0.3) << "the count ran its 10 s";
     } else {
       EXPECT_TRUE(got_up);
       EXPECT_FALSE(b.finished());
@@ -476,6 +502,14 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
   BoxerProfile puncher;
   puncher.style = 0.9f, puncher.strength = 0.9f, puncher.skill = 0.5f;
   int bouts = 0, punches = 0;
+  long steps = 0;
+  float deepest = -1;
+  const auto pushing = [](sim::CapsuleGroup a, sim::CapsuleGroup b) {
+    using G = sim::CapsuleGroup;
+    return a != G::Arm && a != G::Glove && b != G::Arm && b != G::Glove;
+  };
+  const sim::BodyCapsules body[2] = {sim::BodyCapsules::build(*mini().performers[0].animation), sim::BodyCapsules::build(*mini().performers[0].animation)};
+  std::vector<sim::WorldCapsule> placed[2];
   for (std::uint64_t seed = 1; seed <= 1000; ++seed, ++bouts) {
     cfg.seed = seed;
     auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
@@ -486,7 +520,11 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
       ASSERT_LE(std::abs(p0.z), lim);
       ASSERT_LE(std::abs(p1.x), lim);
       ASSERT_LE(std::abs(p1.z), lim);
-      ASSERT_GE(std::hypot(p0.x - p1.x, p0.z - p1.z), 2 * cfg.ring.body_radius - 1e-3f) << "seed " << seed;
+      // Bodies (heads, torsos, legs) never interpenetrate by more than what 30 Hz contact leaves.
+      if (++steps % 7 == 0) {
+        for (int i = 0; i < 2; ++i) body[i].place([&, i](int n) { return b.boxer(i).actor().world(n); }, placed[i]);
+        deepest = std::max(deepest, sim::deepest_overlap(placed[0], placed[1], pushing).depth);
+      }
       for (int i = 0; i < 2; ++i) ASSERT_TRUE(std::isfinite(b.boxer(i).energy()));
     }
     const auto r = b.result();
@@ -497,4 +535,5 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
   }
   EXPECT_EQ(bouts, 1000);
   EXPECT_GT(punches, 1000) << "they fight";
+  EXPECT_LT(deepest, 0.04f) << "the deepest overlap of two bodies";
 }

@@ -127,7 +127,7 @@ TEST(SimReport, ShippedProfileConvertsToTheRuntimeStruct) {
   EXPECT_EQ(boxer->name, "Boxer");
   EXPECT_FLOAT_EQ(boxer->skill, 0.8f);
   EXPECT_FLOAT_EQ(boxer->strength, 0.6f);
-  EXPECT_FLOAT_EQ(boxer->energy.punch_drain, 4.0f);
+  EXPECT_FLOAT_EQ(boxer->energy.punch_drain, 1.2f);
   EXPECT_TRUE(boxer->orthodox);
   EXPECT_EQ(source.name, "Boxer");
 }

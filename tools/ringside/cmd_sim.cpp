@@ -197,8 +197,8 @@ void print_sim_summary(const json& s, const sim::BoutConfig& cfg, const SimInput
   const int done = run.done;
   std::printf("sim: %d bout%s (%s vs %s), %.2f s, %.1f ms per bout\n", done, done == 1 ? "" : "s", in.profiles[0].name.c_str(),
               in.profiles[1].name.c_str(), run.seconds, 1000 * run.seconds / std::max(done, 1));
-  std::printf("  wins    red %d, blue %d, draws %d (KO %d, decision %d)\n", s["wins"]["red"].get<int>(), s["wins"]["blue"].get<int>(),
-              s["wins"]["draw"].get<int>(), s["methods"]["ko"].get<int>(), s["methods"]["decision"].get<int>());
+  std::printf("  wins    red %d, blue %d, draws %d (KO %d, TKO %d, decision %d)\n", s["wins"]["red"].get<int>(), s["wins"]["blue"].get<int>(),
+              s["wins"]["draw"].get<int>(), s["methods"]["ko"].get<int>(), s["methods"].value("tko", 0), s["methods"]["decision"].get<int>());
   if (done >= 10) {
     std::printf("  memory  peak RSS %.1f MiB; resident", peak_mib());
     for (const auto& [n, mib] : run.resident) std::printf(" %.1f MiB after %d bouts%s", mib, n, n == done ? "\n" : ",");

@@ -14,7 +14,7 @@ using namespace ringside::behaviour;
 namespace {
 
 constexpr const char* kOutcome[] = {"landedHead", "landedBody", "blocked", "missed", "evaded"};
-constexpr const char* kMethod[] = {"ko", "decision", "draw"};
+constexpr const char* kMethod[] = {"ko", "decision", "draw", "tko"};
 
 json adjustments_json(const std::array<float, kConditionCount>& a) {
   json j = json::object();
@@ -170,7 +170,7 @@ json bout_json(int index, std::uint64_t seed, const sim::BoutResult& r, bool lea
 }
 
 json summarize(const json& bouts) {
-  json s = {{"bouts", bouts.size()}, {"wins", {{"red", 0}, {"blue", 0}, {"draw", 0}}}, {"methods", {{"ko", 0}, {"decision", 0}, {"draw", 0}}}};
+  json s = {{"bouts", bouts.size()}, {"wins", {{"red", 0}, {"blue", 0}, {"draw", 0}}}, {"methods", {{"ko", 0}, {"decision", 0}, {"draw", 0}, {"tko", 0}}}};
   for (const char* c : {"red", "blue"}) s[c] = corner_summary(bouts, c);
   for (const auto& b : bouts) {
     s["wins"][b["winner"].get<std::string>()] = s["wins"][b["winner"].get<std::string>()].get<int>() + 1;

@@ -14,6 +14,7 @@
 
 #include "ringside/anim/actor.hpp"
 #include "ringside/behaviour/intention.hpp"
+#include "ringside/behaviour/tuning.hpp"
 
 namespace ringside::behaviour {
 
@@ -52,6 +53,12 @@ struct Perception {
   float rope_distance = 0;    // from the root to the nearest rope, less the body radius (always known)
   anim::Float3 away_from_ropes;  // unit direction on the canvas away from the nearest rope
   float opponent_openness = 0;   // how open the opponent looks (visible only): 0 covered .. 1 helpless
+  // Range (visible only): how far the opponent's head stands out in front of his pelvis towards us,
+  // his longest strike distance (hips to hips), and whether he is near a rope (to cut off).
+  float head_ahead = 0;
+  float opponent_strike = 0;
+  float opponent_rope_distance = 10;
+  anim::Float3 opponent_escape{0, 0, 1};  // unit direction on the canvas from him towards the ring's centre
 };
 
 // The perception cones, the paper's "about 60" and "about 45" degrees.
@@ -77,7 +84,8 @@ class Boxer {
   // A boxer over the bout asset's clips. The actor mirrors them when the profile's stance differs
   // from the performer's (performer_orthodox: read from the data, the hand the jabs strike with).
   static Result<Boxer> create(std::shared_ptr<const anim::AnimationSet> set, const BoxerProfile& profile,
-                              const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options = {});
+                              const IntentionTree& tree, std::uint64_t seed, anim::ActorOptions actor_options = {},
+                              const BehaviourTuning& tuning = {});
 
   anim::Actor& actor() { return actor_; }
   const anim::Actor& actor() const { return actor_; }
@@ -122,6 +130,9 @@ class Boxer {
   std::optional<vocabulary::ActionId> routine_action(Intention intention, const Perception& p);
   Intention intention() const { return intention_; }
   bool can_act() const;  // idle, or in an interruptible turn
+  // Outside the generator (the bout's neutral corner): when he can act, turns towards `target` on the
+  // canvas and steps to it until within `arrive_m`, then turns to face `look_at`. The action begun.
+  std::optional<vocabulary::ActionId> walk_to(anim::Float3 target, float arrive_m, anim::Float3 look_at);
 
   // Energy over dt from what the actor plays (movement drains, rest recovers); stats.
   void account(float dt);
@@ -135,6 +146,14 @@ class Boxer {
 
   // Reach of each punch (max horizontal distance of the striking joint from the root), metres.
   float reach(vocabulary::ActionId punch) const;
+  // Where each punch type lands, measured on its clips: the striking fist's horizontal distance from
+  // the own pelvis at the impact event (the median over the type's clips), metres.
+  float impact_reach(int punch_type) const { return impact_reach_[punch_type]; }
+  // The hips-to-hips distance from which a punch type's glove meets the opponent's head, for the
+  // opponent as last perceived (his head's stand-out, his head and our glove radii).
+  float strike_distance(int punch_type) const;
+  float longest_strike() const;
+  const BehaviourTuning& tuning() const { return tuning_; }
   // Where the lead punches go relative to the head's gaze, radians (+ left), measured on the jab
   // clips at impact: a stance turns the head off the line of the punches, so facing means aiming.
   float aim_offset() const { return aim_offset_; }
@@ -151,7 +170,18 @@ class Boxer {
   Control control_ = Control::Generator;
   Intention commanded_ = Intention::FaceOpponent, intention_ = Intention::FaceOpponent;
   std::array<float, 4> reach_{0.7f, 0.75f, 0.55f, 0.5f};  // jab, cross, hook, uppercut
+  std::array<float, 4> impact_reach_{0.65f, 0.7f, 0.6f, 0.55f};
+  std::array<bool, 4> has_punch_{};
+  float glove_radius_ = 0.07f, head_radius_ = 0.093f, opponent_head_radius_ = 0.093f;
+  BehaviourTuning tuning_;
   bool opponent_orthodox_ = true;
+  // Routines' helpers.
+  std::optional<vocabulary::ActionId> attack(const Perception& p);
+  std::optional<vocabulary::ActionId> keep_range(const Perception& p);
+  std::optional<vocabulary::ActionId> face(const Perception& p, float tolerance_deg);
+  vocabulary::ActionId sided(vocabulary::ActionId left, bool want_left) const;
+  anim::Float3 side_of();  // his left on the canvas
+  std::optional<vocabulary::ActionId> follow_up_;  // what the last routine queues after its action
   float aim_offset_ = 0;
   std::vector<vocabulary::ActionKind> kinds_;  // per clip
 };

@@ -19,23 +19,51 @@
 
 #include "ringside/anim/foot_lock.hpp"
 #include "ringside/behaviour/boxer.hpp"
+#include "ringside/sim/body_capsules.hpp"
 
 namespace ringside::sim {
 
 using behaviour::Boxer;
 using behaviour::BoxerProfile;
 
+// The bout's rules and physics as data (docs/behaviour.md, "Tuning"; annotations/tuning.xml, loaded by
+// the tools for `sim` and `bout` alike).
+struct BoutRules {
+  float decision_period_s = 0.1f;  // a boxer that can act re-decides at most this often (reaction time)
+  float impact_window_s = 0.06f;   // either side of the clip's impact event
+  // A landed punch: energy it drains by type (jab, cross, hook, uppercut), times the attacker's
+  // strength factor (0.5 + strength) and the head factor; the points it scores.
+  std::array<float, 4> damage{1, 2, 2.3f, 2.6f};
+  float head_factor = 1.25f;
+  float energy_per_damage = 0.5f;  // how much of the damage also drains the target's energy
+  std::array<float, 4> points{1, 2, 2, 3};
+  float knockdown_points = 5;
+  // Knockdowns: the chance a landed punch to the head drops the target, by type, times the strength
+  // factor, times (1 + hurt_gain x hurt / max energy) where hurt is the damage he has taken (a rest
+  // heals hurt_rest_healing of it), x body_factor to the body, x tired_factor when he is tired.
+  std::array<float, 4> knockdown_chance{0.0015f, 0.006f, 0.009f, 0.011f};
+  float hurt_gain = 1.5f, hurt_rest_healing = 0.3f, body_factor = 0.35f, tired_factor = 1.5f;
+  // The count: a boxer who beats it rises at a count drawn in [rise_min_s, rise_max_s]; he stays down
+  // (counted out) with chance counted_out_base + counted_out_per_knockdown x (his earlier knockdowns)
+  // + counted_out_hurt x hurt / max energy.
+  float count_s = 10, rise_min_s = 3, rise_max_s = 8;
+  float counted_out_base = 0.05f, counted_out_per_knockdown = 0.2f, counted_out_hurt = 0.3f;
+  float down_recovery = 0.5f;      // on the canvas energy recovers at this fraction of the rest rate
+  int knockdowns_stop = 3;         // this many knockdowns in one round stop the bout (TKO); 0: no such rule
+  float heavy_reaction_damage = 2.8f; // a landed punch at least this strong plays the hit reaction whole
+  float block_cone_deg = 60;       // a block stops punches coming from within this of its gaze
+  float contact_period_s = 0.03f;     // body contact and the ropes are resolved this often (30 Hz)
+  float neutral_corner_inset_m = 0.7f;
+  Status validate() const;
+};
+
 struct BoutConfig {
   behaviour::RingGeometry ring;
   float dt = 0.01f;              // fixed step, seconds
   int rounds = 3;
   float round_s = 180, rest_s = 60;
-  float decision_period_s = 0.1f;  // a boxer that can act re-decides at most this often (reaction time)
-  float impact_window_s = 0.06f;   // either side of the clip's impact event
-  float count_s = 10;              // a knockdown's count
-  float get_up_fraction = 0.3f;    // energy (of max) needed to rise before the count ends
-  float down_recovery = 0.5f;      // on the canvas energy recovers at this fraction of the rest rate
-  float heavy_blow = 14;           // a landed punch this strong knocks a tired boxer down
+  BoutRules rules;
+  behaviour::BehaviourTuning tuning;
   bool learn = false;
   bool recover_punishment = true;  // punish choosing recover while not tired (paper 3)
   std::uint64_t seed = 1;
@@ -56,7 +84,8 @@ struct MotionStats {
 };
 
 enum class PunchOutcome : std::uint8_t { LandedHead, LandedBody, Blocked, Missed, Evaded };
-enum class Method : std::uint8_t { KO, Decision, Draw };
+// TKO: BoutRules::knockdowns_stop knockdowns in one round.
+enum class Method : std::uint8_t { KO, Decision, Draw, TKO };
 
 struct BoutEvent {
   // Throw: a punch started (its outcome follows as a Punch event, unless the clip is cut short).
@@ -104,6 +133,7 @@ class Bout {
   int round() const { return round_; }          // 1-based
   float round_time() const { return round_time_; }
   bool down(int i) const { return down_[i]; }
+  float hurt(int i) const { return hurt_[i]; }  // damage taken (a rest heals part of it)
   // Boxer i is on the ropes: his root within `ring.on_ropes` of a rope (beyond his body radius).
   bool on_ropes(int i);
   // Evaluates both boxers' whole pose (model matrices), so that what draws a frame reads it through
@@ -132,6 +162,9 @@ class Bout {
   void knock_down(int i);
   void react(int i, vocabulary::ActionId reaction);  // interrupts boxer i with a reaction
   void keep_apart();
+  void place_capsules(int i);
+  void to_neutral_corner(int i);  // while the other is down
+  void count(int i);              // the count over a downed boxer
   void emit(BoutEvent e);
   void finish(int winner, Method m);
 
@@ -140,8 +173,15 @@ class Bout {
   std::array<Punch, 2> punch_{};
   std::array<std::uint32_t, 2> last_start_{0, 0};  // Actor::clip_starts() when last seen
   std::array<float, 2> since_decision_{1e9f, 1e9f};
-  std::array<bool, 2> down_{false, false};
-  std::array<float, 2> count_{0, 0};
+  std::array<bool, 2> down_{false, false}, stays_down_{false, false};
+  std::array<float, 2> count_{0, 0}, rise_at_{0, 0}, hurt_{0, 0};
+  std::array<int, 2> round_knockdowns_{0, 0};
+  Rng rng_;
+  std::array<BodyCapsules, 2> bodies_;
+  std::array<std::vector<WorldCapsule>, 2> capsules_;
+  std::array<bool, 2> capsules_placed_{false, false};
+  std::array<float, 2> extent_{1, 1};  // each body's reach on the canvas from his root, when last placed
+  float since_contact_ = 0;
   std::array<double, 2> points_{0, 0};
   double clock_ = 0;
   float round_time_ = 0;
