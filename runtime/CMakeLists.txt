@@ -55,7 +55,7 @@ target_link_libraries(ringside_behaviour PUBLIC ringside::anim)
 add_library(ringside::behaviour ALIAS ringside_behaviour)
 
 # The bout: ring, fixed-dt world step, punches and their outcomes, knockdowns, rounds, scoring.
-add_library(ringside_sim STATIC sim/bout.cpp sim/body_capsules.cpp)
+add_library(ringside_sim STATIC sim/bout.cpp sim/body_capsules.cpp sim/realism.cpp)
 ringside_layer_headers(ringside_sim sim)
 target_link_libraries(ringside_sim PUBLIC ringside::behaviour)
 add_library(ringside::sim ALIAS ringside_sim)

@@ -99,7 +99,7 @@ add_library(ringside::pipeline ALIAS ringside_pipeline)
 
 # `ringside sim`'s reports over the runtime: profile and tree XML to the runtime's structs, a bout's
 # JSON record, the summary, shard merging.
-add_library(ringside_simreport STATIC simreport/profiles.cpp simreport/report.cpp)
+add_library(ringside_simreport STATIC simreport/profiles.cpp simreport/report.cpp simreport/realism.cpp)
 ringside_stage_headers(ringside_simreport simreport)
 target_link_libraries(ringside_simreport PUBLIC ringside::core ringside::sim ringside::annotations nlohmann_json::nlohmann_json
   PRIVATE ringside::infra)

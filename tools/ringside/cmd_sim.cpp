@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,9 @@
 #include "ringside/annotations/annotations.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/sim/bout.hpp"
+#include "ringside/sim/realism.hpp"
 #include "ringside/simreport/profiles.hpp"
+#include "ringside/simreport/realism.hpp"
 #include "ringside/simreport/report.hpp"
 
 namespace ringside::cli {
@@ -36,7 +39,7 @@ struct SimArgs {
   int bouts = 1, rounds = 3;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
-  bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false;
+  bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false, realism = false;
   std::vector<std::string> merge_inputs;
   std::string merge_output;
 };
@@ -132,7 +135,19 @@ struct SimRun {
   int done = 0;
   double seconds = 0;
   std::vector<std::pair<int, double>> resident;  // (bouts done, MiB) at 10%, 50% and 100%
+  std::optional<sim::RealismData> realism;       // --realism: every bout's meter, merged
 };
+
+// Plays the bout to its end; with a meter, observing it before the first step and after each.
+sim::BoutResult play(sim::Bout& bout, sim::RealismMeter* meter) {
+  if (!meter) return bout.run();
+  meter->observe(bout);
+  while (!bout.finished()) {
+    bout.step();
+    meter->observe(bout);
+  }
+  return bout.result();
+}
 
 // Plays this shard's bouts (bout i with seed S + i); with --learn each starts from what the one
 // before learned, so `in.profiles` ends with the learned adjustments.
@@ -145,8 +160,16 @@ Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cf
     cfg.seed = a.seed + static_cast<std::uint64_t>(i);
     auto bout = sim::Bout::create(corner_sets(in.corners), in.profiles[0], in.profiles[1], in.tree, cfg);
     if (!bout) return Error::input(a.assets, 0, 0, bout.error().where.message);
-    const auto r = bout->run();
+    std::optional<sim::RealismMeter> meter;
+    if (a.realism) meter.emplace(sim::RealismMeter::for_bout(bout.value(), {in.corners[0]->id, in.corners[1]->id}));
+    const auto r = play(bout.value(), meter ? &*meter : nullptr);
     run.per.push_back(simreport::bout_json(i, cfg.seed, r, a.learn, a.motion));
+    if (meter) {
+      const auto data = meter->data();
+      run.per.back()["realism"] = simreport::realism_json(sim::realism_report(data));
+      if (run.realism) run.realism->merge(data);
+      else run.realism = data;
+    }
     // Statistics per performer where the asset has several (one performer: the records as before).
     if (in.asset.performers.size() > 1) simreport::tag_performers(run.per.back(), {in.corners[0]->id, in.corners[1]->id});
     if (a.learn)  // the next bout starts from what this one learned
@@ -172,6 +195,8 @@ json sim_report(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& i
                  {"footLocking", cfg.foot_locking}};
   json out = {{"config", config}, {"summary", simreport::summarize(run.per)}, {"perBout", run.per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
+  if (a.realism) out["config"]["realism"] = true;
+  if (run.realism) out["summary"]["realism"] = simreport::realism_json(sim::realism_report(*run.realism));
   if (in.asset.performers.size() > 1) out["config"]["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
   return out;
 }
@@ -239,6 +264,9 @@ int run_sim(const SimArgs& a) {
   const json out = sim_report(a, cfg, in, run, shard_n);
   if (auto st = write_sim_outputs(a, out, in, run); !st) return report(st.error());
   if (!a.quiet) print_sim_summary(out["summary"], cfg, in, run);
+  if (!a.quiet && run.realism)
+    std::fputs(simreport::realism_table(sim::realism_report(*run.realism), "realism: " + std::to_string(run.done) + " bout" +
+                                                                               (run.done == 1 ? "" : "s")).c_str(), stdout);
   return kOk;
 }
 
@@ -264,6 +292,7 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
   cmd->add_flag("--motion", args->motion, "measure foot sliding, jitter and transition pops (docs/clean.md)");
   cmd->add_flag("--no-foot-lock", args->no_foot_lock, "turn the runtime foot locking off");
+  cmd->add_flag("--realism", args->realism, "measure how the bout reads as boxing: spacing, interpenetration, landed gloves, ropes, feet, pops, facing, CompuBox (docs/realism.md)");
   cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input (a profile that fails lint, an asset without the required actions),\n"
