@@ -87,7 +87,7 @@ add_library(ringside::retarget ALIAS ringside_retarget)
 add_library(ringside_pack STATIC pack/pack.cpp pack/inspect.cpp pack/replay.cpp)
 ringside_stage_headers(ringside_pack pack)
 target_link_libraries(ringside_pack PUBLIC ringside::core ringside::rig ringside::mocap ringside::assets nlohmann_json::nlohmann_json
-  PRIVATE ringside::infra ringside::annotations ringside::motion ringside::retarget ringside::sim)
+  PRIVATE ringside::infra ringside::annotations ringside::motion ringside::retarget ringside::sim ringside::simreport)
 add_library(ringside::pack ALIAS ringside_pack)
 
 # The whole pipeline at once, for the CLI and the layer check's self-test (no headers of its own:

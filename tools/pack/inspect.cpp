@@ -17,6 +17,8 @@
 #include "ringside/pack/pack.hpp"
 #include "ringside/mocap/pose.hpp"
 #include "ringside/mocap/take_gltf.hpp"
+#include "ringside/sim/realism.hpp"
+#include "ringside/simreport/realism.hpp"
 
 namespace ringside::pipeline {
 
@@ -151,6 +153,70 @@ void summarise_performers(const nlohmann::json& doc, const Take& take, Summary& 
   }
 }
 
+// A replay's realism (extras.ringside.realism, written by `ringside bout --export`): its frames
+// rebuilt from the recorded local poses, its events, through the meter `ringside sim --realism` uses.
+Status measure_replay_realism(const Take& take, Summary& s) {
+  const auto& rs = s.extras["ringside"];
+  auto parsed = simreport::parse_realism_extras(rs["realism"]);
+  if (!parsed) return Error::input(s.path, 0, 0, parsed.error().where.message);
+  auto& r = parsed.value();
+  const auto names = rs.value("corners", nlohmann::json::array());
+  if (!names.is_array() || names.size() != 2 || !names[0].is_string() || !names[1].is_string() || take.animations.empty())
+    return Error::input(s.path, 0, 0, "a replay names its two corners and has its bout animation");
+  const Animation& anim = take.animations.front();
+  // Each corner's node in the take ("<corner>_<name>"), and its tracks.
+  std::array<std::vector<const Track*>, 2> rot, trans;
+  std::array<std::vector<int>, 2> node;
+  size_t frames = 0;
+  for (const auto& t : anim.tracks) frames = std::max(frames, t.key_count());
+  for (int c = 0; c < 2; ++c) {
+    const std::string prefix = names[c].get<std::string>() + "_";
+    for (const auto& n : r.nodes[c]) {
+      int found = -1;
+      for (size_t i = 0; i < take.nodes.size() && found < 0; ++i)
+        if (take.nodes[i].name == prefix + n) found = static_cast<int>(i);
+      if (found < 0) return Error::input(s.path, 0, 0, "the replay lacks node '" + prefix + n + "' that its realism extras name");
+      node[c].push_back(found);
+    }
+    rot[c].assign(take.nodes.size(), nullptr);
+    trans[c].assign(take.nodes.size(), nullptr);
+  }
+  for (const auto& t : anim.tracks)
+    for (int c = 0; c < 2; ++c)
+      if (t.node >= 0 && static_cast<size_t>(t.node) < take.nodes.size())
+        (t.path == TrackPath::Rotation ? rot[c] : trans[c])[t.node] = &t;
+  sim::RealismMeter meter(r.bodies, r.ring_half_size, r.frame_dt);
+  std::array<std::vector<anim::Transform>, 2> local, world;
+  size_t next_event = 0;
+  for (size_t k = 0; k < frames; ++k) {
+    for (; next_event < r.events.size() && r.events[next_event].frame <= static_cast<int>(k); ++next_event) meter.add_event(r.events[next_event]);
+    for (int c = 0; c < 2; ++c) {
+      local[c].resize(node[c].size());
+      for (size_t i = 0; i < node[c].size(); ++i) {
+        const Node& n = take.nodes[node[c][i]];
+        anim::Transform t{{n.translation[0], n.translation[1], n.translation[2]}, {n.rotation[0], n.rotation[1], n.rotation[2], n.rotation[3]}};
+        if (const Track* q = rot[c][node[c][i]]; q && q->key_count() > 0) {
+          const size_t at = 4 * std::min(k, q->key_count() - 1);
+          t.rotation = {q->values[at], q->values[at + 1], q->values[at + 2], q->values[at + 3]};
+        }
+        if (const Track* p = trans[c][node[c][i]]; p && p->key_count() > 0) {
+          const size_t at = 3 * std::min(k, p->key_count() - 1);
+          t.translation = {p->values[at], p->values[at + 1], p->values[at + 2]};
+        }
+        local[c][i] = t;
+      }
+      sim::world_from_local(r.bodies[c].parents, local[c], world[c]);
+    }
+    meter.add_frame(world[0], world[1]);
+  }
+  for (int c = 0; c < 2; ++c) meter.set_intentions(c, r.recover_s[c], r.intention_s[c]);
+  meter.set_end(r.clock);
+  const auto report = meter.report();
+  s.realism = simreport::realism_json(report);
+  s.realism_table = simreport::realism_table(report, "  realism");
+  return {};
+}
+
 // The format from the bytes: a GLB's magic, a glTF's opening brace, a BVH's HIERARCHY keyword.
 // Only when the bytes say nothing does the name decide, so that a damaged take still gets the BVH
 // reader's (or the glTF loader's) precise message.
@@ -198,6 +264,9 @@ Result<Summary> inspect_file(const std::string& path, const InspectOptions& opti
     if (!take) return take.error();
     s.extras = take->extras;
     summarise_take(take.value(), s);
+    if (s.extras.contains("ringside") && s.extras["ringside"].is_object() && s.extras["ringside"].value("kind", "") == "replay" &&
+        s.extras["ringside"].contains("realism"))
+      if (auto st = measure_replay_realism(take.value(), s); !st) return st.error();
     if (options.motion) measure_motion(take.value(), s);
     // The mesh: structure from the JSON, counts from a real (Draco-decoding) read.
     const std::string json_text = is_glb ? (b.size() >= 20 + static_cast<size_t>(s.json_bytes) ? b.substr(20, s.json_bytes) : "") : b;
@@ -381,6 +450,7 @@ std::string to_text(const Summary& s) {
     }
   }
   if (s.performers.size() > 1) o += clips_per_action_table(s.performers);
+  o += s.realism_table;
   o += "  joints       " + std::to_string(s.joint_count) + " (+" + std::to_string(s.end_site_count) + " end sites)";
   if (s.from_mocap()) o += ", " + std::to_string(s.channel_count) + " channels";
   o += "\n";
@@ -488,7 +558,11 @@ nlohmann::json to_json(const Summary& s) {
     }
     j["performers"] = std::move(ps);
   }
-  if (!s.extras.empty()) j["extras"] = s.extras;
+  if (!s.realism.is_null()) j["realism"] = s.realism;
+  if (!s.extras.empty()) {
+    j["extras"] = s.extras;
+    if (j["extras"].contains("ringside") && j["extras"]["ringside"].is_object()) j["extras"]["ringside"].erase("realism");  // its input: large, and measured above
+  }
   return j;
 }
 

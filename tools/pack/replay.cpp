@@ -73,6 +73,8 @@ Result<Take> replay_take(std::array<const anim::Skeleton*, 2> skeletons, const R
   take.animations.push_back(std::move(anim));
   take.frame_rate = 1.0 / rec.frame_dt;
   take.extras = {{"ringside", {{"kind", "replay"}, {"corners", rec.names}, {"frames", frames}}}};
+  if (rec.extras.is_object())
+    for (const auto& [key, value] : rec.extras.items()) take.extras["ringside"][key] = value;
   return take;
 }
 

@@ -21,7 +21,9 @@
 #include "ringside/pack/replay.hpp"
 #include "ringside/annotations/xml.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/sim/realism.hpp"
 #include "ringside/simreport/profiles.hpp"
+#include "ringside/simreport/realism.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 #include "ringside/viewer/window.hpp"
@@ -91,7 +93,7 @@ int show_window(const BoutArgs& a, sim::Bout& bout, const Corners& corners, cons
 // Headless frames into `out`, 30 per second of bout time at the fixed 10 ms step (recorded for
 // --export); the time spent drawing and reading back goes to `render_s`.
 Status render_frames(const BoutArgs& a, sim::Bout& bout, const Corners& corners, const Looks& looks, int w, int h, float ring_half,
-                     const std::string& out, pipeline::ReplayRecording& replay, double& render_s) {
+                     const std::string& out, pipeline::ReplayRecording& replay, simreport::ReplayRealism& realism, double& render_s) {
   auto ctx = viewer::HeadlessContext::create(w, h);
   if (!ctx) return ctx.error();
   auto renderer = viewer::Renderer::create(corners, ring_half);
@@ -103,8 +105,18 @@ Status render_frames(const BoutArgs& a, sim::Bout& bout, const Corners& corners,
   double frame_time = 0;
   replay.looks = looks;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  // --export: the bout's events too, each with the frame it falls on (the realism meter's).
+  const auto record_events = [&] {
+    if (a.export_path.empty()) return;
+    const auto events = sim::realism_events(bout, static_cast<int>(replay.poses[0].size()));
+    realism.events.insert(realism.events.end(), events.begin(), events.end());
+  };
+  record_events();  // the first round's start
   for (int f = 0; f < a.frames; ++f) {
-    while (bout.clock() < frame_time && !bout.finished()) bout.step();
+    while (bout.clock() < frame_time && !bout.finished()) {
+      bout.step();
+      record_events();
+    }
     bout.evaluate_for_drawing();
     frame_time += 1.0 / 30;
     if (!a.export_path.empty())
@@ -185,9 +197,21 @@ int run_bout(const BoutArgs& a) {
   if (!headless) return show_window(a, bout.value(), corners.value(), looks, w, h);
   double render_s = 0;
   pipeline::ReplayRecording replay;
-  if (auto st = render_frames(a, bout.value(), corners.value(), looks, w, h, cfg.ring.half_size, out, replay, render_s); !st)
+  simreport::ReplayRealism realism;
+  if (auto st = render_frames(a, bout.value(), corners.value(), looks, w, h, cfg.ring.half_size, out, replay, realism, render_s); !st)
     return report(st.error());
   if (!a.export_path.empty()) {
+    // What the realism meter needs beside the poses: each corner's body and the span's intentions.
+    realism.ring_half_size = cfg.ring.half_size;
+    realism.clock = bout->clock();
+    for (int c = 0; c < 2; ++c) {
+      const auto& boxer = bout->boxer(c);
+      realism.bodies[c] = sim::RealismBody::of(boxer.actor().set(), boxer.aim_offset(), realism.frame_dt, corners.value()[c]->id);
+      realism.nodes[c] = boxer.actor().set().skeleton.names;
+      realism.recover_s[c] = boxer.stats().intention_time[static_cast<int>(behaviour::Intention::Recover)];
+      realism.intention_s[c] = boxer.stats().time;
+    }
+    replay.extras = {{"realism", simreport::realism_extras(realism)}};
     auto glb = pipeline::write_replay(corners.value(), replay, cfg.ring.half_size);
     if (!glb) return report(glb.error());
     if (auto st = pipeline::write_file_atomic(a.export_path, glb.value()); !st) return report(st.error());

@@ -36,7 +36,7 @@ using namespace ringside::behaviour;
 struct SimArgs {
   std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree, json_out, log_out, save_dir, shard;
   std::array<std::string, 2> performers;  // --red-performer, --blue-performer
-  int bouts = 1, rounds = 3;
+  int bouts = 1, rounds = 3, realism_frames = 0;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
   bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false, realism = false;
@@ -73,6 +73,7 @@ int run_merge(const SimArgs& a) {
 Status check_sim_args(const SimArgs& a, int& shard_k, int& shard_n) {
   if (a.bouts < 1) return Error::usage("--bouts must be at least 1");
   if (a.rounds < 1) return Error::usage("--rounds must be at least 1");
+  if (a.realism_frames < 0 || (a.realism_frames > 0 && !a.realism)) return Error::usage("--realism-frames takes a count of frames, with --realism");
   if (!(a.ring_m >= 2 && a.ring_m <= 20)) return Error::usage("--ring-m must be between 2 and 20 metres");
   if (!a.shard.empty()) {
     if (std::sscanf(a.shard.c_str(), "%d/%d", &shard_k, &shard_n) != 2 || shard_n < 1 || shard_k < 1 || shard_k > shard_n)
@@ -139,10 +140,11 @@ struct SimRun {
 };
 
 // Plays the bout to its end; with a meter, observing it before the first step and after each.
-sim::BoutResult play(sim::Bout& bout, sim::RealismMeter* meter) {
+// --realism-frames: only until the meter has that many frames (a replay's span).
+sim::BoutResult play(sim::Bout& bout, sim::RealismMeter* meter, int frames) {
   if (!meter) return bout.run();
   meter->observe(bout);
-  while (!bout.finished()) {
+  while (!bout.finished() && (frames <= 0 || meter->frames() < frames)) {
     bout.step();
     meter->observe(bout);
   }
@@ -162,7 +164,7 @@ Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cf
     if (!bout) return Error::input(a.assets, 0, 0, bout.error().where.message);
     std::optional<sim::RealismMeter> meter;
     if (a.realism) meter.emplace(sim::RealismMeter::for_bout(bout.value(), {in.corners[0]->id, in.corners[1]->id}));
-    const auto r = play(bout.value(), meter ? &*meter : nullptr);
+    const auto r = play(bout.value(), meter ? &*meter : nullptr, a.realism_frames);
     run.per.push_back(simreport::bout_json(i, cfg.seed, r, a.learn, a.motion));
     if (meter) {
       const auto data = meter->data();
@@ -196,6 +198,7 @@ json sim_report(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& i
   json out = {{"config", config}, {"summary", simreport::summarize(run.per)}, {"perBout", run.per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
   if (a.realism) out["config"]["realism"] = true;
+  if (a.realism_frames > 0) out["config"]["realismFrames"] = a.realism_frames;
   if (run.realism) out["summary"]["realism"] = simreport::realism_json(sim::realism_report(*run.realism));
   if (in.asset.performers.size() > 1) out["config"]["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
   return out;
@@ -294,6 +297,8 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_flag("--no-foot-lock", args->no_foot_lock, "turn the runtime foot locking off");
   cmd->add_flag("--realism", args->realism, "measure how the bout reads as boxing: spacing, interpenetration, landed gloves, ropes, feet, pops, facing, CompuBox (docs/realism.md)");
   cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
+  cmd->add_option("--realism-frames", args->realism_frames, "with --realism: end each bout after this many frames (30 per second), "
+                  "the span `ringside bout --frames N --export` records, to compare with its replay");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input (a profile that fails lint, an asset without the required actions),\n"
               "2 bad usage, 3 I/O failure.\n"

@@ -82,6 +82,10 @@ struct Summary {
   nlohmann::json extras;       // glTF root extras
   MeshSummary mesh;
   std::vector<PerformerSummary> performers;  // bout assets
+  // A replay that carries extras.ringside.realism: the realism meter over its frames and events
+  // (docs/realism.md), as JSON and as the table `ringside sim --realism` prints.
+  nlohmann::json realism;
+  std::string realism_table;
 };
 
 struct InspectOptions {

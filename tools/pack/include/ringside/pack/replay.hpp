@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/core/error.hpp"
 
@@ -19,6 +21,9 @@ struct ReplayRecording {
   std::array<assets::ActorLook, 2> looks;
   // Per corner, per frame: the actor's local pose (roots in world space), Actor::pose().
   std::array<std::vector<std::vector<anim::Transform>>, 2> poses;
+  // More of extras.ringside (an object): what `ringside bout --export` records for the realism
+  // meter ("realism": each corner's body, the bout's events; docs/realism.md).
+  nlohmann::json extras;
 };
 
 // Each corner with his performer's skeleton and mesh (corners[0] red, [1] blue; one performer or two).
