@@ -394,6 +394,14 @@ ringside_cli_test(sim_missing_default_assets ARGS sim|--rounds|1|--json|${OUT}/s
                   STDERR "build/assets/bout.glb: error: no bout asset here \\(the default --assets\\); make it with scripts/setup or `ringside pack"
                   NO_FILE ${OUT}/sim_noasset.json)
 
+# The realism meter (docs/realism.md): every measure in sim --realism --json, and the same bout's
+# results with and without it.
+ringside_cli_test(sim_realism ARGS ${SIM}|--realism|--json|${OUT}/sim_realism.json STDOUT "realism: 4 bouts.*hips distance within 0.9-1.4 m.*CompuBox.*round 1 +red"
+                  FILE ${OUT}/sim_realism.json FIXTURE sim_realism)
+add_test(NAME cli.sim_realism_has_every_measure COMMAND ${CMAKE_COMMAND} -DSIM=${OUT}/sim_realism.json -P ${CMAKE_CURRENT_SOURCE_DIR}/realism_check.cmake)
+set_tests_properties(cli.sim_realism_has_every_measure PROPERTIES FIXTURES_REQUIRED sim_realism LABELS cli TIMEOUT 60)
+ringside_cli_test(sim_realism_frames_alone ARGS ${SIM}|--realism-frames|60 EXIT 2 STDERR "--realism-frames takes a count of frames, with --realism")
+
 # bout: the viewer headless (EGL on Mesa); the same command gives the same frames.
 if(TARGET ringside_viewer)
   set(BOUT bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--frames|3|--size|160x90)
@@ -433,6 +441,22 @@ if(TARGET ringside_viewer)
   add_test(NAME loaders.three_plays_the_replay COMMAND ${NODE} ${JS}/replay_check.mjs ${OUT}/replay.glb)
   set_tests_properties(loaders.three_plays_the_replay PROPERTIES FIXTURES_REQUIRED replay_glb LABELS "js;viewer" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "three: 2 skinned boxers \\(21 and 21 bones\\), ring present, 1 animation: bout 0.0667 s")
+  # The replay carries the realism meter's input: inspect prints its table, and it agrees with the
+  # live meter of sim --realism over the same span (seed 1, 60 frames).
+  ringside_cli_test(bout_export_realism ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--frames|60|--size|160x90|--out|${OUT}/frames_realism|--export|${OUT}/replay_realism.glb
+                    FILE ${OUT}/replay_realism.glb FIXTURE replay_realism)
+  ringside_cli_test(inspect_replay_realism ARGS inspect|${OUT}/replay_realism.glb
+                    STDOUT "realism \\(0.0 min of frames\\).*hips distance within 0.9-1.4 m.*CompuBox.*overall: (PASS|FAIL)")
+  set_tests_properties(cli.inspect_replay_realism PROPERTIES FIXTURES_REQUIRED replay_realism)
+  add_test(NAME cli.inspect_replay_realism_json
+           COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/replay_realism.glb' --json > '${OUT}/replay_realism.json'")
+  set_tests_properties(cli.inspect_replay_realism_json PROPERTIES FIXTURES_REQUIRED replay_realism FIXTURES_SETUP replay_realism_json
+                       LABELS "cli;viewer" TIMEOUT 120)
+  ringside_cli_test(sim_realism_span ARGS sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--seed|1|--realism|--realism-frames|60|--json|${OUT}/sim_realism_span.json|-q
+                    FILE ${OUT}/sim_realism_span.json FIXTURE sim_realism_span)
+  add_test(NAME cli.realism_replay_agrees_with_sim COMMAND ${CMAKE_COMMAND} -DSIM=${OUT}/sim_realism_span.json -DREPLAY=${OUT}/replay_realism.json
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/realism_check.cmake)
+  set_tests_properties(cli.realism_replay_agrees_with_sim PROPERTIES FIXTURES_REQUIRED "replay_realism_json;sim_realism_span" LABELS "cli;viewer" TIMEOUT 60)
   # Without a display the viewer says so in one line and renders headless instead.
   add_test(NAME cli.bout_without_a_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
            $<TARGET_FILE:ringside> bout --assets ${MINI}/mini_bout.glb --red ${PROF}/boxer.xml --blue ${PROF}/puncher.xml
