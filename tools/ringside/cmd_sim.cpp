@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -20,7 +21,9 @@
 #include "ringside/annotations/annotations.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/sim/bout.hpp"
+#include "ringside/sim/realism.hpp"
 #include "ringside/simreport/profiles.hpp"
+#include "ringside/simreport/realism.hpp"
 #include "ringside/simreport/report.hpp"
 
 namespace ringside::cli {
@@ -33,10 +36,10 @@ using namespace ringside::behaviour;
 struct SimArgs {
   std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree, json_out, log_out, save_dir, shard;
   std::array<std::string, 2> performers;  // --red-performer, --blue-performer
-  int bouts = 1, rounds = 3;
+  int bouts = 1, rounds = 3, realism_frames = 0;
   double ring_m = 6.1;
   std::uint64_t seed = 1;
-  bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false;
+  bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false, realism = false;
   std::vector<std::string> merge_inputs;
   std::string merge_output;
 };
@@ -70,6 +73,7 @@ int run_merge(const SimArgs& a) {
 Status check_sim_args(const SimArgs& a, int& shard_k, int& shard_n) {
   if (a.bouts < 1) return Error::usage("--bouts must be at least 1");
   if (a.rounds < 1) return Error::usage("--rounds must be at least 1");
+  if (a.realism_frames < 0 || (a.realism_frames > 0 && !a.realism)) return Error::usage("--realism-frames takes a count of frames, with --realism");
   if (!(a.ring_m >= 2 && a.ring_m <= 20)) return Error::usage("--ring-m must be between 2 and 20 metres");
   if (!a.shard.empty()) {
     if (std::sscanf(a.shard.c_str(), "%d/%d", &shard_k, &shard_n) != 2 || shard_n < 1 || shard_k < 1 || shard_k > shard_n)
@@ -132,7 +136,20 @@ struct SimRun {
   int done = 0;
   double seconds = 0;
   std::vector<std::pair<int, double>> resident;  // (bouts done, MiB) at 10%, 50% and 100%
+  std::optional<sim::RealismData> realism;       // --realism: every bout's meter, merged
 };
+
+// Plays the bout to its end; with a meter, observing it before the first step and after each.
+// --realism-frames: only until the meter has that many frames (a replay's span).
+sim::BoutResult play(sim::Bout& bout, sim::RealismMeter* meter, int frames) {
+  if (!meter) return bout.run();
+  meter->observe(bout);
+  while (!bout.finished() && (frames <= 0 || meter->frames() < frames)) {
+    bout.step();
+    meter->observe(bout);
+  }
+  return bout.result();
+}
 
 // Plays this shard's bouts (bout i with seed S + i); with --learn each starts from what the one
 // before learned, so `in.profiles` ends with the learned adjustments.
@@ -145,8 +162,16 @@ Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cf
     cfg.seed = a.seed + static_cast<std::uint64_t>(i);
     auto bout = sim::Bout::create(corner_sets(in.corners), in.profiles[0], in.profiles[1], in.tree, cfg);
     if (!bout) return Error::input(a.assets, 0, 0, bout.error().where.message);
-    const auto r = bout->run();
+    std::optional<sim::RealismMeter> meter;
+    if (a.realism) meter.emplace(sim::RealismMeter::for_bout(bout.value(), {in.corners[0]->id, in.corners[1]->id}));
+    const auto r = play(bout.value(), meter ? &*meter : nullptr, a.realism_frames);
     run.per.push_back(simreport::bout_json(i, cfg.seed, r, a.learn, a.motion));
+    if (meter) {
+      const auto data = meter->data();
+      run.per.back()["realism"] = simreport::realism_json(sim::realism_report(data));
+      if (run.realism) run.realism->merge(data);
+      else run.realism = data;
+    }
     // Statistics per performer where the asset has several (one performer: the records as before).
     if (in.asset.performers.size() > 1) simreport::tag_performers(run.per.back(), {in.corners[0]->id, in.corners[1]->id});
     if (a.learn)  // the next bout starts from what this one learned
@@ -172,6 +197,9 @@ json sim_report(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& i
                  {"footLocking", cfg.foot_locking}};
   json out = {{"config", config}, {"summary", simreport::summarize(run.per)}, {"perBout", run.per}};
   if (shard_n > 1) out["config"]["shard"] = a.shard;
+  if (a.realism) out["config"]["realism"] = true;
+  if (a.realism_frames > 0) out["config"]["realismFrames"] = a.realism_frames;
+  if (run.realism) out["summary"]["realism"] = simreport::realism_json(sim::realism_report(*run.realism));
   if (in.asset.performers.size() > 1) out["config"]["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
   return out;
 }
@@ -239,6 +267,9 @@ int run_sim(const SimArgs& a) {
   const json out = sim_report(a, cfg, in, run, shard_n);
   if (auto st = write_sim_outputs(a, out, in, run); !st) return report(st.error());
   if (!a.quiet) print_sim_summary(out["summary"], cfg, in, run);
+  if (!a.quiet && run.realism)
+    std::fputs(simreport::realism_table(sim::realism_report(*run.realism), "realism: " + std::to_string(run.done) + " bout" +
+                                                                               (run.done == 1 ? "" : "s")).c_str(), stdout);
   return kOk;
 }
 
@@ -264,7 +295,10 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
   cmd->add_flag("--motion", args->motion, "measure foot sliding, jitter and transition pops (docs/clean.md)");
   cmd->add_flag("--no-foot-lock", args->no_foot_lock, "turn the runtime foot locking off");
+  cmd->add_flag("--realism", args->realism, "measure how the bout reads as boxing: spacing, interpenetration, landed gloves, ropes, feet, pops, facing, CompuBox (docs/realism.md)");
   cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
+  cmd->add_option("--realism-frames", args->realism_frames, "with --realism: end each bout after this many frames (30 per second), "
+                  "the span `ringside bout --frames N --export` records, to compare with its replay");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input (a profile that fails lint, an asset without the required actions),\n"
               "2 bad usage, 3 I/O failure.\n"
