@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 namespace ringside::anim {
 
@@ -18,6 +19,15 @@ ActorPolicy ActorPolicy::from_vocabulary() {
 }
 
 namespace {
+
+const ClipEvent* first_impact(const Clip& c) {
+  for (const auto& e : c.events)
+    if (e.type == EventType::Impact) return &e;
+  return nullptr;
+}
+
+Float3 point(const Transform& t, Float3 p) { return t.translation + rotate(t.rotation, p); }
+bool finite(Float3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 bool contains(const std::vector<ActionId>& v, std::optional<ActionId> a) {
   return a && std::find(v.begin(), v.end(), *a) != v.end();
@@ -96,11 +106,14 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.cache_ = PoseCache(n);
   a.rot_decay_.resize(n);
   a.find_feet();
+  a.find_arms();
+  a.index_ik();
   a.find_static_frame_above_root();
   a.index_body_parts();
   auto player = ClipPlayer::create(a.set_.get(), playback_of(s, options.policy), a.choose(idle), options.interrupt_step_s, options.mirror);
   if (!player) return player.error();
   a.player_ = std::move(player).value();
+  a.measure_impacts();
   if (options.keep_previous_pose) {
     a.previous_.resize(n);
     const auto p = a.pose();
@@ -109,11 +122,9 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   return a;
 }
 
-// Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip,
-// and which nodes a lock's IK may override or affect.
+// Feet: the nodes clips plant (contact events with a duration), each with its ankle, knee and hip.
 void Actor::find_feet() {
   const AnimationSet& s = *set_;
-  const size_t n = s.skeleton.size();
   for (const auto& c : s.clips)
     for (const auto& e : c.events) {
       if (e.type != EventType::Contact || !(e.duration > 0) || e.node < 0 || foot_count_ >= 2) continue;
@@ -127,16 +138,88 @@ void Actor::find_feet() {
       f.hip = f.knee >= 0 ? s.skeleton.parents[f.knee] : -1;
       if (f.hip >= 0) feet_[foot_count_++] = f;
     }
-  if (foot_count_ == 0) return;
+}
+
+// Striking arms: the striking node of each clip's first impact (as this actor plays it) is the
+// hand, with a fist volume (or the body's fist node) on it or below it; its parent the forearm,
+// theirs the upper arm; the trunk that yaws is the body's chest when it lies above the arm, else
+// the node above the shoulder.
+void Actor::find_arms() {
+  const AnimationSet& s = *set_;
+  const auto& parents = s.skeleton.parents;
+  const auto at_or_below = [&](int k, int above) {
+    for (; k >= 0; k = parents[k])
+      if (k == above) return true;
+    return false;
+  };
+  arm_of_clip_.assign(s.clips.size(), -1);
+  for (size_t c = 0; c < s.clips.size(); ++c) {
+    const ClipEvent* e = first_impact(s.clips[c]);
+    if (!e || e->node < 0) continue;
+    const int hand = options_.mirror ? s.body.mirror[e->node] : e->node;
+    int found = -1;
+    for (int i = 0; i < arm_count_; ++i)
+      if (arms_[i].hand == hand) found = i;
+    if (found < 0 && arm_count_ < 2) {
+      Arm arm;
+      arm.hand = hand;
+      arm.fore = parents[hand];
+      arm.upper = arm.fore >= 0 ? parents[arm.fore] : -1;
+      arm.parent = arm.upper >= 0 ? parents[arm.upper] : -1;
+      if (arm.parent < 0) continue;
+      const int chest = s.body.node(BodyPart::Chest);
+      arm.trunk = chest >= 0 && chest != arm.upper && at_or_below(arm.upper, chest) ? chest
+                  : parents[arm.parent] >= 0                                        ? parents[arm.parent]
+                                                                                     : arm.parent;
+      for (const auto& v : s.body.volumes)
+        if ((v.part == BodyPart::LeftFist || v.part == BodyPart::RightFist) && v.node >= 0 && at_or_below(v.node, hand)) {
+          arm.fist_node = v.node, arm.fist_centre = (v.a + v.b) * 0.5f;
+          break;
+        }
+      for (BodyPart p : {BodyPart::LeftFist, BodyPart::RightFist})
+        if (arm.fist_node < 0 && s.body.node(p) >= 0 && at_or_below(s.body.node(p), hand)) arm.fist_node = s.body.node(p);
+      if (arm.fist_node < 0) continue;  // not a fist: nothing to aim
+      arms_[arm_count_] = arm;
+      found = arm_count_++;
+    }
+    arm_of_clip_[c] = static_cast<std::int8_t>(found);
+  }
+}
+
+// The nodes an IK may override (the locks' legs, the aim's trunk and arms) and those below them.
+void Actor::index_ik() {
+  if (foot_count_ == 0 && arm_count_ == 0) return;
+  const AnimationSet& s = *set_;
+  const size_t n = s.skeleton.size();
   ik_slot_.assign(n, -1);
   ik_node_.assign(n, 0);
   for (int i = 0; i < foot_count_; ++i)
     for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) ik_node_[k] = 1;
+  for (int i = 0; i < arm_count_; ++i)
+    for (int k : {arms_[i].trunk, arms_[i].upper, arms_[i].fore, arms_[i].hand}) ik_node_[k] = 1;
   ik_chain_.resize(n);
   ik_chain_node_.resize(n);
-  // Queries below a lock's hip see its IK; the others need not wait for it.
+  // Queries below a lock's hip or the aim's trunk see the IK; the others need not wait for it.
   ik_affected_.assign(n, 0);
   for (size_t k = 0; k < n; ++k) ik_affected_[k] = ik_node_[k] || (s.skeleton.parents[k] >= 0 && ik_affected_[s.skeleton.parents[k]]);
+}
+
+// Per clip where its fist lands unaimed (no transition: the clip as it starts afresh).
+void Actor::measure_impacts() {
+  const AnimationSet& s = *set_;
+  const ClipPlayer& player = player_;
+  impact_points_.assign(s.clips.size(), {});
+  for (size_t c = 0; c < s.clips.size(); ++c) {
+    if (arm_of_clip_[c] < 0) continue;
+    const Arm& arm = arms_[arm_of_clip_[c]];
+    const ClipEvent* e = first_impact(s.clips[c]);
+    const int clip = static_cast<int>(c);
+    Transform w;
+    for (int k = arm.fist_node; k >= 0; k = s.skeleton.parents[k]) w = player.local(clip, k, e->time) * w;
+    const Transform placed = motion_part(player.local(clip, s.root, 0));
+    const Float3 fist = point(inverse(placed), point(w, arm.fist_centre));
+    impact_points_[c] = ImpactPoint{arm.hand, e->time, e->target, fist, fist.y};
+  }
 }
 
 // Static nodes above the motion root (a `Root` at the origin above the hips): their rest frame.
@@ -181,14 +264,6 @@ void Actor::index_body_parts() {
 }
 
 int Actor::choose(int actionset) { return selector_.choose_from(actionset); }
-
-namespace {
-const ClipEvent* first_impact(const Clip& c) {
-  for (const auto& e : c.events)
-    if (e.type == EventType::Impact) return &e;
-  return nullptr;
-}
-}  // namespace
 
 float Actor::impact_time() const {
   const ClipEvent* e = first_impact(set_->clips[clip()]);
@@ -271,9 +346,7 @@ void Actor::evaluate_full() {
   resolve_ik();
   if (cache_.has_full()) return;
   blended_pose(time(), cache_.local);
-  if (!ik_slot_.empty())
-    for (int i = 0; i < foot_count_; ++i)
-      for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) apply_ik(k);
+  for (int i = 0; i < slotted_count_; ++i) apply_ik(slotted_[i]);
   cache_.mark_full();
 }
 
@@ -369,7 +442,8 @@ std::span<const Float4x4> Actor::model() {
 
 Transform Actor::evaluated_world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
-  assert(!ik_dirty_ || foot_count_ == 0 || !options_.foot_locking || !ik_affected_[node]);  // the locks' IK resolved
+  // The IK resolved (the locks', the aim's).
+  assert(!ik_dirty_ || ik_slot_.empty() || !ik_affected_[node] || (!options_.foot_locking && !aim_.active && slotted_count_ == 0));
   if (cache_.has_world(node)) return cache_.world[node];
   // The parent's, times the evaluated local: world()'s products in world()'s order, writing nothing.
   assert(cache_.has_local(node));
@@ -424,6 +498,23 @@ void Actor::start(int clip) {
   if (inertialize && h_old > 0) blended_pose(time - h_old, tmp_b_);
   std::copy(cache_.local.begin(), cache_.local.end(), from_.begin());
   if (inertialize && !(h_old > 0)) std::copy(from_.begin(), from_.end(), tmp_b_.begin());
+  // An aim ends with its clip; a punch cut short (or left inside its release) blends out from its
+  // aimed pose, the aim's change carried by the pose before it too (its velocity kept).
+  if (aim_.active) {
+    AimSolution aimed;
+    if (solve_aim(aimed)) {
+      const Arm& m = arms_[aim_.arm];
+      const int nodes[4] = {m.trunk, m.upper, m.fore, m.hand};
+      const Quat rotations[4] = {aimed.trunk, aimed.arm[0], aimed.arm[1], aimed.arm[2]};
+      for (int j = 0; j < 4; ++j) {
+        const Quat change = normalize(rotations[j] * conjugate(from_[nodes[j]].rotation));
+        from_[nodes[j]].rotation = rotations[j];
+        if (inertialize) tmp_b_[nodes[j]].rotation = normalize(change * tmp_b_[nodes[j]].rotation);
+      }
+    }
+    aim_ = {}, aim_report_ = {};
+    ik_dirty_ = true;
+  }
 
   // The root motion so far of the clip being left becomes part of the start of the next (the player).
   const Transform old_start = player_.start(clip);
@@ -541,21 +632,26 @@ void Actor::update_feet(float dt) {
 }
 
 void Actor::resolve_ik() {
-  if (!ik_dirty_ || in_ik_ || foot_count_ == 0 || !options_.foot_locking) return;
+  if (!ik_dirty_ || in_ik_ || ik_slot_.empty()) return;
   in_ik_ = true;
   ik_dirty_ = false;
   // The nodes the last solution overrode.
-  std::array<int, 6> changed{};
+  std::array<int, 2 * kIkSlots> changed{};
   int n_changed = 0;
-  for (int i = 0; i < foot_count_; ++i)
-    for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle})
-      if (ik_slot_[k] >= 0) changed[n_changed++] = k, ik_slot_[k] = -1;
+  for (int i = 0; i < slotted_count_; ++i) changed[n_changed++] = slotted_[i], ik_slot_[slotted_[i]] = -1;
+  slotted_count_ = 0;
+  const auto override_node = [&](int node, int slot, Quat local) {
+    ik_local_[slot] = local;
+    ik_slot_[node] = static_cast<std::int8_t>(slot);
+    slotted_[slotted_count_++] = node;
+    if (std::find(changed.begin(), changed.begin() + n_changed, node) == changed.begin() + n_changed) changed[n_changed++] = node;
+  };
   const auto world_of = [&](int depth, int node) {
     for (int d = 0; d < depth; ++d)
       if (ik_chain_node_[d] == node) return ik_chain_[d];
     return Transform{};
   };
-  for (int i = 0; i < foot_count_; ++i) {
+  for (int i = 0; i < foot_count_ && options_.foot_locking; ++i) {
     const FootLock& f = feet_[i];
     if (!f.lock.planted() && !f.lock.releasing()) continue;
     const int depth = unlocked_chain(f.ball);
@@ -565,12 +661,15 @@ void Actor::resolve_ik() {
     const Quat parent_rot = parent >= 0 ? world_of(depth, parent).rotation : player_.clip_start().rotation;
     std::array<Quat, 3> leg;
     if (!lock_leg(world_of(depth, f.hip), world_of(depth, f.knee), world_of(depth, f.ankle), parent_rot, ball, offset, leg)) continue;
-    std::copy(leg.begin(), leg.end(), ik_local_.begin() + i * 3);
     const int nodes[3] = {f.hip, f.knee, f.ankle};
-    for (int j = 0; j < 3; ++j) {
-      ik_slot_[nodes[j]] = static_cast<std::int8_t>(i * 3 + j);
-      if (std::find(changed.begin(), changed.begin() + n_changed, nodes[j]) == changed.begin() + n_changed) changed[n_changed++] = nodes[j];
-    }
+    for (int j = 0; j < 3; ++j) override_node(nodes[j], i * 3 + j, leg[j]);
+  }
+  AimSolution aimed;
+  if (aim_.active && solve_aim(aimed)) {
+    const Arm& m = arms_[aim_.arm];
+    override_node(m.trunk, kAimSlot, aimed.trunk);
+    const int arm_nodes[3] = {m.upper, m.fore, m.hand};
+    for (int j = 0; j < 3; ++j) override_node(arm_nodes[j], kAimSlot + 1 + j, aimed.arm[j]);
   }
   // The step's cached locals of every node whose override changed, brought up to date; the world
   // transforms below them follow.
@@ -582,6 +681,123 @@ void Actor::resolve_ik() {
   }
   if (n_changed > 0) cache_.invalidate_world();
   in_ik_ = false;
+}
+
+// --- aiming ---------------------------------------------------------------------------------
+
+Transform Actor::sampled_in_start(int node, float t) {
+  Transform w;
+  for (int k = node; k >= 0; k = set_->skeleton.parents[k]) w = blend(k, clip_local(clip(), k, t), t) * w;
+  return w;
+}
+
+Float3 Actor::fist_in_start(int arm, float t) {
+  const Arm& m = arms_[arm];
+  return point(sampled_in_start(m.fist_node, t), m.fist_centre);
+}
+
+Float3 Actor::unlocked_fist(int arm, int depth) {
+  const Arm& m = arms_[arm];
+  // Between the hand and the fist's node no IK applies: their locals as the clip has them.
+  Transform below;
+  for (int k = m.fist_node; k != m.hand; k = set_->skeleton.parents[k]) below = unlocked_local(k) * below;
+  Transform hand;
+  for (int d = 0; d < depth; ++d)
+    if (ik_chain_node_[d] == m.hand) hand = ik_chain_[d];
+  return point(hand * below, m.fist_centre);
+}
+
+std::optional<Float3> Actor::unaimed_impact() {
+  const int arm = arm_of_clip_[clip()];
+  if (arm < 0) return std::nullopt;
+  return point(player_.clip_start(), fist_in_start(arm, impact_time()));
+}
+
+std::optional<Float3> Actor::striking_fist() {
+  const int arm = arm_of_clip_[clip()];
+  if (arm < 0) return std::nullopt;
+  return point(world(arms_[arm].fist_node), arms_[arm].fist_centre);
+}
+
+float Actor::aim_weight() const {
+  return aim_.active ? anim::aim_weight(time(), aim_.from, aim_.impact, aim_.hold_s, aim_.release_s) : 0.0f;
+}
+
+Status Actor::aim(Float3 target, const AimOptions& o) {
+  if (auto st = o.validate(); !st) return st;
+  if (!finite(target)) return invalid("aim: the target is not finite");
+  const Clip& c = set_->clips[clip()];
+  const int arm = arm_of_clip_[clip()];
+  if (arm < 0) return invalid("aim: clip '" + c.name + "' has no impact thrown with a fist");
+  const float impact = impact_time();
+  if (!aim_.active) {
+    if (time() >= impact) return invalid("aim: clip '" + c.name + "' is past its impact");
+    const Arm& m = arms_[arm];
+    Aim a;
+    a.active = true;
+    a.arm = arm;
+    a.from = time();
+    a.impact = impact;
+    a.fist = fist_in_start(arm, impact);
+    a.pivot = sampled_in_start(m.trunk, impact).translation;
+    a.upper = sampled_in_start(m.upper, impact).translation;
+    a.hand = sampled_in_start(m.hand, impact).translation;
+    a.upper_length = length(sampled_in_start(m.fore, impact).translation - a.upper);
+    a.fore_length = length(a.hand - sampled_in_start(m.fore, impact).translation);
+    aim_ = a;
+  }
+  aim_.target = target;
+  aim_.hold_s = o.hold_s, aim_.release_s = o.release_s;
+  fit_release(impact, c.duration, aim_.hold_s, aim_.release_s);
+  aim_.trunk_share = o.trunk_share, aim_.max_trunk_yaw = o.max_trunk_yaw;
+  update_aim_report();
+  ik_dirty_ = true;
+  return {};
+}
+
+void Actor::clear_aim() {
+  aim_ = {}, aim_report_ = {};
+  ik_dirty_ = true;
+}
+
+void Actor::update_aim_report() {
+  const Transform& start = player_.clip_start();
+  const Float3 fist = point(start, aim_.fist), pivot = point(start, aim_.pivot);
+  const float yaw = trunk_yaw(pivot, fist, aim_.target, aim_.trunk_share, aim_.max_trunk_yaw);
+  // The reach at the impact, after the trunk's turn: the hand must go where the fist's offset from
+  // it (turned with the trunk) puts the fist on the target.
+  const Quat turn = yaw_rotation(yaw);
+  const Float3 upper = pivot + rotate(turn, point(start, aim_.upper) - pivot);
+  const Float3 hand_to_fist = rotate(turn, rotate(start.rotation, aim_.fist - aim_.hand));
+  aim_report_ = AimReport{true, aim_.target, fist, yaw,
+                          beyond_reach(upper, aim_.upper_length, aim_.fore_length, aim_.target - hand_to_fist)};
+}
+
+bool Actor::solve_aim(AimSolution& out) {
+  const float w = aim_weight();
+  if (!(w > 0)) return false;
+  const Arm& m = arms_[aim_.arm];
+  const int depth = unlocked_chain(m.hand);
+  const auto world_of = [&](int node) {
+    for (int d = 0; d < depth; ++d)
+      if (ik_chain_node_[d] == node) return ik_chain_[d];
+    return Transform{};
+  };
+  const Transform& start = player_.clip_start();
+  ArmFrame f;
+  f.trunk = world_of(m.trunk);
+  const int above_trunk = set_->skeleton.parents[m.trunk];
+  f.trunk_parent_rotation = above_trunk >= 0 ? world_of(above_trunk).rotation : start.rotation;
+  f.arm_parent = world_of(m.parent);
+  f.upper = world_of(m.upper);
+  f.fore = world_of(m.fore);
+  f.hand = world_of(m.hand);
+  f.fist = unlocked_fist(aim_.arm, depth);
+  // The correction from where the fist lands unaimed, with the placement as it is now (a
+  // correction of the boxer's place keeps the fist on the target).
+  const Float3 fist_at_impact = point(start, aim_.fist);
+  const float yaw = trunk_yaw(point(start, aim_.pivot), fist_at_impact, aim_.target, aim_.trunk_share, aim_.max_trunk_yaw);
+  return aim_arm(f, aim_.target - fist_at_impact, yaw, w, out);
 }
 
 }  // namespace ringside::anim

@@ -34,20 +34,26 @@ Float3 FootLockState::correction(Float3 ball, float release_s) const {
   return release_offset_ * (1 - u * u * (3 - 2 * u));
 }
 
+bool solve_limb(const Transform& upper, const Transform& middle, const Transform& end, Quat parent_rotation,
+                Float3 end_target, Float3 pole, std::array<Quat, 3>& local, bool* reached) {
+  TwoBoneSolution sol;
+  if (!solve_two_bone(upper.translation, middle.translation, end.translation, end_target, pole, sol)) return false;
+  const Quat upper_w = normalize(sol.hip * upper.rotation);
+  const Quat middle_w = normalize(sol.knee * sol.hip * middle.rotation);
+  local[0] = normalize(conjugate(parent_rotation) * upper_w);
+  local[1] = normalize(conjugate(upper_w) * middle_w);
+  local[2] = normalize(conjugate(middle_w) * end.rotation);
+  if (reached) *reached = sol.reached;
+  return true;
+}
+
 bool lock_leg(const Transform& hip, const Transform& knee, const Transform& ankle, Quat parent_rotation, Float3 ball,
               Float3 offset, std::array<Quat, 3>& local) {
   if (length(offset) < 1e-6f) return false;
-  TwoBoneSolution sol;
   const Float3 pole = knee_pole(hip.translation, knee.translation, ankle.translation, ball);
   // Out of reach, the leg straightens towards the anchor, which holds: the foot comes back to it
   // when the body does.
-  if (!solve_two_bone(hip.translation, knee.translation, ankle.translation, ankle.translation + offset, pole, sol)) return false;
-  const Quat hip_w = normalize(sol.hip * hip.rotation);
-  const Quat knee_w = normalize(sol.knee * sol.hip * knee.rotation);
-  local[0] = normalize(conjugate(parent_rotation) * hip_w);
-  local[1] = normalize(conjugate(hip_w) * knee_w);
-  local[2] = normalize(conjugate(knee_w) * ankle.rotation);
-  return true;
+  return solve_limb(hip, knee, ankle, parent_rotation, ankle.translation + offset, pole, local);
 }
 
 }  // namespace ringside::anim

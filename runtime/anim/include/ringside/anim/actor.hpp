@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "ringside/anim/action_selector.hpp"
+#include "ringside/anim/aim_job.hpp"
 #include "ringside/anim/animation_set.hpp"
 #include "ringside/anim/body.hpp"
 #include "ringside/anim/clip.hpp"
@@ -85,6 +86,27 @@ struct Placement {
   float x = 0, z = 0, yaw = 0;
 };
 
+// Where a clip's punch lands unaimed, for choosing a clip by its target (Actor::impact_points()):
+// the striking fist's centre at the clip's first impact, in the frame of the placement the clip
+// starts from (+Z ahead, +X to the boxer's left, +Y up from the canvas), as this actor plays it
+// (mirrored for a mirrored actor).
+struct ImpactPoint {
+  int node = -1;    // the striking node (-1: the clip has no impact, or no arm to strike with)
+  float time = -1;  // clip time of the impact, seconds
+  HitTarget target = HitTarget::None;
+  Float3 fist;      // relative to the start placement
+  float height = 0; // of the fist above the canvas, m (fist.y)
+};
+
+// What the current aim does (Actor::aim_report()).
+struct AimReport {
+  bool active = false;
+  Float3 target;          // world
+  Float3 unaimed_impact;  // where the fist would have been at the impact, world
+  float trunk_yaw = 0;    // radians at full weight
+  float beyond_reach_m = 0;  // how far the target lies beyond the arm's reach (0: reachable)
+};
+
 class Actor final : private ClipPlayer::Switcher {
  public:
   static constexpr int kMaxEvents = ClipPlayer::kMaxEvents;
@@ -136,6 +158,31 @@ class Actor final : private ClipPlayer::Switcher {
   float impact_time() const;
   int striking_node() const;
 
+  // Aiming (docs/runtime.md, "Aiming"): the current clip's punch bent so that its striking fist
+  // (the centre of the body's fist volume on that arm) is at `target_world` at the impact: the
+  // arm's two-bone IK and a share of the azimuth as trunk yaw, weighted 0 when aim() is first called
+  // in the clip, 1 at the impact, held and released per `o`. The correction is the offset between
+  // the unaimed fist at the impact and the target, added by that weight to the fist's unaimed path
+  // at every step, so the punch's own trajectory is kept and only bent. Calling it again in the same
+  // clip moves the target (and takes the new options) without restarting the weight. A target
+  // beyond reach straightens the arm towards it (aim_report().beyond_reach_m says by how much).
+  // The aim ends with the clip (an interrupted punch blends out from its aimed pose) or with
+  // clear_aim(). Errors, changing nothing: a clip without an impact, a non-finite target, invalid
+  // options, the impact passed before any aim.
+  Status aim(Float3 target_world, const AimOptions& o = {});
+  void clear_aim();
+  bool aiming() const { return aim_.active; }
+  float aim_weight() const;  // at the current clip time (0 without an aim)
+  const AimReport& aim_report() const { return aim_report_; }
+  // Where the current clip's striking fist will be at its impact without an aim, world (the
+  // transition into the clip and the current placement included); none without an impact.
+  std::optional<Float3> unaimed_impact();
+  // Per clip (clip index): where its punch lands unaimed, measured once in create().
+  const std::vector<ImpactPoint>& impact_points() const { return impact_points_; }
+  // The current clip's striking fist centre now, world, aim included (evaluates its chain); the
+  // current clip without a striking arm: none.
+  std::optional<Float3> striking_fist();
+
   // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
   // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.
   Placement placement() const;
@@ -177,6 +224,9 @@ class Actor final : private ClipPlayer::Switcher {
   // create()'s steps over the validated set: the planted feet and their IK nodes, the static
   // frame above the motion root, the body parts' chains and tracks.
   void find_feet();
+  void find_arms();    // the striking arms: hand, forearm, upper arm, trunk node, fist volume
+  void index_ik();     // the nodes an IK may override and the nodes below them
+  void measure_impacts();
   void find_static_frame_above_root();
   void index_body_parts();
   // ClipPlayer::Switcher: the idle action's clip, and a switch with its transition.
@@ -196,6 +246,11 @@ class Actor final : private ClipPlayer::Switcher {
   Float3 planted_shift(int clip);    // how far to move clip's start so its planted feet meet the locks
   void update_feet(float dt);        // after a step: engage and release locks
   void resolve_ik();                 // the locks' IK for this step, before any evaluation uses locals
+  Transform sampled_in_start(int node, float t);  // a node of the current clip at t (blended), in the clip-start frame
+  Float3 fist_in_start(int arm, float t);
+  Float3 unlocked_fist(int arm, int depth);      // the fist's point from the unlocked chain up from its hand
+  void update_aim_report();
+  bool solve_aim(AimSolution& out);              // the aim at the current time from the unaimed pose
   void apply_ik(int node) {
     if (!ik_slot_.empty() && ik_slot_[node] >= 0) cache_.local[node].rotation = ik_local_[ik_slot_[node]];
   }
@@ -246,7 +301,35 @@ class Actor final : private ClipPlayer::Switcher {
   std::array<bool, kBodyPartCount + 1> part_has_ik_{};
   Transform unlocked_local(int k);            // node k's local transform without the locks
   int unlocked_chain(int node);               // world transforms up to `node` into ik_chain_ (depth)
-  std::array<Quat, 6> ik_local_;
+  // Aim: per striking arm its nodes (hand = the striking node), the trunk node that yaws, and the
+  // fist's centre in the hand's frame; per clip the arm its first impact strikes with (-1: none).
+  struct Arm {
+    int hand = -1, fore = -1, upper = -1, parent = -1, trunk = -1, fist_node = -1;
+    Float3 fist_centre;  // in fist_node's frame
+  };
+  std::array<Arm, 2> arms_;
+  int arm_count_ = 0;
+  std::vector<std::int8_t> arm_of_clip_;
+  int last_arm_ = 0;
+  std::vector<ImpactPoint> impact_points_;
+  struct Aim {
+    bool active = false;
+    int arm = -1;
+    float from = 0, impact = 0, hold_s = 0, release_s = 0;
+    Float3 target;
+    // The unaimed clip at the impact, in the clip-start frame: the fist, the trunk's joint (the
+    // yaw's pivot), the upper arm's and hand's joints and the arm's bone lengths (the reach).
+    Float3 fist, pivot, upper, hand;
+    float upper_length = 0, fore_length = 0;
+    float trunk_share = 0, max_trunk_yaw = 0;
+  };
+  Aim aim_;
+  AimReport aim_report_;
+  // IK slots: the feet's hip, knee, ankle (foot * 3 + j), then the aim's trunk, upper arm, forearm, hand.
+  static constexpr int kAimSlot = 6, kIkSlots = 10;
+  std::array<int, kIkSlots> slotted_{};  // the nodes the last solution overrode
+  int slotted_count_ = 0;
+  std::array<Quat, kIkSlots> ik_local_;
 };
 
 }  // namespace ringside::anim

@@ -39,6 +39,14 @@ class FootLockState {
   float release_t_ = -1;   // seconds since the contact ended (< 0: not releasing)
 };
 
+// The two-bone IK of a limb as local rotations (legs here, arms in aim_job.hpp): from the world
+// transforms of the limb's three nodes (hip-knee-ankle, shoulder-elbow-wrist), the world rotation
+// of the first one's parent, where the third should be and the pole its middle joint bends towards,
+// the three nodes' local rotations; the third keeps its world rotation. `reached`: the target was
+// within reach (else the limb straightens towards it). False, `local` untouched, on degenerate input.
+bool solve_limb(const Transform& upper, const Transform& middle, const Transform& end, Quat parent_rotation,
+                Float3 end_target, Float3 pole, std::array<Quat, 3>& local, bool* reached = nullptr);
+
 // The IK that moves a leg's ball by `offset` (the lock's correction): from the unlocked world
 // transforms of hip, knee and ankle, the world rotation of the hip's parent and the unlocked ball,
 // the local rotations of hip, knee and ankle (in that order). False, `local` untouched, when the
