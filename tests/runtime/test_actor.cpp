@@ -1,7 +1,7 @@
 // The Actor as a simulation drives it, on the project's mini bout asset (tests/data/bout): creation
 // validates once, placement can be set and corrected without a pop, body-part queries equal the full
 // model pose, reactions interrupt, the queue reports, events carry their target, mirroring reflects
-// the motion exactly, inertialization ends at rest, and step() never allocates.
+// the motion exactly, inertialization ends at rest, and step() (aim() included) never allocates.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -422,12 +422,15 @@ TEST(Actor, StepsNeverAllocate) {
   const ActionId actions[] = {ActionId::Jab, ActionId::StepForward, ActionId::TurnLeftLarge, ActionId::Cross, ActionId::Block, ActionId::StepRight};
   g_allocations = 0;
   g_counting = true;
-  long steps = 0;
+  long steps = 0, aimed = 0;
   for (int i = 0; i < 10000; ++i) {
     for (Actor* x : {&a, &b}) {
       if (x->idle()) (void)x->perform(actions[i % 6]);
       else if (i % 97 == 0) (void)x->perform(ActionId::StepBack);
       if (i % 1500 == 0) (void)x->interrupt(ActionId::HitReaction);
+      // Aimed punches too: the opponent's head moves a little every step.
+      if (x->impact_time() > x->time()) (void)x->aim({0.1f + 1e-4f * (i % 50), 1.4f, 0.6f});
+      aimed += x->aiming();
       x->step(0.01f);
       x->correct(1e-4f, 0);
       (void)x->world(BodyPart::RightFist);
@@ -437,4 +440,5 @@ TEST(Actor, StepsNeverAllocate) {
   }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0) << "over " << steps << " steps";
+  EXPECT_GT(aimed, 1000) << "aimed steps";
 }
