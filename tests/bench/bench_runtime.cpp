@@ -1,10 +1,12 @@
 // The runtime's hot paths on real data: whole-skeleton pose sampling plus local-to-model for the
 // 21-joint Boxing_Toes take (the full take at full rate, as ozz-animation is measured on it:
 // sequential 100 Hz playback, and random seeks), the same for the bout's simplified clips, CPU
-// skinning of the finest LOD, and the Actionset choice. Run: build/bin/ringside_bench_runtime
+// skinning of the finest LOD, the Actionset choice, and an aimed punch's step. Run: build/bin/ringside_bench_runtime
 // (docs/runtime.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 
@@ -153,6 +155,33 @@ void BM_ActorStep(benchmark::State& state) {
   state.SetLabel(labels[query]);
 }
 BENCHMARK(BM_ActorStep)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}});
+
+// Punches thrown back to back at 100 Hz, each step followed by the striking fist's world position
+// (a hit test's striker): arg 0 unaimed, 1 aimed at a target that moves every step (aim() called
+// every step before the impact, as a bout tracking its opponent's head would), so the ratio is the
+// aim's cost: its arm IK and trunk yaw, and the re-evaluation of the chain it bends.
+void BM_ActorAimedStep(benchmark::State& state) {
+  Actor actor = Actor::create(bout().performers[0].animation).value();
+  const ActionId punches[] = {ActionId::Jab, ActionId::Cross, ActionId::Hook, ActionId::Uppercut};
+  const bool aimed = state.range(0) != 0;
+  int i = 0, step = 0;
+  long aimed_steps = 0;
+  for (auto _ : state) {
+    if (actor.idle() || actor.impact_time() < 0) (void)actor.perform(punches[i++ % 4], QueueMode::Replace);
+    if (aimed && actor.impact_time() > actor.time()) {
+      const Placement p = actor.placement();
+      const Float3 head{0.08f * std::sin(0.05f * step), 1.45f, 0.55f};  // ahead of him, swaying
+      (void)actor.aim(Float3{p.x, 0, p.z} + rotate(yaw_rotation(p.yaw), head));
+    }
+    actor.step(0.01f);
+    aimed_steps += actor.aiming();
+    ++step;
+    benchmark::DoNotOptimize(actor.striking_fist());
+  }
+  state.counters["aimed_share"] = benchmark::Counter(static_cast<double>(aimed_steps) / std::max(step, 1));
+  state.SetLabel(aimed ? "step + aim + striking fist" : "step + striking fist");
+}
+BENCHMARK(BM_ActorAimedStep)->Arg(0)->Arg(1);
 
 // One bout of three 3-minute rounds at 100 Hz (two default boxers, the reconstructed tree, seeded):
 // arg 0 as a headless bout queries (perception at decisions, hit tests in impact windows), arg 1
