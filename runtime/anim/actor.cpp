@@ -201,7 +201,10 @@ void Actor::index_ik() {
   ik_chain_node_.resize(n);
   // Queries below a lock's hip or the aim's trunk see the IK; the others need not wait for it.
   ik_affected_.assign(n, 0);
-  for (size_t k = 0; k < n; ++k) ik_affected_[k] = ik_node_[k] || (s.skeleton.parents[k] >= 0 && ik_affected_[s.skeleton.parents[k]]);
+  for (int i = 0; i < foot_count_; ++i) ik_affected_[feet_[i].hip] |= kByFeet;
+  for (int i = 0; i < arm_count_; ++i) ik_affected_[arms_[i].trunk] |= kByAim;
+  for (size_t k = 0; k < n; ++k)
+    if (s.skeleton.parents[k] >= 0) ik_affected_[k] |= ik_affected_[s.skeleton.parents[k]];
 }
 
 // Per clip where its fist lands unaimed (no transition: the clip as it starts afresh).
@@ -442,8 +445,9 @@ std::span<const Float4x4> Actor::model() {
 
 Transform Actor::evaluated_world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
-  // The IK resolved (the locks', the aim's).
-  assert(!ik_dirty_ || ik_slot_.empty() || !ik_affected_[node] || (!options_.foot_locking && !aim_.active && slotted_count_ == 0));
+  // The IK that moves this node resolved (the locks', the aim's).
+  assert(!ik_dirty_ || ik_slot_.empty() ||
+         !(((ik_affected_[node] & kByFeet) && options_.foot_locking) || ((ik_affected_[node] & kByAim) && (aim_.active || aim_slotted_))));
   if (cache_.has_world(node)) return cache_.world[node];
   // The parent's, times the evaluated local: world()'s products in world()'s order, writing nothing.
   assert(cache_.has_local(node));
@@ -665,7 +669,8 @@ void Actor::resolve_ik() {
     for (int j = 0; j < 3; ++j) override_node(nodes[j], i * 3 + j, leg[j]);
   }
   AimSolution aimed;
-  if (aim_.active && solve_aim(aimed)) {
+  aim_slotted_ = aim_.active && solve_aim(aimed);
+  if (aim_slotted_) {
     const Arm& m = arms_[aim_.arm];
     override_node(m.trunk, kAimSlot, aimed.trunk);
     const int arm_nodes[3] = {m.upper, m.fore, m.hand};

@@ -297,7 +297,8 @@ class Actor final : private ClipPlayer::Switcher {
   std::vector<std::uint8_t> ik_node_;         // per node: a hip, knee or ankle a lock may override
   std::vector<Transform> ik_chain_;           // scratch: world transforms up a foot's chain
   std::vector<int> ik_chain_node_;
-  std::vector<std::uint8_t> ik_affected_;     // per node: a lock's hip, knee, ankle or below
+  std::vector<std::uint8_t> ik_affected_;     // per node: below a lock's hip (kByFeet), the aim's trunk (kByAim)
+  static constexpr std::uint8_t kByFeet = 1, kByAim = 2;
   std::array<bool, kBodyPartCount + 1> part_has_ik_{};
   Transform unlocked_local(int k);            // node k's local transform without the locks
   int unlocked_chain(int node);               // world transforms up to `node` into ik_chain_ (depth)
@@ -329,6 +330,7 @@ class Actor final : private ClipPlayer::Switcher {
   static constexpr int kAimSlot = 6, kIkSlots = 10;
   std::array<int, kIkSlots> slotted_{};  // the nodes the last solution overrode
   int slotted_count_ = 0;
+  bool aim_slotted_ = false;  // the last solution overrode the aim's nodes
   std::array<Quat, kIkSlots> ik_local_;
 };
 
