@@ -311,7 +311,6 @@ class Actor final : private ClipPlayer::Switcher {
   std::array<Arm, 2> arms_;
   int arm_count_ = 0;
   std::vector<std::int8_t> arm_of_clip_;
-  int last_arm_ = 0;
   std::vector<ImpactPoint> impact_points_;
   struct Aim {
     bool active = false;
