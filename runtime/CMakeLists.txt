@@ -69,7 +69,7 @@ if(RINGSIDE_BUILD_VIEWER)
   find_package(glfw3 CONFIG REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui.a holds the GLFW and OpenGL3 backends
-  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/headless_egl.cpp viewer/keyboard.cpp viewer/window.cpp)
+  add_library(ringside_viewer STATIC viewer/renderer.cpp viewer/broadcast_camera.cpp viewer/headless_egl.cpp viewer/keyboard.cpp viewer/window.cpp)
   ringside_layer_headers(ringside_viewer viewer)
   target_link_libraries(ringside_viewer PUBLIC ringside::sim ringside::skin ringside::assets
                         PRIVATE OpenGL::OpenGL OpenGL::EGL glfw PkgConfig::IMGUI)

@@ -94,7 +94,7 @@ endif()
 
 # The viewer headless on Mesa (EGL surfaceless): real frames, looked at by the tests.
 if(TARGET ringside_viewer)
-  add_executable(ringside_viewer_tests viewer/test_viewer.cpp)
+  add_executable(ringside_viewer_tests viewer/test_viewer.cpp viewer/test_camera.cpp)
   target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."

@@ -179,19 +179,6 @@ struct Renderer::Impl {
   std::vector<float> cpu_positions, cpu_normals;
 };
 
-Camera Camera::follow(Float3 a, Float3 b, float aspect) {
-  Camera c;
-  const Float3 mid{(a.x + b.x) / 2, 0, (a.z + b.z) / 2};
-  Float3 d{b.x - a.x, 0, b.z - a.z};
-  const float sep = std::max(length(d), 0.3f);
-  d = d * (1 / sep);
-  const Float3 side{-d.z, 0, d.x};
-  const float back = std::max(3.2f, (1.4f * sep + 2.4f) / std::min(aspect, 1.6f) * 1.4f);
-  c.eye = {mid.x + side.x * back, 1.9f, mid.z + side.z * back};
-  c.target = {mid.x, 1.0f, mid.z};
-  return c;
-}
-
 std::array<float, 16> Camera::view_projection(float aspect) const {
   Float3 f = target - eye;
   f = f * (1 / length(f));

@@ -6,6 +6,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/skin/skinning.hpp"
+#include "ringside/viewer/broadcast_camera.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 #include "../runtime/runtime_checks.hpp"
@@ -37,13 +38,15 @@ struct Scene {
     for (auto& c : looks[0].colours) c = {0, 1, 0, 1};
     for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   }
-  viewer::Camera camera() const {
-    return viewer::Camera::follow(bout->boxer(0).evaluated_position(), bout->boxer(1).evaluated_position(), float(width) / height);
-  }
-  std::vector<std::uint8_t> frame() {
+  viewer::BroadcastCamera broadcast;
+  viewer::Camera view;  // the camera of the last frame
+  viewer::Camera camera() const { return view; }
+  // The camera moves on by `camera_dt` (0: the same state draws again from the same camera).
+  std::vector<std::uint8_t> frame(float camera_dt = 1.0f / 30) {
     bout->evaluate_for_drawing();
+    view = broadcast.update(*bout, camera_dt, float(width) / height);
     ctx->bind();
-    renderer->draw(*bout, looks, camera(), width, height);
+    renderer->draw(*bout, looks, view, width, height);
     return ctx->read_rgba();
   }
   // Pixel of a world point (x right, y down), by the camera's matrix.
@@ -120,7 +123,7 @@ TEST(Viewer, TheSameBoutRendersTheSameFramesAtFullSize) {
     const auto frame = a.frame();
     ASSERT_EQ(frame.size(), static_cast<size_t>(kWidth) * kHeight * 4);
     EXPECT_TRUE(frame == b.frame()) << "frame " << f << " (after " << (f + 1) * kStepsBetween << " steps) differs between the two viewers";
-    EXPECT_TRUE(frame == a.frame()) << "frame " << f << " differs when drawn again";
+    EXPECT_TRUE(frame == a.frame(0)) << "frame " << f << " differs when drawn again";
     EXPECT_FALSE(frame == previous) << "frame " << f << " is the same picture as the one before";
     previous = frame;
   }
@@ -132,7 +135,7 @@ TEST(Viewer, TheCpuSkinnedFrameLooksLikeTheGpuSkinnedOne) {
   for (int i = 0; i < 40; ++i) s.bout->step();
   const auto gpu = s.frame();
   s.renderer->set_cpu_skinning(true);
-  const auto cpu = s.frame();
+  const auto cpu = s.frame(0);
   s.renderer->set_cpu_skinning(false);
   size_t differ = 0, boxer = 0;
   for (size_t i = 0; i < gpu.size(); i += 4) {

@@ -8,6 +8,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/skin/skinning.hpp"
+#include "ringside/viewer/broadcast_camera.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 
@@ -49,7 +50,7 @@ TEST(ViewerPerformers, EachCornerIsDrawnWithHisPerformersMesh) {
   for (auto& c : looks[1].colours) c = {0, 0, 1, 1};
   for (int i = 0; i < 50; ++i) bout->step();
   bout->evaluate_for_drawing();
-  const auto cam = viewer::Camera::follow(bout->boxer(0).evaluated_position(), bout->boxer(1).evaluated_position(), float(W) / H);
+  const auto cam = viewer::BroadcastCamera().update(bout.value(), 1.0f / 30, float(W) / H);
   (*ctx)->bind();
   (*renderer)->draw(bout.value(), looks, cam, W, H);
   const auto px = (*ctx)->read_rgba();

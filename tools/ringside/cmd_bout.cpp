@@ -22,6 +22,7 @@
 #include "ringside/annotations/xml.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/simreport/profiles.hpp"
+#include "ringside/viewer/broadcast_camera.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 #include "ringside/viewer/window.hpp"
@@ -31,7 +32,7 @@ namespace ringside::cli {
 namespace {
 
 struct BoutArgs {
-  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), out, size = "640x360", video, export_path;
+  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), out, size = "1280x720", video, export_path;
   std::array<std::string, 2> performers;  // --red-performer, --blue-performer
   int frames = 60;
   std::uint64_t seed = 1;
@@ -102,6 +103,9 @@ Status render_frames(const BoutArgs& a, sim::Bout& bout, const Corners& corners,
   if (ec) return Error::io(out, "cannot create the folder: " + ec.message());
   double frame_time = 0;
   replay.looks = looks;
+  viewer::BroadcastCameraOptions camera_options;
+  camera_options.ring_half_size = ring_half;
+  viewer::BroadcastCamera camera(camera_options);
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   for (int f = 0; f < a.frames; ++f) {
     while (bout.clock() < frame_time && !bout.finished()) bout.step();
@@ -112,7 +116,7 @@ Status render_frames(const BoutArgs& a, sim::Bout& bout, const Corners& corners,
         const auto pose = bout.boxer(c).actor().pose();
         replay.poses[c].emplace_back(pose.begin(), pose.end());
       }
-    const auto cam = viewer::Camera::follow(bout.boxer(0).position(), bout.boxer(1).position(), float(w) / float(h));
+    const auto cam = camera.update(bout, 1.0f / 30, float(w) / float(h));
     const auto t0 = std::chrono::steady_clock::now();
     (*ctx)->bind();
     (*renderer)->draw(bout, looks, cam, w, h);

@@ -1,7 +1,7 @@
 // The bout viewer's renderer (OpenGL 3.3 core): the ring (canvas, corner posts, three ropes), both
 // boxers each from his performer's skinned mesh with his own look, linear blend skinning on the GPU in
 // the vertex shader from the runtime's joint palette, a key light with contact shadows under the
-// boxers, and a camera that follows the bout. The only layer that links OpenGL; it needs a current
+// boxers, seen through a Camera (a plain view; broadcast_camera.hpp moves one through the bout). The only layer that links OpenGL; it needs a current
 // GL context (a window, or the headless EGL context of headless.hpp).
 #pragma once
 
@@ -16,11 +16,10 @@
 
 namespace ringside::viewer {
 
+// A view: eye, look-at point and lens.
 struct Camera {
   anim::Float3 eye{0, 2.2f, -5.5f}, target{0, 1.0f, 0};
   float fov_y_deg = 45, near_m = 0.1f, far_m = 60;
-  // Looks at the two boxers from the side, far enough to keep both in view.
-  static Camera follow(anim::Float3 a, anim::Float3 b, float aspect);
   std::array<float, 16> view_projection(float aspect) const;  // column-major
 };
 

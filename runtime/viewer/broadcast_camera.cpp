@@ -1,0 +1,229 @@
+#include "ringside/viewer/broadcast_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ringside::viewer {
+
+using anim::Float3;
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+constexpr float kDeg = kPi / 180;
+
+float wrap(float a) { return std::remainder(a, 2 * kPi); }
+
+Float3 heading_dir(float heading) { return {std::sin(heading), 0, std::cos(heading)}; }
+
+// A critically damped spring: x follows goal with no overshoot, deterministic for a given dt.
+void damp(float& x, float& v, float goal, float omega, float dt) {
+  v += (omega * omega * (goal - x) - 2 * omega * v) * dt;
+  x += v * dt;
+}
+
+// Distance from `p` (inside the square of half size `half`) along `dir` (horizontal) to its edge.
+float exit_distance(Float3 p, Float3 dir, float half) {
+  float t = 1e9f;
+  if (dir.x > 1e-6f) t = std::min(t, (half - p.x) / dir.x);
+  if (dir.x < -1e-6f) t = std::min(t, (-half - p.x) / dir.x);
+  if (dir.z > 1e-6f) t = std::min(t, (half - p.z) / dir.z);
+  if (dir.z < -1e-6f) t = std::min(t, (-half - p.z) / dir.z);
+  return std::max(t, 0.0f);
+}
+
+// Where the segment from `eye` (outside the square) to `p` (inside) enters the square: the fraction
+// along it.
+float entry_fraction(Float3 eye, Float3 p, float half) {
+  float t = 0;
+  for (int axis = 0; axis < 2; ++axis) {
+    const float e = axis == 0 ? eye.x : eye.z, q = axis == 0 ? p.x : p.z;
+    if (e > half) t = std::max(t, (half - e) / (q - e));
+    else if (e < -half) t = std::max(t, (-half - e) / (q - e));
+  }
+  return t;
+}
+
+// The points of a boxer the frame must hold: a cylinder around his root, and his body parts (the
+// head's top above the head joint) where they reach beyond it.
+template <typename F>
+void for_each_framed_point(const CameraSubject& s, const BroadcastCameraOptions& o, F&& f) {
+  for (int k = 0; k < 8; ++k) {
+    const float a = 2 * kPi * static_cast<float>(k) / 8;
+    const Float3 ring{s.root.x + o.boxer_radius * std::cos(a), 0, s.root.z + o.boxer_radius * std::sin(a)};
+    f(ring);
+    f(Float3{ring.x, o.boxer_height, ring.z});
+  }
+  if (s.parts) {
+    for (const Float3& p : *s.parts) f(p);
+    f((*s.parts)[static_cast<int>(anim::BodyPart::Head)] + Float3{0, 0.15f, 0});
+  }
+}
+
+}  // namespace
+
+void BroadcastCamera::set_frame_region(float left, float right, float bottom, float top) {
+  options_.left = left, options_.right = right, options_.bottom = bottom, options_.top = top;
+}
+
+Camera BroadcastCamera::camera_of(const Pose& p) const {
+  Camera c;
+  const Float3 d = heading_dir(p.heading);
+  const float horizontal = p.distance * std::cos(p.pitch);
+  c.target = p.target;
+  c.eye = p.target - d * horizontal + Float3{0, p.distance * std::sin(p.pitch), 0};
+  c.fov_y_deg = options_.fov_y_deg;
+  return c;
+}
+
+bool BroadcastCamera::frames(const Pose& p, const CameraSubject (&s)[2], float aspect) const {
+  const Camera c = camera_of(p);
+  const auto m = c.view_projection(aspect);
+  bool inside = true;
+  for (const auto& subject : s)
+    for_each_framed_point(subject, options_, [&](Float3 q) {
+      const float x = m[0] * q.x + m[4] * q.y + m[8] * q.z + m[12], y = m[1] * q.x + m[5] * q.y + m[9] * q.z + m[13],
+                  w = m[3] * q.x + m[7] * q.y + m[11] * q.z + m[15];
+      if (w <= c.near_m || x / w < options_.left || x / w > options_.right || y / w < options_.bottom || y / w > options_.top)
+        inside = false;
+    });
+  return inside;
+}
+
+// The shortest distance from the look-at point (at the pose's heading and pitch) at which the eye
+// is outside the ropes' square by the standoff and both boxers are inside the frame region.
+float BroadcastCamera::min_distance(const Pose& p, const CameraSubject (&s)[2], float aspect) const {
+  const Float3 back = heading_dir(p.heading) * -1.0f;
+  const float outside = exit_distance(p.target, back, options_.ring_half_size + options_.standoff) / std::max(std::cos(p.pitch), 0.1f);
+  Pose q = p;
+  float lo = outside, hi = outside;
+  constexpr float kFar = 40;
+  for (q.distance = hi; !frames(q, s, aspect); q.distance = hi) {
+    lo = hi;
+    hi += 0.5f;
+    if (hi > kFar) return kFar;
+  }
+  if (hi == outside) return outside;
+  for (int i = 0; i < 10; ++i) {
+    q.distance = (lo + hi) / 2;
+    (frames(q, s, aspect) ? hi : lo) = q.distance;
+  }
+  return hi;
+}
+
+// The least pitch (at the pose's heading and distance) at which the sight lines to both boxers'
+// heads and chests pass above the top rope, and above a corner post near one.
+float BroadcastCamera::min_pitch_for_sight(const Pose& p, const CameraSubject (&s)[2]) const {
+  const float h = options_.ring_half_size;
+  const auto clear = [&](float pitch) {
+    Pose q = p;
+    q.pitch = pitch;
+    const Float3 eye = camera_of(q).eye;
+    for (const auto& subject : s) {
+      Float3 aims[2] = {subject.root + Float3{0, 1.55f - subject.root.y, 0}, subject.root + Float3{0, 1.3f - subject.root.y, 0}};
+      if (subject.parts) aims[0] = (*subject.parts)[int(anim::BodyPart::Head)], aims[1] = (*subject.parts)[int(anim::BodyPart::Chest)];
+      for (const Float3& aim : aims) {
+        if (std::abs(aim.x) >= h || std::abs(aim.z) >= h) continue;  // leaning out over the ropes: nothing to clear
+        const Float3 c = lerp(eye, aim, entry_fraction(eye, aim, h));
+        const bool by_post = std::abs(c.x) > h - 0.15f && std::abs(c.z) > h - 0.15f;
+        if (c.y < (by_post ? options_.post_top : options_.top_rope) + options_.sight_clearance) return false;
+      }
+    }
+    return true;
+  };
+  float lo = -0.2f, hi = options_.max_pitch_deg * kDeg;
+  if (clear(lo)) return lo;
+  if (!clear(hi)) return hi;
+  for (int i = 0; i < 12; ++i) {
+    const float mid = (lo + hi) / 2;
+    (clear(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// Side-on: the heading perpendicular to the line between the boxers, on the side the camera is on
+// (the other one only past the hysteresis); at a cut, the side with more room behind the boxers.
+float BroadcastCamera::preferred_heading(const CameraSubject (&s)[2], bool choose_side) {
+  Float3 line{s[1].root.x - s[0].root.x, 0, s[1].root.z - s[0].root.z};
+  const float separation = length(line);
+  if (separation > 0.25f) line_ = line * (1 / separation);
+  const Float3 across{line_.z, 0, -line_.x};
+  const Float3 mid{(s[0].root.x + s[1].root.x) / 2, 0, (s[0].root.z + s[1].root.z) / 2};
+  if (choose_side) {
+    const float half = options_.ring_half_size;
+    side_ = exit_distance(mid, across * -1.0f, half) >= exit_distance(mid, across, half) ? 1 : -1;
+  } else {
+    const float here = std::abs(wrap(std::atan2(across.x * side_, across.z * side_) - heading_));
+    if (kPi - here + options_.flip_hysteresis_deg * kDeg < here) side_ = -side_;
+  }
+  return std::atan2(across.x * side_, across.z * side_);
+}
+
+Camera BroadcastCamera::update(const CameraSubject& red, const CameraSubject& blue, float dt, float aspect) {
+  const CameraSubject s[2] = {red, blue};
+  const auto moved = [&](int i) {
+    const Float3 d{s[i].root.x - last_roots_[i].x, 0, s[i].root.z - last_roots_[i].z};
+    return length(d) > options_.cut_jump_m;
+  };
+  cut_ = !have_state_ || moved(0) || moved(1);
+  last_roots_ = {red.root, blue.root};
+  cuts_ += cut_;
+  const float heading = preferred_heading(s, cut_);
+  const Float3 look{(red.root.x + blue.root.x) / 2, options_.look_height, (red.root.z + blue.root.z) / 2};
+  const float w = options_.dolly_response;
+  if (cut_) {
+    heading_ = heading, heading_rate_ = 0;
+    target_ = look, target_rate_ = {};
+    pitch_ = options_.preferred_pitch_deg * kDeg, pitch_rate_ = 0;
+    distance_ = 0, distance_rate_ = 0;
+  } else {
+    const float max_rate = options_.max_turn_deg_s * kDeg;
+    float h = heading_;
+    damp(h, heading_rate_, heading_ + wrap(heading - heading_), options_.turn_response, dt);
+    heading_rate_ = std::clamp(heading_rate_, -max_rate, max_rate);
+    heading_ = wrap(heading_ + heading_rate_ * dt);
+    damp(target_.x, target_rate_.x, look.x, w, dt);
+    damp(target_.z, target_rate_.z, look.z, w, dt);
+    target_.y = look.y;
+  }
+  Pose p{heading_, pitch_, distance_, target_};
+  // Pitch first (at the distance the rules need now), then the distance at that pitch.
+  p.distance = std::max(distance_, min_distance(p, s, aspect));
+  const float sight = min_pitch_for_sight(p, s);
+  const float pitch_goal = std::max(options_.preferred_pitch_deg * kDeg, sight + 2 * kDeg);
+  if (cut_) pitch_ = pitch_goal;
+  else damp(pitch_, pitch_rate_, pitch_goal, w, dt);
+  if (pitch_ < sight) pitch_ = sight, pitch_rate_ = std::max(pitch_rate_, 0.0f);
+  pitch_ = std::min(pitch_, options_.max_pitch_deg * kDeg);
+  p.pitch = pitch_;
+  const float needed = min_distance(p, s, aspect);
+  if (cut_) distance_ = needed + 0.3f;
+  else damp(distance_, distance_rate_, needed + 0.3f, w, dt);
+  if (distance_ < needed) distance_ = needed, distance_rate_ = std::max(distance_rate_, 0.0f);
+  p.distance = distance_;
+  // A farther eye may need a steeper look over the ropes: raise it (and keep the frame) at once.
+  if (const float steeper = min_pitch_for_sight(p, s); steeper > p.pitch) {
+    pitch_ = p.pitch = std::min(steeper, options_.max_pitch_deg * kDeg);
+    distance_ = p.distance = std::max(p.distance, min_distance(p, s, aspect));
+  }
+  have_state_ = true;
+  return camera_of(p);
+}
+
+Camera BroadcastCamera::update(Float3 red_root, Float3 blue_root, float dt, float aspect) {
+  return update(CameraSubject{red_root, std::nullopt}, CameraSubject{blue_root, std::nullopt}, dt, aspect);
+}
+
+Camera BroadcastCamera::update(const sim::Bout& bout, float dt, float aspect) {
+  CameraSubject s[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto& actor = bout.boxer(i).actor();
+    s[i].root = bout.boxer(i).evaluated_position();
+    std::array<Float3, anim::kBodyPartCount> parts{};
+    for (int k = 0; k < anim::kBodyPartCount; ++k) parts[k] = actor.evaluated_world(static_cast<anim::BodyPart>(k)).translation;
+    s[i].parts = parts;
+  }
+  return update(s[0], s[1], dt, aspect);
+}
+
+}  // namespace ringside::viewer
