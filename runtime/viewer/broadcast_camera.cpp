@@ -72,8 +72,21 @@ Camera BroadcastCamera::camera_of(const Pose& p) const {
   const float horizontal = p.distance * std::cos(p.pitch);
   c.target = p.target;
   c.eye = p.target - d * horizontal + Float3{0, p.distance * std::sin(p.pitch), 0};
-  c.fov_y_deg = options_.fov_y_deg;
+  c.fov_y_deg = p.fov_deg;
   return c;
+}
+
+// The narrowest lens (at the pose) that still frames both boxers.
+float BroadcastCamera::tightest_fov(const Pose& p, const CameraSubject (&s)[2], float aspect) const {
+  Pose q = p;
+  float lo = options_.min_fov_y_deg, hi = options_.fov_y_deg;
+  q.fov_deg = lo;
+  if (frames(q, s, aspect)) return lo;
+  for (int i = 0; i < 12; ++i) {
+    q.fov_deg = (lo + hi) / 2;
+    (frames(q, s, aspect) ? hi : lo) = q.fov_deg;
+  }
+  return hi;
 }
 
 bool BroadcastCamera::frames(const Pose& p, const CameraSubject (&s)[2], float aspect) const {
@@ -111,29 +124,49 @@ float BroadcastCamera::min_distance(const Pose& p, const CameraSubject (&s)[2], 
   return hi;
 }
 
-// The least pitch (at the pose's heading and distance) at which the sight lines to both boxers'
-// heads and chests pass above the top rope, and above a corner post near one.
-float BroadcastCamera::min_pitch_for_sight(const Pose& p, const CameraSubject (&s)[2]) const {
+// Whether the straight lines from the pose's eye to both boxers' heads and chests (whole_body: to all
+// their body parts and the canvas they stand on) pass above the top rope, and above a corner post
+// where they pass by one.
+bool BroadcastCamera::sees_over_ropes(const Pose& p, const CameraSubject (&s)[2], bool whole_body) const {
   const float h = options_.ring_half_size;
-  const auto clear = [&](float pitch) {
-    Pose q = p;
-    q.pitch = pitch;
-    const Float3 eye = camera_of(q).eye;
-    for (const auto& subject : s) {
-      Float3 aims[2] = {subject.root + Float3{0, 1.55f - subject.root.y, 0}, subject.root + Float3{0, 1.3f - subject.root.y, 0}};
-      if (subject.parts) aims[0] = (*subject.parts)[int(anim::BodyPart::Head)], aims[1] = (*subject.parts)[int(anim::BodyPart::Chest)];
-      for (const Float3& aim : aims) {
-        if (std::abs(aim.x) >= h || std::abs(aim.z) >= h) continue;  // leaning out over the ropes: nothing to clear
-        const Float3 c = lerp(eye, aim, entry_fraction(eye, aim, h));
-        const bool by_post = std::abs(c.x) > h - 0.15f && std::abs(c.z) > h - 0.15f;
-        if (c.y < (by_post ? options_.post_top : options_.top_rope) + options_.sight_clearance) return false;
-      }
+  const Float3 eye = camera_of(p).eye;
+  bool clear = true;
+  const auto check = [&](Float3 aim) {
+    if (!clear || std::abs(aim.x) >= h || std::abs(aim.z) >= h) return;  // leaning out over the ropes: nothing to clear
+    const Float3 c = lerp(eye, aim, entry_fraction(eye, aim, h));
+    const bool by_post = std::abs(c.x) > h - 0.15f && std::abs(c.z) > h - 0.15f;
+    clear = c.y >= (by_post ? options_.post_top : options_.top_rope) + options_.sight_clearance;
+  };
+  for (const auto& subject : s) {
+    const Float3 ground{subject.root.x, 0, subject.root.z};
+    if (subject.parts) {
+      check((*subject.parts)[int(anim::BodyPart::Head)]);
+      check((*subject.parts)[int(anim::BodyPart::Chest)]);
+      if (whole_body)
+        for (const Float3& part : *subject.parts) check(part);
+    } else {
+      check(ground + Float3{0, 1.55f, 0});
+      check(ground + Float3{0, 1.3f, 0});
     }
-    return true;
+    if (whole_body)
+      for (int k = 0; k < 8; ++k) {
+        const float a = 2 * kPi * static_cast<float>(k) / 8;
+        check(ground + Float3{0.3f * std::cos(a), 0, 0.3f * std::sin(a)});  // his footprint
+      }
+  }
+  return clear;
+}
+
+// The least pitch (at the pose's heading and distance) that sees over the ropes; none up to max_pitch_deg.
+std::optional<float> BroadcastCamera::min_pitch_for_sight(const Pose& p, const CameraSubject (&s)[2], bool whole_body) const {
+  Pose q = p;
+  const auto clear = [&](float pitch) {
+    q.pitch = pitch;
+    return sees_over_ropes(q, s, whole_body);
   };
   float lo = -0.2f, hi = options_.max_pitch_deg * kDeg;
   if (clear(lo)) return lo;
-  if (!clear(hi)) return hi;
+  if (!clear(hi)) return std::nullopt;
   for (int i = 0; i < 12; ++i) {
     const float mid = (lo + hi) / 2;
     (clear(mid) ? hi : lo) = mid;
@@ -141,22 +174,39 @@ float BroadcastCamera::min_pitch_for_sight(const Pose& p, const CameraSubject (&
   return hi;
 }
 
-// Side-on: the heading perpendicular to the line between the boxers, on the side the camera is on
-// (the other one only past the hysteresis); at a cut, the side with more room behind the boxers.
-float BroadcastCamera::preferred_heading(const CameraSubject (&s)[2], bool choose_side) {
+// The heading to turn toward. On each side of the boxers' line, of the headings every 10 degrees up
+// to 80 from side-on, the one of least cost: off side-on (0 side-on, 1 along the line), the pitch the
+// ropes need for the whole of both boxers at the distance that frames them (steep_cost at
+// max_pitch_deg, more where even that does not do), and a little for moving the aim (so near ties
+// do not make it hop). The camera keeps its side of the line (red stays on one side of the picture)
+// unless the other side's best is cheaper by stay_cost; at a cut, the cheaper side.
+float BroadcastCamera::aim(const CameraSubject (&s)[2], Float3 look, float aspect, bool cut) {
   Float3 line{s[1].root.x - s[0].root.x, 0, s[1].root.z - s[0].root.z};
   const float separation = length(line);
   if (separation > 0.25f) line_ = line * (1 / separation);
-  const Float3 across{line_.z, 0, -line_.x};
-  const Float3 mid{(s[0].root.x + s[1].root.x) / 2, 0, (s[0].root.z + s[1].root.z) / 2};
-  if (choose_side) {
-    const float half = options_.ring_half_size;
-    side_ = exit_distance(mid, across * -1.0f, half) >= exit_distance(mid, across, half) ? 1 : -1;
-  } else {
-    const float here = std::abs(wrap(std::atan2(across.x * side_, across.z * side_) - heading_));
-    if (kPi - here + options_.flip_hysteresis_deg * kDeg < here) side_ = -side_;
-  }
-  return std::atan2(across.x * side_, across.z * side_);
+  const float side_on = std::atan2(line_.z, -line_.x);  // the heading across the line on side +1
+  const float preferred = options_.preferred_pitch_deg * kDeg, steepest = options_.max_pitch_deg * kDeg;
+  float best[2] = {0, 0}, best_cost[2] = {1e9f, 1e9f};  // side +1, side -1
+  for (int side = 0; side < 2; ++side)
+    for (int k = -8; k <= 8; ++k) {
+      const float off = static_cast<float>(k) * 10 * kDeg;
+      const float heading = wrap(side_on + (side ? kPi : 0) + off);
+      Pose q{heading, preferred, 0, look, options_.fov_y_deg};
+      q.distance = min_distance(q, s, aspect);
+      float cost = (off / (kPi / 2)) * (off / (kPi / 2));
+      if (const auto pitch = min_pitch_for_sight(q, s, true)) {
+        const float steep = std::max(0.0f, *pitch - preferred) / (steepest - preferred);
+        cost += options_.steep_cost * steep * steep;
+      } else {
+        cost += 2 * options_.steep_cost + (min_pitch_for_sight(q, s, false) ? 0.0f : 4 * options_.steep_cost);
+      }
+      if (!cut) cost += 0.05f * std::abs(wrap(heading - aim_)) / kPi;
+      if (cost < best_cost[side] - 1e-6f) best_cost[side] = cost, best[side] = heading;
+    }
+  const int here = side_ > 0 ? 0 : 1;
+  if (cut) side_ = best_cost[0] <= best_cost[1] ? 1 : -1;
+  else if (best_cost[1 - here] + options_.stay_cost < best_cost[here]) side_ = -side_;
+  return aim_ = best[side_ > 0 ? 0 : 1];
 }
 
 Camera BroadcastCamera::update(const CameraSubject& red, const CameraSubject& blue, float dt, float aspect) {
@@ -168,9 +218,9 @@ Camera BroadcastCamera::update(const CameraSubject& red, const CameraSubject& bl
   cut_ = !have_state_ || moved(0) || moved(1);
   last_roots_ = {red.root, blue.root};
   cuts_ += cut_;
-  const float heading = preferred_heading(s, cut_);
   const Float3 look{(red.root.x + blue.root.x) / 2, options_.look_height, (red.root.z + blue.root.z) / 2};
-  const float w = options_.dolly_response;
+  const float heading = aim(s, cut_ ? look : target_, aspect, cut_);
+  const float w = options_.dolly_response, steepest = options_.max_pitch_deg * kDeg;
   if (cut_) {
     heading_ = heading, heading_rate_ = 0;
     target_ = look, target_rate_ = {};
@@ -186,15 +236,20 @@ Camera BroadcastCamera::update(const CameraSubject& red, const CameraSubject& bl
     damp(target_.z, target_rate_.z, look.z, w, dt);
     target_.y = look.y;
   }
-  Pose p{heading_, pitch_, distance_, target_};
-  // Pitch first (at the distance the rules need now), then the distance at that pitch.
+  // The pitch the ropes need (the whole of both boxers where max_pitch_deg does it, else as steep as
+  // allowed, never less than heads and chests need), at the distance that frames them.
+  const auto floor_at = [&](const Pose& q) {
+    if (const auto whole = min_pitch_for_sight(q, s, true)) return *whole;
+    return steepest;
+  };
+  Pose p{heading_, pitch_, distance_, target_, options_.fov_y_deg};  // the distance at the widest lens
   p.distance = std::max(distance_, min_distance(p, s, aspect));
-  const float sight = min_pitch_for_sight(p, s);
-  const float pitch_goal = std::max(options_.preferred_pitch_deg * kDeg, sight + 2 * kDeg);
+  const float floor = floor_at(p);
+  const float pitch_goal = std::min(std::max(options_.preferred_pitch_deg * kDeg, floor + 2 * kDeg), steepest);
   if (cut_) pitch_ = pitch_goal;
   else damp(pitch_, pitch_rate_, pitch_goal, w, dt);
-  if (pitch_ < sight) pitch_ = sight, pitch_rate_ = std::max(pitch_rate_, 0.0f);
-  pitch_ = std::min(pitch_, options_.max_pitch_deg * kDeg);
+  if (pitch_ < floor) pitch_ = floor, pitch_rate_ = std::max(pitch_rate_, 0.0f);
+  pitch_ = std::min(pitch_, steepest);
   p.pitch = pitch_;
   const float needed = min_distance(p, s, aspect);
   if (cut_) distance_ = needed + 0.3f;
@@ -202,10 +257,17 @@ Camera BroadcastCamera::update(const CameraSubject& red, const CameraSubject& bl
   if (distance_ < needed) distance_ = needed, distance_rate_ = std::max(distance_rate_, 0.0f);
   p.distance = distance_;
   // A farther eye may need a steeper look over the ropes: raise it (and keep the frame) at once.
-  if (const float steeper = min_pitch_for_sight(p, s); steeper > p.pitch) {
-    pitch_ = p.pitch = std::min(steeper, options_.max_pitch_deg * kDeg);
+  if (const float steeper = floor_at(p); steeper > p.pitch) {
+    pitch_ = p.pitch = std::min(steeper, steepest);
     distance_ = p.distance = std::max(p.distance, min_distance(p, s, aspect));
   }
+  // Zoom in until the boxers fill `fill` of the frame region (never so far that they leave it).
+  const float tight = tightest_fov(p, s, aspect);
+  const float fov_goal = std::min(options_.fov_y_deg, 2 * std::atan(std::tan(tight * kDeg / 2) / options_.fill) / kDeg);
+  if (cut_) fov_deg_ = fov_goal, fov_rate_ = 0;
+  else damp(fov_deg_, fov_rate_, fov_goal, options_.zoom_response, dt);
+  if (fov_deg_ < tight) fov_deg_ = tight, fov_rate_ = std::max(fov_rate_, 0.0f);
+  p.fov_deg = fov_deg_ = std::min(fov_deg_, options_.fov_y_deg);
   have_state_ = true;
   return camera_of(p);
 }

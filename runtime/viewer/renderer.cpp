@@ -337,7 +337,9 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
     const auto& actor = bout.boxer(i).actor();
     if (!skin::PaletteJob{actor.evaluated_model(), mesh.skin_joints, mesh.inverse_bind, m.palette}.run()) continue;
     const Float3 p = bout.boxer(i).evaluated_position();
-    const int lod = lod_for_distance(length(p - camera.eye), i);
+    // The level of detail by apparent size: a zoomed-in camera's distance counts as a 45-degree lens's.
+    const float zoom = std::tan(camera.fov_y_deg * 3.14159265f / 360) / std::tan(45 * 3.14159265f / 360);
+    const int lod = lod_for_distance(length(p - camera.eye) * zoom, i);
     const auto& g = gm.lods[lod];
     if (m.cpu_skinning) {
       const auto& l = mesh.lods[lod];

@@ -56,6 +56,7 @@ struct Figures {
   float lowest_sight_over_rope = 9;  // metres above the top rope, sight lines to heads and chests
   float nearest_outside_ropes = 9;   // the eye's distance outside the ropes' square
   float nearest_body = 9;            // the eye's distance from the nearest hit volume's surface
+  int rope_across_feet = 0;          // frames where a sight line to a foot passes under the top rope
   std::vector<float> azimuths;
 };
 
@@ -95,6 +96,12 @@ Figures run_bout(float seconds, std::uint64_t seed, sim::BoutConfig cfg = {}) {
         const Float3 p = actor.evaluated_world(part).translation;
         if (std::abs(p.x) < h && std::abs(p.z) < h) f.lowest_sight_over_rope = std::min(f.lowest_sight_over_rope, height_over_ropes(cam.eye, p, h) - 1.27f);
       }
+      bool feet_behind_rope = false;
+      for (auto part : {anim::BodyPart::LeftFoot, anim::BodyPart::RightFoot}) {
+        const Float3 p = actor.evaluated_world(part).translation;
+        if (std::abs(p.x) < h && std::abs(p.z) < h) feet_behind_rope |= height_over_ropes(cam.eye, p, h) < 1.27f;
+      }
+      f.rope_across_feet += feet_behind_rope;
       for (const auto& v : actor.set().body.volumes) {
         const auto t = actor.evaluated_world(v.node);
         f.nearest_body = std::min(f.nearest_body, to_segment(cam.eye, transform_point(t, v.a), transform_point(t, v.b)) - v.radius);
@@ -121,10 +128,11 @@ TEST(BroadcastCamera, TurnsSmoothlyFramesBothBoxersAndSeesThemOverTheRopes) {
   EXPECT_GT(f.lowest_sight_over_rope, 0.02f) << "sight lines to heads and chests above the top rope";
   EXPECT_GT(f.nearest_outside_ropes, 0.9f) << "the eye outside the ropes";
   EXPECT_GT(f.nearest_body, 0.5f) << "the eye outside both boxers";
+  EXPECT_LT(f.rope_across_feet, f.frames / 20) << "frames with the top rope in front of a boxer's feet";
   std::printf("camera over %d frames: %d cuts at %d round starts, fastest turn %.1f deg/s, frame margin %.3f, "
-              "sight over the rope %.2f m, eye %.2f m outside the ropes, %.2f m from a boxer\n",
+              "sight over the rope %.2f m, eye %.2f m outside the ropes, %.2f m from a boxer, rope across a boxer's feet in %d\n",
               f.frames, f.cuts, f.round_starts, f.worst_turn_deg_s, f.worst_frame_margin, f.lowest_sight_over_rope,
-              f.nearest_outside_ropes, f.nearest_body);
+              f.nearest_outside_ropes, f.nearest_body, f.rope_across_feet);
 }
 
 TEST(BroadcastCamera, TheSameBoutGivesTheSameCameras) {
@@ -173,4 +181,55 @@ TEST(BroadcastCamera, HysteresisKeepsTheSideAndAJumpCuts) {
   camera.update(Float3{-2.3f, 1, -2.3f}, Float3{2.3f, 1, 2.3f}, 1.0f / 30, kAspect);  // the corners
   EXPECT_TRUE(camera.cut());
   EXPECT_EQ(camera.cuts(), 2);
+}
+
+#include "ringside/viewer/window.hpp"
+
+// The window's HUD at its default size (1280x720), laid out by ImGui without a window: five panels
+// inside the window, none over another; over a minute of bout with the broadcast camera kept to what
+// they leave free, neither boxer's projected box under a panel in any frame.
+TEST(Hud, AtTheDefaultSizeThePanelsCoverNeitherEachOtherNorTheBoxers) {
+  const viewer::WindowOptions defaults;
+  const int w = defaults.width, h = defaults.height;
+  ASSERT_GE(w, 1280);
+  ASSERT_GE(h, 720);
+  static const auto asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
+  sim::BoutConfig cfg;
+  cfg.round_s = 25, cfg.rest_s = 5;
+  cfg.seed = 7;
+  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  viewer::BroadcastCamera camera;
+  const float dt = 1.0f / 30, aspect = float(w) / float(h);
+  std::vector<viewer::HudPanel> panels;
+  int frames = 0, overlaps = 0;
+  float nearest_px = 1e9f;  // the least gap between a boxer's box and a panel
+  for (double frame_time = 0; frame_time < 62 && !bout.finished(); frame_time += dt, ++frames) {
+    while (bout.clock() < frame_time && !bout.finished()) bout.step();
+    bout.evaluate_for_drawing();
+    if (frames % 15 == 0) {  // the panels' heights follow their text (a winner, a boxer down)
+      panels = viewer::hud_layout(bout, w, h);
+      ASSERT_EQ(panels.size(), 5u) << "Bout, Red, Punches, Blue, Keys";
+      for (size_t i = 0; i < panels.size(); ++i) {
+        const auto& r = panels[i].rect;
+        ASSERT_TRUE(r.x0 >= 0 && r.y0 >= 0 && r.x1 <= w && r.y1 <= h && r.x1 - r.x0 > 100 && r.y1 - r.y0 > 40) << panels[i].name;
+        for (size_t j = i + 1; j < panels.size(); ++j)
+          ASSERT_FALSE(r.intersects(panels[j].rect)) << panels[i].name << " over " << panels[j].name;
+      }
+      const auto free = viewer::hud_free_region(panels, w, h);
+      camera.set_frame_region(2 * free.x0 / w - 1, 2 * free.x1 / w - 1, 1 - 2 * free.y1 / h, 1 - 2 * free.y0 / h);
+    }
+    const auto vp = camera.update(bout, dt, aspect).view_projection(aspect);
+    for (int i = 0; i < 2; ++i) {
+      const auto box = viewer::projected_box(bout.boxer(i), vp, w, h);
+      EXPECT_TRUE(box.x0 >= 0 && box.y0 >= 0 && box.x1 <= w && box.y1 <= h) << "frame " << frames << ": boxer " << i << " in the window";
+      for (const auto& p : panels) {
+        overlaps += box.intersects(p.rect);
+        const float gap = std::max({p.rect.x0 - box.x1, box.x0 - p.rect.x1, p.rect.y0 - box.y1, box.y0 - p.rect.y1});
+        nearest_px = std::min(nearest_px, gap);
+      }
+    }
+  }
+  EXPECT_GE(frames, 60 * 30);
+  EXPECT_EQ(overlaps, 0) << "frames where a panel covered a boxer's box";
+  std::printf("HUD at %dx%d over %d frames: %d overlaps, nearest boxer %.0f px from a panel\n", w, h, frames, overlaps, nearest_px);
 }

@@ -1,11 +1,14 @@
 // The broadcast camera (issue 23): a stateful camera that sits outside the ring, raised so its sight
-// lines to both boxers' heads and chests pass above the top rope (and the corner posts), keeps both
-// boxers inside a frame region (the part of the picture the HUD leaves free), and looks at them
-// side-on, from the side perpendicular to the line between them, with hysteresis so it does not flip.
-// Its azimuth (the view's heading) is critically damped and rate-limited (55 deg/s by default);
-// pitch, distance and the look-at point are critically damped, raised or pulled back at once only as
-// far as a rule needs. It cuts (jumps) only when told (reset) or when a boxer jumps (a round start
-// puts them in their corners). Deterministic: the same inputs and dts give the same cameras.
+// lines to both boxers pass above the top rope (and the corner posts): always to their heads and
+// chests, and to the whole of them (feet included, so no rope crosses them) wherever a pitch up to
+// max_pitch_deg allows. It keeps both boxers inside a frame region (the part of the picture the HUD
+// leaves free) and looks at them side-on: it aims at the heading, within 80 degrees of the
+// perpendicular to the line between them, that best trades being side-on against the pitch the
+// ropes need, and keeps its side of that line unless the other is clearly better (hysteresis). Its
+// azimuth (the view's heading) is critically damped and rate-limited (55 deg/s by default); pitch,
+// distance and the look-at point are critically damped, raised or pulled back at once only as far as
+// a rule needs. It cuts (jumps) only when told (reset) or when a boxer jumps (a round start puts
+// them in their corners). Deterministic: the same inputs and dts give the same cameras.
 // docs/viewer.md, "The broadcast camera".
 #pragma once
 
@@ -32,12 +35,15 @@ struct BroadcastCameraOptions {
   float look_height = 1.0f;       // the look-at point's height
   float boxer_height = 1.95f;     // each boxer framed as a cylinder this tall (head and raised gloves) ...
   float boxer_radius = 0.45f;     // ... of this radius around his root
-  float fov_y_deg = 40;
+  float fov_y_deg = 40, min_fov_y_deg = 14;  // it zooms between these ...
+  float fill = 0.8f;                          // ... so that the boxers fill this much of the frame region
   float preferred_pitch_deg = 16, max_pitch_deg = 40;  // looking down at the look-at point
   float max_turn_deg_s = 55;      // the azimuth's rate limit (the issue asks no more than ~60)
   float turn_response = 2.2f;     // rad/s: the azimuth's critically damped response
   float dolly_response = 2.5f;    // rad/s: distance, pitch and look-at point
-  float flip_hysteresis_deg = 40; // the other side only when it is this much nearer the heading
+  float zoom_response = 4.0f;     // rad/s: the lens
+  float stay_cost = 1.0f;         // the other side of the boxers' line must be this much cheaper (1: looking along it)
+  float steep_cost = 1.5f;        // the cost of the ropes needing max_pitch_deg (0 at the preferred pitch)
   float cut_jump_m = 1.0f;        // a boxer farther than this from where he was at the last update: a cut
   // The region of the frame both boxers stay inside, in normalised device coordinates (-1..1, y up).
   float left = -0.9f, right = 0.9f, bottom = -0.88f, top = 0.88f;
@@ -59,6 +65,7 @@ class BroadcastCamera {
   float azimuth() const { return heading_; }    // radians: the view's heading, atan2(dx, dz)
   float pitch() const { return pitch_; }        // radians down to the look-at point
   float distance() const { return distance_; }  // metres from the look-at point
+  float fov_y_deg() const { return fov_deg_; }
   const BroadcastCameraOptions& options() const { return options_; }
   // The frame region the boxers stay inside (NDC), e.g. what the HUD leaves free.
   void set_frame_region(float left, float right, float bottom, float top);
@@ -67,22 +74,27 @@ class BroadcastCamera {
   struct Pose {
     float heading, pitch, distance;
     anim::Float3 target;
+    float fov_deg;
   };
   Camera camera_of(const Pose& p) const;
-  float min_pitch_for_sight(const Pose& p, const CameraSubject (&s)[2]) const;
+  bool sees_over_ropes(const Pose& p, const CameraSubject (&s)[2], bool whole_body) const;
+  std::optional<float> min_pitch_for_sight(const Pose& p, const CameraSubject (&s)[2], bool whole_body) const;
   float min_distance(const Pose& p, const CameraSubject (&s)[2], float aspect) const;
   bool frames(const Pose& p, const CameraSubject (&s)[2], float aspect) const;
-  float preferred_heading(const CameraSubject (&s)[2], bool choose_side);
+  float tightest_fov(const Pose& p, const CameraSubject (&s)[2], float aspect) const;
+  float aim(const CameraSubject (&s)[2], anim::Float3 look, float aspect, bool cut);
 
   BroadcastCameraOptions options_;
   bool have_state_ = false, cut_ = false;
   int cuts_ = 0;
-  int side_ = 1;                 // which of the two perpendiculars the camera looks along
   anim::Float3 line_{1, 0, 0};   // red to blue on the canvas (kept while they stand on each other)
+  int side_ = 1;                 // the side of that line the camera looks from
+  float aim_ = 0;                // the heading the azimuth turns toward
   std::array<anim::Float3, 2> last_roots_{};
   float heading_ = 0, heading_rate_ = 0;
   float pitch_ = 0, pitch_rate_ = 0;
   float distance_ = 0, distance_rate_ = 0;
+  float fov_deg_ = 0, fov_rate_ = 0;
   anim::Float3 target_{}, target_rate_{};
 };
 
