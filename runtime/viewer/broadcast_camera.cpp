@@ -177,9 +177,10 @@ std::optional<float> BroadcastCamera::min_pitch_for_sight(const Pose& p, const C
 // The heading to turn toward. On each side of the boxers' line, of the headings every 10 degrees up
 // to 80 from side-on, the one of least cost: off side-on (0 side-on, 1 along the line), the pitch the
 // ropes need for the whole of both boxers at the distance that frames them (steep_cost at
-// max_pitch_deg, more where even that does not do), and a little for moving the aim (so near ties
-// do not make it hop). The camera keeps its side of the line (red stays on one side of the picture)
-// unless the other side's best is cheaper by stay_cost; at a cut, the cheaper side.
+// max_pitch_deg, more where even that does not do), and moving the aim (a little for a small move,
+// so near ties do not make it hop; up to stay_cost for a large one, which the camera would turn
+// through worse views to follow). The camera keeps its side of the line (red stays on one side of
+// the picture) unless the other side's best is cheaper by side_cost; at a cut, the cheaper side.
 float BroadcastCamera::aim(const CameraSubject (&s)[2], Float3 look, float aspect, bool cut) {
   Float3 line{s[1].root.x - s[0].root.x, 0, s[1].root.z - s[0].root.z};
   const float separation = length(line);
@@ -200,12 +201,15 @@ float BroadcastCamera::aim(const CameraSubject (&s)[2], Float3 look, float aspec
       } else {
         cost += 2 * options_.steep_cost + (min_pitch_for_sight(q, s, false) ? 0.0f : 4 * options_.steep_cost);
       }
-      if (!cut) cost += 0.05f * std::abs(wrap(heading - aim_)) / kPi;
+      if (!cut) {  // a little for small moves of the aim, up to stay_cost for moving it a quarter turn more than 30 deg
+        const float move = std::abs(wrap(heading - aim_));
+        cost += 0.05f * move / kPi + options_.stay_cost * std::clamp((move - kPi / 6) / (kPi / 2), 0.0f, 1.0f);
+      }
       if (cost < best_cost[side] - 1e-6f) best_cost[side] = cost, best[side] = heading;
     }
   const int here = side_ > 0 ? 0 : 1;
   if (cut) side_ = best_cost[0] <= best_cost[1] ? 1 : -1;
-  else if (best_cost[1 - here] + options_.stay_cost < best_cost[here]) side_ = -side_;
+  else if (best_cost[1 - here] + options_.side_cost < best_cost[here]) side_ = -side_;
   return aim_ = best[side_ > 0 ? 0 : 1];
 }
 

@@ -42,7 +42,8 @@ struct BroadcastCameraOptions {
   float turn_response = 2.2f;     // rad/s: the azimuth's critically damped response
   float dolly_response = 2.5f;    // rad/s: distance, pitch and look-at point
   float zoom_response = 4.0f;     // rad/s: the lens
-  float stay_cost = 1.0f;         // the other side of the boxers' line must be this much cheaper (1: looking along it)
+  float stay_cost = 0.6f;         // an aim far from the last must be this much cheaper (1: looking along the line)
+  float side_cost = 0.3f;         // the other side of the boxers' line must be this much cheaper
   float steep_cost = 1.5f;        // the cost of the ropes needing max_pitch_deg (0 at the preferred pitch)
   float cut_jump_m = 1.0f;        // a boxer farther than this from where he was at the last update: a cut
   // The region of the frame both boxers stay inside, in normalised device coordinates (-1..1, y up).
