@@ -180,7 +180,8 @@ std::optional<float> BroadcastCamera::min_pitch_for_sight(const Pose& p, const C
 // max_pitch_deg, more where even that does not do), and moving the aim (a little for a small move,
 // so near ties do not make it hop; up to stay_cost for a large one, which the camera would turn
 // through worse views to follow). The camera keeps its side of the line (red stays on one side of
-// the picture) unless the other side's best is cheaper by side_cost; at a cut, the cheaper side.
+// the picture) unless the other side's best is cheaper by side_cost; at a cut, the side with red on
+// the left (as the HUD's columns have him) unless the other is cheaper by side_cost.
 float BroadcastCamera::aim(const CameraSubject (&s)[2], Float3 look, float aspect, bool cut) {
   Float3 line{s[1].root.x - s[0].root.x, 0, s[1].root.z - s[0].root.z};
   const float separation = length(line);
@@ -208,7 +209,7 @@ float BroadcastCamera::aim(const CameraSubject (&s)[2], Float3 look, float aspec
       if (cost < best_cost[side] - 1e-6f) best_cost[side] = cost, best[side] = heading;
     }
   const int here = side_ > 0 ? 0 : 1;
-  if (cut) side_ = best_cost[0] <= best_cost[1] ? 1 : -1;
+  if (cut) side_ = best_cost[1] + options_.side_cost < best_cost[0] ? -1 : 1;  // side +1 has red on the left
   else if (best_cost[1 - here] + options_.side_cost < best_cost[here]) side_ = -side_;
   return aim_ = best[side_ > 0 ? 0 : 1];
 }

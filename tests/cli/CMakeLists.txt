@@ -446,7 +446,7 @@ if(TARGET ringside_viewer)
              $<TARGET_FILE:ringside> bout --assets ${MINI}/mini_bout.glb --red ${PROF}/boxer.xml --blue ${PROF}/puncher.xml
              --frames 30 --size 960x540 --cones --keys --screenshot ${OUT}/window.png)
     set_tests_properties(viewer.window_with_hud_under_xvfb PROPERTIES LABELS viewer TIMEOUT 180
-      PASS_REGULAR_EXPRESSION "window: 30 frames, HUD 4 panels \\([0-9]+ vertices\\), screenshot")
+      PASS_REGULAR_EXPRESSION "window: 30 frames, HUD 5 panels \\([0-9]+ vertices\\), screenshot")
   endif()
   ringside_cli_test(bout_bad_size ARGS bout|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--headless|--size|10x10|--out|${OUT}/frames_bad EXIT 2 STDERR "--size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_bad/frame_00000.png)
 endif()
