@@ -179,19 +179,6 @@ struct Renderer::Impl {
   std::vector<float> cpu_positions, cpu_normals;
 };
 
-Camera Camera::follow(Float3 a, Float3 b, float aspect) {
-  Camera c;
-  const Float3 mid{(a.x + b.x) / 2, 0, (a.z + b.z) / 2};
-  Float3 d{b.x - a.x, 0, b.z - a.z};
-  const float sep = std::max(length(d), 0.3f);
-  d = d * (1 / sep);
-  const Float3 side{-d.z, 0, d.x};
-  const float back = std::max(3.2f, (1.4f * sep + 2.4f) / std::min(aspect, 1.6f) * 1.4f);
-  c.eye = {mid.x + side.x * back, 1.9f, mid.z + side.z * back};
-  c.target = {mid.x, 1.0f, mid.z};
-  return c;
-}
-
 std::array<float, 16> Camera::view_projection(float aspect) const {
   Float3 f = target - eye;
   f = f * (1 / length(f));
@@ -350,7 +337,9 @@ void Renderer::draw(const sim::Bout& bout, std::span<const assets::ActorLook, 2>
     const auto& actor = bout.boxer(i).actor();
     if (!skin::PaletteJob{actor.evaluated_model(), mesh.skin_joints, mesh.inverse_bind, m.palette}.run()) continue;
     const Float3 p = bout.boxer(i).evaluated_position();
-    const int lod = lod_for_distance(length(p - camera.eye), i);
+    // The level of detail by apparent size: a zoomed-in camera's distance counts as a 45-degree lens's.
+    const float zoom = std::tan(camera.fov_y_deg * 3.14159265f / 360) / std::tan(45 * 3.14159265f / 360);
+    const int lod = lod_for_distance(length(p - camera.eye) * zoom, i);
     const auto& g = gm.lods[lod];
     if (m.cpu_skinning) {
       const auto& l = mesh.lods[lod];
