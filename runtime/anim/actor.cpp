@@ -152,11 +152,29 @@ void Actor::find_arms() {
       if (k == above) return true;
     return false;
   };
+  // The arm's joints from the rest pose: up the chain from the impact's node, the two longest bones
+  // are the forearm and the upper arm (an impact may be named on the wrist, the hand or a finger).
+  std::vector<Transform> rest_world(s.skeleton.size());
+  for (size_t k = 0; k < s.skeleton.size(); ++k) rest_world[k] = parents[k] < 0 ? s.skeleton.rest[k] : rest_world[parents[k]] * s.skeleton.rest[k];
+  const int chest_node = s.body.node(BodyPart::Chest);
+  const auto wrist_of = [&](int node) {
+    int best[2] = {-1, -1};  // the child joints of the two longest bones
+    float len[2] = {0, 0};
+    for (int k = node; k >= 0 && parents[k] >= 0 && k != chest_node && parents[k] != chest_node; k = parents[k]) {
+      const float l = length(rest_world[k].translation - rest_world[parents[k]].translation);
+      if (l > len[0]) best[1] = best[0], len[1] = len[0], best[0] = k, len[0] = l;
+      else if (l > len[1]) best[1] = k, len[1] = l;
+    }
+    if (best[0] < 0 || best[1] < 0) return node;
+    // Consecutive bones: the nearer one's child is the wrist.
+    const int lower = at_or_below(best[0], best[1]) ? best[0] : best[1], upper = lower == best[0] ? best[1] : best[0];
+    return parents[lower] == upper ? lower : node;
+  };
   arm_of_clip_.assign(s.clips.size(), -1);
   for (size_t c = 0; c < s.clips.size(); ++c) {
     const ClipEvent* e = first_impact(s.clips[c]);
     if (!e || e->node < 0) continue;
-    const int hand = options_.mirror ? s.body.mirror[e->node] : e->node;
+    const int hand = wrist_of(options_.mirror ? s.body.mirror[e->node] : e->node);
     int found = -1;
     for (int i = 0; i < arm_count_; ++i)
       if (arms_[i].hand == hand) found = i;

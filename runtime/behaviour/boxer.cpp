@@ -66,9 +66,9 @@ bool performer_orthodox(const anim::AnimationSet& set) {
   return true;
 }
 
-float measure_aim_offset(const anim::AnimationSet& set) {
-  // From the head's gaze at the jab's start to its fist at impact, on the canvas, over the jabs.
-  const auto* jabs = set.repertoire.find(ActionId::Jab);
+float measure_aim_offset(const anim::AnimationSet& set, ActionId punch) {
+  // From the head's gaze at the clip's start to its fist at impact, on the canvas, over the clips.
+  const auto* jabs = set.repertoire.find(punch);
   if (!jabs) return 0;
   std::vector<anim::Transform> local(set.skeleton.size());
   std::vector<anim::Float4x4> model(set.skeleton.size());
@@ -158,7 +158,11 @@ Result<Boxer> Boxer::create(std::shared_ptr<const anim::AnimationSet> set, const
     }
   }
   // A mirrored actor's punches go the other way off its gaze.
-  b.aim_offset_ = measure_aim_offset(*set) * (b.actor_.options().mirror ? -1.0f : 1.0f);
+  const float sign = b.actor_.options().mirror ? -1.0f : 1.0f;
+  b.aim_offset_ = measure_aim_offset(*set) * sign;
+  // Each punch type's own line off the jab's (a rear hand's cross or hook goes elsewhere).
+  for (int t = 0; t < 4; ++t)
+    if (b.has_punch_[t]) b.punch_line_[t] = std::remainder(measure_aim_offset(*set, kPunches[t]) * sign - b.aim_offset_, 2 * kPi);
   b.update_attributes();
   return b;
 }
@@ -343,14 +347,27 @@ std::optional<ActionId> Boxer::attack(const Perception& p) {
     w[t] = has_punch_[t] ? k.base[t] + k.power[t] * profile_.strength : 0.0f;
     if (t == 0) w[t] *= (1 + k.light_jab * (1 - profile_.strength)) * (tired() ? 2.0f : 1.0f);
     if (p.distance > strike_distance(t) + f.step_in_m) w[t] = 0;
+    // A punch whose own line is off the opponent by more than the trunk and arm can take is not thrown.
+    if (std::abs(std::remainder(p.angle - punch_line_[t], 2 * kPi)) > 25 * deg) w[t] = 0;
     total += w[t];
   }
-  if (total <= 0) return keep_range(p);
+  if (total <= 0) {
+    // None lines up: turn towards the line of the likeliest punch, or keep range.
+    int best = 0;
+    for (int t = 1; t < 4; ++t)
+      if (has_punch_[t] && (k.base[t] + k.power[t] * profile_.strength) > (k.base[best] + k.power[best] * profile_.strength)) best = t;
+    if (std::abs(p.angle) <= 25 * deg && std::abs(std::remainder(p.angle - punch_line_[best], 2 * kPi)) > 25 * deg) {
+      Perception q = p;
+      q.angle = std::remainder(p.angle - punch_line_[best], 2 * kPi);
+      if (auto turn = face(q, 10)) return turn;
+    }
+    return keep_range(p);
+  }
   float r = rng_.uniform() * total;
   int t = 0;
   while (t < 3 && r >= w[t]) r -= w[t++];
   // Out of this punch's distance: step in, the punch follows the step.
-  if (p.distance > strike_distance(t) + 0.03f) {
+  if (p.distance > strike_distance(t) - 0.05f) {
     follow_up_ = kPunches[t];
     return ActionId::StepForward;
   }
@@ -360,7 +377,7 @@ std::optional<ActionId> Boxer::attack(const Perception& p) {
     static constexpr int kNext[4][3] = {{1, 0, 2}, {2, 0, 2}, {1, 3, 0}, {2, 1, 2}};
     const int next = kNext[t][static_cast<int>(rng_.uniform() * 2.999f)];
     if (has_punch_[next]) follow_up_ = kPunches[next];
-  } else if (u < k.combination_share * (0.5f + profile_.style) + k.step_out_share * (1 - profile_.style)) {
+  } else if (u < k.combination_share * (0.5f + profile_.style) + k.step_out_share * (1 - 0.5f * profile_.style)) {
     follow_up_ = ActionId::StepBack;
   }
   return kPunches[t];
@@ -368,6 +385,11 @@ std::optional<ActionId> Boxer::attack(const Perception& p) {
 
 std::optional<ActionId> Boxer::routine_action(Intention intention, const Perception& p) {
   follow_up_.reset();
+  // Smothered (closer than his too-close share of his strike), whatever he meant to do, he makes
+  // room first, unless he is escaping the ropes or defending a punch on its way.
+  const bool smothered = p.visible && p.distance < tuning_.footwork.too_close * longest_strike();
+  if (smothered && intention != Intention::EscapeRopes && intention != Intention::Evade && !(intention == Intention::Defend && p.threat))
+    return keep_range(p);
   // Circle away from the opponent's power hand: an orthodox opponent's right is on our left, so
   // sidestep to our right (and the other way round for a southpaw).
   const auto circle = [&]() { return sided(ActionId::StepLeft, !opponent_orthodox_); };

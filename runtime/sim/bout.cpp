@@ -24,11 +24,10 @@ bool pushes(CapsuleGroup a, CapsuleGroup b) {
   return body(a) && body(b);
 }
 
-float segment_distance(Float3 p, Float3 a, Float3 b) {
-  const Float3 ab = b - a;
-  const float l2 = dot(ab, ab);
-  const float t = l2 > 1e-12f ? std::clamp(dot(p - a, ab) / l2, 0.0f, 1.0f) : 0.0f;
-  return length(p - (a + ab * t));
+float glove_radius(const anim::Body& body) {
+  for (const auto& v : body.volumes)
+    if (v.part == BodyPart::LeftFist || v.part == BodyPart::RightFist) return v.radius;
+  return 0.07f;
 }
 
 }  // namespace
@@ -149,13 +148,69 @@ void Bout::track_punch(int i) {
   p.striker = a.striking_node();
   p.impact = a.impact_time();
   p.resolved = false;
+  // The target and whether the punch is on it, drawn once (seeded).
+  const auto& rules = config_.rules;
+  const Boxer& d = boxers_[1 - i];
+  p.head = rng_.uniform() < rules.head_share[p.type];
+  const float accuracy = rules.accuracy[p.type] * (1 - rules.skill_spread / 2 + rules.skill_spread * boxers_[i].profile().skill) *
+                         (1 - rules.defence * d.profile().skill);
+  p.on_target = rng_.uniform() < accuracy;
+  p.side = rng_.uniform() < 0.5f ? 1.0f : -1.0f;
   punch_[i] = p;
   boxers_[i].add_energy(-boxers_[i].profile().energy.punch_drain);
   ++boxers_[i].stats().thrown[p.type];
   emit({BoutEvent::Type::Throw, 0, i, static_cast<int>(boxers_[i].intention()), p.clip, p.type});
 }
 
+void Bout::aim_punch(int attacker) {
+  Punch& p = punch_[attacker];
+  anim::Actor& a = boxers_[attacker].actor();
+  // Until the impact; a landed one on through its hold, so that it stays on the moving surface.
+  if (a.clip() != p.clip || (p.resolved && !p.landed) || a.time() > p.impact + 0.1f) return;
+  Boxer& d = boxers_[1 - attacker];
+  const auto& body = d.actor().set().body;
+  const float glove_r = glove_radius(a.set().body);
+  const auto from = a.unaimed_impact();
+  if (!from) return;
+  // The target's surface point facing the glove: the head's sphere, or the chest's capsule at the
+  // point nearest the glove's unaimed impact. A block puts the nearer guard glove there instead.
+  const anim::HitVolume* target = nullptr;
+  for (const auto& v : body.volumes)
+    if (v.part == (p.head ? BodyPart::Head : BodyPart::Chest)) target = &v;
+  if (!target) return;
+  const Transform w = d.actor().world(target->node);
+  Float3 ca = w.translation + rotate(w.rotation, target->a), cb = w.translation + rotate(w.rotation, target->b);
+  Float3 c, on_glove;
+  segment_distance(ca, cb, *from, *from, &c, &on_glove);
+  float r = target->radius;
+  if (d.kind() == ActionKind::Block) {
+    float best = 1e9f;
+    for (const auto& v : body.volumes) {
+      if (v.part != BodyPart::LeftFist && v.part != BodyPart::RightFist) continue;
+      const Transform g = d.actor().world(v.node);
+      const Float3 gc = g.translation + rotate(g.rotation, v.a);
+      if (length(gc - *from) < best) best = length(gc - *from), c = gc, r = v.radius;
+    }
+  }
+  // The surface faces the puncher (his chest): towards the unaimed impact would find the far side
+  // of a head the punch would have gone through.
+  Float3 n = a.world(BodyPart::Chest).translation - c;
+  const float l = length(n);
+  n = l > 1e-6f ? n * (1 / l) : Float3{0, 0, 1};
+  Float3 goal = c + n * (r + glove_r);
+  // Off target, or the target slipping away: beside it, never through it.
+  if (!p.on_target || p.evaded) {
+    Float3 side = cross(n, Float3{0, 1, 0});
+    const float sl = length(side);
+    side = sl > 1e-6f ? side * (p.side / sl) : Float3{p.side, 0, 0};
+    goal = c + n * (0.5f * r) + side * (r + glove_r + config_.rules.miss_clearance_m);
+  }
+  (void)a.aim(goal);
+}
+
+
 void Bout::land(int attacker, int type, bool head) {
+  punch_[attacker].landed = true;
   Boxer& a = boxers_[attacker];
   Boxer& d = boxers_[1 - attacker];
   const auto& rules = config_.rules;
@@ -223,7 +278,7 @@ void Bout::resolve_punch(int attacker) {
   const ActionKind dk = d.kind();
   const float window = config_.rules.impact_window_s;
   if (t < p.impact - window) return;
-  if (dk == ActionKind::Evade || dk == ActionKind::Step) p.evaded = true;
+  if (dk == ActionKind::Evade) p.evaded = true;  // a slip takes the head off the line (a step alone does not)
   if (t > p.impact + window) {  // the window passed: a miss
     p.resolved = true;
     (p.evaded ? a.stats().evaded : a.stats().missed)[p.type]++;
@@ -235,23 +290,28 @@ void Bout::resolve_punch(int attacker) {
   // The glove: the fist volume on the striking node (a sphere), against the opponent's head, chest
   // and pelvis volumes.
   const auto& body = a.actor().set().body;
-  Float3 glove_c{0, 0, 0};
-  float glove_r = 0.07f;
-  for (const auto& v : body.volumes)
-    if (v.node == p.striker) glove_c = v.a, glove_r = v.radius;
-  const Transform sw = a.actor().world(p.striker);
-  const Float3 glove = sw.translation + rotate(sw.rotation, glove_c);
+  // The glove: the striking arm's fist volume (aim included), as the aim moves it.
+  const auto fist = a.actor().striking_fist();
+  if (!fist) return;
+  const Float3 glove = *fist;
+  const float glove_r = glove_radius(body);
+  const float tolerance = config_.rules.contact_tolerance_m;
   int hit = -1;
+  bool guard = false;
   for (const auto& v : d.actor().set().body.volumes) {
-    if (v.part != BodyPart::Head && v.part != BodyPart::Chest && v.part != BodyPart::Pelvis) continue;
+    const bool fist = v.part == BodyPart::LeftFist || v.part == BodyPart::RightFist;
+    if (v.part != BodyPart::Head && v.part != BodyPart::Chest && v.part != BodyPart::Pelvis && !(fist && dk == ActionKind::Block)) continue;
     const Transform w = d.actor().world(v.node);
     const Float3 va = w.translation + rotate(w.rotation, v.a), vb = w.translation + rotate(w.rotation, v.b);
-    if (segment_distance(glove, va, vb) <= v.radius + glove_r && (hit < 0 || v.part == BodyPart::Head)) hit = static_cast<int>(v.part);
+    if (segment_distance(glove, glove, va, vb) > v.radius + glove_r + tolerance) continue;
+    if (fist) guard = true;
+    else if (hit < 0 || v.part == BodyPart::Head) hit = static_cast<int>(v.part);
   }
-  if (hit < 0) return;
+  // An off-target punch is aimed to pass beside: what it grazes on its way does not land.
+  if ((hit < 0 && !guard) || (!p.on_target && !guard)) return;
   p.resolved = true;
-  // A block facing the attacker stops it.
-  if (dk == ActionKind::Block) {
+  // A block facing the attacker stops it (the glove met the guard or the covered head and body).
+  if (dk == ActionKind::Block || guard) {
     const Transform dh = d.actor().world(BodyPart::Head);
     const Float3 g = rotate(dh.rotation, {0, 0, 1});
     const Float3 to_a = a.actor().world(BodyPart::Head).translation - dh.translation;
@@ -414,7 +474,10 @@ void Bout::step() {
       for (auto& x : boxers_) x.stats().apart_time += dt;
   }
   for (int i = 0; i < 2 && !finished_; ++i)
-    if (!down_[i] && !down_[1 - i]) resolve_punch(i);
+    if (!down_[i] && !down_[1 - i]) {
+      aim_punch(i);
+      resolve_punch(i);
+    }
   if (finished_) return;
   for (int i = 0; i < 2 && !finished_; ++i)
     if (down_[i]) count(i);

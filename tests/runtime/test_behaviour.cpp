@@ -224,7 +224,7 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
   // Close (within the jab's reach): every attack the routine picks is a punch.
   place_at(self, other, aim, 0, self.reach(ActionId::Jab) - 0.1f);
   p = perceive_now(self, other, ring);
-  place_at(self, other, aim, 0, self.strike_distance(0) - 0.03f);  // within the jab's strike distance
+  place_at(self, other, aim, 0, self.strike_distance(0) - 0.08f);  // within the jab's strike distance
   p = perceive_now(self, other, ring);
   EXPECT_GT(self.conditions(p)[int(Condition::InRange)], 0.9f);
   for (int i = 0; i < 20; ++i) {
@@ -259,7 +259,14 @@ TEST(Routines, ApproachWhenFarAttackWhenCloseBlockWhenTiredAndThreatened) {
 namespace {
 
 // A bout with both corners on direct actions, red's aim on blue at `distance`.
-sim::Bout facing_bout(float distance, sim::BoutConfig cfg = {}) {
+// Every punch on target unless a test asks otherwise (geometry decides, not the accuracy draw).
+sim::BoutConfig on_target(sim::BoutConfig cfg = {}) {
+  cfg.rules.accuracy = {1, 1, 1, 1};
+  cfg.rules.skill_spread = 0, cfg.rules.defence = 0;
+  return cfg;
+}
+
+sim::Bout facing_bout(float distance, sim::BoutConfig cfg = on_target()) {
   cfg.ring.half_size = 20;
   auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
   for (int i = 0; i < 2; ++i) b.boxer(i).set_control(Control::Actions);
@@ -289,7 +296,7 @@ std::vector<sim::PunchOutcome> outcomes_of(sim::Bout& b, int steps) {
 
 TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
   {
-    auto b = facing_bout(0.8f);
+    auto b = facing_bout(0.6f);
     ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
@@ -301,14 +308,14 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
   {
     sim::BoutConfig heavy;
     heavy.rules.heavy_reaction_damage = 0;  // every landed punch is heavy: the hit reaction plays whole
-    auto b = facing_bout(0.8f, heavy);
+    auto b = facing_bout(0.6f, on_target(heavy));
     ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_EQ(b.boxer(1).actor().action(), "hit_reaction");
   }
   {
-    auto b = facing_bout(0.8f);
+    auto b = facing_bout(0.6f);
     ASSERT_EQ(b.boxer(1).command_action(ActionId::Block).value(), anim::PerformResult::Started);
     ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     const auto o = outcomes_of(b, 60);
@@ -321,6 +328,17 @@ TEST(Bout, PunchesLandAreBlockedAndMissInSetUpGeometries) {
     const auto o = outcomes_of(b, 60);
     ASSERT_EQ(o.size(), 1u);
     EXPECT_EQ(o[0], sim::PunchOutcome::Missed);
+  }
+  {
+    // In reach but off target (accuracy 0): aimed beside the head, it passes and misses.
+    sim::BoutConfig off;
+    off.rules.accuracy = {0, 0, 0, 0};
+    auto b = facing_bout(0.6f, off);
+    ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
+    const auto o = outcomes_of(b, 60);
+    ASSERT_EQ(o.size(), 1u);
+    EXPECT_EQ(o[0], sim::PunchOutcome::Missed);
+    EXPECT_EQ(b.boxer(1).stats().hits_taken, 0);
   }
 }
 
@@ -371,7 +389,7 @@ TEST(Bout, AKnockedDownBoxerStaysDownThroughTheCountAndIsCountedOutOrRises) {
     cfg.rules.knockdown_chance = {1, 1, 1, 1};  // the next landed punch drops him
     cfg.rules.body_factor = 1;
     cfg.rules.counted_out_base = needed > 0.5f ? 1.0f : 0.0f, cfg.rules.counted_out_hurt = 0, cfg.rules.counted_out_per_knockdown = 0;
-    auto b = facing_bout(0.8f, cfg);
+    auto b = facing_bout(0.6f, on_target(cfg));
     ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);
     for (int i = 0; i < 60 && !b.down(1); ++i) b.step();
     ASSERT_TRUE(b.down(1));
@@ -407,7 +425,7 @@ TEST(Bout, RoundsEndInADecisionOnPointsOrADraw) {
   sim::BoutConfig cfg;
   cfg.rounds = 2;
   cfg.round_s = 1.0f;
-  auto b = facing_bout(0.8f, cfg);
+  auto b = facing_bout(0.6f, on_target(cfg));
   ASSERT_EQ(b.boxer(0).command_action(ActionId::Jab).value(), anim::PerformResult::Started);  // red scores a point
   int rounds_seen = 1;
   for (int i = 0; i < 400 && !b.finished(); ++i) {

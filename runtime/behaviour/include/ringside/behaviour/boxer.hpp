@@ -172,6 +172,7 @@ class Boxer {
   std::array<float, 4> reach_{0.7f, 0.75f, 0.55f, 0.5f};  // jab, cross, hook, uppercut
   std::array<float, 4> impact_reach_{0.65f, 0.7f, 0.6f, 0.55f};
   std::array<bool, 4> has_punch_{};
+  std::array<float, 4> punch_line_{};  // each type's line of punches off the jab's, radians
   float glove_radius_ = 0.07f, head_radius_ = 0.093f, opponent_head_radius_ = 0.093f;
   BehaviourTuning tuning_;
   bool opponent_orthodox_ = true;
@@ -190,7 +191,7 @@ class Boxer {
 bool performer_orthodox(const anim::AnimationSet& set);
 // Where his lead punches go off his head's gaze in the clips (unmirrored), radians + left: the mean
 // over the jab clips of the angle from the gaze at the clip's start to the fist at impact.
-float measure_aim_offset(const anim::AnimationSet& set);
+float measure_aim_offset(const anim::AnimationSet& set, vocabulary::ActionId punch = vocabulary::ActionId::Jab);
 
 // The punch types of the stats arrays, in the vocabulary's order (jab, cross, hook, uppercut);
 // punch_index() is -1 for any other action.

@@ -36,7 +36,7 @@ struct BehaviourTuning {
   struct Footwork {
     float stand_off_m = 0.12f;      // a boxer not attacking stands this far outside his longest strike distance
     float band_m = 0.25f;           // ... give or take this much before he steps in or out
-    float too_close = 0.78f;        // closer than this share of his longest strike he steps back: clinches are brief
+    float too_close = 0.85f;        // closer than this share of his longest strike he steps back: clinches are brief
     float step_in_m = 0.3f;         // a punch may begin with a step in from this far outside its distance
     float circle_share = 0.5f;      // when in his band with nothing to do, how often he circles
     float cut_off_m = 1.0f;         // an opponent this near the ropes is cut off (circled towards his escape)

@@ -41,7 +41,7 @@ struct BoutRules {
   // Knockdowns: the chance a landed punch to the head drops the target, by type, times the strength
   // factor, times (1 + hurt_gain x hurt / max energy) where hurt is the damage he has taken (a rest
   // heals hurt_rest_healing of it), x body_factor to the body, x tired_factor when he is tired.
-  std::array<float, 4> knockdown_chance{0.0015f, 0.006f, 0.009f, 0.011f};
+  std::array<float, 4> knockdown_chance{0.001f, 0.004f, 0.006f, 0.007f};
   float hurt_gain = 1.5f, hurt_rest_healing = 0.3f, body_factor = 0.35f, tired_factor = 1.5f;
   // The count: a boxer who beats it rises at a count drawn in [rise_min_s, rise_max_s]; he stays down
   // (counted out) with chance counted_out_base + counted_out_per_knockdown x (his earlier knockdowns)
@@ -52,6 +52,13 @@ struct BoutRules {
   int knockdowns_stop = 3;         // this many knockdowns in one round stop the bout (TKO); 0: no such rule
   float heavy_reaction_damage = 2.8f; // a landed punch at least this strong plays the hit reaction whole
   float block_cone_deg = 60;       // a block stops punches coming from within this of its gaze
+  // Aiming: a punch goes to the head with head_share of its type, else to the body, and is on target
+  // with accuracy (by type) x (1 - skill_spread/2 + skill_spread x the attacker's skill) x
+  // (1 - defence x the defender's skill); off target it passes beside (miss_clearance_m outside).
+  std::array<float, 4> head_share{0.8f, 0.7f, 0.6f, 0.55f};
+  std::array<float, 4> accuracy{0.46f, 0.62f, 0.6f, 0.58f};
+  float skill_spread = 0.4f, defence = 0.35f, miss_clearance_m = 0.04f;
+  float contact_tolerance_m = 0.015f;  // a glove this near a surface touches it
   float contact_period_s = 0.03f;     // body contact and the ropes are resolved this often (30 Hz)
   float neutral_corner_inset_m = 0.7f;
   Status validate() const;
@@ -153,10 +160,13 @@ class Bout {
     float impact = 0;
     bool resolved = true;
     bool evaded = false;
+    bool head = true, on_target = true, landed = false;
+    float side = 1;  // which side an off-target punch passes
   };
   Bout() = default;
   void start_round();
   void track_punch(int i);
+  void aim_punch(int attacker);  // the glove to its target (or beside it) for the impact
   void resolve_punch(int attacker);
   void land(int attacker, int type, bool head);
   void knock_down(int i);
