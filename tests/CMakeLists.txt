@@ -3,6 +3,7 @@ set(RINGSIDE_TEST_OUT ${CMAKE_BINARY_DIR}/test_out)
 set(RINGSIDE_MINI_BOUT ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
 
 include(GoogleTest)
+include(support/ShippedTree.cmake)  # ringside_shipped_tree: annotations/intention_tree.xml for runtime-only tests
 
 # Labels: unit (no raw takes, no network, seconds), real (needs the raw takes), cli (runs the
 # ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
@@ -80,7 +81,7 @@ endfunction()
 
 # The runtime on its own: runtime libraries and GoogleTest only, over the project's checked-in
 # mini bout asset (tests/data/bout), so these run where neither the pipeline nor the raw takes are.
-ringside_library_tests(runtime UNIT_ONLY LINK ringside::anim ringside::skin ringside::assets ringside::sim Threads::Threads)
+ringside_library_tests(runtime UNIT_ONLY LINK ringside::anim ringside::skin ringside::assets ringside::sim ringside_shipped_tree Threads::Threads)
 
 # Sanitizer trees: processes that create a GL context run without leak detection (ASan and UBSan
 # stay on). Mesa unloads its driver (dlclose) before LeakSanitizer reports, so its per-process
@@ -95,14 +96,14 @@ endif()
 # The viewer headless on Mesa (EGL surfaceless): real frames, looked at by the tests.
 if(TARGET ringside_viewer)
   add_executable(ringside_viewer_tests viewer/test_viewer.cpp)
-  target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer GTest::gtest_main)
+  target_link_libraries(ringside_viewer_tests PRIVATE ringside::viewer ringside_shipped_tree GTest::gtest_main)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."
     PROPERTIES LABELS viewer TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
   if(RINGSIDE_BUILD_TOOLS)
     # Two performers: the asset cli.duo_bout_pack packs from a raw take (labelled real).
     add_executable(ringside_viewer_real_tests viewer/test_viewer_performers_real.cpp)
-    target_link_libraries(ringside_viewer_real_tests PRIVATE ringside::viewer GTest::gtest_main)
+    target_link_libraries(ringside_viewer_real_tests PRIVATE ringside::viewer ringside_shipped_tree GTest::gtest_main)
     target_compile_definitions(ringside_viewer_real_tests PRIVATE RINGSIDE_DUO_BOUT="${RINGSIDE_TEST_OUT}/cli/duo_bout.glb")
     gtest_discover_tests(ringside_viewer_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
       PROPERTIES FIXTURES_REQUIRED duo_bout LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})  # one label: CMake 3.25 cannot pass a list here
@@ -159,7 +160,7 @@ ringside_library_tests(motion REAL_LINK ringside::annotations ringside::infra ri
 ringside_library_tests(retarget LINK glm::glm REAL_LINK ringside::annotations ringside::motion ringside::infra ringside::mocap)
 ringside_library_tests(rig REAL_LINK ringside::mocap ringside::mesh ringside::motion ringside::infra glm::glm)
 ringside_library_tests(pack REAL_LINK ringside::rig ringside::mesh ringside::infra ringside::mocap glm::glm)
-ringside_library_tests(simreport)
+ringside_library_tests(simreport LINK ringside_shipped_tree)
 # The runtime's tests that need the pipeline (clips cut from the real take, the packed bout).
 ringside_library_tests(runtime REAL_ONLY
   REAL_LINK ringside::anim ringside::skin ringside::assets ringside::mocap ringside::motion ringside::annotations

@@ -35,10 +35,11 @@ target_link_libraries(ringside_mocap PUBLIC ringside::core glm::glm nlohmann_jso
   PRIVATE ringside::infra ringside::mesh ringside::tinygltf)
 add_library(ringside::mocap ALIAS ringside_mocap)
 
-# The XML annotations (takes, repertoire, profiles, intention tree), their lint and the embedded
+# The XML annotations (takes, repertoire, profiles, intention tree, tuning), their lint and the embedded
 # schemas: the only libxml2 user.
 set(SCHEMA_DIR ${CMAKE_SOURCE_DIR}/annotations/schemas)
-set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd)
+set(SCHEMAS ${SCHEMA_DIR}/takes.xsd ${SCHEMA_DIR}/repertoire.xsd ${SCHEMA_DIR}/profile.xsd ${SCHEMA_DIR}/intention_tree.xsd
+  ${SCHEMA_DIR}/tuning.xsd)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp
   COMMAND ${CMAKE_COMMAND} -DDIR=${SCHEMA_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp

@@ -34,41 +34,6 @@ Status IntentionTree::validate() const {
   return {};
 }
 
-IntentionTree IntentionTree::reconstructed_default() {
-  // annotations/intention_tree.xml (docs/annotations.md, "The intention tree").
-  IntentionTree t;
-  auto cond = [&](Condition c) {
-    t.nodes.push_back({false, static_cast<int>(c), Intention::FaceOpponent, -1, -1});
-    return static_cast<int>(t.nodes.size() - 1);
-  };
-  auto leaf = [&](Intention i) {
-    t.nodes.push_back({true, -1, i, -1, -1});
-    return static_cast<int>(t.nodes.size() - 1);
-  };
-  const int facing = cond(Condition::Facing);
-  const int threatened = cond(Condition::Threatened);
-  const int tired_t = cond(Condition::Tired);
-  t.nodes[tired_t].then_child = leaf(Intention::Defend);
-  t.nodes[tired_t].else_child = leaf(Intention::Evade);
-  t.nodes[threatened].then_child = tired_t;
-  const int ropes = cond(Condition::NearRopes);
-  t.nodes[ropes].then_child = leaf(Intention::EscapeRopes);
-  const int tired = cond(Condition::Tired);
-  t.nodes[tired].then_child = leaf(Intention::Recover);
-  const int range = cond(Condition::InRange);
-  const int opening = cond(Condition::Opening);
-  t.nodes[opening].then_child = leaf(Intention::Attack);
-  t.nodes[opening].else_child = leaf(Intention::Defend);
-  t.nodes[range].then_child = opening;
-  t.nodes[range].else_child = leaf(Intention::Approach);
-  t.nodes[tired].else_child = range;
-  t.nodes[ropes].else_child = tired;
-  t.nodes[threatened].else_child = ropes;
-  t.nodes[facing].then_child = threatened;
-  t.nodes[facing].else_child = leaf(Intention::FaceOpponent);
-  return t;
-}
-
 Result<IntentionGenerator> IntentionGenerator::create(IntentionTree tree, LearningParams learning) {
   if (auto st = tree.validate(); !st) return st.error();
   if (!(learning.min_alpha > 0 && learning.max_alpha >= 1 && learning.min_alpha <= 1 && std::isfinite(learning.max_alpha) &&

@@ -18,6 +18,7 @@
 #include "ringside/mocap/take_gltf.hpp"
 #include "ringside/sim/bout.hpp"
 #include "ringside/skin/skinning.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 using namespace ringside::anim;
@@ -190,7 +191,7 @@ BENCHMARK(BM_ActorAimedStep)->Arg(0)->Arg(1);
 void BM_Bout(benchmark::State& state) {
   behaviour::BoxerProfile red, blue;
   blue.style = 0.9f, blue.strength = 0.9f, blue.skill = 0.5f;
-  const auto tree = behaviour::IntentionTree::reconstructed_default();
+  const auto tree = ringside_test::shipped_tree();
   std::uint64_t seed = 1;
   long steps = 0;
   const auto& asset = bout();  // packed once, outside the timing

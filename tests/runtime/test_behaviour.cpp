@@ -9,6 +9,7 @@
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/sim/bout.hpp"
 #include "runtime_checks.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 using namespace ringside::behaviour;
@@ -27,7 +28,7 @@ const assets::BoutAsset& mini() {
 }
 
 Boxer make_boxer(BoxerProfile p = {}, std::uint64_t seed = 1) {
-  auto b = Boxer::create(mini().performers[0].animation, p, IntentionTree::reconstructed_default(), seed);
+  auto b = Boxer::create(mini().performers[0].animation, p, ringside_test::shipped_tree(), seed);
   EXPECT_TRUE(b.ok()) << (b.ok() ? "" : b.error().format());
   return std::move(b).value();
 }
@@ -261,7 +262,7 @@ namespace {
 // A bout with both corners on direct actions, red's aim on blue at `distance`.
 sim::Bout facing_bout(float distance, sim::BoutConfig cfg = {}) {
   cfg.ring.half_size = 20;
-  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, ringside_test::shipped_tree(), cfg).value();
   for (int i = 0; i < 2; ++i) b.boxer(i).set_control(Control::Actions);
   Boxer& red = b.boxer(0);
   Boxer& blue = b.boxer(1);
@@ -429,7 +430,7 @@ TEST(Bout, RoundsEndInADecisionOnPointsOrADraw) {
 
 TEST(Bout, TheRingKnowsABoxerIsOnTheRopes) {
   sim::BoutConfig cfg;  // the 6.1 m ring
-  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+  auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, ringside_test::shipped_tree(), cfg).value();
   EXPECT_FALSE(b.on_ropes(0));
   b.boxer(0).actor().set_placement({2.6f, 0, 0});
   EXPECT_TRUE(b.on_ropes(0));
@@ -444,12 +445,12 @@ TEST(Bout, AnAssetWithoutARequiredActionIsRefused) {
   for (auto& c : set->clips)
     if (c.action == "fall") c.action = "fall_over";  // no Actionset "fall" any more
   set->repertoire = anim::Repertoire::from_clips(set->clips);
-  auto b = Boxer::create(set, BoxerProfile{}, IntentionTree::reconstructed_default(), 1);
+  auto b = Boxer::create(set, BoxerProfile{}, ringside_test::shipped_tree(), 1);
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.error().format().find("no clip for the required action 'fall'"), std::string::npos) << b.error().format();
   BoxerProfile bad;
   bad.skill = 1.5f;
-  EXPECT_FALSE(Boxer::create(mini().performers[0].animation, bad, IntentionTree::reconstructed_default(), 1).ok());
+  EXPECT_FALSE(Boxer::create(mini().performers[0].animation, bad, ringside_test::shipped_tree(), 1).ok());
 }
 
 TEST(Bout, OrthodoxAndSouthpawEachJabWithTheLeadHand) {
@@ -485,7 +486,7 @@ TEST(Bout, SameSeedSameBoutAnotherSeedDiffers) {
     cfg.round_s = 40;
     cfg.seed = seed;
     cfg.learn = true;
-    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, IntentionTree::reconstructed_default(), cfg).value();
+    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, BoxerProfile{}, ringside_test::shipped_tree(), cfg).value();
     const auto r = b.run();
     return std::tuple{r.points, r.stats[0].thrown, r.stats[1].hits_taken, r.adjustments, r.stats[0].decisions};
   };
@@ -512,7 +513,7 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
   std::vector<sim::WorldCapsule> placed[2];
   for (std::uint64_t seed = 1; seed <= 1000; ++seed, ++bouts) {
     cfg.seed = seed;
-    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, puncher, IntentionTree::reconstructed_default(), cfg).value();
+    auto b = sim::Bout::create(mini().performers[0].animation, BoxerProfile{}, puncher, ringside_test::shipped_tree(), cfg).value();
     while (!b.finished()) {
       b.step();
       const Float3 p0 = b.boxer(0).position(), p1 = b.boxer(1).position();  // the roots as drawn

@@ -13,6 +13,7 @@
 #include "ringside/infra/file_io.hpp"
 #include "ringside/sim/bout.hpp"
 #include "test_support.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 
@@ -46,7 +47,7 @@ sim::BoutResult run_bout(std::uint64_t seed) {
   cfg.round_s = 60;
   cfg.seed = seed;
   auto b = sim::Bout::create({duo().find("mini")->animation, duo().find("cmu01")->animation}, {}, {},
-                             behaviour::IntentionTree::reconstructed_default(), cfg);
+                             ringside_test::shipped_tree(), cfg);
   EXPECT_TRUE(b.ok()) << b.error().format();
   return b.ok() ? b->run() : sim::BoutResult{};
 }

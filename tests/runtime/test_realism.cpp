@@ -7,6 +7,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/sim/realism.hpp"
+#include "shipped_tree.hpp"
 
 namespace {
 
@@ -233,7 +234,7 @@ TEST(Realism, ObservingALiveBoutDoesNotChangeIt) {
   cfg.round_s = 20;
   cfg.seed = 5;
   const auto& set = mini().performers[0].animation;
-  const auto tree = behaviour::IntentionTree::reconstructed_default();
+  const auto tree = ringside_test::shipped_tree();
   auto plain = sim::Bout::create(set, {}, {}, tree, cfg).value();
   const auto a = plain.run();
   auto watched = sim::Bout::create(set, {}, {}, tree, cfg).value();

@@ -9,6 +9,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/sim/bout.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 
@@ -30,7 +31,7 @@ BoutRecord run_bout(std::shared_ptr<const anim::AnimationSet> set, std::uint64_t
   behaviour::BoxerProfile puncher;
   puncher.style = 0.9f, puncher.strength = 0.9f;
   auto bout = sim::Bout::create(std::move(set), behaviour::BoxerProfile{}, puncher,
-                                behaviour::IntentionTree::reconstructed_default(), cfg);
+                                ringside_test::shipped_tree(), cfg);
   EXPECT_TRUE(bout.ok()) << (bout.ok() ? "" : bout.error().format());
   BoutRecord r;
   r.result = bout.value().run();
@@ -95,7 +96,7 @@ TEST(Threads, TwoThreadsReadingOneBoutThroughConstReadWhatOneReads) {
   sim::BoutConfig cfg;
   cfg.seed = 3;
   auto created = sim::Bout::create(asset.value().performers[0].animation, behaviour::BoxerProfile{}, behaviour::BoxerProfile{},
-                                   behaviour::IntentionTree::reconstructed_default(), cfg);
+                                   ringside_test::shipped_tree(), cfg);
   ASSERT_TRUE(created.ok()) << created.error().format();
   sim::Bout& bout = created.value();
   for (int i = 0; i < 150; ++i) bout.step();

@@ -8,6 +8,7 @@
 
 #include "ringside/simreport/profiles.hpp"
 #include "ringside/simreport/report.hpp"
+#include "shipped_tree.hpp"
 
 namespace {
 
@@ -141,13 +142,23 @@ TEST(SimReport, ProfileThatFailsLintIsABadInputError) {
   EXPECT_NE(tree_as_profile.error().where.message.find("is not a profile"), std::string::npos);
 }
 
-TEST(SimReport, TreeDefaultsToTheReconstructedOne) {
-  auto tree = simreport::load_tree("");
-  ASSERT_TRUE(tree);
-  EXPECT_EQ(tree->nodes.size(), behaviour::IntentionTree::reconstructed_default().nodes.size());
+// The tools' reading of annotations/intention_tree.xml (lint, libxml2) and the runtime tests' (the
+// build-time preorder of tests/support/shipped_tree_data.cmake) give the same tree, node for node.
+TEST(SimReport, ShippedTreeFromTheXmlEqualsTheOneGeneratedForTheRuntimeTests) {
   auto file = simreport::load_tree(kSource + "/annotations/intention_tree.xml");
   ASSERT_TRUE(file) << file.error().where.message;
-  EXPECT_FALSE(file->nodes.empty());
+  const auto generated = ringside_test::shipped_tree();
+  ASSERT_TRUE(generated.validate());
+  ASSERT_EQ(file->nodes.size(), generated.nodes.size());
+  for (size_t i = 0; i < generated.nodes.size(); ++i) {
+    const auto &a = file->nodes[i], &b = generated.nodes[i];
+    EXPECT_EQ(a.leaf, b.leaf) << "node " << i;
+    EXPECT_EQ(a.then_child, b.then_child) << "node " << i;
+    EXPECT_EQ(a.else_child, b.else_child) << "node " << i;
+    if (a.leaf) EXPECT_EQ(a.intention, b.intention) << "node " << i;
+    else EXPECT_EQ(a.condition, b.condition) << "node " << i;
+  }
+  EXPECT_FALSE(simreport::load_tree(""));  // no built-in tree: the file is the only source
 }
 
 TEST(SimReport, LearnedAdjustmentsReplaceTheFilesOwn) {

@@ -9,6 +9,7 @@
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
 #include "../runtime/runtime_checks.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 using anim::Float3;
@@ -30,7 +31,7 @@ struct Scene {
     if (!c) return;
     ctx = std::move(c).value();
     sim::BoutConfig cfg;
-    bout = std::make_unique<sim::Bout>(std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value());
+    bout = std::make_unique<sim::Bout>(std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, ringside_test::shipped_tree(), cfg)).value());
     renderer = std::move(viewer::Renderer::create(asset, cfg.ring.half_size)).value();
     // Each corner in one pure colour, so a pixel tells whose it is.
     looks = {assets::default_look(asset.performers[0]), assets::default_look(asset.performers[0])};
@@ -171,7 +172,7 @@ TEST(Keyboard, KeysJabThenTurnAndASecondJabIsQueuedNotDroppedOrCutting) {
   auto asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
   sim::BoutConfig cfg;
   cfg.ring.half_size = 20;
-  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, ringside_test::shipped_tree(), cfg)).value();
   auto& red = bout.boxer(0);
   bout.boxer(1).set_control(behaviour::Control::Actions);  // blue stands still
   // J: the jab starts.

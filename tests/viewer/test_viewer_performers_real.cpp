@@ -10,6 +10,7 @@
 #include "ringside/skin/skinning.hpp"
 #include "ringside/viewer/headless.hpp"
 #include "ringside/viewer/renderer.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 
@@ -39,7 +40,7 @@ TEST(ViewerPerformers, EachCornerIsDrawnWithHisPerformersMesh) {
   auto ctx = viewer::HeadlessContext::create(W, H);
   if (!ctx) GTEST_FAIL() << "no headless EGL context";
   sim::BoutConfig cfg;
-  auto bout = sim::Bout::create({mini->animation, cmu->animation}, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg);
+  auto bout = sim::Bout::create({mini->animation, cmu->animation}, {}, {}, ringside_test::shipped_tree(), cfg);
   ASSERT_TRUE(bout.ok()) << bout.error().format();
   auto renderer = viewer::Renderer::create({mini, cmu}, cfg.ring.half_size);
   ASSERT_TRUE(renderer.ok()) << renderer.error().format();

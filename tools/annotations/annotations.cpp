@@ -20,6 +20,7 @@ extern const char* const takes;
 extern const char* const repertoire;
 extern const char* const profile;
 extern const char* const intention_tree;
+extern const char* const tuning;
 }  // namespace schemas
 
 std::string_view schema_for(const std::string& root) {
@@ -27,6 +28,7 @@ std::string_view schema_for(const std::string& root) {
   if (root == "repertoire") return schemas::repertoire;
   if (root == "profile") return schemas::profile;
   if (root == "intentionTree") return schemas::intention_tree;
+  if (root == "tuning") return schemas::tuning;
   return {};
 }
 
@@ -351,6 +353,33 @@ IntentionTree read_intention_tree(const XmlDocument& doc) {
   IntentionTree t;
   auto top = xml_children(doc.root(), "if");
   if (!top.empty()) read_tree_node(top[0], t);
+  return t;
+}
+
+namespace {
+
+void read_tuning_values(const xmlNode* n, const std::string& prefix, Tuning& t) {
+  for (const xmlAttr* a = n->properties; a; a = a->next) {
+    const std::string attribute = reinterpret_cast<const char*>(a->name);
+    t.values.push_back({prefix + "." + attribute, attribute, to_double(xml_attr(n, attribute.c_str())), xml_line(n)});
+  }
+  for (const xmlNode* c : xml_children(n))
+    if (xml_name(c) != "description") read_tuning_values(c, prefix.empty() ? xml_name(c) : prefix + "." + xml_name(c), t);
+}
+
+}  // namespace
+
+const TuningValue* Tuning::find(const std::string& name) const {
+  for (const auto& v : values)
+    if (v.name == name) return &v;
+  return nullptr;
+}
+
+Tuning read_tuning(const XmlDocument& doc) {
+  Tuning t;
+  // The root's own attributes (version) are not numbers of the bout.
+  for (const xmlNode* c : xml_children(doc.root()))
+    if (xml_name(c) != "description") read_tuning_values(c, xml_name(c), t);
   return t;
 }
 

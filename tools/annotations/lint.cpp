@@ -297,6 +297,29 @@ struct Linter {
                 "intention '" + std::string(i.name) + "' is never chosen: its behaviour routine would never run");
   }
 
+  // The relations between numbers the schema cannot state (the structs' validate() rules).
+  void tuning() {
+    const Tuning t = read_tuning(doc);
+    const auto at = [&](const std::string& name) { return t.find(name); };
+    for (const auto& v : t.values) {
+      if (v.attribute != "full" || v.name.rfind("behaviour.ramps.", 0) != 0) continue;
+      const auto* zero = at(v.name.substr(0, v.name.size() - 4) + "zero");
+      if (zero && zero->value == v.value)
+        error(v.line, "ramp-ends", "ramp " + v.name.substr(16, v.name.size() - 21) + ": full and zero are both " + fmt(v.value) +
+                                       " (a ramp falls from full to zero: its ends differ)", "zero");
+    }
+    const auto *rise_min = at("rules.count.riseMinS"), *rise_max = at("rules.count.riseMaxS"), *count = at("rules.count.countS");
+    if (rise_min && rise_max && rise_min->value > rise_max->value)
+      error(rise_min->line, "count", "riseMinS " + fmt(rise_min->value) + " exceeds riseMaxS " + fmt(rise_max->value), "riseMinS");
+    if (rise_max && count && !(rise_max->value < count->value))
+      error(rise_max->line, "count", "riseMaxS " + fmt(rise_max->value) + " must lie below the count, countS " + fmt(count->value) +
+                                         " (a boxer who beats the count rises before it ends)", "riseMaxS");
+    const auto *combination = at("behaviour.punches.combinationShare"), *step_out = at("behaviour.punches.stepOutShare");
+    if (combination && step_out && combination->value * 1.5 + step_out->value > 1.5 + 1e-9)
+      error(combination->line, "shares", "combinationShare x 1.5 + stepOutShare is " + fmt(combination->value * 1.5 + step_out->value) +
+                                             ", over 1.5: for an out-fighter the two shares would exceed 1", "combinationShare");
+  }
+
   static std::string fmt(double v) { return format_number(v, "%.3f"); }
 };
 
@@ -315,14 +338,14 @@ Result<LintResult> lint_file(const std::string& path, const LintOptions& options
   if (xsd.empty()) {
     res.findings.push_back({doc.at(doc.root(), Severity::Error,
                                    "unknown annotation file: root element <" + res.kind +
-                                       "> (expected takes, repertoire, profile or intentionTree)"),
+                                       "> (expected takes, repertoire, profile, intentionTree or tuning)"),
                             "unknown-kind"});
     res.kind.clear();
     return res;
   }
   std::vector<Diagnostic> schema_findings;
   static const std::map<std::string, const char*> names = {
-      {"takes", "takes.xsd"}, {"repertoire", "repertoire.xsd"}, {"profile", "profile.xsd"}, {"intentionTree", "intention_tree.xsd"}};
+      {"takes", "takes.xsd"}, {"repertoire", "repertoire.xsd"}, {"profile", "profile.xsd"}, {"intentionTree", "intention_tree.xsd"}, {"tuning", "tuning.xsd"}};
   doc.validate(xsd, names.at(res.kind), schema_findings);
   for (auto& d : schema_findings) res.findings.push_back({std::move(d), "schema"});
   if (!schema_findings.empty()) return res;  // semantic checks assume a valid document
@@ -330,6 +353,7 @@ Result<LintResult> lint_file(const std::string& path, const LintOptions& options
   if (res.kind == "takes") l.manifest();
   else if (res.kind == "repertoire") l.repertoire();
   else if (res.kind == "profile") l.profile();
+  else if (res.kind == "tuning") l.tuning();
   else l.intention_tree();
   return res;
 }

@@ -166,7 +166,18 @@ Diagnostic XmlDocument::at_line(int line, Severity s, std::string message, const
   d.line = line;
   d.severity = s;
   d.message = std::move(message);
-  if (attribute) d.column = column_of(line, std::string(attribute) + "=");
+  if (attribute) {
+    // An element written over several lines has the line of its tag's end: look back to the tag's
+    // start for the attribute, and report its own line.
+    const std::string needle = std::string(attribute) + "=";
+    for (int l = line; l > 0 && l > line - 16 && l <= static_cast<int>(lines_.size()); --l) {
+      if ((d.column = column_of(l, needle)) != 0) {
+        d.line = l;
+        break;
+      }
+      if (lines_[l - 1].find('<') != std::string_view::npos) break;
+    }
+  }
   if (d.column == 0 && line > 0 && line <= static_cast<int>(lines_.size())) {
     auto first = lines_[line - 1].find_first_not_of(" \t");
     d.column = first == std::string_view::npos ? 0 : static_cast<int>(first) + 1;

@@ -1,4 +1,4 @@
-// ringside bout [--assets bout.glb] [--red P.xml] [--blue P.xml] [--headless --frames N --out DIR] [--size WxH] [--seed S]
+// ringside bout [--assets bout.glb] [--red P.xml] [--blue P.xml] [--tree T.xml] [--tuning T.xml] [--headless --frames N --out DIR] [--size WxH] [--seed S]
 // The bout viewer: a window with the HUD and keyboard control, or headless frames (EGL on Mesa)
 // when asked or when there is no display (docs/viewer.md).
 #include <unistd.h>
@@ -34,6 +34,7 @@ namespace {
 
 struct BoutArgs {
   std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), out, size = "640x360", video, export_path;
+  std::string tree = shipped_tree(), tuning = shipped_tuning();
   std::array<std::string, 2> performers;  // --red-performer, --blue-performer
   int frames = 60;
   std::uint64_t seed = 1;
@@ -185,13 +186,19 @@ int run_bout(const BoutArgs& a) {
   if (!red) return report(red.error());
   auto blue = simreport::load_profile(a.blue, &sources[1]);
   if (!blue) return report(blue.error());
+  auto tree = simreport::load_tree(a.tree);
+  if (!tree) return report(tree.error());
+  auto tuning = simreport::load_tuning(a.tuning);
+  if (!tuning) return report(tuning.error());
   auto asset = assets::load_bout(a.assets);
   if (!asset) return report(asset.error());
   sim::BoutConfig cfg;
   cfg.seed = a.seed;
+  cfg.rules = tuning->rules;
+  cfg.tuning = tuning->behaviour;
   auto corners = corner_performers(asset.value(), a.assets, a.performers, {&red.value(), &blue.value()});
   if (!corners) return report(corners.error());
-  auto bout = sim::Bout::create(corner_sets(corners.value()), red.value(), blue.value(), behaviour::IntentionTree::reconstructed_default(), cfg);
+  auto bout = sim::Bout::create(corner_sets(corners.value()), red.value(), blue.value(), tree.value(), cfg);
   if (!bout) return report(Error::input(a.assets, 0, 0, bout.error().where.message));
   const Looks looks = {look_of(*corners.value()[0], sources[0]), look_of(*corners.value()[1], sources[1])};
   if (!headless) return show_window(a, bout.value(), corners.value(), looks, w, h);
@@ -236,6 +243,8 @@ void add_bout(CLI::App& app, int& exit) {
   cmd->add_option("--blue", args->blue, "blue corner's profile XML (default: the shipped puncher.xml)");
   cmd->add_option("--red-performer", args->performers[0], "the performer red plays (an id `ringside inspect BOUT.glb` lists; default: the profile's, else the asset's first)");
   cmd->add_option("--blue-performer", args->performers[1], "the performer blue plays (default: the profile's <performer>, else the asset's first)");
+  cmd->add_option("--tree", args->tree, "intention tree XML (linted first; default: the shipped annotations/intention_tree.xml)");
+  cmd->add_option("--tuning", args->tuning, "the behaviour's and the bout rules' numbers, XML (linted first; default: the shipped annotations/tuning.xml)");
   cmd->add_flag("--headless", args->headless, "render without a display (EGL on Mesa) into PNG frames");
   cmd->add_flag("--cpu-skinning", args->cpu_skinning, "headless: skin on the CPU and upload each frame (the comparison of docs/viewer.md)");
   cmd->add_flag("--keys", args->keys, "the window: the red corner starts on the keyboard's action keys");

@@ -1,4 +1,4 @@
-// ringside sim [--assets bout.glb] [--red P.xml] [--blue P.xml] [--bouts N] [--rounds R] [--seed S] [--learn]
+// ringside sim [--assets bout.glb] [--red P.xml] [--blue P.xml] [--tree T.xml] [--tuning T.xml] [--bouts N] [--rounds R] [--seed S] [--learn]
 //              [--no-recover-punishment] [--save-adjustments DIR] [--json FILE] [--log FILE.jsonl] [--shard K/N]
 // ringside sim merge A.json B.json ... -o ALL.json
 // Headless bouts of two reactive boxers (runtime/behaviour, runtime/sim) and their statistics.
@@ -34,7 +34,8 @@ using nlohmann::json;
 using namespace ringside::behaviour;
 
 struct SimArgs {
-  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree, json_out, log_out, save_dir, shard;
+  std::string assets = kDefaultAssets, red = shipped_profile("boxer"), blue = shipped_profile("puncher"), tree = shipped_tree(),
+              tuning = shipped_tuning(), json_out, log_out, save_dir, shard;
   std::array<std::string, 2> performers;  // --red-performer, --blue-performer
   int bouts = 1, rounds = 3, realism_frames = 0;
   double ring_m = 6.1;
@@ -83,18 +84,19 @@ Status check_sim_args(const SimArgs& a, int& shard_k, int& shard_n) {
   // Outputs that cannot be written are refused before the bouts run (inputs may not be outputs).
   for (const auto* out : {&a.json_out, &a.log_out})
     if (!out->empty())
-      if (auto st = pipeline::check_output(*out, {a.assets, a.red, a.blue, a.tree}); !st) return st;
+      if (auto st = pipeline::check_output(*out, {a.assets, a.red, a.blue, a.tree, a.tuning}); !st) return st;
   if (!a.save_dir.empty())
     for (const char* c : {"red.xml", "blue.xml"})
       if (auto st = pipeline::check_output((std::filesystem::path(a.save_dir) / c).string(), {a.red, a.blue}); !st) return st;
   return {};
 }
 
-// What a run reads: both profiles (and their files' own form), the tree, the asset.
+// What a run reads: both profiles (and their files' own form), the tree, the tuning, the asset.
 struct SimInputs {
   pipeline::Profile sources[2];
   BoxerProfile profiles[2];
   IntentionTree tree;
+  simreport::Tuning tuning;
   assets::BoutAsset asset;
   Corners corners{};  // the performer each corner plays (into `asset`)
 };
@@ -106,10 +108,13 @@ Status load_sim_inputs(const SimArgs& a, SimInputs& in) {
   if (!blue) return blue.error();
   auto tree = simreport::load_tree(a.tree);
   if (!tree) return tree.error();
+  auto tuning = simreport::load_tuning(a.tuning);
+  if (!tuning) return tuning.error();
   auto asset = assets::load_bout(a.assets);
   if (!asset) return asset.error();
   in.profiles[0] = std::move(red).value(), in.profiles[1] = std::move(blue).value();
   in.tree = std::move(tree).value();
+  in.tuning = tuning.value();
   in.asset = std::move(asset).value();
   auto corners = corner_performers(in.asset, a.assets, a.performers, {&in.profiles[0], &in.profiles[1]});
   if (!corners) return corners.error();
@@ -117,8 +122,10 @@ Status load_sim_inputs(const SimArgs& a, SimInputs& in) {
   return {};
 }
 
-sim::BoutConfig bout_config(const SimArgs& a) {
+sim::BoutConfig bout_config(const SimArgs& a, const SimInputs& in) {
   sim::BoutConfig cfg;
+  cfg.rules = in.tuning.rules;
+  cfg.tuning = in.tuning.behaviour;
   cfg.rounds = a.rounds;
   cfg.ring.half_size = static_cast<float>(a.ring_m / 2);
   cfg.learn = a.learn;
@@ -261,7 +268,7 @@ int run_sim(const SimArgs& a) {
   if (auto st = check_default_assets(a.assets); !st) return report(st.error());
   SimInputs in;
   if (auto st = load_sim_inputs(a, in); !st) return report(st.error());
-  const auto cfg = bout_config(a);
+  const auto cfg = bout_config(a, in);
   SimRun run;
   if (auto st = play_bouts(a, shard_k, shard_n, cfg, in, run); !st) return report(st.error());
   const json out = sim_report(a, cfg, in, run, shard_n);
@@ -283,7 +290,8 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--blue", args->blue, "blue corner's profile XML (linted first; default: the shipped puncher.xml)");
   cmd->add_option("--red-performer", args->performers[0], "the performer red plays (an id `ringside inspect BOUT.glb` lists; default: the profile's <performer>, else the asset's first)");
   cmd->add_option("--blue-performer", args->performers[1], "the performer blue plays (default: the profile's <performer>, else the asset's first)");
-  cmd->add_option("--tree", args->tree, "intention tree XML (default: the reconstructed tree of annotations/intention_tree.xml)");
+  cmd->add_option("--tree", args->tree, "intention tree XML (linted first; default: the shipped annotations/intention_tree.xml)");
+  cmd->add_option("--tuning", args->tuning, "the behaviour's and the bout rules' numbers, XML (linted first; default: the shipped annotations/tuning.xml)");
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();

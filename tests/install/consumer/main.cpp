@@ -20,7 +20,14 @@ int main(int argc, char** argv) {
   config.rounds = 1;
   config.round_s = 20;
   config.seed = 7;
-  auto bout = sim::Bout::create(asset->performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), config);
+  // The consumer's own small tree (the shipped annotations/intention_tree.xml is the tools' to read):
+  // attack when facing the opponent, else turn to him.
+  using behaviour::Intention;
+  behaviour::IntentionTree tree;
+  tree.nodes = {{false, static_cast<int>(behaviour::Condition::Facing), Intention::FaceOpponent, 1, 2},
+                {true, -1, Intention::Attack, -1, -1},
+                {true, -1, Intention::FaceOpponent, -1, -1}};
+  auto bout = sim::Bout::create(asset->performers[0].animation, {}, {}, tree, config);
   if (!bout) {
     std::fprintf(stderr, "%s\n", bout.error().format().c_str());
     return 1;

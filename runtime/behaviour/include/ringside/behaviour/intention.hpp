@@ -37,8 +37,6 @@ struct IntentionTree {
   std::vector<Node> nodes;  // nodes[0] is the root
   // Every inner node has two children inside the tree, no cycles, every leaf is reachable.
   Status validate() const;
-  // The tree of annotations/intention_tree.xml, for callers without the tools (tests, the viewer).
-  static IntentionTree reconstructed_default();
 };
 
 struct LearningParams {

@@ -1,5 +1,5 @@
-// The annotation files as plain structs: the take manifest, repertoires, boxer profiles and the
-// intention tree (formats: docs/annotations.md; schemas: annotations/schemas/). Readers assume a
+// The annotation files as plain structs: the take manifest, repertoires, boxer profiles, the
+// intention tree and the tuning (formats: docs/annotations.md; schemas: annotations/schemas/). Readers assume a
 // schema-valid document (run lint first); every element keeps its line for diagnostics.
 #pragma once
 
@@ -140,5 +140,19 @@ struct IntentionTree {
   std::vector<Node> nodes;  // nodes[0] is the root
 };
 IntentionTree read_intention_tree(const XmlDocument& doc);
+
+// A tuning file (tuning.xsd) as its numbers, in document order, each named by its path of element
+// names and its attribute ("behaviour.footwork.standOffM", "rules.punches.jab.damage"): the tools
+// map the names onto the runtime's structs (simreport::load_tuning), lint checks their relations.
+struct TuningValue {
+  std::string name, attribute;
+  double value = 0;
+  int line = 0;
+};
+struct Tuning {
+  std::vector<TuningValue> values;
+  const TuningValue* find(const std::string& name) const;
+};
+Tuning read_tuning(const XmlDocument& doc);
 
 }  // namespace ringside::pipeline

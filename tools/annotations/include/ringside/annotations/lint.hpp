@@ -1,5 +1,5 @@
 // `ringside lint`: XSD validation (libxml2) then semantic checks of annotation files: the take
-// manifest, repertoires, boxer profiles and the intention tree (rules: docs/annotations.md).
+// manifest, repertoires, boxer profiles, the intention tree and the tuning (rules: docs/annotations.md).
 #pragma once
 
 #include <string>
@@ -18,7 +18,7 @@ struct LintFinding {
 
 struct LintResult {
   std::string path;
-  std::string kind;  // "takes", "repertoire", "profile", "intentionTree" or "" when unknown
+  std::string kind;  // "takes", "repertoire", "profile", "intentionTree", "tuning" or "" when unknown
   std::vector<LintFinding> findings;
   int errors() const;
   int warnings() const;
