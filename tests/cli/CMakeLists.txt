@@ -163,8 +163,8 @@ set_tests_properties(cli.clean_inspect PROPERTIES FIXTURES_REQUIRED bt_clean)
 set(ANN ${CMAKE_SOURCE_DIR}/annotations)
 set(XML ${CMAKE_SOURCE_DIR}/tests/data/xml)
 ringside_cli_test(lint_help ARGS lint|--help STDOUT "--json.*Exit codes")
-ringside_cli_test(lint_shipped ARGS lint|${ANN}/profiles/grinder.xml|${ANN}/profiles/boxer.xml|${ANN}/profiles/puncher.xml|${ANN}/intention_tree.xml|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml
-                  STDERR "lint: 5 files, 0 errors, 0 warnings")
+ringside_cli_test(lint_shipped ARGS lint|${ANN}/profiles/grinder.xml|${ANN}/profiles/boxer.xml|${ANN}/profiles/puncher.xml|${ANN}/intention_tree.xml|${ANN}/tuning.xml|${CMAKE_SOURCE_DIR}/assets_raw/takes.xml
+                  STDERR "lint: 6 files, 0 errors, 0 warnings")
 ringside_cli_test(lint_bad_profile ARGS lint|${XML}/bad_profile.xml EXIT 1
                   STDERR "bad_profile.xml:3:3: error: profile.xsd: Element 'skill': \\[facet 'maxInclusive'\\] The value '1.5' is greater than the maximum value allowed \\('1'\\).*lint: 1 file, 1 error")
 ringside_cli_test(lint_bad_tree ARGS lint|${XML}/bad_tree.xml EXIT 1
@@ -352,10 +352,32 @@ add_test(NAME cli.sim_shards_merge_to_the_unsharded_run COMMAND ${CMAKE_COMMAND}
 set_tests_properties(cli.sim_same_seed_same_json PROPERTIES FIXTURES_REQUIRED "sim_a;sim_b" LABELS cli TIMEOUT 60)
 set_tests_properties(cli.sim_other_seed_differs PROPERTIES FIXTURES_REQUIRED "sim_a;sim_c" LABELS cli TIMEOUT 60)
 set_tests_properties(cli.sim_shards_merge_to_the_unsharded_run PROPERTIES FIXTURES_REQUIRED "sim_a;sim_merged" LABELS cli TIMEOUT 60)
-# The shipped intention_tree.xml, read through lint and the tools, is the runtime's built-in tree.
-ringside_cli_test(sim_tree_xml ARGS ${SIM}|--tree|${ANN}/intention_tree.xml|--json|${OUT}/sim_tree.json FILE ${OUT}/sim_tree.json FIXTURE sim_tree)
+# The shipped intention_tree.xml and tuning.xml are the defaults: naming them changes nothing.
+ringside_cli_test(sim_tree_xml ARGS ${SIM}|--tree|${ANN}/intention_tree.xml|--tuning|${ANN}/tuning.xml|--json|${OUT}/sim_tree.json
+                  FILE ${OUT}/sim_tree.json FIXTURE sim_tree)
 add_test(NAME cli.sim_tree_xml_is_the_builtin_tree COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_a.json ${OUT}/sim_tree.json)
 set_tests_properties(cli.sim_tree_xml_is_the_builtin_tree PROPERTIES FIXTURES_REQUIRED "sim_a;sim_tree" LABELS cli TIMEOUT 60)
+# --tuning: variants of the shipped tuning.xml (made from it at test time): slower decisions change
+# the bouts; a broken relation is a lint error at its file:line; a file of another kind is refused.
+function(ringside_tuning_variant name from to)
+  add_test(NAME cli.tuning_variant_${name}
+           COMMAND ${CMAKE_COMMAND} -DIN=${ANN}/tuning.xml -DOUT=${OUT}/tuning_${name}.xml "-DFROM=${from}" "-DTO=${to}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tuning_variant.cmake)
+  set_tests_properties(cli.tuning_variant_${name} PROPERTIES FIXTURES_SETUP tuning_${name} LABELS cli TIMEOUT 60)
+endfunction()
+ringside_tuning_variant(slow "decisionPeriodS=\"0.1\"" "decisionPeriodS=\"0.3\"")
+ringside_tuning_variant(bad "riseMaxS=\"8\"" "riseMaxS=\"12\"")
+ringside_cli_test(sim_tuning ARGS ${SIM}|--tuning|${OUT}/tuning_slow.xml|--json|${OUT}/sim_tuning.json FILE ${OUT}/sim_tuning.json FIXTURE sim_tuning)
+set_tests_properties(cli.sim_tuning PROPERTIES FIXTURES_REQUIRED tuning_slow)
+add_test(NAME cli.sim_tuning_changes_the_bouts COMMAND ${CMAKE_COMMAND} -DA=${OUT}/sim_a.json -DB=${OUT}/sim_tuning.json
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/outputs_differ.cmake)
+set_tests_properties(cli.sim_tuning_changes_the_bouts PROPERTIES FIXTURES_REQUIRED "sim_a;sim_tuning" LABELS cli TIMEOUT 60)
+ringside_cli_test(sim_tuning_lint_error ARGS ${SIM}|--tuning|${OUT}/tuning_bad.xml|--json|${OUT}/sim_tuning_bad.json EXIT 1
+                  STDERR "tuning_bad.xml:[0-9]+:[0-9]+: error: riseMaxS 12.000 must lie below the count" NO_FILE ${OUT}/sim_tuning_bad.json)
+set_tests_properties(cli.sim_tuning_lint_error PROPERTIES FIXTURES_REQUIRED tuning_bad)
+ringside_cli_test(sim_tuning_not_tuning ARGS ${SIM}|--tuning|${PROF}/boxer.xml EXIT 1 STDERR "boxer.xml: error: is not a tuning file")
+ringside_cli_test(lint_bad_tuning ARGS lint|${OUT}/tuning_bad.xml EXIT 1 STDERR "tuning_bad.xml:[0-9]+:[0-9]+: error: riseMaxS.*lint: 1 file, 1 error")
+set_tests_properties(cli.lint_bad_tuning PROPERTIES FIXTURES_REQUIRED tuning_bad)
 ringside_cli_test(sim_tree_not_a_tree ARGS ${SIM}|--tree|${PROF}/boxer.xml EXIT 1 STDERR "boxer.xml: error: is not an intention tree")
 ringside_cli_test(sim_log_lines ARGS sim|merge|${OUT}/sim_a.jsonl|-o|${OUT}/sim_nolog.json EXIT 1
                   STDERR "sim_a.jsonl: error: is not the --json output" NO_FILE ${OUT}/sim_nolog.json)
@@ -419,6 +441,13 @@ if(TARGET ringside_viewer)
                     FILE ${OUT}/frames_d/frame_00002.png FIXTURE frames_d)
   add_test(NAME cli.bout_default_profiles_are_boxer_and_puncher COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/frames_a/frame_00002.png ${OUT}/frames_d/frame_00002.png)
   set_tests_properties(cli.bout_default_profiles_are_boxer_and_puncher PROPERTIES FIXTURES_REQUIRED "frames_a;frames_d" LABELS "cli;viewer" TIMEOUT 60)
+  # --tuning and --tree: accepted (a slower-deciding bout still renders), and a lint error stops it.
+  ringside_cli_test(bout_tuning ARGS ${BOUT}|--tuning|${OUT}/tuning_slow.xml|--tree|${ANN}/intention_tree.xml|--out|${OUT}/frames_tuning
+                    STDOUT "wrote 3 frames \\(160x90\\)" FILE ${OUT}/frames_tuning/frame_00002.png)
+  set_tests_properties(cli.bout_tuning PROPERTIES FIXTURES_REQUIRED tuning_slow)
+  ringside_cli_test(bout_tuning_lint_error ARGS ${BOUT}|--tuning|${OUT}/tuning_bad.xml|--out|${OUT}/frames_tuning_bad EXIT 1
+                    STDERR "tuning_bad.xml:[0-9]+:[0-9]+: error: riseMaxS" NO_FILE ${OUT}/frames_tuning_bad/frame_00000.png)
+  set_tests_properties(cli.bout_tuning_lint_error PROPERTIES FIXTURES_REQUIRED tuning_bad)
   ringside_cli_test(bout_missing_default_assets ARGS bout|--headless|--frames|1|--out|${OUT}/frames_noasset EXIT 3
                     STDERR "build/assets/bout.glb: error: no bout asset here.*scripts/setup" NO_FILE ${OUT}/frames_noasset/frame_00000.png)
   ringside_cli_test(bout_exr ARGS ${BOUT}|--exr|--out|${OUT}/frames_exr FILE ${OUT}/frames_exr/frame_00002.exr FIXTURE frames_exr)
