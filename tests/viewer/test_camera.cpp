@@ -8,6 +8,7 @@
 
 #include "ringside/assets/bout_asset.hpp"
 #include "ringside/viewer/broadcast_camera.hpp"
+#include "shipped_tree.hpp"
 
 using namespace ringside;
 using anim::Float3;
@@ -64,7 +65,7 @@ struct Figures {
 Figures run_bout(float seconds, std::uint64_t seed, sim::BoutConfig cfg = {}) {
   static const auto asset = std::move(assets::load_bout(RINGSIDE_MINI_BOUT)).value();
   cfg.seed = seed;
-  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, ringside_test::shipped_tree(), cfg)).value();
   viewer::BroadcastCameraOptions o;
   o.ring_half_size = cfg.ring.half_size;
   viewer::BroadcastCamera camera(o);
@@ -197,7 +198,7 @@ TEST(Hud, AtTheDefaultSizeThePanelsCoverNeitherEachOtherNorTheBoxers) {
   sim::BoutConfig cfg;
   cfg.round_s = 25, cfg.rest_s = 5;
   cfg.seed = 7;
-  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, behaviour::IntentionTree::reconstructed_default(), cfg)).value();
+  auto bout = std::move(sim::Bout::create(asset.performers[0].animation, {}, {}, ringside_test::shipped_tree(), cfg)).value();
   viewer::BroadcastCamera camera;
   const float dt = 1.0f / 30, aspect = float(w) / float(h);
   std::vector<viewer::HudPanel> panels;
