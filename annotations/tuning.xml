@@ -32,7 +32,7 @@
          stepInM: a punch may begin with a step in from this far outside its distance,
          circleShare: in his band with nothing to do, how often he circles (0..1),
          cutOffM: an opponent this near the ropes is cut off (circled towards his escape). -->
-    <footwork standOffM="0.12" bandM="0.25" tooClose="0.78" stepInM="0.3" circleShare="0.5" cutOffM="1.0"/>
+    <footwork standOffM="0.12" bandM="0.25" tooClose="0.85" stepInM="0.3" circleShare="0.5" cutOffM="1.0"/>
     <!-- The attack's punch choice: each type's weight is base + strength x power + style x aggression;
          a light hitter throws more jabs (the jab's weight x (1 + lightJab x (1 - strength))).
          combinationShare: how often a punch is followed by a second (jab-cross, double jab, hook off
@@ -56,15 +56,20 @@
          the factors of <knockdowns>). A punch of at least heavyReactionDamage plays the hit reaction
          whole; a block stops punches coming from within blockConeDeg of its gaze. -->
     <punches headFactor="1.25" energyPerDamage="0.5" heavyReactionDamage="2.8" blockConeDeg="60">
-      <jab damage="1" points="1" knockdownChance="0.0015"/>
-      <cross damage="2" points="2" knockdownChance="0.006"/>
-      <hook damage="2.3" points="2" knockdownChance="0.009"/>
-      <uppercut damage="2.6" points="3" knockdownChance="0.011"/>
+      <jab damage="1" points="1" knockdownChance="0.001" headShare="0.8" accuracy="0.46"/>
+      <cross damage="2" points="2" knockdownChance="0.004" headShare="0.7" accuracy="0.62"/>
+      <hook damage="2.3" points="2" knockdownChance="0.006" headShare="0.6" accuracy="0.6"/>
+      <uppercut damage="2.6" points="3" knockdownChance="0.007" headShare="0.55" accuracy="0.58"/>
     </punches>
     <!-- Knockdowns: the chance above x the strength factor x (1 + hurtGain x hurt / max energy),
          where hurt is the damage taken (a rest heals hurtRestHealing of it, 0..1), x bodyFactor to
          the body, x tiredFactor when the target is tired. A knockdown scores `points`; `stop`
          knockdowns in one round stop the bout (TKO; 0: no such rule). -->
+    <!-- Aiming: a punch goes to the head with its type's headShare, else to the body, and is on target
+         with its accuracy x (1 - skillSpread/2 + skillSpread x the attacker's skill) x (1 - defence x
+         the defender's skill); off target it passes beside, missClearanceM outside the surface. A
+         glove within contactToleranceM of a surface touches it. -->
+    <aim skillSpread="0.4" defence="0.35" missClearanceM="0.04" contactToleranceM="0.015"/>
     <knockdowns points="5" hurtGain="1.5" hurtRestHealing="0.3" bodyFactor="0.35" tiredFactor="1.5" stop="3"/>
     <!-- The count of countS seconds: a boxer who beats it rises at a count drawn in
          [riseMinS, riseMaxS] (riseMinS <= riseMaxS < countS); he stays down (counted out) with chance

@@ -164,7 +164,7 @@ ringside_library_tests(simreport LINK ringside_shipped_tree)
 # The runtime's tests that need the pipeline (clips cut from the real take, the packed bout).
 ringside_library_tests(runtime REAL_ONLY
   REAL_LINK ringside::anim ringside::skin ringside::assets ringside::mocap ringside::motion ringside::annotations
-            ringside::pack ringside::infra ringside::sim ringside_test_support glm::glm)
+            ringside::pack ringside::infra ringside::sim ringside_test_support ringside_shipped_tree glm::glm)
 
 # The build itself: no compile or link of this tree printed a warning (cmake/compile-logged).
 if(RINGSIDE_LOG_DIAGNOSTICS)

@@ -69,13 +69,13 @@ TEST(TuningLint, ShippedFileIsCleanAndReadsEveryNumber) {
   EXPECT_EQ(r->errors() + r->warnings(), 0) << dump(r.value());
   auto doc = XmlDocument::parse(shipped_text(), "tuning.xml");
   const auto t = read_tuning(doc);
-  EXPECT_EQ(t.values.size(), 68u);  // 35 behaviour numbers (8 of them punch weights), 33 rules (12 per punch type)
+  EXPECT_EQ(t.values.size(), 80u);  // 35 behaviour numbers (8 of them punch weights), 33 rules (12 per punch type)
   const auto* stand_off = t.find("behaviour.footwork.standOffM");
   ASSERT_NE(stand_off, nullptr);
   EXPECT_DOUBLE_EQ(stand_off->value, 0.12);
   EXPECT_EQ(stand_off->attribute, "standOffM");
   ASSERT_NE(t.find("rules.punches.uppercut.knockdownChance"), nullptr);
-  EXPECT_DOUBLE_EQ(t.find("rules.punches.uppercut.knockdownChance")->value, 0.011);
+  EXPECT_DOUBLE_EQ(t.find("rules.punches.uppercut.knockdownChance")->value, 0.007);
 }
 
 TEST(TuningLint, WrongTypesFailAtTheirLine) {
@@ -99,7 +99,7 @@ TEST(TuningLint, OutOfRangeValuesFailAtTheirLine) {
   expect_only_error(far, "schema", line, "cutOffM");
   auto negative = lint_text("negative", changed("<jab damage=\"1\"", "<jab damage=\"-1\"", &line));
   expect_only_error(negative, "schema", line, "damage");
-  auto chance = lint_text("chance", changed("knockdownChance=\"0.011\"", "knockdownChance=\"1.1\"", &line));
+  auto chance = lint_text("chance", changed("knockdownChance=\"0.007\"", "knockdownChance=\"1.1\"", &line));
   expect_only_error(chance, "schema", line, "knockdownChance");
   auto instant = lint_text("instant", changed("decisionPeriodS=\"0.1\"", "decisionPeriodS=\"0\"", &line));
   expect_only_error(instant, "schema", line, "decisionPeriodS");

@@ -89,7 +89,7 @@ TEST(Tuning, AChangedValueChangesThatFieldOnly) {
       {"<facingDeg full=\"10\"", "<facingDeg full=\"15\"", "behaviour.ramps.facingDeg.full", 15},
       {"<hook base=\"0.25\"", "<hook base=\"0.3\"", "behaviour.punches.hook.base", 0.3},
       {"tiredBonus=\"0.2\"", "tiredBonus=\"0.3\"", "behaviour.openness.tiredBonus", 0.3},
-      {"knockdownChance=\"0.011\"", "knockdownChance=\"0.02\"", "rules.punches.uppercut.knockdownChance", 0.02},
+      {"knockdownChance=\"0.007\"", "knockdownChance=\"0.02\"", "rules.punches.uppercut.knockdownChance", 0.02},
       {"stop=\"3\"", "stop=\"0\"", "rules.knockdowns.stop", 0},
       {"contactPeriodS=\"0.03\"", "contactPeriodS=\"0.05\"", "rules.timing.contactPeriodS", 0.05},
       {"neutralCornerInsetM=\"0.7\"", "neutralCornerInsetM=\"0.9\"", "rules.count.neutralCornerInsetM", 0.9},

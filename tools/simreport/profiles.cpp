@@ -122,23 +122,33 @@ std::vector<TuningField> tuning_fields(Tuning& t) {
       {"rules.count.countedOutHurt", &r.counted_out_hurt},
       {"rules.count.downRecovery", &r.down_recovery},
       {"rules.count.neutralCornerInsetM", &r.neutral_corner_inset_m},
+      {"rules.aim.skillSpread", &r.skill_spread},
+      {"rules.aim.defence", &r.defence},
+      {"rules.aim.missClearanceM", &r.miss_clearance_m},
+      {"rules.aim.contactToleranceM", &r.contact_tolerance_m},
   };
   // The four punch types, in the order of the structs' arrays (jab, cross, hook, uppercut).
   static const char* const kBehaviourPunches[4][2] = {{"behaviour.punches.jab.base", "behaviour.punches.jab.power"},
                                                       {"behaviour.punches.cross.base", "behaviour.punches.cross.power"},
                                                       {"behaviour.punches.hook.base", "behaviour.punches.hook.power"},
                                                       {"behaviour.punches.uppercut.base", "behaviour.punches.uppercut.power"}};
-  static const char* const kRulePunches[4][3] = {
-      {"rules.punches.jab.damage", "rules.punches.jab.points", "rules.punches.jab.knockdownChance"},
-      {"rules.punches.cross.damage", "rules.punches.cross.points", "rules.punches.cross.knockdownChance"},
-      {"rules.punches.hook.damage", "rules.punches.hook.points", "rules.punches.hook.knockdownChance"},
-      {"rules.punches.uppercut.damage", "rules.punches.uppercut.points", "rules.punches.uppercut.knockdownChance"}};
+  static const char* const kRulePunches[4][5] = {
+      {"rules.punches.jab.damage", "rules.punches.jab.points", "rules.punches.jab.knockdownChance", "rules.punches.jab.headShare",
+       "rules.punches.jab.accuracy"},
+      {"rules.punches.cross.damage", "rules.punches.cross.points", "rules.punches.cross.knockdownChance", "rules.punches.cross.headShare",
+       "rules.punches.cross.accuracy"},
+      {"rules.punches.hook.damage", "rules.punches.hook.points", "rules.punches.hook.knockdownChance", "rules.punches.hook.headShare",
+       "rules.punches.hook.accuracy"},
+      {"rules.punches.uppercut.damage", "rules.punches.uppercut.points", "rules.punches.uppercut.knockdownChance",
+       "rules.punches.uppercut.headShare", "rules.punches.uppercut.accuracy"}};
   for (int k = 0; k < 4; ++k) {
     f.push_back({kBehaviourPunches[k][0], &b.punches.base[k]});
     f.push_back({kBehaviourPunches[k][1], &b.punches.power[k]});
     f.push_back({kRulePunches[k][0], &r.damage[k]});
     f.push_back({kRulePunches[k][1], &r.points[k]});
     f.push_back({kRulePunches[k][2], &r.knockdown_chance[k]});
+    f.push_back({kRulePunches[k][3], &r.head_share[k]});
+    f.push_back({kRulePunches[k][4], &r.accuracy[k]});
   }
   return f;
 }
