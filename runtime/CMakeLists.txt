@@ -30,7 +30,7 @@ target_link_libraries(ringside_tinygltf PUBLIC ringside::core nlohmann_json::nlo
 add_library(ringside::tinygltf ALIAS ringside_tinygltf)
 
 # The animation core: skeleton, clip sampling, root motion, transitions, mirroring, actors, repertoire.
-add_library(ringside_anim STATIC anim/clip.cpp anim/clip_player.cpp anim/pose_cache.cpp anim/repertoire.cpp anim/action_selector.cpp anim/transition.cpp anim/actor.cpp anim/foot_lock.cpp anim/foot_lock_job.cpp anim/aim_job.cpp)
+add_library(ringside_anim STATIC anim/clip.cpp anim/clip_player.cpp anim/pose_cache.cpp anim/repertoire.cpp anim/action_selector.cpp anim/transition.cpp anim/actor.cpp anim/foot_lock.cpp anim/foot_lock_job.cpp anim/aim_job.cpp anim/reaction_job.cpp)
 ringside_layer_headers(ringside_anim anim)
 target_link_libraries(ringside_anim PUBLIC ringside::core)
 add_library(ringside::anim ALIAS ringside_anim)

@@ -92,6 +92,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   const AnimationSet& s = *shared;
   if (auto st = validate_set(s); !st) return st.error();
   if (auto st = validate_options(s, options); !st) return st.error();
+  if (auto st = options.reactions.validate(); !st) return st.error();
   const size_t n = s.skeleton.size();
   const int idle = s.repertoire.find_index(options.policy.idle_action);
 
@@ -107,6 +108,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   a.rot_decay_.resize(n);
   a.find_feet();
   a.find_arms();
+  a.find_trunk();
   a.index_ik();
   a.find_static_frame_above_root();
   a.index_body_parts();
@@ -114,6 +116,7 @@ Result<Actor> Actor::create(std::shared_ptr<const AnimationSet> shared, const Ac
   if (!player) return player.error();
   a.player_ = std::move(player).value();
   a.measure_impacts();
+  a.measure_frames();
   if (options.keep_previous_pose) {
     a.previous_.resize(n);
     const auto p = a.pose();
@@ -188,7 +191,7 @@ void Actor::find_arms() {
 
 // The nodes an IK may override (the locks' legs, the aim's trunk and arms) and those below them.
 void Actor::index_ik() {
-  if (foot_count_ == 0 && arm_count_ == 0) return;
+  if (foot_count_ == 0 && arm_count_ == 0 && trunk_count_ == 0 && glove_count_ == 0) return;
   const AnimationSet& s = *set_;
   const size_t n = s.skeleton.size();
   ik_slot_.assign(n, -1);
@@ -197,12 +200,17 @@ void Actor::index_ik() {
     for (int k : {feet_[i].hip, feet_[i].knee, feet_[i].ankle}) ik_node_[k] = 1;
   for (int i = 0; i < arm_count_; ++i)
     for (int k : {arms_[i].trunk, arms_[i].upper, arms_[i].fore, arms_[i].hand}) ik_node_[k] = 1;
+  for (int j = 0; j < trunk_count_; ++j) ik_node_[trunk_[j].node] = 1;
+  for (int i = 0; i < glove_count_; ++i)
+    for (int k : {gloves_[i].upper, gloves_[i].fore, gloves_[i].hand}) ik_node_[k] = 1;
   ik_chain_.resize(n);
   ik_chain_node_.resize(n);
   // Queries below a lock's hip or the aim's trunk see the IK; the others need not wait for it.
   ik_affected_.assign(n, 0);
   for (int i = 0; i < foot_count_; ++i) ik_affected_[feet_[i].hip] |= kByFeet;
   for (int i = 0; i < arm_count_; ++i) ik_affected_[arms_[i].trunk] |= kByAim;
+  if (trunk_count_ > 0) ik_affected_[trunk_[0].node] |= kByReaction;
+  for (int i = 0; i < glove_count_; ++i) ik_affected_[gloves_[i].upper] |= kByReaction;
   for (size_t k = 0; k < n; ++k)
     if (s.skeleton.parents[k] >= 0) ik_affected_[k] |= ik_affected_[s.skeleton.parents[k]];
 }
@@ -426,6 +434,7 @@ Transform Actor::world(int node) {
 }
 
 std::span<const Transform> Actor::pose() {
+  resolve_ik();  // a layer changed since the last pose (clear_aim(), clear_reactions()) invalidates it
   if (!cache_.has_pose()) {
     evaluate_full();
     const Transform& start = player_.clip_start();
@@ -436,6 +445,7 @@ std::span<const Transform> Actor::pose() {
 }
 
 std::span<const Float4x4> Actor::model() {
+  resolve_ik();
   if (!cache_.has_model()) {
     evaluate_full();
     return cache_.model_of(set_->skeleton, player_.clip_start());
@@ -447,7 +457,8 @@ Transform Actor::evaluated_world(int node) const {
   assert(node >= 0 && static_cast<size_t>(node) < set_->skeleton.size());
   // The IK that moves this node resolved (the locks', the aim's).
   assert(!ik_dirty_ || ik_slot_.empty() ||
-         !(((ik_affected_[node] & kByFeet) && options_.foot_locking) || ((ik_affected_[node] & kByAim) && (aim_.active || aim_slotted_))));
+         !(((ik_affected_[node] & kByFeet) && options_.foot_locking) || ((ik_affected_[node] & kByAim) && (aim_.active || aim_slotted_)) ||
+           ((ik_affected_[node] & kByReaction) && (reacting() || reaction_slotted_))));
   if (cache_.has_world(node)) return cache_.world[node];
   // The parent's, times the evaluated local: world()'s products in world()'s order, writing nothing.
   assert(cache_.has_local(node));
@@ -561,6 +572,7 @@ void Actor::step(float dt) {
   if (!(dt > 0)) return;
   if (transitioning_ && time() >= options_.transition_s) transitioning_ = false;
   invalidate_local();
+  step_reactions(dt);
   update_feet(dt);
 }
 
@@ -645,6 +657,10 @@ void Actor::resolve_ik() {
   for (int i = 0; i < slotted_count_; ++i) changed[n_changed++] = slotted_[i], ik_slot_[slotted_[i]] = -1;
   slotted_count_ = 0;
   const auto override_node = [&](int node, int slot, Quat local) {
+    if (ik_slot_[node] >= 0) {  // a later layer over an earlier one (a flinch over the aim's trunk)
+      ik_local_[ik_slot_[node]] = local;
+      return;
+    }
     ik_local_[slot] = local;
     ik_slot_[node] = static_cast<std::int8_t>(slot);
     slotted_[slotted_count_++] = node;
@@ -675,6 +691,27 @@ void Actor::resolve_ik() {
     override_node(m.trunk, kAimSlot, aimed.trunk);
     const int arm_nodes[3] = {m.upper, m.fore, m.hand};
     for (int j = 0; j < 3; ++j) override_node(arm_nodes[j], kAimSlot + 1 + j, aimed.arm[j]);
+  }
+  // The reactions over the locks and the aim: the trunk's bend first, then the guard's arms in the
+  // bent trunk's frame (so the gloves reach their places however the trunk moves).
+  reaction_slotted_ = false;
+  if (reacting()) {
+    std::array<Quat, kTrunkMax> trunk;
+    if (solve_reactions(trunk)) {
+      for (int j = 0; j < trunk_count_; ++j) override_node(trunk_[j].node, kTrunkSlot + j, trunk[j]);
+      reaction_slotted_ = true;
+    }
+    if (guard_active_) {
+      std::array<std::array<Quat, 3>, 2> arms;
+      std::array<bool, 2> solved{};
+      solve_guard(arms, solved);
+      for (int i = 0; i < glove_count_; ++i) {
+        if (!solved[i]) continue;
+        const int nodes[3] = {gloves_[i].upper, gloves_[i].fore, gloves_[i].hand};
+        for (int j = 0; j < 3; ++j) override_node(nodes[j], kGuardSlot + 3 * i + j, arms[i][j]);
+        reaction_slotted_ = true;
+      }
+    }
   }
   // The step's cached locals of every node whose override changed, brought up to date; the world
   // transforms below them follow.
@@ -803,6 +840,288 @@ bool Actor::solve_aim(AimSolution& out) {
   const Float3 fist_at_impact = point(start, aim_.fist);
   const float yaw = trunk_yaw(point(start, aim_.pivot), fist_at_impact, aim_.target, aim_.trunk_share, aim_.max_trunk_yaw);
   return aim_arm(f, aim_.target - fist_at_impact, yaw, w, out);
+}
+
+// --- reactions and guards -------------------------------------------------------------------
+
+namespace {
+Float3 unit(Float3 v) {
+  const float n = length(v);
+  return n > 1e-8f ? v * (1 / n) : Float3{};
+}
+constexpr Float3 kUp{0, 1, 0};
+}  // namespace
+
+// The trunk chain from the pelvis up to the head: the spine (the chest and the nodes below it, at
+// most kSpineMax, those nearest the chest) and the neck (the nodes above the chest up to the head,
+// at most kNeckMax, those nearest the head), parents first, each with its share of every layer;
+// and the gloves from the body's fists.
+void Actor::find_trunk() {
+  const AnimationSet& s = *set_;
+  if (!s.body.has_parts()) return;
+  const auto& parents = s.skeleton.parents;
+  const int head = s.body.node(BodyPart::Head), chest = s.body.node(BodyPart::Chest), pelvis = s.body.node(BodyPart::Pelvis);
+  const auto at_or_below = [&](int k, int above) {
+    for (; k >= 0; k = parents[k])
+      if (k == above) return true;
+    return false;
+  };
+  const ReactionTuning& t = options_.reactions;
+  if (head != chest && at_or_below(head, chest) && chest != pelvis && at_or_below(chest, pelvis)) {
+    std::array<int, kNeckMax> neck{};
+    std::array<int, kSpineMax> spine{};
+    int nn = 0, ns = 0;
+    for (int k = head; k != chest; k = parents[k])
+      if (nn < kNeckMax) neck[nn++] = k;
+    for (int k = chest; k != pelvis; k = parents[k])
+      if (ns < kSpineMax) spine[ns++] = k;
+    for (int j = ns - 1; j >= 0; --j)
+      trunk_[trunk_count_++] = TrunkNode{spine[j], (1 - t.head_neck_share) / ns, 1.0f / ns, (1 - t.slip_neck_share) / ns, 1.0f / ns};
+    for (int j = nn - 1; j >= 0; --j) trunk_[trunk_count_++] = TrunkNode{neck[j], t.head_neck_share / nn, 0, t.slip_neck_share / nn, 0};
+    for (const auto& v : s.body.volumes)
+      if (v.part == BodyPart::Head && v.node == head) {
+        head_centre_ = (v.a + v.b) * 0.5f;
+        break;
+      }
+  }
+  int count = 0;
+  for (BodyPart part : {BodyPart::LeftFist, BodyPart::RightFist}) {
+    Arm g;
+    g.hand = s.body.node(part);
+    g.fist_node = g.hand;
+    g.fore = g.hand >= 0 ? parents[g.hand] : -1;
+    g.upper = g.fore >= 0 ? parents[g.fore] : -1;
+    g.parent = g.upper >= 0 ? parents[g.upper] : -1;
+    if (g.parent < 0) return;  // no arm to guard with
+    float radius = 0.05f;
+    for (const auto& v : s.body.volumes)
+      if (v.part == part && v.node >= 0 && at_or_below(v.node, g.hand)) {
+        g.fist_node = v.node, g.fist_centre = (v.a + v.b) * 0.5f, radius = v.radius;
+        break;
+      }
+    glove_half_width_[count] = radius;
+    gloves_[count++] = g;
+  }
+  glove_count_ = count;
+}
+
+// The head's and chest's up and forward in their own frames, from the idle clip's first frame (as
+// this actor plays it: mirrored too); and which glove guards which side (the one further left, left).
+void Actor::measure_frames() {
+  const AnimationSet& s = *set_;
+  const Quat facing = yaw_rotation(placement().yaw);
+  if (trunk_count_ > 0) {
+    const Quat head = world(s.body.node(BodyPart::Head)).rotation, chest = world(s.body.node(BodyPart::Chest)).rotation;
+    head_up_ = rotate(conjugate(head), kUp), head_forward_ = rotate(conjugate(head), rotate(facing, {0, 0, 1}));
+    chest_up_ = rotate(conjugate(chest), kUp), chest_forward_ = rotate(conjugate(chest), rotate(facing, {0, 0, 1}));
+  }
+  if (glove_count_ == 2) {
+    const Float3 left = rotate(facing, {1, 0, 0});
+    float x[2];
+    for (int i = 0; i < 2; ++i) x[i] = dot(point(world(gloves_[i].fist_node), gloves_[i].fist_centre), left);
+    glove_side_[0] = x[0] >= x[1] ? 1.0f : -1.0f;
+    glove_side_[1] = -glove_side_[0];
+  }
+}
+
+Status Actor::flinch(Float3 hit_direction, float strength, FlinchPart part) {
+  if (!finite(hit_direction) || !std::isfinite(strength) || strength < 0)
+    return invalid("flinch: the blow's direction and strength must be finite, the strength not negative");
+  if (!(length(hit_direction) > 1e-6f)) return invalid("flinch: the blow has no direction");
+  if (trunk_count_ == 0) return invalid("flinch: the asset has no chain from the pelvis through the chest to the head");
+  const ReactionTuning& t = options_.reactions;
+  const bool head = part == FlinchPart::Head;
+  const Quat frame = world(set_->body.node(head ? BodyPart::Head : BodyPart::Chest)).rotation;
+  const Float3 axis = flinch_axis(hit_direction, part, rotate(frame, head ? head_up_ : chest_up_),
+                                  rotate(frame, head ? head_forward_ : chest_forward_), t);
+  const float angle = std::min(strength, 1.0f) * (head ? t.head_max_rad : t.spine_max_rad);
+  // Kept in the placement's frame: the boxer turning carries the flinch with him.
+  flinch_stack_.add(rotate(conjugate(yaw_rotation(placement().yaw)), axis * angle), part);
+  ik_dirty_ = true;
+  return {};
+}
+
+Status Actor::slip(Float3 away, float metres) {
+  if (!finite(away) || !std::isfinite(metres) || metres < 0)
+    return invalid("slip: the direction and distance must be finite, the distance not negative");
+  const Float3 across{away.x, 0, away.z};
+  if (!(length(across) > 1e-6f)) return invalid("slip: the direction has no horizontal part");
+  if (trunk_count_ == 0) return invalid("slip: the asset has no chain from the pelvis through the chest to the head");
+  const ReactionTuning& t = options_.reactions;
+  const Float3 offset = unit(across) * std::min(metres, t.slip_max_m);
+  slip_target_ = rotate(conjugate(yaw_rotation(placement().yaw)), offset);
+  slip_hold_ = t.slip_hold_s;
+  slip_active_ = true;
+  ik_dirty_ = true;
+  return {};
+}
+
+Status Actor::guard_to(Float3 point_world) {
+  if (!finite(point_world)) return invalid("guard_to: the point is not finite");
+  if (glove_count_ < 2) return invalid("guard_to: the asset has no two fists on arms to guard with");
+  const Placement p = placement();
+  const Float3 local = rotate(conjugate(yaw_rotation(p.yaw)), point_world - Float3{p.x, 0, p.z});
+  if (!guard_active_) guard_point_ = CriticalSpring{local, {}}, guard_weight_ = {};  // only the weight moves in
+  guard_target_ = local;
+  guard_hold_ = options_.reactions.guard_hold_s;
+  guard_active_ = true;
+  ik_dirty_ = true;
+  return {};
+}
+
+void Actor::clear_reactions() {
+  flinch_stack_.clear();
+  slip_ = {}, slip_active_ = false;
+  guard_weight_ = {}, guard_point_ = {}, guard_active_ = false, guard_report_ = {};
+  ik_dirty_ = true;
+}
+
+Float3 Actor::slip_offset() const { return slip_active_ ? rotate(yaw_rotation(placement().yaw), slip_.x) : Float3{}; }
+
+Float3 Actor::head_centre() {
+  const int head = set_->body.node(BodyPart::Head);
+  return head < 0 ? Float3{} : point(world(head), head_centre_);
+}
+
+void Actor::step_reactions(float dt) {
+  const ReactionTuning& t = options_.reactions;
+  if (flinch_stack_.count() > 0) flinch_stack_.step(dt, t.flinch_rise_s, t.flinch_decay_s);
+  if (slip_active_) {
+    slip_hold_ -= dt;
+    const bool held = slip_hold_ > 0;
+    const Float3 target = held ? slip_target_ : Float3{};
+    slip_.step(target, spring_omega(held ? t.slip_rise_s : t.slip_release_s), dt);
+    if (!held && slip_.settled({}, 1e-5f)) slip_ = {}, slip_active_ = false;  // gone: the pose is the unlayered one
+  }
+  if (guard_active_) {
+    guard_hold_ -= dt;
+    const bool held = guard_hold_ > 0;
+    guard_weight_.step({held ? 1.0f : 0.0f, 0, 0}, spring_omega(held ? t.guard_rise_s : t.guard_release_s), dt);
+    guard_point_.step(guard_target_, spring_omega(t.guard_rise_s), dt);
+    if (!held && guard_weight_.settled({}, 1e-5f)) guard_weight_ = {}, guard_active_ = false, guard_report_ = {};
+  }
+}
+
+int Actor::solved_chain(int node) {
+  int depth = 0;
+  for (int k = node; k >= 0; k = set_->skeleton.parents[k]) ik_chain_node_[depth++] = k;
+  Transform w = player_.clip_start();
+  for (int d = depth - 1; d >= 0; --d) {
+    const int k = ik_chain_node_[d];
+    Transform l = unlocked_local(k);
+    if (ik_slot_[k] >= 0) l.rotation = ik_local_[ik_slot_[k]];
+    ik_chain_[d] = w = w * l;
+  }
+  return depth;
+}
+
+// Each trunk node j turned by a world rotation D_j about its joint, composed down the chain (what
+// a node carries is its parents' turns, then its own): the head centre where the slip's bend by
+// `angle` puts it, from the chain solved_chain() left.
+Float3 Actor::slipped_head(float angle, Float3 axis, float turn_sign, const std::array<int, 8>& at) const {
+  const float yaw = turn_sign * options_.reactions.slip_yaw * angle;
+  Quat turned;
+  Float3 from, to;  // the last trunk node's joint before and after
+  for (int j = 0; j < trunk_count_; ++j) {
+    const Float3 joint = ik_chain_[at[j]].translation;
+    to = j == 0 ? joint : to + rotate(turned, joint - from);
+    from = joint;
+    turned = turned * rotation_of(axis * (angle * trunk_[j].bend) + kUp * (yaw * trunk_[j].turn));
+  }
+  const Float3 centre = point(ik_chain_[0], head_centre_);  // the chain's first node is the head
+  return to + rotate(turned, centre - from);
+}
+
+float Actor::slip_angle(Float3 offset, Float3 axis, float turn_sign, const std::array<int, 8>& at) {
+  const float want = length(offset);
+  if (!(want > 0)) return 0;
+  const Float3 along = offset * (1 / want);
+  const Float3 centre = point(ik_chain_[0], head_centre_);
+  // From the small-angle lever of the lowest trunk joint, refined by the chain's own kinematics
+  // (the bend is nearly linear in the angle, so a few secant steps from zero settle it).
+  const float lever = dot(cross(axis, centre - ik_chain_[at[0]].translation), along);
+  float angle = want / std::max(lever, 0.05f);
+  for (int i = 0; i < 3; ++i) {
+    const float moved = dot(slipped_head(angle, axis, turn_sign, at) - centre, along);
+    if (!(moved > 1e-6f)) break;
+    angle *= want / moved;
+  }
+  return std::clamp(angle, 0.0f, 1.0f);
+}
+
+bool Actor::solve_reactions(std::array<Quat, kTrunkMax>& local) {
+  const ReactionTuning& t = options_.reactions;
+  const Float3 head_r = flinch_stack_.total(FlinchPart::Head, t.flinch_rise_s, t.flinch_decay_s, t.stack_limit * t.head_max_rad);
+  const Float3 body_r = flinch_stack_.total(FlinchPart::Body, t.flinch_rise_s, t.flinch_decay_s, t.stack_limit * t.spine_max_rad);
+  const bool slipping = slip_active_ && length(slip_.x) > 0;
+  if (trunk_count_ == 0 || (length(head_r) == 0 && length(body_r) == 0 && !slipping)) return false;
+  const int depth = solved_chain(set_->body.node(BodyPart::Head));
+  std::array<int, kTrunkMax> at{};
+  for (int j = 0; j < trunk_count_; ++j)
+    for (int d = 0; d < depth; ++d)
+      if (ik_chain_node_[d] == trunk_[j].node) at[j] = d;
+  const Quat facing = yaw_rotation(placement().yaw);
+  const Float3 head_w = rotate(facing, head_r), body_w = rotate(facing, body_r);
+  Float3 bend, turn;
+  if (slipping) {
+    const Float3 offset = rotate(facing, slip_.x);
+    const Float3 axis = unit(cross(kUp, offset));
+    // The trunk turns its front towards the side it slips to.
+    const int chest = set_->body.node(BodyPart::Chest);
+    Float3 chest_forward;
+    for (int j = 0; j < trunk_count_; ++j)
+      if (trunk_[j].node == chest) chest_forward = rotate(ik_chain_[at[j]].rotation, chest_forward_);
+    const float sign = dot(cross(chest_forward, offset), kUp) >= 0 ? 1.0f : -1.0f;
+    const float angle = slip_angle(offset, axis, sign, at);
+    bend = axis * angle;
+    turn = kUp * (sign * t.slip_yaw * angle);
+  }
+  for (int j = 0; j < trunk_count_; ++j) {
+    const TrunkNode& n = trunk_[j];
+    const Float3 r = head_w * n.head + body_w * n.body + bend * n.bend + turn * n.turn;
+    // The world turn D about the joint, as a local: conj(parent) D world.
+    const int d = at[j];
+    const Quat parent = d + 1 < depth ? ik_chain_[d + 1].rotation : player_.clip_start().rotation;
+    local[j] = normalize(conjugate(parent) * rotation_of(r) * ik_chain_[d].rotation);
+  }
+  return true;
+}
+
+// Each glove (its fist volume's centre) moved by weight towards its place beside the guard's point,
+// by two-bone IK in the trunk's frame as this solve left it; an arm that aims is left alone.
+void Actor::solve_guard(std::array<std::array<Quat, 3>, 2>& arms, std::array<bool, 2>& solved) {
+  const float w = std::clamp(guard_weight_.x.x, 0.0f, 1.0f);
+  const Placement p = placement();
+  const Quat facing = yaw_rotation(p.yaw);
+  const Float3 centre = Float3{p.x, 0, p.z} + rotate(facing, guard_point_.x);
+  const Float3 left = rotate(facing, {1, 0, 0});
+  guard_report_.active = true, guard_report_.weight = w;
+  for (int i = 0; i < glove_count_; ++i) {
+    const Arm& g = gloves_[i];
+    const Float3 goal = centre + left * (glove_side_[i] * glove_half_width_[i]);
+    guard_report_.goal[i] = goal, guard_report_.reached[i] = false, guard_report_.fist_node[i] = g.fist_node;
+    if (!(w > 0)) continue;
+    if (aim_slotted_) {
+      const Arm& m = arms_[aim_.arm];
+      bool shared = false;
+      for (int a : {m.upper, m.fore, m.hand})
+        for (int b : {g.upper, g.fore, g.hand}) shared = shared || a == b;
+      if (shared) continue;
+    }
+    const int depth = solved_chain(g.fist_node);
+    const auto world_of = [&](int node) {
+      for (int d = 0; d < depth; ++d)
+        if (ik_chain_node_[d] == node) return ik_chain_[d];
+      return Transform{};
+    };
+    const Transform upper = world_of(g.upper), fore = world_of(g.fore), hand = world_of(g.hand);
+    const Float3 fist = point(world_of(g.fist_node), g.fist_centre);
+    // The hand keeps its world rotation, so the fist moves with it.
+    const Float3 pole = elbow_pole(upper.translation, fore.translation, hand.translation, 0.03f * w);
+    bool reached = false;
+    solved[i] = solve_limb(upper, fore, hand, world_of(g.parent).rotation, hand.translation + (goal - fist) * w, pole, arms[i], &reached);
+    guard_report_.reached[i] = solved[i] && reached;
+  }
 }
 
 }  // namespace ringside::anim

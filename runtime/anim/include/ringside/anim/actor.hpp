@@ -36,6 +36,7 @@
 #include "ringside/anim/clip_player.hpp"
 #include "ringside/anim/foot_lock_job.hpp"
 #include "ringside/anim/pose_cache.hpp"
+#include "ringside/anim/reaction_job.hpp"
 #include "ringside/anim/repertoire.hpp"
 #include "ringside/anim/transition.hpp"
 #include "ringside/core/error.hpp"
@@ -68,6 +69,7 @@ struct ActorOptions {
   // over foot_release_s.
   bool foot_locking = true;
   float foot_release_s = 0.15f;
+  ReactionTuning reactions;  // flinch, slip and guard (docs/runtime.md, "Reactions and guards")
   ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
@@ -84,6 +86,15 @@ enum class QueueMode : std::uint8_t { Keep, Replace };
 // Where the actor stands: position on the canvas (X, Z) and facing (yaw about +Y, radians; 0 faces +Z).
 struct Placement {
   float x = 0, z = 0, yaw = 0;
+};
+
+// What the guard does (Actor::guard_report()).
+struct GuardReport {
+  bool active = false;
+  float weight = 0;                  // 0 .. 1, how far the gloves have gone to their places
+  std::array<Float3, 2> goal;        // where each glove's centre goes at full weight, world
+  std::array<bool, 2> reached{};     // the arm reached it (false: straight towards it, or the arm aims)
+  std::array<int, 2> fist_node{-1, -1};  // the gloves' nodes (the body's left and right fist)
 };
 
 // Where a clip's punch lands unaimed, for choosing a clip by its target (Actor::impact_points()):
@@ -183,6 +194,41 @@ class Actor final : private ClipPlayer::Switcher {
   // current clip without a striking arm: none.
   std::optional<Float3> striking_fist();
 
+  // Reactions and guards (docs/runtime.md, "Reactions and guards"): procedural layers over whatever
+  // plays, time-based (they go on across clip switches), shown by world(), body_parts(), pose() and
+  // model(); none moves the pelvis or the feet. All refuse non-finite input (an error, nothing
+  // changed), and an asset without the head, chest and pelvis body parts (or the fists, for the guard).
+  //
+  // A light hit: the neck and head snap away from the blow (Head: back for a straight shot,
+  // sideways with the face turned for a hook) or the spine folds forward round it (Body), by
+  // `strength` (0 .. 1, more is 1) of the tuning's maximum (25 / 20 degrees), rising in 60 ms and
+  // decaying to nothing in 300 ms. `hit_direction_world` is the way the blow travels (from the
+  // attacker's fist into this boxer). A flinch during another adds to it, bounded.
+  Status flinch(Float3 hit_direction_world, float strength, FlinchPart part);
+  // An evasion: the trunk and neck bend sideways (and the trunk turns a little) so that the head's
+  // centre moves `metres` (0 .. slip_max_m, more is the maximum) along `away_world`'s horizontal
+  // part, reached in about 80 ms; held while asked again (each request holds it slip_hold_s more),
+  // then gone in about 250 ms. Asking again moves it towards the new offset smoothly.
+  Status slip(Float3 away_world, float metres);
+  // A block: both gloves (their fist volumes' centres) moved by two-bone IK to either side of
+  // `point_world` on the incoming punch's path, each offset sideways (along the boxer's left-right
+  // axis) by its own half-width, so that together they cover the point; reached in about 80 ms,
+  // held while asked again (guard_hold_s more each time), released in about 200 ms. An arm that aims
+  // a punch is left to its aim. The point follows new requests smoothly.
+  Status guard_to(Float3 point_world);
+  void clear_reactions();  // every flinch, slip and guard ends now (the pose jumps back)
+  int flinches() const { return flinch_stack_.count(); }  // under way
+  bool slipping() const { return slip_active_; }
+  Float3 slip_offset() const;  // the head's asked offset now, world (0 without a slip)
+  bool guarding() const { return guard_active_; }
+  // The guard now (non-const: it resolves the layers first).
+  const GuardReport& guard_report() {
+    resolve_ik();
+    return guard_report_;
+  }
+  // The head's centre (its hit volume's centre, else its node), world, evaluating its chain.
+  Float3 head_centre();
+
   // Placement: set it (the actor stands there now, facing `p.yaw`; the current clip plays on from
   // there) or shift it (collision and rope corrections); neither blends, neither pops a transition.
   Placement placement() const;
@@ -251,6 +297,17 @@ class Actor final : private ClipPlayer::Switcher {
   Float3 unlocked_fist(int arm, int depth);      // the fist's point from the unlocked chain up from its hand
   void update_aim_report();
   bool solve_aim(AimSolution& out);              // the aim at the current time from the unaimed pose
+  void find_trunk();         // the chain from the pelvis to the head the reactions bend, and the gloves
+  void measure_frames();     // the head's and chest's up and forward, the gloves' sides
+  void step_reactions(float dt);
+  int solved_chain(int node);  // like unlocked_chain, with this solve's overrides so far
+  bool solve_reactions(std::array<Quat, 8>& local);  // the trunk chain's locals (kTrunkMax), flinch and slip
+  void solve_guard(std::array<std::array<Quat, 3>, 2>& arms, std::array<bool, 2>& solved);  // after the trunk's
+  // The slip's bend (radians about `axis`, its turn `turn_sign` times slip_yaw of it about +Y) that
+  // moves the head centre by `offset_world` along itself, over the trunk chain solved_chain() left
+  // (`at`: each trunk node's index in it).
+  float slip_angle(Float3 offset_world, Float3 axis, float turn_sign, const std::array<int, 8>& at);
+  Float3 slipped_head(float angle, Float3 axis, float turn_sign, const std::array<int, 8>& at) const;
   void apply_ik(int node) {
     if (!ik_slot_.empty() && ik_slot_[node] >= 0) cache_.local[node].rotation = ik_local_[ik_slot_[node]];
   }
@@ -298,7 +355,7 @@ class Actor final : private ClipPlayer::Switcher {
   std::vector<Transform> ik_chain_;           // scratch: world transforms up a foot's chain
   std::vector<int> ik_chain_node_;
   std::vector<std::uint8_t> ik_affected_;     // per node: below a lock's hip (kByFeet), the aim's trunk (kByAim)
-  static constexpr std::uint8_t kByFeet = 1, kByAim = 2;
+  static constexpr std::uint8_t kByFeet = 1, kByAim = 2, kByReaction = 4;
   std::array<bool, kBodyPartCount + 1> part_has_ik_{};
   Transform unlocked_local(int k);            // node k's local transform without the locks
   int unlocked_chain(int node);               // world transforms up to `node` into ik_chain_ (depth)
@@ -325,8 +382,37 @@ class Actor final : private ClipPlayer::Switcher {
   };
   Aim aim_;
   AimReport aim_report_;
-  // IK slots: the feet's hip, knee, ankle (foot * 3 + j), then the aim's trunk, upper arm, forearm, hand.
-  static constexpr int kAimSlot = 6, kIkSlots = 10;
+  // Reactions: the trunk chain from below the chest (its lowest kSpineMax nodes skipped beyond that)
+  // up to the head, parents first, with each node's share of a head snap, a body fold, a slip's bend
+  // and the slip's turn; the head's and chest's up and forward in their own frames; the head centre.
+  static constexpr int kTrunkMax = 8, kSpineMax = 5, kNeckMax = 3;
+  struct TrunkNode {
+    int node = -1;
+    float head = 0, body = 0, bend = 0, turn = 0;
+  };
+  std::array<TrunkNode, kTrunkMax> trunk_;
+  int trunk_count_ = 0;
+  Float3 head_up_, head_forward_, chest_up_, chest_forward_, head_centre_;
+  std::array<Arm, 2> gloves_;  // left and right fist; upper, fore, hand as an aim's arm
+  std::array<float, 2> glove_side_{1, -1};  // +1: the glove guards on the boxer's left (+X)
+  float glove_half_width_[2] = {0, 0};
+  int glove_count_ = 0;
+  FlinchStack flinch_stack_;
+  CriticalSpring slip_;            // the head's offset, in the placement's frame
+  Float3 slip_target_;
+  float slip_hold_ = 0;
+  bool slip_active_ = false;
+  CriticalSpring guard_weight_;    // x.x: the weight
+  CriticalSpring guard_point_;     // in the placement's frame
+  Float3 guard_target_;
+  float guard_hold_ = 0;
+  bool guard_active_ = false;
+  GuardReport guard_report_;
+  bool reaction_slotted_ = false;  // the last solution overrode reaction nodes
+  bool reacting() const { return flinch_stack_.count() > 0 || slip_active_ || guard_active_; }
+  // IK slots: the feet's hip, knee, ankle (foot * 3 + j), then the aim's trunk, upper arm, forearm,
+  // hand, the reactions' trunk chain, the guard's upper arm, forearm and hand per glove.
+  static constexpr int kAimSlot = 6, kTrunkSlot = 10, kGuardSlot = kTrunkSlot + kTrunkMax, kIkSlots = kGuardSlot + 6;
   std::array<int, kIkSlots> slotted_{};  // the nodes the last solution overrode
   int slotted_count_ = 0;
   bool aim_slotted_ = false;  // the last solution overrode the aim's nodes
