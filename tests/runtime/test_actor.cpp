@@ -422,7 +422,7 @@ TEST(Actor, StepsNeverAllocate) {
   const ActionId actions[] = {ActionId::Jab, ActionId::StepForward, ActionId::TurnLeftLarge, ActionId::Cross, ActionId::Block, ActionId::StepRight};
   g_allocations = 0;
   g_counting = true;
-  long steps = 0, aimed = 0;
+  long steps = 0, aimed = 0, layered = 0;
   for (int i = 0; i < 10000; ++i) {
     for (Actor* x : {&a, &b}) {
       if (x->idle()) (void)x->perform(actions[i % 6]);
@@ -431,6 +431,11 @@ TEST(Actor, StepsNeverAllocate) {
       // Aimed punches too: the opponent's head moves a little every step.
       if (x->impact_time() > x->time()) (void)x->aim({0.1f + 1e-4f * (i % 50), 1.4f, 0.6f});
       aimed += x->aiming();
+      // Light hits, slips and blocks layered on whatever plays.
+      if (i % 40 == 7) (void)x->flinch({0.2f, 0, -1}, 0.8f, i % 80 < 40 ? FlinchPart::Head : FlinchPart::Body);
+      if (i % 200 < 30) (void)x->slip({1, 0, 0}, 0.1f);
+      if (i % 300 > 250) (void)x->guard_to({0.05f * (i % 7), 1.4f, 0.4f});
+      layered += x->flinches() > 0 && (x->slipping() || x->guarding());
       x->step(0.01f);
       x->correct(1e-4f, 0);
       (void)x->world(BodyPart::RightFist);
@@ -441,4 +446,5 @@ TEST(Actor, StepsNeverAllocate) {
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0) << "over " << steps << " steps";
   EXPECT_GT(aimed, 1000) << "aimed steps";
+  EXPECT_GT(layered, 100) << "steps with a flinch and a slip or guard";
 }

@@ -248,8 +248,8 @@ TEST(Reaction, AFlinchDecaysToTheUnlayeredPoseExactlyAndMovesContinuously) {
     }
     EXPECT_GT(most, 0.1) << "it shows";
     // The head's end 25 degrees round the neck, or the spine's 20 round the lower back, over a
-    // 60 ms smoothstep: a few cm per 10 ms at the steepest.
-    EXPECT_LT(worst_jump, 0.06) << "part " << int(part);
+    // 60 ms smoothstep: a few cm per 10 ms at the steepest (3.1 cm for the head, 4.6 for the body).
+    EXPECT_LT(worst_jump, 0.05) << "part " << int(part);
     EXPECT_EQ(p.layered.flinches(), 0);
     EXPECT_EQ(p.apart(), 0.0) << "exactly the unlayered pose";
   }
@@ -310,7 +310,11 @@ TEST(Reaction, PartialEvaluationSeesTheLayersAsTheFullModelDoes) {
         if (i > 140 && i < 200) { EXPECT_OK(a->guard_to(origin + rotate(yaw_rotation(pl.yaw), {0, 1.45f, 0.35f}))); }
         a->step(0.01f);
       }
+      // The spine below the chest first (a node no body part names), then the parts.
+      const int spine = set().skeleton.parents[node(BodyPart::Chest)];
+      const Transform spine_w = parts.world(spine);
       const auto model = full.model();
+      worst = std::max(worst, double(dist(rotate(spine_w.rotation, {0, 1, 0}), {model[spine].m[4], model[spine].m[5], model[spine].m[6]})));
       const auto all = (i % 2) ? parts.body_parts() : std::array<Transform, kBodyPartCount>{};
       for (int p = 0; p < kBodyPartCount; ++p) {
         const int n = set().body.nodes[p];
@@ -322,6 +326,32 @@ TEST(Reaction, PartialEvaluationSeesTheLayersAsTheFullModelDoes) {
       for (int p = 0; p < kBodyPartCount; ++p) worst = std::max(worst, double(dist(parts.world(static_cast<BodyPart>(p)).translation, at(own[set().body.nodes[p]]))));
     }
     EXPECT_LT(worst, 1e-5) << "mirror " << mirror;
+  }
+}
+
+TEST(Reaction, ARequestAfterAnEvaluationIsSeenAsOneBeforeIt) {
+  // Both under a flinch, a slip and a guard; in one step `again` is asked for the same slip and
+  // guard once more after its whole pose was evaluated: the layers are solved again from the
+  // unlayered pose (not from the layered one in the step's cache), so nothing changes.
+  Actor once = make(), again = make();
+  const Float3 point = Float3{kPlace.x, 1.35f, kPlace.z} + ahead() * 0.35f;
+  for (Actor* a : {&once, &again}) {
+    a->set_placement(kPlace);
+    ASSERT_OK(a->flinch(ahead() * -1.0f, 0.6f, FlinchPart::Body));
+    ASSERT_OK(a->flinch(to_his_left(), 0.6f, FlinchPart::Head));
+  }
+  for (int step = 0; step < 12; ++step) {
+    for (Actor* a : {&once, &again}) {
+      ASSERT_OK(a->slip(to_his_left(), 0.08f));
+      ASSERT_OK(a->guard_to(point));
+      a->step(0.01f);
+    }
+    (void)again.model();
+    (void)again.world(BodyPart::Head);
+    ASSERT_OK(again.slip(to_his_left(), 0.08f));
+    ASSERT_OK(again.guard_to(point));
+    const auto a = once.model(), b = again.model();
+    for (size_t n = 0; n < a.size(); ++n) ASSERT_LT(dist(at(a[n]), at(b[n])), 1e-6f) << "node " << n << " step " << step;
   }
 }
 
