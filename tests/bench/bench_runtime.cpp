@@ -1,7 +1,7 @@
 // The runtime's hot paths on real data: whole-skeleton pose sampling plus local-to-model for the
 // 21-joint Boxing_Toes take (the full take at full rate, as ozz-animation is measured on it:
 // sequential 100 Hz playback, and random seeks), the same for the bout's simplified clips, CPU
-// skinning of the finest LOD, the Actionset choice, and an aimed punch's step. Run: build/bin/ringside_bench_runtime
+// skinning of the finest LOD, the Actionset choice, an aimed punch's step and a flinching one. Run: build/bin/ringside_bench_runtime
 // (docs/runtime.md).
 #include <benchmark/benchmark.h>
 
@@ -182,6 +182,36 @@ void BM_ActorAimedStep(benchmark::State& state) {
   state.SetLabel(aimed ? "step + aim + striking fist" : "step + striking fist");
 }
 BENCHMARK(BM_ActorAimedStep)->Arg(0)->Arg(1);
+
+// Light hits layered on the clips at 100 Hz, each step followed by the head, chest and pelvis (a hit
+// test's targets) and one fist: arg 0 no layer (the baseline), 1 a flinch every 0.15 s (head and
+// body in turn, so two or three are always under way), 2 the same and a slip asked every step, 3
+// the same and a guard asked every step (both arms' IK): the ratios are the layers' cost.
+void BM_ActorReactingStep(benchmark::State& state) {
+  Actor actor = Actor::create(bout().performers[0].animation).value();
+  const ActionId actions[] = {ActionId::Guard, ActionId::StepBack, ActionId::Jab, ActionId::StepForward};
+  const int layers = static_cast<int>(state.range(0));
+  int i = 0, step = 0;
+  long flinching = 0;
+  for (auto _ : state) {
+    if (actor.idle()) (void)actor.perform(actions[i++ % 4]);
+    const Placement p = actor.placement();
+    const Quat facing = yaw_rotation(p.yaw);
+    if (layers >= 1 && step % 15 == 0)
+      (void)actor.flinch(rotate(facing, {0.3f * std::sin(0.1f * step), 0, -1}), 0.7f, step % 30 ? FlinchPart::Head : FlinchPart::Body);
+    if (layers >= 2) (void)actor.slip(rotate(facing, {1, 0, 0}), 0.1f);
+    if (layers >= 3) (void)actor.guard_to(Float3{p.x, 0, p.z} + rotate(facing, {0.05f * std::sin(0.05f * step), 1.45f, 0.35f}));
+    actor.step(0.01f);
+    flinching += actor.flinches() > 0;
+    ++step;
+    for (BodyPart b : {BodyPart::Head, BodyPart::Chest, BodyPart::Pelvis, BodyPart::RightFist}) benchmark::DoNotOptimize(actor.world(b));
+  }
+  state.counters["flinching_share"] = benchmark::Counter(static_cast<double>(flinching) / std::max(step, 1));
+  const char* labels[] = {"step + 4 parts", "step + flinches + 4 parts", "step + flinches + slip + 4 parts",
+                          "step + flinches + slip + guard + 4 parts"};
+  state.SetLabel(labels[layers]);
+}
+BENCHMARK(BM_ActorReactingStep)->DenseRange(0, 3);
 
 // One bout of three 3-minute rounds at 100 Hz (two default boxers, the reconstructed tree, seeded):
 // arg 0 as a headless bout queries (perception at decisions, hit tests in impact windows), arg 1
