@@ -203,7 +203,8 @@ class Actor final : private ClipPlayer::Switcher {
   // sideways with the face turned for a hook) or the spine folds forward round it (Body), by
   // `strength` (0 .. 1, more is 1) of the tuning's maximum (25 / 20 degrees), rising in 60 ms and
   // decaying to nothing in 300 ms. `hit_direction_world` is the way the blow travels (from the
-  // attacker's fist into this boxer). A flinch during another adds to it, bounded.
+  // attacker's fist into this boxer). A flinch during another adds to it, bounded. Evaluates the
+  // head's (or chest's) chain for its frame.
   Status flinch(Float3 hit_direction_world, float strength, FlinchPart part);
   // An evasion: the trunk and neck bend sideways (and the trunk turns a little) so that the head's
   // centre moves `metres` (0 .. slip_max_m, more is the maximum) along `away_world`'s horizontal
