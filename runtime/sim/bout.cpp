@@ -198,6 +198,18 @@ void Bout::aim_punch(int attacker) {
   const float l = length(n);
   n = l > 1e-6f ? n * (1 / l) : Float3{0, 0, 1};
   Float3 goal = c + n * (r + glove_r);
+  // The defender's layers: a block moves his guard into the punch's path in front of his head; a
+  // slip moves his head off its line.
+  if (d.kind() == ActionKind::Block && a.time() <= p.impact) {
+    const Transform head = d.actor().world(BodyPart::Head);
+    Float3 to_a = a.world(BodyPart::Chest).translation - head.translation;
+    const float la = length(to_a);
+    if (la > 1e-6f) (void)d.actor().guard_to(head.translation + to_a * (0.22f / la));
+  }
+  if (d.kind() == ActionKind::Evade && a.time() <= p.impact) {
+    const Float3 side = cross(n, Float3{0, 1, 0});
+    if (length(side) > 1e-6f) (void)d.actor().slip(side * p.side, 0.12f);
+  }
   // Off target, or the target slipping away: beside it, never through it.
   if (!p.on_target || p.evaded) {
     Float3 side = cross(n, Float3{0, 1, 0});
@@ -236,6 +248,13 @@ void Bout::land(int attacker, int type, bool head) {
                        (1 + rules.hurt_gain * hurt_[target] / d.profile().energy.max) * (tired ? rules.tired_factor : 1.0f);
   if (rng_.uniform() < chance) knock_down(target);
   else if (damage >= rules.heavy_reaction_damage) react(target, ActionId::HitReaction);
+  else if (const auto fist = a.actor().striking_fist()) {
+    // A light blow is layered on what he does: the head snaps or the body folds the way it travels.
+    const Float3 dir = *fist - a.actor().world(BodyPart::Chest).translation;
+    if (length(dir) > 1e-6f)
+      (void)d.actor().flinch(dir, std::clamp(damage / std::max(rules.heavy_reaction_damage, 1e-3f), 0.25f, 1.0f),
+                             head ? anim::FlinchPart::Head : anim::FlinchPart::Body);
+  }
 }
 
 void Bout::react(int i, ActionId reaction) {

@@ -69,7 +69,7 @@ TEST(TuningLint, ShippedFileIsCleanAndReadsEveryNumber) {
   EXPECT_EQ(r->errors() + r->warnings(), 0) << dump(r.value());
   auto doc = XmlDocument::parse(shipped_text(), "tuning.xml");
   const auto t = read_tuning(doc);
-  EXPECT_EQ(t.values.size(), 80u);  // 35 behaviour numbers (8 of them punch weights), 33 rules (12 per punch type)
+  EXPECT_EQ(t.values.size(), 80u);  // 35 behaviour numbers (8 of them punch weights), 45 rules (20 per punch type)
   const auto* stand_off = t.find("behaviour.footwork.standOffM");
   ASSERT_NE(stand_off, nullptr);
   EXPECT_DOUBLE_EQ(stand_off->value, 0.12);
