@@ -187,6 +187,7 @@ float Boxer::reach(ActionId punch) const {
 
 void Boxer::evaluate_for_opponent() {
   actor_.world(BodyPart::Pelvis);
+  actor_.world(BodyPart::Head);  // his head's stand-out (range)
   if (const int striker = incoming_striker(); striker >= 0) actor_.world(striker);
 }
 

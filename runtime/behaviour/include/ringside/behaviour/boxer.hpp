@@ -107,7 +107,7 @@ class Boxer {
   // last change (the bout does, before each decision); nothing of his changes.
   Perception perceive(const Boxer& opponent, const RingGeometry& ring, const PerceptionLimits& limits = {});
   // Evaluates (into this boxer's actor) what an opponent's perceive() reads of him: the pelvis, and
-  // the striking node of a punch before its impact.
+  // the head and the striking node of a punch before its impact.
   void evaluate_for_opponent();
   // That striking node, while a punch can still land (up to 50 ms after its impact time); else -1.
   int incoming_striker() const;
