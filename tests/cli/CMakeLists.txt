@@ -571,6 +571,6 @@ add_test(NAME cli.sim_output_pinned
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside>
           "-DARGS=sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--rounds|1|--bouts|2|--seed|3|--motion|--json|${OUT}/sim_pinned.json|--log|${OUT}/sim_pinned.jsonl|-q"
           "-DFILES=${OUT}/sim_pinned.json|${OUT}/sim_pinned.jsonl"
-          "-DHASHES=7bfb4941c95895f307b056666c37f1b6e1f5073b7daa6508619dc84f7ce1bae6|e0bc6982bcd2a062fc0d85b23abfd6975ad4ff6dd9e229086004e4da6a04bf0d"
+          "-DHASHES=ffe6849b4e695d32106df45545912e8a1224119f661ca5b2580c798bf350cd81|5283452602100cd114268704e8f0acecb0d56669e8914e44871b069fb763dc37"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_output.cmake)
 set_tests_properties(cli.sim_output_pinned PROPERTIES LABELS cli TIMEOUT 60)

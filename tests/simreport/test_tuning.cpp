@@ -101,7 +101,9 @@ TEST(Tuning, AChangedValueChangesThatFieldOnly) {
     EXPECT_EQ(differences(changed.value(), shipped.value()), std::set<std::string>{c.field});
     auto t = changed.value();
     for (const auto& f : simreport::tuning_fields(t))
-      if (std::string(f.name) == c.field) EXPECT_FLOAT_EQ(static_cast<float>(field_value(f)), static_cast<float>(c.value)) << c.field;
+      if (std::string(f.name) == c.field) {
+        EXPECT_FLOAT_EQ(static_cast<float>(field_value(f)), static_cast<float>(c.value)) << c.field;
+      }
   }
 }
 

@@ -69,7 +69,7 @@ struct ActorOptions {
   // over foot_release_s.
   bool foot_locking = true;
   float foot_release_s = 0.15f;
-  ReactionTuning reactions;  // flinch, slip and guard (docs/runtime.md, "Reactions and guards")
+  ReactionTuning reactions = {};  // flinch, slip and guard (docs/runtime.md, "Reactions and guards")
   ActorPolicy policy = ActorPolicy::from_vocabulary();
 };
 
