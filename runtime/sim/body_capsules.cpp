@@ -132,6 +132,10 @@ Overlap deepest_overlap(std::span<const WorldCapsule> a, std::span<const WorldCa
   for (const auto& x : a)
     for (const auto& y : b) {
       if (count && !count(x.group, y.group)) continue;
+      // Bounding spheres first: most pairs are far apart.
+      const Float3 cx = (x.a + x.b) * 0.5f, cy = (y.a + y.b) * 0.5f;
+      const float reach = 0.5f * (length(x.b - x.a) + length(y.b - y.a)) + x.radius + y.radius;
+      if (reach - length(cx - cy) <= best.depth) continue;  // cannot beat the deepest so far
       Float3 px, py;
       const float depth = x.radius + y.radius - segment_distance(x.a, x.b, y.a, y.b, &px, &py);
       if (depth <= best.depth) continue;

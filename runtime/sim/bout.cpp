@@ -167,6 +167,9 @@ void Bout::aim_punch(int attacker) {
   anim::Actor& a = boxers_[attacker].actor();
   // Until the impact; a landed one on through its hold, so that it stays on the moving surface.
   if (a.clip() != p.clip || (p.resolved && !p.landed) || a.time() > p.impact + 0.1f) return;
+  // The target moves slowly: re-aimed every third step, every step over the last 50 ms before the
+  // impact and after a landing (where the surface matters to the centimetre).
+  if (a.aiming() && !p.landed && a.time() < p.impact - 0.05f && (++p.aims % 3) != 0) return;
   Boxer& d = boxers_[1 - attacker];
   const auto& body = d.actor().set().body;
   const float glove_r = glove_radius(a.set().body);
@@ -377,7 +380,7 @@ void Bout::keep_apart() {
   const Float3 p0 = boxers_[0].position(), p1 = boxers_[1].position();
   const float d = std::hypot(p1.x - p0.x, p1.z - p0.z);
   // Broad phase: the bodies' reaches when last placed, with room for what they move till the next.
-  const float broad = extent_[0] + extent_[1] + 0.15f;
+  const float broad = extent_[0] + extent_[1] + 0.08f;
   // Body to body: heads, torsos and legs never interpenetrate. The deepest overlap is pushed apart
   // on the canvas, shared by how freely each can move: a boxer in mid-step (no foot planted) takes
   // most of it; planted feet stay where they are (the foot locks hold them while the body moves).

@@ -162,6 +162,7 @@ class Bout {
     bool evaded = false;
     bool head = true, on_target = true, landed = false;
     float side = 1;  // which side an off-target punch passes
+    int aims = 0;
   };
   Bout() = default;
   void start_round();
