@@ -24,7 +24,7 @@
     <!-- Opening: how open the opponent looks, in [0, 1], by what he plays (reacting to a hit, a punch
          before or after its impact, recovering, moving, blocking, in guard); a tired one looks
          tiredBonus more open. -->
-    <openness reaction="1.0" punchBeforeImpact="0.4" punchAfterImpact="0.8" recover="0.8" moving="0.4" block="0.05" guard="0.27" tiredBonus="0.2"/>
+    <openness reaction="1.0" punchBeforeImpact="0.4" punchAfterImpact="0.8" recover="0.8" moving="0.4" block="0.05" guard="0.35" tiredBonus="0.2"/>
     <!-- Footwork, in metres of hips distance relative to the strike distances measured on the clips:
          standOffM: a boxer not attacking stands this far outside his longest strike distance,
          bandM: give or take this much before he steps in or out,

@@ -349,7 +349,7 @@ std::optional<ActionId> Boxer::attack(const Perception& p) {
     if (t == 0) w[t] *= (1 + k.light_jab * (1 - profile_.strength)) * (tired() ? 2.0f : 1.0f);
     if (p.distance > strike_distance(t) + f.step_in_m) w[t] = 0;
     // A punch whose own line is off the opponent by more than the trunk and arm can take is not thrown.
-    if (std::abs(std::remainder(p.angle - punch_line_[t], 2 * kPi)) > 25 * deg) w[t] = 0;
+    if (std::abs(std::remainder(p.angle - punch_line_[t], 2 * kPi)) > 35 * deg) w[t] = 0;
     total += w[t];
   }
   if (total <= 0) {
@@ -357,7 +357,7 @@ std::optional<ActionId> Boxer::attack(const Perception& p) {
     int best = 0;
     for (int t = 1; t < 4; ++t)
       if (has_punch_[t] && (k.base[t] + k.power[t] * profile_.strength) > (k.base[best] + k.power[best] * profile_.strength)) best = t;
-    if (std::abs(p.angle) <= 25 * deg && std::abs(std::remainder(p.angle - punch_line_[best], 2 * kPi)) > 25 * deg) {
+    if (std::abs(p.angle) <= 25 * deg && std::abs(std::remainder(p.angle - punch_line_[best], 2 * kPi)) > 35 * deg) {
       Perception q = p;
       q.angle = std::remainder(p.angle - punch_line_[best], 2 * kPi);
       if (auto turn = face(q, 10)) return turn;

@@ -30,7 +30,7 @@ struct BehaviourTuning {
   // Opening: how open the opponent looks by what he plays; a tired one more so.
   struct Openness {
     float reaction = 1.0f, punch_before_impact = 0.4f, punch_after_impact = 0.8f, recover = 0.8f, moving = 0.4f,
-          block = 0.05f, guard = 0.27f, tired_bonus = 0.2f;
+          block = 0.05f, guard = 0.35f, tired_bonus = 0.2f;
   } openness;
   // Footwork (metres of hips distance, relative to the strike distances measured on the clips).
   struct Footwork {
