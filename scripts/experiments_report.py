@@ -85,6 +85,51 @@ def smooth(v, w=20):
     return [sum(v[max(0, i - w + 1):i + 1]) / len(v[max(0, i - w + 1):i + 1]) for i in range(len(v))]
 
 
+def realism_section(out):
+    """(d): the meter's checks per shipped pairing (sim over all bouts, and the replays pooled by
+    minutes), with the wins and stoppages and a 95% Wilson interval on the share of decided bouts won."""
+    print("\n## (d) realism of the shipped pairings (docs/realism.md)")
+    runs = [("boxer vs puncher", "boxer_puncher", "boxer"), ("grinder vs puncher", "grinder_puncher", "grinder")]
+    sims, replays = {}, {}
+    for title, key, red in runs:
+        path = out / f"d_{key}.json"
+        if not path.exists():
+            return
+        d = json.load(open(path))
+        sims[title] = d
+        reps = []
+        for seed in (1, 2, 3):
+            rp = out / f"d_replay_{red}_{seed}.json"
+            if rp.exists():
+                j = json.load(open(rp))
+                reps.append(j.get("realism", j))
+        replays[title] = reps
+    names = list(sims)
+    first = sims[names[0]]["summary"]["realism"]["measures"]
+    print("| measure | target | " + " | ".join(f"{n} ({sims[n]['summary']['bouts']} bouts)" for n in names) +
+          " | " + " | ".join(f"{n}, replays (3 x 60 s)" for n in names) + " |")
+    print("|---|---|" + "---|" * (2 * len(names)))
+    for key, m in first.items():
+        row = [m["label"], m.get("target") or ""]
+        for n in names:
+            v = sims[n]["summary"]["realism"]["measures"][key]
+            row.append(f"{v['value']:.2f}{'' if v.get('pass', True) or not v.get('target') else ' (fail)'}")
+        for n in names:
+            vals = [r["measures"][key]["value"] for r in replays[n] if "measures" in r and key in r["measures"]]
+            row.append(" / ".join(f"{x:.1f}" for x in vals) if vals else "n/a")
+        print("| " + " | ".join(row) + " |")
+    print("\n| pairing | red wins | blue wins | draws | KO | TKO | share of decided bouts won by the winner (95% CI) |")
+    print("|---|---|---|---|---|---|---|")
+    for n in names:
+        s = sims[n]["summary"]
+        w = s["wins"]
+        decided = w["red"] + w["blue"]
+        k = max(w["red"], w["blue"])
+        p, lo, hi = wilson(k, decided)
+        print(f"| {n} | {w['red']} | {w['blue']} | {w['draw']} | {s['methods']['ko']} | {s['methods'].get('tko', 0)} | "
+              f"{p:.2f} ({lo:.2f}-{hi:.2f}) |")
+
+
 def main():
     d, img = Path(sys.argv[1]), Path(sys.argv[2])
     print("## (a) learning with and without the recover punishment")
@@ -150,6 +195,7 @@ def main():
               [(k, colours[i], [b["red"]["adjustments"][k] for b in c]) for i, k in enumerate(CONDITIONS)],
               "adjustment alpha", log=True)
     print(f"wrote {img / 'standoff.svg'} and {img / 'adjustments.svg'}")
+    realism_section(d)
 
 
 if __name__ == "__main__":

@@ -72,6 +72,7 @@ Result<Bout> Bout::create(std::array<std::shared_ptr<const anim::AnimationSet>, 
     b.boxers_.push_back(std::move(boxer).value());
     // Only what pushes: heads, torsos and legs (arms and gloves are the punches' business).
     b.bodies_[i] = BodyCapsules::build(*sets[i]);
+    b.whole_[i] = b.bodies_[i];
     auto& caps = b.bodies_[i].capsules;
     caps.erase(std::remove_if(caps.begin(), caps.end(), [](const BodyCapsule& c) { return !pushes(c.group, c.group); }), caps.end());
     b.bodies_[i].nodes.clear();
@@ -377,17 +378,43 @@ void Bout::keep_apart() {
   if (since_contact_ < config_.rules.contact_period_s - 1e-6f) return;
   since_contact_ = 0;
   capsules_placed_ = {false, false};
+  // Inside the ropes: the whole body, not only the root (near a rope, every capsule's extent).
+  for (int i = 0; i < 2; ++i) {
+    const Float3 p = boxers_[i].position();
+    float cx = 0, cz = 0;
+    if (ring.half_size - std::max(std::abs(p.x), std::abs(p.z)) < 1.2f && !whole_[i].capsules.empty()) {
+      // Every part, arms and gloves too: no body part past the rope line.
+      anim::Actor& a = boxers_[i].actor();
+      whole_[i].place([&a](int node) { return a.world(node); }, whole_capsules_[i]);
+      float over[4] = {0, 0, 0, 0};  // past +x, -x, +z, -z
+      for (const auto& c : whole_capsules_[i])
+        for (const Float3& e : {c.a, c.b}) {
+          over[0] = std::max(over[0], e.x + c.radius - ring.half_size), over[1] = std::max(over[1], -e.x + c.radius - ring.half_size);
+          over[2] = std::max(over[2], e.z + c.radius - ring.half_size), over[3] = std::max(over[3], -e.z + c.radius - ring.half_size);
+        }
+      if (over[0] > 0) cx = std::min(cx, -over[0]);
+      if (over[1] > 0) cx = std::max(cx, over[1]);
+      if (over[2] > 0) cz = std::min(cz, -over[2]);
+      if (over[3] > 0) cz = std::max(cz, over[3]);
+    }
+    if (cx != 0 || cz != 0) boxers_[i].actor().correct(cx, cz), capsules_placed_[i] = false;
+  }
+  // Then body to body (ropes first: a boxer put back inside must not end inside his opponent).
   const Float3 p0 = boxers_[0].position(), p1 = boxers_[1].position();
   const float d = std::hypot(p1.x - p0.x, p1.z - p0.z);
   // Broad phase: the bodies' reaches when last placed, with room for what they move till the next.
   const float broad = extent_[0] + extent_[1] + 0.08f;
-  // Body to body: heads, torsos and legs never interpenetrate. The deepest overlap is pushed apart
+  // Heads, torsos and legs never interpenetrate. The deepest overlap is pushed apart
   // on the canvas, shared by how freely each can move: a boxer in mid-step (no foot planted) takes
   // most of it; planted feet stay where they are (the foot locks hold them while the body moves).
-  if (d < broad && !bodies_[0].capsules.empty() && !bodies_[1].capsules.empty()) {
+  // Bodies in contact are checked again the next step (not at the contact rate), and each check
+  // resolves up to three overlaps, the deepest first.
+  for (int pass = 0; pass < 3 && d < broad && !bodies_[0].capsules.empty() && !bodies_[1].capsules.empty(); ++pass) {
     place_capsules(0), place_capsules(1);
     const Overlap o = deepest_overlap(capsules_[0], capsules_[1], pushes);
-    if (o.depth > 0) {
+    if (o.depth <= 0) break;
+    since_contact_ = config_.rules.contact_period_s;
+    {
       float free[2];
       for (int i = 0; i < 2; ++i) {
         const auto& a = boxers_[i].actor();
@@ -403,25 +430,6 @@ void Bout::keep_apart() {
       boxers_[1].actor().correct(n.x * push * free[1] / total, n.z * push * free[1] / total);
       capsules_placed_ = {false, false};
     }
-  }
-  // Inside the ropes: the whole body, not only the root (near a rope, every capsule's extent).
-  for (int i = 0; i < 2; ++i) {
-    const Float3 p = boxers_[i].position();
-    float cx = 0, cz = 0;
-    if (ring.half_size - std::max(std::abs(p.x), std::abs(p.z)) < 1.0f && !bodies_[i].capsules.empty()) {
-      place_capsules(i);
-      float over[4] = {0, 0, 0, 0};  // past +x, -x, +z, -z
-      for (const auto& c : capsules_[i])
-        for (const Float3& e : {c.a, c.b}) {
-          over[0] = std::max(over[0], e.x + c.radius - ring.half_size), over[1] = std::max(over[1], -e.x + c.radius - ring.half_size);
-          over[2] = std::max(over[2], e.z + c.radius - ring.half_size), over[3] = std::max(over[3], -e.z + c.radius - ring.half_size);
-        }
-      if (over[0] > 0) cx = std::min(cx, -over[0]);
-      if (over[1] > 0) cx = std::max(cx, over[1]);
-      if (over[2] > 0) cz = std::min(cz, -over[2]);
-      if (over[3] > 0) cz = std::max(cz, over[3]);
-    }
-    if (cx != 0 || cz != 0) boxers_[i].actor().correct(cx, cz), capsules_placed_[i] = false;
   }
 }
 

@@ -188,8 +188,8 @@ class Bout {
   std::array<float, 2> count_{0, 0}, rise_at_{0, 0}, hurt_{0, 0};
   std::array<int, 2> round_knockdowns_{0, 0};
   Rng rng_;
-  std::array<BodyCapsules, 2> bodies_;
-  std::array<std::vector<WorldCapsule>, 2> capsules_;
+  std::array<BodyCapsules, 2> bodies_, whole_;  // what pushes (heads, torsos, legs); every capsule (the ropes)
+  std::array<std::vector<WorldCapsule>, 2> capsules_, whole_capsules_;
   std::array<bool, 2> capsules_placed_{false, false};
   std::array<float, 2> extent_{1, 1};  // each body's reach on the canvas from his root, when last placed
   float since_contact_ = 0;
