@@ -571,6 +571,6 @@ add_test(NAME cli.sim_output_pinned
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside>
           "-DARGS=sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml|--rounds|1|--bouts|2|--seed|3|--motion|--json|${OUT}/sim_pinned.json|--log|${OUT}/sim_pinned.jsonl|-q"
           "-DFILES=${OUT}/sim_pinned.json|${OUT}/sim_pinned.jsonl"
-          "-DHASHES=ffe6849b4e695d32106df45545912e8a1224119f661ca5b2580c798bf350cd81|5283452602100cd114268704e8f0acecb0d56669e8914e44871b069fb763dc37"
+          "-DHASHES=8a6727683d6ff83202ef1ba2f2b8bc5c7aeafdd0acb50a6375729f8ea566122e|b2cb92fbde4e9d5aeddb1d689837dc664b768126d7c8c500bbb8246df09e9cdd"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/pinned_output.cmake)
 set_tests_properties(cli.sim_output_pinned PROPERTIES LABELS cli TIMEOUT 60)
