@@ -145,3 +145,36 @@ TEST(Performers, TheReplayCarriesBothSkeletonsAndInspectListsBoth) {
     for (const auto& c : clips) derived = derived || (c.derived && c.name == "cmu01/cmu_guard_02" && action == "guard");
   EXPECT_TRUE(derived) << "the mirrored guard is flagged derived";
 }
+
+// Drawing reads the bout, never changes it: a bout whose poses are evaluated for drawing every step
+// (as the viewer and the realism meter do) plays exactly as one nobody looks at. (A perception that
+// read an opponent's joint nobody had evaluated this step once made the two differ.)
+TEST(Performers, DrawingABoutDoesNotChangeIt) {
+  sim::BoutConfig cfg;
+  cfg.rounds = 1;
+  cfg.round_s = 60;
+  cfg.seed = 5;
+  auto make = [&] {
+    return std::move(sim::Bout::create({duo().find("mini")->animation, duo().find("cmu01")->animation}, {}, {},
+                                       ringside_test::shipped_tree(), cfg))
+        .value();
+  };
+  auto quiet = make(), drawn = make();
+  int punches = 0;
+  for (int k = 0; k < 6000 && !quiet.finished(); ++k) {
+    quiet.step();
+    drawn.step();
+    drawn.evaluate_for_drawing();
+    for (int c = 0; c < 2; ++c) (void)drawn.boxer(c).actor().pose();
+    for (int c = 0; c < 2; ++c) {
+      const auto a = quiet.boxer(c).actor().placement(), b = drawn.boxer(c).actor().placement();
+      ASSERT_EQ(quiet.boxer(c).actor().clip(), drawn.boxer(c).actor().clip()) << "step " << k << ", corner " << c;
+      ASSERT_EQ(a.x, b.x) << "step " << k;
+      ASSERT_EQ(a.z, b.z) << "step " << k;
+      ASSERT_EQ(a.yaw, b.yaw) << "step " << k;
+    }
+    ASSERT_EQ(quiet.step_events().size(), drawn.step_events().size()) << "step " << k;
+    for (const auto& e : quiet.step_events()) punches += e.type == sim::BoutEvent::Type::Throw;
+  }
+  EXPECT_GT(punches, 5) << "they fought";
+}
