@@ -25,18 +25,18 @@ std::vector<Float3> rest_positions(const anim::Skeleton& s) {
 // The two longest bones on the chain from `from` up to (not past) `stop`, nearest first:
 // (child joint, parent joint) pairs. A limb's forearm and upper arm, or shin and thigh.
 std::vector<std::pair<int, int>> long_bones(const anim::Skeleton& s, const std::vector<Float3>& rest, int from, int stop) {
-  std::vector<std::pair<int, int>> bones;
-  for (int n = from; n >= 0 && n != stop && s.parents[n] >= 0 && s.parents[n] != stop; n = s.parents[n]) bones.push_back({n, s.parents[n]});
-  // Keep the two longest, in chain order.
-  std::vector<size_t> order(bones.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
-    return length(rest[bones[x].first] - rest[bones[x].second]) > length(rest[bones[y].first] - rest[bones[y].second]);
-  });
-  if (order.size() > 2) order.resize(2);
-  std::sort(order.begin(), order.end());
+  // The two longest by a plain pass (first found wins a tie), then put back in chain order.
+  int best[2] = {-1, -1};
+  float len[2] = {-1, -1};
+  int index = 0, at[2] = {-1, -1};
+  for (int n = from; n >= 0 && n != stop && s.parents[n] >= 0 && s.parents[n] != stop; n = s.parents[n], ++index) {
+    const float l = length(rest[n] - rest[s.parents[n]]);
+    if (l > len[0]) best[1] = best[0], len[1] = len[0], at[1] = at[0], best[0] = n, len[0] = l, at[0] = index;
+    else if (l > len[1]) best[1] = n, len[1] = l, at[1] = index;
+  }
   std::vector<std::pair<int, int>> out;
-  for (size_t i : order) out.push_back(bones[i]);
+  for (int k : {at[0] <= at[1] ? 0 : 1, at[0] <= at[1] ? 1 : 0})
+    if (best[k] >= 0) out.push_back({best[k], s.parents[best[k]]});
   return out;
 }
 
