@@ -12,6 +12,7 @@
 #include "ringside/anim/actor.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "runtime_checks.hpp"
+#include "mini_actor.hpp"
 
 // Allocation counter for the whole test binary: operator new counts while `g_counting` is set.
 namespace {
@@ -42,24 +43,9 @@ using namespace ringside::anim;
 
 namespace {
 
-const assets::BoutAsset& mini() {
-  static const assets::BoutAsset a = [] {
-    auto r = assets::load_bout(RINGSIDE_MINI_BOUT);
-    if (!r) {
-      std::fprintf(stderr, "%s\n", r.error().format().c_str());
-      std::abort();
-    }
-    return std::move(r).value();
-  }();
-  return a;
-}
-const AnimationSet& set() { return *mini().performers[0].animation; }
-
-Actor make(ActorOptions o = {}) {
-  auto a = Actor::create(mini().performers[0].animation, o);
-  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().format());
-  return std::move(a).value();
-}
+const assets::BoutAsset& mini() { return ringside_test::mini_asset(); }
+const AnimationSet& set() { return ringside_test::mini_set(); }
+Actor make(ActorOptions o = {}) { return ringside_test::mini_actor(o); }
 
 // The mini bout's set with no Actionset for `action` (its clips stay).
 std::shared_ptr<const AnimationSet> set_without(ActionId action) {

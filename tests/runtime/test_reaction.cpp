@@ -17,30 +17,16 @@
 #include "ringside/anim/reaction_job.hpp"
 #include "ringside/assets/bout_asset.hpp"
 #include "runtime_checks.hpp"
+#include "mini_actor.hpp"
 
 using namespace ringside;
 using namespace ringside::anim;
 
 namespace {
 
-const assets::BoutAsset& mini() {
-  static const assets::BoutAsset a = [] {
-    auto r = assets::load_bout(RINGSIDE_MINI_BOUT);
-    if (!r) {
-      std::fprintf(stderr, "%s\n", r.error().format().c_str());
-      std::abort();
-    }
-    return std::move(r).value();
-  }();
-  return a;
-}
-const AnimationSet& set() { return *mini().performers[0].animation; }
-
-Actor make(ActorOptions o = {}) {
-  auto a = Actor::create(mini().performers[0].animation, o);
-  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().format());
-  return std::move(a).value();
-}
+const assets::BoutAsset& mini() { return ringside_test::mini_asset(); }
+const AnimationSet& set() { return ringside_test::mini_set(); }
+Actor make(ActorOptions o = {}) { return ringside_test::mini_actor(o); }
 int clip(const char* name) {
   const int c = set().find_clip(name);
   EXPECT_GE(c, 0) << name;

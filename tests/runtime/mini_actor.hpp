@@ -1,0 +1,34 @@
+// The project's mini bout asset (tests/data/bout, RINGSIDE_MINI_BOUT) for the actor's tests: loaded
+// once per test binary, its first performer's set, and actors over it.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "ringside/anim/actor.hpp"
+#include "ringside/assets/bout_asset.hpp"
+
+namespace ringside_test {
+
+inline const ringside::assets::BoutAsset& mini_asset() {
+  static const ringside::assets::BoutAsset a = [] {
+    auto r = ringside::assets::load_bout(RINGSIDE_MINI_BOUT);
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.error().format().c_str());
+      std::abort();
+    }
+    return std::move(r).value();
+  }();
+  return a;
+}
+inline const ringside::anim::AnimationSet& mini_set() { return *mini_asset().performers[0].animation; }
+
+inline ringside::anim::Actor mini_actor(ringside::anim::ActorOptions o = {}) {
+  auto a = ringside::anim::Actor::create(mini_asset().performers[0].animation, o);
+  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().format());
+  return std::move(a).value();
+}
+
+}  // namespace ringside_test
