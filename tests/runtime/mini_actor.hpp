@@ -31,4 +31,13 @@ inline ringside::anim::Actor mini_actor(ringside::anim::ActorOptions o = {}) {
   return std::move(a).value();
 }
 
+// A clip of the mini set by name (a test failure when it has none).
+inline int mini_clip(const char* name) {
+  const int c = mini_set().find_clip(name);
+  EXPECT_GE(c, 0) << name;
+  return c;
+}
+// A model matrix's translation.
+inline ringside::anim::Float3 translation_of(const ringside::anim::Float4x4& m) { return {m.m[12], m.m[13], m.m[14]}; }
+
 }  // namespace ringside_test

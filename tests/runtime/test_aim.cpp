@@ -22,13 +22,9 @@ namespace {
 
 const AnimationSet& set() { return ringside_test::mini_set(); }
 Actor make(ActorOptions o = {}) { return ringside_test::mini_actor(o); }
-int clip(const char* name) {
-  const int c = set().find_clip(name);
-  EXPECT_GE(c, 0) << name;
-  return c;
-}
+int clip(const char* name) { return ringside_test::mini_clip(name); }
 float dist(Float3 a, Float3 b) { return length(a - b); }
-Float3 at(const Float4x4& m) { return {m.m[12], m.m[13], m.m[14]}; }
+Float3 at(const Float4x4& m) { return ringside_test::translation_of(m); }
 bool finite(Float3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 const Placement kPlace{0.4f, -0.3f, 0.7f};

@@ -27,13 +27,9 @@ namespace {
 const assets::BoutAsset& mini() { return ringside_test::mini_asset(); }
 const AnimationSet& set() { return ringside_test::mini_set(); }
 Actor make(ActorOptions o = {}) { return ringside_test::mini_actor(o); }
-int clip(const char* name) {
-  const int c = set().find_clip(name);
-  EXPECT_GE(c, 0) << name;
-  return c;
-}
+int clip(const char* name) { return ringside_test::mini_clip(name); }
 float dist(Float3 a, Float3 b) { return length(a - b); }
-Float3 at(const Float4x4& m) { return {m.m[12], m.m[13], m.m[14]}; }
+Float3 at(const Float4x4& m) { return ringside_test::translation_of(m); }
 // The angle of the rotation taking b to a.
 float angle_between(Quat a, Quat b) {
   const Quat d = normalize(a * conjugate(b));
