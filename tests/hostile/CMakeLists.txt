@@ -9,7 +9,10 @@ if(RINGSIDE_SANITIZE MATCHES "address")
   # ASan reserves terabytes of address space (time bounds only), and runs several times slower.
   set(_limits --no-limits --time-scale 6)
 endif()
-foreach(class gltf-memory uri outputs limits numbers diagnostics asf)
+# Issue 24's classes: shell, links, output-is-input, two-outputs, partial, unbounded, slow-xml, merge,
+# causes, wrap, lint-load, nan, root.
+foreach(class gltf-memory uri outputs limits numbers diagnostics asf
+        shell links output-is-input two-outputs partial unbounded slow-xml merge causes wrap lint-load nan root)
   add_test(NAME hostile.${class}
     COMMAND ringside_hostile --ringside $<TARGET_FILE:ringside> --source ${CMAKE_SOURCE_DIR}
             --work ${CMAKE_BINARY_DIR}/hostile/${class} --class ${class} ${_limits})

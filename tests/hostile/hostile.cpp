@@ -227,6 +227,11 @@ void copy_mini_pack(const fs::path& dir, const std::string& take_path) {
   spit(dir / "rep.xml", slurp(src("tests/data/bout/mini_repertoire.xml")));
 }
 
+// Issue 24's classes, one file per area; each defines a function that adds its cases to `v`.
+#include "cases_outputs.hpp"  // shell, links, output-is-input, two-outputs, partial, wrap, nan, root (bout, clean, ingest, ...)
+#include "cases_sim.hpp"      // merge, and sim's outputs and limits
+#include "cases_xml.hpp"      // slow-xml, causes, lint-load
+
 std::vector<Case> cases() {
   std::vector<Case> v;
   auto add = [&](Case c) { v.push_back(std::move(c)); };
@@ -606,6 +611,9 @@ std::vector<Case> cases() {
     spit(d / "in.xml", "<?xml version=\"1.0\"?>\n<profile>\n  <bogus/>\n</profile>\n");
     return std::vector<std::string>{"lint", "in.xml"};
   }, 1, "in.xml:2:1:", "in.xml:3:3: error: .*'bogus'", ""});
+  outputs_cases(v);
+  sim_cases(v);
+  xml_cases(v);
   return v;
 }
 
@@ -866,6 +874,10 @@ int main(int argc, char** argv) {
     ++ran;
     if (!ok) ++failed;
     std::cout << (ok ? "ok   " : "FAIL ") << c.cls << "." << c.name << ": " << why << "\n";
+  }
+  if (ran == 0) {  // a class that names no case would pass without testing anything
+    std::cerr << "ringside_hostile: error: no case in class '" << only << "' (--list shows them)\n";
+    return 1;
   }
   std::cout << ran - failed << " of " << ran << " hostile cases hold\n";
   return failed ? 1 : 0;
