@@ -71,6 +71,44 @@ TEST(FileIo, OutputsThatWouldDestroyDataAreRefused) {
   EXPECT_EQ(temporaries, 0);
 }
 
+TEST(FileIo, TwoOutputsOneFileAndOutputsThatAreInputsAreRefused) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("two_outputs"));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "sub");
+  const std::string a = (dir / "a.json").string(), in = (dir / "in.xml").string();
+  ASSERT_TRUE(write_file_atomic(in, std::string_view("<x/>")).ok());
+  const auto refused = [](std::vector<std::string> outs, std::vector<std::string> ins) {
+    auto st = check_outputs(outs, ins);
+    return !st.ok() && st.error().kind == ErrorKind::Usage;
+  };
+  EXPECT_TRUE(check_outputs(std::vector<std::string>{a, "", (dir / "b.json").string()}, std::vector<std::string>{in, ""}).ok());
+  EXPECT_TRUE(refused({a, a}, {}));                                                    // the same path twice
+  EXPECT_TRUE(refused({a, (dir / "sub" / ".." / "a.json").string()}, {}));           // another spelling of a new file
+  EXPECT_TRUE(refused({(dir / "b.json").string(), in}, {in}));                       // an input as an output
+  ASSERT_EQ(::link(in.c_str(), (dir / "hard.xml").c_str()), 0);
+  EXPECT_TRUE(refused({(dir / "hard.xml").string()}, {in}));                         // an input through a hard link
+  ASSERT_TRUE(write_file_atomic(a, std::string_view("{}")).ok());
+  ASSERT_EQ(::link(a.c_str(), (dir / "a2.json").c_str()), 0);
+  EXPECT_TRUE(refused({a, (dir / "a2.json").string()}, {}));                         // two names of one existing file
+  auto same = check_outputs(std::vector<std::string>{a, a}, {});
+  ASSERT_FALSE(same.ok());
+  EXPECT_NE(same.error().format().find("name the same file"), std::string::npos) << same.error().format();
+}
+
+TEST(FileIo, AReadOnlyFileIsRefusedEvenForRoot) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("read_only"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string ro = (dir / "ro.glb").string();
+  ASSERT_TRUE(write_file_atomic(ro, std::string_view("keep")).ok());
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  auto st = write_file_atomic(ro, std::string_view("replaced"));  // as root access(2) would allow it
+  EXPECT_FALSE(st.ok());
+  EXPECT_EQ(read_file(ro).value(), "keep");
+}
+
 TEST(FileIo, OutputSetWritesAllOrNone) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(test_out("output_set"));

@@ -110,7 +110,9 @@ Status check_output(const std::string& output, std::initializer_list<std::string
   if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
   if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
   if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
-  if (::access(output.c_str(), W_OK) != 0) return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  // The mode bits, not access(2) alone: as root access() grants writing a 0444 file.
+  if ((out.st_mode & 0222) == 0 || ::access(output.c_str(), W_OK) != 0)
+    return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
   for (auto in : inputs) {
     struct stat st {};
     if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
@@ -121,6 +123,32 @@ Status check_output(const std::string& output, std::initializer_list<std::string
   return {};
 }
 
+Status check_outputs(std::span<const std::string> outputs, std::span<const std::string> inputs) {
+  namespace fs = std::filesystem;
+  struct Seen {
+    const std::string* path;
+    fs::path normal;
+    struct stat st {};
+    bool exists = false;
+  };
+  std::vector<Seen> seen;
+  for (const auto& out : outputs) {
+    if (out.empty()) continue;
+    for (const auto& in : inputs) {
+      if (in.empty()) continue;
+      if (auto st = check_output(out, {in}); !st) return st;
+    }
+    if (auto st = check_output(out); !st) return st;
+    std::error_code ec;
+    Seen s{&out, fs::absolute(out, ec).lexically_normal()};
+    s.exists = ::stat(out.c_str(), &s.st) == 0;
+    for (const auto& other : seen)
+      if (other.normal == s.normal || (s.exists && other.exists && other.st.st_dev == s.st.st_dev && other.st.st_ino == s.st.st_ino))
+        return Error::usage(out, "and " + *other.path + " name the same file: one output would be lost; name two files");
+    seen.push_back(std::move(s));
+  }
+  return {};
+}
 
 // Writes `pieces` to a new temporary beside `path` and returns its name; nothing is left behind on
 // failure.

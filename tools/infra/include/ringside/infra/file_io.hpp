@@ -43,6 +43,12 @@ Result<std::string> read_file(const std::string& path);
 // write_file_atomic checks all but the inputs; commands call this before any work.
 Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs = {});
 
+// check_output for each of a command's outputs (empty ones are options not given: skipped), and no
+// two of them the same file: the same path once made absolute and normal, or the same existing
+// file through another name. Commands call this once, with every output and every input, before
+// any work: "X and Y name the same file" is a usage error, as is an output that is an input.
+Status check_outputs(std::span<const std::string> outputs, std::span<const std::string> inputs);
+
 // Writes `bytes` to `path` atomically: a temporary file beside it, flushed, then renamed over the
 // target. On any failure the temporary is removed and no file appears at `path`. The temporary's
 // name stays within NAME_MAX however long the target's is.
