@@ -9,7 +9,9 @@ include(support/ShippedTree.cmake)  # ringside_shipped_tree: annotations/intenti
 # ringside binary), js (node checkers), fuzz (seeded mutations), layers (configure-time checks),
 # viewer (headless OpenGL on Mesa), build (the build tree itself: no warnings), scripts (setup and
 # the main job's own scripts), install (the installed runtime used from outside, tests/install),
-# hostile (the generated hostile corpus, docs/reliability.md).
+# hostile (the generated hostile corpus, docs/reliability.md), tsan (the ThreadSanitizer tree's
+# threads test), heavy (added to the cases that pack the whole default repertoire or need what it
+# packs, and to the kill tests: the sanitizer tree leaves out heavy and real, scripts/sanitize).
 # Every case has a label and a timeout; ringside_finish_tests() refuses a case without a label.
 # Timeouts are for a plain build; a sanitizer tree's code runs several times slower (and CI's two
 # cores run two tests at once), so there every timeout is RINGSIDE_TIMEOUT_SCALE times longer.
@@ -21,6 +23,7 @@ endif()
 foreach(_seconds 120 300 600)
   math(EXPR RINGSIDE_TIMEOUT_${_seconds} "${_seconds} * ${RINGSIDE_TIMEOUT_SCALE}")
 endforeach()
+set(RINGSIDE_HEAVY_FIXTURES bout_glb bout_plain_glb cli_glbs unit_glbs)
 function(ringside_finish_tests)
   get_property(tests DIRECTORY PROPERTY TESTS)
   foreach(t IN LISTS tests)
@@ -28,6 +31,17 @@ function(ringside_finish_tests)
     if(NOT labels)
       message(FATAL_ERROR "CTest case ${t} has no label (see the list at the top of tests/CMakeLists.txt)")
     endif()
+    # heavy: the cases that pack the whole default repertoire (or need what it packs): the
+    # sanitizer tree leaves them out with the real label (scripts/sanitize), since they repeat
+    # under ASan, ten times slower, code the unit, CLI, hostile and fuzz cases already cover there.
+    get_test_property(${t} FIXTURES_REQUIRED required)
+    get_test_property(${t} FIXTURES_SETUP provided)
+    foreach(f IN LISTS required provided)
+      if(f IN_LIST RINGSIDE_HEAVY_FIXTURES AND NOT "heavy" IN_LIST labels)
+        list(APPEND labels heavy)
+        set_tests_properties(${t} PROPERTIES LABELS "${labels}")
+      endif()
+    endforeach()
     get_test_property(${t} TIMEOUT timeout)
     if(NOT timeout)
       set(timeout 600)
@@ -78,6 +92,19 @@ function(ringside_library_tests lib)
       PROPERTIES FIXTURES_SETUP unit_glbs FIXTURES_REQUIRED bout_glb LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_600})
   endif()
 endfunction()
+
+# The ThreadSanitizer tree (preset `threads`, scripts/sanitize): only what runs on several threads
+# at once (docs/runtime.md, "Threads"): two bouts on two threads over one shared set. Nothing else is
+# built there (test_actor.cpp's counting operator new cannot be linked beside TSan's own).
+if(RINGSIDE_SANITIZE MATCHES "thread")
+  add_executable(ringside_threads_tests runtime/test_threads.cpp)
+  target_include_directories(ringside_threads_tests PRIVATE support)
+  target_link_libraries(ringside_threads_tests PRIVATE ringside::assets ringside::sim ringside_shipped_tree Threads::Threads GTest::gtest_main)
+  target_compile_definitions(ringside_threads_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
+  gtest_discover_tests(ringside_threads_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "tsan."
+    PROPERTIES LABELS tsan TIMEOUT ${RINGSIDE_TIMEOUT_600})
+  return()
+endif()
 
 # The runtime on its own: runtime libraries and GoogleTest only, over the project's checked-in
 # mini bout asset (tests/data/bout), so these run where neither the pipeline nor the raw takes are.

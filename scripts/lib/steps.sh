@@ -7,9 +7,35 @@
 #   build_tree NAME TREE [ARGS...]  cmake --build TREE ARGS with a progress line at every tenth of
 #                                   the way, compiler warnings and errors shown whole, and a closing
 #                                   line with the time taken and the number of warnings
+#   stage NAME                      starts a timed stage (the one before ends there); stage_end
+#                                   ends the last. "NAME SECONDS" lines go to $RINGSIDE_STAGE_LOG
+#                                   (scripts/test sets it and closes with the table of stages)
 # WHO (the script's name) and LOGS (a folder) must be set first.
+# The compiler cache (ccache, when installed): kept outside the clone, in the user's cache folder,
+# with paths taken relative to the clone, so that a fresh clone anywhere hits what an earlier one
+# compiled. CCACHE_LAUNCHER holds the CMake flags that use it (empty without ccache).
+CCACHE_LAUNCHER=()
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_DIR="${CCACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/ccache}"
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+  export CCACHE_NOHASHDIR=1  # the sanitizer tree's -g: the build folder is not part of the key
+  CCACHE_LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 
 say() { printf '%s: %s\n' "$WHO" "$*"; }
+
+_stage_name=""
+stage_end() {
+  if [ -n "$_stage_name" ] && [ -n "${RINGSIDE_STAGE_LOG:-}" ]; then
+    printf '%s %d\n' "$_stage_name" $((SECONDS - _stage_start)) >>"$RINGSIDE_STAGE_LOG"
+  fi
+  _stage_name=""
+}
+stage() {
+  stage_end
+  _stage_name=$1
+  _stage_start=$SECONDS
+}
 
 # Seconds since the script started, as 1m05s.
 elapsed() { printf '%dm%02ds' $((SECONDS / 60)) $((SECONDS % 60)); }

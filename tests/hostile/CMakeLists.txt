@@ -29,7 +29,8 @@ foreach(what pack sim)
   add_test(NAME hostile.kill_${what}
     COMMAND ringside_hostile --ringside $<TARGET_FILE:ringside> --source ${CMAKE_SOURCE_DIR}
             --work ${CMAKE_BINARY_DIR}/hostile --kill ${what} --moments ${_moments})
-  set_tests_properties(hostile.kill_${what} PROPERTIES LABELS "cli;hostile" TIMEOUT 600)
+  # heavy: the sanitizer tree leaves them out (they check atomicity, which ASan does not change).
+  set_tests_properties(hostile.kill_${what} PROPERTIES LABELS "cli;hostile;heavy" TIMEOUT 600)
 endforeach()
 
 # The soak, short (the documented full run is 10,000 bouts: docs/reliability.md).
