@@ -23,6 +23,9 @@ endif()
 foreach(_seconds 120 300 600)
   math(EXPR RINGSIDE_TIMEOUT_${_seconds} "${_seconds} * ${RINGSIDE_TIMEOUT_SCALE}")
 endforeach()
+# The sanitizer tree leaves out the real-data GoogleTest executables (scripts/sanitize): not built,
+# not registered.
+option(RINGSIDE_REAL_TESTS "Build and register the real-data GoogleTest executables (ringside_*_real_tests)" ON)
 set(RINGSIDE_HEAVY_FIXTURES bout_glb bout_plain_glb cli_glbs unit_glbs)
 function(ringside_finish_tests)
   get_property(tests DIRECTORY PROPERTY TESTS)
@@ -83,7 +86,7 @@ function(ringside_library_tests lib)
     gtest_discover_tests(ringside_${lib}_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "unit."
       PROPERTIES FIXTURES_SETUP unit_glbs LABELS unit TIMEOUT ${RINGSIDE_TIMEOUT_300})
   endif()
-  if(real_sources AND NOT T_UNIT_ONLY)
+  if(real_sources AND NOT T_UNIT_ONLY AND RINGSIDE_REAL_TESTS)
     add_executable(ringside_${lib}_real_tests ${real_sources})
     target_include_directories(ringside_${lib}_real_tests PRIVATE support)
     target_link_libraries(ringside_${lib}_real_tests PRIVATE ${own} ${T_LINK} ${T_REAL_LINK} GTest::gtest_main)
@@ -127,7 +130,7 @@ if(TARGET ringside_viewer)
   target_compile_definitions(ringside_viewer_tests PRIVATE RINGSIDE_MINI_BOUT="${RINGSIDE_MINI_BOUT}")
   gtest_discover_tests(ringside_viewer_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "viewer."
     PROPERTIES LABELS viewer TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})
-  if(RINGSIDE_BUILD_TOOLS)
+  if(RINGSIDE_BUILD_TOOLS AND RINGSIDE_REAL_TESTS)
     # Two performers: the asset cli.duo_bout_pack packs from a raw take (labelled real).
     add_executable(ringside_viewer_real_tests viewer/test_viewer_performers_real.cpp)
     target_link_libraries(ringside_viewer_real_tests PRIVATE ringside::viewer ringside_shipped_tree GTest::gtest_main)
