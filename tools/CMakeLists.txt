@@ -46,10 +46,11 @@ add_custom_command(
           -P ${CMAKE_CURRENT_SOURCE_DIR}/annotations/embed_schemas.cmake
   DEPENDS ${SCHEMAS} ${CMAKE_CURRENT_SOURCE_DIR}/annotations/embed_schemas.cmake
   COMMENT "Embedding the annotation schemas")
-add_library(ringside_annotations STATIC annotations/xml.cpp annotations/annotations.cpp annotations/lint.cpp
+add_library(ringside_annotations STATIC annotations/xml.cpp annotations/annotations.cpp annotations/lint.cpp annotations/runtime_forms.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/schemas.cpp)
 ringside_stage_headers(ringside_annotations annotations)
-target_link_libraries(ringside_annotations PUBLIC ringside::core nlohmann_json::nlohmann_json
+# ringside::sim: the runtime forms (runtime_forms.hpp), so that lint checks what the runtime loads.
+target_link_libraries(ringside_annotations PUBLIC ringside::core ringside::sim nlohmann_json::nlohmann_json
   PRIVATE ringside::infra ringside::mocap LibXml2::LibXml2)
 add_library(ringside::annotations ALIAS ringside_annotations)
 

@@ -9,6 +9,7 @@
 
 #include "ringside/core/vocabulary.hpp"
 #include "ringside/annotations/annotations.hpp"
+#include "ringside/annotations/runtime_forms.hpp"
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/infra/format.hpp"
@@ -26,6 +27,20 @@ int LintResult::warnings() const {
   int n = 0;
   for (const auto& f : findings) n += f.where.severity == Severity::Warning;
   return n;
+}
+
+std::optional<Diagnostic> load_refusal(const LintResult& result, const std::string& kind, const std::string& what) {
+  const auto first_error = [&]() -> std::optional<Diagnostic> {
+    for (const auto& f : result.findings)
+      if (f.where.severity == Severity::Error) return f.where;
+    return std::nullopt;
+  };
+  // No kind: the document did not parse or its root is unknown, and the finding says where.
+  if (result.kind.empty())
+    if (auto e = first_error()) return e;
+  if (result.kind != kind)
+    return Diagnostic{result.path, 0, 0, Severity::Error, "is not " + what + " (root element <" + result.kind + ">)"};
+  return first_error();
 }
 
 namespace {
@@ -240,92 +255,12 @@ struct Linter {
     if (opt.check_coverage) check_coverage(r);
   }
 
-  void profile() {
-    Profile p = read_profile(doc);
-    auto finite = [&](double v, int line, const char* what, const char* attr) {
-      if (!std::isfinite(v)) error(line, "non-finite", std::string(what) + " is not finite", attr);
-    };
-    finite(p.energy.max, p.energy.line, "energy max", "max");
-    finite(p.energy.move_drain_per_second, p.energy.line, "moveDrainPerSecond", "moveDrainPerSecond");
-    finite(p.energy.punch_drain, p.energy.line, "punchDrain", "punchDrain");
-    finite(p.energy.rest_recovery_per_second, p.energy.line, "restRecoveryPerSecond", "restRecoveryPerSecond");
-    finite(p.energy.land_boost, p.energy.line, "landBoost", "landBoost");
-    if (p.energy.start > p.energy.max)
-      error(p.energy.line, "range", "energy start " + fmt(p.energy.start) + " exceeds max " + fmt(p.energy.max), "start");
-    if (!(p.energy.tired < p.energy.max))
-      error(p.energy.line, "range", "the tired threshold " + fmt(p.energy.tired) + " must lie below max " + fmt(p.energy.max), "tired");
-    if (p.learning.present) {
-      const auto& l = p.learning;
-      for (double v : {l.reward_step, l.punish_step, l.min_alpha, l.max_alpha})
-        if (!std::isfinite(v)) error(l.line, "non-finite", "a learning parameter is not finite", "rewardStep");
-      if (!(l.min_alpha <= 1 && l.max_alpha >= 1))
-        error(l.line, "range", "the adjustment bounds must hold 1 (minAlpha " + fmt(l.min_alpha) + ", maxAlpha " + fmt(l.max_alpha) + ")", "minAlpha");
-    }
-    for (const auto& a : p.adjustments) {
-      if (p.learning.present && (a.alpha < p.learning.min_alpha || a.alpha > p.learning.max_alpha))
-        error(a.line, "range", "adjustment " + fmt(a.alpha) + " lies outside the learning bounds", "alpha");
-      if (!bv::is_condition(a.condition))
-        error(a.line, "unknown-condition", "adjustment of unknown condition '" + a.condition + "'", "condition");
-      if (!std::isfinite(a.alpha)) error(a.line, "non-finite", "adjustment alpha is not finite", "alpha");
-    }
-  }
-
-  void intention_tree() {
-    IntentionTree t = read_intention_tree(doc);
-    std::set<std::string> chosen;
-    // Walk every path: names known, and no condition tested twice on one path.
-    std::vector<std::pair<int, std::vector<std::string>>> stack{{0, {}}};
-    while (!stack.empty() && !t.nodes.empty()) {
-      auto [i, path] = stack.back();
-      stack.pop_back();
-      const auto& n = t.nodes[i];
-      if (n.leaf) {
-        if (!bv::is_intention(n.name)) error(n.line, "unknown-intention", "unknown intention '" + n.name + "'", "name");
-        chosen.insert(n.name);
-        continue;
-      }
-      if (!bv::is_condition(n.name)) error(n.line, "unknown-condition", "unknown condition '" + n.name + "'", "condition");
-      else if (std::find(path.begin(), path.end(), n.name) != path.end())
-        warning(n.line, "repeated-condition", "condition '" + n.name + "' is tested again on the same path", "condition");
-      path.push_back(n.name);
-      if (n.then_child >= 0) stack.push_back({n.then_child, path});
-      if (n.else_child >= 0) stack.push_back({n.else_child, path});
-    }
-    for (const auto& i : bv::kIntentions)
-      if (!chosen.count(std::string(i.name)))
-        warning(t.nodes.empty() ? 0 : t.nodes[0].line, "unreachable-intention",
-                "intention '" + std::string(i.name) + "' is never chosen: its behaviour routine would never run");
-  }
-
-  // The relations between numbers the schema cannot state (the structs' validate() rules).
-  void tuning() {
-    const Tuning t = read_tuning(doc);
-    const auto at = [&](const std::string& name) { return t.find(name); };
-    for (const auto& v : t.values) {
-      if (v.attribute != "full" || v.name.rfind("behaviour.ramps.", 0) != 0) continue;
-      const auto* zero = at(v.name.substr(0, v.name.size() - 4) + "zero");
-      if (zero && zero->value == v.value)
-        error(v.line, "ramp-ends", "ramp " + v.name.substr(16, v.name.size() - 21) + ": full and zero are both " + fmt(v.value) +
-                                       " (a ramp falls from full to zero: its ends differ)", "zero");
-    }
-    const auto *rise_min = at("rules.count.riseMinS"), *rise_max = at("rules.count.riseMaxS"), *count = at("rules.count.countS");
-    if (rise_min && rise_max && rise_min->value > rise_max->value)
-      error(rise_min->line, "count", "riseMinS " + fmt(rise_min->value) + " exceeds riseMaxS " + fmt(rise_max->value), "riseMinS");
-    if (rise_max && count && !(rise_max->value < count->value))
-      error(rise_max->line, "count", "riseMaxS " + fmt(rise_max->value) + " must lie below the count, countS " + fmt(count->value) +
-                                         " (a boxer who beats the count rises before it ends)", "riseMaxS");
-    const auto *combination = at("behaviour.punches.combinationShare"), *step_out = at("behaviour.punches.stepOutShare");
-    if (combination && step_out && combination->value * 1.5 + step_out->value > 1.5 + 1e-9)
-      error(combination->line, "shares", "combinationShare x 1.5 + stepOutShare is " + fmt(combination->value * 1.5 + step_out->value) +
-                                             ", over 1.5: for an out-fighter the two shares would exceed 1", "combinationShare");
-  }
-
   static std::string fmt(double v) { return format_number(v, "%.3f"); }
 };
 
 }  // namespace
 
-Result<LintResult> lint_file(const std::string& path, const LintOptions& options) {
+Result<LintResult> lint_file(const std::string& path, const LintOptions& options, RuntimeForms* forms) {
   auto text = read_file(path);
   if (!text) return text.error();
   LintResult res;
@@ -352,9 +287,16 @@ Result<LintResult> lint_file(const std::string& path, const LintOptions& options
   Linter l{doc, options, res, {}};
   if (res.kind == "takes") l.manifest();
   else if (res.kind == "repertoire") l.repertoire();
-  else if (res.kind == "profile") l.profile();
-  else if (res.kind == "tuning") l.tuning();
-  else l.intention_tree();
+  else if (res.kind == "profile") {
+    auto p = build_profile(doc, res.findings);
+    if (forms && !res.errors()) forms->profile = std::move(p);
+  } else if (res.kind == "tuning") {
+    auto t = build_tuning(doc, res.findings);
+    if (forms && !res.errors()) forms->tuning = std::move(t);
+  } else {
+    auto t = build_intention_tree(doc, res.findings);
+    if (forms && !res.errors()) forms->tree = std::move(t);
+  }
   return res;
 }
 

@@ -3,6 +3,7 @@
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
 
+#include <cctype>
 #include <cstring>
 
 namespace ringside::pipeline {
@@ -34,44 +35,117 @@ struct XmlErrorSink {
 
 namespace {
 
-// The first element with more than kMaxXmlAttributes attributes, as (line, column), or (0, 0).
-// libxml2 checks attributes for duplicates pairwise, so 10^5 of them take most of a minute: they are
-// refused before it sees them. Comments, CDATA and processing instructions are skipped.
-std::pair<int, int> element_with_too_many_attributes(std::string_view t) {
+std::string kib(size_t bytes) { return std::to_string(bytes >> 10) + " KiB"; }
+
+// The first place where the text breaks one of the limits of xml.hpp, as a finding; line 0 when none.
+// A linear scan of the markup, before libxml2 sees it: libxml2 checks attributes for duplicates
+// pairwise (10^5 attributes take most of a minute) and xs:unique compares every pair of its elements
+// (10^5 duplicate <adjustment>s take 30 s), so counts are bounded here. Comments and processing
+// instructions are skipped; a DOCTYPE is refused (annotation files have none, and its entities
+// would multiply the text that xml_text() expands).
+Diagnostic first_limit_breach(std::string_view t, const std::string& path) {
   int line = 1;
   size_t line_start = 0;
+  auto advance_lines = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to; ++k)
+      if (t[k] == '\n') { ++line; line_start = k + 1; }
+  };
+  auto finding = [&](size_t at, std::string message) {
+    return Diagnostic{path, line, static_cast<int>(at - line_start) + 1, Severity::Error,
+                      std::move(message) + " (the limit for an annotation file, docs/reliability.md)"};
+  };
+  std::string root;
+  int elements = 0, depth = 0, max_elements = kMaxXmlElementsOtherwise;
+  size_t text_start = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i] == '\n') { ++line; line_start = i + 1; continue; }
     if (t[i] != '<') continue;
-    auto skip_to = [&](std::string_view end) {
+    if (i - text_start > kMaxXmlValueBytes) {
+      line = 1, line_start = 0;
+      advance_lines(0, text_start);
+      return finding(text_start, "a text longer than " + kib(kMaxXmlValueBytes));
+    }
+    auto skip_past = [&](std::string_view end) {
       const size_t e = t.find(end, i);
       const size_t stop = e == std::string_view::npos ? t.size() : e + end.size();
-      for (size_t k = i; k < stop; ++k)
-        if (t[k] == '\n') { ++line; line_start = k + 1; }
+      advance_lines(i, stop);
       i = stop - 1;
+      text_start = stop;
     };
-    if (t.substr(i, 4) == "<!--") { skip_to("-->"); continue; }
-    if (t.substr(i, 9) == "<![CDATA[") { skip_to("]]>"); continue; }
-    if (t.substr(i, 2) == "<?" || t.substr(i, 2) == "<!") { skip_to(">"); continue; }
-    const int tag_line = line, tag_col = static_cast<int>(i - line_start) + 1;
+    if (t.substr(i, 4) == "<!--") { skip_past("-->"); continue; }
+    if (t.substr(i, 2) == "<?") { skip_past("?>"); continue; }
+    if (t.substr(i, 9) == "<![CDATA[") {
+      const size_t from = i;
+      skip_past("]]>");
+      if (i + 1 - from > kMaxXmlValueBytes + 12) {
+        line = 1, line_start = 0;
+        advance_lines(0, from);
+        return finding(from, "a text longer than " + kib(kMaxXmlValueBytes));
+      }
+      continue;
+    }
+    if (t.substr(i, 2) == "<!")
+      return finding(i, "a document type declaration: annotation files have none (its entities could multiply the text)");
+    if (t.substr(i, 2) == "</") {
+      --depth;
+      skip_past(">");
+      continue;
+    }
+    const size_t tag = i;
+    const int tag_line = line;
+    const size_t tag_line_start = line_start;
+    auto at_tag = [&](std::string message) {
+      line = tag_line, line_start = tag_line_start;
+      return finding(tag, std::move(message));
+    };
+    size_t k = i + 1;
+    while (k < t.size() && !std::isspace(static_cast<unsigned char>(t[k])) && t[k] != '/' && t[k] != '>') ++k;
+    const std::string_view name = t.substr(i + 1, k - i - 1);
+    if (++elements == 1) {
+      root = std::string(name);
+      max_elements = max_xml_elements(root);
+    }
+    if (elements > max_elements)
+      return at_tag("more than " + std::to_string(max_elements) + " elements in a <" + root + "> document");
+    if (depth + 1 > kMaxXmlDepth) return at_tag("elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
     int attributes = 0;
     char quote = 0;
-    size_t k = i + 1;
+    size_t value_start = 0;
+    bool self_closing = false;
     for (; k < t.size(); ++k) {
       const char c = t[k];
       if (c == '\n') { ++line; line_start = k + 1; }
-      if (quote) { if (c == quote) quote = 0; continue; }
-      if (c == '"' || c == '\'') quote = c;
+      if (quote) {
+        if (c != quote) continue;
+        quote = 0;
+        if (k - value_start > kMaxXmlValueBytes) {
+          line = tag_line, line_start = tag_line_start;
+          advance_lines(tag, value_start);
+          return finding(value_start, "an attribute value longer than " + kib(kMaxXmlValueBytes));
+        }
+        continue;
+      }
+      if (c == '"' || c == '\'') quote = c, value_start = k + 1;
       else if (c == '=') ++attributes;
       else if (c == '>') break;
+      self_closing = c == '/';
     }
-    if (attributes > kMaxXmlAttributes) return {tag_line, tag_col};
+    if (attributes > kMaxXmlAttributes)
+      return at_tag("an element with more than " + std::to_string(kMaxXmlAttributes) + " attributes");
+    if (!self_closing) ++depth;
     i = k;
+    text_start = k + 1;
   }
-  return {0, 0};
+  return {path, 0, 0, Severity::Error, ""};
 }
 
 }  // namespace
+
+int max_xml_elements(std::string_view root) {
+  for (const auto& k : kXmlKindLimits)
+    if (k.root == root) return k.max_elements;
+  return kMaxXmlElementsOtherwise;
+}
 
 XmlDocument XmlDocument::parse(std::string text, std::string path) {
   XmlDocument d;
@@ -91,10 +165,8 @@ XmlDocument XmlDocument::parse(std::string text, std::string path) {
                                " MiB for an annotation file (docs/reliability.md)"});
     return d;
   }
-  if (auto [line, col] = element_with_too_many_attributes(d.text_); line > 0) {
-    d.findings_.push_back({d.path_, line, col, Severity::Error,
-                           "an element with more than " + std::to_string(kMaxXmlAttributes) +
-                               " attributes (the limit for an annotation file, docs/reliability.md)"});
+  if (auto breach = first_limit_breach(d.text_, d.path_); breach.line > 0) {
+    d.findings_.push_back(std::move(breach));
     return d;
   }
   XmlErrorSink sink{&d, &d.findings_, "XML: "};

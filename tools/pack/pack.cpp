@@ -78,12 +78,9 @@ struct LintedRepertoire {
 Result<LintedRepertoire> lint_repertoire(const PackOptions& o, PackReport& rep) {
   auto lint = lint_file(o.repertoire);
   if (!lint) return lint.error();
-  if (lint->kind != "repertoire")
-    return Error::input(o.repertoire, 0, 0, "is not a repertoire (root element <" + lint->kind + ">)");
-  for (const auto& f : lint->findings) {
-    if (f.where.severity == Severity::Error) return Error{ErrorKind::BadInput, f.where};
-    rep.warnings.push_back(f.where);
-  }
+  // A repertoire that does not parse is refused at libxml2's line:col, not as "not a repertoire".
+  if (auto refusal = load_refusal(lint.value(), "repertoire", "a repertoire")) return Error{ErrorKind::BadInput, *refusal};
+  for (const auto& f : lint->findings) rep.warnings.push_back(f.where);
   auto text = read_file(o.repertoire);
   if (!text) return text.error();
   rep.input_bytes += text->size();

@@ -18,6 +18,23 @@ namespace ringside::pipeline {
 // handful of attributes per element; anything near these is not an annotation file.
 inline constexpr size_t kMaxXmlBytes = size_t(16) << 20;
 inline constexpr int kMaxXmlAttributes = 256;
+// Checked by a linear pre-scan before libxml2 sees the text, so that nothing it or the schemas do
+// (xs:unique compares every pair of the elements it ranges over) can grow faster than these allow.
+// Nesting: the intention tree is the deepest kind (two levels per condition; 16 conditions need 34).
+inline constexpr int kMaxXmlDepth = 40;
+// One attribute value or one run of text (the longest real one is the repertoire's 1.3 KB description).
+inline constexpr size_t kMaxXmlValueBytes = size_t(64) << 10;
+// Elements per document, by root element: the largest real file times a margin of about 20 or more
+// (repertoire.xml has 998 elements, takes.xml 44, a profile at most ~20, the tree 30, the tuning 25).
+// These also bound the xs:unique sets: a profile's <adjustment>s and a manifest's <take>s.
+struct XmlKindLimit {
+  std::string_view root;
+  int max_elements;
+};
+inline constexpr XmlKindLimit kXmlKindLimits[] = {
+    {"takes", 10000}, {"repertoire", 20000}, {"profile", 256}, {"intentionTree", 4096}, {"tuning", 256}};
+inline constexpr int kMaxXmlElementsOtherwise = 20000;  // a root of no known kind (refused after the parse)
+int max_xml_elements(std::string_view root);
 
 class XmlDocument {
  public:

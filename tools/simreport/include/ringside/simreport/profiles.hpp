@@ -7,33 +7,26 @@
 #include <vector>
 
 #include "ringside/annotations/annotations.hpp"
+#include "ringside/annotations/runtime_forms.hpp"
 #include "ringside/behaviour/boxer.hpp"
 #include "ringside/core/error.hpp"
 #include "ringside/sim/bout.hpp"
 
 namespace ringside::simreport {
 
-// Lints the profile (an error stops, with its line), then converts it; `source` receives the file's
+// Lints the profile and takes the form lint built (an error stops, at its line:col); `source` receives the file's
 // own form when given (the profile's colours, for --save-adjustments).
 Result<behaviour::BoxerProfile> load_profile(const std::string& path, pipeline::Profile* source = nullptr);
 
-// The intention tree of `path` (linted first), e.g. the shipped annotations/intention_tree.xml.
+// The intention tree of `path` (the form lint built), e.g. the shipped annotations/intention_tree.xml.
 Result<behaviour::IntentionTree> load_tree(const std::string& path);
 
-// What a tuning file (annotations/tuning.xml, schema tuning.xsd) sets: BoutConfig::tuning and ::rules.
-struct Tuning {
-  behaviour::BehaviourTuning behaviour;
-  sim::BoutRules rules;
-};
-// Every number of both structs by its name in the tuning file (pipeline::TuningValue::name); one of
-// `f` and `i` is set.
-struct TuningField {
-  const char* name;
-  float* f = nullptr;
-  int* i = nullptr;
-};
-std::vector<TuningField> tuning_fields(Tuning& t);
-// Lints the tuning file (an error stops, with its line), then reads every field; the structs'
+// What a tuning file (annotations/tuning.xml, schema tuning.xsd) sets: BoutConfig::tuning and ::rules;
+// every number of both structs by its name in the tuning file (runtime_forms.hpp).
+using Tuning = pipeline::TuningForm;
+using TuningField = pipeline::TuningField;
+using pipeline::tuning_fields;
+// Lints the tuning file and takes the form lint built (an error stops, at its line:col); the structs
 // validate() has the last word.
 Result<Tuning> load_tuning(const std::string& path);
 
