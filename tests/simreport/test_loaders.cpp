@@ -147,7 +147,7 @@ TEST(Loaders, TuningLintVerdictIsLoadVerdict) {
   for (size_t k = 0; k < spans.size(); ++k) {
     const auto [at, len] = spans[k];
     const double was = std::stod(base.substr(at, len));
-    for (const std::string value : {"0", "-1", "1", "1e39", "NaN", "INF", std::to_string(was * 1.00000001)}) {
+    for (const std::string& value : std::vector<std::string>{"0", "-1", "1", "1e39", "NaN", "INF", std::to_string(was * 1.00000001)}) {
       std::string text = base;
       text.replace(at, len, value);
       const auto path = write("tuning_" + std::to_string(k) + "_" + std::to_string(variants % 7), text);
