@@ -54,6 +54,23 @@ TEST(XmlLimits, ElementsPerKind) {
   EXPECT_EQ(limit_finding(elements("boxers", pipeline::kMaxXmlElementsOtherwise)), "");
 }
 
+TEST(XmlLimits, ElementsAnXsUniqueRangesOver) {
+  for (const auto& k : pipeline::kXmlKindLimits) {
+    if (k.unique_element.empty()) continue;
+    const auto doc = [&](int n) {
+      std::string s = "<?xml version=\"1.0\"?>\n<" + std::string(k.root) + ">\n";
+      for (int i = 0; i < n; ++i) s += "<" + std::string(k.unique_element) + "/>\n";
+      return s + "</" + std::string(k.root) + ">\n";
+    };
+    EXPECT_EQ(limit_finding(doc(k.max_unique)), "") << k.root;
+    int line = 0;
+    const auto f = limit_finding(doc(k.max_unique + 1), &line);
+    EXPECT_NE(f.find("more than " + std::to_string(k.max_unique) + " <" + std::string(k.unique_element) + "> elements"),
+              std::string::npos) << f;
+    EXPECT_EQ(line, k.max_unique + 3);
+  }
+}
+
 TEST(XmlLimits, NestingDepth) {
   EXPECT_EQ(limit_finding(nested(pipeline::kMaxXmlDepth)), "");
   int line = 0, column = 0;

@@ -51,12 +51,18 @@ void xml_cases(std::vector<Case>& v) {
       spit(d / "in.xml", profile_with_adjustments(100000));  // 4.2 MB; xs:unique took 29-39 s
       if (cmd == "lint") return std::vector<std::string>{"lint", "in.xml"};
       return sim_red_in_xml();
-    }, 1, "in.xml:", "more than 256 elements in a <profile> document", cmd == "sim" ? "out.json" : "", false, 5, 1024});
+    }, 1, "in.xml:", "more than 64 <adjustment> elements in a <profile> document", cmd == "sim" ? "out.json" : "", false, 5, 1024});
   }
-  add({"slow-xml", "profile_240_duplicate_adjustments_under_the_limit", [](const fs::path& d) {
-    spit(d / "in.xml", profile_with_adjustments(240));  // refused by the schema, quickly
+  add({"slow-xml", "profile_64_duplicate_adjustments_under_the_limit", [](const fs::path& d) {
+    spit(d / "in.xml", profile_with_adjustments(64));  // refused by the schema, quickly
     return std::vector<std::string>{"lint", "in.xml"};
   }, 1, "in.xml:", "oneAdjustmentPerCondition", "", false, 3, 1024});
+  add({"slow-xml", "profile_257_elements", [](const fs::path& d) {
+    std::string extra;
+    for (int i = 0; i < 250; ++i) extra += "<description>x</description>\n";
+    spit(d / "in.xml", profile_with("<description>", extra + "<description>"));
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml:", "more than 256 elements in a <profile> document", "", false, 3, 1024});
   add({"slow-xml", "tree_4094_elements_just_under_the_limit", [](const fs::path& d) {
     spit(d / "in.xml", tree_xml(10, true));  // 1,023 conditions, 10 deep: lint passes (warnings only)
     return std::vector<std::string>{"lint", "in.xml"};
@@ -77,7 +83,29 @@ void xml_cases(std::vector<Case>& v) {
     for (int i = 0; i < 1000000; ++i) s += "<take id=\"t\"/>\n";
     spit(d / "in.xml", s + "</takes>\n");
     return std::vector<std::string>{"lint", "in.xml"};
-  }, 1, "in.xml:", "more than 10000 elements in a <takes> document", "", false, 3, 1024});
+  }, 1, "in.xml:1003:1:", "more than 1000 <take> elements in a <takes> document", "", false, 3, 1024});
+  add({"slow-xml", "manifest_1000_duplicate_takes_under_the_limit", [](const fs::path& d) {
+    std::string s = "<?xml version=\"1.0\"?>\n<takes version=\"1\">\n";
+    for (int i = 0; i < 1000; ++i) s += "<take id=\"t\"/>\n";  // xs:unique's 500,000 pairs: refused by the schema, quickly
+    spit(d / "in.xml", s + "</takes>\n");
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml:", "takeId", "", false, 3, 1024});
+  add({"slow-xml", "manifest_4001_elements", [](const fs::path& d) {
+    std::string s = "<?xml version=\"1.0\"?>\n<takes version=\"1\">\n<take id=\"t\">\n";
+    for (int i = 0; i < 4000; ++i) s += "<source/>\n";
+    spit(d / "in.xml", s + "</take>\n</takes>\n");
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml:4002:1:", "more than 4000 elements in a <takes> document", "", false, 3, 1024});
+  add({"slow-xml", "repertoire_derivation_chain_of_19990_clips", [](const fs::path& d) {
+    // Lint followed each derived clip's chain to its end with a linear lookup per step: cubic,
+    // 4,000 clips took 49 s. Now each chain is followed once.
+    std::string s = "<?xml version=\"1.0\"?>\n<repertoire version=\"1\" manifest=\"takes.xml\">\n"
+                    "<clip id=\"c0\" action=\"jab\" take=\"t\" start=\"0\" end=\"1\"/>\n";
+    for (int i = 1; i < 19990; ++i)
+      s += "<derivedClip id=\"c" + std::to_string(i) + "\" from=\"c" + std::to_string(i - 1) + "\" action=\"jab\" method=\"mirror\"/>\n";
+    spit(d / "in.xml", s + "</repertoire>\n");
+    return std::vector<std::string>{"lint", "in.xml"};
+  }, 1, "in.xml:2:", "cannot use the take manifest", "", false, 3, 1024});
   add({"slow-xml", "nested_100000_deep", [](const fs::path& d) {
     std::string s = "<?xml version=\"1.0\"?>\n<profile>";
     for (int i = 0; i < 100000; ++i) s += "<a>";

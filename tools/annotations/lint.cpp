@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "ringside/core/vocabulary.hpp"
 #include "ringside/annotations/annotations.hpp"
@@ -187,27 +188,58 @@ struct Linter {
     }
   }
 
-  // Derived clips: their source exists, no cycles, and their parameters.
-  void check_derived_clip(const Repertoire& r, const ClipSpec& c) {
-    if (!r.find(c.from)) {
-      error(c.line, "unknown-source", "derived clip '" + c.id + "': no clip '" + c.from + "' to derive it from", "from");
-      return;
-    }
-    std::set<std::string> seen{c.id};
-    std::string chain = c.id;
-    for (const ClipSpec* s = r.find(c.from); s; s = s->derived ? r.find(s->from) : nullptr) {
-      chain += " -> " + s->id;
-      if (!seen.insert(s->id).second) {
-        if (s->id == c.id) error(c.line, "derivation-cycle", "derived clip '" + c.id + "' derives from itself (" + chain + ")", "from");
-        break;
+  // Derived clips: their source exists, no cycles, and their parameters. Linear in the clips (a
+  // repertoire may hold 20,000 elements): ids are looked up in a map, and each clip's chain of
+  // sources is followed once, not once per clip on it.
+  void check_derived_clips(const Repertoire& r) {
+    const size_t n = r.clips.size();
+    std::unordered_map<std::string, size_t> first_with_id;  // as Repertoire::find: the first clip of an id
+    for (size_t k = 0; k < n; ++k) first_with_id.emplace(r.clips[k].id, k);
+    const auto source = [&](size_t k) -> size_t {
+      if (!r.clips[k].derived) return n;
+      auto it = first_with_id.find(r.clips[k].from);
+      return it == first_with_id.end() ? n : it->second;
+    };
+    // Each derived clip has one source: chains end in a captured clip, a missing source, or a loop.
+    enum : char { kUnseen, kOnWalk, kDone };
+    std::vector<char> state(n, kUnseen);
+    std::vector<size_t> loop_length(n, 0);  // > 0: the clip lies on a loop of that many clips
+    std::vector<size_t> walk;
+    for (size_t k = 0; k < n; ++k) {
+      walk.clear();
+      size_t j = k;
+      for (; j < n && r.clips[j].derived && state[j] == kUnseen; j = source(j)) {
+        state[j] = kOnWalk;
+        walk.push_back(j);
       }
+      if (j < n && state[j] == kOnWalk) {
+        const auto from = std::find(walk.begin(), walk.end(), j);
+        for (auto w = from; w != walk.end(); ++w) loop_length[*w] = static_cast<size_t>(walk.end() - from);
+      }
+      for (size_t w : walk) state[w] = kDone;
     }
-    if (c.method == "yawWarp" && !(c.angle && std::isfinite(*c.angle)))
-      error(c.line, "derivation-parameter", "derived clip '" + c.id + "': yawWarp needs a finite angle (degrees)", "method");
-    if (c.method == "retime" && !(c.factor && std::isfinite(*c.factor) && *c.factor > 0))
-      error(c.line, "derivation-parameter", "derived clip '" + c.id + "': retime needs a positive factor", "method");
-    if (!c.events.empty())
-      warning(c.events.front().line, "derived-events", "derived clip '" + c.id + "': events are derived from the source clip; these are ignored");
+    for (size_t k = 0; k < n; ++k) {
+      const ClipSpec& c = r.clips[k];
+      if (!c.derived) continue;
+      if (!first_with_id.count(c.from)) {
+        error(c.line, "unknown-source", "derived clip '" + c.id + "': no clip '" + c.from + "' to derive it from", "from");
+        continue;
+      }
+      if (loop_length[k] > 0) {
+        // The loop from this clip round to itself; a long one is shortened (each clip on it is reported).
+        std::string chain = c.id;
+        size_t j = source(k);
+        for (size_t steps = 0; steps < loop_length[k] && steps < 16; ++steps, j = source(j)) chain += " -> " + r.clips[j].id;
+        if (loop_length[k] > 16) chain += " -> ... (a loop of " + std::to_string(loop_length[k]) + " clips)";
+        error(c.line, "derivation-cycle", "derived clip '" + c.id + "' derives from itself (" + chain + ")", "from");
+      }
+      if (c.method == "yawWarp" && !(c.angle && std::isfinite(*c.angle)))
+        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': yawWarp needs a finite angle (degrees)", "method");
+      if (c.method == "retime" && !(c.factor && std::isfinite(*c.factor) && *c.factor > 0))
+        error(c.line, "derivation-parameter", "derived clip '" + c.id + "': retime needs a positive factor", "method");
+      if (!c.events.empty())
+        warning(c.events.front().line, "derived-events", "derived clip '" + c.id + "': events are derived from the source clip; these are ignored");
+    }
   }
 
   // Every action the runtime needs is performed by some clip (an error, or a warning in a draft).
@@ -250,8 +282,7 @@ struct Linter {
       if (opt.check_hashes && hashed.insert(take->id).second) check_take_file(*take, c.line, "take");
       check_captured_clip(c, *take);
     }
-    for (const auto& c : r.clips)
-      if (c.derived) check_derived_clip(r, c);
+    check_derived_clips(r);
     if (opt.check_coverage) check_coverage(r);
   }
 

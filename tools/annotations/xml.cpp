@@ -55,7 +55,8 @@ Diagnostic first_limit_breach(std::string_view t, const std::string& path) {
                       std::move(message) + " (the limit for an annotation file, docs/reliability.md)"};
   };
   std::string root;
-  int elements = 0, depth = 0, max_elements = kMaxXmlElementsOtherwise;
+  int elements = 0, depth = 0, unique = 0, max_elements = kMaxXmlElementsOtherwise;
+  const XmlKindLimit* kind = nullptr;
   size_t text_start = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     if (t[i] == '\n') { ++line; line_start = i + 1; continue; }
@@ -103,10 +104,14 @@ Diagnostic first_limit_breach(std::string_view t, const std::string& path) {
     const std::string_view name = t.substr(i + 1, k - i - 1);
     if (++elements == 1) {
       root = std::string(name);
-      max_elements = max_xml_elements(root);
+      kind = xml_kind_limit(root);
+      if (kind) max_elements = kind->max_elements;
     }
     if (elements > max_elements)
       return at_tag("more than " + std::to_string(max_elements) + " elements in a <" + root + "> document");
+    if (kind && !kind->unique_element.empty() && name == kind->unique_element && ++unique > kind->max_unique)
+      return at_tag("more than " + std::to_string(kind->max_unique) + " <" + std::string(name) + "> elements in a <" + root +
+                    "> document (its schema compares every pair)");
     if (depth + 1 > kMaxXmlDepth) return at_tag("elements nested more than " + std::to_string(kMaxXmlDepth) + " deep");
     int attributes = 0;
     char quote = 0;
@@ -141,10 +146,10 @@ Diagnostic first_limit_breach(std::string_view t, const std::string& path) {
 
 }  // namespace
 
-int max_xml_elements(std::string_view root) {
+const XmlKindLimit* xml_kind_limit(std::string_view root) {
   for (const auto& k : kXmlKindLimits)
-    if (k.root == root) return k.max_elements;
-  return kMaxXmlElementsOtherwise;
+    if (k.root == root) return &k;
+  return nullptr;
 }
 
 XmlDocument XmlDocument::parse(std::string text, std::string path) {

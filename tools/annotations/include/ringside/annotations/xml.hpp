@@ -26,15 +26,21 @@ inline constexpr int kMaxXmlDepth = 40;
 inline constexpr size_t kMaxXmlValueBytes = size_t(64) << 10;
 // Elements per document, by root element: the largest real file times a margin of about 20 or more
 // (repertoire.xml has 998 elements, takes.xml 44, a profile at most ~20, the tree 30, the tuning 25).
-// These also bound the xs:unique sets: a profile's <adjustment>s and a manifest's <take>s.
+// And the elements an xs:unique ranges over, which it compares pairwise (10,000 <take>s take 10 s):
+// a profile's <adjustment>s (one per condition: 6) and a manifest's <take>s (5 in takes.xml).
 struct XmlKindLimit {
   std::string_view root;
   int max_elements;
+  std::string_view unique_element = {};  // the element an xs:unique of the schema ranges over
+  int max_unique = 0;
 };
-inline constexpr XmlKindLimit kXmlKindLimits[] = {
-    {"takes", 10000}, {"repertoire", 20000}, {"profile", 256}, {"intentionTree", 4096}, {"tuning", 256}};
+inline constexpr XmlKindLimit kXmlKindLimits[] = {{"takes", 4000, "take", 1000},
+                                                  {"repertoire", 20000},
+                                                  {"profile", 256, "adjustment", 64},
+                                                  {"intentionTree", 4096},
+                                                  {"tuning", 256}};
 inline constexpr int kMaxXmlElementsOtherwise = 20000;  // a root of no known kind (refused after the parse)
-int max_xml_elements(std::string_view root);
+const XmlKindLimit* xml_kind_limit(std::string_view root);  // null: a root of no known kind
 
 class XmlDocument {
  public:
