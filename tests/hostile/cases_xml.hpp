@@ -242,6 +242,15 @@ void xml_cases(std::vector<Case>& v) {
       return sim_red_in_xml();
     }, 1, where, "", "out.json", false, 10, 1536});
   }
+  for (const std::string cmd : {"lint", "sim"}) {
+    add({"lint-load", cmd + "_tuning_shares_over_1_5_as_floats", [cmd](const fs::path& d) {
+      // 0.85 x 1.5 + 0.225 is 1.5 in doubles (the old lint) and 1.5000001 in the runtime's floats.
+      spit(d / "in.xml", std::regex_replace(slurp(src("annotations/tuning.xml")), std::regex("combinationShare=\"[^\"]*\" stepOutShare=\"[^\"]*\""),
+                                            "combinationShare=\"0.85\" stepOutShare=\"0.225\""));
+      if (cmd == "lint") return std::vector<std::string>{"lint", "in.xml"};
+      return sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--tuning", "in.xml", "--json", "out.json"});
+    }, 1, "in.xml:41:", "in the runtime's floats, over 1.5", cmd == "sim" ? "out.json" : "", false, 10, 1536});
+  }
   add({"lint-load", "lint_tuning_ramp_ends_equal_as_floats", [](const fs::path& d) {
     const std::string t = slurp(src("annotations/tuning.xml"));
     spit(d / "in.xml", std::regex_replace(t, std::regex("<facingDeg full=\"[^\"]*\" zero=\"[^\"]*\""),

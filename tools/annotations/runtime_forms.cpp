@@ -292,13 +292,19 @@ TuningForm build_tuning(const XmlDocument& doc, std::vector<LintFinding>& out) {
   const auto *rise_min = at("rules.count.riseMinS"), *rise_max = at("rules.count.riseMaxS"), *count = at("rules.count.countS");
   if (rise_min && rise_max && rise_min->value > rise_max->value)
     f.error(rise_min->line, "count", "riseMinS " + fmt(rise_min->value) + " exceeds riseMaxS " + fmt(rise_max->value), "riseMinS");
-  if (rise_max && count && !(rise_max->value < count->value))
+  if (rise_max && count && !(rise_max->value < count->value && static_cast<float>(rise_max->value) < static_cast<float>(count->value)))
     f.error(rise_max->line, "count", "riseMaxS " + fmt(rise_max->value) + " must lie below the count, countS " + fmt(count->value) +
                                          " (a boxer who beats the count rises before it ends)", "riseMaxS");
   const auto *combination = at("behaviour.punches.combinationShare"), *step_out = at("behaviour.punches.stepOutShare");
-  if (combination && step_out && combination->value * 1.5 + step_out->value > 1.5 + 1e-9)
-    f.error(combination->line, "shares", "combinationShare x 1.5 + stepOutShare is " + fmt(combination->value * 1.5 + step_out->value) +
-                                           ", over 1.5: for an out-fighter the two shares would exceed 1", "combinationShare");
+  if (combination && step_out) {
+    const double sum = combination->value * 1.5 + step_out->value;
+    // The runtime's sum is in floats: 0.85 and 0.225 make 1.5000001 there.
+    const float float_sum = static_cast<float>(combination->value) * 1.5f + static_cast<float>(step_out->value);
+    if (sum > 1.5 + 1e-9 || float_sum > 1.5f)
+      f.error(combination->line, "shares", "combinationShare x 1.5 + stepOutShare is " +
+                                               (sum > 1.5 + 1e-9 ? fmt(sum) : format_number(float_sum, "%.8g") + " in the runtime's floats") +
+                                               ", over 1.5: for an out-fighter the two shares would exceed 1", "combinationShare");
+  }
 
   TuningForm form;
   const int root_line = xml_line(doc.root());
