@@ -22,7 +22,7 @@ std::string fmt_g(double v) { return format_number(v, "%g"); }
 struct Findings {
   const XmlDocument& doc;
   std::vector<LintFinding>& out;
-  size_t first = out.size();  // findings of other stages (none: build_* run on a schema-valid file)
+  size_t first = out.size();  // where this kind's findings begin
 
   void error(int line, const char* code, std::string msg, const char* attr = nullptr) {
     out.push_back({doc.at_line(line, Severity::Error, std::move(msg), attr), code});
