@@ -22,9 +22,10 @@ Status IntentionTree::validate() const {
     stack.pop_back();
     if (i < 0 || static_cast<size_t>(i) >= nodes.size()) return Error::usage("intention tree: a child is outside the tree");
     if (seen[i]++) return Error::usage("intention tree: node " + std::to_string(i) + " is reached twice");
-    if (depth > IntentionGenerator::kMaxDepth) return Error::usage("intention tree: deeper than 16 conditions");
     const Node& n = nodes[i];
     if (n.leaf) continue;
+    // decide() records one step per condition on its path (an intention takes none).
+    if (depth > IntentionGenerator::kMaxDepth) return Error::usage("intention tree: deeper than 16 conditions");
     if (n.condition < 0 || n.condition >= kConditionCount) return Error::usage("intention tree: unknown condition");
     stack.push_back({n.then_child, depth + 1});
     stack.push_back({n.else_child, depth + 1});

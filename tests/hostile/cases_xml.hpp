@@ -202,18 +202,22 @@ void xml_cases(std::vector<Case>& v) {
 
   // ---- lint-load: lint and load run one path (tools/annotations/runtime_forms.cpp), so a file lint
   // passes is one sim loads, and what sim refuses lint reports at its line:col.
-  add({"lint-load", "lint_tree_16_conditions_deep", [](const fs::path& d) {
-    spit(d / "in.xml", tree_xml(16, false));
+  add({"lint-load", "lint_tree_17_conditions_deep", [](const fs::path& d) {
+    spit(d / "in.xml", tree_xml(17, false));
     return std::vector<std::string>{"lint", "in.xml"};
   }, 1, "in.xml:", "in.xml:[0-9]+:[0-9]+: error: the tree is deeper than the runtime walks", "", false, 5, 1024});
-  add({"lint-load", "sim_tree_16_conditions_deep", [](const fs::path& d) {
-    spit(d / "in.xml", tree_xml(16, false));
+  add({"lint-load", "sim_tree_17_conditions_deep", [](const fs::path& d) {
+    spit(d / "in.xml", tree_xml(17, false));
     return sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--tree", "in.xml", "--json", "out.json"});
   }, 1, "in.xml:", "in.xml:[0-9]+:[0-9]+: error: the tree is deeper than the runtime walks", "out.json", false, 10, 1536});
-  add({"lint-load", "lint_tree_15_conditions_deep_passes", [](const fs::path& d) {
-    spit(d / "in.xml", tree_xml(15, false));
+  add({"lint-load", "lint_tree_16_conditions_deep_passes", [](const fs::path& d) {
+    spit(d / "in.xml", tree_xml(16, false));
     return std::vector<std::string>{"lint", "in.xml"};
   }, 0, "", "", "", false, 5, 1024});
+  add({"lint-load", "sim_tree_16_conditions_deep_runs", [](const fs::path& d) {
+    spit(d / "in.xml", tree_xml(16, false));
+    return sim({"--assets", src("tests/data/bout/mini_bout.glb"), "--tree", "in.xml", "--rounds", "1", "--json", "out.json"});
+  }, 0, "", "", "out.json", false, 30, 1536});
   // Profiles the schema and the old lint let through and the runtime refused: its numbers are floats,
   // and xs:double admits NaN and INF.
   const std::vector<std::tuple<std::string, std::string, std::string, std::string>> profiles = {

@@ -557,3 +557,35 @@ TEST(Bout, ManyBoutsKeepTheBoxersInsideTheRopesApartAndFinite) {
   EXPECT_GT(punches, 1000) << "they fight";
   EXPECT_LT(deepest, 0.04f) << "the deepest overlap of two bodies";
 }
+
+// decide() records one step per condition: a chain of 16 conditions is walked, 17 are refused.
+TEST(IntentionTree, SixteenConditionsDeepIsWalkedSeventeenIsRefused) {
+  // A chain laid out as condition, leaf, condition, ..., the last intention.
+  const auto laid_out = [&](int conditions) {
+    IntentionTree t;
+    for (int k = 0; k < conditions; ++k) {
+      IntentionTree::Node c;
+      c.leaf = false;
+      c.condition = k % kConditionCount;
+      c.then_child = static_cast<int>(t.nodes.size()) + 1;  // a leaf
+      c.else_child = static_cast<int>(t.nodes.size()) + 2;  // the next condition (or the last leaf)
+      t.nodes.push_back(c);
+      IntentionTree::Node leaf;
+      leaf.leaf = true;
+      leaf.intention = Intention::Defend;
+      t.nodes.push_back(leaf);
+    }
+    IntentionTree::Node last;
+    last.leaf = true;
+    last.intention = Intention::Attack;
+    t.nodes.push_back(last);
+    return t;
+  };
+  EXPECT_TRUE(laid_out(16).validate().ok());
+  auto g = IntentionGenerator::create(laid_out(16));
+  ASSERT_TRUE(g.ok());
+  std::array<float, kConditionCount> never{};  // every condition false: the walk goes to the end
+  Rng rng;
+  EXPECT_EQ(g->decide(never, rng), Intention::Attack);
+  EXPECT_FALSE(laid_out(17).validate().ok());
+}

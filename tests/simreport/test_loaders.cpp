@@ -131,8 +131,8 @@ TEST(Loaders, TreeLintVerdictIsLoadVerdictAtEveryDepth) {
       if (auto g = behaviour::IntentionGenerator::create(t); !g) return g.error();
       return {};
     });
-    // The generator walks 16 nodes, the intention included: 15 conditions.
-    EXPECT_EQ(loaded.ok(), conditions <= behaviour::IntentionGenerator::kMaxDepth - 1) << conditions;
+    // The generator walks 16 conditions (the intention takes no step).
+    EXPECT_EQ(loaded.ok(), conditions <= behaviour::IntentionGenerator::kMaxDepth) << conditions;
   }
 }
 

@@ -144,7 +144,7 @@ behaviour::IntentionTree build_intention_tree(const XmlDocument& doc, std::vecto
   std::set<std::string> chosen;
   bool too_deep = false;
   // Walk every path: names known, no condition tested twice on one path, and no deeper than the
-  // generator walks (IntentionGenerator::kMaxDepth nodes from the root, the intention included).
+  // generator walks (IntentionGenerator::kMaxDepth conditions from the root; the intention takes no step).
   struct Step {
     int node, depth;
     std::vector<std::string> path;
@@ -154,13 +154,12 @@ behaviour::IntentionTree build_intention_tree(const XmlDocument& doc, std::vecto
     auto [i, depth, path] = stack.back();
     stack.pop_back();
     const auto& n = t.nodes[i];
-    if (depth > IntentionGenerator::kMaxDepth && !too_deep) {
+    if (!n.leaf && depth > IntentionGenerator::kMaxDepth && !too_deep) {
       too_deep = true;
       f.error(n.line, "depth",
-              "the tree is deeper than the runtime walks: " + std::to_string(depth) + " nodes from the root to here, at most " +
-                  std::to_string(IntentionGenerator::kMaxDepth) + " with the intention (" +
-                  std::to_string(IntentionGenerator::kMaxDepth - 1) + " conditions)",
-              n.leaf ? "name" : "condition");
+              "the tree is deeper than the runtime walks: " + std::to_string(depth) + " conditions from the root to here, at most " +
+                  std::to_string(IntentionGenerator::kMaxDepth),
+              "condition");
     }
     if (n.leaf) {
       if (!bv::is_intention(n.name)) f.error(n.line, "unknown-intention", "unknown intention '" + n.name + "'", "name");
