@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "ringside/infra/file_io.hpp"
 #include "test_support.hpp"
@@ -135,6 +136,168 @@ TEST(FileIo, OutputSetWritesAllOrNone) {
   int temporaries = 0;
   for (const auto& e : fs::directory_iterator(dir)) temporaries += e.path().extension() == ".tmp";
   EXPECT_EQ(temporaries, 0);
+}
+
+// ---- OutputSet: outputs written by name, and folders of files (issue 24) ------------------------
+namespace {
+int hidden_temporaries(const std::filesystem::path& dir) {
+  int n = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    n += e.path().filename().string().rfind('.', 0) == 0 && e.path().extension() == ".tmp";
+  return n;
+}
+}  // namespace
+
+TEST(FileIo, OutputSetStagesAFileWrittenByName) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("by_name"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string target = (dir / "v.mp4").string();
+  ASSERT_TRUE(write_file_atomic(target, std::string_view("old video")).ok());
+  {
+    OutputSet set;  // discarded: the staged file goes, the old one stays
+    auto tmp = set.add_by_name(target);
+    ASSERT_TRUE(tmp.ok());
+    EXPECT_NE(tmp.value(), target);
+    EXPECT_EQ(read_file(tmp.value()).value(), "");  // created empty, for the writer to replace
+    ASSERT_TRUE(write_file_atomic(tmp.value(), std::string_view("new video")).ok());
+  }
+  EXPECT_EQ(read_file(target).value(), "old video");
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+  OutputSet set;
+  auto tmp = set.add_by_name(target);
+  ASSERT_TRUE(tmp.ok());
+  ASSERT_TRUE(write_file_atomic(tmp.value(), std::string_view("new video")).ok());
+  ASSERT_TRUE(set.commit().ok());
+  EXPECT_EQ(read_file(target).value(), "new video");
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+  // Refused as add() refuses: a link, a folder, a device, an empty name.
+  fs::create_symlink("v.mp4", dir / "link.mp4");
+  fs::create_directories(dir / "folder.mp4");
+  for (const std::string bad : {(dir / "link.mp4").string(), (dir / "folder.mp4").string(), std::string("/dev/null"), std::string()}) {
+    OutputSet refused;
+    EXPECT_FALSE(refused.add_by_name(bad).ok()) << bad;
+  }
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+}
+
+TEST(FileIo, OutputFolderIsCheckedBeforeAnyWork) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("folder_check"));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "fr");
+  const std::vector<std::string> names = {"frame_00000.png", "frame_00001.png"};
+  EXPECT_TRUE(check_output_folder((dir / "new").string(), names).ok());  // made at commit
+  EXPECT_TRUE(check_output_folder((dir / "fr").string(), names).ok());
+  auto empty = check_output_folder("", names);
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error().kind, ErrorKind::Usage);
+  ASSERT_TRUE(write_file_atomic((dir / "file").string(), std::string_view("x")).ok());
+  EXPECT_FALSE(check_output_folder((dir / "file").string(), names).ok());
+  fs::create_symlink("fr", dir / "link");
+  EXPECT_FALSE(check_output_folder((dir / "link").string(), names).ok());
+  EXPECT_FALSE(check_output_folder("/dev/null", names).ok());
+  EXPECT_TRUE(check_output_folder((dir / "missing" / "fr").string(), names).ok());  // parents are made at staging
+  // Where a file will go: a link, a folder, a read-only file are refused; a plain file is replaced.
+  ASSERT_TRUE(write_file_atomic((dir / "fr" / "frame_00000.png").string(), std::string_view("earlier")).ok());
+  EXPECT_TRUE(check_output_folder((dir / "fr").string(), names).ok());
+  fs::create_symlink("../file", dir / "fr" / "frame_00001.png");
+  auto link = check_output_folder((dir / "fr").string(), names);
+  ASSERT_FALSE(link.ok());
+  EXPECT_NE(link.error().format().find("frame_00001.png: error: is a symbolic link"), std::string::npos) << link.error().format();
+  fs::remove(dir / "fr" / "frame_00001.png");
+  fs::create_directories(dir / "fr" / "frame_00001.png");
+  EXPECT_FALSE(check_output_folder((dir / "fr").string(), names).ok());
+  fs::remove(dir / "fr" / "frame_00001.png");
+  ASSERT_TRUE(write_file_atomic((dir / "fr" / "frame_00001.png").string(), std::string_view("ro")).ok());
+  fs::permissions(dir / "fr" / "frame_00001.png", fs::perms::owner_read);
+  auto ro = check_output_folder((dir / "fr").string(), names);
+  ASSERT_FALSE(ro.ok());
+  EXPECT_EQ(ro.error().kind, ErrorKind::Io);
+}
+
+TEST(FileIo, OutputSetFolderIsAllOrNone) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test_out("folder_set"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fr = (dir / "fr").string();
+  {
+    OutputSet set;  // a new folder, discarded: nothing appears
+    auto staging = set.add_folder(fr);
+    ASSERT_TRUE(staging.ok());
+    EXPECT_EQ(fs::status(staging.value()).permissions() & fs::perms::all, fs::perms::owner_all);
+    ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "one").ok());
+  }
+  EXPECT_FALSE(fs::exists(fr));
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+  {
+    OutputSet set;  // a new folder, committed: renamed into place
+    auto staging = set.add_folder(fr);
+    ASSERT_TRUE(staging.ok());
+    ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "one").ok());
+    ASSERT_TRUE(set.add_file(staging.value(), "frame_00001.png", "two").ok());
+    ASSERT_TRUE(set.commit().ok());
+  }
+  EXPECT_EQ(read_file(fr + "/frame_00000.png").value(), "one");
+  EXPECT_EQ(read_file(fr + "/frame_00001.png").value(), "two");
+  // An existing folder: same-named files replaced, others kept; a failing second output undoes all.
+  ASSERT_TRUE(write_file_atomic(fr + "/notes.txt", std::string_view("mine")).ok());
+  {
+    OutputSet set;
+    auto staging = set.add_folder(fr);
+    ASSERT_TRUE(staging.ok());
+    ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "ONE").ok());
+    EXPECT_FALSE(set.add((dir / "nodir" / "r.glb").string(), "replay").ok());  // discards the whole set
+  }
+  EXPECT_EQ(read_file(fr + "/frame_00000.png").value(), "one");
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+  {
+    OutputSet set;
+    auto staging = set.add_folder(fr);
+    ASSERT_TRUE(staging.ok());
+    ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "ONE").ok());
+    ASSERT_TRUE(set.add((dir / "r.glb").string(), "replay").ok());
+    ASSERT_TRUE(set.commit().ok());
+  }
+  EXPECT_EQ(read_file(fr + "/frame_00000.png").value(), "ONE");
+  EXPECT_EQ(read_file(fr + "/frame_00001.png").value(), "two");
+  EXPECT_EQ(read_file(fr + "/notes.txt").value(), "mine");
+  EXPECT_EQ(read_file((dir / "r.glb").string()).value(), "replay");
+  EXPECT_EQ(hidden_temporaries(dir), 0);
+  // Missing parents are made; a folder that is a link or a file is refused.
+  {
+    OutputSet set;
+    auto staging = set.add_folder((dir / "a" / "b" / "fr").string());
+    ASSERT_TRUE(staging.ok());
+    ASSERT_TRUE(set.commit().ok());
+    EXPECT_TRUE(fs::is_directory(dir / "a" / "b" / "fr"));
+  }
+  fs::create_symlink("fr", dir / "link");
+  for (const std::string bad : {(dir / "link").string(), (dir / "r.glb").string(), std::string("/dev/null"), std::string()}) {
+    OutputSet set;
+    EXPECT_FALSE(set.add_folder(bad).ok()) << bad;
+  }
+  // add_file: only names in a staging folder of this set, never through a link, never twice.
+  OutputSet set;
+  auto staging = set.add_folder(fr);
+  ASSERT_TRUE(staging.ok());
+  EXPECT_FALSE(set.add_file(fr, "frame_00000.png", "x").ok());  // the target itself, not the staging folder
+  OutputSet other;
+  EXPECT_FALSE(other.add_file(staging.value(), "frame_00000.png", "x").ok());  // another set's folder
+  for (const std::string bad : {"", ".", "..", "../escape.png", "sub/frame.png"}) {
+    auto again = set.add_folder(fr);  // (each failure discards the set: stage afresh)
+    ASSERT_TRUE(again.ok());
+    EXPECT_FALSE(set.add_file(again.value(), bad, "x").ok()) << bad;
+  }
+  auto fresh = set.add_folder(fr);
+  ASSERT_TRUE(fresh.ok());
+  fs::create_symlink((dir / "victim").string(), fs::path(fresh.value()) / "frame_00005.png");
+  EXPECT_FALSE(set.add_file(fresh.value(), "frame_00005.png", "x").ok());
+  EXPECT_FALSE(fs::exists(dir / "victim"));
+  EXPECT_FALSE(fs::exists(dir / "escape.png"));
+  EXPECT_EQ(hidden_temporaries(dir), 0);
 }
 
 TEST(FileIo, StaleTemporariesOfDeadRunsAreRemovedWhenTheNextRunStarts) {

@@ -78,7 +78,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
     if (digits == 0 || (digits != std::string::npos && rest[digits] != '.')) continue;
     const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
     if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      std::filesystem::remove(e.path(), ec);
+      std::filesystem::remove_all(e.path(), ec);  // (a staging folder of add_folder too; a link is removed, not followed)
   }
 }
 
@@ -95,6 +95,17 @@ std::filesystem::path folder_of(const std::filesystem::path& target) {
   return target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
 }
 
+// An existing output must be a writable regular file: anything else is refused, never replaced.
+Status refuse_existing(const std::string& output, const struct stat& out) {
+  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
+  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
+  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
+  // The mode bits, not access(2) alone: as root access() grants writing a 0444 file.
+  if ((out.st_mode & 0222) == 0 || ::access(output.c_str(), W_OK) != 0)
+    return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  return {};
+}
+
 }  // namespace
 
 Status check_output(const std::string& output, std::initializer_list<std::string_view> inputs) {
@@ -107,12 +118,7 @@ Status check_output(const std::string& output, std::initializer_list<std::string
     }
     return Error::io(output, std::string("cannot write: ") + std::strerror(errno));
   }
-  if (S_ISLNK(out.st_mode)) return Error::usage(output, "is a symbolic link; name the file it points to");
-  if (S_ISDIR(out.st_mode)) return Error::usage(output, "is a directory; name a file to write");
-  if (!S_ISREG(out.st_mode)) return Error::usage(output, "is not a regular file (a device or FIFO); refusing to replace it");
-  // The mode bits, not access(2) alone: as root access() grants writing a 0444 file.
-  if ((out.st_mode & 0222) == 0 || ::access(output.c_str(), W_OK) != 0)
-    return Error::io(output, "cannot write: the file is read-only; refusing to replace it");
+  if (auto st = refuse_existing(output, out); !st) return st;
   for (auto in : inputs) {
     struct stat st {};
     if (::stat(std::string(in).c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
@@ -227,6 +233,39 @@ Status OutputSet::add(const std::string& path, std::string_view bytes) {
 }
 
 Status OutputSet::commit() {
+  namespace fs = std::filesystem;
+  // Folders first: a folder's many renames are the likelier to fail, and then no file is replaced.
+  while (!folders_.empty()) {
+    const auto [dir, staging] = folders_.back();
+    struct stat st {};
+    if (::lstat(dir.c_str(), &st) != 0 && errno == ENOENT) {
+      if (::rename(staging.c_str(), dir.c_str()) != 0) {
+        const int err = errno;
+        discard();
+        return Error::io(dir, std::string("cannot write: ") + std::strerror(err));
+      }
+    } else {
+      if (auto ok = check_output_folder(dir, {}); !ok) {  // changed since the check: still never through a link
+        discard();
+        return ok;
+      }
+      std::error_code ec;
+      std::vector<std::string> names;
+      for (const auto& e : fs::directory_iterator(staging, ec)) names.push_back(e.path().filename().string());
+      std::sort(names.begin(), names.end());
+      for (const auto& n : names) {
+        const std::string to = (fs::path(dir) / n).string();
+        // rename(2) replaces a link or a file at `to` itself; it never writes through it.
+        if (::rename((staging + "/" + n).c_str(), to.c_str()) != 0) {
+          const int err = errno;
+          discard();
+          return Error::io(to, std::string("cannot write: ") + std::strerror(err));
+        }
+      }
+      ::rmdir(staging.c_str());
+    }
+    folders_.pop_back();
+  }
   for (size_t i = 0; i < staged_.size(); ++i)
     if (std::rename(staged_[i].second.c_str(), staged_[i].first.c_str()) != 0) {
       const int err = errno;
@@ -239,9 +278,101 @@ Status OutputSet::commit() {
   return {};
 }
 
+Result<std::string> OutputSet::add_by_name(const std::string& path) {
+  auto tmp = stage_temporary(path, {});
+  if (!tmp) {
+    discard();
+    return tmp.error();
+  }
+  staged_.push_back({path, tmp.value()});
+  return tmp;
+}
+
+Status check_output_folder(const std::string& dir, std::span<const std::string> names) {
+  if (dir.empty()) return Error::usage("the output folder is empty (--out \"\"); name a folder to write");
+  struct stat st {};
+  if (::lstat(dir.c_str(), &st) != 0) {
+    if (errno == ENOENT) return {};  // made by commit()
+    return Error::io(dir, std::string("cannot write: ") + std::strerror(errno));
+  }
+  if (S_ISLNK(st.st_mode)) return Error::usage(dir, "is a symbolic link; name the folder it points to");
+  if (!S_ISDIR(st.st_mode)) return Error::usage(dir, "is not a folder; name a folder for the files");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) return Error::io(dir, std::string("cannot write: ") + std::strerror(errno));
+  for (const auto& name : names) {
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    struct stat f {};
+    if (::lstat(path.c_str(), &f) != 0) {
+      if (errno == ENOENT) continue;
+      return Error::io(path, std::string("cannot write: ") + std::strerror(errno));
+    }
+    if (auto refused = refuse_existing(path, f); !refused) return refused;
+  }
+  return {};
+}
+
+Result<std::string> OutputSet::add_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  auto fail = [&](Error e) -> Result<std::string> {
+    discard();
+    return e;
+  };
+  if (auto st = check_output_folder(dir, {}); !st) return fail(st.error());
+  const fs::path target = fs::path(dir).lexically_normal();
+  const fs::path name = target.has_filename() ? target.filename() : target.parent_path().filename();
+  fs::path parent = folder_of(target.has_filename() ? target : target.parent_path());
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) return fail(Error::io(dir, "cannot create its parent folder: " + ec.message()));
+  const std::string pid = std::to_string(::getpid());
+  const std::string base = temporary_base(name.empty() ? fs::path("frames") : name, pid);
+  remove_stale_temporaries(parent, base);
+  std::string tmpl = (parent / ("." + base + "." + pid + ".XXXXXX")).string();
+  if (::mkdtemp(tmpl.data()) == nullptr) return fail(Error::io(dir, std::string("cannot write: ") + std::strerror(errno)));
+  // The ".tmp" ending (after mkdtemp's six characters) marks it as ours for remove_stale_temporaries.
+  const std::string staging = tmpl + ".tmp";
+  if (::rename(tmpl.c_str(), staging.c_str()) != 0) {
+    const int err = errno;
+    ::rmdir(tmpl.c_str());
+    return fail(Error::io(dir, std::string("cannot write: ") + std::strerror(err)));
+  }
+  folders_.push_back({dir, staging});
+  return staging;
+}
+
+Status OutputSet::add_file(const std::string& staging, const std::string& name, std::string_view bytes) {
+  const bool ours = std::any_of(folders_.begin(), folders_.end(), [&](const auto& f) { return f.second == staging; });
+  if (!ours || name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+    return Error::usage(staging + "/" + name, "is not a file name in a staging folder of this output set");
+  const std::string path = staging + "/" + name;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  auto fail = [&](int err) -> Status {
+    if (fd >= 0) ::close(fd);
+    if (err != EEXIST) std::remove(path.c_str());
+    discard();
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  };
+  if (fd < 0) return fail(errno);
+  for (size_t at = 0; at < bytes.size();) {
+    const ssize_t w = ::write(fd, bytes.data() + at, bytes.size() - at);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return fail(w < 0 ? errno : EIO);
+    at += static_cast<size_t>(w);
+  }
+  if (::close(fd) != 0) {
+    const int err = errno;
+    std::remove(path.c_str());
+    discard();
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  }
+  return {};
+}
+
 void OutputSet::discard() {
   for (const auto& [target, tmp] : staged_) std::remove(tmp.c_str());
   staged_.clear();
+  std::error_code ec;
+  for (const auto& [target, staging] : folders_) std::filesystem::remove_all(staging, ec);
+  folders_.clear();
 }
 
 Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {

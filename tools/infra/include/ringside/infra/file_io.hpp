@@ -62,6 +62,10 @@ Status write_file_atomic(const std::string& path, std::string_view text);
 // place. A failed add, or an OutputSet destroyed before commit, removes every temporary, so no
 // output is replaced. (A rename failing part-way through commit, which needs a full disk's worth
 // of bad luck after every byte is written, leaves the earlier outputs in place and says which.)
+//
+// Outputs that a library or a program writes by name (OpenEXR, ffmpeg), and folders of files (bout's
+// frames), go through the same set: add_by_name and add_folder stage them, commit() puts them in
+// place with the rest, and a failure anywhere leaves none of them.
 class OutputSet {
  public:
   OutputSet() = default;
@@ -69,12 +73,30 @@ class OutputSet {
   OutputSet& operator=(const OutputSet&) = delete;
   ~OutputSet() { discard(); }
   Status add(const std::string& path, std::string_view bytes);
+  // A new, empty temporary beside `path` (checked as add() does; mkstemp: never through a link),
+  // for a writer that takes a file name; returns that name. commit() renames it onto `path`.
+  Result<std::string> add_by_name(const std::string& path);
+  // A folder of outputs: check_output_folder(dir) first, then a fresh private staging folder beside
+  // `dir` (mkdtemp, 0700: nobody else can plant a link in it), whose name is returned. Files go in
+  // with add_file, or by name (a library that writes by path). commit() moves each into `dir`
+  // (creating `dir` when it does not exist; missing parent folders are created here, like mkdir -p),
+  // replacing a file of the same name and never following a link; other files in `dir` are kept.
+  Result<std::string> add_folder(const std::string& dir);
+  // Writes `bytes` as the new file `name` (no '/') in a staging folder that add_folder returned.
+  Status add_file(const std::string& staging, const std::string& name, std::string_view bytes);
   Status commit();
   void discard();
 
  private:
   std::vector<std::pair<std::string, std::string>> staged_;  // target, temporary
+  std::vector<std::pair<std::string, std::string>> folders_;  // target folder, staging folder
 };
+
+// Whether `dir` may receive the files `names` (an output folder: bout's frames): a path is given;
+// `dir` is a directory or does not exist yet (not a link, a file or a device); and each of `names`
+// that already exists in it is a writable regular file, not a link, a folder or a device (it will be
+// replaced; refused rather than followed).
+Status check_output_folder(const std::string& dir, std::span<const std::string> names);
 
 // Lower-case hexadecimal SHA-256 of the bytes.
 std::string sha256_hex(std::string_view bytes);
