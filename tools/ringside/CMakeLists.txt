@@ -10,7 +10,7 @@ if(NOT RINGSIDE_SANITIZE)  # the sanitizers' runtimes want the shared C++ librar
 endif()
 if(TARGET ringside_viewer)
   find_package(OpenEXR CONFIG REQUIRED)
-  target_sources(ringside PRIVATE cmd_bout.cpp exr_frame.cpp)
+  target_sources(ringside PRIVATE cmd_bout.cpp exr_frame.cpp ffmpeg.cpp)
   target_link_libraries(ringside PRIVATE ringside::viewer OpenEXR::OpenEXR)
   target_compile_definitions(ringside PRIVATE RINGSIDE_HAVE_VIEWER)
 endif()

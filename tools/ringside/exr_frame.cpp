@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
@@ -21,7 +20,6 @@ Status write_exr_frame(const std::string& path, int w, int h, const std::vector<
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
   };
   for (size_t i = 0; i < n; ++i) r[i] = lin(rgba[4 * i]), g[i] = lin(rgba[4 * i + 1]), b[i] = lin(rgba[4 * i + 2]), a[i] = rgba[4 * i + 3] / 255.0f;
-  const std::string tmp = path + ".tmp";
   try {
     Imf::Header header(w, h);
     for (const char* c : {"R", "G", "B", "A"}) header.channels().insert(c, Imf::Channel(Imf::HALF));
@@ -33,18 +31,12 @@ Status write_exr_frame(const std::string& path, int w, int h, const std::vector<
     fb.insert("B", slice_h(b));
     fb.insert("A", slice_h(a));
     fb.insert("Z", Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(depth.data())), sizeof(float), sizeof(float) * w));
-    Imf::OutputFile file(tmp.c_str(), header);
+    Imf::OutputFile file(path.c_str(), header);
     file.setFrameBuffer(fb);
     file.writePixels(h);
   } catch (const std::exception& e) {
-    std::remove(tmp.c_str());
+    std::remove(path.c_str());
     return Error::io(path, std::string("cannot write the EXR frame: ") + e.what());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    return Error::io(path, "cannot write: " + ec.message());
   }
   return {};
 }

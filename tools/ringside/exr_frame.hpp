@@ -1,5 +1,6 @@
 // OpenEXR frames for compositing: linear half-float RGBA and a float depth channel Z (metres along
-// the view axis), written atomically (temporary file, then rename).
+// the view axis). OpenEXR writes by file name (and would follow a link), so `path` is a new file in a
+// private staging folder of pipeline::OutputSet::add_folder, which puts it in place all or none.
 #pragma once
 
 #include <cstdint>
