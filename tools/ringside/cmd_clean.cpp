@@ -2,11 +2,13 @@
 //                [--no-contacts] [--lock-feet] [--repertoire R.xml] [--json]
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "cli.hpp"
 #include "ringside/annotations/annotations.hpp"
 #include "ringside/motion/clean.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/infra/format.hpp"
 #include "ringside/annotations/lint.hpp"
 #include "ringside/motion/segment.hpp"
 #include "ringside/mocap/take_gltf.hpp"
@@ -21,8 +23,10 @@ struct CleanArgs {
   double plot_from = 2, plot_to = 6;
   bool no_trim = false, no_continuity = false, no_filter = false, no_contacts = false, lock_feet = false;
   double filter_hz = 0;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, plot_given = false;
 };
+
+constexpr double kCleanPlotPps = 300;  // plot_clean's pixels per second
 
 nlohmann::json report_json(const pipeline::CleanReport& r) {
   nlohmann::json punches = nlohmann::json::array();
@@ -62,11 +66,21 @@ nlohmann::json report_json(const pipeline::CleanReport& r) {
 }
 
 int run_clean(const CleanArgs& a) {
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
-  if (!a.plot.empty())
-    if (auto st = pipeline::check_output(a.plot, {a.input, a.output}); !st) return report(st.error());
   using namespace ringside::pipeline;
+  // -o and --plot against the inputs and each other, before any work.
+  const std::vector<std::string> outputs = {a.output, a.plot}, inputs = {a.input, a.repertoire};
+  if (a.plot_given && a.plot.empty()) return report(Error::usage("--plot \"\" names no file; name a PNG to write"));
+  if (auto st = check_outputs(outputs, inputs); !st) return report(st.error());
   if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) return report(Error::usage("--filter-hz must be a positive number of hertz"));
+  // The plot's width is 300 px per second (plot_clean): bounded as `ringside plot` bounds its own.
+  if (!a.plot.empty()) {
+    if (!(a.plot_from >= 0 && a.plot_from < a.plot_to))
+      return report(Error::usage("--plot-from " + format_number(a.plot_from, "%g") + " must be at least 0 and before --plot-to (" +
+                                 format_number(a.plot_to, "%g") + ")"));
+    if ((a.plot_to - a.plot_from) * kCleanPlotPps > 65535)
+      return report(Error::usage("the plot would be " + format_number((a.plot_to - a.plot_from) * kCleanPlotPps, "%.0f") +
+                                 " px wide (the limit is 65535, 300 px per second): narrow --plot-from/--plot-to"));
+  }
   auto take = read_take_gltf(a.input);
   if (!take) return report(take.error());
   CleanOptions o;
@@ -102,12 +116,17 @@ int run_clean(const CleanArgs& a) {
     if (e.where.path.empty()) e.where.path = a.input;
     return report(e);
   }
-  if (auto st = write_take_glb(out.value(), a.output); !st) return report(st.error());
-  const auto bytes = std::filesystem::file_size(a.output);
+  // -o and --plot all or none: a failure in either leaves neither (and an existing file unchanged).
+  OutputSet set;
+  if (auto st = check_finite(out.value(), a.input); !st) return report(st.error());
+  const auto glb = write_take_glb(out.value());
+  const size_t bytes = glb.size();
+  if (auto st = set.add(a.output, {reinterpret_cast<const char*>(glb.data()), glb.size()}); !st) return report(st.error());
   if (!a.plot.empty()) {
-    const Image img = plot_clean(take.value(), out.value(), r.contacts, a.plot_from, a.plot_to);
-    if (auto st = img.write_png(a.plot); !st) return report(st.error());
+    const auto png = plot_clean(take.value(), out.value(), r.contacts, a.plot_from, a.plot_to).png();
+    if (auto st = set.add(a.plot, {reinterpret_cast<const char*>(png.data()), png.size()}); !st) return report(st.error());
   }
+  if (auto st = set.commit(); !st) return report(st.error());
   if (a.json) {
     nlohmann::json j = report_json(r);
     j["output"] = {{"path", a.output}, {"bytes", bytes}};
@@ -152,14 +171,17 @@ void add_clean(CLI::App& app, int& exit) {
   cmd->add_flag("--lock-feet", args->lock_feet, "pin each foot where its contact began (two-bone IK)");
   cmd->add_option("--repertoire", args->repertoire,
                   "repertoire whose clips of this take trimming keeps and whose punches' peak speeds are reported");
-  cmd->add_option("--plot", args->plot, "also write a before/after PNG (jitteriest joint, one foot's height and speed)");
+  auto* plot = cmd->add_option("--plot", args->plot, "also write a before/after PNG (jitteriest joint, one foot's height and speed)");
   cmd->add_option("--plot-from", args->plot_from, "plot start, seconds of the cleaned take")->capture_default_str();
   cmd->add_option("--plot-to", args->plot_to, "plot end, seconds")->capture_default_str();
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
               "Example: ringside clean build/take.glb --repertoire annotations/repertoire.xml --lock-feet -o build/take_clean.glb");
-  cmd->callback([args, &exit] { exit = run_clean(*args); });
+  cmd->callback([args, &exit, plot] {
+    args->plot_given = plot->count() > 0;
+    exit = run_clean(*args);
+  });
 }
 
 }  // namespace ringside::cli

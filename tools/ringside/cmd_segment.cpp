@@ -123,7 +123,9 @@ int run_weigh(const SegmentArgs& a) {
 
 int run_segment(const SegmentArgs& a) {
   // (--weigh R.xml -o R.xml rewrites the repertoire in place on purpose; the take is never the output.)
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
+  // Every input but --weigh's (rewritten in place on purpose) against -o, before any work.
+  const std::vector<std::string> outputs = {a.output}, inputs = {a.input, a.repertoire, a.suggest ? a.manifest : std::string()};
+  if (auto st = pipeline::check_outputs(outputs, inputs); !st) return report(st.error());
   using namespace ringside::pipeline;
   if (a.suggest) return run_suggest(a);
   if (!a.weigh.empty()) return run_weigh(a);

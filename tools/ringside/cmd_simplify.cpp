@@ -68,6 +68,7 @@ Result<std::uintmax_t> write_simplified(const SimplifyArgs& a, const Take& out, 
     if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return st.error();
     return std::filesystem::file_size(a.output);
   }
+  if (auto st = check_finite(out, a.output); !st) return st.error();
   const auto plain = write_take_glb(out);
   std::string bytes(reinterpret_cast<const char*>(plain.data()), plain.size());
   if (a.meshopt) {
@@ -151,9 +152,8 @@ void print_simplify_summary(const SimplifyArgs& a, size_t animations, const Simp
 }
 
 int run_simplify(const SimplifyArgs& a) {
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
-  if (!a.report.empty())
-    if (auto st = pipeline::check_output(a.report, {a.input, a.output}); !st) return report(st.error());
+  const std::vector<std::string> output_paths = {a.output, a.report}, inputs = {a.input};
+  if (auto st = pipeline::check_outputs(output_paths, inputs); !st) return report(st.error());
   const auto t0 = std::chrono::steady_clock::now();
   auto take = read_take_gltf(a.input);
   if (!take) return report(take.error());
