@@ -3,6 +3,7 @@
 // motion lines are parsed in place with std::from_chars.
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -381,6 +382,11 @@ class Reader {
         if (!std::isfinite(v))
           fail_line_col(line_, column_of(v0), "frame " + std::to_string(frame + 1) + ": value '" +
                                                   std::string(v0, ptr) + "' is not finite");
+        // Motion is stored as float: a value beyond FLT_MAX would become infinity there (and a NaN
+        // quaternion downstream). (The fast path's 15 digits always fit.)
+        if (std::fabs(v) > std::numeric_limits<float>::max())
+          fail_line_col(line_, column_of(v0), "frame " + std::to_string(frame + 1) + ": value '" + std::string(v0, ptr) +
+                                                  "' does not fit a float (at most 3.4e38)");
         if (k == cc)
           fail_line_col(line_, column_of(v0), "frame " + std::to_string(frame + 1) + " has more than the " +
                                                   std::to_string(cc) + " values the CHANNELS declare");

@@ -150,7 +150,35 @@ std::vector<std::uint8_t> write_take_glb(const Take& take) {
   return b.finish();
 }
 
+Status check_finite(const Take& take, const std::string& path_for_messages) {
+  const auto bad = [&](const std::string& what) {
+    return Error::input(path_for_messages, 0, 0, what + " is not a finite number; nothing written");
+  };
+  const auto node_name = [&](int i) {
+    return i >= 0 && i < static_cast<int>(take.nodes.size()) ? "'" + printable(take.nodes[static_cast<size_t>(i)].name) + "'"
+                                                             : "#" + std::to_string(i);
+  };
+  for (size_t i = 0; i < take.nodes.size(); ++i) {
+    const auto& n = take.nodes[i];
+    for (float v : n.translation)
+      if (!std::isfinite(v)) return bad("node " + node_name(static_cast<int>(i)) + ": its rest translation");
+    for (float v : n.rotation)
+      if (!std::isfinite(v)) return bad("node " + node_name(static_cast<int>(i)) + ": its rest rotation");
+  }
+  for (const auto& a : take.animations)
+    for (const auto& t : a.tracks) {
+      const std::string channel = "animation '" + printable(a.name) + "', node " + node_name(t.node) + " " + to_string(t.path);
+      for (size_t k = 0; k < t.times.size(); ++k)
+        if (!std::isfinite(t.times[k])) return bad(channel + ": key " + std::to_string(k) + "'s time");
+      const size_t c = static_cast<size_t>(components(t.path));
+      for (size_t k = 0; k < t.values.size(); ++k)
+        if (!std::isfinite(t.values[k])) return bad(channel + ": key " + std::to_string(k / c) + "'s value");
+    }
+  return {};
+}
+
 Status write_take_glb(const Take& take, const std::string& path) {
+  if (auto st = check_finite(take, path); !st) return st;
   GlbBuilder b;
   add_take(b, take);
   return b.write(path);
@@ -158,6 +186,7 @@ Status write_take_glb(const Take& take, const std::string& path) {
 
 Status write_take_glb(const Take& take, const std::string& path, const WriteOptions& options) {
   if (!options.meshopt) return write_take_glb(take, path);
+  if (auto st = check_finite(take, path); !st) return st;
   const auto plain = write_take_glb(take);
   auto packed = encode_meshopt({reinterpret_cast<const char*>(plain.data()), plain.size()}, path);
   if (!packed) return packed.error();

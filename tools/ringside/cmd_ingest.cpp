@@ -84,6 +84,8 @@ int run_ingest(IngestArgs a) {
   lap("convert");
   for (const auto& w : rep.warnings) report(w);
 
+  // Non-finite after unit conversion (or anywhere): refused, naming the input and the channel.
+  if (auto st = check_finite(take.value(), a.inputs[0]); !st) return report(st.error());
   if (auto st = write_take_glb(take.value(), a.output); !st) return report(st.error());
   lap("write");
   const auto glb_bytes = std::filesystem::file_size(a.output);

@@ -18,6 +18,12 @@ class GlbBuilder;
 // asset); without, each accessor has its own (what the meshopt stage expects).
 void add_take(GlbBuilder& b, const Take& take, bool pool = false);
 
+// The last check before a take is written: every rest translation and rotation, key time and key
+// value is finite (glTF readers and the runtime would turn a NaN into a broken pose). The error is
+// BadInput at `path_for_messages` and names the node and channel. write_take_glb(take, path) calls
+// it; callers of the in-memory writer call it themselves (naming their input).
+Status check_finite(const Take& take, const std::string& path_for_messages);
+
 std::vector<std::uint8_t> write_take_glb(const Take& take);
 // Writes the take atomically to `path` without building the GLB in memory.
 Status write_take_glb(const Take& take, const std::string& path);
