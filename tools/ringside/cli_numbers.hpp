@@ -53,8 +53,9 @@ inline void require_finite_numbers(CLI::App& app) {
     for (CLI::Option* o : s->get_options()) {
       const std::string type = o->get_type_name();
       if (type.rfind("FLOAT", 0) == 0) o->check(finite_number());
-      else if (type.rfind("UINT", 0) == 0) o->check(strict_integer(true));
-      else if (type.rfind("INT", 0) == 0) o->check(strict_integer(false));
+      // transform, not check: CLI11 runs a check on a copy, and the rewritten text must reach the conversion.
+      else if (type.rfind("UINT", 0) == 0) o->transform(strict_integer(true));
+      else if (type.rfind("INT", 0) == 0) o->transform(strict_integer(false));
     }
 }
 
