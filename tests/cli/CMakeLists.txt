@@ -459,8 +459,20 @@ if(TARGET ringside_viewer)
     ringside_cli_test(bout_video ARGS ${BOUT}|--out|${OUT}/frames_v|--video|${OUT}/bout.mp4 STDOUT "wrote .*bout.mp4 \\(H.264" FILE ${OUT}/bout.mp4)
   else()
     ringside_cli_test(bout_video ARGS ${BOUT}|--out|${OUT}/frames_v|--video|${OUT}/bout.mp4 EXIT 3
-                      STDERR "no video: ffmpeg is not installed" NO_FILE ${OUT}/bout.mp4)
+                      STDERR "ringside bout: error: no video: ffmpeg is not installed" NO_FILE ${OUT}/bout.mp4 FILE ${OUT}/frames_v/frame_00002.png)
   endif()
+  # Issue 24: limits and usage errors found before any work (no frame written).
+  ringside_cli_test(bout_a_billion_frames ARGS ${BOUT}|--frames|1000000000|--out|${OUT}/frames_billion EXIT 2
+                    STDERR "^ringside bout: error: --frames 1000000000 is more than an hour of the bout at 30 fps \\(108000 frames at most\\)"
+                    NO_FILE ${OUT}/frames_billion)
+  ringside_cli_test(bout_video_with_exr ARGS ${BOUT}|--exr|--video|${OUT}/exr.mp4|--out|${OUT}/frames_exr_video EXIT 2
+                    STDERR "^ringside bout: error: --video encodes PNG frames: leave out --exr" NO_FILE ${OUT}/frames_exr_video)
+  ringside_cli_test(bout_seed_minus_one ARGS ${BOUT}|--seed|-1|--out|${OUT}/frames_seed EXIT 2
+                    STDERR "^ringside bout: error: --seed: '-1' is not a number of zero or more" NO_FILE ${OUT}/frames_seed)
+  ringside_cli_test(bout_size_with_junk ARGS bout|--assets|${MINI}/mini_bout.glb|--headless|--size|640x360junk|--out|${OUT}/frames_junk EXIT 2
+                    STDERR "^ringside bout: error: --size takes WIDTHxHEIGHT" NO_FILE ${OUT}/frames_junk)
+  ringside_cli_test(bout_export_dev_full ARGS ${BOUT}|--export|/dev/full|--out|${OUT}/frames_full EXIT 2
+                    STDERR "^/dev/full: error: is not a regular file" NO_FILE ${OUT}/frames_full)
   # The replay: validator-clean, and three.js sees two skinned boxers, the ring and the span's length.
   ringside_cli_test(bout_export ARGS ${BOUT}|--out|${OUT}/frames_x|--export|${OUT}/replay.glb STDOUT "wrote .*replay.glb: the ring, both boxers and 3 frames"
                     FILE ${OUT}/replay.glb FIXTURE replay_glb)

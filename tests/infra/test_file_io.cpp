@@ -175,7 +175,7 @@ TEST(FileIo, OutputSetStagesAFileWrittenByName) {
   // Refused as add() refuses: a link, a folder, a device, an empty name.
   fs::create_symlink("v.mp4", dir / "link.mp4");
   fs::create_directories(dir / "folder.mp4");
-  for (const std::string bad : {(dir / "link.mp4").string(), (dir / "folder.mp4").string(), std::string("/dev/null"), std::string()}) {
+  for (const std::string& bad : {(dir / "link.mp4").string(), (dir / "folder.mp4").string(), std::string("/dev/null"), std::string()}) {
     OutputSet refused;
     EXPECT_FALSE(refused.add_by_name(bad).ok()) << bad;
   }
@@ -275,7 +275,7 @@ TEST(FileIo, OutputSetFolderIsAllOrNone) {
     EXPECT_TRUE(fs::is_directory(dir / "a" / "b" / "fr"));
   }
   fs::create_symlink("fr", dir / "link");
-  for (const std::string bad : {(dir / "link").string(), (dir / "r.glb").string(), std::string("/dev/null"), std::string()}) {
+  for (const std::string& bad : {(dir / "link").string(), (dir / "r.glb").string(), std::string("/dev/null"), std::string()}) {
     OutputSet set;
     EXPECT_FALSE(set.add_folder(bad).ok()) << bad;
   }
