@@ -462,7 +462,7 @@ if(TARGET ringside_viewer)
                       STDERR "ringside bout: error: no video: ffmpeg is not installed" NO_FILE ${OUT}/bout.mp4 FILE ${OUT}/frames_v/frame_00002.png)
   endif()
   # Issue 24: limits and usage errors found before any work (no frame written).
-  ringside_cli_test(bout_a_billion_frames ARGS ${BOUT}|--frames|1000000000|--out|${OUT}/frames_billion EXIT 2
+  ringside_cli_test(bout_a_billion_frames ARGS bout|--assets|${MINI}/mini_bout.glb|--headless|--frames|1000000000|--out|${OUT}/frames_billion EXIT 2
                     STDERR "^ringside bout: error: --frames 1000000000 is more than an hour of the bout at 30 fps \\(108000 frames at most\\)"
                     NO_FILE ${OUT}/frames_billion)
   ringside_cli_test(bout_video_with_exr ARGS ${BOUT}|--exr|--video|${OUT}/exr.mp4|--out|${OUT}/frames_exr_video EXIT 2
