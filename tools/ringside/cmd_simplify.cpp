@@ -212,12 +212,16 @@ void add_simplify(CLI::App& app, int& exit) {
   cmd->add_flag("--meshopt", args->meshopt,
                 "also compress with EXT_meshopt_compression (three.js, gltfpack read it; not core glTF); with --quantize, "
                 "rotations take the fewest lattice bits the budget allows");
-  cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
+  auto* report_option = cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Error metric: docs/error_metrics.md. Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
               "Example: ringside simplify build/assets/take.glb -o build/take_small.glb --tolerance-mm 0.25 --quantize");
-  cmd->callback([args, &exit] { exit = run_simplify(*args); });
+  cmd->callback([args, &exit, report_option] {
+    // --report "" would be taken for no --report: a usage error, like -o "".
+    exit = report_option->count() > 0 && args->report.empty() ? report(Error::usage("--report \"\" names no file; name a JSON file to write"))
+                                                               : run_simplify(*args);
+  });
 }
 
 }  // namespace ringside::cli
