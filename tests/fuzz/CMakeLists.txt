@@ -22,7 +22,8 @@ set_tests_properties(fuzz.smoke_gltf_meshopt PROPERTIES FIXTURES_REQUIRED unit_g
 add_test(NAME fuzz.smoke_mesh COMMAND ringside_fuzz_smoke mesh 2000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_obj
          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_ply ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_off
          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_stl)
-add_test(NAME fuzz.smoke_numbers COMMAND ringside_fuzz_smoke numbers 20000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/values)
+add_test(NAME fuzz.smoke_numbers COMMAND ringside_fuzz_smoke numbers 20000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/values
+         ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/integers)
 
 # The bout loader: thousands of mutations of the project's mini bout asset (Draco, 3 LODs), and some
 # of the plain default bout.

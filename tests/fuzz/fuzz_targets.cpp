@@ -112,13 +112,20 @@ void numbers(const std::uint8_t* data, std::size_t size) {
     auto* sub = app.add_subcommand("cmd");
     double x = 0, y = 0;
     int n = 0;
+    std::uint64_t u = 7;
     sub->add_option("--x", x)->check(CLI::PositiveNumber);
     sub->add_option("--y", y)->check(CLI::Range(2.0, 50.0));
     sub->add_option("--n", n)->check(CLI::Range(1, 100));
+    sub->add_option("--u", u);  // issue 24: strict integers
     cli::require_finite_numbers(app);
-    const char* argv[] = {"fuzz", "cmd", "--x", v.c_str(), "--y", v.c_str(), "--n", v.c_str()};
+    const char* argv[] = {"fuzz", "cmd", "--x", v.c_str(), "--y", v.c_str(), "--n", v.c_str(), "--u", v.c_str()};
     try {
-      app.parse(8, const_cast<char**>(argv));
+      app.parse(10, const_cast<char**>(argv));
+      // An unsigned option takes decimal digits only, read as decimal (no wrap, no octal or hex);
+      // (the argument ends at a NUL byte, as for a real command line).
+      const std::string arg = v.c_str();
+      if (arg.empty() || arg.find_first_not_of("0123456789") != std::string::npos || u != std::strtoull(arg.c_str(), nullptr, 10))
+        __builtin_trap();
       // What passes must be what the commands may rely on.
       if (!std::isfinite(x) || !(x > 0) || !(y >= 2 && y <= 50) || n < 1 || n > 100) __builtin_trap();
     } catch (const CLI::ParseError&) {
