@@ -141,15 +141,29 @@ void outputs_cases(std::vector<Case>& v) {
     return bout_frames({"--out", "fr", "--export", "/dev/null"});
   }, 2, "/dev/null", "not a regular file", "fr"});
   add({"output-is-input", "clean_output_onto_the_repertoire", [](const fs::path& d) {
-    spit(d / "in.glb", slurp(g_take_glb));
-    spit(d / "rep.xml", slurp(src("tests/data/bout/mini_repertoire.xml")));
+    spit(d / "in.glb", slurp(g_human_glb));  // a take of the mini manifest, which is beside it
+    spit(d / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(d, "mini_take.bvh");
     return std::vector<std::string>{"clean", "in.glb", "-o", "rep.xml", "--repertoire", "rep.xml"};
   }, 2, "rep.xml", "same file", "rep.xml", true});
   add({"output-is-input", "segment_output_onto_the_repertoire", [](const fs::path& d) {
-    spit(d / "in.glb", slurp(g_take_glb));
-    spit(d / "rep.xml", slurp(src("tests/data/bout/mini_repertoire.xml")));
+    spit(d / "in.glb", slurp(g_human_glb));  // a take of the mini manifest, which is beside it
+    spit(d / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(d, "mini_take.bvh");
     return std::vector<std::string>{"segment", "in.glb", "--repertoire", "rep.xml", "-o", "rep.xml"};
   }, 2, "rep.xml", "same file", "rep.xml", true});
+  add({"output-is-input", "bout_out_is_dev_null", [](const fs::path&) { return bout_frames({"--out", "/dev/null"}); },
+       2, "/dev/null", "not a folder", ""});
+  add({"output-is-input", "pack_output_onto_its_manifest", [](const fs::path& d) {
+    spit(d / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(d, "mini_take.bvh");
+    return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "--spacing-mm", "30", "-q", "-o", "mini_takes.xml"};
+  }, 2, "mini_takes.xml", "same file", "mini_takes.xml", true, 60});
+  add({"output-is-input", "pack_output_onto_a_take", [](const fs::path& d) {
+    spit(d / "mini_take.bvh", mini_bvh());
+    copy_mini_pack(d, "mini_take.bvh");
+    return std::vector<std::string>{"pack", "--repertoire", "rep.xml", "--spacing-mm", "30", "-q", "-o", "mini_take.bvh"};
+  }, 2, "mini_take.bvh", "same file", "mini_take.bvh", true, 60});
   add({"output-is-input", "innocent_export_beside_the_inputs", [](const fs::path& d) {
     spit(d / "red.xml", slurp(src("annotations/profiles/boxer.xml")));
     return with(bout_frames({"--out", "fr", "--export", "r.glb"}), "--red", "red.xml");

@@ -279,6 +279,14 @@ TEST(FileIo, OutputSetFolderIsAllOrNone) {
     OutputSet set;
     EXPECT_FALSE(set.add_folder(bad).ok()) << bad;
   }
+  // A killed run's staging folder (no such PID) goes when the next run stages the same folder.
+  fs::create_directories(dir / ".fr.999999999.abcdef.tmp");
+  ASSERT_TRUE(write_file_atomic((dir / ".fr.999999999.abcdef.tmp" / "frame_00000.png").string(), std::string_view("x")).ok());
+  {
+    OutputSet set;
+    ASSERT_TRUE(set.add_folder(fr).ok());
+    EXPECT_FALSE(fs::exists(dir / ".fr.999999999.abcdef.tmp"));
+  }
   // add_file: only names in a staging folder of this set, never through a link, never twice.
   OutputSet set;
   auto staging = set.add_folder(fr);

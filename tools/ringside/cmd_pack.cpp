@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "cli.hpp"
+#include "ringside/annotations/annotations.hpp"
+#include "ringside/annotations/xml.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/pack/pack.hpp"
 
@@ -19,6 +22,24 @@ struct PackArgs {
   double tolerance_mm = 0.25, spacing_mm = 8;
   bool no_draco = false, no_lods = false, no_quantize = false, json = false, quiet = false;
 };
+
+// What pack read beside the repertoire and the mesh: the repertoire's manifest and its takes (read
+// again once the pack has succeeded, so both are known to load).
+std::vector<std::string> files_read(const PackArgs& a) {
+  using namespace ringside::pipeline;
+  std::vector<std::string> in = {a.repertoire, a.mesh};
+  auto text = read_file(a.repertoire);
+  if (!text) return in;
+  const auto doc = XmlDocument::parse(std::move(text).value(), a.repertoire);
+  auto manifest = load_manifest(read_repertoire(doc).manifest_path());
+  if (!manifest) return in;
+  in.push_back(manifest->path);
+  for (const auto& t : manifest->takes) {
+    in.push_back(t.path);
+    in.push_back(t.skeleton);
+  }
+  return in;
+}
 
 int run_pack(const PackArgs& a) {
   if (auto st = pipeline::check_output(a.output, {a.repertoire, a.mesh}); !st) return report(st.error());
@@ -44,6 +65,9 @@ int run_pack(const PackArgs& a) {
   if (!bytes) return report(bytes.error());
   if (!a.quiet)
     for (const auto& w : rep.warnings) report(w);
+  // -o onto the manifest or a take would destroy the pack's sources: refused before writing.
+  const std::vector<std::string> outputs = {a.output}, inputs = files_read(a);
+  if (auto st = check_outputs(outputs, inputs); !st) return report(st.error());
   if (auto st = write_file_atomic(a.output, bytes.value()); !st) return report(st.error());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const size_t out = bytes->size();
