@@ -71,6 +71,14 @@ void outputs_cases(std::vector<Case>& v) {
     fake_ffmpeg(d);
     return bout_frames({"--out", "a;b", "--video", "v.mp4"});
   }, 0, "", "", "a;b/frame_00002.png"});
+  // An empty PATH entry is the working folder (as for execvp): ffmpeg is found there, and run by an
+  // absolute name although it starts in the frames' folder.
+  add({"shell", "ffmpeg_in_an_empty_path_entry", [](const fs::path& d) {
+    fake_ffmpeg(d);
+    fs::copy_file(d / "bin" / "ffmpeg", d / "ffmpeg");
+    setenv("PATH", (":" + original_path()).c_str(), 1);
+    return bout_frames({"--out", "fr", "--video", "v.mp4"});
+  }, 0, "", "", "v.mp4"});
   add({"shell", "ffmpeg_fails_nothing_left", [](const fs::path& d) {
     fake_ffmpeg(d);
     spit(d / "bin" / "ffmpeg", "#!/bin/sh\necho 'Unknown encoder libx264' >&2\nexit 1\n");

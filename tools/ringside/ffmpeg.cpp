@@ -24,7 +24,12 @@ std::optional<std::string> find_on_path(const std::string& program) {
     const std::string dir = dirs.substr(from, colon == std::string::npos ? std::string::npos : colon - from);
     const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
     struct stat st {};
-    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0) {
+      // Absolute: ffmpeg is started in the frames' folder, where a relative name would mean another file.
+      std::error_code ec;
+      const auto absolute = std::filesystem::absolute(candidate, ec);
+      return ec ? candidate : absolute.string();
+    }
     if (colon == std::string::npos) return std::nullopt;
     from = colon + 1;
   }

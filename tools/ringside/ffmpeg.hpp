@@ -9,7 +9,7 @@
 namespace ringside::cli {
 
 // The first executable regular file named `program` in $PATH's folders (an empty entry is the
-// current folder, as for execvp), or nothing.
+// current folder, as for execvp), made absolute; or nothing.
 std::optional<std::string> find_on_path(const std::string& program);
 
 // Encodes frames_dir/frame_00000.png, frame_00001.png, ... (30 fps, H.264) into `mp4`, an existing
