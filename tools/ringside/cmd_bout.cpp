@@ -3,6 +3,7 @@
 // when asked or when there is no display (docs/viewer.md).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -186,14 +187,10 @@ Status refuse_frame_names(const std::string& out, int frames, bool exr, const st
     const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
     if (p == dir) return Error::usage(path, "is both " + option + " and the --out folder; name another folder for the frames");
     if (p.parent_path() != dir) continue;
-    const std::string name = p.filename().string();
-    for (const std::string ext : {".png", ".exr"}) {
-      int f = -1;
-      char tail = 0;
-      if (name.size() == 15 && (ext == ".exr") == exr && name.rfind("frame_", 0) == 0 && name.compare(11, 4, ext) == 0 &&
-          std::sscanf(name.c_str(), "frame_%5d%c", &f, &tail) == 2 && f >= 0 && f < frames)
-        return Error::usage(path, "(" + option + ") is one of the frames that --out " + out + " receives; name another file");
-    }
+    const std::string name = p.filename().string(), digits = name.substr(std::min<size_t>(6, name.size()), 5);
+    if (name.size() == 15 && name.rfind("frame_", 0) == 0 && name.compare(11, 4, exr ? ".exr" : ".png") == 0 &&
+        digits.find_first_not_of("0123456789") == std::string::npos && std::stoi(digits) < frames)
+      return Error::usage(path, "(" + option + ") is one of the frames that --out " + out + " receives; name another file");
   }
   return {};
 }
