@@ -445,6 +445,8 @@ Result<std::vector<std::uint8_t>> pack_bout(const PackOptions& o, PackReport* re
   // 7. Write: the nodes of every performer, then each one's skin and mesh (with his levels of
   // detail), the skin's joints on his nodes and its skeleton his root.
   clock.progress("write", 0, 1);
+  // The last check: no non-finite number reaches the asset (it names the node and channel).
+  if (auto st = check_finite(bout, o.repertoire); !st) return st.error();
   GlbBuilder b;
   add_take(b, bout, /*pool=*/true);
   for (size_t k = 0; k < performers.size(); ++k) {

@@ -156,6 +156,8 @@ Result<std::vector<std::uint8_t>> write_replay(std::array<const assets::Performe
   std::array<size_t, 2> first{};
   auto take = replay_take({&corners[0]->animation->skeleton, &corners[1]->animation->skeleton}, rec, frames, first);
   if (!take) return take.error();
+  // The last check: no non-finite pose reaches the replay (it names the node and channel).
+  if (auto st = check_finite(take.value(), "the replay"); !st) return st.error();
   GlbBuilder b;
   add_take(b, take.value());
   std::array<SkinnedMesh, 2> meshes;  // referenced by the builder until finish()
