@@ -254,6 +254,9 @@ void outputs_cases(std::vector<Case>& v) {
   wrap("render_size_hex", {"render", mini, "--size", "0x100", "-o", "out.png"}, "ringside render: error: .*--size", "out.png");
   wrap("sim_seed_minus_one", sim({"--assets", mini, "--seed", "-1", "--json", "out.json"}), "ringside sim: error: .*--seed", "out.json");
   wrap("clean_plot_empty", {"clean", "in.glb", "-o", "out.glb", "--plot", ""}, "ringside clean: error: --plot", "out.glb");
+  wrap("clean_output_empty", {"clean", "in.glb", "-o", ""}, "ringside clean: error: the output path is empty", "");
+  wrap("simplify_output_empty", {"simplify", "in.glb", "-o", ""}, "ringside simplify: error: the output path is empty", "");
+  wrap("segment_output_empty", {"segment", "in.glb", "--suggest", "-o", ""}, "ringside segment: error: the output path is empty", "");
   wrap("simplify_report_empty", {"simplify", "in.glb", "-o", "out.glb", "--report", ""}, "ringside simplify: error: --report", "out.glb");
   add({"wrap", "innocent_largest_seed", [](const fs::path&) {
     return bout_frames({"--out", "fr", "--seed", "18446744073709551615"});

@@ -70,6 +70,8 @@ int run_clean(const CleanArgs& a) {
   // -o and --plot against the inputs and each other, before any work.
   const std::vector<std::string> outputs = {a.output, a.plot}, inputs = {a.input, a.repertoire};
   if (a.plot_given && a.plot.empty()) return report(Error::usage("--plot \"\" names no file; name a PNG to write"));
+  // -o is required: "" is a usage error (check_outputs skips an empty, optional one).
+  if (a.output.empty()) return report(Error::usage("the output path is empty (-o \"\"); name a file to write"));
   if (auto st = check_outputs(outputs, inputs); !st) return report(st.error());
   if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) return report(Error::usage("--filter-hz must be a positive number of hertz"));
   // The plot's width is 300 px per second (plot_clean): bounded as `ringside plot` bounds its own.

@@ -125,6 +125,8 @@ int run_segment(const SegmentArgs& a) {
   // (--weigh R.xml -o R.xml rewrites the repertoire in place on purpose; the take is never the output.)
   // Every input but --weigh's (rewritten in place on purpose) against -o, before any work.
   const std::vector<std::string> outputs = {a.output}, inputs = {a.input, a.repertoire, a.suggest ? a.manifest : std::string()};
+  // -o is required: "" is a usage error (check_outputs skips an empty, optional one).
+  if (a.output.empty()) return report(Error::usage("the output path is empty (-o \"\"); name a file to write"));
   if (auto st = pipeline::check_outputs(outputs, inputs); !st) return report(st.error());
   using namespace ringside::pipeline;
   if (a.suggest) return run_suggest(a);

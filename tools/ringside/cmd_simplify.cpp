@@ -153,6 +153,8 @@ void print_simplify_summary(const SimplifyArgs& a, size_t animations, const Simp
 
 int run_simplify(const SimplifyArgs& a) {
   const std::vector<std::string> output_paths = {a.output, a.report}, inputs = {a.input};
+  // -o is required: "" is a usage error (check_outputs skips an empty, optional one).
+  if (a.output.empty()) return report(Error::usage("the output path is empty (-o \"\"); name a file to write"));
   if (auto st = pipeline::check_outputs(output_paths, inputs); !st) return report(st.error());
   const auto t0 = std::chrono::steady_clock::now();
   auto take = read_take_gltf(a.input);
