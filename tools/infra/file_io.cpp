@@ -234,7 +234,7 @@ Status OutputSet::add(const std::string& path, std::string_view bytes) {
 
 Status OutputSet::commit() {
   namespace fs = std::filesystem;
-  // Folders first: a folder's many renames are the likelier to fail, and then no file is replaced.
+  // Folders first: their many renames are the likelier to fail, and then no other output is replaced.
   while (!folders_.empty()) {
     const auto [dir, staging] = folders_.back();
     struct stat st {};
