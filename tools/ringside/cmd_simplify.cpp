@@ -68,6 +68,7 @@ Result<std::uintmax_t> write_simplified(const SimplifyArgs& a, const Take& out, 
     if (auto st = write_take_glb(out, a.output, {.meshopt = a.meshopt}); !st) return st.error();
     return std::filesystem::file_size(a.output);
   }
+  if (auto st = check_finite(out, a.output); !st) return st.error();
   const auto plain = write_take_glb(out);
   std::string bytes(reinterpret_cast<const char*>(plain.data()), plain.size());
   if (a.meshopt) {
@@ -151,9 +152,10 @@ void print_simplify_summary(const SimplifyArgs& a, size_t animations, const Simp
 }
 
 int run_simplify(const SimplifyArgs& a) {
-  if (auto st = pipeline::check_output(a.output, {a.input}); !st) return report(st.error());
-  if (!a.report.empty())
-    if (auto st = pipeline::check_output(a.report, {a.input, a.output}); !st) return report(st.error());
+  const std::vector<std::string> output_paths = {a.output, a.report}, inputs = {a.input};
+  // -o is required: "" is a usage error (check_outputs skips an empty, optional one).
+  if (a.output.empty()) return report(Error::usage("the output path is empty (-o \"\"); name a file to write"));
+  if (auto st = pipeline::check_outputs(output_paths, inputs); !st) return report(st.error());
   const auto t0 = std::chrono::steady_clock::now();
   auto take = read_take_gltf(a.input);
   if (!take) return report(take.error());
@@ -212,12 +214,16 @@ void add_simplify(CLI::App& app, int& exit) {
   cmd->add_flag("--meshopt", args->meshopt,
                 "also compress with EXT_meshopt_compression (three.js, gltfpack read it; not core glTF); with --quantize, "
                 "rotations take the fewest lattice bits the budget allows");
-  cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
+  auto* report_option = cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   cmd->footer("Error metric: docs/error_metrics.md. Exit codes: 0 ok, 1 bad input data, 2 bad usage, 3 I/O failure.\n"
               "Example: ringside simplify build/assets/take.glb -o build/take_small.glb --tolerance-mm 0.25 --quantize");
-  cmd->callback([args, &exit] { exit = run_simplify(*args); });
+  cmd->callback([args, &exit, report_option] {
+    // --report "" would be taken for no --report: a usage error, like -o "".
+    exit = report_option->count() > 0 && args->report.empty() ? report(Error::usage("--report \"\" names no file; name a JSON file to write"))
+                                                               : run_simplify(*args);
+  });
 }
 
 }  // namespace ringside::cli
