@@ -504,6 +504,12 @@ if(TARGET ringside_viewer)
            --frames 2 --size 160x90 --out ${OUT}/frames_nodisplay)
   set_tests_properties(cli.bout_without_a_display PROPERTIES LABELS "cli;viewer" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "no display \\(\\$DISPLAY is not set\\): rendering 2 frames headless into .*frames_nodisplay instead")
+  # The window writes only --screenshot: headless outputs asked of it are a usage error before any
+  # window opens (DISPLAY names a display that need not exist), not silently dropped.
+  add_test(NAME cli.bout_window_refuses_headless_outputs COMMAND ${CMAKE_COMMAND} -E env DISPLAY=:4242
+           $<TARGET_FILE:ringside> bout --assets ${MINI}/mini_bout.glb --export ${OUT}/window_export.glb)
+  set_tests_properties(cli.bout_window_refuses_headless_outputs PROPERTIES LABELS "cli;viewer" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "^ringside bout: error: --export, --video, --exr and --out are outputs of headless frames: add --headless")
   # The window with its HUD, under Xvfb (Mesa's GLX), closed after 30 frames.
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)

@@ -219,6 +219,10 @@ int run_bout(const BoutArgs& a) {
     headless = true;
   }
   if (headless && out.empty() && !a.out_given) return report(Error::usage("--headless needs --out DIR for the frames"));
+  // The window writes only --screenshot: the headless outputs would be silently dropped there.
+  if (!headless && (a.export_given || a.video_given || a.exr || a.out_given))
+    return report(Error::usage("--export, --video, --exr and --out are outputs of headless frames: add --headless (the window writes only --screenshot)"));
+  if (headless && a.screenshot_given) return report(Error::usage("--screenshot is the window's: headless frames go to --out"));
   // Every output against every input and each other, before any work (docs/reliability.md).
   const std::vector<std::string> inputs = {a.assets, a.red, a.blue, a.tree, a.tuning};
   const std::vector<std::string> outputs = {a.export_path, a.video, a.screenshot};
