@@ -227,6 +227,7 @@ Status OutputSet::add(const std::string& path, std::string_view bytes) {
 }
 
 Status OutputSet::commit() {
+  if (auto st = close_streams(); !st) return st;
   for (size_t i = 0; i < staged_.size(); ++i)
     if (std::rename(staged_[i].second.c_str(), staged_[i].first.c_str()) != 0) {
       const int err = errno;
@@ -240,8 +241,59 @@ Status OutputSet::commit() {
 }
 
 void OutputSet::discard() {
+  for (const auto& [index, fd] : streams_) ::close(fd);
+  streams_.clear();
   for (const auto& [target, tmp] : staged_) std::remove(tmp.c_str());
   staged_.clear();
+}
+
+// ---- OutputSet's streamed outputs ----
+Result<size_t> OutputSet::open(const std::string& path) {
+  auto tmp = stage_temporary(path, {});
+  if (!tmp) {
+    discard();
+    return tmp.error();
+  }
+  const int fd = ::open(tmp->c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  staged_.push_back({path, std::move(tmp).value()});
+  if (fd < 0) {
+    const int err = errno;
+    discard();
+    return Error::io(path, std::string("cannot write: ") + std::strerror(err));
+  }
+  streams_.push_back({staged_.size() - 1, fd});
+  return staged_.size() - 1;
+}
+
+Status OutputSet::append(size_t output, std::string_view bytes) {
+  auto it = std::find_if(streams_.begin(), streams_.end(), [&](const auto& s) { return s.first == output; });
+  if (it == streams_.end()) return Error::io(std::to_string(output), "cannot write: not an output that OutputSet::open returned");
+  const int fd = it->second;
+  while (!bytes.empty()) {
+    const ssize_t w = ::write(fd, bytes.data(), bytes.size());
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int err = w < 0 ? errno : ENOSPC;
+      const std::string target = staged_[output].first;
+      discard();
+      return Error::io(target, std::string("cannot write: ") + std::strerror(err));
+    }
+    bytes.remove_prefix(static_cast<size_t>(w));
+  }
+  return {};
+}
+
+Status OutputSet::close_streams() {
+  for (const auto& [index, fd] : streams_)
+    if (::close(fd) != 0) {
+      const int err = errno;
+      const std::string target = staged_[index].first;
+      streams_.erase(streams_.begin(), std::find_if(streams_.begin(), streams_.end(), [&](const auto& s) { return s.first == index; }) + 1);
+      discard();
+      return Error::io(target, std::string("cannot write: ") + std::strerror(err));
+    }
+  streams_.clear();
+  return {};
 }
 
 Status write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {

@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <limits>
 #include <optional>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +45,7 @@ struct SimArgs {
   bool learn = false, no_recover_punishment = false, quiet = false, motion = false, no_foot_lock = false, realism = false;
   std::vector<std::string> merge_inputs;
   std::string merge_output;
+  bool json_given = false, log_given = false, save_given = false, shard_given = false;  // an option given, even as ''
 };
 
 // Resident memory now, and the peak so far, in MiB (for the soak's stability check; stdout only,
@@ -62,33 +65,53 @@ double peak_mib() {
 }
 
 int run_merge(const SimArgs& a) {
-  auto merged = simreport::merge_shards(a.merge_inputs);
+  const std::string outputs[] = {a.merge_output};
+  if (auto st = pipeline::check_outputs(outputs, a.merge_inputs); !st) return report(st.error());
+  // Streamed into the staged output: memory holds one record per shard, whatever the bouts.
+  pipeline::OutputSet set;
+  auto out = set.open(a.merge_output);
+  if (!out) return report(out.error());
+  auto merged = simreport::merge_shards_streamed(a.merge_inputs, [&](std::string_view text) { return set.append(out.value(), text); });
   if (!merged) return report(merged.error());
-  if (auto st = pipeline::write_file_atomic(a.merge_output, simreport::report_text(merged.value())); !st) return report(st.error());
-  if (!a.quiet)
-    std::printf("merged %zu bouts from %zu files into %s\n", merged.value()["perBout"].size(), a.merge_inputs.size(), a.merge_output.c_str());
+  if (auto st = set.commit(); !st) return report(st.error());
+  if (!a.quiet) std::printf("merged %ld bouts from %zu files into %s\n", merged.value(), a.merge_inputs.size(), a.merge_output.c_str());
   return kOk;
 }
 
 // The numbers checked before anything is read: counts, the ring, --shard's K/N.
 Status check_sim_args(const SimArgs& a, int& shard_k, int& shard_n) {
+  for (const auto& [given, value, name] : {std::tuple{a.json_given, &a.json_out, "--json"}, {a.log_given, &a.log_out, "--log"},
+                                           {a.save_given, &a.save_dir, "--save-adjustments"}})
+    if (given && value->empty()) return Error::usage(std::string(name) + " names no file: give it a path, or leave it out");
   if (a.bouts < 1) return Error::usage("--bouts must be at least 1");
+  if (a.bouts > simreport::kMaxBouts)
+    return Error::usage("--bouts " + std::to_string(a.bouts) + " is more than " + std::to_string(simreport::kMaxBouts) +
+                        " per run: split the batch with --shard K/N and `ringside sim merge`");
   if (a.rounds < 1) return Error::usage("--rounds must be at least 1");
+  if (a.rounds > simreport::kMaxRounds)
+    return Error::usage("--rounds " + std::to_string(a.rounds) + " is more than " + std::to_string(simreport::kMaxRounds) +
+                        ", the most a bout is scheduled for");
+  if (static_cast<long>(a.bouts) * a.rounds > simreport::kMaxBoutRounds)
+    return Error::usage("--bouts x --rounds is " + std::to_string(static_cast<long>(a.bouts) * a.rounds) + ", more than " +
+                        std::to_string(simreport::kMaxBoutRounds) + " rounds per run (about a day of one core): split it with --shard K/N");
+  if (a.seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(a.bouts))
+    return Error::usage("--seed " + std::to_string(a.seed) + " + the bouts overflows a seed (a negative --seed wraps to one): give a smaller seed");
   if (a.realism_frames < 0 || (a.realism_frames > 0 && !a.realism)) return Error::usage("--realism-frames takes a count of frames, with --realism");
   if (!(a.ring_m >= 2 && a.ring_m <= 20)) return Error::usage("--ring-m must be between 2 and 20 metres");
   if (!a.shard.empty()) {
-    if (std::sscanf(a.shard.c_str(), "%d/%d", &shard_k, &shard_n) != 2 || shard_n < 1 || shard_k < 1 || shard_k > shard_n)
-      return Error::usage("--shard takes K/N with 1 <= K <= N, e.g. 2/8");
+    if (!simreport::parse_shard(a.shard, shard_k, shard_n))
+      return Error::usage("--shard takes K/N with 1 <= K <= N <= " + std::to_string(simreport::kMaxShards) + ", e.g. 2/8 (not '" + printable(a.shard) + "')");
     if (a.learn && shard_n > 1) return Error::usage("--shard with --learn: a learning run is sequential (each bout learns from the one before)");
+  } else if (a.shard_given) {
+    return Error::usage("--shard takes K/N with 1 <= K <= N, e.g. 2/8 (not '')");
   }
-  // Outputs that cannot be written are refused before the bouts run (inputs may not be outputs).
-  for (const auto* out : {&a.json_out, &a.log_out})
-    if (!out->empty())
-      if (auto st = pipeline::check_output(*out, {a.assets, a.red, a.blue, a.tree, a.tuning}); !st) return st;
+  // Outputs that cannot be written, two that name one file and outputs that are inputs are refused
+  // before the bouts run.
+  std::vector<std::string> outputs = {a.json_out, a.log_out};
   if (!a.save_dir.empty())
-    for (const char* c : {"red.xml", "blue.xml"})
-      if (auto st = pipeline::check_output((std::filesystem::path(a.save_dir) / c).string(), {a.red, a.blue}); !st) return st;
-  return {};
+    for (const char* c : {"red.xml", "blue.xml"}) outputs.push_back((std::filesystem::path(a.save_dir) / c).string());
+  const std::string inputs[] = {a.assets, a.red, a.blue, a.tree, a.tuning};
+  return pipeline::check_outputs(outputs, inputs);
 }
 
 // What a run reads: both profiles (and their files' own form), the tree, the tuning, the asset.
@@ -136,14 +159,20 @@ sim::BoutConfig bout_config(const SimArgs& a, const SimInputs& in) {
   return cfg;
 }
 
-// What the bouts of this run (this shard) gave.
+// What the bouts of this run (this shard) gave, accumulated as they finish: the records and the
+// log go straight to their staged outputs, so nothing here grows with the bouts.
 struct SimRun {
-  json per = json::array();
-  std::string log;
+  std::optional<simreport::SummaryBuilder> summary;
   int done = 0;
   double seconds = 0;
   std::vector<std::pair<int, double>> resident;  // (bouts done, MiB) at 10%, 50% and 100%
   std::optional<sim::RealismData> realism;       // --realism: every bout's meter, merged
+};
+
+// The staged outputs of a run, written as the bouts finish (docs/reliability.md "Memory at scale").
+struct SimOutputs {
+  pipeline::OutputSet set;
+  std::optional<size_t> json, log;
 };
 
 // Plays the bout to its end; with a meter, observing it before the first step and after each.
@@ -158,34 +187,58 @@ sim::BoutResult play(sim::Bout& bout, sim::RealismMeter* meter, int frames) {
   return bout.result();
 }
 
+// The config of the report: the settings of the run (less the bouts' results).
+json sim_config(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& in, int shard_n) {
+  json config = {{"assets", std::filesystem::path(a.assets).filename().string()}, {"red", in.profiles[0].name}, {"blue", in.profiles[1].name},
+                 {"bouts", a.bouts}, {"rounds", a.rounds}, {"seed", a.seed}, {"learn", a.learn},
+                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}, {"ringMetres", a.ring_m},
+                 {"footLocking", cfg.foot_locking}};
+  if (shard_n > 1) config["shard"] = a.shard;
+  if (a.realism) config["realism"] = true;
+  if (a.realism_frames > 0) config["realismFrames"] = a.realism_frames;
+  if (in.asset.performers.size() > 1) config["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
+  return config;
+}
+
 // Plays this shard's bouts (bout i with seed S + i); with --learn each starts from what the one
-// before learned, so `in.profiles` ends with the learned adjustments.
-Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cfg, SimInputs& in, SimRun& run) {
+// before learned, so `in.profiles` ends with the learned adjustments. Each bout's record and log
+// lines are appended to the staged outputs as it finishes, and added into the summary.
+Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cfg, SimInputs& in, SimRun& run, SimOutputs& out) {
   const bool tty = !a.quiet && isatty(STDERR_FILENO) && a.bouts > 1;
   const auto t0 = std::chrono::steady_clock::now();
-  const int mine = (a.bouts + shard_n - 1 - (shard_k - 1)) / shard_n;  // bouts this run plays
-  for (int i = 0; i < a.bouts; ++i) {
-    if (i % shard_n != shard_k - 1) continue;
+  const int mine = static_cast<int>(simreport::shard_bouts(a.bouts, shard_k, shard_n));  // bouts this run plays
+  run.summary.emplace(static_cast<size_t>(mine));
+  std::string log;
+  for (int i = shard_k - 1; i < a.bouts; i += shard_n) {
     cfg.seed = a.seed + static_cast<std::uint64_t>(i);
     auto bout = sim::Bout::create(corner_sets(in.corners), in.profiles[0], in.profiles[1], in.tree, cfg);
     if (!bout) return Error::input(a.assets, 0, 0, bout.error().where.message);
     std::optional<sim::RealismMeter> meter;
     if (a.realism) meter.emplace(sim::RealismMeter::for_bout(bout.value(), {in.corners[0]->id, in.corners[1]->id}));
     const auto r = play(bout.value(), meter ? &*meter : nullptr, a.realism_frames);
-    run.per.push_back(simreport::bout_json(i, cfg.seed, r, a.learn, a.motion));
+    json record = simreport::bout_json(i, cfg.seed, r, a.learn, a.motion);
+    // Statistics per performer where the asset has several (one performer: the records as before).
+    if (in.asset.performers.size() > 1) simreport::tag_performers(record, {in.corners[0]->id, in.corners[1]->id});
     if (meter) {
       const auto data = meter->data();
-      run.per.back()["realism"] = simreport::realism_json(sim::realism_report(data));
+      record["realism"] = simreport::realism_json(sim::realism_report(data));
       if (run.realism) run.realism->merge(data);
       else run.realism = data;
     }
-    // Statistics per performer where the asset has several (one performer: the records as before).
-    if (in.asset.performers.size() > 1) simreport::tag_performers(run.per.back(), {in.corners[0]->id, in.corners[1]->id});
+    run.summary->add(record);
+    if (out.json) {
+      // A shard's records carry the meter's sums too, so `sim merge` recomputes summary.realism.
+      if (meter && shard_n > 1) record["realismData"] = simreport::realism_data_json(meter->data());
+      if (auto st = out.set.append(*out.json, simreport::report_record(record, run.done == 0)); !st) return st;
+    }
     if (a.learn)  // the next bout starts from what this one learned
       for (int c = 0; c < 2; ++c) in.profiles[c].adjustments = r.adjustments[c];
-    if (cfg.keep_log)
+    if (out.log) {
+      log.clear();
       for (const auto& e : bout->log())
-        run.log += simreport::event_json(e, i, *in.corners[e.boxer]->animation).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+        log += simreport::event_json(e, i, *in.corners[e.boxer]->animation).dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+      if (auto st = out.set.append(*out.log, log); !st) return st;
+    }
     ++run.done;
     for (int pct : {10, 50, 100})
       if (run.done == std::max(1, (mine * pct + 99) / 100) && (run.resident.empty() || run.resident.back().first != run.done))
@@ -197,35 +250,24 @@ Status play_bouts(const SimArgs& a, int shard_k, int shard_n, sim::BoutConfig cf
   return {};
 }
 
-json sim_report(const SimArgs& a, const sim::BoutConfig& cfg, const SimInputs& in, const SimRun& run, int shard_n) {
-  json config = {{"assets", std::filesystem::path(a.assets).filename().string()}, {"red", in.profiles[0].name}, {"blue", in.profiles[1].name},
-                 {"bouts", a.bouts}, {"rounds", a.rounds}, {"seed", a.seed}, {"learn", a.learn},
-                 {"recoverPunishment", !a.no_recover_punishment}, {"dt", cfg.dt}, {"ringMetres", a.ring_m},
-                 {"footLocking", cfg.foot_locking}};
-  json out = {{"config", config}, {"summary", simreport::summarize(run.per)}, {"perBout", run.per}};
-  if (shard_n > 1) out["config"]["shard"] = a.shard;
-  if (a.realism) out["config"]["realism"] = true;
-  if (a.realism_frames > 0) out["config"]["realismFrames"] = a.realism_frames;
-  if (run.realism) out["summary"]["realism"] = simreport::realism_json(sim::realism_report(*run.realism));
-  if (in.asset.performers.size() > 1) out["config"]["performers"] = {{"red", in.corners[0]->id}, {"blue", in.corners[1]->id}};
-  return out;
+json sim_summary(const SimRun& run) {
+  json s = run.summary->result();
+  if (run.realism) s["realism"] = simreport::realism_json(sim::realism_report(*run.realism));
+  return s;
 }
 
-// Every output or none: each is staged as a temporary, and all are renamed into place at the end.
-Status write_sim_outputs(const SimArgs& a, const json& out, const SimInputs& in, const SimRun& run) {
-  pipeline::OutputSet outputs;
-  if (!a.json_out.empty())
-    if (auto st = outputs.add(a.json_out, simreport::report_text(out)); !st) return st;
-  if (!a.log_out.empty())
-    if (auto st = outputs.add(a.log_out, run.log); !st) return st;
+// Every output or none: the report's tail, the learned profiles, then all renamed into place.
+Status finish_sim_outputs(const SimArgs& a, const json& summary, const SimInputs& in, const SimRun& run, SimOutputs& out) {
+  if (out.json)
+    if (auto st = out.set.append(*out.json, simreport::report_tail(summary, run.done > 0)); !st) return st;
   if (!a.save_dir.empty())
     // Each corner's profile again, with the learned adjustments: lint checks it, --red/--blue load it.
     for (int c = 0; c < 2; ++c) {
       const auto path = (std::filesystem::path(a.save_dir) / (std::string(simreport::corner_name(c)) + ".xml")).string();
-      if (auto st = outputs.add(path, pipeline::write_profile(simreport::with_learned_adjustments(in.sources[c], in.profiles[c]))); !st)
+      if (auto st = out.set.add(path, pipeline::write_profile(simreport::with_learned_adjustments(in.sources[c], in.profiles[c]))); !st)
         return st;
     }
-  return outputs.commit();
+  return out.set.commit();
 }
 
 void print_sim_summary(const json& s, const sim::BoutConfig& cfg, const SimInputs& in, const SimRun& run) {
@@ -269,11 +311,24 @@ int run_sim(const SimArgs& a) {
   SimInputs in;
   if (auto st = load_sim_inputs(a, in); !st) return report(st.error());
   const auto cfg = bout_config(a, in);
+  // The outputs are staged before the first bout and written as the bouts finish.
+  SimOutputs out;
+  if (!a.json_out.empty()) {
+    auto j = out.set.open(a.json_out);
+    if (!j) return report(j.error());
+    out.json = j.value();
+    if (auto st = out.set.append(*out.json, simreport::report_head(sim_config(a, cfg, in, shard_n))); !st) return report(st.error());
+  }
+  if (!a.log_out.empty()) {
+    auto l = out.set.open(a.log_out);
+    if (!l) return report(l.error());
+    out.log = l.value();
+  }
   SimRun run;
-  if (auto st = play_bouts(a, shard_k, shard_n, cfg, in, run); !st) return report(st.error());
-  const json out = sim_report(a, cfg, in, run, shard_n);
-  if (auto st = write_sim_outputs(a, out, in, run); !st) return report(st.error());
-  if (!a.quiet) print_sim_summary(out["summary"], cfg, in, run);
+  if (auto st = play_bouts(a, shard_k, shard_n, cfg, in, run, out); !st) return report(st.error());
+  const json summary = sim_summary(run);
+  if (auto st = finish_sim_outputs(a, summary, in, run, out); !st) return report(st.error());
+  if (!a.quiet) print_sim_summary(summary, cfg, in, run);
   if (!a.quiet && run.realism)
     std::fputs(simreport::realism_table(sim::realism_report(*run.realism), "realism: " + std::to_string(run.done) + " bout" +
                                                                                (run.done == 1 ? "" : "s")).c_str(), stdout);
@@ -293,18 +348,18 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--tree", args->tree, "intention tree XML (linted first; default: the shipped annotations/intention_tree.xml)");
   cmd->add_option("--tuning", args->tuning, "the behaviour's and the bout rules' numbers, XML (linted first; default: the shipped annotations/tuning.xml)");
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
-  cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest)")->capture_default_str();
+  cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest), at most 15")->capture_default_str();
   cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();
   cmd->add_option("--ring-m", args->ring_m, "side of the square ring inside the ropes, metres")->capture_default_str();
   cmd->add_flag("--learn", args->learn, "learn adjustments; each bout starts from the previous bout's (sequential)");
   cmd->add_flag("--no-recover-punishment", args->no_recover_punishment, "do not punish recovering while not tired (paper 3)");
-  cmd->add_option("--save-adjustments", args->save_dir, "folder for red.xml and blue.xml: the profiles with the learned adjustments");
-  cmd->add_option("--json", args->json_out, "write per-bout and overall results as JSON");
-  cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
+  auto* save_opt = cmd->add_option("--save-adjustments", args->save_dir, "folder for red.xml and blue.xml: the profiles with the learned adjustments");
+  auto* json_opt = cmd->add_option("--json", args->json_out, "write per-bout and overall results as JSON");
+  auto* log_opt = cmd->add_option("--log", args->log_out, "write every event (time, boxer, intention, action, punch outcome) as JSON lines");
   cmd->add_flag("--motion", args->motion, "measure foot sliding, jitter and transition pops (docs/clean.md)");
   cmd->add_flag("--no-foot-lock", args->no_foot_lock, "turn the runtime foot locking off");
   cmd->add_flag("--realism", args->realism, "measure how the bout reads as boxing: spacing, interpenetration, landed gloves, ropes, feet, pops, facing, CompuBox (docs/realism.md)");
-  cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
+  auto* shard_opt = cmd->add_option("--shard", args->shard, "run the K-th of N deterministic slices of the batch (bouts i with i mod N = K-1)");
   cmd->add_option("--realism-frames", args->realism_frames, "with --realism: end each bout after this many frames (30 per second), "
                   "the span `ringside bout --frames N --export` records, to compare with its replay");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
@@ -317,9 +372,14 @@ void add_sim(CLI::App& app, int& exit) {
   merge->add_option("inputs", args->merge_inputs, "shard JSON files")->required();
   merge->add_option("-o,--output", args->merge_output, "merged JSON to write")->required();
   merge->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
-  merge->callback([args, &exit] { exit = run_merge(*args); });
-  cmd->callback([args, merge, &exit] {
+  merge->callback([args, &exit] {
+    if (args->merge_output.empty()) exit = report(Error::usage("-o names no file: give the merged JSON's path"));
+    else exit = run_merge(*args);
+  });
+  cmd->callback([args, merge, json_opt, log_opt, save_opt, shard_opt, &exit] {
     if (merge->parsed()) return;
+    args->json_given = json_opt->count() > 0, args->log_given = log_opt->count() > 0;
+    args->save_given = save_opt->count() > 0, args->shard_given = shard_opt->count() > 0;
     exit = run_sim(*args);
   });
 }

@@ -184,3 +184,98 @@ Result<ReplayRealism> parse_realism_extras(const json& j) {
 }
 
 }  // namespace ringside::simreport
+
+// ---- the meter's sums of one bout, carried by --realism shards for `sim merge` ----
+namespace ringside::simreport {
+
+namespace {
+constexpr size_t kMaxHipsBins = 100000, kMaxLanded = 1000000, kMaxRoundBoxes = 4 * 64;
+constexpr const char* kLongs[] = {"frames", "legsFrames", "legsEpisodes", "gloveDeepEpisodes", "ropeFrames", "planted", "sliding",
+                                  "poseFrames", "pops", "closeFrames", "facing", "throws", "throwsOff"};
+std::array<long*, 13> longs_of(sim::RealismData& d) {
+  return {&d.frames, &d.legs_frames, &d.legs_episodes, &d.glove_deep_episodes, &d.rope_frames, &d.planted, &d.sliding,
+          &d.pose_frames, &d.pops, &d.close_frames, &d.facing, &d.throws, &d.throws_off};
+}
+bool whole(const json& j, long max) { return j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= max; }
+bool finite(const json& j) { return j.is_number() && std::isfinite(j.get<double>()); }
+bool four_counts(const json& j) {
+  if (!j.is_array() || j.size() != 4) return false;
+  for (const auto& v : j)
+    if (!whole(v, 1000000000)) return false;
+  return true;
+}
+}  // namespace
+
+json realism_data_json(const sim::RealismData& d) {
+  json j = json::object();
+  auto longs = longs_of(const_cast<sim::RealismData&>(d));
+  for (size_t i = 0; i < longs.size(); ++i) j[kLongs[i]] = *longs[i];
+  j["frameDt"] = d.frame_dt;
+  j["hipsBins"] = d.hips_mm.size();
+  json hips = json::array();  // [bin, count] of the bins that count
+  for (size_t i = 0; i < d.hips_mm.size(); ++i)
+    if (d.hips_mm[i]) hips.push_back({i, d.hips_mm[i]});
+  j["hips"] = hips;
+  j["landedM"] = d.landed_m;
+  j["ropeWorstM"] = d.rope_worst_m;
+  json rounds = json::array();
+  for (const auto& r : d.rounds)
+    rounds.push_back({{"round", r.round}, {"boxer", r.boxer}, {"seconds", r.seconds}, {"thrown", r.thrown}, {"landedHead", r.landed_head},
+                      {"landedBody", r.landed_body}, {"knockdowns", r.knockdowns}, {"windows", r.windows}, {"idleWindows", r.idle_windows}});
+  j["rounds"] = rounds;
+  j["recoverS"] = d.recover_s;
+  j["intentionS"] = d.intention_s;
+  j["bouts"] = d.bouts;
+  return j;
+}
+
+std::string parse_realism_data(const json& j, sim::RealismData& d, const std::string& name) {
+  if (!j.is_object()) return name + " is not an object";
+  auto longs = longs_of(d);
+  for (size_t i = 0; i < longs.size(); ++i) {
+    if (!j.contains(kLongs[i]) || !whole(j[kLongs[i]], 1000000000000L)) return name + "." + kLongs[i] + " is not a count";
+    *longs[i] = j[kLongs[i]].get<long>();
+  }
+  if (!j.contains("frameDt") || !finite(j["frameDt"]) || !(j["frameDt"].get<double>() > 0)) return name + ".frameDt is not a positive number";
+  d.frame_dt = j["frameDt"].get<double>();
+  if (!j.contains("hipsBins") || !whole(j["hipsBins"], kMaxHipsBins)) return name + ".hipsBins is not a count up to " + std::to_string(kMaxHipsBins);
+  d.hips_mm.assign(j["hipsBins"].get<size_t>(), 0);
+  if (!j.contains("hips") || !j["hips"].is_array()) return name + ".hips is not a list of [bin, count]";
+  for (const auto& h : j["hips"]) {
+    if (!h.is_array() || h.size() != 2 || !whole(h[0], static_cast<long>(d.hips_mm.size()) - 1) || !whole(h[1], 4000000000L))
+      return name + ".hips holds " + h.dump().substr(0, 40) + ", not [bin, count] with a bin below hipsBins";
+    d.hips_mm[h[0].get<size_t>()] = h[1].get<std::uint32_t>();
+  }
+  if (!j.contains("landedM") || !j["landedM"].is_array() || j["landedM"].size() > kMaxLanded) return name + ".landedM is not a list of distances";
+  d.landed_m.clear();
+  for (const auto& v : j["landedM"]) {
+    if (!finite(v) || std::fabs(v.get<double>()) > 100) return name + ".landedM holds " + v.dump().substr(0, 40) + ", not a distance in metres";
+    d.landed_m.push_back(v.get<float>());
+  }
+  if (!j.contains("ropeWorstM") || !finite(j["ropeWorstM"])) return name + ".ropeWorstM is not a number";
+  d.rope_worst_m = j["ropeWorstM"].get<double>();
+  if (!j.contains("rounds") || !j["rounds"].is_array() || j["rounds"].size() > kMaxRoundBoxes) return name + ".rounds is not a list of rounds";
+  d.rounds.clear();
+  for (const auto& r : j["rounds"]) {
+    if (!r.is_object() || !r.contains("round") || !whole(r["round"], 64) || !r.contains("boxer") || !whole(r["boxer"], 1) || !r.contains("seconds") ||
+        !finite(r["seconds"]) || !r.contains("thrown") || !four_counts(r["thrown"]) || !r.contains("landedHead") || !four_counts(r["landedHead"]) ||
+        !r.contains("landedBody") || !four_counts(r["landedBody"]))
+      return name + ".rounds holds a round that is not {round, boxer, seconds, thrown, landedHead, landedBody, ...}";
+    for (const char* k : {"knockdowns", "windows", "idleWindows"})
+      if (!r.contains(k) || !whole(r[k], 1000000000)) return name + ".rounds holds a round whose " + k + " is not a count";
+    sim::RoundBox b;
+    b.round = r["round"].get<int>(), b.boxer = r["boxer"].get<int>(), b.seconds = r["seconds"].get<double>();
+    for (int p = 0; p < 4; ++p)
+      b.thrown[p] = r["thrown"][p].get<int>(), b.landed_head[p] = r["landedHead"][p].get<int>(), b.landed_body[p] = r["landedBody"][p].get<int>();
+    b.knockdowns = r["knockdowns"].get<int>(), b.windows = r["windows"].get<int>(), b.idle_windows = r["idleWindows"].get<int>();
+    d.rounds.push_back(b);
+  }
+  for (const char* k : {"recoverS", "intentionS"})
+    if (!j.contains(k) || !j[k].is_array() || j[k].size() != 2 || !finite(j[k][0]) || !finite(j[k][1])) return name + "." + k + " is not two numbers";
+  for (int c = 0; c < 2; ++c) d.recover_s[c] = j["recoverS"][c].get<double>(), d.intention_s[c] = j["intentionS"][c].get<double>();
+  if (!j.contains("bouts") || !whole(j["bouts"], 1)) return name + ".bouts is not 1 (one bout's sums)";
+  d.bouts = j["bouts"].get<int>();
+  return "";
+}
+
+}  // namespace ringside::simreport

@@ -72,8 +72,16 @@ class OutputSet {
   Status commit();
   void discard();
 
+  // Streamed outputs (memory independent of their size): open() stages an empty temporary now and
+  // returns its number, append() adds bytes to it as the command goes; commit() closes and renames
+  // it with the rest. A failed append removes every temporary, as a failed add does.
+  Result<size_t> open(const std::string& path);
+  Status append(size_t output, std::string_view bytes);
+
  private:
   std::vector<std::pair<std::string, std::string>> staged_;  // target, temporary
+  std::vector<std::pair<size_t, int>> streams_;               // open(): index into staged_, descriptor
+  Status close_streams();
 };
 
 // Lower-case hexadecimal SHA-256 of the bytes.

@@ -16,6 +16,11 @@ namespace ringside::simreport {
 // Every measure with value, unit, target and pass (null value: nothing to measure), the
 // distributions and the CompuBox rows per round and boxer.
 nlohmann::json realism_json(const sim::RealismReport& report);
+// The meter's sums of one bout (sim::RealismData) as JSON, which a --realism shard's records carry
+// so that `sim merge` adds them in bout order into exactly the unsharded run's summary.realism; and
+// back, each field checked ("" when good, else what is wrong, after `name`).
+nlohmann::json realism_data_json(const sim::RealismData& data);
+std::string parse_realism_data(const nlohmann::json& j, sim::RealismData& data, const std::string& name);
 // The same as a text table (`title` heads it).
 std::string realism_table(const sim::RealismReport& report, const std::string& title);
 
