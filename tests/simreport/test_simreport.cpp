@@ -81,8 +81,40 @@ TEST(SimReport, SummaryAddsTheBoutsAndGivesRedsWinRate) {
   EXPECT_FALSE(s.contains("motion"));
 }
 
+// A config as `ringside sim` writes it.
+json sim_config(int bouts) {
+  return {{"assets", "mini_bout.glb"}, {"red", "Boxer"}, {"blue", "Puncher"}, {"bouts", bouts}, {"rounds", 1}, {"seed", 1},
+          {"learn", false}, {"recoverPunishment", true}, {"dt", 0.01}, {"ringMetres", 6.1}, {"footLocking", true}};
+}
+
+TEST(SimReport, StreamedReportIsTheReportText) {
+  const json config = sim_config(2);
+  const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, true), b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, true);
+  const json all = {b0, b1};
+  const json summary = simreport::summarize(all);
+  EXPECT_EQ(simreport::report_head(config) + simreport::report_record(b0, true) + simreport::report_record(b1, false) +
+                simreport::report_tail(summary, true),
+            simreport::report_text(json{{"config", config}, {"summary", summary}, {"perBout", all}}));
+  EXPECT_EQ(simreport::report_head(config) + simreport::report_tail(simreport::summarize(json::array()), false),
+            simreport::report_text(json{{"config", config}, {"summary", simreport::summarize(json::array())}, {"perBout", json::array()}}));
+}
+
+TEST(SimReport, SummaryBuilderAddsInBoutOrderAsSummarizeDoes) {
+  const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, true), b1 = simreport::bout_json(1, 2, result(-1, 3, 1), false, true);
+  simreport::SummaryBuilder s(2);
+  s.add(b0);
+  s.add(b1);
+  const json r = s.result();
+  EXPECT_EQ(r, simreport::summarize(json{b0, b1}));
+  EXPECT_EQ(r["bouts"], 2);
+  EXPECT_EQ(r["wins"]["red"], 1);
+  EXPECT_EQ(r["wins"]["draw"], 1);
+  EXPECT_EQ(r["red"]["totals"]["thrown"], 8);
+  EXPECT_TRUE(r.contains("motion"));
+}
+
 TEST(SimReport, MergedShardsEqualOneRun) {
-  const json config = {{"bouts", 3}, {"seed", 1}};
+  const json config = sim_config(3);
   const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, false),
              b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, false),
              b2 = simreport::bout_json(2, 3, result(0, 4, 0), false, false);
@@ -90,35 +122,65 @@ TEST(SimReport, MergedShardsEqualOneRun) {
   c1["shard"] = "1/2", c2["shard"] = "2/2";
   const auto dir = out_dir();
   const auto a = write(dir / "a.json", shard(c1, json::array({b0, b2}))), b = write(dir / "b.json", shard(c2, json::array({b1})));
-  auto merged = simreport::merge_shards({a, b});
+  auto merged = simreport::merge_shards({b, a});  // in any order
   ASSERT_TRUE(merged) << merged.error().where.message;
   const json all = {b0, b1, b2};
   EXPECT_EQ(merged.value(), (json{{"config", config}, {"summary", simreport::summarize(all)}, {"perBout", all}}));
 }
 
 TEST(SimReport, MergeRefusesMissingRepeatedAndMismatchedShards) {
-  const json config = {{"bouts", 2}, {"seed", 1}};
+  json config = sim_config(2);
+  config["shard"] = "1/2";
   const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, false), b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, false);
   const auto dir = out_dir();
   const auto first = write(dir / "first.json", shard(config, json::array({b0})));
   const auto again = write(dir / "again.json", shard(config, json::array({b0})));
   json other_config = config;
-  other_config["seed"] = 2;
+  other_config["seed"] = 2, other_config["shard"] = "2/2";
   const auto other = write(dir / "other.json", shard(other_config, json::array({b1})));
   const auto not_sim = write(dir / "not_sim.json", json{{"hello", 1}});
 
   auto missing = simreport::merge_shards({first});
   ASSERT_FALSE(missing);
-  EXPECT_NE(missing.error().where.message.find("hold 1 of the 2 bouts"), std::string::npos);
+  EXPECT_NE(missing.error().where.message.find("shard 2/2 is missing"), std::string::npos) << missing.error().format();
   auto twice = simreport::merge_shards({first, again});
   ASSERT_FALSE(twice);
-  EXPECT_NE(twice.error().where.message.find("holds bout 0 a second time"), std::string::npos);
+  EXPECT_NE(twice.error().where.message.find("is shard 1/2 again"), std::string::npos) << twice.error().format();
   auto mismatched = simreport::merge_shards({first, other});
   ASSERT_FALSE(mismatched);
-  EXPECT_NE(mismatched.error().where.message.find("other settings"), std::string::npos);
+  EXPECT_NE(mismatched.error().where.message.find("other settings than " + first + ": config.seed is 2 here, 1 there"), std::string::npos)
+      << mismatched.error().format();
   auto foreign = simreport::merge_shards({not_sim});
   ASSERT_FALSE(foreign);
   EXPECT_EQ(foreign.error().kind, ErrorKind::BadInput);
+}
+
+TEST(SimReport, MergeChecksEveryFieldItReadsAndNamesTheFile) {
+  json c1 = sim_config(2), c2 = sim_config(2);
+  c1["shard"] = "1/2", c2["shard"] = "2/2";
+  const json b0 = simreport::bout_json(0, 1, result(0, 5, 2), false, false), b1 = simreport::bout_json(1, 2, result(1, 3, 1), false, false);
+  const auto dir = out_dir();
+  const auto first = write(dir / "f1.json", shard(c1, json::array({b0})));
+  auto merge_with = [&](const json& second) {
+    const auto path = write(dir / "f2.json", shard(c2, json::array({second})));
+    auto merged = simreport::merge_shards({first, path});
+    EXPECT_FALSE(merged);
+    return merged ? std::string() : merged.error().format();
+  };
+  json no_red = b1;
+  no_red.erase("red");
+  EXPECT_NE(merge_with(no_red).find("f2.json: error: bout 1.red is missing"), std::string::npos) << merge_with(no_red);
+  json huge = b1;
+  huge["red"]["punches"]["jab"]["thrown"] = 3000000000LL;
+  EXPECT_NE(merge_with(huge).find("bout 1.red.punches.jab.thrown is 3000000000, outside 0 .. 1000000000"), std::string::npos);
+  json motion = simreport::bout_json(1, 2, result(1, 3, 1), false, true);
+  EXPECT_NE(merge_with(motion).find("--motion"), std::string::npos) << merge_with(motion);
+  // A syntax error is placed at its line and column.
+  std::ofstream(dir / "f3.json") << "{\n  \"config\": {\"bouts\": 2,\n  \"x\" 1}\n}\n";
+  auto syntax = simreport::merge_shards({(dir / "f3.json").string()});
+  ASSERT_FALSE(syntax);
+  EXPECT_EQ(syntax.error().where.line, 3);
+  EXPECT_EQ(syntax.error().where.column, 7);
 }
 
 TEST(SimReport, ShippedProfileConvertsToTheRuntimeStruct) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <sys/stat.h>
@@ -417,7 +418,11 @@ std::string number_field(const json& obj, const char* key, const std::string& na
   if (!v) return name + "." + key + " is missing";
   if (!v->is_number()) return name + "." + key + " is " + kind_of(*v) + ", not a number";
   const double d = v->get<double>();
-  if (!(d >= lo && d <= hi)) return name + "." + key + " is " + v->dump() + ", outside " + json(lo).dump() + " .. " + json(hi).dump();
+  if (!(d >= lo && d <= hi)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%g .. %g", lo, hi);
+    return name + "." + key + " is " + v->dump() + ", outside " + range;
+  }
   return "";
 }
 std::string one_of(const json& obj, const char* key, const std::string& name, std::initializer_list<const char*> names) {
