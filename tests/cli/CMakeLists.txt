@@ -422,6 +422,22 @@ ringside_cli_test(sim_realism ARGS ${SIM}|--realism|--json|${OUT}/sim_realism.js
                   FILE ${OUT}/sim_realism.json FIXTURE sim_realism)
 add_test(NAME cli.sim_realism_has_every_measure COMMAND ${CMAKE_COMMAND} -DSIM=${OUT}/sim_realism.json -P ${CMAKE_CURRENT_SOURCE_DIR}/realism_check.cmake)
 set_tests_properties(cli.sim_realism_has_every_measure PROPERTIES FIXTURES_REQUIRED sim_realism LABELS cli TIMEOUT 60)
+# --realism shards carry the meter's sums per bout, so the merge recomputes summary.realism: merged ==
+# unsharded byte for byte with --realism too.
+ringside_cli_test(sim_realism_shard_1 ARGS ${SIM}|--realism|--shard|1/2|-q|--json|${OUT}/sim_rs1.json FILE ${OUT}/sim_rs1.json FIXTURE sim_rs1)
+ringside_cli_test(sim_realism_shard_2 ARGS ${SIM}|--realism|--shard|2/2|-q|--json|${OUT}/sim_rs2.json FILE ${OUT}/sim_rs2.json FIXTURE sim_rs2)
+ringside_cli_test(sim_realism_merge ARGS sim|merge|${OUT}/sim_rs2.json|${OUT}/sim_rs1.json|-o|${OUT}/sim_rmerged.json
+                  STDOUT "merged 4 bouts from 2 files" FILE ${OUT}/sim_rmerged.json FIXTURE sim_rmerged)
+set_tests_properties(cli.sim_realism_merge PROPERTIES FIXTURES_REQUIRED "sim_rs1;sim_rs2")
+add_test(NAME cli.sim_realism_shards_merge_to_the_unsharded_run COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sim_realism.json ${OUT}/sim_rmerged.json)
+set_tests_properties(cli.sim_realism_shards_merge_to_the_unsharded_run PROPERTIES FIXTURES_REQUIRED "sim_realism;sim_rmerged" LABELS cli TIMEOUT 60)
+# Limits (docs/reliability.md "Memory at scale"): rounds, bouts x rounds, a strict --shard (empty outputs: hostile.wrap).
+set(SIM_BASE sim|--assets|${MINI}/mini_bout.glb|--red|${PROF}/boxer.xml|--blue|${PROF}/puncher.xml)
+ringside_cli_test(sim_rounds_beyond_limit ARGS ${SIM_BASE}|--rounds|16|--json|${OUT}/sim_r16.json EXIT 2
+                  STDERR "ringside sim: error: --rounds 16 is more than 15" NO_FILE ${OUT}/sim_r16.json)
+ringside_cli_test(sim_bout_rounds_beyond_limit ARGS ${SIM_BASE}|--rounds|12|--bouts|300000|--json|${OUT}/sim_br.json EXIT 2
+                  STDERR "--bouts x --rounds is 3600000, more than 3000000" NO_FILE ${OUT}/sim_br.json)
+ringside_cli_test(sim_shard_trailing_text ARGS ${SIM}|--shard|1/2x|--json|${OUT}/sim_s2x.json EXIT 2 STDERR "--shard takes K/N" NO_FILE ${OUT}/sim_s2x.json)
 ringside_cli_test(sim_realism_frames_alone ARGS ${SIM}|--realism-frames|60 EXIT 2 STDERR "--realism-frames takes a count of frames, with --realism")
 
 # bout: the viewer headless (EGL on Mesa); the same command gives the same frames.
