@@ -1,5 +1,6 @@
 add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(ringside_fuzz_targets PUBLIC ringside::mocap ringside::mesh ringside::annotations ringside::assets CLI11::CLI11)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::mocap ringside::mesh ringside::annotations ringside::assets CLI11::CLI11
+  ringside::simreport)
 target_include_directories(ringside_fuzz_targets PRIVATE ${CMAKE_SOURCE_DIR}/tools/ringside)
 
 # Always: seeded mutations of the test data through every target, as a CTest case.
@@ -23,6 +24,9 @@ add_test(NAME fuzz.smoke_mesh COMMAND ringside_fuzz_smoke mesh 2000 ${CMAKE_CURR
          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_ply ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_off
          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/tetra_stl)
 add_test(NAME fuzz.smoke_numbers COMMAND ringside_fuzz_smoke numbers 20000 ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/values)
+# sim merge: two shards of `sim --bouts 2 --shard K/2 --json`, alone and joined by a NUL (both merged).
+file(GLOB _merge_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/merge/*)
+add_test(NAME fuzz.smoke_merge COMMAND ringside_fuzz_smoke merge 3000 ${_merge_seeds})
 
 # The bout loader: thousands of mutations of the project's mini bout asset (Draco, 3 LODs), and some
 # of the plain default bout.
@@ -36,7 +40,7 @@ ringside_finish_tests()
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
-  foreach(target bvh asf gltf xml bout mesh numbers)
+  foreach(target bvh asf gltf xml bout mesh numbers merge)
     add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
     target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
     # libFuzzer's main; the sanitizers come from RINGSIDE_SANITIZE, for the libraries as well.
@@ -56,6 +60,8 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
   file(GLOB _seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
   file(GLOB _seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/*)
+  file(GLOB _seeds_merge ${CMAKE_CURRENT_SOURCE_DIR}/seeds/merge/*)
+  set(_runs_merge 30000)
   set(_runs_bvh 100000)
   set(_runs_asf 60000)
   set(_runs_gltf 1500)
@@ -65,7 +71,7 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_runs_numbers 30000)
   set(_dict_gltf gltf)
   set(_dict_bout gltf)
-  foreach(target bvh asf gltf xml bout mesh numbers)
+  foreach(target bvh asf gltf xml bout mesh numbers merge)
     set(dict ${target})
     if(DEFINED _dict_${target})
       set(dict ${_dict_${target}})

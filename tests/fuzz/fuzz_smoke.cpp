@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: fuzz_smoke bvh|asf|gltf|xml|bout|mesh|numbers ITERATIONS SEED_FILE...\n");
+    std::fprintf(stderr, "usage: fuzz_smoke bvh|asf|gltf|xml|bout|mesh|numbers|merge ITERATIONS SEED_FILE...\n");
     return 2;
   }
   const std::string target = argv[1];
@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
                : target == "bout" ? &ringside::fuzz::bout
                : target == "mesh" ? &ringside::fuzz::mesh
                : target == "numbers" ? &ringside::fuzz::numbers
+               : target == "merge" ? &ringside::fuzz::merge
                : target == "xml"  ? &ringside::fuzz::xml
                                   : nullptr;
   if (!run) {

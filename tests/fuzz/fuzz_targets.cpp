@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "cli_numbers.hpp"
 #include "ringside/mesh/mesh.hpp"
@@ -18,6 +19,7 @@
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/mocap/take_gltf.hpp"
+#include "ringside/simreport/report.hpp"
 
 namespace ringside::fuzz {
 
@@ -124,6 +126,28 @@ void numbers(const std::uint8_t* data, std::size_t size) {
     } catch (const CLI::ParseError&) {
     }
   }
+}
+
+// ---- sim merge ----
+void merge(const std::uint8_t* data, std::size_t size) {
+  const std::string_view all(reinterpret_cast<const char*>(data), size);
+  const size_t nul = all.find('\0');
+  std::vector<std::string> paths;
+  const std::string base = "/dev/shm/ringside_fuzz_merge." + std::to_string(::getpid());
+  for (std::string_view part : {all.substr(0, nul), nul == std::string_view::npos ? std::string_view() : all.substr(nul + 1)}) {
+    if (!paths.empty() && nul == std::string_view::npos) break;
+    paths.push_back(base + "." + std::to_string(paths.size() + 1) + ".json");
+    if (FILE* f = std::fopen(paths.back().c_str(), "wb")) {
+      if (!part.empty()) std::fwrite(part.data(), 1, part.size(), f);
+      std::fclose(f);
+    }
+  }
+  size_t written = 0;
+  (void)simreport::merge_shards_streamed(paths, [&](std::string_view text) -> Status {
+    written += text.size();
+    return {};
+  });
+  for (const auto& p : paths) std::remove(p.c_str());
 }
 
 }  // namespace ringside::fuzz

@@ -15,4 +15,7 @@ void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + 
 void bout(const std::uint8_t* data, std::size_t size);  // assets::load_bout_memory, then an actor steps
 void mesh(const std::uint8_t* data, std::size_t size);  // read_mesh_file (OpenMesh: OBJ, PLY, OFF, STL)
 void numbers(const std::uint8_t* data, std::size_t size);  // number options and values: CLI11 + our checks
+// `sim merge` (simreport::merge_shards_streamed, as the CLI runs it) of two shards: the bytes before
+// the first NUL and those after (no NUL: the one shard alone), as files under /dev/shm
+void merge(const std::uint8_t* data, std::size_t size);
 }  // namespace ringside::fuzz

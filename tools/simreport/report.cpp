@@ -324,6 +324,10 @@ class JsonScanner {
       std::string what = e.what();
       if (auto at = what.find(": ", what.find("column")); at != std::string::npos) what = what.substr(at + 2);
       return Error::input(path_, l, c, "is not valid JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {  // a number beyond a double, say
+      std::string what = e.what();
+      if (auto at = what.find("] "); at != std::string::npos) what = what.substr(at + 2);
+      return Error::input(path_, line, column, "is not valid JSON: " + printable(what.substr(0, 200)));
     }
   }
   // Skips the next value (the shard's own summary: not read).
