@@ -127,6 +127,11 @@ void sim_cases(std::vector<Case>& v) {
   add({"unbounded", "sim_a_billion_bouts", [](const fs::path&) {
     return sim({"--assets", mini_bout_glb(), "--bouts", "1000000000", "--rounds", "1", "--json", "out.json"});
   }, 2, "", "--bouts 1000000000 is more than 1000000", "out.json", false, 10});
+  // Memory flat at any scale: 300 logged bouts (70 MB of log, which the old sim kept in memory) in
+  // an address space that holds the process and one bout.
+  add({"unbounded", "sim_log_streams_in_flat_memory", [](const fs::path&) {
+    return sim({"--assets", mini_bout_glb(), "--bouts", "300", "--rounds", "1", "-q", "--json", "out.json", "--log", "out.jsonl"});
+  }, 0, "", "", "out.jsonl", false, 120, 192});
   add({"unbounded", "sim_bouts_times_rounds", [](const fs::path&) {
     return sim({"--assets", mini_bout_glb(), "--bouts", "300000", "--rounds", "15", "--json", "out.json"});
   }, 2, "", "--bouts x --rounds is 4500000", "out.json", false, 10});
