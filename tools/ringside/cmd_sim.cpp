@@ -347,7 +347,7 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--blue-performer", args->performers[1], "the performer blue plays (default: the profile's <performer>, else the asset's first)");
   cmd->add_option("--tree", args->tree, "intention tree XML (linted first; default: the shipped annotations/intention_tree.xml)");
   cmd->add_option("--tuning", args->tuning, "the behaviour's and the bout rules' numbers, XML (linted first; default: the shipped annotations/tuning.xml)");
-  cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i)")->capture_default_str();
+  cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i), at most 1,000,000 and 3,000,000 rounds in all")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest), at most 15")->capture_default_str();
   cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();
   cmd->add_option("--ring-m", args->ring_m, "side of the square ring inside the ropes, metres")->capture_default_str();
