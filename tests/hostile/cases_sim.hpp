@@ -148,6 +148,8 @@ void sim_cases(std::vector<Case>& v) {
   wrap("sim_bouts_beyond_int", {"--assets", mini_bout_glb(), "--rounds", "1", "--bouts", "4294967297", "--json", "out.json"}, "--bouts");
   wrap("sim_rounds_beyond_int", {"--assets", mini_bout_glb(), "--rounds", "4294967297", "--json", "out.json"}, "--rounds");
   wrap("sim_seed_negative", {"--assets", mini_bout_glb(), "--rounds", "1", "--bouts", "2", "--seed", "-1", "--json", "out.json"}, "--seed");
+  wrap("sim_seed_negative_beyond_the_bouts", {"--assets", mini_bout_glb(), "--rounds", "1", "--bouts", "2", "--seed", "-100", "--json", "out.json"},
+       "--seed");
   add({"wrap", "merge_output_empty", [](const fs::path& d) {
     spit(d / "s1.json", shard_text(shard_seed(1)));
     spit(d / "s2.json", shard_text(shard_seed(2)));

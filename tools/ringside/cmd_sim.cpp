@@ -349,7 +349,11 @@ void add_sim(CLI::App& app, int& exit) {
   cmd->add_option("--tuning", args->tuning, "the behaviour's and the bout rules' numbers, XML (linted first; default: the shipped annotations/tuning.xml)");
   cmd->add_option("--bouts", args->bouts, "number of bouts (bout i uses seed S + i), at most 1,000,000 and 3,000,000 rounds in all")->capture_default_str();
   cmd->add_option("--rounds", args->rounds, "rounds per bout (3 minutes each, 1 minute rest), at most 15")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "first bout's seed")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "first bout's seed")
+      ->capture_default_str()
+      // CLI11 reads "-5" into an unsigned seed as 2^64 - 5: a negative seed is refused as written.
+      ->check(CLI::Validator([](std::string& v) { return v.find('-') == std::string::npos ? std::string() : "a seed is a whole number from 0, not " + v; },
+                             "SEED"));
   cmd->add_option("--ring-m", args->ring_m, "side of the square ring inside the ropes, metres")->capture_default_str();
   cmd->add_flag("--learn", args->learn, "learn adjustments; each bout starts from the previous bout's (sequential)");
   cmd->add_flag("--no-recover-punishment", args->no_recover_punishment, "do not punish recovering while not tired (paper 3)");
