@@ -582,6 +582,14 @@ if(TARGET ringside_viewer)
   set_tests_properties(loaders.three_plays_the_duo_replay PROPERTIES FIXTURES_REQUIRED replay_duo_glb LABELS "js;viewer" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "three: 2 skinned boxers \\(21 and 31 bones\\), ring present, 1 animation: bout 0.0667 s")
 endif()
+# Out of memory while the subcommands are built (a small address-space limit: the shared libraries
+# fit, the heap does not) is one line and exit 1, not std::terminate. (Not in the sanitizer tree:
+# ASan reserves terabytes of address space.)
+if(NOT RINGSIDE_SANITIZE)
+  add_test(NAME cli.out_of_memory_is_one_line COMMAND sh -c "ulimit -v 102400 && \"$1\" sim --bouts 1 --rounds 1 -q; echo exit $?" sh $<TARGET_FILE:ringside>)
+  set_tests_properties(cli.out_of_memory_is_one_line PROPERTIES LABELS cli TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "^ringside: error: out of memory\nexit 1\n$" FAIL_REGULAR_EXPRESSION "terminate called")
+endif()
 ringside_finish_tests()
 
 # Processes that open GL (the bout viewer) run without leak detection in sanitizer trees (tests/CMakeLists.txt).

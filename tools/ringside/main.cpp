@@ -40,8 +40,7 @@ void tune_heap_for_short_process() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  tune_heap_for_short_process();
+static int run(int argc, char** argv) {
   CLI::App app{"Ringside: motion-capture asset pipeline and reactive boxer runtime", "ringside"};
   app.set_version_flag("--version", std::string("ringside ") + RINGSIDE_VERSION);
   app.require_subcommand(1);
@@ -90,4 +89,16 @@ int main(int argc, char** argv) {
     return ringside::cli::kBadInput;
   }
   return exit;
+}
+
+int main(int argc, char** argv) {
+  tune_heap_for_short_process();
+  // Building the subcommands allocates too: out of memory there (a small address-space limit) is
+  // one line and an exit code, not std::terminate.
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("ringside: error: out of memory\n", stderr);
+    return ringside::cli::kBadInput;
+  }
 }
