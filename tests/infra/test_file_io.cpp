@@ -102,7 +102,7 @@ TEST(FileIo, AReadOnlyFileIsRefusedEvenForRoot) {
   const fs::path dir = fs::path(test_out("read_only"));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string ro = (dir / "ro.glb").string();
+  const std::string ro = (dir / "ro.bin").string();
   ASSERT_TRUE(write_file_atomic(ro, std::string_view("keep")).ok());
   fs::permissions(ro, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
   auto st = write_file_atomic(ro, std::string_view("replaced"));  // as root access(2) would allow it
@@ -249,7 +249,7 @@ TEST(FileIo, OutputSetFolderIsAllOrNone) {
     auto staging = set.add_folder(fr);
     ASSERT_TRUE(staging.ok());
     ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "ONE").ok());
-    EXPECT_FALSE(set.add((dir / "nodir" / "r.glb").string(), "replay").ok());  // discards the whole set
+    EXPECT_FALSE(set.add((dir / "nodir" / "r.bin").string(), "replay").ok());  // discards the whole set
   }
   EXPECT_EQ(read_file(fr + "/frame_00000.png").value(), "one");
   EXPECT_EQ(hidden_temporaries(dir), 0);
@@ -258,13 +258,13 @@ TEST(FileIo, OutputSetFolderIsAllOrNone) {
     auto staging = set.add_folder(fr);
     ASSERT_TRUE(staging.ok());
     ASSERT_TRUE(set.add_file(staging.value(), "frame_00000.png", "ONE").ok());
-    ASSERT_TRUE(set.add((dir / "r.glb").string(), "replay").ok());
+    ASSERT_TRUE(set.add((dir / "r.bin").string(), "replay").ok());
     ASSERT_TRUE(set.commit().ok());
   }
   EXPECT_EQ(read_file(fr + "/frame_00000.png").value(), "ONE");
   EXPECT_EQ(read_file(fr + "/frame_00001.png").value(), "two");
   EXPECT_EQ(read_file(fr + "/notes.txt").value(), "mine");
-  EXPECT_EQ(read_file((dir / "r.glb").string()).value(), "replay");
+  EXPECT_EQ(read_file((dir / "r.bin").string()).value(), "replay");
   EXPECT_EQ(hidden_temporaries(dir), 0);
   // Missing parents are made; a folder that is a link or a file is refused.
   {
@@ -275,7 +275,7 @@ TEST(FileIo, OutputSetFolderIsAllOrNone) {
     EXPECT_TRUE(fs::is_directory(dir / "a" / "b" / "fr"));
   }
   fs::create_symlink("fr", dir / "link");
-  for (const std::string& bad : {(dir / "link").string(), (dir / "r.glb").string(), std::string("/dev/null"), std::string()}) {
+  for (const std::string& bad : {(dir / "link").string(), (dir / "r.bin").string(), std::string("/dev/null"), std::string()}) {
     OutputSet set;
     EXPECT_FALSE(set.add_folder(bad).ok()) << bad;
   }
