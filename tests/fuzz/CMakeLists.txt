@@ -1,6 +1,7 @@
 add_library(ringside_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(ringside_fuzz_targets PUBLIC ringside::mocap ringside::mesh ringside::annotations ringside::assets CLI11::CLI11)
 target_include_directories(ringside_fuzz_targets PRIVATE ${CMAKE_SOURCE_DIR}/tools/ringside)
+target_link_libraries(ringside_fuzz_targets PUBLIC ringside::simreport)  # the profile, tree and tuning targets
 
 # Always: seeded mutations of the test data through every target, as a CTest case.
 add_executable(ringside_fuzz_smoke fuzz_smoke.cpp)
@@ -30,13 +31,36 @@ add_test(NAME fuzz.smoke_bout_mini COMMAND ringside_fuzz_smoke bout 3000 ${CMAKE
 add_test(NAME fuzz.smoke_bout COMMAND ringside_fuzz_smoke bout 300 ${RINGSIDE_TEST_OUT}/cli/bout_plain.glb)
 set_tests_properties(fuzz.smoke_bout PROPERTIES FIXTURES_REQUIRED "bout_plain_glb")
 
+# The sim's annotation loaders (simreport::load_profile, load_tree, load_tuning) over the shipped files.
+file(GLOB _profile_seeds ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_profile.xml
+     ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_learning.xml)
+add_test(NAME fuzz.smoke_profile COMMAND ringside_fuzz_smoke profile 300 ${_profile_seeds})
+add_test(NAME fuzz.smoke_tree COMMAND ringside_fuzz_smoke tree 300 ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
+         ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_tree.xml)
+add_test(NAME fuzz.smoke_tuning COMMAND ringside_fuzz_smoke tuning 300 ${CMAKE_SOURCE_DIR}/annotations/tuning.xml)
+
+# The checked-in corpora (tests/fuzz/corpus/TARGET, grown and minimised by scripts/fuzz): every
+# file once as it is, and a bounded number of mutations spread over the folder (fuzz_smoke takes a
+# folder as one seed). Regressions (tests/fuzz/regressions/TARGET, each input a fuzzer once crashed
+# or hung on) are replayed as they are, in both trees.
+set(RINGSIDE_FUZZ_TARGETS bvh asf gltf xml bout mesh numbers)
+list(APPEND RINGSIDE_FUZZ_TARGETS profile tree tuning)  # the sim's annotation loaders
+foreach(target ${RINGSIDE_FUZZ_TARGETS})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    add_test(NAME fuzz.corpus_${target} COMMAND ringside_fuzz_smoke ${target} 2000 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  endif()
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+    add_test(NAME fuzz.regressions_${target} COMMAND ringside_fuzz_smoke ${target} 0 ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  endif()
+endforeach()
+
 get_property(_fuzz_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_fuzz_tests} PROPERTIES LABELS fuzz TIMEOUT 600)
 ringside_finish_tests()
 
 # With RINGSIDE_BUILD_FUZZ and clang: libFuzzer binaries, e.g. build/bin/ringside_fuzz_bvh tests/data/bvh
 if(RINGSIDE_BUILD_FUZZ)
-  foreach(target bvh asf gltf xml bout mesh numbers)
+  foreach(target ${RINGSIDE_FUZZ_TARGETS})
     add_executable(ringside_fuzz_${target} fuzz_libfuzzer.cpp)
     target_compile_definitions(ringside_fuzz_${target} PRIVATE RINGSIDE_FUZZ_TARGET=${target})
     # libFuzzer's main; the sanitizers come from RINGSIDE_SANITIZE, for the libraries as well.
@@ -44,7 +68,8 @@ if(RINGSIDE_BUILD_FUZZ)
     target_link_libraries(ringside_fuzz_${target} PRIVATE ringside_fuzz_targets)
   endforeach()
   # Bounded libFuzzer runs in CI (RINGSIDE_FUZZ_SECONDS each; docs/reliability.md): seeds from the
-  # project's real files, a dictionary per format, new inputs kept in build/fuzz_corpus/TARGET.
+  # project's real files and the checked-in corpus (tests/fuzz/corpus/TARGET, read only), a dictionary
+  # per format, new inputs kept in build/fuzz_corpus/TARGET.
   set(RINGSIDE_FUZZ_SECONDS 120 CACHE STRING "At most this many seconds of libFuzzer per target in the test suite")
   # libFuzzer takes folders: each target's seeds are copied into build/fuzz_seeds/TARGET.
   file(GLOB _seeds_bvh ${CMAKE_SOURCE_DIR}/tests/data/bvh/*.bvh ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_take.bvh)
@@ -52,10 +77,15 @@ if(RINGSIDE_BUILD_FUZZ)
        ${CMAKE_SOURCE_DIR}/annotations/repertoire.xml ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
        ${CMAKE_SOURCE_DIR}/assets_raw/takes.xml)
   file(GLOB _seeds_asf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/asf/*)
-  set(_seeds_gltf ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
-  set(_seeds_bout ${CMAKE_SOURCE_DIR}/tests/data/bout/mini_bout.glb)
+  # glTF and bout seeds without Draco (made by tests/fuzz/seeds/make): a Draco decode per input made these
+  # targets 20 times slower. The Draco reader is fuzzed by fuzz.smoke_bout_mini.
+  file(GLOB _seeds_gltf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/gltf/*)
+  file(GLOB _seeds_bout ${CMAKE_CURRENT_SOURCE_DIR}/seeds/bout/*)
   file(GLOB _seeds_mesh ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
   file(GLOB _seeds_numbers ${CMAKE_CURRENT_SOURCE_DIR}/seeds/numbers/*)
+  set(_seeds_profile ${_profile_seeds})
+  set(_seeds_tree ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_tree.xml)
+  set(_seeds_tuning ${CMAKE_SOURCE_DIR}/annotations/tuning.xml)
   set(_runs_bvh 100000)
   set(_runs_asf 60000)
   set(_runs_gltf 1500)
@@ -63,9 +93,12 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_runs_bout 2500)
   set(_runs_mesh 200000)
   set(_runs_numbers 30000)
+  set(_runs_profile 30000)
+  set(_runs_tree 30000)
+  set(_runs_tuning 30000)
   set(_dict_gltf gltf)
   set(_dict_bout gltf)
-  foreach(target bvh asf gltf xml bout mesh numbers)
+  foreach(target ${RINGSIDE_FUZZ_TARGETS})
     set(dict ${target})
     if(DEFINED _dict_${target})
       set(dict ${_dict_${target}})
@@ -73,12 +106,17 @@ if(RINGSIDE_BUILD_FUZZ)
     set(corpus ${CMAKE_BINARY_DIR}/fuzz_corpus/${target})
     set(seeds ${CMAKE_BINARY_DIR}/fuzz_seeds/${target})
     file(MAKE_DIRECTORY ${corpus})
+    file(REMOVE_RECURSE ${seeds})  # a seed no longer listed (the Draco mini bout) must not linger
     file(COPY ${_seeds_${target}} DESTINATION ${seeds})
-    # Deterministic in the suite: a fresh corpus from the seeds, a fixed seed and a fixed number of
-    # runs (about a minute each here), so a run that passes here passes in CI. Longer, open-ended
+    set(checked_in "")
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+      set(checked_in "'${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}'")
+    endif()
+    # Deterministic in the suite: a fresh corpus from the seeds and the checked-in corpus, a fixed
+    # seed and a fixed number of runs (about a minute each here), so a run that passes here passes in CI. Longer, open-ended
     # runs are documented in docs/reliability.md.
     add_test(NAME fuzz.libfuzzer_${target}
-      COMMAND sh -c "rm -rf '${corpus}' && mkdir -p '${corpus}' && exec '$<TARGET_FILE:ringside_fuzz_${target}>' -seed=1 -runs=${_runs_${target}} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096 -max_len=1200000 -print_final_stats=1 -dict='${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict' '${corpus}' '${seeds}'")
+      COMMAND sh -c "rm -rf '${corpus}' && mkdir -p '${corpus}' && exec '$<TARGET_FILE:ringside_fuzz_${target}>' -seed=1 -runs=${_runs_${target}} -max_total_time=${RINGSIDE_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=4096 -max_len=1200000 -print_final_stats=1 -dict='${CMAKE_CURRENT_SOURCE_DIR}/dict/${dict}.dict' '${corpus}' '${seeds}' ${checked_in}")
     # Crash inputs land in the build folder (artifact_prefix), not in the source tree.
     set_tests_properties(fuzz.libfuzzer_${target} PROPERTIES LABELS "fuzz;libfuzzer" TIMEOUT 900
       WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz_corpus)

@@ -18,6 +18,7 @@
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/mocap/take_gltf.hpp"
+#include "ringside/simreport/profiles.hpp"
 
 namespace ringside::fuzz {
 
@@ -124,6 +125,48 @@ void numbers(const std::uint8_t* data, std::size_t size) {
     } catch (const CLI::ParseError&) {
     }
   }
+}
+
+// The simreport loaders take a path (lint_file reads it): the input becomes a file in memory where
+// /dev/shm exists, named per process so that parallel fuzzers do not share it.
+namespace {
+template <class Load>
+void through_file(const std::uint8_t* data, std::size_t size, const char* name, Load load) {
+  static const std::string dir = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  const std::string path = dir + "/ringside_fuzz_" + name + "_" + std::to_string(::getpid()) + ".xml";
+  if (FILE* f = std::fopen(path.c_str(), "wb")) {
+    std::fwrite(data, 1, size, f);
+    std::fclose(f);
+  } else {
+    __builtin_trap();  // a fuzzer that cannot write its input tests nothing
+  }
+  load(path);
+  std::remove(path.c_str());
+}
+}  // namespace
+
+void profile(const std::uint8_t* data, std::size_t size) {
+  through_file(data, size, "profile", [](const std::string& path) {
+    pipeline::Profile source;
+    auto p = simreport::load_profile(path, &source);
+    // What the sim relies on once a profile loads: it validated, and its own form saves back.
+    if (p && !p->validate()) __builtin_trap();
+    if (p) (void)simreport::with_learned_adjustments(source, p.value());
+  });
+}
+
+void tree(const std::uint8_t* data, std::size_t size) {
+  through_file(data, size, "tree", [](const std::string& path) {
+    auto t = simreport::load_tree(path);
+    if (t && !t->validate()) __builtin_trap();
+  });
+}
+
+void tuning(const std::uint8_t* data, std::size_t size) {
+  through_file(data, size, "tuning", [](const std::string& path) {
+    auto t = simreport::load_tuning(path);
+    if (t && (!t->behaviour.validate() || !t->rules.validate())) __builtin_trap();
+  });
 }
 
 }  // namespace ringside::fuzz

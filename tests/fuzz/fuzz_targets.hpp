@@ -15,4 +15,8 @@ void xml(const std::uint8_t* data, std::size_t size);   // XmlDocument::parse + 
 void bout(const std::uint8_t* data, std::size_t size);  // assets::load_bout_memory, then an actor steps
 void mesh(const std::uint8_t* data, std::size_t size);  // read_mesh_file (OpenMesh: OBJ, PLY, OFF, STL)
 void numbers(const std::uint8_t* data, std::size_t size);  // number options and values: CLI11 + our checks
+// The sim's annotation loaders, path-based: the bytes go to a file under /dev/shm (or /tmp) first.
+void profile(const std::uint8_t* data, std::size_t size);  // simreport::load_profile
+void tree(const std::uint8_t* data, std::size_t size);     // simreport::load_tree
+void tuning(const std::uint8_t* data, std::size_t size);   // simreport::load_tuning
 }  // namespace ringside::fuzz
