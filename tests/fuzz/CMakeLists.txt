@@ -34,10 +34,10 @@ set_tests_properties(fuzz.smoke_bout PROPERTIES FIXTURES_REQUIRED "bout_plain_gl
 # The sim's annotation loaders (simreport::load_profile, load_tree, load_tuning) over the shipped files.
 file(GLOB _profile_seeds ${CMAKE_SOURCE_DIR}/annotations/profiles/*.xml ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_profile.xml
      ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_learning.xml)
-add_test(NAME fuzz.smoke_profile COMMAND ringside_fuzz_smoke profile 300 ${_profile_seeds})
-add_test(NAME fuzz.smoke_tree COMMAND ringside_fuzz_smoke tree 300 ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
+add_test(NAME fuzz.smoke_profile COMMAND ringside_fuzz_smoke profile 2000 ${_profile_seeds})
+add_test(NAME fuzz.smoke_tree COMMAND ringside_fuzz_smoke tree 2000 ${CMAKE_SOURCE_DIR}/annotations/intention_tree.xml
          ${CMAKE_SOURCE_DIR}/tests/data/xml/bad_tree.xml)
-add_test(NAME fuzz.smoke_tuning COMMAND ringside_fuzz_smoke tuning 300 ${CMAKE_SOURCE_DIR}/annotations/tuning.xml)
+add_test(NAME fuzz.smoke_tuning COMMAND ringside_fuzz_smoke tuning 2000 ${CMAKE_SOURCE_DIR}/annotations/tuning.xml)
 
 # The checked-in corpora (tests/fuzz/corpus/TARGET, grown and minimised by scripts/fuzz): every
 # file once as it is, and a bounded number of mutations spread over the folder (fuzz_smoke takes a
