@@ -88,9 +88,9 @@ if(RINGSIDE_BUILD_FUZZ)
   set(_seeds_tuning ${CMAKE_SOURCE_DIR}/annotations/tuning.xml)
   set(_runs_bvh 100000)
   set(_runs_asf 60000)
-  set(_runs_gltf 1500)
+  set(_runs_gltf 40000)  # 1,500 with the Draco mini bout as the seed
   set(_runs_xml 150000)
-  set(_runs_bout 2500)
+  set(_runs_bout 20000)  # 2,500 with the Draco mini bout as the seed
   set(_runs_mesh 200000)
   set(_runs_numbers 30000)
   set(_runs_profile 30000)
