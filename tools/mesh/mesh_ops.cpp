@@ -409,19 +409,25 @@ Status check_ply_header(std::string_view bytes, const std::string& path) {
 }
 
 Status check_obj_faces(std::string_view bytes, const std::string& path) {
-  // OpenMesh's OBJ reader asserts (aborts) on a face naming a vertex that is not there: every
-  // face's references are checked against the vertices listed before it (OBJ indices are 1-based,
-  // negative ones count back from the last vertex).
+  // OpenMesh's OBJ reader asserts (aborts) on a face none of whose vertices exist: every face's
+  // references are checked against the vertices listed before it (OBJ indices are 1-based, negative
+  // ones count back from the last vertex). OpenMesh takes the keyword with `>>`, so any white space
+  // ends it ("f\f a" is a face: found by libFuzzer) and leads it: a line is a face when its first
+  // word is "f", however it is indented. Vertices are counted only where OpenMesh surely adds one
+  // (unindented "v" and three numbers as `>>` reads them), so the count is never too high.
   LineCursor c{bytes};
   std::string_view l;
   long vertices = 0;
   while (c.next(l)) {
-    if (l.size() > 1 && l[0] == 'v' && (l[1] == ' ' || l[1] == '\t')) {
-      ++vertices;
+    std::istringstream w{std::string(l)};
+    std::string keyword;
+    if (!(w >> keyword)) continue;
+    if (keyword == "v") {
+      float x, y, z;
+      if (l[0] == 'v' && (w >> x >> y >> z)) ++vertices;
       continue;
     }
-    if (!(l.size() > 1 && l[0] == 'f' && (l[1] == ' ' || l[1] == '\t'))) continue;
-    std::istringstream w{std::string(l.substr(2))};
+    if (keyword != "f") continue;
     int refs = 0;
     for (std::string token; w >> token; ++refs) {
       const std::string head = token.substr(0, token.find('/'));
