@@ -18,4 +18,8 @@ void numbers(const std::uint8_t* data, std::size_t size);  // number options and
 // `sim merge` (simreport::merge_shards_streamed, as the CLI runs it) of two shards: the bytes before
 // the first NUL and those after (no NUL: the one shard alone), as files under /dev/shm
 void merge(const std::uint8_t* data, std::size_t size);
+// The sim's annotation loaders, path-based: the bytes go to a file under /dev/shm (or /tmp) first.
+void profile(const std::uint8_t* data, std::size_t size);  // simreport::load_profile
+void tree(const std::uint8_t* data, std::size_t size);     // simreport::load_tree
+void tuning(const std::uint8_t* data, std::size_t size);   // simreport::load_tuning
 }  // namespace ringside::fuzz
