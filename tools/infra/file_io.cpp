@@ -415,11 +415,11 @@ Status OutputSet::append(size_t output, std::string_view bytes) {
 }
 
 Status OutputSet::close_streams() {
-  for (const auto& [index, fd] : streams_)
-    if (::close(fd) != 0) {
+  for (size_t k = 0; k < streams_.size(); ++k)
+    if (::close(streams_[k].second) != 0) {
       const int err = errno;
-      const std::string target = staged_[index].first;
-      streams_.erase(streams_.begin(), std::find_if(streams_.begin(), streams_.end(), [&](const auto& s) { return s.first == index; }) + 1);
+      const std::string target = staged_[streams_[k].first].first;
+      streams_.erase(streams_.begin(), streams_.begin() + static_cast<std::ptrdiff_t>(k) + 1);  // closed already
       discard();
       return Error::io(target, std::string("cannot write: ") + std::strerror(err));
     }
