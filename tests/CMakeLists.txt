@@ -137,6 +137,8 @@ if(TARGET ringside_viewer)
     target_compile_definitions(ringside_viewer_real_tests PRIVATE RINGSIDE_DUO_BOUT="${RINGSIDE_TEST_OUT}/cli/duo_bout.glb")
     gtest_discover_tests(ringside_viewer_real_tests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES TEST_PREFIX "real."
       PROPERTIES FIXTURES_REQUIRED duo_bout LABELS real TIMEOUT ${RINGSIDE_TIMEOUT_120} ${RINGSIDE_GL_TEST_PROPERTIES})  # one label: CMake 3.25 cannot pass a list here
+  endif()
+  if(RINGSIDE_BUILD_TOOLS)  # cli.bout_exr_reads_back_with_depth's reader
     find_package(OpenEXR CONFIG REQUIRED)
     add_executable(ringside_exr_check viewer/exr_check.cpp)
     target_link_libraries(ringside_exr_check PRIVATE OpenEXR::OpenEXR)

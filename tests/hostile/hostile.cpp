@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -124,6 +125,13 @@ Run run(const fs::path& dir, const std::vector<std::string>& args, double second
     }
     rlimit core{0, 0};
     setrlimit(RLIMIT_CORE, &core);
+    // A bout that renders opens GL: under ASan it runs without leak detection, as the GL test cases
+    // do (tests/CMakeLists.txt: Mesa's driver allocations show as leaks of an unknown module).
+    if (!args.empty() && args[0] == "bout") {
+      const char* asan = std::getenv("ASAN_OPTIONS");
+      const std::string options = std::string(asan ? asan : "") + ":detect_leaks=0";
+      setenv("ASAN_OPTIONS", options.c_str(), 1);
+    }
     std::vector<char*> argv{const_cast<char*>(g_ringside.c_str())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
