@@ -24,9 +24,9 @@ add_test(NAME scripts.stage_over_its_share_fails_named COMMAND ${CMAKE_SOURCE_DI
 set_tests_properties(scripts.stage_over_its_share_fails_named PROPERTIES WILL_FAIL TRUE)
 add_test(NAME scripts.stage_over_its_share_names_it COMMAND ${CMAKE_SOURCE_DIR}/scripts/lib/stages ${SCRIPTS_OUT}/stages_over.txt)
 set_tests_properties(scripts.stage_over_its_share_names_it PROPERTIES ENVIRONMENT RINGSIDE_STAGE_BUDGET=0
-  PASS_REGULAR_EXPRESSION "tests +100000 s +of +330 s +OVER its share.*all +100100 s.*test: error: stage \"tests\" ran over its share")
+  PASS_REGULAR_EXPRESSION "tests +100000 s +of +360 s +OVER its share.*all +100100 s.*test: error: stage \"tests\" ran over its share")
 add_test(NAME scripts.stages_within_their_shares_pass COMMAND ${CMAKE_SOURCE_DIR}/scripts/lib/stages ${SCRIPTS_OUT}/stages_within.txt)
-set_tests_properties(scripts.stages_within_their_shares_pass PROPERTIES PASS_REGULAR_EXPRESSION "setup build +100 s +of +720 s")
+set_tests_properties(scripts.stages_within_their_shares_pass PROPERTIES PASS_REGULAR_EXPRESSION "setup build +100 s +of +780 s")
 add_test(NAME scripts.stage_without_a_share_fails COMMAND ${CMAKE_SOURCE_DIR}/scripts/lib/stages ${SCRIPTS_OUT}/stages_unknown.txt)
 set_tests_properties(scripts.stage_without_a_share_fails PROPERTIES WILL_FAIL TRUE)
 set_tests_properties(scripts.stage_over_its_share_fails_named scripts.stage_over_its_share_names_it
