@@ -13,18 +13,29 @@ endfunction()
 
 # Files (atomic outputs, hashing: the only OpenSSL user), parallel loops, number formatting, the
 # GLB container writer.
-add_library(ringside_infra STATIC infra/file_io.cpp infra/parallel.cpp infra/glb_builder.cpp)
+add_library(ringside_infra STATIC infra/file_io.cpp infra/parallel.cpp infra/glb_builder.cpp infra/on_demand.cpp)
 ringside_stage_headers(ringside_infra infra)
-target_link_libraries(ringside_infra PUBLIC ringside::core nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto Threads::Threads)
+target_link_libraries(ringside_infra PUBLIC ringside::core nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE OpenSSL::Crypto Threads::Threads)
 add_library(ringside::infra ALIAS ringside_infra)
 
 # Triangle meshes: isosurface, OpenMesh cleanup and decimation, polygon file import, and
 # EXT_meshopt_compression: the only OpenMesh and meshoptimizer user. It sits below mocap because a
 # take's GLB may be meshopt-compressed (take_gltf calls meshopt.hpp).
+# OpenMesh is in a module of its own, opened on first use (mesh/openmesh_module.h): loading it and
+# the shared C++ library it needs at every command's start cost more than most commands' work. It is
+# put beside the executables, where mesh_ops.cpp looks for it.
+add_library(ringside_openmesh MODULE mesh/openmesh_module.cpp)
+target_link_libraries(ringside_openmesh PRIVATE glm::glm OpenMeshTools OpenMeshCore)
+set_target_properties(ringside_openmesh PROPERTIES PREFIX "lib")
+if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set_target_properties(ringside_openmesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+endif()
 add_library(ringside_mesh STATIC mesh/isosurface.cpp mesh/mesh_ops.cpp mesh/meshopt.cpp)
 ringside_stage_headers(ringside_mesh mesh)
-target_link_libraries(ringside_mesh PUBLIC ringside::core glm::glm
-  PRIVATE ringside::infra nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer OpenMeshTools OpenMeshCore)
+# meshoptimizer's header only: meshopt.cpp opens the library on first use (as libxml2, for the same reason).
+target_link_libraries(ringside_mesh PUBLIC ringside::core glm::glm PRIVATE ringside::infra nlohmann_json::nlohmann_json)
+target_include_directories(ringside_mesh SYSTEM PRIVATE $<TARGET_PROPERTY:meshoptimizer::meshoptimizer,INTERFACE_INCLUDE_DIRECTORIES>)
+add_dependencies(ringside_mesh ringside_openmesh)
 add_library(ringside::mesh ALIAS ringside_mesh)
 
 # Motion capture in: the take, joint naming, poses, the BVH reader, ingest, and a take as glTF.
@@ -51,7 +62,10 @@ add_library(ringside_annotations STATIC annotations/xml.cpp annotations/annotati
 ringside_stage_headers(ringside_annotations annotations)
 # ringside::sim: the runtime forms (runtime_forms.hpp), so that lint checks what the runtime loads.
 target_link_libraries(ringside_annotations PUBLIC ringside::core ringside::sim nlohmann_json::nlohmann_json
-  PRIVATE ringside::infra ringside::mocap LibXml2::LibXml2)
+  PRIVATE ringside::infra ringside::mocap)
+# libxml2's headers only: xml.cpp loads the library on first use (dlopen), so that the commands that
+# read no XML do not load it, ICU and liblzma at start (docs/ingest.md, "Start-up").
+target_include_directories(ringside_annotations SYSTEM PRIVATE ${LIBXML2_INCLUDE_DIRS})
 add_library(ringside::annotations ALIAS ringside_annotations)
 
 # Pictures: the raster and its PNG output (the only stb user), mesh renders, contact sheets.

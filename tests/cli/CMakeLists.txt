@@ -36,6 +36,46 @@ ringside_cli_test(version ARGS --version STDOUT "^ringside [0-9]+\\.[0-9]+\\.[0-
 ringside_cli_test(ingest_help ARGS ingest|--help STDOUT "--units.*Exit codes")
 ringside_cli_test(inspect_help ARGS inspect|--help STDOUT "--json")
 ringside_cli_test(no_subcommand ARGS "" EXIT 2 STDERR "subcommand")
+# Start-up: a command loads only what it uses (docs/ingest.md, "Start-up"). The viewer's libraries
+# only in `ringside bout` (its own executable), libxml2 and ICU only in the commands that read XML.
+set(_viewer_libs "libGL|libEGL|libOpenGL|libGLX|libglfw|libX11|libOpenEXR|libImath")
+set(_xml_libs "libxml2|libicu|liblzma")
+set(_mesh_libs "libringside_openmesh|libOpenMesh|libmeshoptimizer")
+if(NOT RINGSIDE_SANITIZE)  # the sanitizer trees link the shared C++ library (tools/ringside/CMakeLists.txt)
+  string(APPEND _mesh_libs "|libstdc\\+\\+")
+endif()
+function(ringside_loads_test name args)
+  add_test(NAME cli.loads_${name} COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ringside> "-DARGS=${args}" ${ARGN}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/loaded_libraries.cmake)
+  set_tests_properties(cli.loads_${name} PROPERTIES LABELS cli TIMEOUT 60)
+endfunction()
+ringside_loads_test(nothing_for_version --version "-DMUST_NOT=${_viewer_libs}|${_xml_libs}|${_mesh_libs}")
+ringside_loads_test(no_gl_xml_or_mesh_for_ingest "ingest|${BVH}/good.bvh|-o|${OUT}/loads_ingest.glb"
+                    "-DMUST_NOT=${_viewer_libs}|${_xml_libs}|${_mesh_libs}")
+set(_mesh_args "pack|--repertoire|${CMAKE_SOURCE_DIR}/tests/data/bout/mini_repertoire.xml|--mesh|${BVH}/good.bvh|-o|${OUT}/loads_mesh.glb")
+ringside_loads_test(openmesh_for_a_mesh_but_no_gl "${_mesh_args}" -DEXIT=1 "-DMUST_NOT=${_viewer_libs}" "-DMUST=libOpenMeshCore")
+ringside_loads_test(meshoptimizer_for_meshopt "simplify|${OUT}/good.glb|-o|${OUT}/loads_meshopt.glb|--quantize|--meshopt|-q"
+                    "-DMUST_NOT=${_viewer_libs}|${_xml_libs}" "-DMUST=libmeshoptimizer")
+set_tests_properties(cli.loads_meshoptimizer_for_meshopt PROPERTIES FIXTURES_REQUIRED cli_glbs)
+ringside_loads_test(xml_for_lint_but_no_gl "lint|${CMAKE_SOURCE_DIR}/annotations/repertoire.xml"
+                    "-DMUST_NOT=${_viewer_libs}" "-DMUST=libxml2")
+# Without the OpenMesh module beside it, a command that reads a mesh says so (exit 3) and writes nothing.
+set(_alone ${OUT}/ringside_alone_mesh)
+string(REPLACE "|" " " _mesh_words "${_mesh_args}")
+add_test(NAME cli.mesh_without_the_openmesh_module
+         COMMAND sh -c "rm -rf '${_alone}' && mkdir -p '${_alone}' && cp '$<TARGET_FILE:ringside>' '${_alone}/' && { '${_alone}/ringside' ${_mesh_words} 2>&1; echo \"exit $?\"; }; test -e '${OUT}/loads_mesh.glb' || echo 'no output'")
+set_tests_properties(cli.mesh_without_the_openmesh_module PROPERTIES LABELS cli TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "good.bvh: error: cannot load [^\n]*/ringside_alone_mesh/libringside_openmesh.so, which does the mesh work[^\n]*\nexit 3\nno output")
+if(TARGET ringside-bout)
+  ringside_loads_test(gl_for_bout bout|--help "-DMUST=libEGL|libglfw")
+  # Without the viewer beside it, `ringside bout` says so in one line (exit 3, I/O).
+  set(_alone ${OUT}/ringside_alone_bout)
+  add_test(NAME cli.bout_without_the_viewer_executable
+           COMMAND sh -c "rm -rf '${_alone}' && mkdir -p '${_alone}' && cp '$<TARGET_FILE:ringside>' '${_alone}/' && { '${_alone}/ringside' bout --help 2>&1; echo \"exit $?\"; }")
+  set_tests_properties(cli.bout_without_the_viewer_executable PROPERTIES LABELS cli TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "^ringside bout: error: cannot run the viewer [^\n]*/ringside_alone_bout/ringside-bout: No such file or directory[^\n]*\nexit 3")
+endif()
+
 # Usage errors: the command's name, the error, the usage line and where the options are; exit 2.
 ringside_cli_test(unknown_option ARGS ingest|${BVH}/good.bvh|-o|${OUT}/x.glb|--bogus EXIT 2 NO_FILE ${OUT}/x.glb
                   STDERR "^ringside ingest: error: The following argument was not expected: --bogus[\r\n]+Usage: ringside ingest \\[OPTIONS\\][^\r\n]*[\r\n]+Run 'ringside ingest --help' for the options")
@@ -586,7 +626,7 @@ endif()
 # fit, the heap does not) is one line and exit 1, not std::terminate. (Not in the sanitizer tree:
 # ASan reserves terabytes of address space.)
 if(NOT RINGSIDE_SANITIZE)
-  add_test(NAME cli.out_of_memory_is_one_line COMMAND sh -c "ulimit -v 102400 && \"$1\" sim --bouts 1 --rounds 1 -q; echo exit $?" sh $<TARGET_FILE:ringside>)
+  add_test(NAME cli.out_of_memory_is_one_line COMMAND sh -c "ulimit -v 61440 && \"$1\" sim --bouts 1 --rounds 1 -q; echo exit $?" sh $<TARGET_FILE:ringside>)
   set_tests_properties(cli.out_of_memory_is_one_line PROPERTIES LABELS cli TIMEOUT 60
     PASS_REGULAR_EXPRESSION "^ringside: error: out of memory\nexit 1\n$" FAIL_REGULAR_EXPRESSION "terminate called")
 endif()

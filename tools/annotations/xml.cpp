@@ -6,7 +6,70 @@
 #include <cctype>
 #include <cstring>
 
+#include "ringside/infra/on_demand.hpp"
+
 namespace ringside::pipeline {
+
+namespace {
+
+// libxml2 is loaded on first use, not linked: it brings ICU and liblzma, and loading the three cost
+// every command about 2 ms at start while most commands read no XML (docs/ingest.md, "Start-up").
+// The declarations still come from libxml2's headers, so the signatures are checked at compile time.
+struct LibXml2 {
+  decltype(&::xmlReadMemory) read_memory = nullptr;
+  decltype(&::xmlFreeDoc) free_doc = nullptr;
+  decltype(&::xmlDocGetRootElement) root_element = nullptr;
+  decltype(&::xmlSetStructuredErrorFunc) set_structured_error_func = nullptr;
+  decltype(&::xmlHasProp) has_prop = nullptr;
+  decltype(&::xmlGetProp) get_prop = nullptr;
+  decltype(&::xmlNodeGetContent) node_get_content = nullptr;
+  decltype(&::xmlGetLineNo) get_line_no = nullptr;
+  xmlFreeFunc* free_func = nullptr;  // xmlFree is a variable holding the deallocator (globals.h)
+  decltype(&::xmlSchemaNewMemParserCtxt) schema_new_mem_parser_ctxt = nullptr;
+  decltype(&::xmlSchemaParse) schema_parse = nullptr;
+  decltype(&::xmlSchemaFreeParserCtxt) schema_free_parser_ctxt = nullptr;
+  decltype(&::xmlSchemaNewValidCtxt) schema_new_valid_ctxt = nullptr;
+  decltype(&::xmlSchemaSetValidStructuredErrors) schema_set_valid_structured_errors = nullptr;
+  decltype(&::xmlSchemaValidateDoc) schema_validate_doc = nullptr;
+  decltype(&::xmlSchemaFreeValidCtxt) schema_free_valid_ctxt = nullptr;
+  decltype(&::xmlSchemaFree) schema_free = nullptr;
+  std::string error;  // why it could not be loaded; empty when loaded
+
+  void free(void* p) const { (*free_func)(p); }
+};
+
+LibXml2 load_libxml2() {
+  LibXml2 x;
+  OnDemandLibrary lib = open_on_demand("libxml2.so.2", "Debian's libxml2, which reads the XML annotations");
+  lib.resolve("xmlReadMemory", x.read_memory);
+  lib.resolve("xmlFreeDoc", x.free_doc);
+  lib.resolve("xmlDocGetRootElement", x.root_element);
+  lib.resolve("xmlSetStructuredErrorFunc", x.set_structured_error_func);
+  lib.resolve("xmlHasProp", x.has_prop);
+  lib.resolve("xmlGetProp", x.get_prop);
+  lib.resolve("xmlNodeGetContent", x.node_get_content);
+  lib.resolve("xmlGetLineNo", x.get_line_no);
+  lib.resolve("xmlFree", x.free_func);
+  lib.resolve("xmlSchemaNewMemParserCtxt", x.schema_new_mem_parser_ctxt);
+  lib.resolve("xmlSchemaParse", x.schema_parse);
+  lib.resolve("xmlSchemaFreeParserCtxt", x.schema_free_parser_ctxt);
+  lib.resolve("xmlSchemaNewValidCtxt", x.schema_new_valid_ctxt);
+  lib.resolve("xmlSchemaSetValidStructuredErrors", x.schema_set_valid_structured_errors);
+  lib.resolve("xmlSchemaValidateDoc", x.schema_validate_doc);
+  lib.resolve("xmlSchemaFreeValidCtxt", x.schema_free_valid_ctxt);
+  lib.resolve("xmlSchemaFree", x.schema_free);
+  x.error = lib.error;
+  return x;
+}
+
+// Loaded once per process, on the first document (thread-safe static initialisation).
+const LibXml2& xml() {
+  static const LibXml2 loaded = load_libxml2();
+  return loaded;
+}
+
+}  // namespace
+
 
 struct XmlErrorSink {
   const XmlDocument* doc;
@@ -174,12 +237,16 @@ XmlDocument XmlDocument::parse(std::string text, std::string path) {
     d.findings_.push_back(std::move(breach));
     return d;
   }
+  if (!xml().error.empty()) {
+    d.findings_.push_back({d.path_, 0, 0, Severity::Error, xml().error});
+    return d;
+  }
   XmlErrorSink sink{&d, &d.findings_, "XML: "};
-  xmlSetStructuredErrorFunc(&sink, &XmlErrorSink::handle);
+  xml().set_structured_error_func(&sink, &XmlErrorSink::handle);
   // NONET: never fetch anything; no NOENT/DTDLOAD: no entity expansion or external DTDs.
-  d.doc_ = xmlReadMemory(d.text_.data(), static_cast<int>(d.text_.size()), d.path_.c_str(), nullptr,
+  d.doc_ = xml().read_memory(d.text_.data(), static_cast<int>(d.text_.size()), d.path_.c_str(), nullptr,
                          XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOWARNING);
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  xml().set_structured_error_func(nullptr, nullptr);
   if (!d.doc_ && d.findings_.empty())
     d.findings_.push_back({d.path_, 0, 0, Severity::Error, "XML: not a well-formed document"});
   return d;
@@ -193,7 +260,7 @@ XmlDocument::XmlDocument(XmlDocument&& o) noexcept
 
 XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
   if (this != &o) {
-    if (doc_) xmlFreeDoc(doc_);
+    if (doc_) xml().free_doc(doc_);
     path_ = std::move(o.path_);
     text_ = std::move(o.text_);
     lines_ = std::move(o.lines_);
@@ -205,30 +272,30 @@ XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
 }
 
 XmlDocument::~XmlDocument() {
-  if (doc_) xmlFreeDoc(doc_);
+  if (doc_) xml().free_doc(doc_);
 }
 
-xmlNode* XmlDocument::root() const { return doc_ ? xmlDocGetRootElement(doc_) : nullptr; }
+xmlNode* XmlDocument::root() const { return doc_ ? xml().root_element(doc_) : nullptr; }
 
 void XmlDocument::validate(std::string_view xsd, const char* schema_name, std::vector<Diagnostic>& out) const {
   if (!doc_) return;
   XmlErrorSink schema_sink{this, &out, "internal schema error: "};
-  xmlSetStructuredErrorFunc(&schema_sink, &XmlErrorSink::handle);
-  xmlSchemaParserCtxtPtr pc = xmlSchemaNewMemParserCtxt(xsd.data(), static_cast<int>(xsd.size()));
-  xmlSchemaPtr schema = pc ? xmlSchemaParse(pc) : nullptr;
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-  if (pc) xmlSchemaFreeParserCtxt(pc);
+  xml().set_structured_error_func(&schema_sink, &XmlErrorSink::handle);
+  xmlSchemaParserCtxtPtr pc = xml().schema_new_mem_parser_ctxt(xsd.data(), static_cast<int>(xsd.size()));
+  xmlSchemaPtr schema = pc ? xml().schema_parse(pc) : nullptr;
+  xml().set_structured_error_func(nullptr, nullptr);
+  if (pc) xml().schema_free_parser_ctxt(pc);
   if (!schema) {
     out.push_back({path_, 0, 0, Severity::Error, std::string("cannot load the built-in schema ") + schema_name});
     return;
   }
-  xmlSchemaValidCtxtPtr vc = xmlSchemaNewValidCtxt(schema);
+  xmlSchemaValidCtxtPtr vc = xml().schema_new_valid_ctxt(schema);
   const std::string prefix = std::string(schema_name) + ": ";
   XmlErrorSink sink{this, &out, prefix.c_str()};
-  xmlSchemaSetValidStructuredErrors(vc, &XmlErrorSink::handle, &sink);
-  xmlSchemaValidateDoc(vc, doc_);
-  xmlSchemaFreeValidCtxt(vc);
-  xmlSchemaFree(schema);
+  xml().schema_set_valid_structured_errors(vc, &XmlErrorSink::handle, &sink);
+  xml().schema_validate_doc(vc, doc_);
+  xml().schema_free_valid_ctxt(vc);
+  xml().schema_free(schema);
 }
 
 int XmlDocument::column_of(int line, std::string_view needle) const {
@@ -276,24 +343,24 @@ Diagnostic XmlDocument::at(const xmlNode* node, Severity s, std::string message,
 std::string xml_name(const xmlNode* n) { return n && n->name ? reinterpret_cast<const char*>(n->name) : ""; }
 
 bool xml_has(const xmlNode* n, const char* attribute) {
-  return n && xmlHasProp(n, reinterpret_cast<const xmlChar*>(attribute)) != nullptr;
+  return n && xml().has_prop(n, reinterpret_cast<const xmlChar*>(attribute)) != nullptr;
 }
 
 std::string xml_attr(const xmlNode* n, const char* attribute, const std::string& fallback) {
   if (!n) return fallback;
-  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(attribute));
+  xmlChar* v = xml().get_prop(n, reinterpret_cast<const xmlChar*>(attribute));
   if (!v) return fallback;
   std::string s(reinterpret_cast<const char*>(v));
-  xmlFree(v);
+  xml().free(v);
   return s;
 }
 
 std::string xml_text(const xmlNode* n) {
   if (!n) return "";
-  xmlChar* v = xmlNodeGetContent(n);
+  xmlChar* v = xml().node_get_content(n);
   if (!v) return "";
   std::string s(reinterpret_cast<const char*>(v));
-  xmlFree(v);
+  xml().free(v);
   size_t a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
@@ -306,6 +373,6 @@ std::vector<xmlNode*> xml_children(const xmlNode* n, const char* name) {
   return out;
 }
 
-int xml_line(const xmlNode* n) { return n ? static_cast<int>(xmlGetLineNo(n)) : 0; }
+int xml_line(const xmlNode* n) { return n ? static_cast<int>(xml().get_line_no(n)) : 0; }
 
 }  // namespace ringside::pipeline

@@ -1,4 +1,5 @@
-// The mesh work done with OpenMesh: half-edge checks, cleanup, decimation, normals and file I/O.
+// The mesh work: half-edge checks, cleanup, decimation, normals and file I/O. What needs OpenMesh is
+// in the OpenMesh module (openmesh_module.h), opened on first use.
 #include <algorithm>
 #include <cmath>
 #include <cctype>
@@ -9,16 +10,13 @@
 #include <sstream>
 #include <string_view>
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/System/omstream.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <stdexcept>
+
 #include <glm/geometric.hpp>
 
+#include "openmesh_module.h"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/infra/on_demand.hpp"
 #include "ringside/mesh/mesh.hpp"
 #include "ringside/infra/format.hpp"
 
@@ -26,51 +24,70 @@ namespace ringside::pipeline {
 
 namespace {
 
-struct Traits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
+struct OpenMeshModule {
+  RsOpenMeshCheck check = nullptr;
+  RsOpenMeshDecimate decimate = nullptr;
+  RsOpenMeshNormals normals = nullptr;
+  RsOpenMeshRead read = nullptr;
+  std::string error;
 };
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+
+// Beside the executable, where the build puts it; opened once per process.
+const OpenMeshModule& openmesh() {
+  static const OpenMeshModule module = [] {
+    OpenMeshModule m;
+    OnDemandLibrary lib = open_on_demand(beside_executable("libringside_openmesh.so"),
+                                         "which does the mesh work with OpenMesh (build target ringside_openmesh)");
+    RsOpenMeshAbi abi = nullptr;
+    lib.resolve("ringside_openmesh_abi", abi);
+    lib.resolve("ringside_openmesh_check", m.check);
+    lib.resolve("ringside_openmesh_decimate", m.decimate);
+    lib.resolve("ringside_openmesh_normals", m.normals);
+    lib.resolve("ringside_openmesh_read", m.read);
+    m.error = lib.error;
+    if (m.error.empty() && abi() != RINGSIDE_OPENMESH_ABI) m.error = "libringside_openmesh.so is of another build";
+    return m;
+  }();
+  return module;
+}
+
+// The module, or an exception: a missing module is a broken installation, not bad input.
+const OpenMeshModule& openmesh_or_throw() {
+  const OpenMeshModule& m = openmesh();
+  if (!m.error.empty()) throw std::runtime_error(m.error);
+  return m;
+}
+
+RsMeshIn view(const TriangleMesh& m, bool with_labels) {
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double) && sizeof(m.triangles[0]) == 3 * sizeof(std::uint32_t));
+  return RsMeshIn{reinterpret_cast<const double*>(m.vertices.data()), m.vertices.size(),
+                  reinterpret_cast<const std::uint32_t*>(m.triangles.data()), m.triangles.size(),
+                  with_labels ? m.face_labels.data() : nullptr};
+}
+
+// Collects a mesh the module hands over.
+struct MeshBuilder {
+  TriangleMesh mesh;
+  bool labelled = false;
+  RsMeshOut out() {
+    return RsMeshOut{this,
+                     [](void* c, double x, double y, double z) { static_cast<MeshBuilder*>(c)->mesh.vertices.emplace_back(x, y, z); },
+                     [](void* c, std::uint32_t a, std::uint32_t b, std::uint32_t d, int label) {
+                       auto* self = static_cast<MeshBuilder*>(c);
+                       self->mesh.triangles.push_back({a, b, d});
+                       if (self->labelled) self->mesh.face_labels.push_back(label);
+                     }};
+  }
+};
+
+[[noreturn]] void module_failed(const char* what, const char* error) {
+  throw std::runtime_error(std::string(what) + ": " + error);
+}
 
 bool degenerate(const TriangleMesh& m, const std::array<std::uint32_t, 3>& t) {
   if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
   const glm::dvec3 n = glm::cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]);
   return 0.5 * glm::length(n) < 1e-12;
-}
-
-// Builds the OpenMesh mesh; returns the number of faces it refused (non-manifold configurations).
-size_t to_openmesh(const TriangleMesh& m, OMesh& om) {
-  std::vector<OMesh::VertexHandle> vh(m.vertices.size());
-  for (size_t i = 0; i < m.vertices.size(); ++i)
-    vh[i] = om.add_vertex(OMesh::Point(m.vertices[i].x, m.vertices[i].y, m.vertices[i].z));
-  size_t rejected = 0;
-  for (const auto& t : m.triangles) {
-    if (t[0] >= vh.size() || t[1] >= vh.size() || t[2] >= vh.size() || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      ++rejected;
-      continue;
-    }
-    if (!om.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid()) ++rejected;
-  }
-  return rejected;
-}
-
-TriangleMesh from_openmesh(const OMesh& om) {
-  TriangleMesh m;
-  std::vector<std::uint32_t> remap(om.n_vertices(), UINT32_MAX);
-  for (auto v : om.vertices()) {
-    if (om.has_vertex_status() && om.status(v).deleted()) continue;
-    remap[v.idx()] = static_cast<std::uint32_t>(m.vertices.size());
-    const auto& p = om.point(v);
-    m.vertices.emplace_back(p[0], p[1], p[2]);
-  }
-  for (auto f : om.faces()) {
-    if (om.has_face_status() && om.status(f).deleted()) continue;
-    std::array<std::uint32_t, 3> t{};
-    int k = 0;
-    for (auto v : om.fv_range(f)) t[k++] = remap[v.idx()];
-    m.triangles.push_back(t);
-  }
-  return m;
 }
 
 // Face labels of connected pieces (through shared vertices), numbered in face order.
@@ -108,14 +125,14 @@ MeshCheck check_mesh(const TriangleMesh& m) {
   for (const auto& t : m.triangles)
     if (t[0] >= m.vertices.size() || t[1] >= m.vertices.size() || t[2] >= m.vertices.size() || degenerate(m, t))
       ++c.degenerate_faces;
-  OMesh om;
-  c.rejected_faces = to_openmesh(m, om);
-  for (auto e : om.edges())
-    if (om.is_boundary(e)) ++c.boundary_edges;
-  for (auto v : om.vertices()) {
-    if (om.is_isolated(v)) ++c.unreferenced_vertices;
-    else if (!om.is_manifold(v)) ++c.nonmanifold_vertices;
-  }
+  RsMeshCounts counts{};
+  char error[256] = "";
+  const RsMeshIn in = view(m, false);
+  if (openmesh_or_throw().check(&in, &counts, error, sizeof error)) module_failed("check_mesh", error);
+  c.rejected_faces = counts.rejected_faces;
+  c.boundary_edges = counts.boundary_edges;
+  c.unreferenced_vertices = counts.unreferenced_vertices;
+  c.nonmanifold_vertices = counts.nonmanifold_vertices;
   bool indices_ok = true;
   for (const auto& t : m.triangles) indices_ok = indices_ok && t[0] < m.vertices.size() && t[1] < m.vertices.size() && t[2] < m.vertices.size();
   if (indices_ok) face_components(m, &c.components);
@@ -175,56 +192,22 @@ TriangleMesh remove_small_components(const TriangleMesh& m, size_t min_faces) {
 
 TriangleMesh decimate(const TriangleMesh& input, size_t target_faces) {
   if (input.triangles.size() <= target_faces) return input;
-  const TriangleMesh& pre = input;
-  const bool labelled = pre.face_labels.size() == pre.triangles.size();
-  OMesh om;
-  to_openmesh(pre, om);
-  OpenMesh::FPropHandleT<int> label;
-  om.add_property(label);
-  om.request_vertex_status();
-  om.request_edge_status();
-  om.request_face_status();
-  for (auto f : om.faces()) om.property(label, f) = labelled ? pre.face_labels[f.idx()] : 0;
-  // Borders between labels are features: their vertices may only slide along them.
-  for (auto e : om.edges()) {
-    if (om.is_boundary(e)) continue;
-    const auto h = om.halfedge_handle(e, 0);
-    if (om.property(label, om.face_handle(h)) == om.property(label, om.opposite_face_handle(h))) continue;
-    om.status(e).set_feature(true);
-    om.status(om.to_vertex_handle(h)).set_feature(true);
-    om.status(om.from_vertex_handle(h)).set_feature(true);
-  }
-  om.request_face_normals();
-  om.update_face_normals();
-  using Decimater = OpenMesh::Decimater::DecimaterT<OMesh>;
-  Decimater dec(om);
-  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
-  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
-  dec.add(quadric);
-  dec.add(flipping);
-  dec.module(flipping).set_max_normal_deviation(60.0);
-  dec.initialize();
-  dec.decimate_to_faces(0, target_faces);
-  om.garbage_collection();
-  TriangleMesh out = from_openmesh(om);
-  if (labelled) {
-    for (auto f : om.faces()) out.face_labels.push_back(om.property(label, f));
-  }
-  return out;
+  const bool labelled = input.face_labels.size() == input.triangles.size();
+  MeshBuilder built;
+  built.labelled = labelled;
+  const RsMeshOut out = built.out();
+  const RsMeshIn in = view(input, labelled);
+  char error[256] = "";
+  if (openmesh_or_throw().decimate(&in, target_faces, &out, error, sizeof error)) module_failed("decimate", error);
+  return std::move(built.mesh);
 }
 
 std::vector<glm::dvec3> vertex_normals(const TriangleMesh& m) {
-  OMesh om;
-  to_openmesh(m, om);
-  om.request_face_normals();
-  om.request_vertex_normals();
-  om.update_normals();
   std::vector<glm::dvec3> n(m.vertices.size(), glm::dvec3(0, 1, 0));
-  for (auto v : om.vertices()) {
-    const auto& q = om.normal(v);
-    glm::dvec3 d(q[0], q[1], q[2]);
-    if (glm::length(d) > 0) n[v.idx()] = glm::normalize(d);
-  }
+  const RsMeshIn in = view(m, false);
+  char error[256] = "";
+  if (openmesh_or_throw().normals(&in, reinterpret_cast<double*>(n.data()), error, sizeof error))
+    module_failed("vertex_normals", error);
   return n;
 }
 
@@ -496,17 +479,14 @@ Result<TriangleMesh> read_mesh_file(const std::string& path) {
   auto bytes = read_file(path);  // a clear error for a missing file or a device
   if (!bytes) return bytes.error();
   if (auto st = check_mesh_header(bytes.value(), path); !st) return st.error();
-  OMesh om;
-  OpenMesh::IO::Options opt;
-  // OpenMesh writes its own diagnostics to stderr; ours (below) say what failed, with the path.
-  omerr().disable();
-  omlog().disable();
-  omout().disable();
-  if (!OpenMesh::IO::read_mesh(om, path, opt))
-    return Error::input(path, 0, 0, "cannot read the mesh (OpenMesh reads OBJ, PLY, OFF and STL; is it one?)");
-  if (om.n_faces() == 0) return Error::input(path, 0, 0, "the mesh has no faces");
-  auto m = from_openmesh(om);
-  return m;
+  const OpenMeshModule& module = openmesh();
+  if (!module.error.empty()) return Error::io(path, module.error);
+  MeshBuilder built;
+  const RsMeshOut out = built.out();
+  char error[256] = "";
+  if (module.read(path.c_str(), &out, error, sizeof error)) return Error::input(path, 0, 0, error);
+  if (built.mesh.triangles.empty()) return Error::input(path, 0, 0, "the mesh has no faces");
+  return std::move(built.mesh);
 }
 
 Status write_mesh_obj(const TriangleMesh& m, const std::string& path) {

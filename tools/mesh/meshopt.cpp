@@ -3,13 +3,59 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 
 #include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
+#include "ringside/infra/on_demand.hpp"
+
 namespace ringside::pipeline {
 
 namespace {
+
+// meshoptimizer is opened on first use, not linked: it is the last library that brought the shared
+// C++ library into every command's start (docs/ingest.md, "Start-up"), and only the commands that
+// read or write EXT_meshopt_compression call it. The declarations come from its header.
+using DecodeIndices = int (*)(void* destination, size_t count, size_t size, const unsigned char* buffer, size_t buffer_size);
+struct Meshoptimizer {
+  decltype(&::meshopt_decodeVertexBuffer) decodeVertexBuffer = nullptr;
+  DecodeIndices decodeIndexBuffer = nullptr;  // the C function, not the header's C++ templates
+  DecodeIndices decodeIndexSequence = nullptr;  // the C function, not the header's C++ templates
+  decltype(&::meshopt_decodeFilterOct) decodeFilterOct = nullptr;
+  decltype(&::meshopt_decodeFilterQuat) decodeFilterQuat = nullptr;
+  decltype(&::meshopt_decodeFilterExp) decodeFilterExp = nullptr;
+  decltype(&::meshopt_encodeFilterQuat) encodeFilterQuat = nullptr;
+  decltype(&::meshopt_encodeVertexBufferBound) encodeVertexBufferBound = nullptr;
+  decltype(&::meshopt_encodeVertexBuffer) encodeVertexBuffer = nullptr;
+  std::string error;
+};
+
+const Meshoptimizer& meshopt() {
+  static const Meshoptimizer loaded = [] {
+    Meshoptimizer m;
+    OnDemandLibrary lib = open_on_demand("libmeshoptimizer.so.2d", "Debian's libmeshoptimizer, which codes EXT_meshopt_compression");
+    lib.resolve("meshopt_decodeVertexBuffer", m.decodeVertexBuffer);
+    lib.resolve("meshopt_decodeIndexBuffer", m.decodeIndexBuffer);
+    lib.resolve("meshopt_decodeIndexSequence", m.decodeIndexSequence);
+    lib.resolve("meshopt_decodeFilterOct", m.decodeFilterOct);
+    lib.resolve("meshopt_decodeFilterQuat", m.decodeFilterQuat);
+    lib.resolve("meshopt_decodeFilterExp", m.decodeFilterExp);
+    lib.resolve("meshopt_encodeFilterQuat", m.encodeFilterQuat);
+    lib.resolve("meshopt_encodeVertexBufferBound", m.encodeVertexBufferBound);
+    lib.resolve("meshopt_encodeVertexBuffer", m.encodeVertexBuffer);
+    m.error = lib.error;
+    return m;
+  }();
+  return loaded;
+}
+
+// For the calls that return no Result (a lattice for the simplifier): a missing library is a broken
+// installation, reported by the command's last-resort handler.
+const Meshoptimizer& meshopt_or_throw() {
+  if (!meshopt().error.empty()) throw std::runtime_error(meshopt().error);
+  return meshopt();
+}
 
 struct Glb {
   nlohmann::json json;
@@ -70,6 +116,8 @@ bool uses_meshopt(std::string_view glb) {
 }
 
 Result<std::string> decode_meshopt(std::string_view glb, const std::string& path) {
+  const Meshoptimizer& MO = meshopt();
+  if (!MO.error.empty()) return Error::io(path, MO.error);
   auto parts = split(glb, path);
   if (!parts) return parts.error();
   nlohmann::json& j = parts->json;
@@ -108,14 +156,14 @@ Result<std::string> decode_meshopt(std::string_view glb, const std::string& path
         auto* dst = reinterpret_cast<unsigned char*>(bin.data() + offset);
         const auto* src = reinterpret_cast<const unsigned char*>(parts->bin.data() + src_off);
         int rc;
-        if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(dst, count, stride, src, src_len);
-        else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(dst, count, stride, src, src_len);
-        else if (mode == "INDICES") rc = meshopt_decodeIndexSequence(dst, count, stride, src, src_len);
+        if (mode == "ATTRIBUTES") rc = MO.decodeVertexBuffer(dst, count, stride, src, src_len);
+        else if (mode == "TRIANGLES") rc = MO.decodeIndexBuffer(dst, count, stride, src, src_len);
+        else if (mode == "INDICES") rc = MO.decodeIndexSequence(dst, count, stride, src, src_len);
         else return bad("unknown mode '" + mode + "'");
         if (rc != 0) return bad("corrupt compressed data (decoder returned " + std::to_string(rc) + ")");
-        if (filter == "OCTAHEDRAL") meshopt_decodeFilterOct(dst, count, stride);
-        else if (filter == "QUATERNION") meshopt_decodeFilterQuat(dst, count, stride);
-        else if (filter == "EXPONENTIAL") meshopt_decodeFilterExp(dst, count, stride);
+        if (filter == "OCTAHEDRAL") MO.decodeFilterOct(dst, count, stride);
+        else if (filter == "QUATERNION") MO.decodeFilterQuat(dst, count, stride);
+        else if (filter == "EXPONENTIAL") MO.decodeFilterExp(dst, count, stride);
         else if (filter != "NONE") return bad("unknown filter '" + filter + "'");
         view["extensions"].erase("EXT_meshopt_compression");
         if (view["extensions"].empty()) view.erase("extensions");
@@ -134,10 +182,11 @@ Result<std::string> decode_meshopt(std::string_view glb, const std::string& path
 }
 
 std::array<float, 4> quat_lattice(const std::array<float, 4>& q, int bits) {
+  const Meshoptimizer& MO = meshopt_or_throw();
   std::int16_t enc[4], dec[4];
-  meshopt_encodeFilterQuat(enc, 1, 8, bits, q.data());
+  MO.encodeFilterQuat(enc, 1, 8, bits, q.data());
   std::memcpy(dec, enc, sizeof enc);
-  meshopt_decodeFilterQuat(dec, 1, 8);
+  MO.decodeFilterQuat(dec, 1, 8);
   std::array<float, 4> out;
   for (int c = 0; c < 4; ++c) out[c] = std::max(dec[c] / 32767.0f, -1.0f);
   return out;
@@ -147,12 +196,13 @@ namespace {
 
 // The smallest K whose filter reproduces every int16 quaternion of the view exactly, or 0.
 int lattice_bits(const std::int16_t* v, size_t count) {
+  const Meshoptimizer& MO = meshopt_or_throw();
   std::vector<float> f(count * 4);
   for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(v[i] / 32767.0f, -1.0f);
   std::vector<std::int16_t> enc(count * 4);
   for (int bits = 4; bits <= 16; ++bits) {
-    meshopt_encodeFilterQuat(enc.data(), count, 8, bits, f.data());
-    meshopt_decodeFilterQuat(enc.data(), count, 8);
+    MO.encodeFilterQuat(enc.data(), count, 8, bits, f.data());
+    MO.decodeFilterQuat(enc.data(), count, 8);
     bool same = true;
     for (size_t i = 0; i < enc.size() && same; ++i) {
       // q and -q are the same rotation: compare per quaternion up to sign.
@@ -169,6 +219,8 @@ int lattice_bits(const std::int16_t* v, size_t count) {
 }  // namespace
 
 Result<std::string> encode_meshopt(std::string_view glb, const std::string& path) {
+  const Meshoptimizer& MO = meshopt();
+  if (!MO.error.empty()) return Error::io(path, MO.error);
   auto parts = split(glb, path);
   if (!parts) return parts.error();
   nlohmann::json& j = parts->json;
@@ -208,7 +260,7 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
         if (int bits = lattice_bits(q.data(), count)) {
           std::vector<float> f(count * 4);
           for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(q[i] / 32767.0f, -1.0f);
-          meshopt_encodeFilterQuat(src.data(), count, 8, bits, f.data());
+          MO.encodeFilterQuat(src.data(), count, 8, bits, f.data());
           ext["filter"] = "QUATERNION";
         }
       }
@@ -218,8 +270,8 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
     fallback += length;
     packed.resize(align4(packed.size()), '\0');
     if (stride) {
-      std::vector<unsigned char> out(meshopt_encodeVertexBufferBound(count, stride));
-      out.resize(meshopt_encodeVertexBuffer(out.data(), out.size(), src.data(), count, stride));
+      std::vector<unsigned char> out(MO.encodeVertexBufferBound(count, stride));
+      out.resize(MO.encodeVertexBuffer(out.data(), out.size(), src.data(), count, stride));
       ext["buffer"] = 0;
       ext["byteOffset"] = packed.size();
       ext["byteLength"] = out.size();

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "cli.hpp"
+#include "cli_main.hpp"
 #include "corners.hpp"
 #include "defaults.hpp"
 #include "exr_frame.hpp"
@@ -318,7 +319,7 @@ int run_bout(const BoutArgs& a) {
 
 void add_bout(CLI::App& app, int& exit) {
   auto args = std::make_shared<BoutArgs>();
-  auto* cmd = app.add_subcommand("bout", "The bout viewer: two reactive boxers in the ring (a window, or headless frames)");
+  auto* cmd = app.add_subcommand("bout", kBoutSummary);
   cmd->add_option("--assets", args->assets, "bout asset from `ringside pack`")->capture_default_str();
   cmd->add_option("--red", args->red, "red corner's profile XML (default: the shipped boxer.xml)");
   cmd->add_option("--blue", args->blue, "blue corner's profile XML (default: the shipped puncher.xml)");

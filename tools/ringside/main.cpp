@@ -1,104 +1,59 @@
-// ringside: the command-line front end. Registers the subcommands (one cmd_*.cpp each), tunes the
-// heap for a short process, and turns parse errors and last-resort exceptions into the documented
-// messages and exit codes; the work is in the libraries.
-#include <malloc.h>
-#include <sys/mman.h>
+// ringside: the command-line front end. Registers the subcommands (one cmd_*.cpp each) and hands
+// `ringside bout` to the viewer executable beside it, so that no other command loads OpenGL, EGL,
+// GLFW, ImGui or OpenEXR at start (docs/ingest.md, "Start-up"); the work is in the libraries.
 #include <unistd.h>
 
-#include <cstdint>
-#include <cmath>
-#include <cstdlib>
-#include <exception>
-#include <new>
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
 
-#include "cli.hpp"
-#include "cli_numbers.hpp"
-
-#ifndef RINGSIDE_VERSION
-#define RINGSIDE_VERSION "0.0.0"
-#endif
+#include "cli_main.hpp"
 
 namespace {
 
-// A pipeline stage is a short process that allocates and first-touches megabytes; on small VMs the
-// 4 KB page faults cost more than the work (docs/ingest.md, "Performance"). So: one heap for all
-// threads, freed memory kept for reuse, and the heap grown once and advised to use transparent huge
-// pages (2 MB per fault where the kernel allows it; harmless where it does not).
-void tune_heap_for_short_process() {
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  mallopt(M_TOP_PAD, 64 << 20);
-  mallopt(M_ARENA_MAX, 1);
-  void* grow = malloc(32 << 20);  // virtual only: nothing is touched here
-  if (!grow) return;
-  const uintptr_t page = 4096;
-  uintptr_t lo = reinterpret_cast<uintptr_t>(grow) & ~(page - 1);
-  uintptr_t hi = reinterpret_cast<uintptr_t>(sbrk(0));
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-  free(grow);
+using namespace ringside::cli;
+
+#ifdef RINGSIDE_HAVE_VIEWER
+// Replaces this process with `ringside-bout` from this executable's folder, with the arguments after
+// `bout`; the viewer parses them as `ringside bout` does, so messages and exit codes are the same.
+int run_viewer(int argc, char** argv) {
+  char self[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  std::string path = n > 0 ? std::string(self, static_cast<size_t>(n)) : std::string(argv[0]);
+  const size_t slash = path.rfind('/');
+  path = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + kViewerExecutable;
+  std::vector<char*> args{path.data()};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  std::fflush(nullptr);
+  execv(path.c_str(), args.data());
+  const int err = errno;
+  std::fprintf(stderr,
+               "ringside bout: error: cannot run the viewer %s: %s (it is built beside ringside: "
+               "cmake --build build --target %s)\n",
+               ringside::printable(path).c_str(), std::strerror(err), kViewerExecutable);
+  return kIo;
 }
+
+// `bout` in `ringside --help`; its options are the viewer's (`ringside bout --help`).
+void add_bout_entry(CLI::App& app, int&) { app.add_subcommand("bout", kBoutSummary); }
+#endif
 
 }  // namespace
 
-static int run(int argc, char** argv) {
-  CLI::App app{"Ringside: motion-capture asset pipeline and reactive boxer runtime", "ringside"};
-  app.set_version_flag("--version", std::string("ringside ") + RINGSIDE_VERSION);
-  app.require_subcommand(1);
-  app.fallthrough(false);
-  int exit = ringside::cli::kOk;
-  ringside::cli::add_ingest(app, exit);
-  ringside::cli::add_clean(app, exit);
-  ringside::cli::add_inspect(app, exit);
-  ringside::cli::add_lint(app, exit);
-  ringside::cli::add_sheet(app, exit);
-  ringside::cli::add_plot(app, exit);
-  ringside::cli::add_segment(app, exit);
-  ringside::cli::add_simplify(app, exit);
-  ringside::cli::add_error(app, exit);
-  ringside::cli::add_retarget(app, exit);
-  ringside::cli::add_pack(app, exit);
-  ringside::cli::add_render(app, exit);
-  ringside::cli::add_sim(app, exit);
-#ifdef RINGSIDE_HAVE_VIEWER
-  ringside::cli::add_bout(app, exit);
-#endif
-  ringside::cli::require_finite_numbers(app);  // NaN and infinity pass CLI11's range checks
-  CLI::App* sub = nullptr;
-  if (argc > 1)
-    for (CLI::App* s : app.get_subcommands([](CLI::App*) { return true; }))
-      if (s->get_name() == argv[1]) sub = s;
-  if (sub) ringside::cli::command_name() = sub->get_name();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    // Usage errors in the documented shape: what is wrong, the usage line, where help is.
-    const std::string who = sub ? "ringside " + sub->get_name() : std::string("ringside");
-    std::fprintf(stderr, "%s: error: %s\n", who.c_str(), ringside::printable(e.what()).c_str());
-    std::fprintf(stderr, "Usage: %s [OPTIONS]%s\nRun '%s --help' for the options.\n", who.c_str(),
-                 sub ? "" : " SUBCOMMAND", who.c_str());
-    return ringside::cli::kUsage;
-  } catch (const std::bad_alloc&) {
-    // Last resort: every input class known to exhaust memory is refused at its root (docs/reliability.md).
-    std::fprintf(stderr, "ringside %s: error: out of memory\n", ringside::cli::command_name().c_str());
-    return ringside::cli::kBadInput;
-  } catch (const std::exception& e) {
-    // Last resort for a bug: one line and an exit code rather than std::terminate.
-    std::fprintf(stderr, "ringside %s: error: internal error: %s (please report it with the input)\n",
-                 ringside::cli::command_name().c_str(), ringside::printable(e.what()).c_str());
-    return ringside::cli::kBadInput;
-  }
-  return exit;
-}
-
 int main(int argc, char** argv) {
+#ifdef RINGSIDE_HAVE_VIEWER
+  if (argc > 1 && std::strcmp(argv[1], "bout") == 0) return run_viewer(argc, argv);
+#endif
   tune_heap_for_short_process();
-  // Building the subcommands allocates too: out of memory there (a small address-space limit) is
-  // one line and an exit code, not std::terminate.
-  try {
-    return run(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fputs("ringside: error: out of memory\n", stderr);
-    return ringside::cli::kBadInput;
-  }
+  return run_main(argc, argv, {
+      add_ingest, add_clean, add_inspect, add_lint, add_sheet, add_plot, add_segment, add_simplify,
+      add_error, add_retarget, add_pack, add_render, add_sim,
+#ifdef RINGSIDE_HAVE_VIEWER
+      add_bout_entry,
+#endif
+  });
 }

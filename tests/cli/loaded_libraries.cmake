@@ -1,0 +1,30 @@
+# Which shared libraries one ringside command loads, at start and on demand, as the dynamic loader
+# reports them (LD_DEBUG=files): the independent view of docs/ingest.md's "Start-up" promise.
+#   -DEXE=path -DARGS="a|b|c" [-DMUST_NOT=regex] [-DMUST=regex] [-DEXIT=n (0)]
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files "${EXE}" ${args}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT DEFINED EXIT)
+  set(EXIT 0)
+endif()
+if(NOT rc STREQUAL "${EXIT}")
+  message(FATAL_ERROR "exit ${rc}:\n${err}")
+endif()
+string(REPLACE ";" "," err "${err}")  # a CMake list separator
+string(REGEX MATCHALL "file=[^ \t\r\n]+ +\\[0\\], +(needed|dynamically loaded) by [^ \t\r\n]+" loads "${err}")
+if(NOT loads)
+  message(FATAL_ERROR "the dynamic loader reported no library: LD_DEBUG is not honoured here")
+endif()
+string(REPLACE ";" "\n" listed "${loads}")
+message("${listed}")
+if(DEFINED MUST_NOT)
+  foreach(l IN LISTS loads)
+    string(REGEX REPLACE "^file=([^ ]+).*" "\\1" lib "${l}")
+    if(lib MATCHES "${MUST_NOT}")
+      message(FATAL_ERROR "loads ${lib}, which it does not use (${l})")
+    endif()
+  endforeach()
+endif()
+if(DEFINED MUST AND NOT listed MATCHES "file=[^ ]*(${MUST})")
+  message(FATAL_ERROR "does not load ${MUST}, which it uses: the check itself would miss it")
+endif()
