@@ -18,6 +18,7 @@
 #include "ringside/infra/format.hpp"
 #include "ringside/mocap/naming.hpp"
 #include "ringside/infra/parallel.hpp"
+#include "sincos.hpp"
 
 namespace ringside::pipeline {
 
@@ -88,10 +89,9 @@ glm::dquat axis_angle(int axis, double radians) {
   return q;
 }
 
-// q * (rotation by `radians` about the X, Y or Z axis), expanded: the axis quaternion has two
-// non-zero components, so this is 8 multiplies instead of 16.
-inline glm::dquat mul_axis(const glm::dquat& q, int axis, double radians) {
-  const double s = std::sin(radians * 0.5), c = std::cos(radians * 0.5);
+// q * (rotation about the X, Y or Z axis with half-angle sine s and cosine c), expanded: the axis
+// quaternion has two non-zero components, so this is 8 multiplies instead of 16.
+inline glm::dquat mul_axis(const glm::dquat& q, int axis, double s, double c) {
   switch (axis) {
     case 0: return glm::dquat(q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s);
     case 1: return glm::dquat(q.w * c - q.y * s, q.x * c - q.z * s, q.w * s + q.y * c, q.z * c + q.x * s);
@@ -622,7 +622,6 @@ void fill_rotation_track(const BvhFile& bvh, int i, const glm::dquat& Q, const s
   t.node = i;
   t.path = TrackPath::Rotation;
   t.times = times;
-  t.values.reserve(static_cast<size_t>(nf) * 4);
   // The joint's rotation channels (file order): value index and axis.
   int idx[6], axis[6], count = 0;
   for (size_t k = 0; k < j.channels.size(); ++k)
@@ -630,18 +629,34 @@ void fill_rotation_track(const BvhFile& bvh, int i, const glm::dquat& Q, const s
       idx[count] = j.first_channel + static_cast<int>(k);
       axis[count++] = channel_axis(j.channels[k]);
     }
+  // Blocks of keys: their half-angles first, then the sines and cosines in one vectorized pass
+  // (small enough to stay in cache), then the products.
+  constexpr int kBlock = 256;
+  double half[kBlock * 6], sn[kBlock * 6], cs[kBlock * 6];
+  t.values.resize(static_cast<size_t>(nf) * 4);
+  float* out = t.values.data();
   glm::dquat prev(1, 0, 0, 0);
-  for (int f = 0; f < nf; ++f) {
-    const float* frame = bvh.frame(f);
-    glm::dquat q(1, 0, 0, 0);
-    for (int k = 0; k < count; ++k) q = mul_axis(q, axis[k], frame[idx[k]] * kDegToRad);
-    if (!identity) q = Q * q * Qi;
-    // One sign per key, continuous along the track (w >= 0 at the first key), so that component-wise
-    // consumers and slerp see no spurious flips.
-    if (f == 0 ? q.w < 0 : glm::dot(q, prev) < 0) q = -q;
-    prev = q;
-    t.values.insert(t.values.end(), {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z),
-                                     static_cast<float>(q.w)});
+  for (int f0 = 0; f0 < nf; f0 += kBlock) {
+    const int keys = std::min(kBlock, nf - f0);
+    for (int f = 0; f < keys; ++f) {
+      const float* frame = bvh.frame(f0 + f);
+      for (int k = 0; k < count; ++k) half[f * count + k] = frame[idx[k]] * kDegToRad * 0.5;
+    }
+    detail::sincos_n(half, sn, cs, static_cast<size_t>(keys) * count);
+    for (int f = 0; f < keys; ++f) {
+      glm::dquat q(1, 0, 0, 0);
+      for (int k = 0; k < count; ++k) q = mul_axis(q, axis[k], sn[f * count + k], cs[f * count + k]);
+      if (!identity) q = Q * q * Qi;
+      // One sign per key, continuous along the track (w >= 0 at the first key), so that component-wise
+      // consumers and slerp see no spurious flips.
+      if (f0 + f == 0 ? q.w < 0 : glm::dot(q, prev) < 0) q = -q;
+      prev = q;
+      float* o = out + 4 * static_cast<size_t>(f0 + f);
+      o[0] = static_cast<float>(q.x);
+      o[1] = static_cast<float>(q.y);
+      o[2] = static_cast<float>(q.z);
+      o[3] = static_cast<float>(q.w);
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 #include "ringside/mocap/take_files.hpp"
 
+#include <chrono>
 #include <optional>
+#include <thread>
 
 #include "ringside/infra/file_io.hpp"
 #include "ringside/mocap/asf_amc.hpp"
@@ -60,16 +62,54 @@ MocapFormat detect_mocap_format(std::string_view text) {
   return MocapFormat::Unknown;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point& t0) {
+  const auto t = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(t - t0).count();
+  t0 = t;
+  return ms;
+}
+
+// Hashes files on a second thread while the caller parses (both take about as long).
+class BackgroundHash {
+ public:
+  BackgroundHash(bool on, std::vector<std::string_view> texts) : out_(texts.size()) {
+    if (on) worker_ = std::thread([this, texts] {
+      for (size_t i = 0; i < texts.size(); ++i) out_[i] = sha256_hex(texts[i]);
+    });
+  }
+  ~BackgroundHash() { join(); }
+  void join() {
+    if (worker_.joinable()) worker_.join();
+  }
+  const std::string& operator[](size_t i) {
+    join();
+    return out_[i];
+  }
+
+ private:
+  std::vector<std::string> out_;
+  std::thread worker_;
+};
+
+}  // namespace
+
 Result<Take> ingest_take_files(const std::vector<std::string>& paths, const TakeFileOptions& options, IngestReport* report) {
   if (paths.empty() || paths.size() > 2)
     return Error::usage("expected a BVH file, or an ASF skeleton and its AMC motion");
+  auto t0 = Clock::now();
+  IngestStageTimes scratch;
+  IngestStageTimes& times = options.times ? *options.times : scratch;
   std::vector<MappedFile> files;
   std::vector<MocapFormat> formats;
   for (const auto& p : paths) {
     auto f = MappedFile::open(p);
     if (!f) return f.error();
     formats.push_back(detect_mocap_format(f->bytes()));
-    if (formats.back() == MocapFormat::Unknown)
+    const bool lone_bvh = paths.size() == 1 && options.unknown_as_bvh;
+    if (formats.back() == MocapFormat::Unknown && !lone_bvh)
       return Error::input(p, 1, 1, "not a BVH, ASF or AMC file (its first line is none of theirs)");
     files.push_back(std::move(f).value());
   }
@@ -77,26 +117,36 @@ Result<Take> ingest_take_files(const std::vector<std::string>& paths, const Take
   if (formats.size() == 1) {
     if (formats[0] == MocapFormat::Asf) return Error::usage(paths[0], "an ASF skeleton needs its AMC motion: ingest SKELETON.asf MOTION.amc");
     if (formats[0] == MocapFormat::Amc) return Error::usage(paths[0], "an AMC motion needs its ASF skeleton: ingest SKELETON.asf MOTION.amc");
+    BackgroundHash hash(options.hash, {files[0].bytes()});
     auto bvh = parse_bvh(files[0].bytes(), paths[0], {.strict = options.strict});
+    times.parse = ms_since(t0);
+    if (options.hash) io.source_sha256 = hash[0];
+    times.hash = ms_since(t0);
     if (!bvh) return bvh.error();
-    if (options.hash) io.source_sha256 = sha256_hex(files[0].bytes());
-    return ingest_bvh(bvh.value(), io, report);
+    auto take = ingest_bvh(bvh.value(), io, report);
+    times.convert = ms_since(t0);
+    return take;
   }
   int asf = formats[0] == MocapFormat::Asf ? 0 : formats[1] == MocapFormat::Asf ? 1 : -1;
   int amc = formats[0] == MocapFormat::Amc ? 0 : formats[1] == MocapFormat::Amc ? 1 : -1;
   if (asf < 0 || amc < 0 || asf == amc)
     return Error::usage(paths[0] + " and " + paths[1] + " are " + to_string(formats[0]) + " and " + to_string(formats[1]) +
                         ": two files must be an ASF skeleton and its AMC motion");
+  BackgroundHash hash(options.hash, {files[amc].bytes(), files[asf].bytes()});
   auto skeleton = parse_asf(files[asf].bytes(), paths[asf]);
   if (!skeleton) return skeleton.error();
   auto motion = parse_amc(files[amc].bytes(), paths[amc], skeleton.value());
+  times.parse = ms_since(t0);
   if (!motion) return motion.error();
   std::string skeleton_sha;
   if (options.hash) {
-    io.source_sha256 = sha256_hex(files[amc].bytes());
-    skeleton_sha = sha256_hex(files[asf].bytes());
+    io.source_sha256 = hash[0];
+    skeleton_sha = hash[1];
   }
-  return ingest_asf_amc(skeleton.value(), motion.value(), options.amc_rate, io, report, skeleton_sha);
+  times.hash = ms_since(t0);
+  auto take = ingest_asf_amc(skeleton.value(), motion.value(), options.amc_rate, io, report, skeleton_sha);
+  times.convert = ms_since(t0);
+  return take;
 }
 
 }  // namespace ringside::pipeline

@@ -3,11 +3,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <thread>
 
 #include "cli.hpp"
 #include "ringside/mocap/bvh.hpp"
 #include "ringside/infra/file_io.hpp"
+#include "ringside/infra/glb_builder.hpp"
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/pack/inspect.hpp"
 #include "ringside/mocap/take_files.hpp"
@@ -33,10 +33,11 @@ int run_ingest(IngestArgs a) {
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
   std::string timings;
+  const auto ms = [](double v) { return std::to_string(v).substr(0, 5) + " ms"; };
   auto lap = [&](const char* stage) {
     auto t = Clock::now();
-    if (a.timing) timings += std::string(timings.empty() ? "" : ", ") + stage + " " +
-                             std::to_string(std::chrono::duration<double, std::milli>(t - t0).count()).substr(0, 5) + " ms";
+    if (a.timing && stage) timings += std::string(timings.empty() ? "" : ", ") + stage + " " +
+                                      ms(std::chrono::duration<double, std::milli>(t - t0).count());
     t0 = t;
   };
   auto up = parse_up(a.up);
@@ -49,44 +50,29 @@ int run_ingest(IngestArgs a) {
   opt.auto_facing = a.facing == "auto";
   opt.name = a.name;
   IngestReport rep;
-  int frame_count = 0;
-  Result<Take> take = Error::usage("no input");
-  const auto format = [&] {
-    auto f = MappedFile::open(a.input);
-    return f ? detect_mocap_format(f->bytes()) : MocapFormat::Unknown;
-  }();
-  // One file that is not ASF or AMC goes to the BVH reader, whose errors say what is wrong in it.
-  if (a.inputs.size() == 1 && format != MocapFormat::Asf && format != MocapFormat::Amc) {
-    auto file = MappedFile::open(a.input);
-    if (!file) return report(file.error());
-    const std::string_view text = file->bytes();
-    // Hash on the second core while the first parses: both are about as long.
-    std::string sha;
-    std::thread hasher([&] { sha = sha256_hex(text); });
-    auto bvh = parse_bvh(text, a.input, {.strict = a.strict});
-    lap("parse");
-    hasher.join();
-    lap("hash");
-    if (!bvh) return report(bvh.error());
-    frame_count = bvh->frame_count;
-    opt.source_sha256 = sha;
-    take = ingest_bvh(bvh.value(), opt, &rep);
-  } else {
-    // ASF/AMC (or a usage error naming what is missing).
-    TakeFileOptions to;
-    to.ingest = opt;
-    to.amc_rate = a.rate;
-    to.strict = a.strict;
-    take = ingest_take_files(a.inputs, to, &rep);
-    if (take) frame_count = take->extras["ringside"]["source"].value("frames", 0);
-  }
+  // The whole conversion (one file that is not ASF or AMC goes to the BVH reader, whose errors say
+  // what is wrong in it): the entry point ringside_bench_ingest measures.
+  TakeFileOptions to;
+  to.ingest = opt;
+  to.amc_rate = a.rate;
+  to.strict = a.strict;
+  to.unknown_as_bvh = true;
+  IngestStageTimes stages;
+  to.times = &stages;
+  auto take = ingest_take_files(a.inputs, to, &rep);
   if (!take) return report(take.error());
-  lap("convert");
+  const int frame_count = take->extras["ringside"]["source"].value("frames", 0);
+  lap(nullptr);
+  if (a.timing)
+    timings = "parse " + ms(stages.parse) + ", hash " + ms(stages.hash) + ", convert " + ms(stages.convert);
   for (const auto& w : rep.warnings) report(w);
 
   // Non-finite after unit conversion (or anywhere): refused, naming the input and the channel.
   if (auto st = check_finite(take.value(), a.inputs[0]); !st) return report(st.error());
-  if (auto st = write_take_glb(take.value(), a.output); !st) return report(st.error());
+  // Checked: write_take_glb would check every value again.
+  GlbBuilder glb;
+  add_take(glb, take.value());
+  if (auto st = glb.write(a.output); !st) return report(st.error());
   lap("write");
   const auto glb_bytes = std::filesystem::file_size(a.output);
   if (a.timing) std::fprintf(stderr, "timing: %s\n", timings.c_str());
