@@ -14,6 +14,8 @@
 
 #include "ringside/infra/file_io.hpp"
 #include "ringside/infra/format.hpp"
+#include "ringside/infra/parallel.hpp"
+#include "decimal.hpp"
 
 namespace ringside::pipeline {
 
@@ -108,6 +110,8 @@ class LineReader {
     const char* e = s + t.text.size();
     if (s < e && *s == '+') ++s;
     double v = 0;
+    // Plain decimals the fast way (it may look past the token, inside the text, and must stop at its end).
+    if (detail::parse_plain_decimal(s, end_, v) == e) return v;
     auto [ptr, ec] = std::from_chars(s, e, v);
     if (ec == std::errc::result_out_of_range) fail(t, std::string(what) + " is not finite (out of range)");
     if (ec != std::errc() || ptr != e) fail(t, std::string("expected ") + what + ", found '" + std::string(t.text) + "'");
@@ -425,7 +429,7 @@ AmcMotion parse_amc_text(std::string_view text, const std::string& path, const A
   int expected_lines = s.root_order.empty() ? 0 : 1;
   for (const auto& b : s.bones) expected_lines += b.dofs.empty() ? 0 : 1;
   std::vector<int> given(nb + 1, 0);
-  int frame_line = 0, lines_in_frame = 0, number = 0;
+  int frame_line = 0, lines_in_frame = 0, number = 0, guess = 0;
   auto close_frame = [&] {
     if (m.frame_count == 0 || lines_in_frame == expected_lines) return;
     if (!s.root_order.empty() && given[nb] != m.frame_count) in.fail_at_line(frame_line, "frame " + std::to_string(number) + " does not give the root");
@@ -470,9 +474,15 @@ AmcMotion parse_amc_text(std::string_view text, const std::string& path, const A
     if (key.text == "root" && s.root_order.empty())
       in.fail(key, "the root has no values in this skeleton (its :root has no order line)");
     if (key.text != "root") {
-      auto it = by_name.find(key.text);
-      if (it == by_name.end()) in.fail(key, "unknown bone '" + std::string(key.text) + "' (not in " + s.path + ")");
-      b = it->second;
+      // Lines usually follow the skeleton's order: the bone after the last one, else by name.
+      if (guess < nb && s.bones[guess].name == key.text) {
+        b = guess;
+      } else {
+        auto it = by_name.find(key.text);
+        if (it == by_name.end()) in.fail(key, "unknown bone '" + std::string(key.text) + "' (not in " + s.path + ")");
+        b = it->second;
+      }
+      for (guess = b + 1; guess < nb && s.bones[guess].dofs.empty();) ++guess;
       count = s.bones[b].dofs.size();
       if (count == 0) in.fail(key, "bone '" + std::string(key.text) + "' has no dofs in the skeleton but values here");
     }
@@ -641,7 +651,9 @@ Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& s, const AmcMotion& m, double 
   out.motion.assign(static_cast<size_t>(out.frame_count) * out.channel_count, 0.0f);
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   const glm::dvec3 base(s.root_position[0], s.root_position[1], s.root_position[2]);
-  for (int f = 0; f < m.frame_count; ++f) {
+  // Frames are independent and fill disjoint rows: converted in chunks on every core, the same
+  // numbers as in one pass.
+  const auto convert_frame = [&](int f) {
     const float* in = m.frame(f);
     float* o = out.motion.data() + static_cast<size_t>(f) * out.channel_count;
     for (size_t j = 0; j < out.joints.size(); ++j) {
@@ -664,7 +676,12 @@ Result<BvhFile> asf_amc_to_bvh(const AsfSkeleton& s, const AmcMotion& m, double 
       const auto zyx = zyx_angles(L);
       for (double a : zyx) o[k++] = static_cast<float>(a * kDeg);
     }
-  }
+  };
+  constexpr int kChunk = 256;
+  parallel_for((m.frame_count + kChunk - 1) / kChunk, [&](int chunk) {
+    const int end = std::min(m.frame_count, (chunk + 1) * kChunk);
+    for (int f = chunk * kChunk; f < end; ++f) convert_frame(f);
+  });
   return out;
 }
 
