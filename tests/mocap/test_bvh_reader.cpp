@@ -1,8 +1,12 @@
 // BVH reader: what real files contain, and every malformed input it must reject with path:line:col.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ringside/mocap/bvh.hpp"
 
@@ -306,4 +310,49 @@ TEST(BvhReader, DeepNestingIsParsedWithoutRecursionUpToTheJointLimit) {
   ASSERT_FALSE(huge.ok());
   EXPECT_EQ(huge.error().where.line, 3 * n + 3);  // the JOINT keyword of joint kMaxBvhJoints + 1
   EXPECT_NE(huge.error().where.message.find("more than 4096 joints"), std::string::npos) << huge.error().format();
+}
+
+// The reader's fast paths (16-byte masks, then a per-character one) against std::from_chars, on
+// values of every shape motion data has and some it rarely has: signs, no integer or no fraction
+// digits, up to 10 digits each side, exponents, runs of 1 to 20 blanks and tabs, LF and CRLF lines.
+TEST(BvhReader, MotionValuesOfEveryShapeReadAsFromChars) {
+  constexpr int kJoints = 20, kFrames = 300, kValues = kJoints * 3;
+  std::string text = "HIERARCHY\nROOT J0\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n";
+  for (int j = 1; j < kJoints; ++j) text += "JOINT J" + std::to_string(j) + "\n{\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n";
+  text += "End Site\n{\n  OFFSET 0 1 0\n}\n";
+  for (int j = 0; j < kJoints; ++j) text += "}\n";
+  text += "MOTION\nFrames: " + std::to_string(kFrames) + "\nFrame Time: 0.01\n";
+  std::uint64_t state = 12345;
+  const auto next = [&](int n) {  // a small deterministic generator
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>((state >> 33) % static_cast<std::uint64_t>(n));
+  };
+  std::vector<float> expected;
+  for (int f = 0; f < kFrames; ++f) {
+    for (int k = 0; k < kValues; ++k) {
+      std::string v;
+      const int sign = next(4);
+      if (sign == 1) v += '-';
+      if (sign == 2) v += '+';
+      const int int_digits = next(11), frac_digits = next(11);
+      const bool point = next(5) > 0 || int_digits == 0;
+      for (int d = 0; d < int_digits; ++d) v += static_cast<char>('0' + next(10));
+      if (point) v += '.';
+      for (int d = 0; d < frac_digits || (int_digits == 0 && d == 0); ++d) v += static_cast<char>('0' + next(10));
+      if (next(12) == 0) v += next(2) ? "e-3" : "E+2";
+      double d = 0;
+      const char* s = v.data() + (v[0] == '+');
+      std::from_chars(s, v.data() + v.size(), d);
+      expected.push_back(static_cast<float>(d));
+      text += v;
+      if (k + 1 < kValues) text += std::string(1 + next(next(4) == 0 ? 20 : 4), next(6) == 0 ? '\t' : ' ');
+    }
+    text += next(5) == 0 ? "\r\n" : "\n";
+  }
+  auto bvh = parse_bvh(text, "shapes.bvh");
+  ASSERT_TRUE(bvh.ok()) << bvh.error().format();
+  ASSERT_EQ(bvh->motion.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i)
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(bvh->motion[i]), std::bit_cast<std::uint32_t>(expected[i]))
+        << "value " << i << " of frame " << i / kValues + 1 << ": " << bvh->motion[i] << " for " << expected[i];
 }

@@ -43,22 +43,6 @@ std::vector<BvhChannel> BvhJoint::rotation_order() const {
 
 namespace {
 
-// The blanks (spaces and tabs) at p: eight bytes at a time while eight remain.
-inline const char* skip_separators(const char* p, const char* end) {
-  using detail::kBytes;
-  using detail::load8;
-  while (end - p >= 8) {
-    const std::uint64_t w = load8(p);
-    // A byte's high bit in `nonzero(x)` is set exactly when that byte of x is not zero (no carries).
-    const auto nonzero = [](std::uint64_t x) { return (((x & kBytes(0x7F)) + kBytes(0x7F)) | x) & kBytes(0x80); };
-    const std::uint64_t other = nonzero(w ^ kBytes(' ')) & nonzero(w ^ kBytes('\t'));
-    if (other) return p + __builtin_ctzll(other) / 8;
-    p += 8;
-  }
-  while (p < end && (*p == ' ' || *p == '\t')) ++p;
-  return p;
-}
-
 struct ParseError {
   Error error;
 };
@@ -317,6 +301,20 @@ class Reader {
     }
   }
 
+  // The values at p while they take the 16-byte fast path and the row has room: a loop with little
+  // else in it (what it leaves, the caller's general loop reads, with its checks and messages).
+  static const char* fast_values(const char* p, const char* end, float* row, int& k, const int cc) {
+    int n = k;
+    for (double v; n < cc;) {
+      const char* next = detail::parse_value16(p, end, v);
+      if (!next) break;
+      row[n++] = static_cast<float>(v);
+      p = next;
+    }
+    k = n;
+    return p;
+  }
+
   // Parses motion lines from p_ (at the line break before the first line) into rows [frame, n) of
   // file.motion until end_; returns the frame reached. Handles lines beyond n (warning or error).
   int parse_rows(BvhFile& file, int frame, const int n, int& last_data_line) {
@@ -350,6 +348,8 @@ class Reader {
       float* row = out + static_cast<size_t>(frame) * cc;
       int k = 0;
       while (p_ < end_ && *p_ != '\n' && *p_ != '\r') {
+        p_ = fast_values(p_, end_, row, k, cc);
+        if (p_ >= end_ || *p_ == '\n' || *p_ == '\r') break;
         const char* v0 = p_;
         double v;
         if (const char* fast = detail::parse_plain_decimal(p_, end_, v)) {
@@ -357,7 +357,7 @@ class Reader {
             fail_line_col(line_, column_of(v0), "frame " + std::to_string(frame + 1) + " has more than the " +
                                                     std::to_string(cc) + " values the CHANNELS declare");
           row[k++] = static_cast<float>(v);
-          p_ = skip_separators(fast, end_);
+          p_ = detail::skip_separators(fast, end_);
           continue;
         }
         const char* q = p_;

@@ -6,6 +6,9 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace ringside::pipeline::detail {
 
@@ -20,14 +23,6 @@ inline std::uint64_t load8(const char* p) {
 
 constexpr std::uint64_t kBytes(std::uint8_t b) { return 0x0101010101010101ull * b; }
 
-// How many of the 8 characters in `w` (a little-endian load) are decimal digits before the first
-// one that is not. A byte counts as a digit when its high nibble is 3 and adding 6 keeps it so; a
-// carry out of a non-digit byte can only make a later byte fail, which ends the run no later.
-inline int leading_digits(std::uint64_t w) {
-  const std::uint64_t not_digit = ((w & kBytes(0xF0)) ^ kBytes(0x30)) | (((w + kBytes(0x06)) & kBytes(0xF0)) ^ kBytes(0x30));
-  return not_digit ? __builtin_ctzll(not_digit) / 8 : 8;
-}
-
 // The number the first n (1..8) digit characters of `w` write, eight at a time: pairs, then fours,
 // then the eight (byte 0 is the most significant digit).
 inline std::uint64_t digits_value(std::uint64_t w, int n) {
@@ -38,22 +33,6 @@ inline std::uint64_t digits_value(std::uint64_t w, int n) {
   return v;
 }
 
-// A run of digits at q into m (m * 10^n + digits), eight at a time while eight bytes remain.
-inline const char* read_digits(const char* q, const char* end, std::uint64_t& m, int& count) {
-  static constexpr std::uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
-  while (end - q >= 8) {
-    const std::uint64_t w = load8(q);
-    const int n = leading_digits(w);
-    if (n == 0) return q;
-    m = m * kPow10[n] + digits_value(w, n);  // wraps only past 19 digits, which the caller refuses
-    count += n;
-    q += n;
-    if (n < 8) return q;
-  }
-  while (q < end && static_cast<unsigned>(*q - '0') < 10) { m = m * 10 + static_cast<unsigned>(*q - '0'); ++q; ++count; }
-  return q;
-}
-
 // Fast path for the plain decimals that fill motion data ("-12.345678"): at most 15 significant
 // digits and no exponent, so mantissa and power of ten are exact doubles and one division gives the
 // correctly rounded value (Clinger's fast path) - the same double std::from_chars returns. Anything
@@ -62,21 +41,69 @@ inline const char* parse_plain_decimal(const char* p, const char* end, double& o
   static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
   const char* q = p;
-  bool neg = false;
-  if (q < end && (*q == '-' || *q == '+')) neg = *q++ == '-';
+  // The sign without a branch: motion values are negative about half the time, at random.
+  const bool neg = q < end && *q == '-';
+  q += neg || (q < end && *q == '+');
   std::uint64_t m = 0;
   int digits = 0, frac = 0;
-  q = read_digits(q, end, m, digits);
+  while (q < end && static_cast<unsigned>(*q - '0') < 10) { m = m * 10 + static_cast<unsigned>(*q - '0'); ++q; ++digits; }
   if (q < end && *q == '.') {
     ++q;
-    q = read_digits(q, end, m, frac);
-    digits += frac;
+    while (q < end && static_cast<unsigned>(*q - '0') < 10) { m = m * 10 + static_cast<unsigned>(*q - '0'); ++q; ++digits; ++frac; }
   }
   if (digits == 0 || digits > 15) return nullptr;
   if (q < end && *q != ' ' && *q != '\t' && *q != '\n' && *q != '\r') return nullptr;  // exponent, junk, ...
-  double v = static_cast<double>(m) / kPow10[frac];
-  out = neg ? -v : v;
+  const double v = static_cast<double>(m) / kPow10[frac];
+  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) ^ (static_cast<std::uint64_t>(neg) << 63));
   return q;
+}
+
+// The blanks (spaces and tabs) at p.
+inline const char* skip_separators(const char* p, const char* end) {
+  while (p < end && (*p == ' ' || *p == '\t')) ++p;
+  return p;
+}
+
+// One motion value and the blanks after it, from one 16-byte look at the text: where the digits, the
+// point and the blanks are comes from byte masks, so that finding the next value waits on one load
+// and a few bit operations instead of a scan per run of characters (the digits' value is worked out
+// beside it). The same double as parse_plain_decimal; nullptr where that case does not apply (fewer
+// than 32 bytes left, more than 8 digits on either side of the point, no blank or line break within
+// 16 bytes, ...): the caller then takes the general path. Returns the start of the next token.
+inline const char* parse_value16(const char* p, const char* end, double& out) {
+#if defined(__SSE2__)
+  if (end - p < 32) return nullptr;
+  const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  const __m128i d = _mm_sub_epi8(w, _mm_set1_epi8('0'));
+  const auto mask = [](__m128i m) { return static_cast<std::uint32_t>(_mm_movemask_epi8(m)); };
+  // Bits past the 16 bytes are "not a digit" and "not a blank", so that every run ends by bit 16.
+  const std::uint32_t not_digit = ~mask(_mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d));
+  const std::uint32_t blank = mask(_mm_or_si128(_mm_cmpeq_epi8(w, _mm_set1_epi8(' ')), _mm_cmpeq_epi8(w, _mm_set1_epi8('\t'))));
+  const std::uint32_t line_end = mask(_mm_or_si128(_mm_cmpeq_epi8(w, _mm_set1_epi8('\n')), _mm_cmpeq_epi8(w, _mm_set1_epi8('\r'))));
+  const std::uint32_t point = mask(_mm_cmpeq_epi8(w, _mm_set1_epi8('.')));
+  const bool neg = p[0] == '-';
+  const int i0 = neg || p[0] == '+';
+  const int int_len = __builtin_ctz(not_digit >> i0);
+  const int j = i0 + int_len;
+  const int has_point = (point >> j) & 1;
+  const int f0 = j + has_point;
+  const int frac_len = has_point ? __builtin_ctz(not_digit >> f0) : 0;
+  const int e = f0 + frac_len;
+  if (int_len > 8 || frac_len > 8 || int_len + frac_len == 0 || int_len + frac_len > 15 || e >= 16) return nullptr;
+  if (!(((blank | line_end) >> e) & 1)) return nullptr;  // an exponent, junk, ...: the general path
+  static constexpr std::uint64_t kPow10u[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+  const std::uint64_t int_part = int_len ? digits_value(load8(p + i0), int_len) : 0;
+  const std::uint64_t frac_part = frac_len ? digits_value(load8(p + f0), frac_len) : 0;
+  const std::uint64_t m = int_part * kPow10u[frac_len] + frac_part;
+  const double v = static_cast<double>(m) / kPow10[frac_len];
+  out = std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) ^ (static_cast<std::uint64_t>(neg) << 63));
+  const int next = e + __builtin_ctz(~blank >> e);
+  return next < 16 ? p + next : skip_separators(p + 16, end);
+#else
+  (void)p, (void)end, (void)out;
+  return nullptr;
+#endif
 }
 
 }  // namespace ringside::pipeline::detail
