@@ -1,6 +1,7 @@
 // BVH reader: one pass over the text, no token vectors. The hierarchy is parsed iteratively with an
 // explicit stack of open joints (no recursion, so deep nesting cannot overflow the call stack);
 // motion lines are parsed in place with std::from_chars.
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -13,6 +14,7 @@
 #include "ringside/infra/file_io.hpp"
 #include "ringside/infra/format.hpp"
 #include "ringside/infra/parallel.hpp"
+#include "decimal.hpp"
 
 namespace ringside::pipeline {
 
@@ -40,30 +42,6 @@ std::vector<BvhChannel> BvhJoint::rotation_order() const {
 }
 
 namespace {
-
-// Fast path for the plain decimals that fill motion data ("-12.345678"): at most 15 significant
-// digits and no exponent, so mantissa and power of ten are exact doubles and one division gives the
-// correctly rounded value (Clinger's fast path) - the same double std::from_chars returns. Anything
-// else returns nullptr and goes to std::from_chars.
-const char* parse_plain_decimal(const char* p, const char* end, double& out) {
-  static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  const char* q = p;
-  bool neg = false;
-  if (q < end && (*q == '-' || *q == '+')) neg = *q++ == '-';
-  std::uint64_t m = 0;
-  int digits = 0, frac = 0;
-  while (q < end && static_cast<unsigned>(*q - '0') < 10) { m = m * 10 + static_cast<unsigned>(*q - '0'); ++q; ++digits; }
-  if (q < end && *q == '.') {
-    ++q;
-    while (q < end && static_cast<unsigned>(*q - '0') < 10) { m = m * 10 + static_cast<unsigned>(*q - '0'); ++q; ++digits; ++frac; }
-  }
-  if (digits == 0 || digits > 15) return nullptr;
-  if (q < end && *q != ' ' && *q != '\t' && *q != '\n' && *q != '\r') return nullptr;  // exponent, junk, ...
-  double v = static_cast<double>(m) / kPow10[frac];
-  out = neg ? -v : v;
-  return q;
-}
 
 struct ParseError {
   Error error;
@@ -323,6 +301,20 @@ class Reader {
     }
   }
 
+  // The values at p while they take the 16-byte fast path and the row has room: a loop with little
+  // else in it (what it leaves, the caller's general loop reads, with its checks and messages).
+  static const char* fast_values(const char* p, const char* end, float* row, int& k, const int cc) {
+    int n = k;
+    for (double v; n < cc;) {
+      const char* next = detail::parse_value16(p, end, v);
+      if (!next) break;
+      row[n++] = static_cast<float>(v);
+      p = next;
+    }
+    k = n;
+    return p;
+  }
+
   // Parses motion lines from p_ (at the line break before the first line) into rows [frame, n) of
   // file.motion until end_; returns the frame reached. Handles lines beyond n (warning or error).
   int parse_rows(BvhFile& file, int frame, const int n, int& last_data_line) {
@@ -356,15 +348,16 @@ class Reader {
       float* row = out + static_cast<size_t>(frame) * cc;
       int k = 0;
       while (p_ < end_ && *p_ != '\n' && *p_ != '\r') {
+        p_ = fast_values(p_, end_, row, k, cc);
+        if (p_ >= end_ || *p_ == '\n' || *p_ == '\r') break;
         const char* v0 = p_;
         double v;
-        if (const char* fast = parse_plain_decimal(p_, end_, v)) {
+        if (const char* fast = detail::parse_plain_decimal(p_, end_, v)) {
           if (k == cc)
             fail_line_col(line_, column_of(v0), "frame " + std::to_string(frame + 1) + " has more than the " +
                                                     std::to_string(cc) + " values the CHANNELS declare");
           row[k++] = static_cast<float>(v);
-          p_ = fast;
-          while (p_ < end_ && (*p_ == ' ' || *p_ == '\t')) ++p_;
+          p_ = detail::skip_separators(fast, end_);
           continue;
         }
         const char* q = p_;
@@ -419,6 +412,23 @@ class Reader {
   // Counts the non-blank lines in [from, to) and the line breaks (CRLF, LF or lone CR count once);
   // `from` is at a line break, `to` just after one.
   static int count_lines(const char* from, const char* to, int& breaks) {
+    if (!std::memchr(from, '\r', static_cast<size_t>(to - from))) {
+      // LF only (the usual case): a line per '\n', found with memchr; a line counts when it holds
+      // more than blanks.
+      int lines = 0;
+      breaks = 0;
+      for (const char* line = from; line < to;) {
+        const char* nl = static_cast<const char*>(std::memchr(line, '\n', static_cast<size_t>(to - line)));
+        const char* line_end = nl ? nl : to;
+        const char* c = line;
+        while (c < line_end && (*c == ' ' || *c == '\t' || *c == '\f' || *c == '\v')) ++c;
+        lines += c < line_end;
+        if (!nl) break;
+        ++breaks;
+        line = nl + 1;
+      }
+      return lines;
+    }
     int lines = 0;
     bool content = false;
     breaks = 0;
