@@ -15,19 +15,16 @@ namespace {
 
 glm::dquat quat_of(const float* v) { return glm::dquat(v[3], v[0], v[1], v[2]); }
 
-// Rotation angle between two (not necessarily unit) quaternions, the short way; atan2 keeps it
-// accurate for the tiny angles the budget is about.
-double angle_between(const glm::dquat& a, const glm::dquat& b) {
-  glm::dquat e = glm::conjugate(a) * b;
-  const double v = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
-  return 2 * std::atan2(v, std::abs(e.w));
-}
-
 // A track's samples in double precision, rotations sign-continuous and unit length.
+struct Encoding;
 struct Samples {
   std::vector<double> t;
   std::vector<glm::dquat> q;
   std::vector<glm::dvec3> p;
+  // The rotations as stored in each encoding tried so far: the search tries the same encodings at
+  // many tolerances. Each track's Samples is used by one thread at a time.
+  mutable std::map<int, std::vector<std::array<float, 4>>> stored_as;
+  const std::vector<std::array<float, 4>>& encoded(const Encoding& e) const;
 };
 
 Samples samples_of(const Track& track) {
@@ -64,6 +61,15 @@ std::array<float, 4> stored(const glm::dquat& q, Encoding e) {
   return v;
 }
 
+const std::vector<std::array<float, 4>>& Samples::encoded(const Encoding& e) const {
+  auto [it, fresh] = stored_as.try_emplace(static_cast<int>(e.storage) * 64 + e.lattice_bits);
+  if (fresh) {
+    it->second.resize(q.size());
+    for (size_t k = 0; k < q.size(); ++k) it->second[k] = stored(q[k], e);
+  }
+  return it->second;
+}
+
 // Greedy reduction: from each key, the longest segment (galloping then bisection) whose
 // interpolation stays within `fits`. Returns the kept sample indices.
 template <class Fits>
@@ -95,27 +101,76 @@ std::vector<size_t> reduce(size_t n, Fits&& fits) {
   return keys;
 }
 
-// Keys of a rotation track within `tol` radians with values stored as `storage`, every source key
-// when `dense`. `ok` is false when the storage's rounding alone breaks the tolerance.
-Track reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool dense, bool& ok) {
-  const size_t n = s.t.size();
-  std::vector<std::array<float, 4>> enc(n);
-  for (size_t k = 0; k < n; ++k) enc[k] = stored(s.q[k], storage);
-  ok = true;
-  auto fits = [&](size_t a, size_t b) {
-    const glm::dquat qa = quat_of(enc[a].data()), qb = quat_of(enc[b].data());
-    const double span = s.t[b] - s.t[a];
-    for (size_t i = a; i <= b; ++i) {
-      const glm::dquat r = slerp_shortest(qa, qb, (s.t[i] - s.t[a]) / span);
-      if (angle_between(r, s.q[i]) > tol) return false;
+// Slerp between two stored keys (as slerp_shortest, neither need be unit), set up once per segment
+// so that checking a segment's samples costs one sine and cosine each; and the test "more than
+// `tol` radians from a unit rotation" without atan2: the angle between r and q exceeds tol exactly
+// when |vector part of conj(r)·q| > tan(tol / 2) · |its scalar part|, whatever r's length.
+class SegmentCheck {
+ public:
+  SegmentCheck(const glm::dquat& a, glm::dquat b) {
+    double d = glm::dot(a, b);
+    if (d < 0) { b = -b; d = -d; }
+    const double la = glm::length(a), lb = glm::length(b);
+    const double c = la > 0 && lb > 0 ? d / (la * lb) : 1.0;
+    if (c > 0.9999995) {  // as slerp_shortest: nearly equal keys blend linearly
+      linear_ = true;
+      a_ = a;
+      b_ = b;
+    } else {
+      theta_ = std::acos(std::min(c, 1.0));
+      a_ = a / la;
+      b_ = b / lb;
+      sin_ = std::sin(theta_);
+      cos_ = std::cos(theta_);
     }
+  }
+  // The interpolated rotation at u in [0, 1], not normalized.
+  glm::dquat at(double u) const {
+    if (linear_) return a_ * (1 - u) + b_ * u;
+    const double su = std::sin(u * theta_), cu = std::cos(u * theta_);
+    return a_ * (sin_ * cu - cos_ * su) + b_ * su;  // sin((1-u)θ) and sin(uθ), both over sin θ's scale
+  }
+
+ private:
+  bool linear_ = false;
+  double theta_ = 0, sin_ = 0, cos_ = 0;
+  glm::dquat a_, b_;
+};
+
+bool farther_than(const glm::dquat& r, const glm::dquat& q, double tan_half_tol) {
+  const double w = r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z;
+  const double x = r.w * q.x - r.x * q.w - (r.y * q.z - r.z * q.y);
+  const double y = r.w * q.y - r.y * q.w - (r.z * q.x - r.x * q.z);
+  const double z = r.w * q.z - r.z * q.w - (r.x * q.y - r.y * q.x);
+  return x * x + y * y + z * z > tan_half_tol * tan_half_tol * w * w;
+}
+
+// A rotation track reduced within `tol` radians with values stored as `storage`: `sparse` (greedy
+// keys; one key when the track is constant within tol) and, unless the track is constant, `dense`
+// (every source key). `ok` is false when the storage's rounding alone breaks the tolerance.
+struct RotationCandidates {
+  bool ok = true;
+  Track sparse, dense;
+};
+
+RotationCandidates reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool want_sparse) {
+  const size_t n = s.t.size();
+  const std::vector<std::array<float, 4>>& enc = s.encoded(storage);
+  RotationCandidates out;
+  // Angles above a half turn cannot be told from their complement by the test: every sample fits.
+  const double tan_half = tol < 3.14159 ? std::tan(tol / 2) : 1e300;
+  auto fits = [&](size_t a, size_t b) {
+    const SegmentCheck seg(quat_of(enc[a].data()), quat_of(enc[b].data()));
+    const double span = s.t[b] - s.t[a];
+    for (size_t i = a; i <= b; ++i)
+      if (farther_than(seg.at((s.t[i] - s.t[a]) / span), s.q[i], tan_half)) return false;
     return true;
   };
-  Track out;
-  out.node = track.node;
-  out.path = track.path;
-  out.storage = storage.storage;
-  out.lattice_bits = storage.lattice_bits;
+  Track base;
+  base.node = track.node;
+  base.path = track.path;
+  base.storage = storage.storage;
+  base.lattice_bits = storage.lattice_bits;
   // Constant within tolerance: one key (the mean rotation, or the first).
   glm::dquat mean(0, 0, 0, 0);
   for (const auto& q : s.q) mean += q;
@@ -123,30 +178,36 @@ Track reduce_rotation(const Track& track, const Samples& s, double tol, Encoding
     const auto v = stored(c, storage);
     const glm::dquat cq = glm::normalize(quat_of(v.data()));
     bool constant = true;
-    for (size_t i = 0; i < n && constant; ++i) constant = angle_between(cq, s.q[i]) <= tol;
+    for (size_t i = 0; i < n && constant; ++i) constant = !farther_than(cq, s.q[i], tan_half);
     if (constant) {
-      out.times = {track.times[0]};
-      out.values.assign(v.begin(), v.end());
+      out.sparse = base;
+      out.sparse.times = {track.times[0]};
+      out.sparse.values.assign(v.begin(), v.end());
       return out;
     }
   }
   if (storage.storage != Storage::Float32)
     for (size_t k = 0; k + 1 < n; ++k)
-      if (!fits(k, k + 1)) { ok = false; return out; }
-  std::vector<size_t> keys(n);
-  for (size_t k = 0; k < n; ++k) keys[k] = k;
-  if (!dense) keys = reduce(n, fits);
-  for (size_t k : keys) {
-    out.times.push_back(track.times[k]);
-    auto v = enc[k];
-    // Sign-continuous keys: loaders that slerp without the shortest-arc test still go the short way.
-    if (out.values.size() >= 4) {
-      const float* p = &out.values[out.values.size() - 4];
-      if (p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3] < 0)
-        for (auto& c : v) c = -c;
+      if (!fits(k, k + 1)) { out.ok = false; return out; }
+  auto keep = [&](const std::vector<size_t>& keys) {
+    Track t = base;
+    for (size_t k : keys) {
+      t.times.push_back(track.times[k]);
+      auto v = enc[k];
+      // Sign-continuous keys: loaders that slerp without the shortest-arc test still go the short way.
+      if (t.values.size() >= 4) {
+        const float* p = &t.values[t.values.size() - 4];
+        if (p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3] < 0)
+          for (auto& c : v) c = -c;
+      }
+      t.values.insert(t.values.end(), v.begin(), v.end());
     }
-    out.values.insert(out.values.end(), v.begin(), v.end());
-  }
+    return t;
+  };
+  std::vector<size_t> all(n);
+  for (size_t k = 0; k < n; ++k) all[k] = k;
+  out.dense = keep(all);
+  if (want_sparse) out.sparse = keep(reduce(n, fits));
   return out;
 }
 
@@ -211,16 +272,16 @@ Track best_track(const Track& track, const Samples& s, double tol, bool quantize
   Track best;
   double best_cost = 1e300;
   for (Encoding e : encodings) {
-    bool ok = true;
-    for (bool dense : {false, true}) {
-      if (meshopt && !dense) continue;  // irregular key times cost meshopt's codec more than they save
-      Track t = reduce_rotation(track, s, tol, e, dense, ok);
-      if (!ok) break;
-      const double cost = track_cost(t, track.key_count(), meshopt);
-      if (cost < best_cost) { best_cost = cost; best = std::move(t); }
-      if (best.key_count() == 1) return best;
+    // Irregular key times cost meshopt's codec more than they save: its tracks stay dense.
+    RotationCandidates c = reduce_rotation(track, s, tol, e, !meshopt);
+    if (!c.ok) continue;
+    if (c.dense.times.empty()) return c.sparse;  // constant: one key
+    for (Track* t : {&c.sparse, &c.dense}) {
+      if (t->times.empty()) continue;
+      const double cost = track_cost(*t, track.key_count(), meshopt);
+      if (cost < best_cost) { best_cost = cost; best = std::move(*t); }
     }
-    if (ok && meshopt) break;  // wider lattices only cost more
+    if (meshopt) break;  // wider lattices only cost more
   }
   return best;
 }
@@ -290,15 +351,24 @@ struct Simplifier {
   std::vector<double> reach;
   std::vector<Samples> samples;
   ErrorOptions eo;
+  // Every candidate is measured against the last accepted one: a candidate that loosens one track
+  // re-measures only that track's subtree.
+  IncrementalError metric;
   SimplifiedAnimation best;
   int iterations = 0;
   double pass = 0, fail = 0;  // the largest passing and smallest failing common scale so far
   bool have = false;
 
   Simplifier(const Take& t, const Animation& a, const SimplifyOptions& o)
-      : take(t), source(a), opt(o), duration(a.duration()), reach(reaches(t, a, o.virtual_point_m)), samples(a.tracks.size()) {
+      : take(t), source(a), opt(o), duration(a.duration()), reach(reaches(t, a, o.virtual_point_m)), samples(a.tracks.size()),
+        eo(error_options(o)), metric(t, a, eo, o.tolerance_m * 1000, o.p99_m * 1000) {
     for (size_t i = 0; i < samples.size(); ++i) samples[i] = samples_of(source.tracks[i]);
-    eo.virtual_point_m = opt.virtual_point_m;
+  }
+
+  static ErrorOptions error_options(const SimplifyOptions& o) {
+    ErrorOptions e;
+    e.virtual_point_m = o.virtual_point_m;
+    return e;
   }
 
   Track make_track(size_t i, double s) const {
@@ -328,14 +398,23 @@ struct Simplifier {
     }
   }
 
-  // The world-space error of a candidate track set; true when it meets the budget.
-  bool evaluate(SimplifiedAnimation& out) const {
+  // Whether a candidate track set meets the world-space budget (its error report is made once, for
+  // the result, by finish()).
+  bool evaluate(SimplifiedAnimation& out) {
     out.animation.name = source.name;
     out.animation.extras = source.extras;
     keep_length(out.animation);
-    out.error = measure_error(take, source, out.animation, eo);
-    return out.error.overall.max_mm <= opt.tolerance_m * 1000 && (opt.p99_m == 0 || out.error.overall.p99_mm <= opt.p99_m * 1000);
+    return metric.try_candidate(out.animation);
   }
+
+  // The best candidate becomes the one later candidates are measured against.
+  void accept(SimplifiedAnimation&& trial) {
+    metric.accept();
+    best.animation = std::move(trial.animation);
+    have = true;
+  }
+
+  void finish() { best.error = metric.report(); }
 
   // Every track at common scale `s` (in parallel); kept as the best when it meets the budget.
   bool keep(double s) {
@@ -345,9 +424,7 @@ struct Simplifier {
     parallel_for(static_cast<int>(source.tracks.size()), [&](int i) { trial.animation.tracks[i] = make_track(i, s); });
     if (evaluate(trial)) {
       pass = s;
-      best.animation = std::move(trial.animation);
-      best.error = trial.error;
-      have = true;
+      accept(std::move(trial));
       return true;
     }
     fail = s;
@@ -392,8 +469,7 @@ struct Simplifier {
           if (!evaluate(trial)) break;
           current[i] = std::move(candidate);
           scale[i] *= factor;
-          best.animation = std::move(trial.animation);
-          best.error = trial.error;
+          accept(std::move(trial));
         }
       }
     }
@@ -421,6 +497,7 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
 
   if (auto st = search.common_scale(); !st) return st.error();
   search.loosen_per_track();
+  search.finish();
   best.stats.scale = search.pass;
   best.stats.iterations = search.iterations;
   for (const auto& t : best.animation.tracks) {
