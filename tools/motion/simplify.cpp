@@ -15,6 +15,27 @@ namespace {
 
 glm::dquat quat_of(const float* v) { return glm::dquat(v[3], v[0], v[1], v[2]); }
 
+// The parts of conj(r)·q: the rotation from r to q is more than `tol` radians exactly when
+// |vector|² > tan²(tol / 2) · scalar², whatever r's length (no atan2, no normalization).
+struct Relative {
+  double vector2, scalar2;
+};
+Relative relative(const glm::dquat& r, const glm::dquat& q) {
+  const double w = r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z;
+  const double x = r.w * q.x - r.x * q.w - (r.y * q.z - r.z * q.y);
+  const double y = r.w * q.y - r.y * q.w - (r.z * q.x - r.x * q.z);
+  const double z = r.w * q.z - r.z * q.w - (r.x * q.y - r.y * q.x);
+  return {x * x + y * y + z * z, w * w};
+}
+bool farther_than(const glm::dquat& r, const glm::dquat& q, double tan_half_tol) {
+  const Relative e = relative(r, q);
+  return e.vector2 > tan_half_tol * tan_half_tol * e.scalar2;
+}
+double half_angle_tan2(const glm::dquat& r, const glm::dquat& q) {
+  const Relative e = relative(r, q);
+  return e.scalar2 > 0 ? e.vector2 / e.scalar2 : 1e300;
+}
+
 // A track's samples in double precision, rotations sign-continuous and unit length.
 struct Encoding;
 struct Samples {
@@ -23,8 +44,12 @@ struct Samples {
   std::vector<glm::dvec3> p;
   // The rotations as stored in each encoding tried so far: the search tries the same encodings at
   // many tolerances. Each track's Samples is used by one thread at a time.
-  mutable std::map<int, std::vector<std::array<float, 4>>> stored_as;
-  const std::vector<std::array<float, 4>>& encoded(const Encoding& e) const;
+  struct Stored {
+    std::vector<std::array<float, 4>> values;
+    double worst_rounding = 0;  // the largest tan²(angle / 2) between a stored and a source rotation
+  };
+  mutable std::map<int, Stored> stored_as;
+  const Stored& encoded(const Encoding& e) const;
 };
 
 Samples samples_of(const Track& track) {
@@ -61,11 +86,15 @@ std::array<float, 4> stored(const glm::dquat& q, Encoding e) {
   return v;
 }
 
-const std::vector<std::array<float, 4>>& Samples::encoded(const Encoding& e) const {
+const Samples::Stored& Samples::encoded(const Encoding& e) const {
   auto [it, fresh] = stored_as.try_emplace(static_cast<int>(e.storage) * 64 + e.lattice_bits);
   if (fresh) {
-    it->second.resize(q.size());
-    for (size_t k = 0; k < q.size(); ++k) it->second[k] = stored(q[k], e);
+    Stored& st = it->second;
+    st.values.resize(q.size());
+    for (size_t k = 0; k < q.size(); ++k) {
+      st.values[k] = stored(q[k], e);
+      st.worst_rounding = std::max(st.worst_rounding, half_angle_tan2(quat_of(st.values[k].data()), q[k]));
+    }
   }
   return it->second;
 }
@@ -137,13 +166,6 @@ class SegmentCheck {
   glm::dquat a_, b_;
 };
 
-bool farther_than(const glm::dquat& r, const glm::dquat& q, double tan_half_tol) {
-  const double w = r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z;
-  const double x = r.w * q.x - r.x * q.w - (r.y * q.z - r.z * q.y);
-  const double y = r.w * q.y - r.y * q.w - (r.z * q.x - r.x * q.z);
-  const double z = r.w * q.z - r.z * q.w - (r.x * q.y - r.y * q.x);
-  return x * x + y * y + z * z > tan_half_tol * tan_half_tol * w * w;
-}
 
 // A rotation track reduced within `tol` radians with values stored as `storage`: `sparse` (greedy
 // keys; one key when the track is constant within tol) and, unless the track is constant, `dense`
@@ -155,7 +177,8 @@ struct RotationCandidates {
 
 RotationCandidates reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool want_sparse) {
   const size_t n = s.t.size();
-  const std::vector<std::array<float, 4>>& enc = s.encoded(storage);
+  const Samples::Stored& stored_values = s.encoded(storage);
+  const std::vector<std::array<float, 4>>& enc = stored_values.values;
   RotationCandidates out;
   // Angles above a half turn cannot be told from their complement by the test: every sample fits.
   const double tan_half = tol < 3.14159 ? std::tan(tol / 2) : 1e300;
@@ -186,9 +209,11 @@ RotationCandidates reduce_rotation(const Track& track, const Samples& s, double 
       return out;
     }
   }
-  if (storage.storage != Storage::Float32)
-    for (size_t k = 0; k + 1 < n; ++k)
-      if (!fits(k, k + 1)) { out.ok = false; return out; }
+  // Every kept key is within tol of its sample only when the rounding is.
+  if (storage.storage != Storage::Float32 && stored_values.worst_rounding > tan_half * tan_half) {
+    out.ok = false;
+    return out;
+  }
   auto keep = [&](const std::vector<size_t>& keys) {
     Track t = base;
     for (size_t k : keys) {
