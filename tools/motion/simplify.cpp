@@ -100,12 +100,14 @@ const Samples::Stored& Samples::encoded(const Encoding& e) const {
 }
 
 // Greedy reduction: from each key, the longest segment (galloping then bisection) whose
-// interpolation stays within `fits`. Returns the kept sample indices.
+// interpolation stays within `fits`. Returns the kept sample indices, or nothing once more than
+// `max_keys` would be kept (the caller has a cheaper choice by then).
 template <class Fits>
-std::vector<size_t> reduce(size_t n, Fits&& fits) {
+std::vector<size_t> reduce(size_t n, Fits&& fits, size_t max_keys = SIZE_MAX) {
   std::vector<size_t> keys{0};
   size_t a = 0;
   while (a + 1 < n) {
+    if (keys.size() >= max_keys) return {};
     size_t good = a + 1, bad = 0, step = 2;
     while (true) {
       const size_t cand = std::min(a + step, n - 1);
@@ -175,17 +177,21 @@ struct RotationCandidates {
   Track sparse, dense;
 };
 
-RotationCandidates reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool want_sparse) {
+RotationCandidates reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool want_sparse,
+                                   size_t max_sparse_keys = SIZE_MAX) {
   const size_t n = s.t.size();
   const Samples::Stored& stored_values = s.encoded(storage);
   const std::vector<std::array<float, 4>>& enc = stored_values.values;
   RotationCandidates out;
   // Angles above a half turn cannot be told from their complement by the test: every sample fits.
   const double tan_half = tol < 3.14159 ? std::tan(tol / 2) : 1e300;
+  // A segment's ends are its keys: within tol when every stored value is (checked once here).
+  const bool ends_fit = stored_values.worst_rounding <= tan_half * tan_half;
   auto fits = [&](size_t a, size_t b) {
     const SegmentCheck seg(quat_of(enc[a].data()), quat_of(enc[b].data()));
     const double span = s.t[b] - s.t[a];
-    for (size_t i = a; i <= b; ++i)
+    const size_t first = ends_fit ? a + 1 : a, last = ends_fit ? b - 1 : b;
+    for (size_t i = first; i <= last; ++i)
       if (farther_than(seg.at((s.t[i] - s.t[a]) / span), s.q[i], tan_half)) return false;
     return true;
   };
@@ -210,7 +216,7 @@ RotationCandidates reduce_rotation(const Track& track, const Samples& s, double 
     }
   }
   // Every kept key is within tol of its sample only when the rounding is.
-  if (storage.storage != Storage::Float32 && stored_values.worst_rounding > tan_half * tan_half) {
+  if (storage.storage != Storage::Float32 && !ends_fit) {
     out.ok = false;
     return out;
   }
@@ -232,7 +238,8 @@ RotationCandidates reduce_rotation(const Track& track, const Samples& s, double 
   std::vector<size_t> all(n);
   for (size_t k = 0; k < n; ++k) all[k] = k;
   out.dense = keep(all);
-  if (want_sparse) out.sparse = keep(reduce(n, fits));
+  if (want_sparse)
+    if (auto keys = reduce(n, fits, max_sparse_keys); !keys.empty()) out.sparse = keep(keys);
   return out;
 }
 
@@ -298,7 +305,12 @@ Track best_track(const Track& track, const Samples& s, double tol, bool quantize
   double best_cost = 1e300;
   for (Encoding e : encodings) {
     // Irregular key times cost meshopt's codec more than they save: its tracks stay dense.
-    RotationCandidates c = reduce_rotation(track, s, tol, e, !meshopt);
+    // Reduced keys carry their own times: they win only while cheaper than every key on the
+    // shared times and than the best so far (the same choice as reducing fully, sooner).
+    const double per_key = 4.0 * value_bytes(e.storage) + 4, dense_cost = 4.0 * value_bytes(e.storage) * track.key_count();
+    size_t max_keys = 0;
+    while (max_keys < track.key_count() && (max_keys + 1) * per_key < best_cost && (max_keys + 1) * per_key <= dense_cost) ++max_keys;
+    RotationCandidates c = reduce_rotation(track, s, tol, e, !meshopt, max_keys);
     if (!c.ok) continue;
     if (c.dense.times.empty()) return c.sparse;  // constant: one key
     for (Track* t : {&c.sparse, &c.dense}) {
