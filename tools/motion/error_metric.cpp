@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/mat3x3.hpp>
+
 #include "ringside/infra/parallel.hpp"
 #include "ringside/mocap/pose.hpp"
 
@@ -32,12 +34,27 @@ ErrorStats stats_of(std::vector<double>& errors, const std::vector<double>& time
 
 namespace {
 
-// One joint's error at one sample: the farthest any of its point and three virtual points moved.
-double joint_error(const LocalTransform& a, const LocalTransform& b, const glm::dvec3 (&points)[3]) {
-  double worst = glm::length(a.translation - b.translation);
-  for (const auto& p : points)
-    worst = std::max(worst, glm::length((a.translation + a.rotation * p) - (b.translation + b.rotation * p)));
-  return worst;
+// One joint's error at one sample: the farthest its position or one of its three virtual points
+// (d along each local axis) moved. The axes in world space are the rotation matrices' columns, so
+// a point's move is the position's move plus d times the difference of one column; the largest
+// squared distance is found first and its square root taken once (the same maximum: sqrt is
+// monotonic and correctly rounded).
+glm::dmat3 axes_of(const glm::dquat& q) {
+  const double x = q.x, y = q.y, z = q.z, w = q.w;
+  return glm::dmat3(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
+                    2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
+                    2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y));
+}
+
+double joint_error(const LocalTransform& a, const LocalTransform& b, double d) {
+  const glm::dvec3 moved = a.translation - b.translation;
+  const glm::dmat3 turned = axes_of(a.rotation) - axes_of(b.rotation);
+  double worst = glm::dot(moved, moved);
+  for (int axis = 0; axis < 3; ++axis) {
+    const glm::dvec3 v = moved + d * turned[axis];
+    worst = std::max(worst, glm::dot(v, v));
+  }
+  return std::sqrt(worst);
 }
 
 std::vector<double> sample_times(const Animation& source, const ErrorOptions& opt, double frame_rate) {
@@ -77,14 +94,13 @@ ErrorReport measure_error(const Take& take, const Animation& source, const Anima
   // errors[joint][sample]
   std::vector<std::vector<double>> errors(joints, std::vector<double>(n));
   const double d = opt.virtual_point_m;
-  const glm::dvec3 points[3] = {{d, 0, 0}, {0, d, 0}, {0, 0, d}};
   parallel_for(static_cast<int>(n), [&](int k) {
     thread_local std::vector<LocalTransform> la, wa, lb, wb;
     sample_local_pose(take, source, times[k], la);
     local_to_world(take, la, wa);
     sample_local_pose(take, lossy, times[k], lb);
     local_to_world(take, lb, wb);
-    for (size_t j = 0; j < joints; ++j) errors[j][k] = joint_error(wa[j], wb[j], points);
+    for (size_t j = 0; j < joints; ++j) errors[j][k] = joint_error(wa[j], wb[j], d);
   });
   return report_of(take, std::move(errors), times, d);
 }
@@ -147,7 +163,6 @@ bool IncrementalError::try_candidate(const Animation& lossy) {
   last_nodes_ = dirty_nodes.size();
 
   const double d = options_.virtual_point_m;
-  const glm::dvec3 points[3] = {{d, 0, 0}, {0, d, 0}, {0, 0, d}};
   const int chunks = static_cast<int>(std::min<size_t>(samples_, 64));
   parallel_for(chunks, [&](int c) {
     const size_t begin = samples_ * c / chunks, end = samples_ * (c + 1) / chunks;
@@ -179,7 +194,7 @@ bool IncrementalError::try_candidate(const Animation& lossy) {
           w.translation = wp.translation + wp.rotation * local.translation;
           w.rotation = wp.rotation * local.rotation;
         }
-        cand_errors_[j][k] = joint_error(source_world_[row + j], w, points);
+        cand_errors_[j][k] = joint_error(source_world_[row + j], w, d);
       }
     }
   });
