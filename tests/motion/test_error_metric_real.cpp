@@ -86,3 +86,82 @@ TEST(ErrorMetric, InterpolatedKeysAreSampledLikeAPlayer) {
   EXPECT_LE(r.overall.p99_mm, r.overall.max_mm);
   EXPECT_LE(r.overall.mean_mm, r.overall.p99_mm);
 }
+
+namespace {
+
+// Every other key of the node's tracks dropped (the kind of change simplify's loosening makes).
+Animation thinned(const Animation& a, int node) {
+  Animation out = a;
+  for (auto& tr : out.tracks) {
+    if (tr.node != node) continue;
+    const size_t c = tr.values.size() / tr.key_count();
+    Track kept = tr;
+    kept.times.clear();
+    kept.values.clear();
+    for (size_t k = 0; k < tr.key_count(); k += 2) {
+      kept.times.push_back(tr.times[k]);
+      kept.values.insert(kept.values.end(), tr.values.begin() + k * c, tr.values.begin() + (k + 1) * c);
+    }
+    tr = std::move(kept);
+  }
+  return out;
+}
+
+void expect_same_report(const ErrorReport& full, const ErrorReport& incremental) {
+  ASSERT_EQ(full.joints.size(), incremental.joints.size());
+  EXPECT_EQ(full.samples, incremental.samples);
+  EXPECT_NEAR(full.overall.max_mm, incremental.overall.max_mm, 1e-9);
+  EXPECT_NEAR(full.overall.p99_mm, incremental.overall.p99_mm, 1e-9);
+  EXPECT_NEAR(full.overall.mean_mm, incremental.overall.mean_mm, 1e-9);
+  for (size_t j = 0; j < full.joints.size(); ++j) {
+    EXPECT_NEAR(full.joints[j].stats.max_mm, incremental.joints[j].stats.max_mm, 1e-9) << full.joints[j].joint;
+    EXPECT_NEAR(full.joints[j].stats.p99_mm, incremental.joints[j].stats.p99_mm, 1e-9) << full.joints[j].joint;
+    EXPECT_NEAR(full.joints[j].stats.mean_mm, incremental.joints[j].stats.mean_mm, 1e-9) << full.joints[j].joint;
+  }
+}
+
+}  // namespace
+
+// The incremental metric (simplify's search) against the full one on a real take: a chain of
+// candidates, each thinning one more node's tracks, some accepted and some not; after each, the
+// accepted candidate's report equals measure_error's to 1e-9 mm, its verdict is the full metric's,
+// and only the changed node's subtree was re-measured.
+TEST(ErrorMetric, IncrementalMetricEqualsTheFullOneOnARealTake) {
+  Take t = take_of("Boxing_Toes.bvh");
+  const Animation& source = t.animations[0];
+  for (const double p99_bound : {0.0, 3.0}) {
+    const double max_bound = 40;
+    IncrementalError metric(t, source, {}, max_bound, p99_bound);
+    ASSERT_TRUE(metric.try_candidate(source));
+    EXPECT_EQ(metric.last_nodes_measured(), t.nodes.size());
+    metric.accept();
+    Animation accepted = source;
+    int accepted_count = 0, rejected_count = 0;
+    for (const char* joint : {"LeftWrist", "RightElbow", "Chest", "LeftKnee", "Hips", "Head", "RightShoulder"}) {
+      const int node = t.find_node(joint);
+      ASSERT_GE(node, 0) << joint;
+      const Animation candidate = thinned(accepted, node);
+      const bool meets = metric.try_candidate(candidate);
+      size_t subtree = 0;
+      std::vector<char> in(t.nodes.size(), 0);
+      for (size_t j = 0; j < t.nodes.size(); ++j) {
+        in[j] = static_cast<int>(j) == node || (t.nodes[j].parent >= 0 && in[t.nodes[j].parent]);
+        subtree += in[j];
+      }
+      EXPECT_EQ(metric.last_nodes_measured(), subtree) << joint;
+      const ErrorReport full = measure_error(t, source, candidate);
+      EXPECT_EQ(meets, full.overall.max_mm <= max_bound && (p99_bound == 0 || full.overall.p99_mm <= p99_bound)) << joint;
+      if (meets) {
+        metric.accept();
+        accepted = candidate;
+        ++accepted_count;
+        expect_same_report(full, metric.report());
+      } else {
+        ++rejected_count;
+        expect_same_report(measure_error(t, source, accepted), metric.report());
+      }
+    }
+    EXPECT_GT(accepted_count, 0);
+    EXPECT_GT(rejected_count, 0);  // the hips thinned move the hands by 100 mm
+  }
+}
