@@ -145,23 +145,50 @@ std::array<float, 4> quat_lattice(const std::array<float, 4>& q, int bits) {
 
 namespace {
 
-// The smallest K whose filter reproduces every int16 quaternion of the view exactly, or 0.
-int lattice_bits(const std::int16_t* v, size_t count) {
-  std::vector<float> f(count * 4);
-  for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(v[i] / 32767.0f, -1.0f);
-  std::vector<std::int16_t> enc(count * 4);
+// q and -q are the same rotation: equal up to sign.
+bool same_rotation(const std::int16_t* a, const std::int16_t* b) {
+  return (a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3]) ||
+         (a[0] == -b[0] && a[1] == -b[1] && a[2] == -b[2] && a[3] == -b[3]);
+}
+
+// The filtered form of one int16 quaternion at K bits that decodes to exactly it, or false. The
+// filter's encoder, fed the decoded value, usually gives it back; where it does not (K = 16, or two
+// near-equal largest components at small K) a neighbour of its output does: the three stored
+// components nudged by up to 2 and each choice of the dropped component's index.
+bool encode_quat_exact(const std::int16_t* v, int bits, std::int16_t* out) {
+  float f[4];
+  for (int c = 0; c < 4; ++c) f[c] = std::max(v[c] / 32767.0f, -1.0f);
+  std::int16_t enc[4], dec[4];
+  meshopt_encodeFilterQuat(enc, 1, 8, bits, f);
+  std::memcpy(dec, enc, sizeof dec);
+  meshopt_decodeFilterQuat(dec, 1, 8);
+  if (same_rotation(dec, v)) {
+    std::memcpy(out, enc, sizeof enc);
+    return true;
+  }
+  for (int index = 0; index < 4; ++index)
+    for (int da = -2; da <= 2; ++da)
+      for (int db = -2; db <= 2; ++db)
+        for (int dc = -2; dc <= 2; ++dc) {
+          std::int16_t cand[4] = {static_cast<std::int16_t>(enc[0] + da), static_cast<std::int16_t>(enc[1] + db),
+                                  static_cast<std::int16_t>(enc[2] + dc), static_cast<std::int16_t>((enc[3] & ~3) | index)};
+          std::memcpy(dec, cand, sizeof dec);
+          meshopt_decodeFilterQuat(dec, 1, 8);
+          if (same_rotation(dec, v)) {
+            std::memcpy(out, cand, sizeof cand);
+            return true;
+          }
+        }
+  return false;
+}
+
+// The smallest K at which every int16 quaternion of the view has an exact filtered form (written to
+// `out`), or 0.
+int lattice_bits(const std::int16_t* v, size_t count, std::int16_t* out) {
   for (int bits = 4; bits <= 16; ++bits) {
-    meshopt_encodeFilterQuat(enc.data(), count, 8, bits, f.data());
-    meshopt_decodeFilterQuat(enc.data(), count, 8);
-    bool same = true;
-    for (size_t i = 0; i < enc.size() && same; ++i) {
-      // q and -q are the same rotation: compare per quaternion up to sign.
-      const size_t q = i / 4;
-      const int sign = (enc[q * 4 + 0] == -v[q * 4 + 0] && enc[q * 4 + 1] == -v[q * 4 + 1] && enc[q * 4 + 2] == -v[q * 4 + 2] &&
-                        enc[q * 4 + 3] == -v[q * 4 + 3]) ? -1 : 1;
-      same = enc[i] == sign * v[i];
-    }
-    if (same) return bits;
+    bool all = true;
+    for (size_t i = 0; i < count && all; ++i) all = encode_quat_exact(v + 4 * i, bits, out + 4 * i);
+    if (all) return bits;
   }
   return 0;
 }
@@ -205,10 +232,9 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
       if (stride && acc["componentType"] == 5122 && acc.value("normalized", false) && nc == 4) {
         std::vector<std::int16_t> q(count * 4);
         std::memcpy(q.data(), src.data(), length);
-        if (int bits = lattice_bits(q.data(), count)) {
-          std::vector<float> f(count * 4);
-          for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(q[i] / 32767.0f, -1.0f);
-          meshopt_encodeFilterQuat(src.data(), count, 8, bits, f.data());
+        std::vector<std::int16_t> filtered(count * 4);
+        if (lattice_bits(q.data(), count, filtered.data())) {
+          std::memcpy(src.data(), filtered.data(), length);
           ext["filter"] = "QUATERNION";
         }
       }
