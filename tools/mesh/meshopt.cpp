@@ -193,6 +193,25 @@ int lattice_bits(const std::int16_t* v, size_t count, std::int16_t* out) {
   return 0;
 }
 
+// The smallest mantissa width K (1..24) at which meshopt's EXPONENTIAL filter (one exponent per
+// vector of `stride` bytes) gives back every float of the view exactly, its filtered form in
+// `out`; 0 when none does. Values on a coarse grid (simplify's float32 tracks under --meshopt)
+// need few bits, and the filter's integers delta-code better than the floats' bytes.
+int exponent_bits(const float* v, size_t count, size_t stride, std::vector<unsigned char>& out) {
+  const size_t floats = count * stride / 4;
+  std::vector<float> back(floats);
+  out.resize(floats * 4);
+  for (int bits = 1; bits <= 24; ++bits) {
+    meshopt_encodeFilterExp(out.data(), count, stride, bits, v);
+    std::memcpy(back.data(), out.data(), out.size());
+    meshopt_decodeFilterExp(back.data(), count, stride);
+    bool same = true;
+    for (size_t i = 0; i < floats && same; ++i) same = back[i] == v[i];
+    if (same) return bits;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Result<std::string> encode_meshopt(std::string_view glb, const std::string& path) {
@@ -236,6 +255,22 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
         if (lattice_bits(q.data(), count, filtered.data())) {
           std::memcpy(src.data(), filtered.data(), length);
           ext["filter"] = "QUATERNION";
+        }
+      }
+      // Float vectors: the EXPONENTIAL filter where it is exact and the result smaller.
+      if (stride && acc["componentType"] == 5126 && (nc == 3 || nc == 4)) {
+        std::vector<float> f(count * nc);
+        std::memcpy(f.data(), src.data(), length);
+        std::vector<unsigned char> filtered;
+        if (exponent_bits(f.data(), count, stride, filtered)) {
+          auto size_of = [&](const std::vector<unsigned char>& data) {
+            std::vector<unsigned char> out(meshopt_encodeVertexBufferBound(count, stride));
+            return meshopt_encodeVertexBuffer(out.data(), out.size(), data.data(), count, stride);
+          };
+          if (size_of(filtered) < size_of(src)) {
+            src = std::move(filtered);
+            ext["filter"] = "EXPONENTIAL";
+          }
         }
       }
     }

@@ -70,24 +70,50 @@ Samples samples_of(const Track& track) {
   return s;
 }
 
-// The values a loader reads back for a stored rotation key.
-// How rotation values are stored: a glTF component type, and for meshopt's filter its lattice.
+// How rotation values are stored: a glTF component type, for meshopt's filter its lattice, and
+// for float32 under meshopt optionally a grid of 2^-grid_bits (the low mantissa bits then zero,
+// which the codec's byte-wise deltas store for almost nothing).
 struct Encoding {
   Storage storage = Storage::Float32;
   int lattice_bits = 0;
+  int grid_bits = 0;
 };
+
+float on_grid(double v, int grid_bits) {
+  const double scale = std::ldexp(1.0, grid_bits);
+  return static_cast<float>(std::round(v * scale) / scale);
+}
+
+// The coarsest grid 2^-g (g <= 24) that every value of a float32 track lies on, or 0.
+int grid_bits_of(const std::vector<float>& values) {
+  for (int g = 0; g <= 24; ++g) {
+    const double scale = std::ldexp(1.0, g);
+    bool all = true;
+    for (size_t i = 0; i < values.size() && all; ++i) {
+      const double x = static_cast<double>(values[i]) * scale;
+      all = x == std::round(x);
+    }
+    if (all) return g;
+  }
+  return 0;
+}
 
 std::array<float, 4> stored(const glm::dquat& q, Encoding e) {
   const Storage storage = e.storage;
   std::array<float, 4> v = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z), static_cast<float>(q.w)};
   if (e.lattice_bits) return quat_lattice(v, e.lattice_bits);
+  if (e.grid_bits) {
+    const double c[4] = {q.x, q.y, q.z, q.w};
+    for (int i = 0; i < 4; ++i) v[i] = on_grid(c[i], e.grid_bits);
+    return v;
+  }
   if (storage != Storage::Float32)
     for (auto& c : v) c = dequantize(static_cast<int>(std::lround(std::clamp(static_cast<double>(c), -1.0, 1.0) * max_int(storage))), storage);
   return v;
 }
 
 const Samples::Stored& Samples::encoded(const Encoding& e) const {
-  auto [it, fresh] = stored_as.try_emplace(static_cast<int>(e.storage) * 64 + e.lattice_bits);
+  auto [it, fresh] = stored_as.try_emplace(static_cast<int>(e.storage) * 64 + e.lattice_bits + 4096 * e.grid_bits);
   if (fresh) {
     Stored& st = it->second;
     st.values.resize(q.size());
@@ -216,7 +242,7 @@ RotationCandidates reduce_rotation(const Track& track, const Samples& s, double 
     }
   }
   // Every kept key is within tol of its sample only when the rounding is.
-  if (storage.storage != Storage::Float32 && !ends_fit) {
+  if ((storage.storage != Storage::Float32 || storage.grid_bits) && !ends_fit) {
     out.ok = false;
     return out;
   }
@@ -276,6 +302,28 @@ Track reduce_translation(const Track& track, const Samples& s, double tol, bool 
   return out;
 }
 
+// The share of a translation track's tolerance its grid's rounding may take. A translation error
+// moves every point below the node by the same amount at every sample, so it raises the 99th
+// percentile as much as the maximum; measured on Boxing_Toes at 0.32 mm / p99 0.09 mm, shares of
+// 0.15-0.25 gave the smallest file (278,436 bytes; 1.0: 324,592, 0.5: 299,564).
+constexpr double kTranslationGridShare = 0.25;
+
+// Every key of a translation track on the coarsest grid of 2^-g metres (g <= 24) that keeps each
+// within `tol`; empty when none does.
+Track grid_translation(const Track& track, const Samples& s, double tol) {
+  for (int g = 4; g <= 24; ++g) {
+    Track t = track;
+    bool fits = true;
+    for (size_t k = 0; k < s.p.size() && fits; ++k) {
+      const glm::dvec3 p(on_grid(s.p[k].x, g), on_grid(s.p[k].y, g), on_grid(s.p[k].z, g));
+      fits = glm::length(p - s.p[k]) <= tol;
+      for (int c = 0; c < 3; ++c) t.values[3 * k + c] = static_cast<float>(p[c]);
+    }
+    if (fits) return t;
+  }
+  return {};
+}
+
 // Bytes a track adds to the file: its own key times (unless every source key is kept: those times
 // are shared with the other dense tracks) and its values. For meshopt's codec, an estimate: K-bit
 // lattice values take about (3K + 2) bits, irregular key times about 1.5 bytes.
@@ -283,6 +331,13 @@ double track_cost(const Track& t, size_t source_keys, bool meshopt) {
   const bool shared = t.key_count() == source_keys && source_keys > 1;
   if (meshopt && t.lattice_bits)
     return t.key_count() * ((3.0 * t.lattice_bits + 2) / 8 + (shared ? 0.0 : 1.5));
+  // Float32 on a grid of 2^-g: about g - 5 bits per component's delta (frame-to-frame steps of
+  // about 2^-7 of the unit), rotations one more byte than the lattice at the same bits.
+  if (meshopt && t.storage == Storage::Float32 && t.key_count() > 1)
+    if (const int g = grid_bits_of(t.values); g > 0) {
+      const double per_key = t.path == TrackPath::Rotation ? (3.0 * g + 2) / 8 + 1 : 3.0 * std::max(1, g - 5) / 8;
+      return t.key_count() * (per_key + (shared ? 0.0 : 1.5));
+    }
   const double values = static_cast<double>(t.values.size()) * value_bytes(t.storage);
   return shared ? values : values + t.key_count() * 4.0;
 }
@@ -293,11 +348,16 @@ double track_cost(const Track& t, size_t source_keys, bool meshopt) {
 Track best_track(const Track& track, const Samples& s, double tol, bool quantize, bool meshopt) {
   if (track.path == TrackPath::Translation) {
     Track sparse = reduce_translation(track, s, tol, false);
-    return track_cost(sparse, track.key_count(), meshopt) < track_cost(track, track.key_count(), meshopt) ? sparse : track;
+    Track dense = track;
+    if (meshopt && sparse.key_count() > 1)
+      if (Track grid = grid_translation(track, s, tol * kTranslationGridShare); !grid.times.empty()) dense = std::move(grid);
+    return track_cost(sparse, track.key_count(), meshopt) < track_cost(dense, track.key_count(), meshopt) ? sparse : dense;
   }
   std::vector<Encoding> encodings;
-  if (quantize && meshopt)
+  if (quantize && meshopt) {
     for (int bits = 4; bits <= 16; ++bits) encodings.push_back({Storage::Norm16, bits});
+    for (int grid = 17; grid <= 24; ++grid) encodings.push_back({Storage::Float32, 0, grid});
+  }
   else if (quantize)
     encodings = {{Storage::Norm8, 0}, {Storage::Norm16, 0}};
   encodings.push_back({Storage::Float32, 0});
