@@ -474,6 +474,66 @@ struct Simplifier {
     return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
   }
 
+  // Under --meshopt every rotation track is dense, so a key may be any point of its lattice: each
+  // key is rounded from the local rotation that puts its node's world rotation where the source's
+  // is, given the stored rotations of its ancestors (parents precede children). A parent's rounding
+  // then turns its subtree no further: errors stop compounding down the chain, and the same
+  // budget allows coarser lattices. Only for takes whose rotation tracks share the source times.
+  void compensate(std::vector<Track>& tracks) const {
+    if (!opt.meshopt || !opt.quantize || tracks.size() != source.tracks.size()) return;
+    const size_t nodes = take.nodes.size();
+    std::vector<int> rotation_of(nodes, -1);
+    size_t n = 0;
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const Track& src = source.tracks[i];
+      if (src.path != TrackPath::Rotation) continue;
+      if (n == 0) n = src.key_count();
+      if (src.key_count() != n || src.times != source.tracks[rotation_of_first()].times) return;
+      rotation_of[src.node] = static_cast<int>(i);
+    }
+    if (n < 2) return;
+    std::vector<glm::dquat> stored_world(nodes), source_world(nodes);
+    for (size_t k = 0; k < n; ++k)
+      for (size_t j = 0; j < nodes; ++j) {
+        const int p = take.nodes[j].parent;
+        const glm::dquat ws = p >= 0 ? source_world[p] : glm::dquat(1, 0, 0, 0);
+        const glm::dquat wq = p >= 0 ? stored_world[p] : glm::dquat(1, 0, 0, 0);
+        const int i = rotation_of[j];
+        if (i < 0) {
+          const glm::dquat rest = to_dquat(take.nodes[j].rotation);
+          source_world[j] = ws * rest;
+          stored_world[j] = wq * rest;
+          continue;
+        }
+        const glm::dquat local = samples[i].q[k];
+        Track& t = tracks[i];
+        glm::dquat stored_local;
+        if (t.lattice_bits && t.key_count() == n) {
+          const glm::dquat target = glm::conjugate(wq) * ws * local;
+          auto v = quat_lattice({static_cast<float>(target.x), static_cast<float>(target.y), static_cast<float>(target.z),
+                                 static_cast<float>(target.w)}, t.lattice_bits);
+          if (k > 0) {  // sign-continuous keys, as reduce_rotation keeps them
+            const float* prev = &t.values[4 * (k - 1)];
+            if (prev[0] * v[0] + prev[1] * v[1] + prev[2] * v[2] + prev[3] * v[3] < 0)
+              for (auto& c : v) c = -c;
+          }
+          std::copy(v.begin(), v.end(), t.values.begin() + 4 * k);
+          stored_local = glm::normalize(quat_of(v.data()));
+        } else {
+          const size_t key = t.key_count() == n ? k : 0;
+          stored_local = glm::normalize(quat_of(&t.values[4 * key]));
+        }
+        source_world[j] = ws * local;
+        stored_world[j] = wq * stored_local;
+      }
+  }
+
+  size_t rotation_of_first() const {
+    for (size_t i = 0; i < source.tracks.size(); ++i)
+      if (source.tracks[i].path == TrackPath::Rotation) return i;
+    return 0;
+  }
+
   // Keeps the clip's length: some track must still end at the source's last key.
   void keep_length(Animation& anim) const {
     bool ends = false;
@@ -519,6 +579,7 @@ struct Simplifier {
     SimplifiedAnimation trial;
     trial.animation.tracks.assign(source.tracks.size(), Track{});
     parallel_for(static_cast<int>(source.tracks.size()), [&](int i) { trial.animation.tracks[i] = make_track(i, s); });
+    compensate(trial.animation.tracks);
     if (evaluate(trial)) {
       pass = s;
       accept(std::move(trial));
@@ -562,6 +623,7 @@ struct Simplifier {
           SimplifiedAnimation trial;
           trial.animation.tracks = current;
           trial.animation.tracks[i] = candidate;
+          compensate(trial.animation.tracks);
           ++iterations;
           if (!evaluate(trial)) break;
           current[i] = std::move(candidate);
