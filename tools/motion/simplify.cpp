@@ -479,60 +479,97 @@ struct Simplifier {
   // is, given the stored rotations of its ancestors (parents precede children). A parent's rounding
   // then turns its subtree no further: errors stop compounding down the chain, and the same
   // budget allows coarser lattices. Only for takes whose rotation tracks share the source times.
-  void compensate(std::vector<Track>& tracks) const {
+  // `from_node` >= 0: only that node's subtree is re-rounded (the other tracks already hold
+  // compensated keys).
+  void compensate(std::vector<Track>& tracks, int from_node = -1) {
     if (!opt.meshopt || !opt.quantize || tracks.size() != source.tracks.size()) return;
     const size_t nodes = take.nodes.size();
-    std::vector<int> rotation_of(nodes, -1);
-    size_t n = 0;
-    for (size_t i = 0; i < tracks.size(); ++i) {
+    if (!compensation_ready) prepare_compensation();
+    const size_t n = compensated_keys;
+    if (n < 2) return;
+    std::vector<char> redo(nodes, from_node < 0);
+    if (from_node >= 0)
+      for (size_t j = 0; j < nodes; ++j) {
+        const int p = take.nodes[j].parent;
+        redo[j] = static_cast<int>(j) == from_node || (p >= 0 && redo[p]);
+      }
+    // Keys are independent given the stored ancestors, so chunks of keys run in parallel; the
+    // signs are made continuous afterwards.
+    const int chunks = static_cast<int>(std::min<size_t>(n, 16));
+    parallel_for(chunks, [&](int c) {
+      std::vector<glm::dquat> stored_world(nodes);
+      for (size_t k = n * c / chunks, end = n * (c + 1) / chunks; k < end; ++k) {
+        const glm::dquat* ws_row = &source_world_rotation[k * nodes];
+        for (size_t j = 0; j < nodes; ++j) {
+          const int p = take.nodes[j].parent;
+          const glm::dquat wq = p >= 0 ? stored_world[p] : glm::dquat(1, 0, 0, 0);
+          const int i = rotation_of[j];
+          if (i < 0) {
+            stored_world[j] = wq * to_dquat(take.nodes[j].rotation);
+            continue;
+          }
+          Track& t = tracks[i];
+          glm::dquat stored_local;
+          if (redo[j] && t.lattice_bits && t.key_count() == n) {
+            const glm::dquat ws = p >= 0 ? ws_row[p] : glm::dquat(1, 0, 0, 0);
+            const glm::dquat target = glm::conjugate(wq) * ws * samples[i].q[k];
+            const auto v = quat_lattice({static_cast<float>(target.x), static_cast<float>(target.y), static_cast<float>(target.z),
+                                         static_cast<float>(target.w)}, t.lattice_bits);
+            std::copy(v.begin(), v.end(), t.values.begin() + 4 * k);
+            stored_local = glm::normalize(quat_of(v.data()));
+          } else {
+            const size_t key = t.key_count() == n ? k : 0;
+            stored_local = glm::normalize(quat_of(&t.values[4 * key]));
+          }
+          stored_world[j] = wq * stored_local;
+        }
+      }
+    });
+    // Sign-continuous keys, as reduce_rotation keeps them.
+    for (size_t j = 0; j < nodes; ++j) {
+      const int i = rotation_of[j];
+      if (i < 0 || !redo[j] || !tracks[i].lattice_bits || tracks[i].key_count() != n) continue;
+      float* v = tracks[i].values.data();
+      for (size_t k = 1; k < n; ++k) {
+        const float* prev = v + 4 * (k - 1);
+        float* cur = v + 4 * k;
+        if (prev[0] * cur[0] + prev[1] * cur[1] + prev[2] * cur[2] + prev[3] * cur[3] < 0)
+          for (int c = 0; c < 4; ++c) cur[c] = -cur[c];
+      }
+    }
+  }
+
+  // The source's world rotations at every key, once; compensation needs every rotation track on
+  // the same times.
+  void prepare_compensation() {
+    compensation_ready = true;
+    const size_t nodes = take.nodes.size();
+    rotation_of.assign(nodes, -1);
+    const std::vector<float>* times = nullptr;
+    for (size_t i = 0; i < source.tracks.size(); ++i) {
       const Track& src = source.tracks[i];
       if (src.path != TrackPath::Rotation) continue;
-      if (n == 0) n = src.key_count();
-      if (src.key_count() != n || src.times != source.tracks[rotation_of_first()].times) return;
+      if (times && src.times != *times) return;
+      times = &src.times;
       rotation_of[src.node] = static_cast<int>(i);
     }
-    if (n < 2) return;
-    std::vector<glm::dquat> stored_world(nodes), source_world(nodes);
+    if (!times) return;
+    const size_t n = times->size();
+    source_world_rotation.resize(n * nodes);
     for (size_t k = 0; k < n; ++k)
       for (size_t j = 0; j < nodes; ++j) {
         const int p = take.nodes[j].parent;
-        const glm::dquat ws = p >= 0 ? source_world[p] : glm::dquat(1, 0, 0, 0);
-        const glm::dquat wq = p >= 0 ? stored_world[p] : glm::dquat(1, 0, 0, 0);
+        const glm::dquat wp = p >= 0 ? source_world_rotation[k * nodes + p] : glm::dquat(1, 0, 0, 0);
         const int i = rotation_of[j];
-        if (i < 0) {
-          const glm::dquat rest = to_dquat(take.nodes[j].rotation);
-          source_world[j] = ws * rest;
-          stored_world[j] = wq * rest;
-          continue;
-        }
-        const glm::dquat local = samples[i].q[k];
-        Track& t = tracks[i];
-        glm::dquat stored_local;
-        if (t.lattice_bits && t.key_count() == n) {
-          const glm::dquat target = glm::conjugate(wq) * ws * local;
-          auto v = quat_lattice({static_cast<float>(target.x), static_cast<float>(target.y), static_cast<float>(target.z),
-                                 static_cast<float>(target.w)}, t.lattice_bits);
-          if (k > 0) {  // sign-continuous keys, as reduce_rotation keeps them
-            const float* prev = &t.values[4 * (k - 1)];
-            if (prev[0] * v[0] + prev[1] * v[1] + prev[2] * v[2] + prev[3] * v[3] < 0)
-              for (auto& c : v) c = -c;
-          }
-          std::copy(v.begin(), v.end(), t.values.begin() + 4 * k);
-          stored_local = glm::normalize(quat_of(v.data()));
-        } else {
-          const size_t key = t.key_count() == n ? k : 0;
-          stored_local = glm::normalize(quat_of(&t.values[4 * key]));
-        }
-        source_world[j] = ws * local;
-        stored_world[j] = wq * stored_local;
+        source_world_rotation[k * nodes + j] = wp * (i >= 0 ? samples[i].q[k] : to_dquat(take.nodes[j].rotation));
       }
+    compensated_keys = n;
   }
 
-  size_t rotation_of_first() const {
-    for (size_t i = 0; i < source.tracks.size(); ++i)
-      if (source.tracks[i].path == TrackPath::Rotation) return i;
-    return 0;
-  }
+  bool compensation_ready = false;
+  size_t compensated_keys = 0;
+  std::vector<int> rotation_of;
+  std::vector<glm::dquat> source_world_rotation;  // [key * nodes + node]
 
   // Keeps the clip's length: some track must still end at the source's last key.
   void keep_length(Animation& anim) const {
@@ -621,9 +658,13 @@ struct Simplifier {
           Track candidate = make_track(i, scale[i] * factor);
           if (cost(candidate, i) >= cost(current[i], i)) break;
           SimplifiedAnimation trial;
-          trial.animation.tracks = current;
+          // The accepted tracks hold compensated keys: only the loosened track's subtree changes.
+          const bool in_step = best.animation.tracks.size() == current.size() &&
+                               std::equal(current.begin(), current.end(), best.animation.tracks.begin(),
+                                          [](const Track& a, const Track& b) { return a.times == b.times && a.lattice_bits == b.lattice_bits; });
+          trial.animation.tracks = in_step ? best.animation.tracks : current;
           trial.animation.tracks[i] = candidate;
-          compensate(trial.animation.tracks);
+          compensate(trial.animation.tracks, in_step ? source.tracks[i].node : -1);
           ++iterations;
           if (!evaluate(trial)) break;
           current[i] = std::move(candidate);
