@@ -295,27 +295,25 @@ size_t count_of(const std::string& text, const std::string& what) {
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
-}  // namespace
 
-// At ACL 2.1's error on all 26 nodes (max 0.32 mm, p99 0.09 mm), the meshopt form: every animated
-// value view is filtered (QUATERNION on the K-bit lattices, K = 16 included; EXPONENTIAL on the
-// float32 grids of the hips' rotation and the root translation), the file decoded by meshoptimizer
-// and read by the independent reference (tinygltf, its own sampler) meets both bounds, and it is
-// smaller than ACL's 282,289 bytes (docs/simplify.md).
-TEST(Simplify, MeshoptAtACLsErrorHoldsUnderTheReferenceAndIsUnderACLsBytes) {
+// The meshopt form of Boxing_Toes at a budget: every animated value view is filtered (QUATERNION on
+// the K-bit lattices, K = 16 included; EXPONENTIAL on the float32 grids of the hips' rotation or the
+// root translation), the file decoded by meshoptimizer and read by the independent reference
+// (tinygltf, its own sampler) meets the bounds, and it is at most `max_bytes` (docs/simplify.md).
+void check_meshopt_form(double max_mm, double p99_mm, size_t max_bytes, const std::string& stem) {
   Take take = take_of("Boxing_Toes.bvh");
   auto r = simplify_animation(take, take.animations[0],
-                              {.tolerance_m = 0.00032, .p99_m = 0.00009, .quantize = true, .meshopt = true});
+                              {.tolerance_m = max_mm / 1000, .p99_m = p99_mm / 1000, .quantize = true, .meshopt = true});
   ASSERT_TRUE(r) << r.error().format();
-  const std::string src_path = test_out("simplify_acl_src.glb"), out_path = test_out("simplify_acl_meshopt.glb"),
-                    plain_path = test_out("simplify_acl_decoded.glb");
+  const std::string src_path = test_out(stem + "_src.glb"), out_path = test_out(stem + "_meshopt.glb"),
+                    plain_path = test_out(stem + "_decoded.glb");
   ASSERT_TRUE(write_take_glb(take, src_path));
   Take simplified = take;
   simplified.animations[0] = r->animation;
   ASSERT_TRUE(write_take_glb(simplified, out_path, {.meshopt = true}));
   auto bytes = read_file(out_path);
   ASSERT_TRUE(bytes);
-  EXPECT_LT(bytes->size(), 282289u);
+  EXPECT_LE(bytes->size(), max_bytes);
   size_t animated = 0;
   for (const auto& t : r->animation.tracks) animated += t.key_count() > 1;
   const size_t quaternion = count_of(*bytes, "\"filter\":\"QUATERNION\""), exponential = count_of(*bytes, "\"filter\":\"EXPONENTIAL\"");
@@ -325,8 +323,8 @@ TEST(Simplify, MeshoptAtACLsErrorHoldsUnderTheReferenceAndIsUnderACLsBytes) {
   ASSERT_TRUE(plain) << plain.error().format();
   ASSERT_TRUE(write_file_atomic(plain_path, *plain));
   const RefError ref = reference_error(src_path, plain_path, take.frame_rate);
-  EXPECT_LE(ref.max_mm, 0.32 + 1e-6);
-  EXPECT_LE(ref.p99_mm, 0.09 + 1e-6);
+  EXPECT_LE(ref.max_mm, max_mm + 1e-6);
+  if (p99_mm > 0) EXPECT_LE(ref.p99_mm, p99_mm + 1e-6);
   EXPECT_NEAR(ref.max_mm, r->error.overall.max_mm, 1e-3);
   EXPECT_NEAR(ref.p99_mm, r->error.overall.p99_mm, 1e-3);
   auto back = read_take_gltf(out_path);
@@ -334,4 +332,18 @@ TEST(Simplify, MeshoptAtACLsErrorHoldsUnderTheReferenceAndIsUnderACLsBytes) {
   const ErrorReport e = measure_error(take, take.animations[0], back->animations[0]);
   EXPECT_NEAR(e.overall.max_mm, r->error.overall.max_mm, 1e-9);
   EXPECT_NEAR(e.overall.p99_mm, r->error.overall.p99_mm, 1e-9);
+}
+
+}  // namespace
+
+// At ACL 2.1's error on all 26 nodes (max 0.32 mm, p99 0.09 mm): under ACL's 282,289 bytes.
+TEST(Simplify, MeshoptAtACLsErrorHoldsUnderTheReferenceAndIsUnderACLsBytes) {
+  check_meshopt_form(0.32, 0.09, 282289, "simplify_acl");
+}
+
+// At gltfpack -af 0 -cc's max error (1.466 mm): at least 1.25 times smaller than its 215,028 bytes.
+// The lattices alone gave 188,840 bytes; rounding each key for its world rotation given its
+// ancestors' stored ones (errors no longer compound down the chain) is what makes the margin.
+TEST(Simplify, MeshoptAtGltfpacksErrorIsAQuarterSmaller) {
+  check_meshopt_form(1.466, 0, 215028 * 4 / 5, "simplify_gltfpack");
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 
 #include <meshoptimizer.h>
@@ -154,7 +155,7 @@ bool same_rotation(const std::int16_t* a, const std::int16_t* b) {
 // The filtered form of one int16 quaternion at K bits that decodes to exactly it, or false. The
 // filter's encoder, fed the decoded value, usually gives it back; where it does not (K = 16, or two
 // near-equal largest components at small K) a neighbour of its output does: the three stored
-// components nudged by up to 2 and each choice of the dropped component's index.
+// components nudged by up to 2, with each near-largest component as the dropped one.
 bool encode_quat_exact(const std::int16_t* v, int bits, std::int16_t* out) {
   float f[4];
   for (int c = 0; c < 4; ++c) f[c] = std::max(v[c] / 32767.0f, -1.0f);
@@ -166,12 +167,22 @@ bool encode_quat_exact(const std::int16_t* v, int bits, std::int16_t* out) {
     std::memcpy(out, enc, sizeof enc);
     return true;
   }
-  for (int index = 0; index < 4; ++index)
+  // Near a tie of the two largest components the encoder may drop the other one: encode with
+  // each component made the largest by a hair, then search the neighbours of that.
+  for (int index = 0; index < 4; ++index) {
+    float g[4] = {f[0], f[1], f[2], f[3]};
+    float largest = 0;
+    for (int c = 0; c < 4; ++c)
+      if (c != index) largest = std::max(largest, std::abs(g[c]));
+    if (std::abs(g[index]) < largest * 0.99f) continue;
+    g[index] = std::copysign(largest * 1.001f, g[index] == 0 ? 1.0f : g[index]);
+    std::int16_t base[4];
+    meshopt_encodeFilterQuat(base, 1, 8, bits, g);
     for (int da = -2; da <= 2; ++da)
       for (int db = -2; db <= 2; ++db)
         for (int dc = -2; dc <= 2; ++dc) {
-          std::int16_t cand[4] = {static_cast<std::int16_t>(enc[0] + da), static_cast<std::int16_t>(enc[1] + db),
-                                  static_cast<std::int16_t>(enc[2] + dc), static_cast<std::int16_t>((enc[3] & ~3) | index)};
+          std::int16_t cand[4] = {static_cast<std::int16_t>(base[0] + da), static_cast<std::int16_t>(base[1] + db),
+                                  static_cast<std::int16_t>(base[2] + dc), base[3]};
           std::memcpy(dec, cand, sizeof dec);
           meshopt_decodeFilterQuat(dec, 1, 8);
           if (same_rotation(dec, v)) {
@@ -179,6 +190,7 @@ bool encode_quat_exact(const std::int16_t* v, int bits, std::int16_t* out) {
             return true;
           }
         }
+  }
   return false;
 }
 
