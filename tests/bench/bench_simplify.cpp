@@ -60,8 +60,29 @@ void BM_Simplify(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 
+// The meshopt form (--quantize --meshopt: K-bit lattices, float grids, keys rounded for their world
+// rotations) at ACL 2.1's error (range 0: max 0.32 mm, p99 0.09 mm) and at gltfpack -af 0 -cc's
+// (range 1: max 1.466 mm), the bytes the search settles on reported as a counter.
+void BM_SimplifyMeshopt(benchmark::State& state) {
+  const Take& take = base_take();
+  SimplifyOptions opt;
+  opt.tolerance_m = state.range(0) == 0 ? 0.00032 : 0.001466;
+  opt.p99_m = state.range(0) == 0 ? 0.00009 : 0;
+  opt.quantize = true;
+  opt.meshopt = true;
+  size_t raw = 0;
+  for (auto _ : state) {
+    auto r = simplify_animation(take, take.animations[0], opt);
+    if (!r) state.SkipWithError("simplify failed");
+    raw = r->stats.raw_bytes;
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(raw) * state.iterations());
+}
+
 }  // namespace
 
+BENCHMARK(BM_SimplifyMeshopt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Simplify)->ArgsProduct({{1, 2, 4}, {1}})->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 BENCHMARK(BM_Simplify)->Args({1, 10})->Unit(benchmark::kMillisecond);
 
