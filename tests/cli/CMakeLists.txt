@@ -300,6 +300,19 @@ set_tests_properties(cli.render_bout cli.render_unknown_clip cli.inspect_bout PR
 find_program(NODE node REQUIRED)
 find_program(ASSIMP assimp REQUIRED)
 set(JS ${CMAKE_SOURCE_DIR}/tests/js)
+# simplify --meshopt read by three.js (GLTFLoader with meshoptimizer's JS/wasm decoder, its mixer and
+# matrices; tests/js/meshopt_check.mjs) at ACL's error: with the quaternions renormalized, as the
+# runtime samples them, within 0.32 / p99 0.09 mm; as three.js plays them (not renormalized: a
+# normalized int16 key is off unit length by up to ~1e-4, which scales every bone below it), within
+# the same bounds when simplify is given p99 0.085 mm (docs/simplify.md).
+add_test(NAME loaders.three_reads_simplify_meshopt_at_acl_error
+  COMMAND sh -c "$<TARGET_FILE:ringside> simplify '${OUT}/Boxing_Toes.glb' -o '${OUT}/bt_meshopt_acl.glb' --tolerance-mm 0.32 --p99-mm 0.09 --quantize --meshopt -q && '${NODE}' '${CMAKE_SOURCE_DIR}/tests/js/meshopt_check.mjs' --source '${OUT}/Boxing_Toes.glb' --lossy '${OUT}/bt_meshopt_acl.glb' --rate 100 --max 0.32 --p99 0.09 --normalize")
+add_test(NAME loaders.three_plays_simplify_meshopt_at_acl_error
+  COMMAND sh -c "$<TARGET_FILE:ringside> simplify '${OUT}/Boxing_Toes.glb' -o '${OUT}/bt_meshopt_acl_margin.glb' --tolerance-mm 0.32 --p99-mm 0.085 --quantize --meshopt -q && '${NODE}' '${CMAKE_SOURCE_DIR}/tests/js/meshopt_check.mjs' --source '${OUT}/Boxing_Toes.glb' --lossy '${OUT}/bt_meshopt_acl_margin.glb' --rate 100 --max 0.32 --p99 0.09")
+set_tests_properties(loaders.three_reads_simplify_meshopt_at_acl_error loaders.three_plays_simplify_meshopt_at_acl_error
+  PROPERTIES FIXTURES_REQUIRED bt_glb LABELS "cli;js" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "three.js \\(meshopt decoded\\): 26 nodes, 3069 frames.*within the bounds")
+
 add_test(NAME loaders.three_draco_agrees_with_inspect
   COMMAND sh -c "$<TARGET_FILE:ringside> inspect '${OUT}/bout.glb' --json > '${OUT}/bout.inspect.json' && '${NODE}' '${JS}/compare_loaders.mjs' --inspect '${OUT}/bout.inspect.json' --three '${OUT}/bout.glb'")
 add_test(NAME loaders.three_and_assimp_plain_agree_with_inspect
