@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <nlohmann/json.hpp>
+
 #include "gltf_reference.hpp"
 #include "ringside/infra/file_io.hpp"
 #include "ringside/mocap/bvh.hpp"
@@ -297,8 +299,8 @@ size_t count_of(const std::string& text, const std::string& what) {
 }
 
 // The meshopt form of Boxing_Toes at a budget: every animated value view is filtered (QUATERNION on
-// the K-bit lattices, K = 16 included; EXPONENTIAL on the float32 grids of the hips' rotation or the
-// root translation), the file decoded by meshoptimizer and read by the independent reference
+// the K-bit lattices, K = 16 included, all rotations in one merged view; EXPONENTIAL on the float32
+// grids of the hips' rotation or the root translation), the file decoded by meshoptimizer and read by the independent reference
 // (tinygltf, its own sampler) meets the bounds, and it is at most `max_bytes` (docs/simplify.md).
 void check_meshopt_form(double max_mm, double p99_mm, size_t max_bytes, const std::string& stem) {
   Take take = take_of("Boxing_Toes.bvh");
@@ -314,11 +316,25 @@ void check_meshopt_form(double max_mm, double p99_mm, size_t max_bytes, const st
   auto bytes = read_file(out_path);
   ASSERT_TRUE(bytes);
   EXPECT_LE(bytes->size(), max_bytes);
-  size_t animated = 0;
-  for (const auto& t : r->animation.tracks) animated += t.key_count() > 1;
-  const size_t quaternion = count_of(*bytes, "\"filter\":\"QUATERNION\""), exponential = count_of(*bytes, "\"filter\":\"EXPONENTIAL\"");
-  EXPECT_EQ(quaternion + exponential, animated);
-  EXPECT_GE(exponential, 1u);
+  // Every animated output's view is compressed with a filter: the rotations' in one merged view.
+  const std::uint32_t json_length = static_cast<unsigned char>((*bytes)[12]) | static_cast<unsigned char>((*bytes)[13]) << 8 |
+                                    static_cast<unsigned char>((*bytes)[14]) << 16 | static_cast<unsigned char>((*bytes)[15]) << 24;
+  const auto j = nlohmann::json::parse(bytes->substr(20, json_length));
+  size_t filtered = 0, unfiltered = 0, quaternion_views = 0;
+  std::vector<char> seen(j["bufferViews"].size(), 0);
+  for (const auto& s : j["animations"][0]["samplers"]) {
+    const auto& acc = j["accessors"][s["output"].get<size_t>()];
+    if (acc["count"] == 1) continue;
+    const size_t v = acc["bufferView"];
+    const auto& ext = j["bufferViews"][v]["extensions"]["EXT_meshopt_compression"];
+    (ext.contains("filter") ? filtered : unfiltered) += 1;
+    if (!seen[v] && ext.value("filter", "") == "QUATERNION") ++quaternion_views;
+    seen[v] = 1;
+  }
+  EXPECT_EQ(unfiltered, 0u);
+  EXPECT_GT(filtered, 20u);
+  EXPECT_EQ(quaternion_views, 1u);
+  EXPECT_GE(count_of(*bytes, "\"filter\":\"EXPONENTIAL\""), 1u);
   auto plain = decode_meshopt(*bytes, out_path);
   ASSERT_TRUE(plain) << plain.error().format();
   ASSERT_TRUE(write_file_atomic(plain_path, *plain));

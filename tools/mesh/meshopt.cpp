@@ -224,6 +224,72 @@ int exponent_bits(const float* v, size_t count, size_t stride, std::vector<unsig
   return 0;
 }
 
+// Animation outputs stored as normalized int16 quaternions, each in a view of its own, are moved
+// into one view (each accessor at its offset there), as gltfpack does: one compressed stream and
+// one bufferView's JSON instead of one per track. Meshopt's QUATERNION filter carries its K in
+// every element, so each accessor's range keeps its own lattice. Returns the merged view's ranges
+// (byte offset and count of each accessor), empty when fewer than two views qualify.
+std::vector<std::pair<size_t, size_t>> merge_quaternion_views(nlohmann::json& j, std::string_view original, std::string& bin) {
+  std::vector<std::pair<size_t, size_t>> ranges;
+  auto& views = j["bufferViews"];
+  auto& accessors = j["accessors"];
+  std::vector<char> output(accessors.size(), 0);
+  if (j.contains("animations"))
+    for (const auto& a : j["animations"])
+      if (a.contains("samplers"))
+        for (const auto& s : a["samplers"])
+          if (s.contains("output") && s["output"].is_number_unsigned() && s["output"] < accessors.size()) output[s["output"].get<size_t>()] = 1;
+  std::vector<int> reader(views.size(), -1);
+  for (size_t a = 0; a < accessors.size(); ++a) {
+    const auto& acc = accessors[a];
+    if (acc.contains("sparse")) return ranges;  // keep it simple: no merging beside sparse accessors
+    if (!acc.contains("bufferView")) continue;
+    const size_t v = acc["bufferView"];
+    if (v < views.size()) reader[v] = reader[v] == -1 ? static_cast<int>(a) : -2;
+  }
+  std::vector<size_t> merged;
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (reader[v] < 0 || !output[reader[v]]) continue;
+    const auto& acc = accessors[reader[v]];
+    const auto& view = views[v];
+    const size_t count = acc.value("count", size_t(0)), offset = view.value("byteOffset", size_t(0));
+    if (acc.value("componentType", 0) == 5122 && acc.value("normalized", false) && acc.value("type", "") == "VEC4" &&
+        acc.value("byteOffset", size_t(0)) == 0 && !view.contains("byteStride") && view.value("buffer", 0) == 0 &&
+        view.value("byteLength", size_t(0)) == count * 8 && offset + count * 8 <= original.size())
+      merged.push_back(v);
+  }
+  if (merged.size() < 2) return ranges;
+  // The merged data goes at the end of the BIN chunk; the old views' bytes are left unreferenced
+  // (encode_meshopt writes only what views reference).
+  bin.assign(original.data(), original.size());
+  bin.resize(align4(bin.size()), '\0');
+  const size_t start = bin.size();
+  std::vector<int> remap(views.size(), -1);
+  nlohmann::json kept = nlohmann::json::array();
+  std::vector<char> is_merged(views.size(), 0);
+  for (size_t v : merged) is_merged[v] = 1;
+  for (size_t v = 0; v < views.size(); ++v)
+    if (!is_merged[v]) {
+      remap[v] = static_cast<int>(kept.size());
+      kept.push_back(views[v]);
+    }
+  const int merged_index = static_cast<int>(kept.size());
+  for (size_t v : merged) {
+    auto& acc = accessors[reader[v]];
+    const size_t offset = views[v].value("byteOffset", size_t(0)), length = views[v]["byteLength"];
+    const size_t at = bin.size() - start;
+    bin.append(original.data() + offset, length);
+    acc["byteOffset"] = at;
+    ranges.emplace_back(at, acc["count"].get<size_t>());
+    remap[v] = merged_index;
+  }
+  kept.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", bin.size() - start}});
+  for (auto& acc : accessors)
+    if (acc.contains("bufferView")) acc["bufferView"] = remap[acc["bufferView"].get<size_t>()];
+  views = std::move(kept);
+  return ranges;
+}
+
 }  // namespace
 
 Result<std::string> encode_meshopt(std::string_view glb, const std::string& path) {
@@ -231,6 +297,10 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
   if (!parts) return parts.error();
   nlohmann::json& j = parts->json;
   if (!j.contains("bufferViews") || !j.contains("accessors")) return std::string(glb);
+  std::string merged_bin;
+  const auto merged_ranges = merge_quaternion_views(j, parts->bin, merged_bin);
+  if (!merged_ranges.empty()) parts->bin = merged_bin;
+  const size_t merged_view = merged_ranges.empty() ? SIZE_MAX : j["bufferViews"].size() - 1;
   auto& views = j["bufferViews"];
   // The one accessor that reads each view (views several accessors share stay uncompressed).
   std::vector<int> reader(views.size(), -1);
@@ -251,7 +321,19 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
     nlohmann::json ext;
     std::vector<unsigned char> src(data, data + length);
     size_t stride = 0, count = 0;
-    if (reader[v] >= 0 && !view.contains("byteStride")) {
+    if (v == merged_view) {
+      // Every range on its own lattice; the view unfiltered if one range has none.
+      stride = 8;
+      count = length / 8;
+      std::vector<std::int16_t> q(count * 4), filtered(count * 4);
+      std::memcpy(q.data(), src.data(), length);
+      bool all = true;
+      for (const auto& [at, n] : merged_ranges) all = all && lattice_bits(q.data() + at / 2, n, filtered.data() + at / 2);
+      if (all) {
+        std::memcpy(src.data(), filtered.data(), length);
+        ext["filter"] = "QUATERNION";
+      }
+    } else if (reader[v] >= 0 && !view.contains("byteStride")) {
       const auto& acc = j["accessors"][reader[v]];
       const int csize = acc["componentType"] == 5126 || acc["componentType"] == 5125 ? 4
                         : acc["componentType"] == 5122 || acc["componentType"] == 5123 ? 2 : 1;
