@@ -25,8 +25,10 @@ struct SimplifyOptions {
   bool quantize = false;          // rotations as normalized int8/int16 where that fits the budget
   bool meshopt = false;           // the output will be written with EXT_meshopt_compression: with
                                   // quantize, rotations go on the narrowest K-bit quaternion lattice
-                                  // that fits (meshopt's QUATERNION filter) and sizes are estimated
-                                  // for its codec
+                                  // that fits (meshopt's QUATERNION filter), finer ones and the root
+                                  // translation on float32 power-of-two grids (EXPONENTIAL filter),
+                                  // dense keys are rounded for their world rotation given their
+                                  // ancestors' stored ones, and sizes are estimated for its codec
 };
 
 struct SimplifyStats {
