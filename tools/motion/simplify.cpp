@@ -487,12 +487,16 @@ struct Simplifier {
     if (!compensation_ready) prepare_compensation();
     const size_t n = compensated_keys;
     if (n < 2) return;
-    std::vector<char> redo(nodes, from_node < 0);
-    if (from_node >= 0)
+    std::vector<char> redo(nodes, from_node < 0), needed(nodes, from_node < 0);
+    if (from_node >= 0) {
       for (size_t j = 0; j < nodes; ++j) {
         const int p = take.nodes[j].parent;
         redo[j] = static_cast<int>(j) == from_node || (p >= 0 && redo[p]);
+        needed[j] = redo[j];
       }
+      // The subtree's ancestors give it their stored world rotations; other nodes are not needed.
+      for (int a = take.nodes[from_node].parent; a >= 0; a = take.nodes[a].parent) needed[a] = 1;
+    }
     // Keys are independent given the stored ancestors, so chunks of keys run in parallel; the
     // signs are made continuous afterwards.
     const int chunks = static_cast<int>(std::min<size_t>(n, 16));
@@ -501,6 +505,7 @@ struct Simplifier {
       for (size_t k = n * c / chunks, end = n * (c + 1) / chunks; k < end; ++k) {
         const glm::dquat* ws_row = &source_world_rotation[k * nodes];
         for (size_t j = 0; j < nodes; ++j) {
+          if (!needed[j]) continue;
           const int p = take.nodes[j].parent;
           const glm::dquat wq = p >= 0 ? stored_world[p] : glm::dquat(1, 0, 0, 0);
           const int i = rotation_of[j];
