@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -26,6 +27,7 @@ struct Meshoptimizer {
   decltype(&::meshopt_decodeFilterQuat) decodeFilterQuat = nullptr;
   decltype(&::meshopt_decodeFilterExp) decodeFilterExp = nullptr;
   decltype(&::meshopt_encodeFilterQuat) encodeFilterQuat = nullptr;
+  decltype(&::meshopt_encodeFilterExp) encodeFilterExp = nullptr;
   decltype(&::meshopt_encodeVertexBufferBound) encodeVertexBufferBound = nullptr;
   decltype(&::meshopt_encodeVertexBuffer) encodeVertexBuffer = nullptr;
   std::string error;
@@ -42,6 +44,7 @@ const Meshoptimizer& meshopt() {
     lib.resolve("meshopt_decodeFilterQuat", m.decodeFilterQuat);
     lib.resolve("meshopt_decodeFilterExp", m.decodeFilterExp);
     lib.resolve("meshopt_encodeFilterQuat", m.encodeFilterQuat);
+    lib.resolve("meshopt_encodeFilterExp", m.encodeFilterExp);
     lib.resolve("meshopt_encodeVertexBufferBound", m.encodeVertexBufferBound);
     lib.resolve("meshopt_encodeVertexBuffer", m.encodeVertexBuffer);
     m.error = lib.error;
@@ -194,26 +197,150 @@ std::array<float, 4> quat_lattice(const std::array<float, 4>& q, int bits) {
 
 namespace {
 
-// The smallest K whose filter reproduces every int16 quaternion of the view exactly, or 0.
-int lattice_bits(const std::int16_t* v, size_t count) {
+// q and -q are the same rotation: equal up to sign.
+bool same_rotation(const std::int16_t* a, const std::int16_t* b) {
+  return (a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3]) ||
+         (a[0] == -b[0] && a[1] == -b[1] && a[2] == -b[2] && a[3] == -b[3]);
+}
+
+// The filtered form of one int16 quaternion at K bits that decodes to exactly it, or false. The
+// filter's encoder, fed the decoded value, usually gives it back; where it does not (K = 16, or two
+// near-equal largest components at small K) a neighbour of its output does: the three stored
+// components nudged by up to 2, with each near-largest component as the dropped one.
+bool encode_quat_exact(const std::int16_t* v, int bits, std::int16_t* out) {
   const Meshoptimizer& MO = meshopt_or_throw();
-  std::vector<float> f(count * 4);
-  for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(v[i] / 32767.0f, -1.0f);
-  std::vector<std::int16_t> enc(count * 4);
+  float f[4];
+  for (int c = 0; c < 4; ++c) f[c] = std::max(v[c] / 32767.0f, -1.0f);
+  std::int16_t enc[4], dec[4];
+  MO.encodeFilterQuat(enc, 1, 8, bits, f);
+  std::memcpy(dec, enc, sizeof dec);
+  MO.decodeFilterQuat(dec, 1, 8);
+  if (same_rotation(dec, v)) {
+    std::memcpy(out, enc, sizeof enc);
+    return true;
+  }
+  // Near a tie of the two largest components the encoder may drop the other one: encode with
+  // each component made the largest by a hair, then search the neighbours of that.
+  for (int index = 0; index < 4; ++index) {
+    float g[4] = {f[0], f[1], f[2], f[3]};
+    float largest = 0;
+    for (int c = 0; c < 4; ++c)
+      if (c != index) largest = std::max(largest, std::abs(g[c]));
+    if (std::abs(g[index]) < largest * 0.99f) continue;
+    g[index] = std::copysign(largest * 1.001f, g[index] == 0 ? 1.0f : g[index]);
+    std::int16_t base[4];
+    MO.encodeFilterQuat(base, 1, 8, bits, g);
+    for (int da = -2; da <= 2; ++da)
+      for (int db = -2; db <= 2; ++db)
+        for (int dc = -2; dc <= 2; ++dc) {
+          std::int16_t cand[4] = {static_cast<std::int16_t>(base[0] + da), static_cast<std::int16_t>(base[1] + db),
+                                  static_cast<std::int16_t>(base[2] + dc), base[3]};
+          std::memcpy(dec, cand, sizeof dec);
+          MO.decodeFilterQuat(dec, 1, 8);
+          if (same_rotation(dec, v)) {
+            std::memcpy(out, cand, sizeof cand);
+            return true;
+          }
+        }
+  }
+  return false;
+}
+
+// The smallest K at which every int16 quaternion of the view has an exact filtered form (written to
+// `out`), or 0.
+int lattice_bits(const std::int16_t* v, size_t count, std::int16_t* out) {
   for (int bits = 4; bits <= 16; ++bits) {
-    MO.encodeFilterQuat(enc.data(), count, 8, bits, f.data());
-    MO.decodeFilterQuat(enc.data(), count, 8);
+    bool all = true;
+    for (size_t i = 0; i < count && all; ++i) all = encode_quat_exact(v + 4 * i, bits, out + 4 * i);
+    if (all) return bits;
+  }
+  return 0;
+}
+
+// The smallest mantissa width K (1..24) at which meshopt's EXPONENTIAL filter (one exponent per
+// vector of `stride` bytes) gives back every float of the view exactly, its filtered form in
+// `out`; 0 when none does. Values on a coarse grid (simplify's float32 tracks under --meshopt)
+// need few bits, and the filter's integers delta-code better than the floats' bytes.
+int exponent_bits(const float* v, size_t count, size_t stride, std::vector<unsigned char>& out) {
+  const Meshoptimizer& MO = meshopt_or_throw();
+  const size_t floats = count * stride / 4;
+  std::vector<float> back(floats);
+  out.resize(floats * 4);
+  for (int bits = 1; bits <= 24; ++bits) {
+    MO.encodeFilterExp(out.data(), count, stride, bits, v);
+    std::memcpy(back.data(), out.data(), out.size());
+    MO.decodeFilterExp(back.data(), count, stride);
     bool same = true;
-    for (size_t i = 0; i < enc.size() && same; ++i) {
-      // q and -q are the same rotation: compare per quaternion up to sign.
-      const size_t q = i / 4;
-      const int sign = (enc[q * 4 + 0] == -v[q * 4 + 0] && enc[q * 4 + 1] == -v[q * 4 + 1] && enc[q * 4 + 2] == -v[q * 4 + 2] &&
-                        enc[q * 4 + 3] == -v[q * 4 + 3]) ? -1 : 1;
-      same = enc[i] == sign * v[i];
-    }
+    for (size_t i = 0; i < floats && same; ++i) same = back[i] == v[i];
     if (same) return bits;
   }
   return 0;
+}
+
+// Animation outputs stored as normalized int16 quaternions, each in a view of its own, are moved
+// into one view (each accessor at its offset there), as gltfpack does: one compressed stream and
+// one bufferView's JSON instead of one per track. Meshopt's QUATERNION filter carries its K in
+// every element, so each accessor's range keeps its own lattice. Returns the merged view's ranges
+// (byte offset and count of each accessor), empty when fewer than two views qualify.
+std::vector<std::pair<size_t, size_t>> merge_quaternion_views(nlohmann::json& j, std::string_view original, std::string& bin) {
+  std::vector<std::pair<size_t, size_t>> ranges;
+  auto& views = j["bufferViews"];
+  auto& accessors = j["accessors"];
+  std::vector<char> output(accessors.size(), 0);
+  if (j.contains("animations"))
+    for (const auto& a : j["animations"])
+      if (a.contains("samplers"))
+        for (const auto& s : a["samplers"])
+          if (s.contains("output") && s["output"].is_number_unsigned() && s["output"] < accessors.size()) output[s["output"].get<size_t>()] = 1;
+  std::vector<int> reader(views.size(), -1);
+  for (size_t a = 0; a < accessors.size(); ++a) {
+    const auto& acc = accessors[a];
+    if (acc.contains("sparse")) return ranges;  // keep it simple: no merging beside sparse accessors
+    if (!acc.contains("bufferView")) continue;
+    const size_t v = acc["bufferView"];
+    if (v < views.size()) reader[v] = reader[v] == -1 ? static_cast<int>(a) : -2;
+  }
+  std::vector<size_t> merged;
+  for (size_t v = 0; v < views.size(); ++v) {
+    if (reader[v] < 0 || !output[reader[v]]) continue;
+    const auto& acc = accessors[reader[v]];
+    const auto& view = views[v];
+    const size_t count = acc.value("count", size_t(0)), offset = view.value("byteOffset", size_t(0));
+    if (acc.value("componentType", 0) == 5122 && acc.value("normalized", false) && acc.value("type", "") == "VEC4" &&
+        acc.value("byteOffset", size_t(0)) == 0 && !view.contains("byteStride") && view.value("buffer", 0) == 0 &&
+        view.value("byteLength", size_t(0)) == count * 8 && offset + count * 8 <= original.size())
+      merged.push_back(v);
+  }
+  if (merged.size() < 2) return ranges;
+  // The merged data goes at the end of the BIN chunk; the old views' bytes are left unreferenced
+  // (encode_meshopt writes only what views reference).
+  bin.assign(original.data(), original.size());
+  bin.resize(align4(bin.size()), '\0');
+  const size_t start = bin.size();
+  std::vector<int> remap(views.size(), -1);
+  nlohmann::json kept = nlohmann::json::array();
+  std::vector<char> is_merged(views.size(), 0);
+  for (size_t v : merged) is_merged[v] = 1;
+  for (size_t v = 0; v < views.size(); ++v)
+    if (!is_merged[v]) {
+      remap[v] = static_cast<int>(kept.size());
+      kept.push_back(views[v]);
+    }
+  const int merged_index = static_cast<int>(kept.size());
+  for (size_t v : merged) {
+    auto& acc = accessors[reader[v]];
+    const size_t offset = views[v].value("byteOffset", size_t(0)), length = views[v]["byteLength"];
+    const size_t at = bin.size() - start;
+    bin.append(original.data() + offset, length);
+    acc["byteOffset"] = at;
+    ranges.emplace_back(at, acc["count"].get<size_t>());
+    remap[v] = merged_index;
+  }
+  kept.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", bin.size() - start}});
+  for (auto& acc : accessors)
+    if (acc.contains("bufferView")) acc["bufferView"] = remap[acc["bufferView"].get<size_t>()];
+  views = std::move(kept);
+  return ranges;
 }
 
 }  // namespace
@@ -225,6 +352,10 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
   if (!parts) return parts.error();
   nlohmann::json& j = parts->json;
   if (!j.contains("bufferViews") || !j.contains("accessors")) return std::string(glb);
+  std::string merged_bin;
+  const auto merged_ranges = merge_quaternion_views(j, parts->bin, merged_bin);
+  if (!merged_ranges.empty()) parts->bin = merged_bin;
+  const size_t merged_view = merged_ranges.empty() ? SIZE_MAX : j["bufferViews"].size() - 1;
   auto& views = j["bufferViews"];
   // The one accessor that reads each view (views several accessors share stay uncompressed).
   std::vector<int> reader(views.size(), -1);
@@ -245,7 +376,19 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
     nlohmann::json ext;
     std::vector<unsigned char> src(data, data + length);
     size_t stride = 0, count = 0;
-    if (reader[v] >= 0 && !view.contains("byteStride")) {
+    if (v == merged_view) {
+      // Every range on its own lattice; the view unfiltered if one range has none.
+      stride = 8;
+      count = length / 8;
+      std::vector<std::int16_t> q(count * 4), filtered(count * 4);
+      std::memcpy(q.data(), src.data(), length);
+      bool all = true;
+      for (const auto& [at, n] : merged_ranges) all = all && lattice_bits(q.data() + at / 2, n, filtered.data() + at / 2);
+      if (all) {
+        std::memcpy(src.data(), filtered.data(), length);
+        ext["filter"] = "QUATERNION";
+      }
+    } else if (reader[v] >= 0 && !view.contains("byteStride")) {
       const auto& acc = j["accessors"][reader[v]];
       const int csize = acc["componentType"] == 5126 || acc["componentType"] == 5125 ? 4
                         : acc["componentType"] == 5122 || acc["componentType"] == 5123 ? 2 : 1;
@@ -257,11 +400,26 @@ Result<std::string> encode_meshopt(std::string_view glb, const std::string& path
       if (stride && acc["componentType"] == 5122 && acc.value("normalized", false) && nc == 4) {
         std::vector<std::int16_t> q(count * 4);
         std::memcpy(q.data(), src.data(), length);
-        if (int bits = lattice_bits(q.data(), count)) {
-          std::vector<float> f(count * 4);
-          for (size_t i = 0; i < f.size(); ++i) f[i] = std::max(q[i] / 32767.0f, -1.0f);
-          MO.encodeFilterQuat(src.data(), count, 8, bits, f.data());
+        std::vector<std::int16_t> filtered(count * 4);
+        if (lattice_bits(q.data(), count, filtered.data())) {
+          std::memcpy(src.data(), filtered.data(), length);
           ext["filter"] = "QUATERNION";
+        }
+      }
+      // Float vectors: the EXPONENTIAL filter where it is exact and the result smaller.
+      if (stride && acc["componentType"] == 5126 && (nc == 3 || nc == 4)) {
+        std::vector<float> f(count * nc);
+        std::memcpy(f.data(), src.data(), length);
+        std::vector<unsigned char> filtered;
+        if (exponent_bits(f.data(), count, stride, filtered)) {
+          auto size_of = [&](const std::vector<unsigned char>& data) {
+            std::vector<unsigned char> out(MO.encodeVertexBufferBound(count, stride));
+            return MO.encodeVertexBuffer(out.data(), out.size(), data.data(), count, stride);
+          };
+          if (size_of(filtered) < size_of(src)) {
+            src = std::move(filtered);
+            ext["filter"] = "EXPONENTIAL";
+          }
         }
       }
     }

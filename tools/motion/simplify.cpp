@@ -15,19 +15,41 @@ namespace {
 
 glm::dquat quat_of(const float* v) { return glm::dquat(v[3], v[0], v[1], v[2]); }
 
-// Rotation angle between two (not necessarily unit) quaternions, the short way; atan2 keeps it
-// accurate for the tiny angles the budget is about.
-double angle_between(const glm::dquat& a, const glm::dquat& b) {
-  glm::dquat e = glm::conjugate(a) * b;
-  const double v = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
-  return 2 * std::atan2(v, std::abs(e.w));
+// The parts of conj(r)·q: the rotation from r to q is more than `tol` radians exactly when
+// |vector|² > tan²(tol / 2) · scalar², whatever r's length (no atan2, no normalization).
+struct Relative {
+  double vector2, scalar2;
+};
+Relative relative(const glm::dquat& r, const glm::dquat& q) {
+  const double w = r.w * q.w + r.x * q.x + r.y * q.y + r.z * q.z;
+  const double x = r.w * q.x - r.x * q.w - (r.y * q.z - r.z * q.y);
+  const double y = r.w * q.y - r.y * q.w - (r.z * q.x - r.x * q.z);
+  const double z = r.w * q.z - r.z * q.w - (r.x * q.y - r.y * q.x);
+  return {x * x + y * y + z * z, w * w};
+}
+bool farther_than(const glm::dquat& r, const glm::dquat& q, double tan_half_tol) {
+  const Relative e = relative(r, q);
+  return e.vector2 > tan_half_tol * tan_half_tol * e.scalar2;
+}
+double half_angle_tan2(const glm::dquat& r, const glm::dquat& q) {
+  const Relative e = relative(r, q);
+  return e.scalar2 > 0 ? e.vector2 / e.scalar2 : 1e300;
 }
 
 // A track's samples in double precision, rotations sign-continuous and unit length.
+struct Encoding;
 struct Samples {
   std::vector<double> t;
   std::vector<glm::dquat> q;
   std::vector<glm::dvec3> p;
+  // The rotations as stored in each encoding tried so far: the search tries the same encodings at
+  // many tolerances. Each track's Samples is used by one thread at a time.
+  struct Stored {
+    std::vector<std::array<float, 4>> values;
+    double worst_rounding = 0;  // the largest tan²(angle / 2) between a stored and a source rotation
+  };
+  mutable std::map<int, Stored> stored_as;
+  const Stored& encoded(const Encoding& e) const;
 };
 
 Samples samples_of(const Track& track) {
@@ -48,29 +70,70 @@ Samples samples_of(const Track& track) {
   return s;
 }
 
-// The values a loader reads back for a stored rotation key.
-// How rotation values are stored: a glTF component type, and for meshopt's filter its lattice.
+// How rotation values are stored: a glTF component type, for meshopt's filter its lattice, and
+// for float32 under meshopt optionally a grid of 2^-grid_bits (the low mantissa bits then zero,
+// which the codec's byte-wise deltas store for almost nothing).
 struct Encoding {
   Storage storage = Storage::Float32;
   int lattice_bits = 0;
+  int grid_bits = 0;
 };
+
+float on_grid(double v, int grid_bits) {
+  const double scale = std::ldexp(1.0, grid_bits);
+  return static_cast<float>(std::round(v * scale) / scale);
+}
+
+// The coarsest grid 2^-g (g <= 24) that every value of a float32 track lies on, or 0.
+int grid_bits_of(const std::vector<float>& values) {
+  for (int g = 0; g <= 24; ++g) {
+    const double scale = std::ldexp(1.0, g);
+    bool all = true;
+    for (size_t i = 0; i < values.size() && all; ++i) {
+      const double x = static_cast<double>(values[i]) * scale;
+      all = x == std::round(x);
+    }
+    if (all) return g;
+  }
+  return 0;
+}
 
 std::array<float, 4> stored(const glm::dquat& q, Encoding e) {
   const Storage storage = e.storage;
   std::array<float, 4> v = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z), static_cast<float>(q.w)};
   if (e.lattice_bits) return quat_lattice(v, e.lattice_bits);
+  if (e.grid_bits) {
+    const double c[4] = {q.x, q.y, q.z, q.w};
+    for (int i = 0; i < 4; ++i) v[i] = on_grid(c[i], e.grid_bits);
+    return v;
+  }
   if (storage != Storage::Float32)
     for (auto& c : v) c = dequantize(static_cast<int>(std::lround(std::clamp(static_cast<double>(c), -1.0, 1.0) * max_int(storage))), storage);
   return v;
 }
 
+const Samples::Stored& Samples::encoded(const Encoding& e) const {
+  auto [it, fresh] = stored_as.try_emplace(static_cast<int>(e.storage) * 64 + e.lattice_bits + 4096 * e.grid_bits);
+  if (fresh) {
+    Stored& st = it->second;
+    st.values.resize(q.size());
+    for (size_t k = 0; k < q.size(); ++k) {
+      st.values[k] = stored(q[k], e);
+      st.worst_rounding = std::max(st.worst_rounding, half_angle_tan2(quat_of(st.values[k].data()), q[k]));
+    }
+  }
+  return it->second;
+}
+
 // Greedy reduction: from each key, the longest segment (galloping then bisection) whose
-// interpolation stays within `fits`. Returns the kept sample indices.
+// interpolation stays within `fits`. Returns the kept sample indices, or nothing once more than
+// `max_keys` would be kept (the caller has a cheaper choice by then).
 template <class Fits>
-std::vector<size_t> reduce(size_t n, Fits&& fits) {
+std::vector<size_t> reduce(size_t n, Fits&& fits, size_t max_keys = SIZE_MAX) {
   std::vector<size_t> keys{0};
   size_t a = 0;
   while (a + 1 < n) {
+    if (keys.size() >= max_keys) return {};
     size_t good = a + 1, bad = 0, step = 2;
     while (true) {
       const size_t cand = std::min(a + step, n - 1);
@@ -95,27 +158,74 @@ std::vector<size_t> reduce(size_t n, Fits&& fits) {
   return keys;
 }
 
-// Keys of a rotation track within `tol` radians with values stored as `storage`, every source key
-// when `dense`. `ok` is false when the storage's rounding alone breaks the tolerance.
-Track reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool dense, bool& ok) {
-  const size_t n = s.t.size();
-  std::vector<std::array<float, 4>> enc(n);
-  for (size_t k = 0; k < n; ++k) enc[k] = stored(s.q[k], storage);
-  ok = true;
-  auto fits = [&](size_t a, size_t b) {
-    const glm::dquat qa = quat_of(enc[a].data()), qb = quat_of(enc[b].data());
-    const double span = s.t[b] - s.t[a];
-    for (size_t i = a; i <= b; ++i) {
-      const glm::dquat r = slerp_shortest(qa, qb, (s.t[i] - s.t[a]) / span);
-      if (angle_between(r, s.q[i]) > tol) return false;
+// Slerp between two stored keys (as slerp_shortest, neither need be unit), set up once per segment
+// so that checking a segment's samples costs one sine and cosine each; and the test "more than
+// `tol` radians from a unit rotation" without atan2: the angle between r and q exceeds tol exactly
+// when |vector part of conj(r)·q| > tan(tol / 2) · |its scalar part|, whatever r's length.
+class SegmentCheck {
+ public:
+  SegmentCheck(const glm::dquat& a, glm::dquat b) {
+    double d = glm::dot(a, b);
+    if (d < 0) { b = -b; d = -d; }
+    const double la = glm::length(a), lb = glm::length(b);
+    const double c = la > 0 && lb > 0 ? d / (la * lb) : 1.0;
+    if (c > 0.9999995) {  // as slerp_shortest: nearly equal keys blend linearly
+      linear_ = true;
+      a_ = a;
+      b_ = b;
+    } else {
+      theta_ = std::acos(std::min(c, 1.0));
+      a_ = a / la;
+      b_ = b / lb;
+      sin_ = std::sin(theta_);
+      cos_ = std::cos(theta_);
     }
+  }
+  // The interpolated rotation at u in [0, 1], not normalized.
+  glm::dquat at(double u) const {
+    if (linear_) return a_ * (1 - u) + b_ * u;
+    const double su = std::sin(u * theta_), cu = std::cos(u * theta_);
+    return a_ * (sin_ * cu - cos_ * su) + b_ * su;  // sin((1-u)θ) and sin(uθ), both over sin θ's scale
+  }
+
+ private:
+  bool linear_ = false;
+  double theta_ = 0, sin_ = 0, cos_ = 0;
+  glm::dquat a_, b_;
+};
+
+
+// A rotation track reduced within `tol` radians with values stored as `storage`: `sparse` (greedy
+// keys; one key when the track is constant within tol) and, unless the track is constant, `dense`
+// (every source key). `ok` is false when the storage's rounding alone breaks the tolerance.
+struct RotationCandidates {
+  bool ok = true;
+  Track sparse, dense;
+};
+
+RotationCandidates reduce_rotation(const Track& track, const Samples& s, double tol, Encoding storage, bool want_sparse,
+                                   size_t max_sparse_keys = SIZE_MAX) {
+  const size_t n = s.t.size();
+  const Samples::Stored& stored_values = s.encoded(storage);
+  const std::vector<std::array<float, 4>>& enc = stored_values.values;
+  RotationCandidates out;
+  // Angles above a half turn cannot be told from their complement by the test: every sample fits.
+  const double tan_half = tol < 3.14159 ? std::tan(tol / 2) : 1e300;
+  // A segment's ends are its keys: within tol when every stored value is (checked once here).
+  const bool ends_fit = stored_values.worst_rounding <= tan_half * tan_half;
+  auto fits = [&](size_t a, size_t b) {
+    const SegmentCheck seg(quat_of(enc[a].data()), quat_of(enc[b].data()));
+    const double span = s.t[b] - s.t[a];
+    const size_t first = ends_fit ? a + 1 : a, last = ends_fit ? b - 1 : b;
+    for (size_t i = first; i <= last; ++i)
+      if (farther_than(seg.at((s.t[i] - s.t[a]) / span), s.q[i], tan_half)) return false;
     return true;
   };
-  Track out;
-  out.node = track.node;
-  out.path = track.path;
-  out.storage = storage.storage;
-  out.lattice_bits = storage.lattice_bits;
+  Track base;
+  base.node = track.node;
+  base.path = track.path;
+  base.storage = storage.storage;
+  base.lattice_bits = storage.lattice_bits;
   // Constant within tolerance: one key (the mean rotation, or the first).
   glm::dquat mean(0, 0, 0, 0);
   for (const auto& q : s.q) mean += q;
@@ -123,30 +233,39 @@ Track reduce_rotation(const Track& track, const Samples& s, double tol, Encoding
     const auto v = stored(c, storage);
     const glm::dquat cq = glm::normalize(quat_of(v.data()));
     bool constant = true;
-    for (size_t i = 0; i < n && constant; ++i) constant = angle_between(cq, s.q[i]) <= tol;
+    for (size_t i = 0; i < n && constant; ++i) constant = !farther_than(cq, s.q[i], tan_half);
     if (constant) {
-      out.times = {track.times[0]};
-      out.values.assign(v.begin(), v.end());
+      out.sparse = base;
+      out.sparse.times = {track.times[0]};
+      out.sparse.values.assign(v.begin(), v.end());
       return out;
     }
   }
-  if (storage.storage != Storage::Float32)
-    for (size_t k = 0; k + 1 < n; ++k)
-      if (!fits(k, k + 1)) { ok = false; return out; }
-  std::vector<size_t> keys(n);
-  for (size_t k = 0; k < n; ++k) keys[k] = k;
-  if (!dense) keys = reduce(n, fits);
-  for (size_t k : keys) {
-    out.times.push_back(track.times[k]);
-    auto v = enc[k];
-    // Sign-continuous keys: loaders that slerp without the shortest-arc test still go the short way.
-    if (out.values.size() >= 4) {
-      const float* p = &out.values[out.values.size() - 4];
-      if (p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3] < 0)
-        for (auto& c : v) c = -c;
-    }
-    out.values.insert(out.values.end(), v.begin(), v.end());
+  // Every kept key is within tol of its sample only when the rounding is.
+  if ((storage.storage != Storage::Float32 || storage.grid_bits) && !ends_fit) {
+    out.ok = false;
+    return out;
   }
+  auto keep = [&](const std::vector<size_t>& keys) {
+    Track t = base;
+    for (size_t k : keys) {
+      t.times.push_back(track.times[k]);
+      auto v = enc[k];
+      // Sign-continuous keys: loaders that slerp without the shortest-arc test still go the short way.
+      if (t.values.size() >= 4) {
+        const float* p = &t.values[t.values.size() - 4];
+        if (p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3] < 0)
+          for (auto& c : v) c = -c;
+      }
+      t.values.insert(t.values.end(), v.begin(), v.end());
+    }
+    return t;
+  };
+  std::vector<size_t> all(n);
+  for (size_t k = 0; k < n; ++k) all[k] = k;
+  out.dense = keep(all);
+  if (want_sparse)
+    if (auto keys = reduce(n, fits, max_sparse_keys); !keys.empty()) out.sparse = keep(keys);
   return out;
 }
 
@@ -183,6 +302,28 @@ Track reduce_translation(const Track& track, const Samples& s, double tol, bool 
   return out;
 }
 
+// The share of a translation track's tolerance its grid's rounding may take. A translation error
+// moves every point below the node by the same amount at every sample, so it raises the 99th
+// percentile as much as the maximum; measured on Boxing_Toes at 0.32 mm / p99 0.09 mm, shares of
+// 0.15-0.25 gave the smallest file (278,436 bytes; 1.0: 324,592, 0.5: 299,564).
+constexpr double kTranslationGridShare = 0.25;
+
+// Every key of a translation track on the coarsest grid of 2^-g metres (g <= 24) that keeps each
+// within `tol`; empty when none does.
+Track grid_translation(const Track& track, const Samples& s, double tol) {
+  for (int g = 4; g <= 24; ++g) {
+    Track t = track;
+    bool fits = true;
+    for (size_t k = 0; k < s.p.size() && fits; ++k) {
+      const glm::dvec3 p(on_grid(s.p[k].x, g), on_grid(s.p[k].y, g), on_grid(s.p[k].z, g));
+      fits = glm::length(p - s.p[k]) <= tol;
+      for (int c = 0; c < 3; ++c) t.values[3 * k + c] = static_cast<float>(p[c]);
+    }
+    if (fits) return t;
+  }
+  return {};
+}
+
 // Bytes a track adds to the file: its own key times (unless every source key is kept: those times
 // are shared with the other dense tracks) and its values. For meshopt's codec, an estimate: K-bit
 // lattice values take about (3K + 2) bits, irregular key times about 1.5 bytes.
@@ -190,6 +331,13 @@ double track_cost(const Track& t, size_t source_keys, bool meshopt) {
   const bool shared = t.key_count() == source_keys && source_keys > 1;
   if (meshopt && t.lattice_bits)
     return t.key_count() * ((3.0 * t.lattice_bits + 2) / 8 + (shared ? 0.0 : 1.5));
+  // Float32 on a grid of 2^-g: about g - 5 bits per component's delta (frame-to-frame steps of
+  // about 2^-7 of the unit), rotations one more byte than the lattice at the same bits.
+  if (meshopt && t.storage == Storage::Float32 && t.key_count() > 1)
+    if (const int g = grid_bits_of(t.values); g > 0) {
+      const double per_key = t.path == TrackPath::Rotation ? (3.0 * g + 2) / 8 + 1 : 3.0 * std::max(1, g - 5) / 8;
+      return t.key_count() * (per_key + (shared ? 0.0 : 1.5));
+    }
   const double values = static_cast<double>(t.values.size()) * value_bytes(t.storage);
   return shared ? values : values + t.key_count() * 4.0;
 }
@@ -200,27 +348,37 @@ double track_cost(const Track& t, size_t source_keys, bool meshopt) {
 Track best_track(const Track& track, const Samples& s, double tol, bool quantize, bool meshopt) {
   if (track.path == TrackPath::Translation) {
     Track sparse = reduce_translation(track, s, tol, false);
-    return track_cost(sparse, track.key_count(), meshopt) < track_cost(track, track.key_count(), meshopt) ? sparse : track;
+    Track dense = track;
+    if (meshopt && sparse.key_count() > 1)
+      if (Track grid = grid_translation(track, s, tol * kTranslationGridShare); !grid.times.empty()) dense = std::move(grid);
+    return track_cost(sparse, track.key_count(), meshopt) < track_cost(dense, track.key_count(), meshopt) ? sparse : dense;
   }
   std::vector<Encoding> encodings;
-  if (quantize && meshopt)
+  if (quantize && meshopt) {
     for (int bits = 4; bits <= 16; ++bits) encodings.push_back({Storage::Norm16, bits});
+    for (int grid = 17; grid <= 24; ++grid) encodings.push_back({Storage::Float32, 0, grid});
+  }
   else if (quantize)
     encodings = {{Storage::Norm8, 0}, {Storage::Norm16, 0}};
   encodings.push_back({Storage::Float32, 0});
   Track best;
   double best_cost = 1e300;
   for (Encoding e : encodings) {
-    bool ok = true;
-    for (bool dense : {false, true}) {
-      if (meshopt && !dense) continue;  // irregular key times cost meshopt's codec more than they save
-      Track t = reduce_rotation(track, s, tol, e, dense, ok);
-      if (!ok) break;
-      const double cost = track_cost(t, track.key_count(), meshopt);
-      if (cost < best_cost) { best_cost = cost; best = std::move(t); }
-      if (best.key_count() == 1) return best;
+    // Irregular key times cost meshopt's codec more than they save: its tracks stay dense.
+    // Reduced keys carry their own times: they win only while cheaper than every key on the
+    // shared times and than the best so far (the same choice as reducing fully, sooner).
+    const double per_key = 4.0 * value_bytes(e.storage) + 4, dense_cost = 4.0 * value_bytes(e.storage) * track.key_count();
+    size_t max_keys = 0;
+    while (max_keys < track.key_count() && (max_keys + 1) * per_key < best_cost && (max_keys + 1) * per_key <= dense_cost) ++max_keys;
+    RotationCandidates c = reduce_rotation(track, s, tol, e, !meshopt, max_keys);
+    if (!c.ok) continue;
+    if (c.dense.times.empty()) return c.sparse;  // constant: one key
+    for (Track* t : {&c.sparse, &c.dense}) {
+      if (t->times.empty()) continue;
+      const double cost = track_cost(*t, track.key_count(), meshopt);
+      if (cost < best_cost) { best_cost = cost; best = std::move(*t); }
     }
-    if (ok && meshopt) break;  // wider lattices only cost more
+    if (meshopt) break;  // wider lattices only cost more
   }
   return best;
 }
@@ -290,15 +448,24 @@ struct Simplifier {
   std::vector<double> reach;
   std::vector<Samples> samples;
   ErrorOptions eo;
+  // Every candidate is measured against the last accepted one: a candidate that loosens one track
+  // re-measures only that track's subtree.
+  IncrementalError metric;
   SimplifiedAnimation best;
   int iterations = 0;
   double pass = 0, fail = 0;  // the largest passing and smallest failing common scale so far
   bool have = false;
 
   Simplifier(const Take& t, const Animation& a, const SimplifyOptions& o)
-      : take(t), source(a), opt(o), duration(a.duration()), reach(reaches(t, a, o.virtual_point_m)), samples(a.tracks.size()) {
+      : take(t), source(a), opt(o), duration(a.duration()), reach(reaches(t, a, o.virtual_point_m)), samples(a.tracks.size()),
+        eo(error_options(o)), metric(t, a, eo, o.tolerance_m * 1000, o.p99_m * 1000) {
     for (size_t i = 0; i < samples.size(); ++i) samples[i] = samples_of(source.tracks[i]);
-    eo.virtual_point_m = opt.virtual_point_m;
+  }
+
+  static ErrorOptions error_options(const SimplifyOptions& o) {
+    ErrorOptions e;
+    e.virtual_point_m = o.virtual_point_m;
+    return e;
   }
 
   Track make_track(size_t i, double s) const {
@@ -306,6 +473,108 @@ struct Simplifier {
     const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
     return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
   }
+
+  // Under --meshopt every rotation track is dense, so a key may be any point of its lattice: each
+  // key is rounded from the local rotation that puts its node's world rotation where the source's
+  // is, given the stored rotations of its ancestors (parents precede children). A parent's rounding
+  // then turns its subtree no further: errors stop compounding down the chain, and the same
+  // budget allows coarser lattices. Only for takes whose rotation tracks share the source times.
+  // `from_node` >= 0: only that node's subtree is re-rounded (the other tracks already hold
+  // compensated keys).
+  void compensate(std::vector<Track>& tracks, int from_node = -1) {
+    if (!opt.meshopt || !opt.quantize || tracks.size() != source.tracks.size()) return;
+    const size_t nodes = take.nodes.size();
+    if (!compensation_ready) prepare_compensation();
+    const size_t n = compensated_keys;
+    if (n < 2) return;
+    std::vector<char> redo(nodes, from_node < 0), needed(nodes, from_node < 0);
+    if (from_node >= 0) {
+      for (size_t j = 0; j < nodes; ++j) {
+        const int p = take.nodes[j].parent;
+        redo[j] = static_cast<int>(j) == from_node || (p >= 0 && redo[p]);
+        needed[j] = redo[j];
+      }
+      // The subtree's ancestors give it their stored world rotations; other nodes are not needed.
+      for (int a = take.nodes[from_node].parent; a >= 0; a = take.nodes[a].parent) needed[a] = 1;
+    }
+    // Keys are independent given the stored ancestors, so chunks of keys run in parallel; the
+    // signs are made continuous afterwards.
+    const int chunks = static_cast<int>(std::min<size_t>(n, 16));
+    parallel_for(chunks, [&](int c) {
+      std::vector<glm::dquat> stored_world(nodes);
+      for (size_t k = n * c / chunks, end = n * (c + 1) / chunks; k < end; ++k) {
+        const glm::dquat* ws_row = &source_world_rotation[k * nodes];
+        for (size_t j = 0; j < nodes; ++j) {
+          if (!needed[j]) continue;
+          const int p = take.nodes[j].parent;
+          const glm::dquat wq = p >= 0 ? stored_world[p] : glm::dquat(1, 0, 0, 0);
+          const int i = rotation_of[j];
+          if (i < 0) {
+            stored_world[j] = wq * to_dquat(take.nodes[j].rotation);
+            continue;
+          }
+          Track& t = tracks[i];
+          glm::dquat stored_local;
+          if (redo[j] && t.lattice_bits && t.key_count() == n) {
+            const glm::dquat ws = p >= 0 ? ws_row[p] : glm::dquat(1, 0, 0, 0);
+            const glm::dquat target = glm::conjugate(wq) * ws * samples[i].q[k];
+            const auto v = quat_lattice({static_cast<float>(target.x), static_cast<float>(target.y), static_cast<float>(target.z),
+                                         static_cast<float>(target.w)}, t.lattice_bits);
+            std::copy(v.begin(), v.end(), t.values.begin() + 4 * k);
+            stored_local = glm::normalize(quat_of(v.data()));
+          } else {
+            const size_t key = t.key_count() == n ? k : 0;
+            stored_local = glm::normalize(quat_of(&t.values[4 * key]));
+          }
+          stored_world[j] = wq * stored_local;
+        }
+      }
+    });
+    // Sign-continuous keys, as reduce_rotation keeps them.
+    for (size_t j = 0; j < nodes; ++j) {
+      const int i = rotation_of[j];
+      if (i < 0 || !redo[j] || !tracks[i].lattice_bits || tracks[i].key_count() != n) continue;
+      float* v = tracks[i].values.data();
+      for (size_t k = 1; k < n; ++k) {
+        const float* prev = v + 4 * (k - 1);
+        float* cur = v + 4 * k;
+        if (prev[0] * cur[0] + prev[1] * cur[1] + prev[2] * cur[2] + prev[3] * cur[3] < 0)
+          for (int c = 0; c < 4; ++c) cur[c] = -cur[c];
+      }
+    }
+  }
+
+  // The source's world rotations at every key, once; compensation needs every rotation track on
+  // the same times.
+  void prepare_compensation() {
+    compensation_ready = true;
+    const size_t nodes = take.nodes.size();
+    rotation_of.assign(nodes, -1);
+    const std::vector<float>* times = nullptr;
+    for (size_t i = 0; i < source.tracks.size(); ++i) {
+      const Track& src = source.tracks[i];
+      if (src.path != TrackPath::Rotation) continue;
+      if (times && src.times != *times) return;
+      times = &src.times;
+      rotation_of[src.node] = static_cast<int>(i);
+    }
+    if (!times) return;
+    const size_t n = times->size();
+    source_world_rotation.resize(n * nodes);
+    for (size_t k = 0; k < n; ++k)
+      for (size_t j = 0; j < nodes; ++j) {
+        const int p = take.nodes[j].parent;
+        const glm::dquat wp = p >= 0 ? source_world_rotation[k * nodes + p] : glm::dquat(1, 0, 0, 0);
+        const int i = rotation_of[j];
+        source_world_rotation[k * nodes + j] = wp * (i >= 0 ? samples[i].q[k] : to_dquat(take.nodes[j].rotation));
+      }
+    compensated_keys = n;
+  }
+
+  bool compensation_ready = false;
+  size_t compensated_keys = 0;
+  std::vector<int> rotation_of;
+  std::vector<glm::dquat> source_world_rotation;  // [key * nodes + node]
 
   // Keeps the clip's length: some track must still end at the source's last key.
   void keep_length(Animation& anim) const {
@@ -328,14 +597,23 @@ struct Simplifier {
     }
   }
 
-  // The world-space error of a candidate track set; true when it meets the budget.
-  bool evaluate(SimplifiedAnimation& out) const {
+  // Whether a candidate track set meets the world-space budget (its error report is made once, for
+  // the result, by finish()).
+  bool evaluate(SimplifiedAnimation& out) {
     out.animation.name = source.name;
     out.animation.extras = source.extras;
     keep_length(out.animation);
-    out.error = measure_error(take, source, out.animation, eo);
-    return out.error.overall.max_mm <= opt.tolerance_m * 1000 && (opt.p99_m == 0 || out.error.overall.p99_mm <= opt.p99_m * 1000);
+    return metric.try_candidate(out.animation);
   }
+
+  // The best candidate becomes the one later candidates are measured against.
+  void accept(SimplifiedAnimation&& trial) {
+    metric.accept();
+    best.animation = std::move(trial.animation);
+    have = true;
+  }
+
+  void finish() { best.error = metric.report(); }
 
   // Every track at common scale `s` (in parallel); kept as the best when it meets the budget.
   bool keep(double s) {
@@ -343,11 +621,10 @@ struct Simplifier {
     SimplifiedAnimation trial;
     trial.animation.tracks.assign(source.tracks.size(), Track{});
     parallel_for(static_cast<int>(source.tracks.size()), [&](int i) { trial.animation.tracks[i] = make_track(i, s); });
+    compensate(trial.animation.tracks);
     if (evaluate(trial)) {
       pass = s;
-      best.animation = std::move(trial.animation);
-      best.error = trial.error;
-      have = true;
+      accept(std::move(trial));
       return true;
     }
     fail = s;
@@ -386,14 +663,18 @@ struct Simplifier {
           Track candidate = make_track(i, scale[i] * factor);
           if (cost(candidate, i) >= cost(current[i], i)) break;
           SimplifiedAnimation trial;
-          trial.animation.tracks = current;
+          // The accepted tracks hold compensated keys: only the loosened track's subtree changes.
+          const bool in_step = best.animation.tracks.size() == current.size() &&
+                               std::equal(current.begin(), current.end(), best.animation.tracks.begin(),
+                                          [](const Track& a, const Track& b) { return a.times == b.times && a.lattice_bits == b.lattice_bits; });
+          trial.animation.tracks = in_step ? best.animation.tracks : current;
           trial.animation.tracks[i] = candidate;
+          compensate(trial.animation.tracks, in_step ? source.tracks[i].node : -1);
           ++iterations;
           if (!evaluate(trial)) break;
           current[i] = std::move(candidate);
           scale[i] *= factor;
-          best.animation = std::move(trial.animation);
-          best.error = trial.error;
+          accept(std::move(trial));
         }
       }
     }
@@ -421,6 +702,7 @@ Result<SimplifiedAnimation> simplify_animation(const Take& take, const Animation
 
   if (auto st = search.common_scale(); !st) return st.error();
   search.loosen_per_track();
+  search.finish();
   best.stats.scale = search.pass;
   best.stats.iterations = search.iterations;
   for (const auto& t : best.animation.tracks) {
