@@ -340,7 +340,9 @@ void check_meshopt_form(double max_mm, double p99_mm, size_t max_bytes, const st
   ASSERT_TRUE(write_file_atomic(plain_path, *plain));
   const RefError ref = reference_error(src_path, plain_path, take.frame_rate);
   EXPECT_LE(ref.max_mm, max_mm + 1e-6);
-  if (p99_mm > 0) EXPECT_LE(ref.p99_mm, p99_mm + 1e-6);
+  if (p99_mm > 0) {
+    EXPECT_LE(ref.p99_mm, p99_mm + 1e-6);
+  }
   EXPECT_NEAR(ref.max_mm, r->error.overall.max_mm, 1e-3);
   EXPECT_NEAR(ref.p99_mm, r->error.overall.p99_mm, 1e-3);
   auto back = read_take_gltf(out_path);
