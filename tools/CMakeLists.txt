@@ -63,7 +63,8 @@ add_library(ringside::pictures ALIAS ringside_pictures)
 
 # Motion processing: body model, features, clean, segment, suggest, simplify and its error metric.
 add_library(ringside_motion STATIC motion/body.cpp motion/features.cpp motion/clean.cpp motion/segment.cpp
-  motion/suggest.cpp motion/error_metric.cpp motion/simplify.cpp)
+  motion/suggest.cpp motion/error_metric.cpp motion/simplify.cpp
+  motion/cubic.cpp)
 ringside_stage_headers(ringside_motion motion)
 target_link_libraries(ringside_motion PUBLIC ringside::core ringside::mocap ringside::annotations ringside::pictures
   PRIVATE ringside::infra ringside::mesh ringside::anim Threads::Threads)

@@ -21,14 +21,15 @@ void Clip::build_index() {
   for (const auto& t : tracks) {
     max_node = std::max(max_node, static_cast<int>(t.node));
     indexed = indexed && t.key_count > 0 && t.first_key + t.key_count <= times.size() &&
-              t.first_value + t.key_count * (t.rotation ? 4u : 3u) <= values.size();
+              t.first_value + t.key_count * (t.rotation ? 4u : 3u) * (t.cubic ? 3u : 1u) <= values.size();
   }
   if (!indexed) return;
   node_tracks.assign(2 * static_cast<size_t>(max_node + 1), -1);
   for (size_t i = 0; i < tracks.size(); ++i) node_tracks[2 * tracks[i].node + (tracks[i].rotation ? 0 : 1)] = static_cast<std::int32_t>(i);
-  // Unit rotation keys (quantized keys are not quite), so sampling need not normalize.
+  // Unit rotation keys (quantized keys are not quite), so sampling need not normalize. (Cubic
+  // tracks normalize after the Hermite evaluation; their keys stay as stored, tangents with them.)
   for (const auto& t : tracks)
-    if (t.rotation)
+    if (t.rotation && !t.cubic)
       for (std::uint32_t k = 0; k < t.key_count; ++k) {
         float* q = values.data() + t.first_value + 4 * k;
         const Quat n = normalize({q[0], q[1], q[2], q[3]});
@@ -69,6 +70,28 @@ Status SampleJob::validate() const {
 
 namespace {
 
+// A CUBICSPLINE track on segment s at blend u (glTF 2.0 appendix C): keys are (in-tangent, value,
+// out-tangent) triples, tangents scaled by the segment's length; rotations normalized.
+inline void sample_cubic(const Track& tr, const float* k, const float* v, std::uint32_t s, float u, int comps, Transform& out) {
+  const float* p0 = v + 3 * s * comps + comps;  // the value of key s
+  float r[4];
+  if (tr.key_count == 1 || u == 0) {
+    for (int j = 0; j < comps; ++j) r[j] = p0[j];
+  } else if (u == 1) {
+    for (int j = 0; j < comps; ++j) r[j] = p0[3 * comps + j];
+  } else {
+    const float* m0 = p0 + comps;          // out-tangent of key s
+    const float* p1 = p0 + 3 * comps;      // value of key s + 1
+    const float* m1 = p1 - comps;          // in-tangent of key s + 1
+    const float dt = k[s + 1] - k[s];
+    const float u2 = u * u, u3 = u2 * u;
+    const float h00 = 2 * u3 - 3 * u2 + 1, h10 = (u3 - 2 * u2 + u) * dt, h01 = -2 * u3 + 3 * u2, h11 = (u3 - u2) * dt;
+    for (int j = 0; j < comps; ++j) r[j] = h00 * p0[j] + h10 * m0[j] + h01 * p1[j] + h11 * m1[j];
+  }
+  if (tr.rotation) out.rotation = normalize(Quat{r[0], r[1], r[2], r[3]});
+  else out.translation = {r[0], r[1], r[2]};
+}
+
 // Track i of clip c at clamped time t into `out` (the node's rotation or translation).
 inline void sample_track(const Clip& c, size_t i, float t, int bucket, SamplingCursor* cursor, Transform& out) {
   const Track& tr = c.tracks[i];
@@ -92,6 +115,10 @@ inline void sample_track(const Clip& c, size_t i, float t, int bucket, SamplingC
     }
     if (cursor) cursor->key[i] = s;
     u = (t - k[s]) / (k[s + 1] - k[s]);
+  }
+  if (tr.cubic) {
+    sample_cubic(tr, k, v, s, u, comps, out);
+    return;
   }
   const float* a = v + s * comps;
   if (tr.key_count == 1) {

@@ -131,13 +131,14 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
           ch.sampler < 0 || ch.sampler >= static_cast<int>(a.samplers.size()))
         return bad(path, "animation '" + a.name + "' has a channel with a bad node or sampler");
       const auto& s = a.samplers[ch.sampler];
-      if (!s.interpolation.empty() && s.interpolation != "LINEAR")
-        return bad(path, "animation '" + a.name + "': " + s.interpolation + " interpolation is not supported (LINEAR only)");
+      const bool cubic = s.interpolation == "CUBICSPLINE";  // per key: in-tangent, value, out-tangent
+      if (!s.interpolation.empty() && s.interpolation != "LINEAR" && !cubic)
+        return bad(path, "animation '" + a.name + "': " + s.interpolation + " interpolation is not supported (LINEAR or CUBICSPLINE)");
       std::vector<float> times, values;
       std::string err;
       if (!read_accessor(m, s.input, 1, times, err) || !read_accessor(m, s.output, rot ? 4 : 3, values, err))
         return bad(path, "animation '" + a.name + "': " + err);
-      if (times.empty() || values.size() != times.size() * (rot ? 4 : 3))
+      if (times.empty() || values.size() != times.size() * (rot ? 4 : 3) * (cubic ? 3 : 1))
         return bad(path, "animation '" + a.name + "': a sampler's input and output disagree in length");
       for (size_t i = 1; i < times.size(); ++i)
         if (!(times[i] > times[i - 1])) return bad(path, "animation '" + a.name + "': key times are not increasing");
@@ -149,6 +150,7 @@ Status read_clips(const tinygltf::Model& m, const std::string& path, const std::
       anim::Track t;
       t.node = static_cast<std::uint16_t>(remap[ch.target_node]);
       t.rotation = rot;
+      t.cubic = cubic;
       t.first_key = static_cast<std::uint32_t>(clip.times.size());
       t.key_count = static_cast<std::uint32_t>(times.size());
       t.first_value = static_cast<std::uint32_t>(clip.values.size());

@@ -14,7 +14,7 @@ target_link_libraries(ringside_bench_boxer PRIVATE ringside::mocap ringside::rig
 target_compile_definitions(ringside_bench_boxer PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}")
 include(${PROJECT_SOURCE_DIR}/tests/support/ShippedTree.cmake)
 add_executable(ringside_bench_runtime bench_runtime.cpp)
-target_link_libraries(ringside_bench_runtime PRIVATE ringside_shipped_tree ringside::mocap ringside::pack ringside::anim ringside::skin ringside::assets ringside::sim benchmark::benchmark)
+target_link_libraries(ringside_bench_runtime PRIVATE ringside_shipped_tree ringside::mocap ringside::motion ringside::pack ringside::anim ringside::skin ringside::assets ringside::sim benchmark::benchmark)
 target_compile_definitions(ringside_bench_runtime PRIVATE RINGSIDE_TAKES_DIR="${RINGSIDE_TAKES_DIR}" RINGSIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(TARGET ringside_test_support)  # the transition metric is shared with the unit tests
   add_executable(ringside_measure_transitions measure_transitions.cpp)

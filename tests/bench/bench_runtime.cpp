@@ -1,7 +1,7 @@
 // The runtime's hot paths on real data: whole-skeleton pose sampling plus local-to-model for the
 // 21-joint Boxing_Toes take (the full take at full rate, as ozz-animation is measured on it:
 // sequential 100 Hz playback, and random seeks), the same for the bout's simplified clips, CPU
-// skinning of the finest LOD, the Actionset choice, an aimed punch's step and a flinching one. Run: build/bin/ringside_bench_runtime
+// skinning of the finest LOD, the take simplified at 1 mm with LINEAR and with CUBICSPLINE keys, the Actionset choice, an aimed punch's step and a flinching one. Run: build/bin/ringside_bench_runtime
 // (docs/runtime.md).
 #include <benchmark/benchmark.h>
 
@@ -16,6 +16,7 @@
 #include "ringside/mocap/ingest.hpp"
 #include "ringside/pack/pack.hpp"
 #include "ringside/mocap/take_gltf.hpp"
+#include "ringside/motion/simplify.hpp"
 #include "ringside/sim/bout.hpp"
 #include "ringside/skin/skinning.hpp"
 #include "shipped_tree.hpp"
@@ -95,6 +96,37 @@ void BM_BoutClipsSequential(benchmark::State& s) { sample_and_model(s, *bout().p
 void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, *bout().performers[0].animation, true); }
 BENCHMARK(BM_TakeSequential);
 BENCHMARK(BM_TakeRandomSeek);
+
+// simplify --cubic's runtime cost: Boxing_Toes simplified at 1 mm (float32 values) with LINEAR keys
+// and with CUBICSPLINE allowed, each written to glTF and loaded by the runtime's loader, sampled the
+// same way as above. The ratio of the two is docs/simplify.md's "runtime sampling cost".
+const AnimationSet& simplified_set(bool cubic) {
+  static const auto make = [](bool c) {
+    auto bvh = pipeline::read_bvh(RINGSIDE_TAKES_DIR "/Boxing_Toes.bvh");
+    if (!bvh) std::abort();
+    auto take = pipeline::ingest_bvh(bvh.value(), {});
+    pipeline::SimplifyOptions o;
+    o.tolerance_m = 0.001;
+    o.cubic = c;
+    auto r = pipeline::simplify_animation(take.value(), take->animations[0], o);
+    if (!r) std::abort();
+    take->animations[0] = r->animation;
+    const auto bytes = pipeline::write_take_glb(take.value());
+    auto set = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take");
+    if (!set) std::abort();
+    return std::move(set).value();
+  };
+  static const AnimationSet linear = make(false), cubic_set = make(true);
+  return cubic ? cubic_set : linear;
+}
+void BM_Simplified1mmLinearSequential(benchmark::State& s) { sample_and_model(s, simplified_set(false), false); }
+void BM_Simplified1mmCubicSequential(benchmark::State& s) { sample_and_model(s, simplified_set(true), false); }
+void BM_Simplified1mmLinearRandomSeek(benchmark::State& s) { sample_and_model(s, simplified_set(false), true); }
+void BM_Simplified1mmCubicRandomSeek(benchmark::State& s) { sample_and_model(s, simplified_set(true), true); }
+BENCHMARK(BM_Simplified1mmLinearSequential);
+BENCHMARK(BM_Simplified1mmCubicSequential);
+BENCHMARK(BM_Simplified1mmLinearRandomSeek);
+BENCHMARK(BM_Simplified1mmCubicRandomSeek);
 BENCHMARK(BM_BoutClipsSequential);
 BENCHMARK(BM_BoutClipsRandomSeek);
 

@@ -257,6 +257,18 @@ set_tests_properties(cli.error_simplified PROPERTIES FIXTURES_REQUIRED "bt_glb;b
 set_tests_properties(cli.error_other_skeleton PROPERTIES FIXTURES_REQUIRED "bt_glb;cli_glbs")
 set_tests_properties(cli.simplify_clips PROPERTIES FIXTURES_REQUIRED clips_glb)
 
+# simplify --cubic: CUBICSPLINE keys under the same budget, measured by `ringside error` on the file
+# read back, and valid glTF by the Khronos validator.
+ringside_cli_test(simplify_cubic ARGS simplify|${OUT}/Boxing_Toes.glb|-o|${OUT}/bt_cubic.glb|--tolerance-mm|1|--quantize|--cubic
+                  STDOUT "error +max 0\\.[0-9]+ mm, .*budget 1 mm" FILE ${OUT}/bt_cubic.glb)
+ringside_cli_test(error_simplified_cubic ARGS error|${OUT}/Boxing_Toes.glb|${OUT}/bt_cubic.glb
+                  STDOUT "Boxing_Toes: max 0\\.[0-9]+ mm .*over 3069 samples")
+set_tests_properties(cli.simplify_cubic PROPERTIES FIXTURES_REQUIRED bt_glb FIXTURES_SETUP bt_cubic)
+set_tests_properties(cli.error_simplified_cubic PROPERTIES FIXTURES_REQUIRED "bt_glb;bt_cubic")
+add_test(NAME gltf_validator.simplify_cubic COMMAND node ${CMAKE_SOURCE_DIR}/tests/js/validate.mjs --no-warnings ${OUT}/bt_cubic.glb)
+set_tests_properties(gltf_validator.simplify_cubic PROPERTIES FIXTURES_REQUIRED bt_cubic LABELS js TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "bt_cubic.glb: 0 errors, 0 warnings")
+
 # gltfpack (npm, tests/js) output, meshopt-compressed, is read and measured by ringside error.
 set(GLTFPACK ${CMAKE_SOURCE_DIR}/tests/js/node_modules/.bin/gltfpack)
 add_test(NAME cli.error_reads_gltfpack_meshopt

@@ -145,6 +145,22 @@ std::vector<GltfPoser::Frame> GltfPoser::world_at_time(double time, int animatio
       u = (time - in[k]) / (static_cast<double>(in[k + 1]) - in[k]);
     }
     double v[4];
+    if (a.samplers.at(ch.sampler).interpolation == "CUBICSPLINE") {
+      // glTF 2.0 appendix C: elements (a_k in-tangent, v_k value, b_k out-tangent) per key, and
+      // p(s) = (2s^3 - 3s^2 + 1) v_k + td (s^3 - 2s^2 + s) b_k + (-2s^3 + 3s^2) v_k+1 + td (s^3 - s^2) a_k+1.
+      const auto element = [&](size_t key, int part, int i) { return static_cast<double>(out[(3 * key + part) * nc + i]); };
+      const double s1 = u, s2 = u * u, s3 = u * u * u;
+      const double td = u > 0 ? static_cast<double>(in[k + 1]) - in[k] : 0;
+      for (int i = 0; i < nc; ++i) {
+        v[i] = element(k, 1, i);
+        if (u > 0)
+          v[i] = (2 * s3 - 3 * s2 + 1) * element(k, 1, i) + td * (s3 - 2 * s2 + s1) * element(k, 2, i) +
+                 (-2 * s3 + 3 * s2) * element(k + 1, 1, i) + td * (s3 - s2) * element(k + 1, 0, i);
+      }
+      if (nc == 4) r[ch.target_node] = quat_matrix(v[0], v[1], v[2], v[3]);  // normalizes
+      else t[ch.target_node] = {v[0], v[1], v[2]};
+      continue;
+    }
     for (int i = 0; i < nc; ++i) v[i] = out[k * nc + i];
     if (u > 0) {
       double w[4];
@@ -184,10 +200,12 @@ std::vector<V3> GltfPoser::world_at_key(int k, int animation) const {
   for (size_t c = 0; c < a.channels.size(); ++c) {
     const auto& ch = a.channels[c];
     const auto& out = cache[c];
+    // CUBICSPLINE outputs hold (in-tangent, value, out-tangent) per key: the value is the middle one.
+    const int e = a.samplers.at(ch.sampler).interpolation == "CUBICSPLINE" ? 3 * k + 1 : k;
     if (ch.target_path == "rotation")
-      r[ch.target_node] = quat_matrix(out[k * 4], out[k * 4 + 1], out[k * 4 + 2], out[k * 4 + 3]);
+      r[ch.target_node] = quat_matrix(out[e * 4], out[e * 4 + 1], out[e * 4 + 2], out[e * 4 + 3]);
     else if (ch.target_path == "translation")
-      t[ch.target_node] = {out[k * 3], out[k * 3 + 1], out[k * 3 + 2]};
+      t[ch.target_node] = {out[e * 3], out[e * 3 + 1], out[e * 3 + 2]};
   }
   std::vector<V3> pos;
   for (const auto& f : compose(impl->parent, t, r)) pos.push_back(f.position);

@@ -19,8 +19,8 @@ struct GltfPoser {
   // World positions of every node with animation `animation` at key index k (no interpolation).
   std::vector<V3> world_at_key(int k, int animation = 0) const;
   // World transforms of every node with animation `animation` sampled at time t the way the glTF
-  // specification's appendix does (LINEAR: lerp; slerp the short way round), keys clamped at the
-  // ends. Float and normalized integer accessors.
+  // specification's appendix does (LINEAR: lerp; slerp the short way round; CUBICSPLINE: the
+  // Hermite polynomial, rotations normalized), keys clamped at the ends. Float and normalized integer accessors.
   struct Frame {
     V3 position;
     M3 rotation;

@@ -29,12 +29,35 @@ void locate(const std::vector<float>& times, double t, size_t& i, double& u) {
   u = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
 }
 
+// glTF CUBICSPLINE between keys i and i + 1 at blend u, component by component (c of them).
+void cubic_segment(const Track& track, size_t i, double u, int c, double* out) {
+  const double dt = static_cast<double>(track.times[i + 1]) - track.times[i];
+  double h[4];
+  hermite_basis(u, h);
+  for (int k = 0; k < c; ++k)
+    out[k] = h[0] * track.values[i * c + k] + h[1] * dt * track.out_tangents[i * c + k] +
+             h[2] * track.values[(i + 1) * c + k] + h[3] * dt * track.in_tangents[(i + 1) * c + k];
+}
+
 }  // namespace
+
+void hermite_basis(double u, double h[4]) {
+  const double u2 = u * u, u3 = u2 * u;
+  h[0] = 2 * u3 - 3 * u2 + 1;  // start value
+  h[1] = u3 - 2 * u2 + u;      // start out-tangent (times the interval)
+  h[2] = -2 * u3 + 3 * u2;     // end value
+  h[3] = u3 - u2;              // end in-tangent (times the interval)
+}
 
 glm::dvec3 sample_translation(const Track& track, double t) {
   size_t i;
   double u;
   locate(track.times, t, i, u);
+  if (track.cubic() && u != 0) {
+    double r[3];
+    cubic_segment(track, i, u, 3, r);
+    return {r[0], r[1], r[2]};
+  }
   const float* v = track.values.data() + i * 3;
   glm::dvec3 a(v[0], v[1], v[2]);
   if (u == 0) return a;
@@ -49,6 +72,11 @@ glm::dquat sample_rotation(const Track& track, double t) {
   const float* v = track.values.data() + i * 4;
   glm::dquat a(v[3], v[0], v[1], v[2]);
   if (u == 0) return glm::normalize(a);
+  if (track.cubic()) {
+    double r[4];
+    cubic_segment(track, i, u, 4, r);
+    return glm::normalize(glm::dquat(r[3], r[0], r[1], r[2]));
+  }
   glm::dquat b(v[7], v[4], v[5], v[6]);
   return slerp_shortest(a, b, u);
 }

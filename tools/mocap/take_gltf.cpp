@@ -69,6 +69,26 @@ struct TakeWriter {
                 : b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), t.key_count(), wide ? 5122 : 5120, "VEC4", true);
   }
 
+  // A CUBICSPLINE track's output as glTF lays it out: in-tangent, value, out-tangent per key.
+  static std::vector<float> cubic_output(const Track& t) {
+    const size_t c = static_cast<size_t>(components(t.path));
+    std::vector<float> v;
+    v.reserve(3 * t.values.size());
+    for (size_t k = 0; k < t.key_count(); ++k)
+      for (const auto* part : {&t.in_tangents, &t.values, &t.out_tangents}) v.insert(v.end(), part->begin() + k * c, part->begin() + (k + 1) * c);
+    return v;
+  }
+
+  // The output accessor of a CUBICSPLINE track: built here, so copied into the pool or a view the
+  // builder owns (float_accessor outside a pool only references its data).
+  int cubic_accessor(const Track& t, const char* type) {
+    const std::vector<float> v = cubic_output(t);
+    if (pool) return float_accessor(v, type, false);
+    std::vector<std::uint8_t> bytes(v.size() * 4);
+    std::memcpy(bytes.data(), v.data(), bytes.size());
+    return b.add_accessor(b.add_buffer_view_copy(std::move(bytes)), v.size() / component_count(type), 5126, type, false);
+  }
+
   void write_nodes(const Take& take) {
     nlohmann::json nodes = nlohmann::json::array();
     std::vector<int> roots;
@@ -98,11 +118,13 @@ struct TakeWriter {
         input = float_accessor(t.times, "SCALAR", true);
         time_accessors.emplace(t.times, input);
       }
-      const int output = t.storage != Storage::Float32 && t.path == TrackPath::Rotation
+      const char* type = t.path == TrackPath::Rotation ? "VEC4" : "VEC3";
+      const int output = t.cubic() ? cubic_accessor(t, type)
+                         : t.storage != Storage::Float32 && t.path == TrackPath::Rotation
                              ? normalized_rotation_accessor(t)
-                             : float_accessor(t.values, t.path == TrackPath::Rotation ? "VEC4" : "VEC3", false);
+                             : float_accessor(t.values, type, false);
       channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", t.node}, {"path", to_string(t.path)}}}});
-      samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+      samplers.push_back({{"input", input}, {"output", output}, {"interpolation", t.cubic() ? "CUBICSPLINE" : "LINEAR"}});
     }
     nlohmann::json j = {{"name", a.name}, {"samplers", samplers}, {"channels", channels}};
     if (!a.extras.empty()) j["extras"] = a.extras;
@@ -173,6 +195,9 @@ Status check_finite(const Take& take, const std::string& path_for_messages) {
       const size_t c = static_cast<size_t>(components(t.path));
       for (size_t k = 0; k < t.values.size(); ++k)
         if (!std::isfinite(t.values[k])) return bad(channel + ": key " + std::to_string(k / c) + "'s value");
+      for (const auto* tangents : {&t.in_tangents, &t.out_tangents})
+        for (size_t k = 0; k < tangents->size(); ++k)
+          if (!std::isfinite((*tangents)[k])) return bad(channel + ": key " + std::to_string(k / c) + "'s tangent");
     }
   return {};
 }
@@ -325,7 +350,20 @@ Status add_nodes(const tinygltf::Model& m, const NodeOrder& o, const std::string
   return {};
 }
 
-// One animation's rotation and translation channels as tracks (LINEAR only; channels of mesh nodes
+// A CUBICSPLINE output (in-tangent, value, out-tangent per key) split into the track's three arrays.
+void split_cubic(Track& t) {
+  const size_t c = static_cast<size_t>(components(t.path));
+  std::vector<float> all = std::move(t.values);
+  t.values.clear();
+  t.interpolation = Interpolation::CubicSpline;
+  for (size_t k = 0; k < t.times.size(); ++k)
+    for (auto* part : {&t.in_tangents, &t.values, &t.out_tangents}) {
+      const size_t at = (3 * k + (part == &t.in_tangents ? 0 : part == &t.values ? 1 : 2)) * c;
+      part->insert(part->end(), all.begin() + at, all.begin() + at + c);
+    }
+}
+
+// One animation's rotation and translation channels as tracks (LINEAR or CUBICSPLINE; channels of mesh nodes
 // and scale/weights channels are skipped).
 Result<Animation> read_animation(const tinygltf::Model& m, const tinygltf::Animation& a, const std::vector<int>& remap,
                                  const std::string& path) {
@@ -342,9 +380,10 @@ Result<Animation> read_animation(const tinygltf::Model& m, const tinygltf::Anima
     if (ch.target_node < 0 || ch.target_node >= n || ch.sampler < 0 || ch.sampler >= static_cast<int>(a.samplers.size()))
       return Error::input(path, 0, 0, "animation '" + a.name + "' has a channel with a bad node or sampler");
     const auto& smp = a.samplers[ch.sampler];
-    if (smp.interpolation != "LINEAR" && !smp.interpolation.empty())
+    const bool cubic = smp.interpolation == "CUBICSPLINE";
+    if (smp.interpolation != "LINEAR" && !smp.interpolation.empty() && !cubic)
       return Error::input(path, 0, 0, "animation '" + a.name + "': interpolation " + smp.interpolation +
-                                          " is not supported (LINEAR only)");
+                                          " is not supported (LINEAR or CUBICSPLINE only)");
     if (remap[ch.target_node] < 0) continue;  // animates a mesh node
     Track t;
     t.node = remap[ch.target_node];
@@ -357,6 +396,11 @@ Result<Animation> read_animation(const tinygltf::Model& m, const tinygltf::Anima
       t.storage = acc.componentType == TINYGLTF_COMPONENT_TYPE_SHORT  ? Storage::Norm16
                   : acc.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ? Storage::Norm8
                                                                       : Storage::Float32;
+    if (cubic) {
+      if (t.values.size() != 3 * t.times.size() * components(path_kind))
+        return Error::input(path, 0, 0, "animation '" + a.name + "': a CUBICSPLINE sampler's output does not hold three elements (in-tangent, value, out-tangent) per key");
+      split_cubic(t);
+    }
     if (t.values.size() != t.times.size() * components(path_kind))
       return Error::input(path, 0, 0, "animation '" + a.name + "': sampler input and output counts differ");
     for (size_t k = 1; k < t.times.size(); ++k)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "ringside/mesh/meshopt.hpp"
+#include "ringside/motion/cubic.hpp"
 #include "ringside/infra/parallel.hpp"
 #include "ringside/mocap/pose.hpp"
 
@@ -187,6 +188,7 @@ Track reduce_translation(const Track& track, const Samples& s, double tol, bool 
 // are shared with the other dense tracks) and its values. For meshopt's codec, an estimate: K-bit
 // lattice values take about (3K + 2) bits, irregular key times about 1.5 bytes.
 double track_cost(const Track& t, size_t source_keys, bool meshopt) {
+  if (t.cubic()) return cubic_track_bytes(t);
   const bool shared = t.key_count() == source_keys && source_keys > 1;
   if (meshopt && t.lattice_bits)
     return t.key_count() * ((3.0 * t.lattice_bits + 2) / 8 + (shared ? 0.0 : 1.5));
@@ -273,6 +275,7 @@ size_t curve_bytes(const std::vector<const Animation*>& animations) {
     for (const auto& t : a->tracks) {
       if (times.emplace(t.times, true).second) bytes += t.times.size() * 4;
       bytes += t.values.size() * value_bytes(t.storage);
+      bytes += (t.in_tangents.size() + t.out_tangents.size()) * 4;  // CUBICSPLINE: float32
     }
   return bytes;
 }
@@ -304,7 +307,11 @@ struct Simplifier {
   Track make_track(size_t i, double s) const {
     const Track& t = source.tracks[i];
     const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
-    return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
+    Track linear = best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
+    // --cubic (cubic.hpp): CUBICSPLINE keys where they cost fewer bytes than the LINEAR ones.
+    if (!opt.cubic || linear.key_count() <= 2) return linear;
+    auto cubic = fit_cubic_track(t, tol);
+    return cubic && track_cost(*cubic, t.key_count(), opt.meshopt) < track_cost(linear, t.key_count(), opt.meshopt) ? std::move(cubic).value() : linear;
   }
 
   // Keeps the clip's length: some track must still end at the source's last key.

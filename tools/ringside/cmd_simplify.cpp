@@ -1,4 +1,4 @@
-// ringside simplify IN.glb -o OUT.glb [--tolerance-mm T] [--p99-mm P] [--quantize] [--report FILE.json]
+// ringside simplify IN.glb -o OUT.glb [--tolerance-mm T] [--p99-mm P] [--quantize] [--cubic] [--report FILE.json]
 #include <unistd.h>
 
 #include <chrono>
@@ -18,7 +18,7 @@ namespace {
 struct SimplifyArgs {
   std::string input, output, report;
   double tolerance_mm = 0.25, p99_mm = 0, virtual_point_mm = 30;
-  bool quantize = false, meshopt = false, json = false, quiet = false;
+  bool quantize = false, meshopt = false, cubic = false, json = false, quiet = false;
 };
 
 nlohmann::json stats_json(const pipeline::ErrorStats& s) {
@@ -58,6 +58,7 @@ Status simplify_all(const SimplifyArgs& a, const Take& take, const SimplifyOptio
   auto& rs = out.extras["ringside"];
   if (!rs.is_object()) rs = nlohmann::json::object();
   rs["simplify"] = {{"toleranceMm", a.tolerance_mm}, {"quantize", a.quantize}, {"meshopt", a.meshopt}, {"virtualPointMm", a.virtual_point_mm}};
+  if (a.cubic) rs["simplify"]["cubic"] = true;
   if (a.p99_mm > 0) rs["simplify"]["p99Mm"] = a.p99_mm;
   return {};
 }
@@ -167,6 +168,7 @@ int run_simplify(const SimplifyArgs& a) {
   opt.virtual_point_m = a.virtual_point_mm / 1000;
   opt.quantize = a.quantize;
   opt.meshopt = a.meshopt;
+  opt.cubic = a.cubic;
 
   Take out;
   std::vector<SimplifiedAnimation> results;
@@ -214,6 +216,9 @@ void add_simplify(CLI::App& app, int& exit) {
   cmd->add_flag("--meshopt", args->meshopt,
                 "also compress with EXT_meshopt_compression (three.js, gltfpack read it; not core glTF); with --quantize, "
                 "rotations take the fewest lattice bits the budget allows");
+  cmd->add_flag("--cubic", args->cubic,
+                "let tracks take glTF CUBICSPLINE keys (value and tangents, float32) where they cost fewer bytes than "
+                "LINEAR keys, within the same budget");
   auto* report_option = cmd->add_option("--report", args->report, "write the figures, per animation and joint, as JSON");
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing but errors");

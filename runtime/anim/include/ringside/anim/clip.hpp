@@ -1,5 +1,5 @@
 // KeyFrameAnim-style clips (paper 2.1.2) and the jobs that sample them. A clip holds per-node
-// tracks of keys (LINEAR: slerp for rotations, lerp for translations); sampling writes a
+// tracks of keys (LINEAR: slerp for rotations, lerp for translations; or glTF CUBICSPLINE); sampling writes a
 // whole-skeleton local pose into a caller-owned span and allocates nothing. Each track has a
 // bucket index over time (one entry per 10 ms) so that seeking to any time costs the same as
 // playing forward; a cursor remembers the last key per track so sequential playback skips even
@@ -25,6 +25,9 @@ struct Track {
   std::uint32_t first_key = 0;          // into Clip::times
   std::uint32_t key_count = 0;
   std::uint32_t first_value = 0;        // into Clip::values
+  // glTF CUBICSPLINE: each key holds in-tangent, value, out-tangent (3 × 4 or 3 × 3 floats, tangents
+  // per second); sampled as a Hermite segment, rotations normalized. Else LINEAR, one value per key.
+  bool cubic = false;
 };
 
 enum class EventType : std::uint8_t { Impact, Contact, Other };

@@ -17,9 +17,12 @@ struct LocalTransform {
   glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  // glm order: w, x, y, z
 };
 
-// Samples one track at time t (clamped to its first/last key).
+// Samples one track at time t (clamped to its first/last key), LINEAR or CUBICSPLINE as it says.
 glm::dvec3 sample_translation(const Track& track, double t);
 glm::dquat sample_rotation(const Track& track, double t);
+// The cubic Hermite basis at u in [0, 1]: weights of the start value, start tangent, end value and
+// end tangent (tangents already scaled by the key interval), as glTF's CUBICSPLINE uses them.
+void hermite_basis(double u, double h[4]);
 // Slerp from a to b (either need not be unit: quantized keys) the short way round, normalized.
 glm::dquat slerp_shortest(const glm::dquat& a, glm::dquat b, double u);
 

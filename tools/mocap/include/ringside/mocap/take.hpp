@@ -1,7 +1,8 @@
 // The pipeline's in-memory model of a glTF animation asset: a node hierarchy with rest transforms
 // and animations made of keyframe tracks. It is what ingest produces, what simplify and segment
 // transform, and what take.glb stores (take_gltf.hpp). glTF conventions: +Y up, metres, +Z forward,
-// quaternions (x, y, z, w), times in seconds, LINEAR interpolation (slerp / lerp).
+// quaternions (x, y, z, w), times in seconds, LINEAR interpolation (slerp / lerp) unless a track
+// says CUBICSPLINE (simplify --cubic: Hermite segments, glTF 2.0 appendix C).
 #pragma once
 
 #include <array>
@@ -33,6 +34,11 @@ const char* to_string(TrackPath p);
 enum class Storage { Float32, Norm16, Norm8 };
 int value_bytes(Storage s);  // bytes per component
 
+// How a track is sampled between keys: LINEAR (slerp / lerp) or glTF CUBICSPLINE (a Hermite
+// segment per key interval from each key's value and out-tangent and the next key's in-tangent,
+// tangents in units per second, so scaled by the key interval; rotations normalized afterwards).
+enum class Interpolation { Linear, CubicSpline };
+
 struct Track {
   int node = 0;
   TrackPath path = TrackPath::Rotation;
@@ -40,6 +46,10 @@ struct Track {
   std::vector<float> values;     // times.size() * components(path)
   Storage storage = Storage::Float32;
   int lattice_bits = 0;          // Norm16 values on meshopt's K-bit quaternion lattice (meshopt.hpp), 0: not
+  Interpolation interpolation = Interpolation::Linear;
+  std::vector<float> in_tangents{}, out_tangents{};  // CUBICSPLINE only: as `values`, per second; else empty
+
+  bool cubic() const { return interpolation == Interpolation::CubicSpline; }
 
   size_t key_count() const { return times.size(); }
 };

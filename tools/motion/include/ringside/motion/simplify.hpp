@@ -27,6 +27,8 @@ struct SimplifyOptions {
                                   // quantize, rotations go on the narrowest K-bit quaternion lattice
                                   // that fits (meshopt's QUATERNION filter) and sizes are estimated
                                   // for its codec
+  bool cubic = false;             // a track may take CUBICSPLINE keys (float32 values and tangents,
+                                  // cubic.hpp) where they cost fewer bytes than its LINEAR keys
 };
 
 struct SimplifyStats {

@@ -1,0 +1,195 @@
+#include "ringside/motion/cubic.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "ringside/mocap/pose.hpp"
+
+namespace ringside::pipeline {
+
+namespace {
+
+using Vec = std::array<double, 4>;
+
+// A track's source samples in double precision (rotations unit and sign-continuous) and its key
+// values as they will be stored (float32).
+struct Series {
+  int c = 3;
+  bool rotation = false;
+  std::vector<double> t;
+  std::vector<Vec> v, stored;
+};
+
+Series series_of(const Track& track) {
+  Series s;
+  s.c = components(track.path);
+  s.rotation = track.path == TrackPath::Rotation;
+  const size_t n = track.key_count();
+  s.t.assign(track.times.begin(), track.times.end());
+  s.v.resize(n);
+  s.stored.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    Vec x{0, 0, 0, 0};
+    for (int j = 0; j < s.c; ++j) x[j] = track.values[k * s.c + j];
+    if (s.rotation) {
+      const double len = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3]);
+      for (auto& e : x) e /= len;
+      if (k > 0 && x[0] * s.v[k - 1][0] + x[1] * s.v[k - 1][1] + x[2] * s.v[k - 1][2] + x[3] * s.v[k - 1][3] < 0)
+        for (auto& e : x) e = -e;
+    }
+    s.v[k] = x;
+    for (int j = 0; j < s.c; ++j) s.stored[k][j] = static_cast<float>(x[j]);
+  }
+  return s;
+}
+
+// The distance between a sampled value p and source sample i: the rotation angle (p normalized,
+// the short way) or the translation's length.
+double error_at(const Series& s, size_t i, const Vec& p) {
+  const Vec& q = s.v[i];
+  if (!s.rotation) return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  const glm::dquat a = glm::normalize(glm::dquat(p[3], p[0], p[1], p[2]));
+  const glm::dquat e = glm::conjugate(a) * glm::dquat(q[3], q[0], q[1], q[2]);
+  return 2 * std::atan2(std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z), std::abs(e.w));
+}
+
+// One Hermite segment's tangents, per second, as stored (float32).
+struct Segment {
+  Vec out{0, 0, 0, 0};  // the start key's out-tangent
+  Vec in{0, 0, 0, 0};   // the end key's in-tangent
+};
+
+// Fits the segment from key a to key b; true when it holds every source sample in [a, b] within
+// `tol`. Weighted least squares on the two tangents, with a faint pull towards the chord (the
+// LINEAR segment) so that short segments stay determined; samples that break the tolerance weigh
+// more on the next pass.
+bool fit_segment(const Series& s, size_t a, size_t b, double tol, Segment& seg) {
+  const double dt = s.t[b] - s.t[a];
+  const size_t inner = b - a - 1;
+  std::vector<double> w(inner, 1.0), err(b - a + 1);
+  std::vector<std::array<double, 4>> basis(inner);
+  for (size_t i = 0; i < inner; ++i) hermite_basis((s.t[a + 1 + i] - s.t[a]) / dt, basis[i].data());
+  const Vec& ka = s.stored[a];
+  const Vec& kb = s.stored[b];
+  constexpr int kPasses = 4;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    constexpr double kChordPull = 1e-7;
+    double a11 = kChordPull, a12 = 0, a22 = kChordPull;
+    Vec b1{}, b2{};
+    for (int j = 0; j < s.c; ++j) b1[j] = b2[j] = kChordPull * (kb[j] - ka[j]);
+    for (size_t i = 0; i < inner; ++i) {
+      const auto& h = basis[i];
+      a11 += w[i] * h[1] * h[1];
+      a12 += w[i] * h[1] * h[3];
+      a22 += w[i] * h[3] * h[3];
+      for (int j = 0; j < s.c; ++j) {
+        const double r = s.v[a + 1 + i][j] - h[0] * ka[j] - h[2] * kb[j];
+        b1[j] += w[i] * h[1] * r;
+        b2[j] += w[i] * h[3] * r;
+      }
+    }
+    const double det = a11 * a22 - a12 * a12;
+    for (int j = 0; j < s.c; ++j) {
+      seg.out[j] = static_cast<float>((b1[j] * a22 - b2[j] * a12) / det / dt);
+      seg.in[j] = static_cast<float>((a11 * b2[j] - a12 * b1[j]) / det / dt);
+    }
+    // The check, with the stored numbers, as pose.hpp samples them.
+    double worst = 0;
+    for (size_t i = a; i <= b; ++i) {
+      double h[4];
+      hermite_basis((s.t[i] - s.t[a]) / dt, h);
+      Vec p{0, 0, 0, 0};
+      for (int j = 0; j < s.c; ++j) p[j] = h[0] * ka[j] + h[1] * dt * seg.out[j] + h[2] * kb[j] + h[3] * dt * seg.in[j];
+      err[i - a] = error_at(s, i, p);
+      worst = std::max(worst, err[i - a]);
+    }
+    if (worst <= tol) return true;
+    if (inner == 0) return false;
+    for (size_t i = 0; i < inner; ++i) {
+      const double x = err[i + 1] / tol;
+      if (x > 0.5) w[i] *= 1 + 4 * x * x;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Result<Track> fit_cubic_track(const Track& track, double tolerance) {
+  const auto bad = [](const std::string& what) { return Error::input("", 0, 0, "cubic fit: " + what); };
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) return Error::usage("cubic fit: the tolerance must be a positive number");
+  if (track.cubic()) return bad("the track is already CUBICSPLINE");
+  if (track.times.empty()) return bad("the track has no keys");
+  if (track.values.size() != track.times.size() * components(track.path)) return bad("the track's value count does not match its keys");
+  for (size_t k = 1; k < track.times.size(); ++k)
+    if (!(track.times[k] > track.times[k - 1])) return bad("the track's key times are not increasing");
+  for (float v : track.values)
+    if (!std::isfinite(v)) return bad("the track has a non-finite value");
+
+  const Series s = series_of(track);
+  const size_t n = s.t.size();
+  Track out;
+  out.node = track.node;
+  out.path = track.path;
+  // Constant within tolerance: the first key, LINEAR.
+  bool constant = true;
+  for (size_t i = 0; i < n && constant; ++i) constant = error_at(s, i, s.stored[0]) <= tolerance;
+  if (constant) {
+    out.times = {track.times[0]};
+    for (int j = 0; j < s.c; ++j) out.values.push_back(static_cast<float>(s.stored[0][j]));
+    return out;
+  }
+  out.interpolation = Interpolation::CubicSpline;
+  auto push_key = [&](size_t k, const Vec& in, const Vec& outgoing) {
+    out.times.push_back(track.times[k]);
+    for (int j = 0; j < s.c; ++j) {
+      out.values.push_back(static_cast<float>(s.stored[k][j]));
+      out.in_tangents.push_back(static_cast<float>(in[j]));
+      out.out_tangents.push_back(static_cast<float>(outgoing[j]));
+    }
+  };
+  // Greedy, as the LINEAR reduction: from key a, gallop to the first segment that fails, then
+  // bisect between the last that held and it.
+  Vec in_of_a{0, 0, 0, 0};
+  size_t a = 0;
+  Segment seg;
+  while (a + 1 < n) {
+    size_t good = a + 1, bad_end = 0, step = 2;
+    Segment good_seg;
+    if (!fit_segment(s, a, a + 1, tolerance, good_seg)) {
+      // Two adjacent keys always hold (the chord); float rounding aside, keep the chord.
+      for (int j = 0; j < s.c; ++j) good_seg.out[j] = good_seg.in[j] = static_cast<float>((s.stored[a + 1][j] - s.stored[a][j]) / (s.t[a + 1] - s.t[a]));
+    }
+    while (true) {
+      const size_t cand = std::min(a + step, n - 1);
+      if (cand == good) break;
+      if (fit_segment(s, a, cand, tolerance, seg)) {
+        good = cand;
+        good_seg = seg;
+        if (cand == n - 1) break;
+        step *= 2;
+      } else {
+        bad_end = cand;
+        break;
+      }
+    }
+    if (bad_end)
+      while (bad_end - good > 1) {
+        const size_t mid = good + (bad_end - good) / 2;
+        if (fit_segment(s, a, mid, tolerance, seg)) good = mid, good_seg = seg;
+        else bad_end = mid;
+      }
+    push_key(a, in_of_a, good_seg.out);
+    in_of_a = good_seg.in;
+    a = good;
+  }
+  push_key(n - 1, in_of_a, Vec{0, 0, 0, 0});
+  return out;
+}
+
+double cubic_track_bytes(const Track& track) {
+  return track.key_count() * 4.0 + (track.values.size() + track.in_tangents.size() + track.out_tangents.size()) * 4.0;
+}
+
+}  // namespace ringside::pipeline
