@@ -113,6 +113,42 @@ TEST(CubicFit, SmoothTracksNeedFewCubicKeysWhereLinearNeedsMany) {
   }
 }
 
+TEST(CubicFit, Int16RotationsHoldTheToleranceWithRoundedValuesAndTangents) {
+  const Track source = smooth(TrackPath::Rotation);
+  auto c = fit_cubic_track(source, 1e-3, Storage::Norm16);
+  ASSERT_TRUE(c.ok()) << c.error().where.message;
+  EXPECT_EQ(c->storage, Storage::Norm16);
+  EXPECT_LE(worst_error(source, *c), 1e-3);
+  for (const auto* part : {&c->values, &c->in_tangents, &c->out_tangents})
+    for (float v : *part) {
+      EXPECT_LE(std::abs(v), 1.0f);
+      EXPECT_NEAR(v * 32767.0, std::round(v * 32767.0), 1e-3);
+    }
+  // Round trip through glTF: a normalized int16 accessor of three elements per key.
+  Take take;
+  take.nodes = {Node{"root", -1, {0, 0, 0}, {0, 0, 0, 1}, false}};
+  take.animations = {Animation{"q16", {*c}, {}}};
+  const auto bytes = write_take_glb(take);
+  auto back = read_take_gltf_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "q16.glb");
+  ASSERT_TRUE(back.ok()) << back.error().where.message;
+  const Track& b = back->animations[0].tracks[0];
+  EXPECT_EQ(b.storage, Storage::Norm16);
+  EXPECT_EQ(b.values, c->values);
+  EXPECT_EQ(b.in_tangents, c->in_tangents);
+  EXPECT_EQ(b.out_tangents, c->out_tangents);
+}
+
+TEST(CubicFit, Int16RoundingOverATinyToleranceIsRefusedAndTranslationsAreNotInt16) {
+  // int16 rounding moves a key by up to about 3e-5 rad: a 1e-6 rad tolerance cannot hold it.
+  const Track source = smooth(TrackPath::Rotation);
+  auto c = fit_cubic_track(source, 1e-6, Storage::Norm16);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error().where.message.find("range or rounding"), std::string::npos);
+  EXPECT_TRUE(fit_cubic_track(source, 1e-6).ok());  // float32 holds it
+  EXPECT_EQ(fit_cubic_track(smooth(TrackPath::Translation), 1e-4, Storage::Norm16).error().kind, ringside::ErrorKind::Usage);
+  EXPECT_EQ(fit_cubic_track(source, 1e-4, Storage::Norm8).error().kind, ringside::ErrorKind::Usage);
+}
+
 TEST(CubicFit, AConstantTrackIsOneLinearKey) {
   Track t = smooth(TrackPath::Translation);
   for (size_t k = 0; k < t.values.size(); ++k) t.values[k] = t.values[k % 3];

@@ -83,6 +83,12 @@ struct TakeWriter {
   // builder owns (float_accessor outside a pool only references its data).
   int cubic_accessor(const Track& t, const char* type) {
     const std::vector<float> v = cubic_output(t);
+    if (t.storage == Storage::Norm16 && t.path == TrackPath::Rotation) {  // values and tangents as normalized int16
+      Track all = t;
+      all.values = v;
+      all.times.resize(v.size() / 4);
+      return normalized_rotation_accessor(all);
+    }
     if (pool) return float_accessor(v, type, false);
     std::vector<std::uint8_t> bytes(v.size() * 4);
     std::memcpy(bytes.data(), v.data(), bytes.size());

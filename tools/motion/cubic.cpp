@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "ringside/mocap/pose.hpp"
 
@@ -12,17 +13,27 @@ namespace {
 
 using Vec = std::array<double, 4>;
 
+// How a stored number reads back: float32, or (rotations with --quantize) normalized int16, for the
+// values and the tangents alike (glTF stores them in one accessor). A tangent outside [-1, 1] per
+// second is clamped, and the check then tells whether the segment still holds.
+double stored_number(double x, Storage storage) {
+  if (storage != Storage::Norm16) return static_cast<float>(x);
+  return std::max(std::lround(std::clamp(x, -1.0, 1.0) * 32767.0) / 32767.0, -1.0);
+}
+
 // A track's source samples in double precision (rotations unit and sign-continuous) and its key
-// values as they will be stored (float32).
+// values as they will be stored.
 struct Series {
   int c = 3;
   bool rotation = false;
+  Storage storage = Storage::Float32;
   std::vector<double> t;
   std::vector<Vec> v, stored;
 };
 
-Series series_of(const Track& track) {
+Series series_of(const Track& track, Storage storage) {
   Series s;
+  s.storage = storage;
   s.c = components(track.path);
   s.rotation = track.path == TrackPath::Rotation;
   const size_t n = track.key_count();
@@ -39,7 +50,7 @@ Series series_of(const Track& track) {
         for (auto& e : x) e = -e;
     }
     s.v[k] = x;
-    for (int j = 0; j < s.c; ++j) s.stored[k][j] = static_cast<float>(x[j]);
+    for (int j = 0; j < s.c; ++j) s.stored[k][j] = stored_number(x[j], storage);
   }
   return s;
 }
@@ -54,7 +65,7 @@ double error_at(const Series& s, size_t i, const Vec& p) {
   return 2 * std::atan2(std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z), std::abs(e.w));
 }
 
-// One Hermite segment's tangents, per second, as stored (float32).
+// One Hermite segment's tangents, per second, as stored.
 struct Segment {
   Vec out{0, 0, 0, 0};  // the start key's out-tangent
   Vec in{0, 0, 0, 0};   // the end key's in-tangent
@@ -91,8 +102,8 @@ bool fit_segment(const Series& s, size_t a, size_t b, double tol, Segment& seg) 
     }
     const double det = a11 * a22 - a12 * a12;
     for (int j = 0; j < s.c; ++j) {
-      seg.out[j] = static_cast<float>((b1[j] * a22 - b2[j] * a12) / det / dt);
-      seg.in[j] = static_cast<float>((a11 * b2[j] - a12 * b1[j]) / det / dt);
+      seg.out[j] = stored_number((b1[j] * a22 - b2[j] * a12) / det / dt, s.storage);
+      seg.in[j] = stored_number((a11 * b2[j] - a12 * b1[j]) / det / dt, s.storage);
     }
     // The check, with the stored numbers, as pose.hpp samples them.
     double worst = 0;
@@ -116,7 +127,7 @@ bool fit_segment(const Series& s, size_t a, size_t b, double tol, Segment& seg) 
 
 }  // namespace
 
-Result<Track> fit_cubic_track(const Track& track, double tolerance) {
+Result<Track> fit_cubic_track(const Track& track, double tolerance, Storage storage) {
   const auto bad = [](const std::string& what) { return Error::input("", 0, 0, "cubic fit: " + what); };
   if (!(tolerance > 0) || !std::isfinite(tolerance)) return Error::usage("cubic fit: the tolerance must be a positive number");
   if (track.cubic()) return bad("the track is already CUBICSPLINE");
@@ -127,11 +138,14 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance) {
   for (float v : track.values)
     if (!std::isfinite(v)) return bad("the track has a non-finite value");
 
-  const Series s = series_of(track);
+  if (storage == Storage::Norm8 || (storage == Storage::Norm16 && track.path != TrackPath::Rotation))
+    return Error::usage("cubic fit: only rotations may be stored as normalized int16, and none as int8");
+  const Series s = series_of(track, storage);
   const size_t n = s.t.size();
   Track out;
   out.node = track.node;
   out.path = track.path;
+  out.storage = storage;
   // Constant within tolerance: the first key, LINEAR.
   bool constant = true;
   for (size_t i = 0; i < n && constant; ++i) constant = error_at(s, i, s.stored[0]) <= tolerance;
@@ -158,6 +172,8 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance) {
     size_t good = a + 1, bad_end = 0, step = 2;
     Segment good_seg;
     if (!fit_segment(s, a, a + 1, tolerance, good_seg)) {
+      if (storage != Storage::Float32)
+        return bad("the storage's range or rounding breaks the tolerance between keys " + std::to_string(a) + " and " + std::to_string(a + 1));
       // Two adjacent keys always hold (the chord); float rounding aside, keep the chord.
       for (int j = 0; j < s.c; ++j) good_seg.out[j] = good_seg.in[j] = static_cast<float>((s.stored[a + 1][j] - s.stored[a][j]) / (s.t[a + 1] - s.t[a]));
     }
@@ -189,7 +205,8 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance) {
 }
 
 double cubic_track_bytes(const Track& track) {
-  return track.key_count() * 4.0 + (track.values.size() + track.in_tangents.size() + track.out_tangents.size()) * 4.0;
+  return track.key_count() * 4.0 +
+         static_cast<double>(track.values.size() + track.in_tangents.size() + track.out_tangents.size()) * value_bytes(track.storage);
 }
 
 }  // namespace ringside::pipeline

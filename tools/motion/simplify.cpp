@@ -310,8 +310,13 @@ struct Simplifier {
     Track linear = best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
     // --cubic (cubic.hpp): CUBICSPLINE keys where they cost fewer bytes than the LINEAR ones.
     if (!opt.cubic || linear.key_count() <= 2) return linear;
-    auto cubic = fit_cubic_track(t, tol);
-    return cubic && track_cost(*cubic, t.key_count(), opt.meshopt) < track_cost(linear, t.key_count(), opt.meshopt) ? std::move(cubic).value() : linear;
+    for (Storage st : {Storage::Norm16, Storage::Float32}) {
+      if (st == Storage::Norm16 && !(opt.quantize && t.path == TrackPath::Rotation)) continue;
+      auto cubic = fit_cubic_track(t, tol, st);
+      if (cubic && track_cost(*cubic, t.key_count(), opt.meshopt) < track_cost(linear, t.key_count(), opt.meshopt))
+        linear = std::move(cubic).value();
+    }
+    return linear;
   }
 
   // Keeps the clip's length: some track must still end at the source's last key.

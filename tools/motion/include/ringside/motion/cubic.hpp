@@ -16,13 +16,16 @@
 namespace ringside::pipeline {
 
 // `track` (LINEAR, every source sample a key) as CUBICSPLINE keys within `tolerance`: radians of
-// rotation (shortest arc) or metres. Keys are source keys; values and tangents are float32. A track
-// that one key holds within the tolerance comes back LINEAR with that key. Errors: no keys, value
-// counts that do not match the keys, key times not increasing, non-finite values, a tolerance that
-// is not a positive number, or a track that is already CUBICSPLINE.
-Result<Track> fit_cubic_track(const Track& track, double tolerance);
+// rotation (shortest arc) or metres. Keys are source keys; values and tangents are stored as
+// `storage`: float32, or for rotations normalized int16 (tangents then lie in [-1, 1] per second;
+// the rounding and that range are inside the check). A track that one key holds within the
+// tolerance comes back LINEAR with that key. Errors: no keys, value counts that do not match the
+// keys, key times not increasing, non-finite values, a tolerance that is not a positive number, a
+// track that is already CUBICSPLINE, int8 or int16 translations (usage), or int16 that cannot hold
+// the track within the tolerance (bad input: fall back to float32).
+Result<Track> fit_cubic_track(const Track& track, double tolerance, Storage storage = Storage::Float32);
 
-// Bytes of a CUBICSPLINE track's accessors: key times and three float32 vectors per key.
+// Bytes of a CUBICSPLINE track's accessors: key times and three vectors per key.
 double cubic_track_bytes(const Track& track);
 
 }  // namespace ringside::pipeline
