@@ -234,6 +234,12 @@ TEST(CubicGltf, NonFiniteTangentsAreRefusedBeforeWriting) {
   auto st = check_finite(take, "out.glb");
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().where.message.find("tangent"), std::string::npos);
+  // Tangents that do not match the keys (a tool that edited the values and not them) neither.
+  take = cubic_take();
+  take.animations[0].tracks[1].in_tangents.pop_back();
+  st = check_finite(take, "out.glb");
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().where.message.find("do not match its keys"), std::string::npos);
 }
 
 }  // namespace

@@ -201,6 +201,8 @@ Status check_finite(const Take& take, const std::string& path_for_messages) {
       const size_t c = static_cast<size_t>(components(t.path));
       for (size_t k = 0; k < t.values.size(); ++k)
         if (!std::isfinite(t.values[k])) return bad(channel + ": key " + std::to_string(k / c) + "'s value");
+      if (t.cubic() && (t.in_tangents.size() != t.values.size() || t.out_tangents.size() != t.values.size()))
+        return Error::input(path_for_messages, 0, 0, channel + ": a CUBICSPLINE track's tangents do not match its keys; nothing written");
       for (const auto* tangents : {&t.in_tangents, &t.out_tangents})
         for (size_t k = 0; k < tangents->size(); ++k)
           if (!std::isfinite((*tangents)[k])) return bad(channel + ": key " + std::to_string(k / c) + "'s tangent");

@@ -275,7 +275,7 @@ size_t curve_bytes(const std::vector<const Animation*>& animations) {
     for (const auto& t : a->tracks) {
       if (times.emplace(t.times, true).second) bytes += t.times.size() * 4;
       bytes += t.values.size() * value_bytes(t.storage);
-      bytes += (t.in_tangents.size() + t.out_tangents.size()) * 4;  // CUBICSPLINE: float32
+      bytes += (t.in_tangents.size() + t.out_tangents.size()) * value_bytes(t.storage);  // CUBICSPLINE tangents
     }
   return bytes;
 }
