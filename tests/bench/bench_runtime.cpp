@@ -97,36 +97,49 @@ void BM_BoutClipsRandomSeek(benchmark::State& s) { sample_and_model(s, *bout().p
 BENCHMARK(BM_TakeSequential);
 BENCHMARK(BM_TakeRandomSeek);
 
-// simplify --cubic's runtime cost: Boxing_Toes simplified at 1 mm (float32 values) with LINEAR keys
-// and with CUBICSPLINE allowed, each written to glTF and loaded by the runtime's loader, sampled the
-// same way as above. The ratio of the two is docs/simplify.md's "runtime sampling cost".
-const AnimationSet& simplified_set(bool cubic) {
-  static const auto make = [](bool c) {
-    auto bvh = pipeline::read_bvh(RINGSIDE_TAKES_DIR "/Boxing_Toes.bvh");
-    if (!bvh) std::abort();
-    auto take = pipeline::ingest_bvh(bvh.value(), {});
-    pipeline::SimplifyOptions o;
-    o.tolerance_m = 0.001;
-    o.cubic = c;
-    auto r = pipeline::simplify_animation(take.value(), take->animations[0], o);
-    if (!r) std::abort();
-    take->animations[0] = r->animation;
-    const auto bytes = pipeline::write_take_glb(take.value());
-    auto set = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take");
-    if (!set) std::abort();
-    return std::move(set).value();
-  };
-  static const AnimationSet linear = make(false), cubic_set = make(true);
+// simplify --cubic's runtime cost: a take simplified at 1 mm (float32 values) with LINEAR keys and
+// with CUBICSPLINE allowed, each written to glTF and loaded by the runtime's loader, sampled the same
+// way as above. Boxing_Toes (jittery capture: 9 of its 22 tracks take cubic keys) and 01_01 (25 of
+// 32). The ratio of each pair is docs/simplify.md's "runtime sampling cost".
+AnimationSet simplified(const char* file, bool cubic) {
+  auto bvh = pipeline::read_bvh(std::string(RINGSIDE_TAKES_DIR "/") + file);
+  if (!bvh) std::abort();
+  auto take = pipeline::ingest_bvh(bvh.value(), {});
+  pipeline::SimplifyOptions o;
+  o.tolerance_m = 0.001;
+  o.cubic = cubic;
+  auto r = pipeline::simplify_animation(take.value(), take->animations[0], o);
+  if (!r) std::abort();
+  take->animations[0] = r->animation;
+  const auto bytes = pipeline::write_take_glb(take.value());
+  auto set = assets::load_animation_set_memory({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, "take");
+  if (!set) std::abort();
+  return std::move(set).value();
+}
+const AnimationSet& boxing_1mm(bool cubic) {
+  static const AnimationSet linear = simplified("Boxing_Toes.bvh", false), cubic_set = simplified("Boxing_Toes.bvh", true);
   return cubic ? cubic_set : linear;
 }
-void BM_Simplified1mmLinearSequential(benchmark::State& s) { sample_and_model(s, simplified_set(false), false); }
-void BM_Simplified1mmCubicSequential(benchmark::State& s) { sample_and_model(s, simplified_set(true), false); }
-void BM_Simplified1mmLinearRandomSeek(benchmark::State& s) { sample_and_model(s, simplified_set(false), true); }
-void BM_Simplified1mmCubicRandomSeek(benchmark::State& s) { sample_and_model(s, simplified_set(true), true); }
+const AnimationSet& walk_1mm(bool cubic) {
+  static const AnimationSet linear = simplified("01_01.bvh", false), cubic_set = simplified("01_01.bvh", true);
+  return cubic ? cubic_set : linear;
+}
+void BM_Simplified1mmLinearSequential(benchmark::State& s) { sample_and_model(s, boxing_1mm(false), false); }
+void BM_Simplified1mmCubicSequential(benchmark::State& s) { sample_and_model(s, boxing_1mm(true), false); }
+void BM_Simplified1mmLinearRandomSeek(benchmark::State& s) { sample_and_model(s, boxing_1mm(false), true); }
+void BM_Simplified1mmCubicRandomSeek(benchmark::State& s) { sample_and_model(s, boxing_1mm(true), true); }
+void BM_Simplified1mm0101LinearSequential(benchmark::State& s) { sample_and_model(s, walk_1mm(false), false); }
+void BM_Simplified1mm0101CubicSequential(benchmark::State& s) { sample_and_model(s, walk_1mm(true), false); }
+void BM_Simplified1mm0101LinearRandomSeek(benchmark::State& s) { sample_and_model(s, walk_1mm(false), true); }
+void BM_Simplified1mm0101CubicRandomSeek(benchmark::State& s) { sample_and_model(s, walk_1mm(true), true); }
 BENCHMARK(BM_Simplified1mmLinearSequential);
 BENCHMARK(BM_Simplified1mmCubicSequential);
 BENCHMARK(BM_Simplified1mmLinearRandomSeek);
 BENCHMARK(BM_Simplified1mmCubicRandomSeek);
+BENCHMARK(BM_Simplified1mm0101LinearSequential);
+BENCHMARK(BM_Simplified1mm0101CubicSequential);
+BENCHMARK(BM_Simplified1mm0101LinearRandomSeek);
+BENCHMARK(BM_Simplified1mm0101CubicRandomSeek);
 BENCHMARK(BM_BoutClipsSequential);
 BENCHMARK(BM_BoutClipsRandomSeek);
 
