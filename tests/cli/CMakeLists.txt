@@ -268,6 +268,10 @@ set_tests_properties(cli.error_simplified_cubic PROPERTIES FIXTURES_REQUIRED "bt
 add_test(NAME gltf_validator.simplify_cubic COMMAND node ${CMAKE_SOURCE_DIR}/tests/js/validate.mjs --no-warnings ${OUT}/bt_cubic.glb)
 set_tests_properties(gltf_validator.simplify_cubic PROPERTIES FIXTURES_REQUIRED bt_cubic LABELS js TIMEOUT 120
   PASS_REGULAR_EXPRESSION "bt_cubic.glb: 0 errors, 0 warnings")
+# three.js samples the cubic file with its own interpolants: within the 1 mm budget at every frame.
+add_test(NAME loaders.three_samples_simplify_cubic COMMAND node ${CMAKE_SOURCE_DIR}/tests/js/sample_error.mjs ${OUT}/Boxing_Toes.glb ${OUT}/bt_cubic.glb)
+set_tests_properties(loaders.three_samples_simplify_cubic PROPERTIES FIXTURES_REQUIRED "bt_glb;bt_cubic" LABELS js TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "three: max 0\\.[0-9]+ mm at .* over 3069 frames")
 
 # gltfpack (npm, tests/js) output, meshopt-compressed, is read and measured by ringside error.
 set(GLTFPACK ${CMAKE_SOURCE_DIR}/tests/js/node_modules/.bin/gltfpack)
