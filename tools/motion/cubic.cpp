@@ -83,7 +83,7 @@ bool fit_segment(const Series& s, size_t a, size_t b, double tol, Segment& seg) 
   for (size_t i = 0; i < inner; ++i) hermite_basis((s.t[a + 1 + i] - s.t[a]) / dt, basis[i].data());
   const Vec& ka = s.stored[a];
   const Vec& kb = s.stored[b];
-  constexpr int kPasses = 4;
+  constexpr int kPasses = 8;
   for (int pass = 0; pass < kPasses; ++pass) {
     constexpr double kChordPull = 1e-7;
     double a11 = kChordPull, a12 = 0, a22 = kChordPull;

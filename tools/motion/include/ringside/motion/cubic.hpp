@@ -5,8 +5,8 @@
 // glTF gives every key its own in- and out-tangent, so each segment's two tangents (the start key's
 // out-tangent, the end key's in-tangent) are free of its neighbours: they are fitted by least
 // squares to the segment's source samples (with the key values fixed at the source's), refined by
-// reweighting the worst samples, and the result is checked against every source sample, as the
-// LINEAR reduction checks its segments. Rotations are fitted on sign-continuous quaternion
+// reweighting the worst samples (up to eight passes), and the result is checked against every
+// source sample, as the LINEAR reduction checks its segments. Rotations are fitted on sign-continuous quaternion
 // components and checked after normalization, as glTF samples them.
 #pragma once
 
