@@ -22,13 +22,13 @@ struct SimplifyOptions {
   double tolerance_m = 0.00025;   // max world-space virtual-point error
   double p99_m = 0;               // optional bound on the 99th percentile (0: none)
   double virtual_point_m = 0.03;  // as in ErrorOptions
+  bool cubic = false;             // a track may take CUBICSPLINE keys (cubic.hpp: float32, or int16
+                                  // rotations with quantize) where they cost fewer bytes than LINEAR
   bool quantize = false;          // rotations as normalized int8/int16 where that fits the budget
   bool meshopt = false;           // the output will be written with EXT_meshopt_compression: with
                                   // quantize, rotations go on the narrowest K-bit quaternion lattice
                                   // that fits (meshopt's QUATERNION filter) and sizes are estimated
                                   // for its codec
-  bool cubic = false;             // a track may take CUBICSPLINE keys (float32 values and tangents,
-                                  // cubic.hpp) where they cost fewer bytes than its LINEAR keys
 };
 
 struct SimplifyStats {
