@@ -6,6 +6,7 @@
 #include <map>
 
 #include "ringside/mesh/meshopt.hpp"
+#include "ringside/motion/cubic.hpp"
 #include "ringside/infra/parallel.hpp"
 #include "ringside/mocap/pose.hpp"
 
@@ -328,6 +329,7 @@ Track grid_translation(const Track& track, const Samples& s, double tol) {
 // are shared with the other dense tracks) and its values. For meshopt's codec, an estimate: K-bit
 // lattice values take about (3K + 2) bits, irregular key times about 1.5 bytes.
 double track_cost(const Track& t, size_t source_keys, bool meshopt) {
+  if (t.cubic()) return cubic_track_bytes(t);
   const bool shared = t.key_count() == source_keys && source_keys > 1;
   if (meshopt && t.lattice_bits)
     return t.key_count() * ((3.0 * t.lattice_bits + 2) / 8 + (shared ? 0.0 : 1.5));
@@ -431,6 +433,7 @@ size_t curve_bytes(const std::vector<const Animation*>& animations) {
     for (const auto& t : a->tracks) {
       if (times.emplace(t.times, true).second) bytes += t.times.size() * 4;
       bytes += t.values.size() * value_bytes(t.storage);
+      bytes += (t.in_tangents.size() + t.out_tangents.size()) * value_bytes(t.storage);  // CUBICSPLINE tangents
     }
   return bytes;
 }
@@ -471,7 +474,16 @@ struct Simplifier {
   Track make_track(size_t i, double s) const {
     const Track& t = source.tracks[i];
     const double tol = s * opt.tolerance_m / (t.path == TrackPath::Translation ? 1.0 : reach[t.node]);
-    return best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
+    Track linear = best_track(t, samples[i], tol, opt.quantize, opt.meshopt);
+    // --cubic (cubic.hpp): CUBICSPLINE keys where they cost fewer bytes than the LINEAR ones.
+    if (!opt.cubic || linear.key_count() <= 2) return linear;
+    for (Storage st : {Storage::Norm16, Storage::Float32}) {
+      if (st == Storage::Norm16 && !(opt.quantize && t.path == TrackPath::Rotation)) continue;
+      auto cubic = fit_cubic_track(t, tol, st);
+      if (cubic && track_cost(*cubic, t.key_count(), opt.meshopt) < track_cost(linear, t.key_count(), opt.meshopt))
+        linear = std::move(cubic).value();
+    }
+    return linear;
   }
 
   // Under --meshopt every rotation track is dense, so a key may be any point of its lattice: each
