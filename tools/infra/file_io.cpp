@@ -1,6 +1,7 @@
 #include "ringside/infra/file_io.hpp"
 
 #include <openssl/evp.h>
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -64,22 +65,30 @@ Result<std::string> read_file(const std::string& path) { return read_input_file(
 namespace {
 
 // Removes ".BASE.PID[.XXXXXX].tmp" files in `dir` whose writer (PID) is no longer running: what a
-// run killed between creating its temporary and renaming it left behind.
+// run killed between creating its temporary and renaming it left behind. Every write lists the
+// output's folder, so the names are compared as readdir gives them (a folder of 400 files took
+// 0.9 ms through std::filesystem's per-entry paths, most of a small write).
 void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& base) {
-  std::error_code ec;
   const std::string prefix = "." + base + ".";
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() <= prefix.size() + 4 || name.compare(0, prefix.size(), prefix) != 0 ||
-        name.compare(name.size() - 4, 4, ".tmp") != 0)
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  std::vector<std::string> stale;
+  while (const dirent* e = ::readdir(d)) {
+    const size_t len = std::strlen(e->d_name);
+    if (len <= prefix.size() + 4 || std::memcmp(e->d_name, prefix.data(), prefix.size()) != 0 ||
+        std::memcmp(e->d_name + len - 4, ".tmp", 4) != 0)
       continue;
-    const std::string rest = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    const std::string rest(e->d_name + prefix.size(), len - prefix.size() - 4);
     const size_t digits = rest.find_first_not_of("0123456789");
     if (digits == 0 || (digits != std::string::npos && rest[digits] != '.')) continue;
     const long pid = std::strtol(rest.substr(0, digits).c_str(), nullptr, 10);
     if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      std::filesystem::remove_all(e.path(), ec);  // (a staging folder of add_folder too; a link is removed, not followed)
+      stale.emplace_back(e->d_name, len);
   }
+  ::closedir(d);
+  std::error_code ec;
+  for (const auto& name : stale)
+    std::filesystem::remove_all(dir / name, ec);  // (a staging folder of add_folder too; a link is removed, not followed)
 }
 
 // The name part of `target`'s temporaries: its file name, cut so that ".BASE.PID.XXXXXX.tmp" fits
