@@ -1,5 +1,6 @@
 #include "ringside/infra/file_io.hpp"
 
+#include <openssl/crypto.h>
 #include <openssl/evp.h>
 #include <dirent.h>
 #include <fcntl.h>
@@ -448,6 +449,10 @@ Status write_file_atomic(const std::string& path, std::string_view text) {
 }
 
 std::string sha256_hex(std::string_view bytes) {
+  // OpenSSL 3 reads and parses its configuration file on first use (about 1 ms, here on the hash
+  // thread that ingest waits for); a digest needs none of it.
+  static const bool initialised = OPENSSL_init_crypto(OPENSSL_INIT_NO_LOAD_CONFIG, nullptr) == 1;
+  (void)initialised;
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int len = 0;
   EVP_Digest(bytes.data(), bytes.size(), digest, &len, EVP_sha256(), nullptr);
