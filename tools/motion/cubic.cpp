@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "longest_segment.hpp"
 #include "ringside/mocap/pose.hpp"
 
 namespace ringside::pipeline {
@@ -169,7 +170,6 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance, Storage stor
   size_t a = 0;
   Segment seg;
   while (a + 1 < n) {
-    size_t good = a + 1, bad_end = 0, step = 2;
     Segment good_seg;
     if (!fit_segment(s, a, a + 1, tolerance, good_seg)) {
       if (storage != Storage::Float32)
@@ -177,25 +177,12 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance, Storage stor
       // Two adjacent keys always hold (the chord); float rounding aside, keep the chord.
       for (int j = 0; j < s.c; ++j) good_seg.out[j] = good_seg.in[j] = static_cast<float>((s.stored[a + 1][j] - s.stored[a][j]) / (s.t[a + 1] - s.t[a]));
     }
-    while (true) {
-      const size_t cand = std::min(a + step, n - 1);
-      if (cand == good) break;
-      if (fit_segment(s, a, cand, tolerance, seg)) {
-        good = cand;
-        good_seg = seg;
-        if (cand == n - 1) break;
-        step *= 2;
-      } else {
-        bad_end = cand;
-        break;
-      }
-    }
-    if (bad_end)
-      while (bad_end - good > 1) {
-        const size_t mid = good + (bad_end - good) / 2;
-        if (fit_segment(s, a, mid, tolerance, seg)) good = mid, good_seg = seg;
-        else bad_end = mid;
-      }
+    // The last segment that fits is the answer's: keep its tangents.
+    const size_t good = longest_fitting_end(a, n, [&](size_t from, size_t end) {
+      if (!fit_segment(s, from, end, tolerance, seg)) return false;
+      good_seg = seg;
+      return true;
+    });
     push_key(a, in_of_a, good_seg.out);
     in_of_a = good_seg.in;
     a = good;

@@ -7,6 +7,7 @@
 
 #include "ringside/mesh/meshopt.hpp"
 #include "ringside/motion/cubic.hpp"
+#include "longest_segment.hpp"
 #include "ringside/infra/parallel.hpp"
 #include "ringside/mocap/pose.hpp"
 
@@ -135,24 +136,7 @@ std::vector<size_t> reduce(size_t n, Fits&& fits, size_t max_keys = SIZE_MAX) {
   size_t a = 0;
   while (a + 1 < n) {
     if (keys.size() >= max_keys) return {};
-    size_t good = a + 1, bad = 0, step = 2;
-    while (true) {
-      const size_t cand = std::min(a + step, n - 1);
-      if (cand == good) break;
-      if (fits(a, cand)) {
-        good = cand;
-        if (cand == n - 1) break;
-        step *= 2;
-      } else {
-        bad = cand;
-        break;
-      }
-    }
-    if (bad)
-      while (bad - good > 1) {
-        const size_t mid = good + (bad - good) / 2;
-        (fits(a, mid) ? good : bad) = mid;
-      }
+    const size_t good = longest_fitting_end(a, n, fits);
     keys.push_back(good);
     a = good;
   }
