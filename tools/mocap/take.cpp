@@ -1,10 +1,21 @@
 #include "ringside/mocap/take.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ringside::pipeline {
 
 const char* to_string(TrackPath p) { return p == TrackPath::Rotation ? "rotation" : "translation"; }
+
+const char* track_keys_problem(const Track& t) {
+  if (t.times.empty()) return " has no keys";
+  if (t.values.size() != t.times.size() * components(t.path)) return "'s value count does not match its keys";
+  for (size_t k = 1; k < t.times.size(); ++k)
+    if (!(t.times[k] > t.times[k - 1])) return "'s key times are not increasing";
+  for (float v : t.values)
+    if (!std::isfinite(v)) return " has a non-finite value";
+  return nullptr;
+}
 
 double Animation::duration() const {
   double d = 0;

@@ -132,12 +132,7 @@ Result<Track> fit_cubic_track(const Track& track, double tolerance, Storage stor
   const auto bad = [](const std::string& what) { return Error::input("", 0, 0, "cubic fit: " + what); };
   if (!(tolerance > 0) || !std::isfinite(tolerance)) return Error::usage("cubic fit: the tolerance must be a positive number");
   if (track.cubic()) return bad("the track is already CUBICSPLINE");
-  if (track.times.empty()) return bad("the track has no keys");
-  if (track.values.size() != track.times.size() * components(track.path)) return bad("the track's value count does not match its keys");
-  for (size_t k = 1; k < track.times.size(); ++k)
-    if (!(track.times[k] > track.times[k - 1])) return bad("the track's key times are not increasing");
-  for (float v : track.values)
-    if (!std::isfinite(v)) return bad("the track has a non-finite value");
+  if (const char* problem = track_keys_problem(track)) return bad(std::string("the track") + problem);
 
   if (storage == Storage::Norm8 || (storage == Storage::Norm16 && track.path != TrackPath::Rotation))
     return Error::usage("cubic fit: only rotations may be stored as normalized int16, and none as int8");

@@ -375,12 +375,7 @@ Status check_animation(const Take& take, const Animation& a) {
   };
   for (const auto& t : a.tracks) {
     if (t.node < 0 || t.node >= static_cast<int>(take.nodes.size())) return bad("a track targets a node out of range");
-    if (t.times.empty()) return bad("a track has no keys");
-    if (t.values.size() != t.times.size() * components(t.path)) return bad("a track's value count does not match its keys");
-    for (size_t k = 1; k < t.times.size(); ++k)
-      if (!(t.times[k] > t.times[k - 1])) return bad("a track's key times are not increasing");
-    for (float v : t.values)
-      if (!std::isfinite(v)) return bad("a track has a non-finite value");
+    if (const char* problem = track_keys_problem(t)) return bad(std::string("a track") + problem);
   }
   return {};
 }

@@ -54,6 +54,11 @@ struct Track {
   size_t key_count() const { return times.size(); }
 };
 
+// What is wrong with a track's keys (none, a value count that is not the keys', times that do not
+// increase, a value that is not finite), as the words that follow "the track" or "a track" in a
+// message ("'s key times are not increasing", " has no keys"); nullptr when nothing is.
+const char* track_keys_problem(const Track& track);
+
 struct Animation {
   std::string name;
   std::vector<Track> tracks;
